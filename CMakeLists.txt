@@ -1,0 +1,53 @@
+# glidepath: mission planner for underwater gliders in time-varying currents.
+# One build describes both sides: the onboard library (C++17, std + Eigen,
+# no exceptions, no RTTI) and, unless GLIDEPATH_ONBOARD_ONLY, the host tools.
+cmake_minimum_required(VERSION 3.20)
+project(glidepath VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(GLIDEPATH_ONBOARD_ONLY "Build only the onboard library and its tests (cross and sanitizer builds)" OFF)
+option(GLIDEPATH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(GLIDEPATH_STATIC_LINK "Link executables statically (set by the ARM toolchain files)" OFF)
+set(GLIDEPATH_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Folder of real ocean-model files used by tests (../shared/data beside the project)")
+
+# A cross build (toolchains/*.cmake) builds the onboard side only, statically
+# linked so that qemu-user can run its tests without a target sysroot.
+if(CMAKE_CROSSCOMPILING)
+  set(GLIDEPATH_ONBOARD_ONLY ON CACHE BOOL "" FORCE)
+  set(GLIDEPATH_STATIC_LINK ON CACHE BOOL "" FORCE)
+endif()
+
+if(GLIDEPATH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(GLIDEPATH_STATIC_LINK)
+  add_link_options(-static)
+endif()
+
+# Flags every onboard translation unit gets.
+set(GLIDEPATH_ONBOARD_FLAGS -Wall -Wextra -Werror -fno-exceptions -fno-rtti)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+enable_testing()
+find_path(DOCTEST_INCLUDE_DIR doctest/doctest.h REQUIRED)
+
+add_subdirectory(shared)
+add_subdirectory(onboard)
+if(NOT GLIDEPATH_ONBOARD_ONLY)
+  find_package(netCDF REQUIRED)
+  find_package(PROJ REQUIRED CONFIG)
+  find_package(CLI11 REQUIRED)
+  add_subdirectory(host)
+  add_subdirectory(fixtures/generator)
+  add_subdirectory(bench)
+endif()
+add_subdirectory(tests)

@@ -1,0 +1,22 @@
+# Host tools: netCDF and PROJ on the input side, the onboard library for
+# everything a glider also runs.
+add_library(glidepath_host STATIC
+  atomic_file.cpp
+  cf_time.cpp
+  command_line_values.cpp
+  forecast_source.cpp
+  horizontal_locator.cpp
+  netcdf_file.cpp
+  proj_transform.cpp
+  tile_builder.cpp
+  tile_encoder.cpp
+  tile_file.cpp
+  tile_summary.cpp
+)
+target_include_directories(glidepath_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(glidepath_host PUBLIC glidepath_onboard netCDF::netcdf PROJ::proj)
+target_compile_options(glidepath_host PRIVATE -Wall -Wextra)
+
+add_executable(glidepath main.cpp tiles_command.cpp info_command.cpp)
+target_link_libraries(glidepath PRIVATE glidepath_host CLI11::CLI11)
+target_compile_options(glidepath PRIVATE -Wall -Wextra)
