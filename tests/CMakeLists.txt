@@ -1,1 +1,43 @@
+# Tests mirror the source tree. Onboard tests build everywhere (host, ARM
+# under qemu, sanitizers); host tests only in the full host build.
+set(GLIDEPATH_TEST_DEFINITIONS
+  GLIDEPATH_FIXTURES_DIR="${CMAKE_SOURCE_DIR}/fixtures"
+  GLIDEPATH_SHARED_DATA_DIR="${GLIDEPATH_SHARED_DATA_DIR}")
 
+add_executable(onboard_tests
+  test_main.cpp
+  onboard/bit_reader_test.cpp
+  onboard/tile_reader_test.cpp
+  onboard/transverse_mercator_test.cpp
+  ${CMAKE_SOURCE_DIR}/fixtures/generator/analytic_flow.cpp
+)
+target_include_directories(onboard_tests PRIVATE ${DOCTEST_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_SOURCE_DIR}/fixtures/generator)
+target_link_libraries(onboard_tests PRIVATE glidepath_onboard)
+target_compile_definitions(onboard_tests PRIVATE ${GLIDEPATH_TEST_DEFINITIONS})
+target_compile_options(onboard_tests PRIVATE -Wall -Wextra -Werror)
+add_test(NAME onboard_tests COMMAND onboard_tests)
+
+if(NOT GLIDEPATH_ONBOARD_ONLY)
+  find_package(ZLIB REQUIRED)
+  add_executable(host_tests
+    test_main.cpp
+    host/cf_time_test.cpp
+    host/crc32_zlib_test.cpp
+    host/forecast_source_test.cpp
+    host/projection_test.cpp
+    host/real_data_test.cpp
+    host/tile_round_trip_test.cpp
+    host/atomic_file_test.cpp
+    host/temporary_folder.cpp
+  )
+  target_include_directories(host_tests PRIVATE ${DOCTEST_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(host_tests PRIVATE glidepath_host glidepath_fixtures ZLIB::ZLIB)
+  target_compile_definitions(host_tests PRIVATE ${GLIDEPATH_TEST_DEFINITIONS})
+  target_compile_options(host_tests PRIVATE -Wall -Wextra)
+  add_test(NAME host_tests COMMAND host_tests)
+
+  # The command line as a user meets it.
+  add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/host/cli_test.sh
+    $<TARGET_FILE:glidepath> $<TARGET_FILE:glidepath-fixture> ${GLIDEPATH_SHARED_DATA_DIR})
+endif()

@@ -1,0 +1,64 @@
+// Test helpers around the onboard tile reader: own the memory a tile needs,
+// and convert between tile cells, lat/lon and east/north currents.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "tile_reader.hpp"
+#include "transverse_mercator.hpp"
+
+namespace glidepath::test {
+
+inline std::vector<std::uint8_t> read_bytes(const std::string& path) {
+    std::ifstream stream(path, std::ios::binary);
+    return std::vector<std::uint8_t>((std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
+}
+
+// A decoded tile with its storage.
+struct OwnedTile {
+    std::vector<std::int64_t> times;
+    std::vector<float> depths;
+    std::vector<std::uint8_t> levels;
+    std::vector<std::int16_t> samples;
+    tile::Tile tile;
+    tile::TileError error;
+};
+
+inline OwnedTile load_owned(const std::vector<std::uint8_t>& bytes) {
+    OwnedTile owned;
+    tile::TileHeader header;
+    owned.error = tile::parse_tile_header(bytes.data(), bytes.size(), header);
+    if (!owned.error.ok()) return owned;
+    owned.times.resize(header.nt);
+    owned.depths.resize(header.nz);
+    owned.levels.resize(header.cell_count());
+    owned.samples.resize(header.sample_count());
+    tile::TileStorage storage{owned.times.data(), owned.times.size(), owned.depths.data(), owned.depths.size(),
+                              owned.levels.data(), owned.levels.size(), owned.samples.data(), owned.samples.size()};
+    owned.error = tile::load_tile(bytes.data(), bytes.size(), storage, owned.tile);
+    return owned;
+}
+
+inline TransverseMercator projection_of(const tile::TileHeader& h) {
+    return TransverseMercator(h.projection_lat0_deg, h.projection_lon0_deg, h.ellipsoid_a_m, h.ellipsoid_inv_f,
+                              h.projection_k0);
+}
+
+// Rotates a true east/north vector at `where` into the tile's x/y axes.
+inline void east_north_to_plane(const TransverseMercator& tm, GeoPoint where, double east, double north, double& x,
+                                double& y) {
+    const double step = 1e-5;
+    const PlanePoint p = tm.forward(where);
+    const PlanePoint pe = tm.forward(GeoPoint{where.lat_deg, where.lon_deg + step});
+    const PlanePoint pn = tm.forward(GeoPoint{where.lat_deg + step, where.lon_deg});
+    const double le = std::hypot(pe.x_m - p.x_m, pe.y_m - p.y_m), ln = std::hypot(pn.x_m - p.x_m, pn.y_m - p.y_m);
+    x = east * (pe.x_m - p.x_m) / le + north * (pn.x_m - p.x_m) / ln;
+    y = east * (pe.y_m - p.y_m) / le + north * (pn.y_m - p.y_m) / ln;
+}
+
+}  // namespace glidepath::test
