@@ -39,6 +39,11 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 enable_testing()
 find_path(DOCTEST_INCLUDE_DIR doctest/doctest.h REQUIRED)
+# Tests include <doctest/doctest.h> through a folder holding only doctest, so
+# that cross builds never see the host's /usr/include.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/doctest_include)
+file(CREATE_LINK ${DOCTEST_INCLUDE_DIR}/doctest ${CMAKE_BINARY_DIR}/doctest_include/doctest SYMBOLIC)
+set(GLIDEPATH_DOCTEST_INCLUDE_DIR ${CMAKE_BINARY_DIR}/doctest_include)
 
 add_subdirectory(shared)
 add_subdirectory(onboard)

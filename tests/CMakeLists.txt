@@ -11,7 +11,7 @@ add_executable(onboard_tests
   onboard/transverse_mercator_test.cpp
   ${CMAKE_SOURCE_DIR}/fixtures/generator/analytic_flow.cpp
 )
-target_include_directories(onboard_tests PRIVATE ${DOCTEST_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}
+target_include_directories(onboard_tests PRIVATE ${GLIDEPATH_DOCTEST_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_SOURCE_DIR}/fixtures/generator)
 target_link_libraries(onboard_tests PRIVATE glidepath_onboard)
 target_compile_definitions(onboard_tests PRIVATE ${GLIDEPATH_TEST_DEFINITIONS})
@@ -31,7 +31,7 @@ if(NOT GLIDEPATH_ONBOARD_ONLY)
     host/atomic_file_test.cpp
     host/temporary_folder.cpp
   )
-  target_include_directories(host_tests PRIVATE ${DOCTEST_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(host_tests PRIVATE ${GLIDEPATH_DOCTEST_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(host_tests PRIVATE glidepath_host glidepath_fixtures ZLIB::ZLIB)
   target_compile_definitions(host_tests PRIVATE ${GLIDEPATH_TEST_DEFINITIONS})
   target_compile_options(host_tests PRIVATE -Wall -Wextra)

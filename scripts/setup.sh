@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages glidepath needs, only those missing.
+# Usage: scripts/setup.sh [host|cross|all]   (default: host)
+set -euo pipefail
+what=${1:-host}
+host_packages=(cmake make g++ pkg-config libnetcdf-dev netcdf-bin libproj-dev proj-data libeigen3-dev
+  doctest-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev zlib1g-dev)
+cross_packages=(g++-aarch64-linux-gnu g++-arm-linux-gnueabihf qemu-user binutils-aarch64-linux-gnu
+  binutils-arm-linux-gnueabihf)
+case "$what" in
+  host) wanted=("${host_packages[@]}") ;;
+  cross) wanted=("${cross_packages[@]}") ;;
+  all) wanted=("${host_packages[@]}" "${cross_packages[@]}") ;;
+  *) echo "usage: $0 [host|cross|all]" >&2; exit 2 ;;
+esac
+missing=()
+for package in "${wanted[@]}"; do
+  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+echo "setup: installing ${missing[*]}"
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null || { echo "setup: need root (or sudo) to install: ${missing[*]}" >&2; exit 1; }
+  sudo=sudo
+fi
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

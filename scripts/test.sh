@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Runs every test: the native host build and tests, the onboard tests
+# cross-built for aarch64 and armhf and run under qemu, and the onboard
+# tests again natively under AddressSanitizer and UBSan.
+# Usage: scripts/test.sh          (installs what is missing first)
+set -euo pipefail
+top=$(cd "$(dirname "$0")/.." && pwd)
+cd "$top"
+scripts/setup.sh all
+jobs=$(nproc)
+
+run_build() {  # name, cmake arguments...
+  local name=$1; shift
+  echo "=== $name: configure and build"
+  cmake -S . -B "build/$name" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null
+  cmake --build "build/$name" -j "$jobs"
+  echo "=== $name: test"
+  (cd "build/$name" && ctest --output-on-failure -j "$jobs")
+}
+
+run_build native
+run_build aarch64 -DCMAKE_TOOLCHAIN_FILE="$top/toolchains/aarch64-linux-gnu.cmake"
+run_build armhf -DCMAKE_TOOLCHAIN_FILE="$top/toolchains/arm-linux-gnueabihf.cmake"
+run_build sanitize -DGLIDEPATH_ONBOARD_ONLY=ON -DGLIDEPATH_SANITIZE=ON
+echo "=== all tests passed"
