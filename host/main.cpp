@@ -15,7 +15,8 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {
-        return app.exit(error);
+        // Help prints and succeeds; every usage error is bad input (exit 2).
+        return app.exit(error) == 0 ? 0 : 2;
     } catch (const glidepath::InputError& error) {
         std::fprintf(stderr, "glidepath: error: %s\n", error.what());
         return 2;
