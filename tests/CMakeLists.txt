@@ -6,6 +6,7 @@ set(GLIDEPATH_TEST_DEFINITIONS
 
 add_executable(onboard_tests
   test_main.cpp
+  allocation_counter.cpp
   onboard/bit_reader_test.cpp
   onboard/tile_reader_test.cpp
   onboard/transverse_mercator_test.cpp
@@ -16,6 +17,8 @@ target_include_directories(onboard_tests PRIVATE ${GLIDEPATH_DOCTEST_INCLUDE_DIR
 target_link_libraries(onboard_tests PRIVATE glidepath_onboard)
 target_compile_definitions(onboard_tests PRIVATE ${GLIDEPATH_TEST_DEFINITIONS})
 target_compile_options(onboard_tests PRIVATE -Wall -Wextra -Werror)
+# Route malloc and friends through the allocation counter.
+target_link_options(onboard_tests PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
 add_test(NAME onboard_tests COMMAND onboard_tests)
 
 if(NOT GLIDEPATH_ONBOARD_ONLY)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "allocation_counter.hpp"
 #include "analytic_flow.hpp"
 #include "fixture_paths.hpp"
 #include "flow_comparison.hpp"
@@ -234,4 +235,26 @@ TEST_CASE("corrupt tile files give their specific errors") {
         tile::Tile tile;
         CHECK(tile::load_tile(good.data(), good.size(), storage, tile).status == Status::capacity_too_small);
     }
+}
+
+TEST_CASE("validating and decoding a tile makes no heap allocation") {
+    const std::vector<std::uint8_t> bytes = fixture_bytes("tidal_jet_4km");
+    tile::TileHeader h;
+    REQUIRE(tile::parse_tile_header(bytes.data(), bytes.size(), h).ok());
+    std::vector<std::int64_t> times(h.nt);
+    std::vector<float> depths(h.nz);
+    std::vector<std::uint8_t> levels(h.cell_count());
+    std::vector<std::int16_t> samples(h.sample_count());
+    const tile::TileStorage storage{times.data(), times.size(), depths.data(), depths.size(),
+                                    levels.data(), levels.size(), samples.data(), samples.size()};
+    tile::Tile tile;
+    const test::AllocationScope scope;
+    const tile::TileError error = tile::load_tile(bytes.data(), bytes.size(), storage, tile);
+    const long allocations = scope.allocations();
+    CHECK(error.ok());
+    CHECK(allocations == 0);
+    // The counter itself works: a vector allocates.
+    const test::AllocationScope check_scope;
+    std::vector<int> probe(10);
+    CHECK(check_scope.allocations() >= 1);
 }
