@@ -1,8 +1,11 @@
 # The onboard library: standard library and Eigen only, no heap after setup,
 # no exceptions, no RTTI. Never includes host headers.
 add_library(glidepath_onboard STATIC
+  dive_profiles.cpp
+  tile_current_model.cpp
   tile_reader.cpp
   transverse_mercator.cpp
+  travel_time.cpp
 )
 target_include_directories(glidepath_onboard PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glidepath_onboard PUBLIC glidepath_shared Eigen3::Eigen)

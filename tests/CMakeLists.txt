@@ -8,6 +8,9 @@ add_executable(onboard_tests
   test_main.cpp
   allocation_counter.cpp
   onboard/bit_reader_test.cpp
+  onboard/dive_profiles_test.cpp
+  onboard/tile_current_model_test.cpp
+  onboard/travel_time_test.cpp
   onboard/tile_reader_test.cpp
   onboard/transverse_mercator_test.cpp
   ${CMAKE_SOURCE_DIR}/fixtures/generator/analytic_flow.cpp

@@ -12,6 +12,7 @@ const char* status_name(Status status) {
         case Status::tile_inconsistent_sizes: return "tile_inconsistent_sizes";
         case Status::tile_corrupt_block: return "tile_corrupt_block";
         case Status::capacity_too_small: return "capacity_too_small";
+        case Status::invalid_parameters: return "invalid_parameters";
     }
     return "unknown_status";
 }

@@ -16,6 +16,7 @@ enum class Status : std::uint8_t {
     tile_inconsistent_sizes,
     tile_corrupt_block,
     capacity_too_small,
+    invalid_parameters,
 };
 
 // Which part of a tile file a tile_* status refers to.

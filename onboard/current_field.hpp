@@ -1,0 +1,43 @@
+// What the cost function asks of an ocean: the current at a position (tile
+// x/y metres), depth (m, positive down) and time (UTC seconds), or why there
+// is none. Implemented onboard from tiles (TileCurrentModel) and on the host
+// with higher-order interpolation.
+#pragma once
+
+#include <cstdint>
+
+namespace glidepath {
+
+enum class SampleStatus : std::uint8_t {
+    ok = 0,
+    held_first_step,  // before the forecast: the first step's current, as the paper does
+    held_last_step,   // after the forecast: the last step's current
+    outside_region,   // not navigable: beyond the tile
+    land,             // not navigable: no water at any depth here
+    below_seabed,     // not navigable: deeper than the deepest valid level here
+};
+
+// True for the statuses that carry a usable current.
+inline bool has_current(SampleStatus status) {
+    return status == SampleStatus::ok || status == SampleStatus::held_first_step ||
+           status == SampleStatus::held_last_step;
+}
+
+struct CurrentSample {
+    double u_m_s = 0.0;  // along tile x (grid east)
+    double v_m_s = 0.0;  // along tile y (grid north)
+    SampleStatus status = SampleStatus::ok;
+};
+
+class CurrentField {
+public:
+    virtual ~CurrentField() = default;
+    // The current at (x, y, depth, t); status says whether there is one.
+    virtual CurrentSample sample(double x_m, double y_m, double depth_m, double t_utc_s) const = 0;
+    // Deepest depth with valid data at (x, y), or a negative value where
+    // there is no water (land or outside); +infinity where the forecast
+    // shows no seabed (every level valid).
+    virtual double seabed_depth_m(double x_m, double y_m) const = 0;
+};
+
+}  // namespace glidepath

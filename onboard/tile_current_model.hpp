@@ -1,0 +1,61 @@
+// The onboard current model: currents read straight from a decoded tile,
+// interpolated as the paper's Fig. 2 describes: in x/y on each depth layer
+// (nearest or bilinear), then in depth, then in time (nearest or linear).
+//
+// Rules at the edges of the data:
+// - before the first or after the last time step the current of that step is
+//   held, and the status says so;
+// - outside the tile, on land, or deeper than a cell's deepest valid level
+//   (when the cell has fewer valid levels than the tile) there is no current;
+// - shallower than the first level, or deeper than the last level of a cell
+//   that is valid at every level, the nearest level is held (the tile was cut
+//   there, the seabed is deeper); a one-level tile is uniform in depth;
+// - bilinear x/y uses only the neighbours valid at that level, weights
+//   renormalised, and needs the nearest cell to be valid.
+// No heap; the tile's storage must outlive the model.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "current_field.hpp"
+#include "tile_reader.hpp"
+
+namespace glidepath {
+
+enum class HorizontalInterpolation : std::uint8_t { nearest, bilinear };
+enum class AxisInterpolation : std::uint8_t { nearest, linear };
+
+struct InterpolationMethods {
+    HorizontalInterpolation horizontal = HorizontalInterpolation::bilinear;
+    AxisInterpolation depth = AxisInterpolation::linear;
+    AxisInterpolation time = AxisInterpolation::linear;
+};
+
+class TileCurrentModel final : public CurrentField {
+public:
+    TileCurrentModel(const tile::Tile& tile, InterpolationMethods methods);
+
+    CurrentSample sample(double x_m, double y_m, double depth_m, double t_utc_s) const override;
+    double seabed_depth_m(double x_m, double y_m) const override;
+
+    // The largest current speed anywhere in the tile (scans it; for setup).
+    double max_speed_m_s() const;
+    const tile::Tile& tile() const { return tile_; }
+    InterpolationMethods methods() const { return methods_; }
+
+private:
+    // Nearest cell to fractional position (fx, fy), or false outside.
+    bool nearest_cell(double fx, double fy, std::size_t& ix, std::size_t& iy) const;
+    // x/y-interpolated (u, v) in samples on level z at time step t.
+    void horizontal(std::size_t t, std::size_t z, double fx, double fy, std::size_t ix, std::size_t iy, double& u,
+                    double& v) const;
+
+    const tile::Tile& tile_;
+    InterpolationMethods methods_;
+    std::size_t nx_, ny_, nz_, nt_;
+    std::size_t level_stride_;  // samples between consecutive levels
+    std::size_t time_stride_;   // samples between consecutive time steps
+};
+
+}  // namespace glidepath

@@ -1,0 +1,162 @@
+#include "travel_time.hpp"
+
+#include <cmath>
+
+namespace glidepath {
+
+namespace {
+
+constexpr double kMinGroundSpeedM_s = 1e-6;
+
+struct GroundSpeed {
+    LegOutcome outcome = LegOutcome::passable;
+    double speed_m_s = 0.0;
+    SampleStatus status = SampleStatus::ok;
+};
+
+// Ground speed along unit direction (dx, dy) at a point, depth and time.
+GroundSpeed ground_speed(const CurrentField& field, double x, double y, double nominal_depth_m, double t,
+                         double dx, double dy, const TravelSettings& settings) {
+    GroundSpeed result;
+    const double seabed_m = field.seabed_depth_m(x, y);
+    const double allowed_m = seabed_m - settings.altitude_margin_m;
+    if (seabed_m < 0.0 || allowed_m < 0.0) {
+        result.outcome = LegOutcome::not_navigable;
+        result.status = seabed_m < 0.0 ? SampleStatus::land : SampleStatus::below_seabed;
+        return result;
+    }
+    const double depth_m = nominal_depth_m < allowed_m ? nominal_depth_m : allowed_m;
+    const CurrentSample c = field.sample(x, y, depth_m, t);
+    result.status = c.status;
+    if (!has_current(c.status)) {
+        result.outcome = LegOutcome::not_navigable;
+        return result;
+    }
+    const double along = c.u_m_s * dx + c.v_m_s * dy;
+    const double cross = -c.u_m_s * dy + c.v_m_s * dx;
+    const double v = settings.speed_m_s;
+    if (std::fabs(cross) > v) {
+        result.outcome = LegOutcome::impassable_cross_current;
+        return result;
+    }
+    result.speed_m_s = std::sqrt(v * v - cross * cross) + along;
+    if (result.speed_m_s <= kMinGroundSpeedM_s) result.outcome = LegOutcome::impassable_head_current;
+    return result;
+}
+
+LegTime blocked(const GroundSpeed& speed) {
+    LegTime result;
+    result.outcome = speed.outcome;
+    result.blocking_status = speed.status;
+    return result;
+}
+
+bool held(SampleStatus status) {
+    return status == SampleStatus::held_first_step || status == SampleStatus::held_last_step;
+}
+
+}  // namespace
+
+const char* leg_outcome_name(LegOutcome outcome) {
+    switch (outcome) {
+        case LegOutcome::passable: return "passable";
+        case LegOutcome::impassable_cross_current: return "impassable_cross_current";
+        case LegOutcome::impassable_head_current: return "impassable_head_current";
+        case LegOutcome::not_navigable: return "not_navigable";
+    }
+    return "unknown";
+}
+
+LegTime travel_time_segment(const CurrentField& field, PlanePoint from, PlanePoint to, double from_depth_m,
+                            double to_depth_m, double t_start_utc_s, const TravelSettings& settings) {
+    LegTime result;
+    const double ex = to.x_m - from.x_m, ey = to.y_m - from.y_m;
+    const double length_m = std::hypot(ex, ey);
+    if (length_m <= 0.0) return result;
+    const double dx = ex / length_m, dy = ey / length_m;
+    const double step_limit_m = settings.step_m > 0.0 ? settings.step_m : length_m;
+    const long steps = static_cast<long>(std::ceil(length_m / step_limit_m));
+    const double step_m = length_m / static_cast<double>(steps);
+    double t = t_start_utc_s;
+    for (long k = 0; k < steps; ++k) {
+        const double s0 = static_cast<double>(k) * step_m;
+        const double s_mid = s0 + 0.5 * step_m;
+        const double f0 = s0 / length_m, f_mid = s_mid / length_m;
+        const GroundSpeed start = ground_speed(field, from.x_m + dx * s0, from.y_m + dy * s0,
+                                               from_depth_m + (to_depth_m - from_depth_m) * f0, t, dx, dy, settings);
+        if (start.outcome != LegOutcome::passable) return blocked(start);
+        const double t_mid_estimate = t + 0.5 * step_m / start.speed_m_s;
+        const GroundSpeed mid = ground_speed(field, from.x_m + dx * s_mid, from.y_m + dy * s_mid,
+                                             from_depth_m + (to_depth_m - from_depth_m) * f_mid, t_mid_estimate, dx,
+                                             dy, settings);
+        if (mid.outcome != LegOutcome::passable) return blocked(mid);
+        result.used_held_forecast = result.used_held_forecast || held(start.status) || held(mid.status);
+        t += step_m / mid.speed_m_s;
+    }
+    result.time_s = t - t_start_utc_s;
+    return result;
+}
+
+LegTime travel_time_glider(const CurrentField& field, PlanePoint from, PlanePoint to, const DiveProfile& profile,
+                           double t_start_utc_s, const TravelSettings& settings) {
+    const double h = settings.segment_fraction > 0.0 && settings.segment_fraction <= 1.0 ? settings.segment_fraction : 1.0;
+    const long segments = static_cast<long>(std::ceil(1.0 / h - 1e-12));
+    const double sx = (to.x_m - from.x_m) / static_cast<double>(segments);
+    const double sy = (to.y_m - from.y_m) / static_cast<double>(segments);
+    LegTime result;
+    double t = t_start_utc_s;
+    PlanePoint start = from;
+    for (long i = 0; i < segments; ++i) {
+        const PlanePoint end{start.x_m + sx, start.y_m + sy};
+        const LegTime segment =
+            travel_time_segment(field, start, end, profile.climb_to_m, profile.dive_to_m, t, settings);
+        if (!segment.passable()) return segment;
+        result.used_held_forecast = result.used_held_forecast || segment.used_held_forecast;
+        t += segment.time_s;
+        start = end;
+    }
+    result.time_s = t - t_start_utc_s;
+    return result;
+}
+
+LegTime choose_profile(const LegTime* times, const DiveProfileSet& profiles, const TravelSettings& settings) {
+    int best = -1;
+    for (std::size_t i = 0; i < profiles.size(); ++i) {
+        if (times[i].passable() && (best < 0 || times[i].time_s < times[best].time_s)) best = static_cast<int>(i);
+    }
+    if (best < 0) {
+        // Report the most telling reason: a current that defeats the glider
+        // over a missing-water one, since it may change with another profile.
+        LegTime result = profiles.size() ? times[0] : LegTime{};
+        for (std::size_t i = 0; i < profiles.size(); ++i) {
+            if (times[i].outcome != LegOutcome::not_navigable) result = times[i];
+        }
+        result.profile_index = -1;
+        return result;
+    }
+    int chosen = best;
+    if (settings.choice == ProfileChoice::deepest_within_margin) {
+        const double limit_s = times[best].time_s * (1.0 + settings.deep_margin_fraction);
+        for (std::size_t i = 0; i < profiles.size(); ++i) {
+            if (!times[i].passable() || times[i].time_s > limit_s) continue;
+            const double amplitude = profiles[i].amplitude_m(), chosen_amplitude = profiles[chosen].amplitude_m();
+            if (amplitude > chosen_amplitude || (amplitude == chosen_amplitude && times[i].time_s < times[chosen].time_s)) {
+                chosen = static_cast<int>(i);
+            }
+        }
+    }
+    LegTime result = times[chosen];
+    result.profile_index = chosen;
+    return result;
+}
+
+LegTime leg_travel_time(const CurrentField& field, PlanePoint from, PlanePoint to, const DiveProfileSet& profiles,
+                        double t_start_utc_s, const TravelSettings& settings) {
+    LegTime times[kMaxDiveProfiles];
+    for (std::size_t i = 0; i < profiles.size(); ++i) {
+        times[i] = travel_time_glider(field, from, to, profiles[i], t_start_utc_s, settings);
+    }
+    return choose_profile(times, profiles, settings);
+}
+
+}  // namespace glidepath

@@ -1,0 +1,75 @@
+// The glider's travel time along a straight leg through a time-varying,
+// depth-varying current: the paper's cost (Section II, Table I, III.B).
+//
+// The glider holds the ground track by crabbing into the cross-track current,
+// so its ground speed is sqrt(V^2 - c_cross^2) + c_along for through-water
+// speed V; a leg is impassable where |c_cross| > V or that speed is not
+// positive. Time advances as the glider goes: the current is sampled where and
+// when the glider is. Integration is second order (midpoint): each step of at
+// most `step_m` samples the current at its start to estimate the time, then
+// at its middle at the estimated mid-time, and advances by step / speed_mid.
+// Exact for uniform currents; for smooth fields the error falls as step^2.
+// No heap, no exceptions.
+#pragma once
+
+#include <cstdint>
+
+#include "current_field.hpp"
+#include "dive_profiles.hpp"
+#include "transverse_mercator.hpp"
+
+namespace glidepath {
+
+enum class LegOutcome : std::uint8_t {
+    passable = 0,
+    impassable_cross_current,  // |c_cross| > V somewhere on the leg
+    impassable_head_current,   // ground speed not positive somewhere on the leg
+    not_navigable,             // outside the tile, land, or too shallow (see blocking_status)
+};
+
+const char* leg_outcome_name(LegOutcome outcome);
+
+enum class ProfileChoice : std::uint8_t {
+    fastest,                // the least travel time over the profiles
+    deepest_within_margin,  // the largest amplitude within deep_margin_fraction of the fastest
+};
+
+struct TravelSettings {
+    double speed_m_s = 0.3;              // V: horizontal speed through the water
+    double step_m = 250.0;               // integration step along a segment, at most
+    double segment_fraction = 0.5;       // Table I's h: a leg is ceil(1/h) dives
+    double altitude_margin_m = 5.0;      // dives stop this far above the seabed
+    ProfileChoice choice = ProfileChoice::fastest;
+    double deep_margin_fraction = 0.05;  // for deepest_within_margin: accepted extra time
+};
+
+struct LegTime {
+    LegOutcome outcome = LegOutcome::passable;
+    double time_s = 0.0;               // valid when passable
+    int profile_index = -1;            // chosen profile (leg_travel_time), else -1
+    bool used_held_forecast = false;   // sampled beyond the forecast's time span
+    SampleStatus blocking_status = SampleStatus::ok;  // why not navigable
+    bool passable() const { return outcome == LegOutcome::passable; }
+};
+
+// TRAVELTIME: a straight segment from `from` at depth from_depth_m to `to` at
+// to_depth_m (depth varies linearly along it, clipped to the seabed minus the
+// altitude margin), starting at t_start_utc_s.
+LegTime travel_time_segment(const CurrentField& field, PlanePoint from, PlanePoint to, double from_depth_m,
+                            double to_depth_m, double t_start_utc_s, const TravelSettings& settings);
+
+// TRAVELTIME-GLIDER (Table I): the leg as ceil(1/h) segments, each a dive from
+// the profile's climb-to to its dive-to depth, each starting when the previous
+// ended; impassable propagates.
+LegTime travel_time_glider(const CurrentField& field, PlanePoint from, PlanePoint to, const DiveProfile& profile,
+                           double t_start_utc_s, const TravelSettings& settings);
+
+// Chooses among per-profile results (`times[i]` for profiles[i]) as
+// settings.choice says; the result's profile_index names the choice.
+LegTime choose_profile(const LegTime* times, const DiveProfileSet& profiles, const TravelSettings& settings);
+
+// The leg's cost over all profiles (Section III.B), sequentially.
+LegTime leg_travel_time(const CurrentField& field, PlanePoint from, PlanePoint to, const DiveProfileSet& profiles,
+                        double t_start_utc_s, const TravelSettings& settings);
+
+}  // namespace glidepath
