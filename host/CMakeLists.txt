@@ -2,6 +2,10 @@
 # everything a glider also runs.
 add_library(glidepath_host STATIC
   atomic_file.cpp
+  axis_interpolation.cpp
+  gridded_current_model.cpp
+  parallel_leg_cost.cpp
+  thread_pool.cpp
   cf_time.cpp
   command_line_values.cpp
   forecast_source.cpp
@@ -14,7 +18,8 @@ add_library(glidepath_host STATIC
   tile_summary.cpp
 )
 target_include_directories(glidepath_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(glidepath_host PUBLIC glidepath_onboard netCDF::netcdf PROJ::proj)
+find_package(Threads REQUIRED)
+target_link_libraries(glidepath_host PUBLIC glidepath_onboard netCDF::netcdf PROJ::proj Threads::Threads)
 target_compile_options(glidepath_host PRIVATE -Wall -Wextra)
 
 add_executable(glidepath main.cpp tiles_command.cpp info_command.cpp)
