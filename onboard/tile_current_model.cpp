@@ -29,44 +29,77 @@ bool TileCurrentModel::nearest_cell(double fx, double fy, std::size_t& ix, std::
     if (!(fx >= -0.5 && fx <= static_cast<double>(nx_) - 0.5 && fy >= -0.5 && fy <= static_cast<double>(ny_) - 0.5)) {
         return false;
     }
-    ix = clamp_index(std::lround(fx), nx_);
-    iy = clamp_index(std::lround(fy), ny_);
+    // fx, fy >= -0.5 here, so truncation of fx + 0.5 rounds to nearest.
+    ix = clamp_index(static_cast<long>(fx + 0.5), nx_);
+    iy = clamp_index(static_cast<long>(fy + 0.5), ny_);
     return true;
 }
 
-void TileCurrentModel::horizontal(std::size_t t, std::size_t z, double fx, double fy, std::size_t ix, std::size_t iy,
-                                  double& u, double& v) const {
-    const std::int16_t* plane = tile_.samples + t * time_stride_ + z * level_stride_;
+TileCurrentModel::Stencil TileCurrentModel::stencil(double fx, double fy, std::size_t ix, std::size_t iy) const {
+    Stencil s;
     if (methods_.horizontal == HorizontalInterpolation::nearest) {
-        const std::int16_t* s = plane + 2 * (iy * nx_ + ix);
-        u = s[0];
-        v = s[1];
-        return;
+        s.cells[0] = iy * nx_ + ix;
+        s.weights[0] = 1.0;
+        s.levels[0] = tile_.valid_levels[s.cells[0]];
+        s.all_wet_levels = s.levels[0];
+        s.count = 1;
+        s.nearest = 0;
+        return s;
     }
     // Bilinear over the four cells around (fx, fy), constant beyond the edge.
-    const long x0 = static_cast<long>(std::floor(fx)), y0 = static_cast<long>(std::floor(fy));
+    // fx, fy >= -0.5, so truncating fx + 1 and subtracting 1 is the floor.
+    const long x0 = static_cast<long>(fx + 1.0) - 1, y0 = static_cast<long>(fy + 1.0) - 1;
     const double tx = fx - static_cast<double>(x0), ty = fy - static_cast<double>(y0);
-    double sum_u = 0.0, sum_v = 0.0, weight_sum = 0.0;
-    for (int dy = 0; dy < 2; ++dy) {
-        const std::size_t cy = clamp_index(y0 + dy, ny_);
-        const double wy = dy ? ty : 1.0 - ty;
-        for (int dx = 0; dx < 2; ++dx) {
-            const std::size_t cx = clamp_index(x0 + dx, nx_);
-            const double w = wy * (dx ? tx : 1.0 - tx);
-            const std::size_t cell = cy * nx_ + cx;
-            if (w <= 0.0 || tile_.valid_levels[cell] <= z) continue;
-            sum_u += w * plane[2 * cell];
-            sum_v += w * plane[2 * cell + 1];
-            weight_sum += w;
+    const std::size_t xa = clamp_index(x0, nx_), xb = clamp_index(x0 + 1, nx_);
+    const std::size_t ya = clamp_index(y0, ny_), yb = clamp_index(y0 + 1, ny_);
+    s.cells[0] = ya * nx_ + xa;
+    s.cells[1] = ya * nx_ + xb;
+    s.cells[2] = yb * nx_ + xa;
+    s.cells[3] = yb * nx_ + xb;
+    s.weights[0] = (1.0 - tx) * (1.0 - ty);
+    s.weights[1] = tx * (1.0 - ty);
+    s.weights[2] = (1.0 - tx) * ty;
+    s.weights[3] = tx * ty;
+    s.all_wet_levels = 255;
+    for (int k = 0; k < 4; ++k) {
+        s.levels[k] = tile_.valid_levels[s.cells[k]];
+        if (s.levels[k] < s.all_wet_levels) s.all_wet_levels = s.levels[k];
+    }
+    s.count = 4;
+    // The nearest cell is the stencil corner on fx's and fy's rounded side.
+    s.nearest = static_cast<std::size_t>((ix != xa ? 1 : 0) + (iy != ya ? 2 : 0));
+    return s;
+}
+
+void TileCurrentModel::horizontal(const Stencil& s, std::size_t t, std::size_t z, double& u, double& v) const {
+    const std::int16_t* plane = tile_.samples + t * time_stride_ + z * level_stride_;
+    if (z < s.all_wet_levels) {  // the common case: every cell wet, weights sum to 1
+        double sum_u = 0.0, sum_v = 0.0;
+        for (int k = 0; k < s.count; ++k) {
+            const std::int16_t* cell = plane + 2 * s.cells[k];
+            sum_u += s.weights[k] * cell[0];
+            sum_v += s.weights[k] * cell[1];
         }
+        u = sum_u;
+        v = sum_v;
+        return;
+    }
+    double sum_u = 0.0, sum_v = 0.0, weight_sum = 0.0;
+    for (int k = 0; k < s.count; ++k) {
+        if (s.levels[k] <= z) continue;  // dry at this level: renormalise over the wet ones
+        const std::int16_t* cell = plane + 2 * s.cells[k];
+        sum_u += s.weights[k] * cell[0];
+        sum_v += s.weights[k] * cell[1];
+        weight_sum += s.weights[k];
     }
     if (weight_sum > 0.0) {
-        u = sum_u / weight_sum;
-        v = sum_v / weight_sum;
-    } else {  // only when (fx, fy) sits exactly on the nearest cell's centre line
-        const std::int16_t* s = plane + 2 * (iy * nx_ + ix);
-        u = s[0];
-        v = s[1];
+        const double inverse = 1.0 / weight_sum;
+        u = sum_u * inverse;
+        v = sum_v * inverse;
+    } else {  // the nearest cell is wet but carries zero weight: on its edge line
+        const std::int16_t* cell = plane + 2 * s.cells[s.nearest];
+        u = cell[0];
+        v = cell[1];
     }
 }
 
@@ -138,20 +171,40 @@ CurrentSample TileCurrentModel::sample(double x_m, double y_m, double depth_m, d
         }
     }
 
-    // x/y on each layer, then depth, then time.
-    double u00, v00, u01 = 0, v01 = 0, u10 = 0, v10 = 0, u11 = 0, v11 = 0;
-    horizontal(t0, z0, fx, fy, ix, iy, u00, v00);
-    if (z1 != z0) horizontal(t0, z1, fx, fy, ix, iy, u01, v01);
-    const double ut0 = z1 != z0 ? u00 + wz * (u01 - u00) : u00;
-    const double vt0 = z1 != z0 ? v00 + wz * (v01 - v00) : v00;
-    double u = ut0, v = vt0;
-    if (t1 != t0) {
-        horizontal(t1, z0, fx, fy, ix, iy, u10, v10);
-        if (z1 != z0) horizontal(t1, z1, fx, fy, ix, iy, u11, v11);
-        const double ut1 = z1 != z0 ? u10 + wz * (u11 - u10) : u10;
-        const double vt1 = z1 != z0 ? v10 + wz * (v11 - v10) : v10;
-        u = ut0 + wt * (ut1 - ut0);
-        v = vt0 + wt * (vt1 - vt0);
+    // x/y on each layer, then depth, then time. When both levels are wet at
+    // every stencil cell (nearly always), the three steps fold into one
+    // weighted sum over cells and (time, level) planes.
+    const Stencil st = stencil(fx, fy, ix, iy);
+    double u, v;
+    if (z1 < st.all_wet_levels) {
+        const std::size_t o00 = t0 * time_stride_ + z0 * level_stride_, o01 = t0 * time_stride_ + z1 * level_stride_;
+        const std::size_t o10 = t1 * time_stride_ + z0 * level_stride_, o11 = t1 * time_stride_ + z1 * level_stride_;
+        const double p00 = (1.0 - wt) * (1.0 - wz), p01 = (1.0 - wt) * wz, p10 = wt * (1.0 - wz), p11 = wt * wz;
+        double sum_u = 0.0, sum_v = 0.0;
+        for (int k = 0; k < st.count; ++k) {
+            const std::int16_t* cell = tile_.samples + 2 * st.cells[k];
+            const double w = st.weights[k];
+            sum_u += w * (p00 * cell[o00] + p01 * cell[o01] + p10 * cell[o10] + p11 * cell[o11]);
+            sum_v += w * (p00 * cell[o00 + 1] + p01 * cell[o01 + 1] + p10 * cell[o10 + 1] + p11 * cell[o11 + 1]);
+        }
+        u = sum_u;
+        v = sum_v;
+    } else {
+        double u00, v00, u01 = 0, v01 = 0, u10 = 0, v10 = 0, u11 = 0, v11 = 0;
+        horizontal(st, t0, z0, u00, v00);
+        if (z1 != z0) horizontal(st, t0, z1, u01, v01);
+        const double ut0 = z1 != z0 ? u00 + wz * (u01 - u00) : u00;
+        const double vt0 = z1 != z0 ? v00 + wz * (v01 - v00) : v00;
+        u = ut0;
+        v = vt0;
+        if (t1 != t0) {
+            horizontal(st, t1, z0, u10, v10);
+            if (z1 != z0) horizontal(st, t1, z1, u11, v11);
+            const double ut1 = z1 != z0 ? u10 + wz * (u11 - u10) : u10;
+            const double vt1 = z1 != z0 ? v10 + wz * (v11 - v10) : v10;
+            u = ut0 + wt * (ut1 - ut0);
+            v = vt0 + wt * (vt1 - vt0);
+        }
     }
     result.u_m_s = u * h.velocity_step_m_s;
     result.v_m_s = v * h.velocity_step_m_s;

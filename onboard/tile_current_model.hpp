@@ -47,9 +47,19 @@ public:
 private:
     // Nearest cell to fractional position (fx, fy), or false outside.
     bool nearest_cell(double fx, double fy, std::size_t& ix, std::size_t& iy) const;
-    // x/y-interpolated (u, v) in samples on level z at time step t.
-    void horizontal(std::size_t t, std::size_t z, double fx, double fy, std::size_t ix, std::size_t iy, double& u,
-                    double& v) const;
+    // The cells and weights of one x/y interpolation, shared by every level
+    // and time step of a sample.
+    struct Stencil {
+        std::size_t cells[4];
+        double weights[4];
+        std::uint8_t levels[4];
+        std::uint8_t all_wet_levels;  // levels wet at every cell of the stencil
+        int count;             // 1 (nearest) or 4 (bilinear)
+        std::size_t nearest;   // index into cells of the nearest cell
+    };
+    Stencil stencil(double fx, double fy, std::size_t ix, std::size_t iy) const;
+    // x/y-interpolated (u, v), in quanta, on level z at time step t.
+    void horizontal(const Stencil& s, std::size_t t, std::size_t z, double& u, double& v) const;
 
     const tile::Tile& tile_;
     InterpolationMethods methods_;
