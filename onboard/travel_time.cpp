@@ -68,31 +68,43 @@ const char* leg_outcome_name(LegOutcome outcome) {
 }
 
 LegTime travel_time_segment(const CurrentField& field, PlanePoint from, PlanePoint to, double from_depth_m,
-                            double to_depth_m, double t_start_utc_s, const TravelSettings& settings) {
+                            double to_depth_m, double t_start_utc_s, const TravelSettings& settings,
+                            double speed_hint_m_s) {
     LegTime result;
     const double ex = to.x_m - from.x_m, ey = to.y_m - from.y_m;
     const double length_m = std::hypot(ex, ey);
     if (length_m <= 0.0) return result;
     const double dx = ex / length_m, dy = ey / length_m;
     const double step_limit_m = settings.step_m > 0.0 ? settings.step_m : length_m;
-    const long steps = static_cast<long>(std::ceil(length_m / step_limit_m));
-    const double step_m = length_m / static_cast<double>(steps);
+    const double step_limit_s = settings.step_s > 0.0 ? settings.step_s : 1e300;
     double t = t_start_utc_s;
-    for (long k = 0; k < steps; ++k) {
-        const double s0 = static_cast<double>(k) * step_m;
-        const double s_mid = s0 + 0.5 * step_m;
-        const double f0 = s0 / length_m, f_mid = s_mid / length_m;
-        const GroundSpeed start = ground_speed(field, from.x_m + dx * s0, from.y_m + dy * s0,
-                                               from_depth_m + (to_depth_m - from_depth_m) * f0, t, dx, dy, settings);
+    double s = 0.0;
+    double previous_speed_m_s = speed_hint_m_s;
+    if (!(previous_speed_m_s > 0.0)) {
+        // No hint: sample the start once to time the first step.
+        const GroundSpeed start = ground_speed(field, from.x_m, from.y_m, from_depth_m, t, dx, dy, settings);
         if (start.outcome != LegOutcome::passable) return blocked(start);
-        const double t_mid_estimate = t + 0.5 * step_m / start.speed_m_s;
-        const GroundSpeed mid = ground_speed(field, from.x_m + dx * s_mid, from.y_m + dy * s_mid,
-                                             from_depth_m + (to_depth_m - from_depth_m) * f_mid, t_mid_estimate, dx,
-                                             dy, settings);
-        if (mid.outcome != LegOutcome::passable) return blocked(mid);
-        result.used_held_forecast = result.used_held_forecast || held(start.status) || held(mid.status);
-        t += step_m / mid.speed_m_s;
+        previous_speed_m_s = start.speed_m_s;
     }
+    while (s < length_m) {
+        // Steps of at most step_m and of about step_s at the previous speed;
+        // a last sliver is folded into the step before it.
+        double step_m = std::fmin(step_limit_m, previous_speed_m_s * step_limit_s);
+        if (length_m - s < 1.5 * step_m) step_m = length_m - s;
+        // One sample per step, at its middle, at the time the glider gets
+        // there if it keeps the previous step's speed.
+        const double s_mid = s + 0.5 * step_m;
+        const double t_mid_estimate = t + 0.5 * step_m / previous_speed_m_s;
+        const GroundSpeed mid = ground_speed(field, from.x_m + dx * s_mid, from.y_m + dy * s_mid,
+                                             from_depth_m + (to_depth_m - from_depth_m) * (s_mid / length_m),
+                                             t_mid_estimate, dx, dy, settings);
+        if (mid.outcome != LegOutcome::passable) return blocked(mid);
+        result.used_held_forecast = result.used_held_forecast || held(mid.status);
+        t += step_m / mid.speed_m_s;
+        s += step_m;
+        previous_speed_m_s = mid.speed_m_s;
+    }
+    result.end_speed_m_s = previous_speed_m_s;
     result.time_s = t - t_start_utc_s;
     return result;
 }
@@ -108,9 +120,10 @@ LegTime travel_time_glider(const CurrentField& field, PlanePoint from, PlanePoin
     PlanePoint start = from;
     for (long i = 0; i < segments; ++i) {
         const PlanePoint end{start.x_m + sx, start.y_m + sy};
-        const LegTime segment =
-            travel_time_segment(field, start, end, profile.climb_to_m, profile.dive_to_m, t, settings);
+        const LegTime segment = travel_time_segment(field, start, end, profile.climb_to_m, profile.dive_to_m, t,
+                                                    settings, result.end_speed_m_s);
         if (!segment.passable()) return segment;
+        result.end_speed_m_s = segment.end_speed_m_s;
         result.used_held_forecast = result.used_held_forecast || segment.used_held_forecast;
         t += segment.time_s;
         start = end;

@@ -5,10 +5,15 @@
 // so its ground speed is sqrt(V^2 - c_cross^2) + c_along for through-water
 // speed V; a leg is impassable where |c_cross| > V or that speed is not
 // positive. Time advances as the glider goes: the current is sampled where and
-// when the glider is. Integration is second order (midpoint): each step of at
-// most `step_m` samples the current at its start to estimate the time, then
-// at its middle at the estimated mid-time, and advances by step / speed_mid.
-// Exact for uniform currents; for smooth fields the error falls as step^2.
+// when the glider is. Integration is by the midpoint rule: steps of at most
+// `step_m` (default 250 m, a tenth of a 2.5 km forecast cell) and of at most
+// about `step_s` of travel (default 900 s, a quarter of an hourly forecast
+// step, so slow legs through a changing tide are resolved in time); each step
+// samples the current once, at its middle, at the time the glider reaches it
+// at the previous step's speed, and advances by step / ground speed there.
+// Exact for uniform currents; against an analytic M2 tide at 0.1-0.5 m/s
+// ground speed a 20 km leg errs by 0.7% at the defaults, 0.1% at 100 m steps
+// (tests/onboard/travel_time_test.cpp).
 // No heap, no exceptions.
 #pragma once
 
@@ -37,6 +42,7 @@ enum class ProfileChoice : std::uint8_t {
 struct TravelSettings {
     double speed_m_s = 0.3;              // V: horizontal speed through the water
     double step_m = 250.0;               // integration step along a segment, at most
+    double step_s = 900.0;               // integration step in travel time, about, at most
     double segment_fraction = 0.5;       // Table I's h: a leg is ceil(1/h) dives
     double altitude_margin_m = 5.0;      // dives stop this far above the seabed
     ProfileChoice choice = ProfileChoice::fastest;
@@ -49,14 +55,18 @@ struct LegTime {
     int profile_index = -1;            // chosen profile (leg_travel_time), else -1
     bool used_held_forecast = false;   // sampled beyond the forecast's time span
     SampleStatus blocking_status = SampleStatus::ok;  // why not navigable
+    double end_speed_m_s = 0.0;        // ground speed over the last step (times the next segment)
     bool passable() const { return outcome == LegOutcome::passable; }
 };
 
 // TRAVELTIME: a straight segment from `from` at depth from_depth_m to `to` at
 // to_depth_m (depth varies linearly along it, clipped to the seabed minus the
-// altitude margin), starting at t_start_utc_s.
+// altitude margin), starting at t_start_utc_s. `speed_hint_m_s`, the ground
+// speed just before (a previous segment's end_speed_m_s), times the first
+// step; without one (0) the start is sampled once for it.
 LegTime travel_time_segment(const CurrentField& field, PlanePoint from, PlanePoint to, double from_depth_m,
-                            double to_depth_m, double t_start_utc_s, const TravelSettings& settings);
+                            double to_depth_m, double t_start_utc_s, const TravelSettings& settings,
+                            double speed_hint_m_s = 0.0);
 
 // TRAVELTIME-GLIDER (Table I): the leg as ceil(1/h) segments, each a dive from
 // the profile's climb-to to its dive-to depth, each starting when the previous

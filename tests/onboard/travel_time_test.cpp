@@ -193,8 +193,9 @@ TEST_CASE("tidal current: the leg time follows the tide and the cost is FIFO") {
     MESSAGE("worst relative error against the analytic tide: " << worst_relative
                                                                 << ", worst FIFO violation " << worst_fifo_violation_s << " s");
     // Hourly linear interpolation of the M2 cosine errs by up to 6.4 mm/s
-    // (dt^2/8 U w^2), 1.3% of the slowest ground speed; quantisation 0.98 mm/s.
-    CHECK(worst_relative < 0.02);
+    // (dt^2/8 U w^2), quantisation by 0.98 mm/s; the midpoint integration at
+    // 250 m / 900 s steps adds about 0.7% (0.1% at 100 m).
+    CHECK(worst_relative < 0.015);
     // FIFO: leaving later never arrives more than 1 s earlier.
     CHECK(worst_fifo_violation_s <= 1.0);
     // With the tide (t = 0) is faster than against it (half a period later).
