@@ -18,3 +18,19 @@ $bench "$data"/rtofs/wa_RTOFS_global.nc --spacing 3000 --name rtofs_washington -
 $bench "$data"/wcofs/WCOFS_subset.nc --name wcofs_oregon --work "$work"
 $bench "$data"/pctides/pctides-Ches_basin.nc --region 36.5,-76.5,38.5,-74.5 --name pctides_chesapeake --work "$work"
 $bench "$work/demo.nc" --region 47.6,-52.4,48.9,-49.6 --depth 0,200 --name demo_tidal_jet_72h --work "$work"
+
+# Current samples and leg costs (issue 3): host timings, the double-precision
+# netCDF baseline in the same run, and exact aarch64 instruction counts
+# (qemu -singlestep logs one line per executed instruction; the set-up-only
+# run is subtracted).
+cmake --build build/native -j "$(nproc)" --target onboard_cost_bench current_sample_bench
+build/native/bench/onboard_cost_bench
+build/native/bench/current_sample_bench "$work/demo.nc"
+scripts/setup.sh cross
+cmake -S . -B build/aarch64 -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_TOOLCHAIN_FILE="$top/toolchains/aarch64-linux-gnu.cmake" >/dev/null
+cmake --build build/aarch64 -j "$(nproc)" --target onboard_cost_bench
+count() { qemu-aarch64 -singlestep -d exec,nochain -D /dev/stdout build/aarch64/bench/onboard_cost_bench "$@" | grep -c '^Trace'; }
+base=$(count --samples 0 --legs 0)
+samples=$(count --samples 2000 --legs 0)
+legs=$(count --samples 0 --legs 20)
+echo "bench onboard_cost_aarch64 instructions_per_sample=$(( (samples - base) / 2000 )) instructions_per_leg_10_profiles=$(( (legs - base) / 20 )) setup_instructions=$base"
