@@ -9,3 +9,16 @@ if(NOT GLIDEPATH_ONBOARD_ONLY)
   add_executable(current_sample_bench current_sample_bench.cpp)
   target_link_libraries(current_sample_bench PRIVATE glidepath_host)
 endif()
+
+if(NOT GLIDEPATH_ONBOARD_ONLY)
+  add_executable(search_bench search_bench.cpp ${CMAKE_SOURCE_DIR}/fixtures/generator/analytic_flow.cpp)
+  target_include_directories(search_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/tests/onboard
+    ${CMAKE_SOURCE_DIR}/fixtures/generator)
+  target_link_libraries(search_bench PRIVATE glidepath_onboard)
+  # The Boost Graph Library baseline, when installed (scripts/bench.sh installs it).
+  find_package(Boost 1.70 QUIET)
+  if(Boost_FOUND AND EXISTS ${Boost_INCLUDE_DIRS}/boost/graph/dijkstra_shortest_paths.hpp)
+    target_compile_definitions(search_bench PRIVATE GLIDEPATH_HAVE_BOOST_GRAPH)
+    target_include_directories(search_bench SYSTEM PRIVATE ${Boost_INCLUDE_DIRS})
+  endif()
+endif()

@@ -41,6 +41,8 @@ public:
     GriddedCurrentModel(const GriddedCurrents& grid, HostInterpolation methods);
     CurrentSample sample(double x_m, double y_m, double depth_m, double t_utc_s) const override;
     double seabed_depth_m(double x_m, double y_m) const override;
+    double first_time_utc_s() const override { return grid_.times_utc_s.front(); }
+    double last_time_utc_s() const override { return grid_.times_utc_s.back(); }
 
 private:
     // x/y interpolation of component `c` on level z at step t.

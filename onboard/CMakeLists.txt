@@ -2,6 +2,7 @@
 # no exceptions, no RTTI. Never includes host headers.
 add_library(glidepath_onboard STATIC
   dive_profiles.cpp
+  planner.cpp
   tile_current_model.cpp
   tile_reader.cpp
   transverse_mercator.cpp

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 
 namespace glidepath {
 
@@ -38,6 +39,9 @@ public:
     // there is no water (land or outside); +infinity where the forecast
     // shows no seabed (every level valid).
     virtual double seabed_depth_m(double x_m, double y_m) const = 0;
+    // The forecast's time span (UTC seconds); a steady field spans all time.
+    virtual double first_time_utc_s() const { return -std::numeric_limits<double>::infinity(); }
+    virtual double last_time_utc_s() const { return std::numeric_limits<double>::infinity(); }
 };
 
 }  // namespace glidepath

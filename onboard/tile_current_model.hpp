@@ -38,6 +38,8 @@ public:
 
     CurrentSample sample(double x_m, double y_m, double depth_m, double t_utc_s) const override;
     double seabed_depth_m(double x_m, double y_m) const override;
+    double first_time_utc_s() const override { return static_cast<double>(tile_.times_utc_s[0]); }
+    double last_time_utc_s() const override { return static_cast<double>(tile_.times_utc_s[nt_ - 1]); }
 
     // The largest current speed anywhere in the tile (scans it; for setup).
     double max_speed_m_s() const;

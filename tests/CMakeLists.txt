@@ -9,6 +9,7 @@ add_executable(onboard_tests
   allocation_counter.cpp
   onboard/bit_reader_test.cpp
   onboard/dive_profiles_test.cpp
+  onboard/planner_test.cpp
   onboard/tile_current_model_test.cpp
   onboard/travel_time_test.cpp
   onboard/tile_reader_test.cpp
@@ -22,7 +23,13 @@ target_compile_definitions(onboard_tests PRIVATE ${GLIDEPATH_TEST_DEFINITIONS})
 target_compile_options(onboard_tests PRIVATE -Wall -Wextra -Werror)
 # Route malloc and friends through the allocation counter.
 target_link_options(onboard_tests PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
-add_test(NAME onboard_tests COMMAND onboard_tests)
+if(CMAKE_CROSSCOMPILING)
+  # Under qemu the heavy oracle tests (test suite "heavy") take minutes; they
+  # run in the native and sanitizer builds of the same code.
+  add_test(NAME onboard_tests COMMAND onboard_tests --test-suite-exclude=heavy)
+else()
+  add_test(NAME onboard_tests COMMAND onboard_tests)
+endif()
 
 if(NOT GLIDEPATH_ONBOARD_ONLY)
   find_package(ZLIB REQUIRED)

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "analytic_flow.hpp"
@@ -84,13 +85,29 @@ inline SyntheticTile make_synthetic_tile(std::uint32_t nx, std::uint32_t ny, dou
 // point's lat/lon, rotated into the frame's axes.
 inline PlaneField plane_field_of(const fixtures::AnalyticFlow& flow, double lat0 = 48.25, double lon0 = -51.0) {
     const TransverseMercator tm(lat0, lon0, 6378137.0, 298.257223563, 1.0);
-    return [flow, tm](double x, double y, double depth, double t) {
-        const GeoPoint g = tm.inverse(PlanePoint{x, y});
-        PlaneCurrent c;
-        c.water = flow.is_water(g.lat_deg, g.lon_deg, depth);
-        const fixtures::EastNorth en = flow.at(g.lat_deg, g.lon_deg, depth, t);
-        east_north_to_plane(tm, g, en.east_m_s, en.north_m_s, c.u_m_s, c.v_m_s);
-        return c;
+    // The projection of the last point asked about: make_synthetic_tile asks
+    // about one cell for every level and step in turn.
+    struct Cache {
+        double x = NAN, y = NAN;
+        GeoPoint where;
+        double ex = 0, ey = 0, nx = 0, ny = 0;  // plane components of unit east and north
+    };
+    auto cache = std::make_shared<Cache>();
+    return [flow, tm, cache](double x, double y, double depth, double t) {
+        Cache& c = *cache;
+        if (x != c.x || y != c.y) {
+            c.x = x;
+            c.y = y;
+            c.where = tm.inverse(PlanePoint{x, y});
+            east_north_to_plane(tm, c.where, 1.0, 0.0, c.ex, c.ey);
+            east_north_to_plane(tm, c.where, 0.0, 1.0, c.nx, c.ny);
+        }
+        PlaneCurrent current;
+        current.water = flow.is_water(c.where.lat_deg, c.where.lon_deg, depth);
+        const fixtures::EastNorth en = flow.at(c.where.lat_deg, c.where.lon_deg, depth, t);
+        current.u_m_s = en.east_m_s * c.ex + en.north_m_s * c.nx;
+        current.v_m_s = en.east_m_s * c.ey + en.north_m_s * c.ny;
+        return current;
     };
 }
 

@@ -1,0 +1,159 @@
+// The time-optimal path planner shared by host and glider: the paper's TVE
+// search (an earliest-arrival, time-dependent Dijkstra, or A* with an
+// admissible heuristic) over an implicit lattice graph, then Table II path
+// smoothing and an optional waypoint-count reduction.
+//
+// The graph: vertices on a regular lattice of `lattice_spacing_m` over the
+// request's region (independent of the forecast's spacing); each vertex has
+// edges to its neighbours in a stencil of primitive offsets (dx, dy) with
+// max(|dx|, |dy|) <= stencil_radius: 8, 16, 32, 48 or 80 directions for radius
+// 1 to 5. Nothing is stored per edge. An edge is unusable when it leaves the
+// region or crosses a navigability-mask cell (half the lattice spacing) that
+// is land, shallower than min_dive_depth_m, or touched by a restricted area.
+// Start and goal need not be lattice points: they connect to every lattice
+// vertex within stencil_radius + 1 lattice steps.
+//
+// Memory: everything (per-vertex arrival, predecessor, profile, heap, mask,
+// smoothing scratch) lives in one block handed to setup(); plan() and
+// smooth() never allocate. No exceptions.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "current_field.hpp"
+#include "dive_profiles.hpp"
+#include "indexed_heap.hpp"
+#include "transverse_mercator.hpp"
+#include "travel_time.hpp"
+
+namespace glidepath {
+
+enum class PlanStatus : std::uint8_t {
+    reached = 0,           // a path to the goal
+    impassable,            // no path: every route is blocked (by land, areas or current)
+    budget_exhausted,      // expansions or time ran out: the best partial path
+    capacity_exceeded,     // the graph or path is larger than setup() allowed
+    invalid_request,       // see PlanProblem
+};
+
+enum class PlanProblem : std::uint8_t {
+    none = 0,
+    start_outside_region,
+    goal_outside_region,
+    start_not_navigable,
+    goal_not_navigable,
+    departure_outside_forecast,
+    bad_parameters,
+};
+
+const char* plan_status_name(PlanStatus status);
+const char* plan_problem_name(PlanProblem problem);
+
+enum class SearchAlgorithm : std::uint8_t { dijkstra, astar };
+
+// A restricted area or obstacle: a simple polygon in plane metres (project
+// lat/lon with the tile's TransverseMercator first). Caller-owned vertices.
+struct RestrictedArea {
+    const PlanePoint* vertices = nullptr;
+    std::size_t vertex_count = 0;
+};
+
+struct PlannerCapacity {
+    std::uint32_t max_vertices = 40000;        // lattice vertices (nx * ny)
+    std::uint32_t max_mask_cells = 4 * 40000;  // navigability cells (about 4 per vertex)
+    std::uint32_t max_waypoints = 4096;        // longest path kept and smoothed
+};
+
+struct PlanRequest {
+    PlanePoint start, goal;
+    double depart_utc_s = 0.0;
+    PlanePoint region_min, region_max;  // lattice bounds, plane metres
+    double lattice_spacing_m = 2000.0;
+    std::uint8_t stencil_radius = 2;    // 16 directions
+    double min_dive_depth_m = 10.0;     // cells shallower than this are unusable
+    const RestrictedArea* areas = nullptr;
+    std::size_t area_count = 0;
+    const DiveProfileSet* profiles = nullptr;
+    TravelSettings travel;
+    SearchAlgorithm algorithm = SearchAlgorithm::astar;
+    double max_current_m_s = 0.0;       // A*: the region's largest current (admissible bound)
+    std::uint64_t max_expansions = 0;   // 0: unlimited
+    double max_compute_s = 0.0;         // wall-clock budget, 0: unlimited
+};
+
+struct PlanWaypoint {
+    PlanePoint position;
+    double arrival_utc_s = 0.0;
+    std::int16_t profile_index = -1;  // dive profile of the leg that ends here (-1 at the start)
+};
+
+struct PlanResult {
+    PlanStatus status = PlanStatus::impassable;
+    PlanProblem problem = PlanProblem::none;
+    std::size_t waypoint_count = 0;  // written to the caller's buffer
+    double arrival_utc_s = 0.0;      // at the last waypoint
+    double path_length_m = 0.0;
+    std::uint64_t expansions = 0;
+    std::uint64_t edges_evaluated = 0;
+    bool used_held_forecast = false;
+};
+
+class Planner {
+public:
+    // Bytes setup() needs for `capacity`.
+    static std::size_t required_bytes(const PlannerCapacity& capacity);
+    // Hands over the planner's memory, once. invalid_parameters if too small.
+    [[nodiscard]] Status setup(void* memory, std::size_t bytes, const PlannerCapacity& capacity);
+
+    // Plans from request.start at request.depart_utc_s to request.goal; writes
+    // the lattice path (start and goal included) to waypoints[0..capacity).
+    PlanResult plan(const CurrentField& field, const PlanRequest& request, PlanWaypoint* waypoints,
+                    std::size_t waypoint_capacity);
+
+    // Table II smoothing of a path from plan() (same field and request),
+    // in place; returns the new waypoint count. Arrival times and profiles
+    // are those of flying the smoothed path.
+    std::size_t smooth(const CurrentField& field, const PlanRequest& request, PlanWaypoint* waypoints,
+                       std::size_t count);
+
+    // The optional second pass (Table II marker V): removes waypoints while
+    // the arrival at the goal gets later by no more than extra_time_s in
+    // total, until at most max_waypoints remain (start and goal count).
+    std::size_t reduce(const CurrentField& field, const PlanRequest& request, PlanWaypoint* waypoints,
+                       std::size_t count, std::size_t max_waypoints, double extra_time_s);
+
+    // The cost of a straight leg as the planner sees it: the mask (land,
+    // shallows, areas, region) first, then the glider cost over the profiles.
+    LegTime leg(const CurrentField& field, const PlanRequest& request, PlanePoint from, PlanePoint to,
+                double t_start_utc_s) const;
+
+    // Flies a waypoint list from its first waypoint's time, rewriting every
+    // arrival and profile; returns false if a leg is impassable.
+    bool simulate(const CurrentField& field, const PlanRequest& request, PlanWaypoint* waypoints,
+                  std::size_t count) const;
+
+private:
+    bool build_mask(const CurrentField& field, const PlanRequest& request);
+    bool mask_navigable(PlanePoint p) const;
+    bool segment_navigable(PlanePoint a, PlanePoint b) const;
+
+    PlannerCapacity capacity_;
+    bool ready_ = false;
+    // Per-vertex arrays (lattice vertices, then start and goal).
+    double* arrival_ = nullptr;
+    double* key_ = nullptr;
+    std::uint32_t* predecessor_ = nullptr;
+    std::int16_t* profile_ = nullptr;
+    std::uint8_t* settled_ = nullptr;
+    IndexedHeap heap_;
+    // Navigability mask over the region.
+    std::uint8_t* mask_ = nullptr;
+    std::uint32_t mask_nx_ = 0, mask_ny_ = 0;
+    double mask_x0_ = 0, mask_y0_ = 0, mask_spacing_ = 1;
+    // Smoothing scratch.
+    PlanWaypoint* scratch_ = nullptr;
+    double* scratch_times_ = nullptr;
+};
+
+}  // namespace glidepath

@@ -1,0 +1,360 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "allocation_counter.hpp"
+#include "analytic_plane_fields.hpp"
+#include "planner.hpp"
+#include "synthetic_tile.hpp"
+#include "tile_current_model.hpp"
+#include "zermelo.hpp"
+
+using namespace glidepath;
+using namespace glidepath::test;
+
+namespace {
+
+constexpr double kSpeed = 0.3;
+
+// A planner with its memory, for tests.
+struct TestPlanner {
+    explicit TestPlanner(PlannerCapacity capacity = PlannerCapacity{}) : memory(Planner::required_bytes(capacity)) {
+        REQUIRE(planner.setup(memory.data(), memory.size(), capacity) == Status::ok);
+    }
+    std::vector<std::uint8_t> memory;
+    Planner planner;
+};
+
+DiveProfileSet single_profile() {
+    DiveProfileSet profiles;
+    profiles.set_single(DiveProfile{0, 100});
+    return profiles;
+}
+
+PlanRequest request_for(const DiveProfileSet& profiles, PlanePoint start, PlanePoint goal, double half_width,
+                        double half_height, double spacing, int radius) {
+    PlanRequest r;
+    r.start = start;
+    r.goal = goal;
+    r.region_min = PlanePoint{-half_width, -half_height};
+    r.region_max = PlanePoint{half_width, half_height};
+    r.lattice_spacing_m = spacing;
+    r.stencil_radius = static_cast<std::uint8_t>(radius);
+    r.min_dive_depth_m = 10.0;
+    r.profiles = &profiles;
+    r.travel.speed_m_s = kSpeed;
+    return r;
+}
+
+// True if the segment a-b enters the polygon (sampled finely).
+bool segment_enters(PlanePoint a, PlanePoint b, const std::vector<PlanePoint>& polygon) {
+    for (int s = 0; s <= 400; ++s) {
+        const double f = s / 400.0;
+        const PlanePoint p{a.x_m + f * (b.x_m - a.x_m), a.y_m + f * (b.y_m - a.y_m)};
+        bool inside = false;
+        for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+            if ((polygon[i].y_m > p.y_m) != (polygon[j].y_m > p.y_m) &&
+                p.x_m < (polygon[j].x_m - polygon[i].x_m) * (p.y_m - polygon[i].y_m) / (polygon[j].y_m - polygon[i].y_m) +
+                            polygon[i].x_m) {
+                inside = !inside;
+            }
+        }
+        if (inside) return true;
+    }
+    return false;
+}
+
+// The naive oracle: Dijkstra by linear scan for the minimum, O(V^2), on the
+// same graph (stencil, start/goal connections) with the planner's leg cost.
+double naive_arrival(Planner& planner, const CurrentField& field, const PlanRequest& r) {
+    const double s = r.lattice_spacing_m;
+    const int nx = static_cast<int>(std::floor((r.region_max.x_m - r.region_min.x_m) / s)) + 1;
+    const int ny = static_cast<int>(std::floor((r.region_max.y_m - r.region_min.y_m) / s)) + 1;
+    const int lattice = nx * ny, start = lattice, goal = lattice + 1, reach = r.stencil_radius + 1;
+    const auto position = [&](int v) {
+        if (v == start) return r.start;
+        if (v == goal) return r.goal;
+        return PlanePoint{r.region_min.x_m + (v % nx) * s, r.region_min.y_m + (v / nx) * s};
+    };
+    const auto lattice_coords = [&](PlanePoint p, double& i, double& j) {
+        i = (p.x_m - r.region_min.x_m) / s;
+        j = (p.y_m - r.region_min.y_m) / s;
+    };
+    std::vector<double> arrival(lattice + 2, INFINITY);
+    std::vector<bool> done(lattice + 2, false);
+    arrival[start] = r.depart_utc_s;
+    double gi, gj;
+    lattice_coords(r.goal, gi, gj);
+    for (;;) {
+        int u = -1;
+        for (int v = 0; v < lattice + 2; ++v) {
+            if (!done[v] && arrival[v] < INFINITY && (u < 0 || arrival[v] < arrival[u])) u = v;
+        }
+        if (u < 0 || u == goal) break;
+        done[u] = true;
+        std::vector<int> next;
+        double ui, uj;
+        lattice_coords(position(u), ui, uj);
+        for (int j = 0; j < ny; ++j) {
+            for (int i = 0; i < nx; ++i) {
+                const int dx = static_cast<int>(std::lround(i - ui)), dy = static_cast<int>(std::lround(j - uj));
+                if (u == start) {
+                    if (std::fabs(i - ui) <= reach && std::fabs(j - uj) <= reach) next.push_back(j * nx + i);
+                    continue;
+                }
+                if ((dx == 0 && dy == 0) || std::abs(dx) > r.stencil_radius || std::abs(dy) > r.stencil_radius) continue;
+                int a = std::abs(dx), b = std::abs(dy);
+                while (b) { const int t = a % b; a = b; b = t; }
+                if (a == 1) next.push_back(j * nx + i);
+            }
+        }
+        if (std::fabs(ui - gi) <= reach && std::fabs(uj - gj) <= reach) next.push_back(goal);
+        for (int v : next) {
+            if (done[v]) continue;
+            const LegTime leg = planner.leg(field, r, position(u), position(v), arrival[u]);
+            if (leg.passable() && arrival[u] + leg.time_s < arrival[v]) arrival[v] = arrival[u] + leg.time_s;
+        }
+    }
+    return arrival[goal];
+}
+
+}  // namespace
+
+TEST_CASE("the heap search and a naive O(V^2) search return the same arrival on random graphs and flows") {
+    std::mt19937 random(99);
+    std::uniform_real_distribution<double> unit(0, 1);
+    for (int trial = 0; trial < 12; ++trial) {
+        const double amplitude = 0.1 + 0.3 * unit(random), epsilon = 0.3 * unit(random);
+        const PlaneFunctionField field(double_gyre_flow(amplitude, -12000, -6000, 12000, epsilon, 3600 * (6 + 12 * unit(random))));
+        const DiveProfileSet profiles = single_profile();
+        PlanRequest r = request_for(profiles, PlanePoint{-10000 + 3000 * unit(random), -4000 + 8000 * unit(random)},
+                                    PlanePoint{8000 + 3000 * unit(random), -4000 + 8000 * unit(random)}, 12000, 6000,
+                                    1500 + 1000 * unit(random), 1 + trial % 3);
+        r.algorithm = SearchAlgorithm::dijkstra;
+        TestPlanner t;
+        std::vector<PlanWaypoint> path(4096);
+        const PlanResult result = t.planner.plan(field, r, path.data(), path.size());
+        const double expected = naive_arrival(t.planner, field, r);
+        CAPTURE(trial);
+        if (std::isinf(expected)) {
+            CHECK(result.status == PlanStatus::impassable);
+            continue;
+        }
+        REQUIRE(result.status == PlanStatus::reached);
+        CHECK(result.arrival_utc_s == doctest::Approx(expected).epsilon(1e-12));
+    }
+}
+
+TEST_CASE("A* gives the same arrival as Dijkstra with fewer expansions") {
+    const PlaneFunctionField field(jet_flow(0.25, 8000, 6000));
+    const DiveProfileSet profiles = single_profile();
+    PlanRequest r = request_for(profiles, PlanePoint{-40000, -5000}, PlanePoint{40000, 0}, 50000, 30000, 2000, 2);
+    r.max_current_m_s = 0.25;
+    TestPlanner t;
+    std::vector<PlanWaypoint> path(4096);
+    r.algorithm = SearchAlgorithm::dijkstra;
+    const PlanResult dijkstra = t.planner.plan(field, r, path.data(), path.size());
+    r.algorithm = SearchAlgorithm::astar;
+    const PlanResult astar = t.planner.plan(field, r, path.data(), path.size());
+    REQUIRE(dijkstra.status == PlanStatus::reached);
+    REQUIRE(astar.status == PlanStatus::reached);
+    CHECK(astar.arrival_utc_s == doctest::Approx(dijkstra.arrival_utc_s).epsilon(1e-12));
+    MESSAGE("expansions: Dijkstra " << dijkstra.expansions << ", A* " << astar.expansions);
+    CHECK(astar.expansions < dijkstra.expansions);
+}
+
+// Heavy (seconds natively): runs in the native and sanitizer builds, not under qemu.
+TEST_CASE("smoothed paths come within 2% of Zermelo's continuous optimum, never below it" *
+          doctest::test_suite("heavy")) {
+    struct Case {
+        const char* name;
+        PlaneFunctionField::Function flow;
+        PlanePoint start, goal;
+        double max_current;
+    };
+    const Case cases[] = {
+        {"uniform", uniform_flow(0.1, -0.08), {-40000, -10000}, {40000, 10000}, 0.13},
+        {"shear", shear_flow(0.2 / 30000.0), {-40000, 0}, {40000, 0}, 0.2},
+        {"jet", jet_flow(0.25, 12000, 8000), {-40000, 0}, {40000, 0}, 0.25},
+        {"double gyre", double_gyre_flow(0.2, -50000, -30000, 50000, 0.2, 24 * 3600.0), {-40000, -10000}, {40000, 5000}, 0.3},
+    };
+    for (const Case& c : cases) {
+        const PlaneFunctionField field(c.flow);
+        const ZermeloResult optimum = zermelo_optimum(field, kSpeed, c.start.x_m, c.start.y_m, 0.0, c.goal.x_m, c.goal.y_m,
+                                                      5 * 86400.0);
+        const std::string name = c.name;
+        CAPTURE(name);
+        REQUIRE(optimum.reached);
+        const DiveProfileSet profiles = single_profile();
+        PlanRequest r = request_for(profiles, c.start, c.goal, 50000, 30000, 2000, 3);
+        r.max_current_m_s = c.max_current;
+        r.travel.step_m = 100.0;  // fine integration: compare the paths, not the quadrature
+        TestPlanner t;
+        std::vector<PlanWaypoint> path(4096);
+        const PlanResult result = t.planner.plan(field, r, path.data(), path.size());
+        REQUIRE(result.status == PlanStatus::reached);
+        const std::size_t smoothed = t.planner.smooth(field, r, path.data(), result.waypoint_count);
+        const double unsmoothed_s = result.arrival_utc_s, smoothed_s = path[smoothed - 1].arrival_utc_s;
+        MESSAGE(name << ": Zermelo " << optimum.time_s << " s, lattice path " << unsmoothed_s << " s ("
+                       << result.waypoint_count << " waypoints), smoothed " << smoothed_s << " s (" << smoothed
+                       << " waypoints), ratio " << smoothed_s / optimum.time_s);
+        CHECK(smoothed_s <= 1.02 * optimum.time_s);
+        CHECK(smoothed_s >= 0.998 * optimum.time_s);  // integration error of both sides
+        CHECK(smoothed_s <= unsmoothed_s + 1e-6);
+    }
+}
+
+TEST_CASE("smoothing removes most waypoints, never slows the path and never crosses land") {
+    // An island in a jet: the path must go around it.
+    const auto island = [](double x, double y) { return std::hypot(x - 0.0, y - 2000.0) > 9000.0; };
+    const PlaneFunctionField field(jet_flow(0.2, 0, 10000), island);
+    const DiveProfileSet profiles = single_profile();
+    PlanRequest r = request_for(profiles, PlanePoint{-40000, 0}, PlanePoint{40000, 0}, 50000, 30000, 1000, 2);
+    r.max_current_m_s = 0.2;
+    TestPlanner t;
+    std::vector<PlanWaypoint> path(4096);
+    const PlanResult result = t.planner.plan(field, r, path.data(), path.size());
+    REQUIRE(result.status == PlanStatus::reached);
+    const std::size_t smoothed = t.planner.smooth(field, r, path.data(), result.waypoint_count);
+    MESSAGE("waypoints " << result.waypoint_count << " -> " << smoothed << ", time " << result.arrival_utc_s << " -> "
+                         << path[smoothed - 1].arrival_utc_s);
+    CHECK(smoothed * 2 < result.waypoint_count);
+    CHECK(path[smoothed - 1].arrival_utc_s <= result.arrival_utc_s + 1e-6);
+    for (std::size_t k = 1; k < smoothed; ++k) {
+        for (int s = 0; s <= 200; ++s) {
+            const double f = s / 200.0;
+            const double x = path[k - 1].position.x_m + f * (path[k].position.x_m - path[k - 1].position.x_m);
+            const double y = path[k - 1].position.y_m + f * (path[k].position.y_m - path[k - 1].position.y_m);
+            REQUIRE(island(x, y));
+        }
+    }
+    SUBCASE("the second pass trades a stated extra time for at most 8 waypoints") {
+        const double before = path[smoothed - 1].arrival_utc_s;
+        const std::size_t reduced = t.planner.reduce(field, r, path.data(), smoothed, 3, 3600.0);
+        CHECK(reduced <= smoothed);
+        CHECK(reduced >= 2);
+        CHECK(path[reduced - 1].arrival_utc_s <= before + 3600.0);
+    }
+}
+
+TEST_CASE("a wall of current stronger than the glider is gone around, or reported impassable") {
+    // A westward current of 0.5 m/s, against a glider bound east at 0.3 m/s,
+    // across the whole region between x = -5 and 5 km...
+    const auto wall = [](double gap_y) {
+        return [gap_y](double x, double y, double, double& u, double& v) {
+            u = (std::fabs(x) < 5000 && std::fabs(y - gap_y) > 6000) ? -0.5 : 0.0;
+            v = 0;
+        };
+    };
+    const DiveProfileSet profiles = single_profile();
+    TestPlanner t;
+    std::vector<PlanWaypoint> path(4096);
+    {
+        const PlaneFunctionField closed(wall(1e9));  // no gap anywhere
+        PlanRequest r = request_for(profiles, PlanePoint{-30000, 0}, PlanePoint{30000, 0}, 40000, 20000, 2000, 2);
+        r.max_current_m_s = 0.5;
+        CHECK(t.planner.plan(closed, r, path.data(), path.size()).status == PlanStatus::impassable);
+    }
+    {
+        const PlaneFunctionField gap(wall(12000));  // ...except a gap around y = 12 km
+        PlanRequest r = request_for(profiles, PlanePoint{-30000, 0}, PlanePoint{30000, 0}, 40000, 20000, 2000, 2);
+        r.max_current_m_s = 0.5;
+        const PlanResult result = t.planner.plan(gap, r, path.data(), path.size());
+        REQUIRE(result.status == PlanStatus::reached);
+        const std::size_t smoothed = t.planner.smooth(gap, r, path.data(), result.waypoint_count);
+        // Every leg crosses the wall only inside the gap.
+        for (std::size_t k = 1; k < smoothed; ++k) {
+            for (int s = 0; s <= 200; ++s) {
+                const double f = s / 200.0;
+                const double x = path[k - 1].position.x_m + f * (path[k].position.x_m - path[k - 1].position.x_m);
+                const double y = path[k - 1].position.y_m + f * (path[k].position.y_m - path[k - 1].position.y_m);
+                if (std::fabs(x) < 5000) REQUIRE(std::fabs(y - 12000) <= 6000);
+            }
+        }
+    }
+}
+
+TEST_CASE("a restricted area on the straight line is avoided") {
+    const PlaneFunctionField field(uniform_flow(0.05, 0));
+    const std::vector<PlanePoint> polygon = {{-5000, -8000}, {5000, -8000}, {5000, 8000}, {-5000, 8000}};
+    const RestrictedArea area{polygon.data(), polygon.size()};
+    const DiveProfileSet profiles = single_profile();
+    PlanRequest r = request_for(profiles, PlanePoint{-30000, 0}, PlanePoint{30000, 0}, 40000, 20000, 2000, 2);
+    r.areas = &area;
+    r.area_count = 1;
+    TestPlanner t;
+    std::vector<PlanWaypoint> path(4096);
+    const PlanResult result = t.planner.plan(field, r, path.data(), path.size());
+    REQUIRE(result.status == PlanStatus::reached);
+    const std::size_t smoothed = t.planner.smooth(field, r, path.data(), result.waypoint_count);
+    for (std::size_t k = 1; k < smoothed; ++k) CHECK_FALSE(segment_enters(path[k - 1].position, path[k].position, polygon));
+    CHECK(result.path_length_m > 60000.0);
+}
+
+TEST_CASE("planning and smoothing make no heap allocation") {
+    const fixtures::FlowParameters p{fixtures::FlowKind::double_gyre, 0.25};
+    const SyntheticTile s = make_synthetic_tile(60, 40, 2000.0, {0, 50, 100, 200}, 0, 3600, 72,
+                                                plane_field_of(fixtures::AnalyticFlow(p, fixtures::FixtureBox{})));
+    const TileCurrentModel model(s.tile, InterpolationMethods{});
+    DiveProfileSet profiles;
+    REQUIRE(profiles.build(DiveProfileParameters{}) == Status::ok);
+    PlanRequest r = request_for(profiles, PlanePoint{-50000, -10000}, PlanePoint{50000, 10000}, 58000, 38000, 2000, 2);
+    r.max_current_m_s = model.max_speed_m_s();
+    TestPlanner t;
+    std::vector<PlanWaypoint> path(4096);
+    const AllocationScope scope;
+    const PlanResult result = t.planner.plan(model, r, path.data(), path.size());
+    const std::size_t smoothed =
+        result.status == PlanStatus::reached ? t.planner.smooth(model, r, path.data(), result.waypoint_count) : 0;
+    const std::size_t reduced = smoothed ? t.planner.reduce(model, r, path.data(), smoothed, 4, 7200.0) : 0;
+    const long allocations = scope.allocations();
+    CHECK(result.status == PlanStatus::reached);
+    CHECK(reduced >= 2);
+    CHECK(allocations == 0);
+}
+
+TEST_CASE("capacity exceeded, budget exhausted and bad requests give their statuses") {
+    const PlaneFunctionField field(uniform_flow(0.05, 0), [](double x, double y) { return std::hypot(x - 20000, y) > 3000; });
+    const DiveProfileSet profiles = single_profile();
+    PlanRequest r = request_for(profiles, PlanePoint{-30000, 0}, PlanePoint{30000, 0}, 40000, 20000, 1000, 2);
+    std::vector<PlanWaypoint> path(4096);
+    {
+        PlannerCapacity small;
+        small.max_vertices = 1000;  // the lattice is 81 x 41
+        TestPlanner t(small);
+        CHECK(t.planner.plan(field, r, path.data(), path.size()).status == PlanStatus::capacity_exceeded);
+    }
+    TestPlanner t;
+    {
+        PlanRequest limited = r;
+        limited.max_expansions = 50;
+        const PlanResult result = t.planner.plan(field, limited, path.data(), path.size());
+        CHECK(result.status == PlanStatus::budget_exhausted);
+        REQUIRE(result.waypoint_count >= 2);  // the best partial path, from the start
+        CHECK(path[0].position.x_m == -30000.0);
+        CHECK(path[result.waypoint_count - 1].position.x_m > -30000.0);
+    }
+    {
+        PlanRequest bad = r;
+        bad.start = PlanePoint{-50000, 0};
+        const PlanResult result = t.planner.plan(field, bad, path.data(), path.size());
+        CHECK(result.status == PlanStatus::invalid_request);
+        CHECK(result.problem == PlanProblem::start_outside_region);
+        bad = r;
+        bad.goal = PlanePoint{20000, 0};  // on the island
+        CHECK(t.planner.plan(field, bad, path.data(), path.size()).problem == PlanProblem::goal_not_navigable);
+    }
+    {
+        const SyntheticTile s = make_synthetic_tile(90, 50, 1000.0, {0, 100}, 1000000, 3600, 3, [](double, double, double, double) {
+            return PlaneCurrent{0.1, 0.0, true};
+        });
+        const TileCurrentModel model(s.tile, InterpolationMethods{});
+        PlanRequest late = r;
+        late.depart_utc_s = 1000000 + 3 * 3600;
+        CHECK(t.planner.plan(model, late, path.data(), path.size()).problem == PlanProblem::departure_outside_forecast);
+        CHECK(t.planner.plan(model, late, path.data(), 1).problem == PlanProblem::bad_parameters);
+    }
+}
