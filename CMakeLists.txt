@@ -25,7 +25,8 @@ if(CMAKE_CROSSCOMPILING)
 endif()
 
 if(GLIDEPATH_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # vptr checks need RTTI, which onboard code is built without.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(GLIDEPATH_STATIC_LINK)
