@@ -10,6 +10,11 @@ add_library(glidepath_host STATIC
   command_line_values.cpp
   forecast_source.cpp
   horizontal_locator.cpp
+  mission.cpp
+  mission_planner.cpp
+  output_folder.cpp
+  plan_map.cpp
+  plan_outputs.cpp
   netcdf_file.cpp
   proj_transform.cpp
   tile_builder.cpp
@@ -19,9 +24,12 @@ add_library(glidepath_host STATIC
 )
 target_include_directories(glidepath_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(glidepath_host PUBLIC glidepath_onboard netCDF::netcdf PROJ::proj Threads::Threads)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json REQUIRED)
+target_link_libraries(glidepath_host PUBLIC glidepath_onboard netCDF::netcdf PROJ::proj Threads::Threads
+  tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 target_compile_options(glidepath_host PRIVATE -Wall -Wextra)
 
-add_executable(glidepath main.cpp tiles_command.cpp info_command.cpp)
+add_executable(glidepath main.cpp tiles_command.cpp info_command.cpp plan_command.cpp)
 target_link_libraries(glidepath PRIVATE glidepath_host CLI11::CLI11)
 target_compile_options(glidepath PRIVATE -Wall -Wextra)

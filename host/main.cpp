@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     glidepath::add_tiles_command(app);
     glidepath::add_info_command(app);
+    glidepath::add_plan_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {
