@@ -19,6 +19,20 @@ TransverseMercator frame_of(const LoadedTile& tile) {
                               h.projection_k0);
 }
 
+// The planner memory a request's lattice and navigability mask need.
+PlannerCapacity capacity_for(const PlanRequest& r) {
+    const double nx = std::floor((r.region_max.x_m - r.region_min.x_m) / r.lattice_spacing_m) + 1;
+    const double ny = std::floor((r.region_max.y_m - r.region_min.y_m) / r.lattice_spacing_m) + 1;
+    if (nx * ny > 4.0e6) {
+        throw InputError("the lattice would have " + std::to_string(static_cast<long>(nx * ny)) +
+                         " vertices; use a coarser [graph] spacing_m or a smaller region");
+    }
+    PlannerCapacity capacity;
+    capacity.max_vertices = static_cast<std::uint32_t>(nx * ny) + 1;
+    capacity.max_mask_cells = static_cast<std::uint32_t>((2 * nx + 2) * (2 * ny + 2));
+    return capacity;
+}
+
 std::string describe_position(GeoPosition p) {
     char text[64];
     std::snprintf(text, sizeof text, "%.4f,%.4f", p.lat_deg, p.lon_deg);
@@ -150,13 +164,7 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
     r.areas = plan.areas.data();
     r.area_count = plan.areas.size();
 
-    PlannerCapacity capacity;
-    const double vertices = (std::floor((r.region_max.x_m - r.region_min.x_m) / r.lattice_spacing_m) + 1) *
-                            (std::floor((r.region_max.y_m - r.region_min.y_m) / r.lattice_spacing_m) + 1);
-    if (vertices > 4.0e6) throw InputError("the lattice would have " + std::to_string(static_cast<long>(vertices)) +
-                                           " vertices; use a coarser [graph] spacing_m or a smaller region");
-    capacity.max_vertices = static_cast<std::uint32_t>(vertices) + 1;
-    capacity.max_mask_cells = 4 * capacity.max_vertices + 4 * static_cast<std::uint32_t>(std::sqrt(vertices)) + 64;
+    PlannerCapacity capacity = capacity_for(r);
     capacity.max_waypoints = capacity.max_vertices + 2;
     std::vector<std::uint8_t> memory(Planner::required_bytes(capacity));
     Planner planner;
@@ -272,12 +280,7 @@ std::optional<double> simulate_route(const LoadedTile& tile, const MissionField&
     PlanRequest r = plan.request;
     r.profiles = &plan.profiles;
     r.areas = plan.areas.data();
-    PlannerCapacity capacity;
-    capacity.max_vertices = 4;
-    const double vertices = (std::floor((r.region_max.x_m - r.region_min.x_m) / r.lattice_spacing_m) + 1) *
-                            (std::floor((r.region_max.y_m - r.region_min.y_m) / r.lattice_spacing_m) + 1);
-    capacity.max_vertices = static_cast<std::uint32_t>(vertices) + 1;
-    capacity.max_mask_cells = 4 * capacity.max_vertices + 4 * static_cast<std::uint32_t>(std::sqrt(vertices)) + 64;
+    PlannerCapacity capacity = capacity_for(r);
     capacity.max_waypoints = static_cast<std::uint32_t>(route.size()) + 2;
     std::vector<std::uint8_t> memory(Planner::required_bytes(capacity));
     Planner planner;

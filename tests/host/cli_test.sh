@@ -40,5 +40,31 @@ head -c 100 "$work/a.tile" >"$work/short.tile"
 expect 2 "tile_truncated in header" -- "$glidepath" info "$work/short.tile"
 expect 2 "cannot open" -- "$glidepath" info "$work/nothing.tile"
 
+# Planning: a short crossing, every output well-formed, bad input refused
+# with the earlier outputs left exactly as they were.
+"$fixture" --flow tidal_jet --hours 96 --step-hours 3 --out "$work/plan.nc" || fail "fixture generator"
+"$glidepath" tiles "$work/plan.nc" --spacing 3000 --depth 0,200 --quiet --out "$work/plan.tile" || fail "tiles for plan"
+plan=("$glidepath" plan "$work/plan.tile" --start 48.0,-51.5 --goal 48.3,-50.9 --depart 2024-01-01T00:00:00Z --speed 0.3)
+expect 0 "smoothed path" -- "${plan[@]}" --out "$work/out"
+for f in plan.json goto_l10.ma yo10.ma route.geojson route.kml route.gpx route.csv map.svg; do
+  [ -s "$work/out/$f" ] || fail "plan wrote no $f"
+done
+for f in route.kml route.gpx map.svg; do xmllint --noout "$work/out/$f" || fail "$f is not well-formed XML"; done
+expect 0 "--depart-sweep" -- "$glidepath" plan --help
+expect 0 "best departure" -- "${plan[@]}" --depart-sweep 2024-01-01T00:00:00Z,2024-01-01T12:00:00Z,6 --out "$work/sweep"
+expect 0 "0.35 m/s" -- "${plan[@]}" --speed-sweep 0.25,0.35 --out "$work/sweep"
+touch "$work/out/marker"
+snapshot() { (cd "$work/out" && ls -l --time-style=+%s%N && md5sum ./*) ; }
+before=$(snapshot)
+printf '[glider]\nspeed = 0.3\n' >"$work/bad.toml"
+expect 2 "unknown key 'glider.speed'" -- "${plan[@]}" --mission "$work/bad.toml" --out "$work/out"
+expect 2 "is on land" -- "$glidepath" plan "$work/plan.tile" --start 48.55,-51.6 --goal 48.3,-50.9 --depart 2024-01-01T00:00:00Z --out "$work/out"
+expect 2 "outside the forecast" -- "$glidepath" plan "$work/plan.tile" --start 48.0,-51.5 --goal 48.3,-50.9 --depart 2025-06-01T00:00:00Z --out "$work/out"
+expect 2 "outside the mission region" -- "$glidepath" plan "$work/plan.tile" --start 48.0,-51.5 --goal 55.0,-40.0 --depart 2024-01-01T00:00:00Z --out "$work/out"
+touch "$work/a_file"
+expect 2 "cannot create the output folder" -- "${plan[@]}" --out "$work/a_file/out"
+[ "$(snapshot)" = "$before" ] || fail "a failed plan changed the earlier outputs"
+ls "$work" | grep -qE '\.(tmp|old)-' && fail "a temporary output folder was left behind"
+
 [ "$failures" -eq 0 ] && echo "cli tests passed"
 exit "$failures"
