@@ -1,29 +1,16 @@
 #include "gridded_current_model.hpp"
 
 #include <cmath>
+
+#include "grid_index.hpp"
 #include <limits>
 
+#include "cubic_convolution.hpp"
 #include "glidepath/tile_format.hpp"
 
 namespace glidepath {
 
 namespace {
-
-std::size_t clamp_index(long value, std::size_t count) {
-    if (value < 0) return 0;
-    if (static_cast<std::size_t>(value) >= count) return count - 1;
-    return static_cast<std::size_t>(value);
-}
-
-void keys_weights(double t, double w[4]) {
-    const double a = -0.5;
-    const auto near_weight = [a](double x) { return ((a + 2) * x - (a + 3)) * x * x + 1; };
-    const auto far_weight = [a](double x) { return ((a * x - 5 * a) * x + 8 * a) * x - 4 * a; };
-    w[0] = far_weight(1 + t);
-    w[1] = near_weight(t);
-    w[2] = near_weight(1 - t);
-    w[3] = far_weight(2 - t);
-}
 
 }  // namespace
 
@@ -79,8 +66,8 @@ double GriddedCurrentModel::horizontal(std::size_t t, std::size_t z, std::size_t
     if (methods_.horizontal == ResampleMethod::bicubic && x0 >= 1 && y0 >= 1 && x0 + 2 < static_cast<long>(nx) &&
         y0 + 2 < static_cast<long>(ny)) {
         double wx[4], wy[4];
-        keys_weights(tx, wx);
-        keys_weights(ty, wy);
+        cubic_convolution_weights(tx, wx);
+        cubic_convolution_weights(ty, wy);
         double sum = 0.0;
         bool all_valid = true;
         for (int dy = -1; dy <= 2 && all_valid; ++dy) {

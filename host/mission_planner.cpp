@@ -141,16 +141,11 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
     r.travel.altitude_margin_m = m.altitude_margin_m;
     r.travel.choice = m.profile_choice;
     r.travel.deep_margin_fraction = m.deep_margin_fraction;
-    double max_current = 0.0;
-    {
-        // Largest current in the tile, for the admissible A* heuristic.
-        const tile::Tile& t = tile.tile;
-        for (std::size_t s = 0; s + 1 < t.header.sample_count(); s += 2) {
-            if (t.samples[s] == tile::kNoDataSample) continue;
-            max_current = std::max(max_current, std::hypot(t.samples[s], t.samples[s + 1]) * t.header.velocity_step_m_s);
-        }
-    }
-    r.max_current_m_s = max_current * 1.01 + 0.002;  // interpolation never exceeds the samples; margin for rounding
+    // The largest current in the tile bounds the A* heuristic. Interpolated
+    // values never exceed the samples for the onboard methods; the margin
+    // covers the host's cubic overshoot.
+    const double max_current = TileCurrentModel(tile.tile, InterpolationMethods{}).max_speed_m_s();
+    r.max_current_m_s = max_current * 1.2 + 0.002;
 
     // Restricted areas into the plane.
     for (const NamedPolygon& polygon : m.restricted_areas) {

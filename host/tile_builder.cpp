@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "cf_time.hpp"
+#include "cubic_convolution.hpp"
 #include "glidepath/tile_format.hpp"
 #include "input_error.hpp"
 #include "proj_transform.hpp"
@@ -46,25 +47,14 @@ double bilinear(const std::vector<double>& slab, std::size_t ny, std::size_t nx,
     return weight_sum > 0.0 ? sum / weight_sum : node(slab, nx, nearest_j, nearest_i);
 }
 
-// Keys cubic convolution weights (a = -0.5) for offset t in [0, 1).
-void cubic_weights(double t, double w[4]) {
-    const double a = -0.5;
-    const auto near_weight = [a](double x) { return ((a + 2) * x - (a + 3)) * x * x + 1; };
-    const auto far_weight = [a](double x) { return ((a * x - 5 * a) * x + 8 * a) * x - 4 * a; };
-    w[0] = far_weight(1 + t);
-    w[1] = near_weight(t);
-    w[2] = near_weight(1 - t);
-    w[3] = far_weight(2 - t);
-}
-
 double bicubic(const std::vector<double>& slab, std::size_t ny, std::size_t nx, const FractionalIndex& f) {
     const long j0 = static_cast<long>(std::floor(f.j)), i0 = static_cast<long>(std::floor(f.i));
     if (j0 < 1 || i0 < 1 || j0 + 2 >= static_cast<long>(ny) || i0 + 2 >= static_cast<long>(nx)) {
         return bilinear(slab, ny, nx, f);
     }
     double wj[4], wi[4];
-    cubic_weights(f.j - static_cast<double>(j0), wj);
-    cubic_weights(f.i - static_cast<double>(i0), wi);
+    cubic_convolution_weights(f.j - static_cast<double>(j0), wj);
+    cubic_convolution_weights(f.i - static_cast<double>(i0), wi);
     double sum = 0.0;
     for (long dj = -1; dj <= 2; ++dj) {
         for (long di = -1; di <= 2; ++di) {

@@ -1,17 +1,13 @@
 #include "tile_current_model.hpp"
 
 #include <cmath>
+
+#include "grid_index.hpp"
 #include <limits>
 
 namespace glidepath {
 
 namespace {
-
-std::size_t clamp_index(long value, std::size_t count) {
-    if (value < 0) return 0;
-    if (static_cast<std::size_t>(value) >= count) return count - 1;
-    return static_cast<std::size_t>(value);
-}
 
 }  // namespace
 

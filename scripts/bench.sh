@@ -5,7 +5,7 @@
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 cd "$top"
-scripts/setup.sh host
+scripts/setup.sh bench
 cmake -S . -B build/native -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build build/native -j "$(nproc)" --target tile_size_bench glidepath-fixture
 data=../shared/data
@@ -34,3 +34,8 @@ base=$(count --samples 0 --legs 0)
 samples=$(count --samples 2000 --legs 0)
 legs=$(count --samples 0 --legs 20)
 echo "bench onboard_cost_aarch64 instructions_per_sample=$(( (samples - base) / 2000 )) instructions_per_leg_10_profiles=$(( (legs - base) / 20 )) setup_instructions=$base"
+
+# Search (issue 4): the paper-sized problem, ours against the Boost Graph Library.
+cmake -S . -B build/native >/dev/null
+cmake --build build/native -j "$(nproc)" --target search_bench
+build/native/bench/search_bench
