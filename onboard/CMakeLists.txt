@@ -3,6 +3,8 @@
 add_library(glidepath_onboard STATIC
   dive_profiles.cpp
   planner.cpp
+  replan_inputs.cpp
+  replanner.cpp
   tile_current_model.cpp
   tile_reader.cpp
   transverse_mercator.cpp
@@ -11,3 +13,8 @@ add_library(glidepath_onboard STATIC
 target_include_directories(glidepath_onboard PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glidepath_onboard PUBLIC glidepath_shared Eigen3::Eigen)
 target_compile_options(glidepath_onboard PRIVATE ${GLIDEPATH_ONBOARD_FLAGS})
+
+# The replanner binary a glider runs after each surfacing.
+add_executable(glidepath-onboard replanner_main.cpp)
+target_link_libraries(glidepath-onboard PRIVATE glidepath_onboard)
+target_compile_options(glidepath-onboard PRIVATE ${GLIDEPATH_ONBOARD_FLAGS})

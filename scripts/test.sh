@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs every test: the native host build and tests, the onboard tests
 # cross-built for aarch64 and armhf and run under qemu, and the onboard
-# tests again natively under AddressSanitizer and UBSan.
+# tests again natively under AddressSanitizer and UBSan; then checks the
+# cross-built replanner binaries (static, no host libraries, identical plans).
 # Usage: scripts/test.sh          (installs what is missing first)
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -22,4 +23,6 @@ run_build native
 run_build aarch64 -DCMAKE_TOOLCHAIN_FILE="$top/toolchains/aarch64-linux-gnu.cmake"
 run_build armhf -DCMAKE_TOOLCHAIN_FILE="$top/toolchains/arm-linux-gnueabihf.cmake"
 run_build sanitize -DGLIDEPATH_ONBOARD_ONLY=ON -DGLIDEPATH_SANITIZE=ON
+echo "=== onboard binaries: static, host-free, identical plans across architectures"
+tests/onboard/onboard_binaries_test.sh "$top/build" "$top/fixtures"
 echo "=== all tests passed"

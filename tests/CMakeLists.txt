@@ -10,6 +10,7 @@ add_executable(onboard_tests
   onboard/bit_reader_test.cpp
   onboard/dive_profiles_test.cpp
   onboard/planner_test.cpp
+  onboard/replanner_test.cpp
   onboard/tile_current_model_test.cpp
   onboard/travel_time_test.cpp
   onboard/tile_reader_test.cpp
@@ -30,6 +31,10 @@ if(CMAKE_CROSSCOMPILING)
 else()
   add_test(NAME onboard_tests COMMAND onboard_tests)
 endif()
+
+# The replanner binary as a glider runs it (under qemu in cross builds).
+add_test(NAME replanner_cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/onboard/replanner_cli_test.sh
+  ${CMAKE_SOURCE_DIR}/fixtures ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:glidepath-onboard>)
 
 if(NOT GLIDEPATH_ONBOARD_ONLY)
   find_package(ZLIB REQUIRED)

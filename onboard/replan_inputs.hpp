@@ -1,0 +1,77 @@
+// What the onboard replanner is given at a surfacing, parsed without heap:
+//
+// The mission plan file (written by `glidepath plan` as mission_plan.gpm),
+// one "key value" per line, '#' comments:
+//   format glidepath-mission-plan-1        (first line)
+//   speed_m_s 0.3                          glider speed through the water
+//   min_depth_m 0 | max_depth_m 200 | max_climb_to_m 100 | min_amplitude_m 50
+//   climb_to_levels 3 | dive_to_levels 4   the dive profile set (docs/planning.md)
+//   altitude_margin_m 5 | min_dive_depth_m 10
+//   lattice_spacing_m 2000 | stencil_radius 3
+//   max_waypoints 8 | waypoint_radius_m 500
+//   target_close_m 5000                    aim past a target closer than this
+//   lateness_tolerance_s 21600             skip a target that cannot be met within this
+//   region_margin_m 30000                  replanning area: fix-target box + margin
+//   max_compute_s 30 | max_vertices 40000 | extra_time_s 1800
+//   dac_correction 1 | dac_length_scale_m 20000 | dac_time_scale_s 21600
+//   target LAT LON PLANNED_UTC_S           subordinate targets in order; the last is the goal
+//
+// The surfacing state, as a science-bay script writes it:
+//   time_utc_s 1704103200                  UTC seconds of the GPS fix
+//   lat_deg 48.1 | lon_deg -51.3           the fix, decimal degrees
+//   m_water_vx 0.05 | m_water_vy -0.01     depth-averaged current of the last dive, m/s east/north
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "dive_profiles.hpp"
+
+namespace glidepath {
+
+inline constexpr std::size_t kMaxTargets = 64;
+
+struct MissionTarget {
+    double lat_deg = 0.0, lon_deg = 0.0;
+    double planned_utc_s = 0.0;
+};
+
+struct MissionPlanFile {
+    double speed_m_s = 0.3;
+    DiveProfileParameters dive;
+    double altitude_margin_m = 5.0, min_dive_depth_m = 10.0;
+    double lattice_spacing_m = 2000.0;
+    int stencil_radius = 3;
+    int max_waypoints = 8;
+    double waypoint_radius_m = 500.0;
+    double target_close_m = 5000.0;
+    double lateness_tolerance_s = 6 * 3600.0;
+    double region_margin_m = 30000.0;
+    double max_compute_s = 30.0;
+    std::uint32_t max_vertices = 40000;
+    double extra_time_s = 1800.0;
+    bool dac_correction = true;
+    double dac_length_scale_m = 20000.0, dac_time_scale_s = 6 * 3600.0;
+    MissionTarget targets[kMaxTargets];
+    std::size_t target_count = 0;
+};
+
+struct SurfacingState {
+    double time_utc_s = 0.0;
+    double lat_deg = 0.0, lon_deg = 0.0;
+    double water_vx_m_s = 0.0, water_vy_m_s = 0.0;
+};
+
+// Where parsing failed: the 1-based line, and a static description.
+struct ParseError {
+    std::size_t line = 0;
+    const char* what = nullptr;
+    bool ok() const { return what == nullptr; }
+};
+
+// Parses a mission plan file held in memory (need not be NUL-terminated).
+[[nodiscard]] ParseError parse_mission_plan(const char* text, std::size_t size, MissionPlanFile& plan);
+// Parses surfacing state lines; every key is required.
+[[nodiscard]] ParseError parse_surfacing_state(const char* text, std::size_t size, SurfacingState& state);
+
+}  // namespace glidepath

@@ -1,0 +1,273 @@
+#include "replanner.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace glidepath {
+
+namespace {
+
+double distance(PlanePoint a, PlanePoint b) { return std::hypot(b.x_m - a.x_m, b.y_m - a.y_m); }
+
+std::size_t mask_cells_for(std::uint32_t vertices) { return 6u * vertices + 4096u; }
+
+}  // namespace
+
+const char* replan_status_name(ReplanStatus status) {
+    switch (status) {
+        case ReplanStatus::planned: return "planned";
+        case ReplanStatus::partial: return "partial";
+        case ReplanStatus::no_target_left: return "no_target_left";
+        case ReplanStatus::bad_request: return "bad_request";
+        case ReplanStatus::capacity_exceeded: return "capacity_exceeded";
+    }
+    return "unknown";
+}
+
+CorrectedField::CorrectedField(const CurrentField& forecast, PlanePoint fix, double t_fix_utc_s, double delta_u_m_s,
+                               double delta_v_m_s, double length_scale_m, double time_scale_s)
+    : forecast_(forecast),
+      fix_(fix),
+      t_fix_(t_fix_utc_s),
+      du_(delta_u_m_s),
+      dv_(delta_v_m_s),
+      length_(length_scale_m > 0 ? length_scale_m : 1.0),
+      time_(time_scale_s > 0 ? time_scale_s : 1.0) {}
+
+CurrentSample CorrectedField::sample(double x_m, double y_m, double depth_m, double t_utc_s) const {
+    CurrentSample c = forecast_.sample(x_m, y_m, depth_m, t_utc_s);
+    if (!has_current(c.status)) return c;
+    const double weight = std::exp(-distance(PlanePoint{x_m, y_m}, fix_) / length_ - std::fabs(t_utc_s - t_fix_) / time_);
+    c.u_m_s += du_ * weight;
+    c.v_m_s += dv_ * weight;
+    return c;
+}
+
+bool depth_averaged_current(const CurrentField& field, PlanePoint p, double t_utc_s, double top_m, double bottom_m,
+                            double& u_m_s, double& v_m_s) {
+    const double seabed = field.seabed_depth_m(p.x_m, p.y_m);
+    if (seabed < 0.0) return false;
+    if (bottom_m > seabed) bottom_m = seabed;
+    if (bottom_m < top_m) bottom_m = top_m;
+    double su = 0.0, sv = 0.0;
+    int n = 0;
+    for (int k = 0; k <= 10; ++k) {
+        const CurrentSample c = field.sample(p.x_m, p.y_m, top_m + (bottom_m - top_m) * k / 10.0, t_utc_s);
+        if (!has_current(c.status)) continue;
+        su += c.u_m_s;
+        sv += c.v_m_s;
+        ++n;
+    }
+    if (n == 0) return false;
+    u_m_s = su / n;
+    v_m_s = sv / n;
+    return true;
+}
+
+std::size_t Replanner::required_bytes(const MissionPlanFile& plan) {
+    PlannerCapacity capacity;
+    capacity.max_vertices = plan.max_vertices;
+    capacity.max_mask_cells = static_cast<std::uint32_t>(mask_cells_for(plan.max_vertices));
+    capacity.max_waypoints = plan.max_vertices + 2;
+    return Planner::required_bytes(capacity) + (static_cast<std::size_t>(plan.max_vertices) + 2) * sizeof(PlanWaypoint) + 64;
+}
+
+Status Replanner::setup(void* memory, std::size_t bytes, const MissionPlanFile& plan) {
+    if (memory == nullptr || bytes < required_bytes(plan)) return Status::invalid_parameters;
+    PlannerCapacity capacity;
+    capacity.max_vertices = plan.max_vertices;
+    capacity.max_mask_cells = static_cast<std::uint32_t>(mask_cells_for(plan.max_vertices));
+    capacity.max_waypoints = plan.max_vertices + 2;
+    const std::size_t planner_bytes = Planner::required_bytes(capacity);
+    const Status status = planner_.setup(memory, planner_bytes, capacity);
+    if (status != Status::ok) return status;
+    std::uint8_t* rest = static_cast<std::uint8_t*>(memory) + planner_bytes;
+    const std::uintptr_t aligned = (reinterpret_cast<std::uintptr_t>(rest) + alignof(PlanWaypoint) - 1) &
+                                   ~(static_cast<std::uintptr_t>(alignof(PlanWaypoint)) - 1);
+    path_ = reinterpret_cast<PlanWaypoint*>(aligned);
+    path_capacity_ = static_cast<std::size_t>(plan.max_vertices) + 2;
+    return profiles_.build(plan.dive);
+}
+
+ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& plan, const SurfacingState& state) {
+    ReplanResult result;
+    const tile::TileHeader& h = tile.header;
+    const TransverseMercator frame(h.projection_lat0_deg, h.projection_lon0_deg, h.ellipsoid_a_m, h.ellipsoid_inv_f,
+                                   h.projection_k0);
+    const TileCurrentModel forecast(tile, InterpolationMethods{});
+    const PlanePoint fix = frame.forward(GeoPoint{state.lat_deg, state.lon_deg});
+    const double now = state.time_utc_s;
+
+    // The measured depth-averaged current against the forecast's.
+    double forecast_u = 0.0, forecast_v = 0.0;
+    const bool have_forecast_dac = depth_averaged_current(forecast, fix, now, plan.dive.min_depth_m, plan.dive.max_depth_m,
+                                                          forecast_u, forecast_v);
+    if (!have_forecast_dac) {
+        result.status = ReplanStatus::bad_request;
+        return result;
+    }
+    // The measured DAC is east/north; the tile's components are along x/y.
+    double east_x, east_y, north_x, north_y;
+    {
+        const PlanePoint pe = frame.forward(GeoPoint{state.lat_deg, state.lon_deg + 1e-5});
+        const PlanePoint pn = frame.forward(GeoPoint{state.lat_deg + 1e-5, state.lon_deg});
+        const double le = distance(fix, pe), ln = distance(fix, pn);
+        east_x = (pe.x_m - fix.x_m) / le, east_y = (pe.y_m - fix.y_m) / le;
+        north_x = (pn.x_m - fix.x_m) / ln, north_y = (pn.y_m - fix.y_m) / ln;
+    }
+    const double measured_u = state.water_vx_m_s * east_x + state.water_vy_m_s * north_x;
+    const double measured_v = state.water_vx_m_s * east_y + state.water_vy_m_s * north_y;
+    if (plan.dac_correction) {
+        result.dac_delta_u_m_s = measured_u - forecast_u;
+        result.dac_delta_v_m_s = measured_v - forecast_v;
+    }
+    const CorrectedField corrected(forecast, fix, now, result.dac_delta_u_m_s, result.dac_delta_v_m_s,
+                                   plan.dac_length_scale_m, plan.dac_time_scale_s);
+    const double bound_speed = plan.speed_m_s + forecast.max_speed_m_s() +
+                               std::hypot(result.dac_delta_u_m_s, result.dac_delta_v_m_s);
+
+    PlanePoint targets[kMaxTargets];
+    for (std::size_t k = 0; k < plan.target_count; ++k) {
+        targets[k] = frame.forward(GeoPoint{plan.targets[k].lat_deg, plan.targets[k].lon_deg});
+    }
+    const std::size_t last = plan.target_count - 1;
+    // The first target not yet passed.
+    std::size_t first = 0;
+    for (std::size_t k = 0; k < last; ++k) {
+        for (std::size_t j = k + 1; j <= last; ++j) {
+            if (distance(fix, targets[j]) < distance(targets[k], targets[j])) first = k + 1;
+        }
+    }
+    const double forecast_end = forecast.last_time_utc_s();
+    const double tile_x1 = h.origin_x_m + (h.nx - 1) * h.spacing_m, tile_y1 = h.origin_y_m + (h.ny - 1) * h.spacing_m;
+
+    for (std::size_t k = first; k <= last; ++k) {
+        const double to_go_m = distance(fix, targets[k]);
+        if (k < last) {
+            const double earliest = now + to_go_m / bound_speed;
+            if (to_go_m < plan.target_close_m) continue;                                     // close: aim further
+            if (earliest > plan.targets[k].planned_utc_s + plan.lateness_tolerance_s) continue;  // cannot be met
+            if (earliest > forecast_end) continue;                                           // beyond the forecast
+        }
+        // The replanning area: fix-target box plus margin, inside the tile.
+        PlanRequest request;
+        request.start = fix;
+        request.goal = targets[k];
+        request.depart_utc_s = now;
+        const double margin = plan.region_margin_m;
+        request.region_min = PlanePoint{std::fmax(h.origin_x_m, std::fmin(fix.x_m, targets[k].x_m) - margin),
+                                        std::fmax(h.origin_y_m, std::fmin(fix.y_m, targets[k].y_m) - margin)};
+        request.region_max = PlanePoint{std::fmin(tile_x1, std::fmax(fix.x_m, targets[k].x_m) + margin),
+                                        std::fmin(tile_y1, std::fmax(fix.y_m, targets[k].y_m) + margin)};
+        request.lattice_spacing_m = plan.lattice_spacing_m;
+        // Coarsen the lattice until it fits the configured capacity.
+        for (int attempt = 0; attempt < 20; ++attempt) {
+            const double nx = std::floor((request.region_max.x_m - request.region_min.x_m) / request.lattice_spacing_m) + 1;
+            const double ny = std::floor((request.region_max.y_m - request.region_min.y_m) / request.lattice_spacing_m) + 1;
+            if (nx * ny <= plan.max_vertices && (2 * nx + 2) * (2 * ny + 2) <= mask_cells_for(plan.max_vertices)) break;
+            request.lattice_spacing_m *= 1.25;
+        }
+        request.stencil_radius = static_cast<std::uint8_t>(plan.stencil_radius);
+        request.min_dive_depth_m = plan.min_dive_depth_m;
+        request.profiles = &profiles_;
+        request.travel.speed_m_s = plan.speed_m_s;
+        request.travel.altitude_margin_m = plan.altitude_margin_m;
+        request.algorithm = SearchAlgorithm::astar;
+        request.max_current_m_s = bound_speed - plan.speed_m_s;
+        request.max_compute_s = plan.max_compute_s;
+        const PlanResult found = planner_.plan(corrected, request, path_, path_capacity_);
+        result.expansions += found.expansions;
+        result.plan_status = found.status;
+        if (found.status == PlanStatus::invalid_request) {
+            result.status = ReplanStatus::bad_request;
+            return result;
+        }
+        if (found.status == PlanStatus::capacity_exceeded) {
+            result.status = ReplanStatus::capacity_exceeded;
+            return result;
+        }
+        if (found.status == PlanStatus::impassable || found.waypoint_count < 2) continue;  // try the next target
+        std::size_t count = planner_.smooth(corrected, request, path_, found.waypoint_count);
+        const std::size_t wanted = static_cast<std::size_t>(plan.max_waypoints) + 1;  // plus the fix
+        if (count > wanted && plan.extra_time_s > 0) {
+            count = planner_.reduce(corrected, request, path_, count, wanted, plan.extra_time_s);
+        }
+        // A list longer than the glider takes is flown in part: the next
+        // surfacing replans the rest.
+        result.waypoint_count = count - 1 < static_cast<std::size_t>(plan.max_waypoints) ? count - 1
+                                                                                        : static_cast<std::size_t>(plan.max_waypoints);
+        for (std::size_t w = 0; w < result.waypoint_count; ++w) result.waypoints[w] = path_[w + 1];
+        result.target_index = static_cast<int>(k);
+        result.eta_utc_s = path_[count - 1].arrival_utc_s;
+        result.lateness_s = result.eta_utc_s - plan.targets[k].planned_utc_s;
+        if (path_[1].profile_index >= 0) {
+            result.climb_to_m = profiles_[static_cast<std::size_t>(path_[1].profile_index)].climb_to_m;
+            result.dive_to_m = profiles_[static_cast<std::size_t>(path_[1].profile_index)].dive_to_m;
+        }
+        result.status = found.status == PlanStatus::budget_exhausted ? ReplanStatus::partial : ReplanStatus::planned;
+        return result;
+    }
+    result.status = ReplanStatus::no_target_left;
+    return result;
+}
+
+std::size_t format_goto_list(const GeoPoint* waypoints, std::size_t count, double waypoint_radius_m, const char* comment,
+                             char* out, std::size_t capacity) {
+    std::size_t used = 0;
+    const auto put = [&](const char* text) {
+        const int n = std::snprintf(out + used, capacity - used, "%s", text);
+        if (n < 0 || used + static_cast<std::size_t>(n) >= capacity) return false;
+        used += static_cast<std::size_t>(n);
+        return true;
+    };
+    char line[160];
+    std::snprintf(line, sizeof line, "behavior_name=goto_list\n# %s\n<start:b_arg>\n", comment);
+    if (!put(line)) return 0;
+    std::snprintf(line, sizeof line,
+                  "\tb_arg: num_legs_to_run(nodim) -2 # traverse the list once\n"
+                  "\tb_arg: start_when(enum) 0 # BAW_IMMEDIATELY\n"
+                  "\tb_arg: list_stop_when(enum) 7 # BAW_WHEN_WPT_DIST\n");
+    if (!put(line)) return 0;
+    std::snprintf(line, sizeof line,
+                  "\tb_arg: initial_wpt(enum) 0 # first waypoint\n"
+                  "\tb_arg: list_when_wpt_dist(m) %.0f\n\tb_arg: end_action(enum) 0 # quit\n",
+                  waypoint_radius_m < 10.0 ? 10.0 : waypoint_radius_m);
+    if (!put(line)) return 0;
+    std::snprintf(line, sizeof line, "\tb_arg: num_waypoints(nodim) %u\n<end:b_arg>\n<start:waypoints>\n",
+                  static_cast<unsigned>(count));
+    if (!put(line)) return 0;
+    for (std::size_t k = 0; k < count; ++k) {
+        char lon[24], lat[24];
+        for (int axis = 0; axis < 2; ++axis) {
+            const double degrees = axis == 0 ? waypoints[k].lon_deg : waypoints[k].lat_deg;
+            const double magnitude = std::fabs(degrees);
+            double whole = std::floor(magnitude), minutes = (magnitude - whole) * 60.0;
+            if (std::round(minutes * 10000.0) >= 600000.0) {
+                whole += 1.0;
+                minutes = 0.0;
+            }
+            std::snprintf(axis == 0 ? lon : lat, 24, "%s%.0f%07.4f", degrees < 0 ? "-" : "", whole, minutes);
+        }
+        std::snprintf(line, sizeof line, "%s\t%s\n", lon, lat);
+        if (!put(line)) return 0;
+    }
+    if (!put("<end:waypoints>\n")) return 0;
+    return used;
+}
+
+std::size_t format_yo(double climb_to_m, double dive_to_m, double altitude_margin_m, char* out, std::size_t capacity) {
+    const auto clamp = [](double d) { return d < 3.0 ? 3.0 : (d > 1000.0 ? 1000.0 : d); };
+    const int n = std::snprintf(out, capacity,
+                                "behavior_name=yo\n# glidepath-onboard: climb to %.1f m, dive to %.1f m\n<start:b_arg>\n"
+                                "\tb_arg: start_when(enum) 2 # pitch idle\n"
+                                "\tb_arg: num_half_cycles_to_do(nodim) -1\n"
+                                "\tb_arg: d_target_depth(m) %.1f\n\tb_arg: d_target_altitude(m) %.1f\n"
+                                "\tb_arg: d_use_pitch(enum) 3\n\tb_arg: d_pitch_value(X) -0.4538\n"
+                                "\tb_arg: c_target_depth(m) %.1f\n\tb_arg: c_target_altitude(m) -1\n"
+                                "\tb_arg: c_use_pitch(enum) 3\n\tb_arg: c_pitch_value(X) 0.4538\n"
+                                "\tb_arg: end_action(enum) 2 # resume\n<end:b_arg>\n",
+                                climb_to_m, dive_to_m, clamp(dive_to_m), altitude_margin_m, clamp(climb_to_m));
+    return n > 0 && static_cast<std::size_t>(n) < capacity ? static_cast<std::size_t>(n) : 0;
+}
+
+}  // namespace glidepath

@@ -1,0 +1,98 @@
+// The onboard replanner: after a surfacing, from the GPS fix toward the next
+// subordinate target of the mission plan, with the shared search and
+// smoothing, optionally correcting the forecast near the glider with the
+// depth-averaged current it measured. No heap after setup(); no exceptions.
+//
+// Target choice: targets already passed (a later target is nearer the fix
+// than the target itself is to that later target) are skipped; a target
+// closer than target_close_m is skipped for the next; an intermediate target
+// whose earliest possible arrival (distance / (V + the tile's largest
+// current)) is later than its planned time plus lateness_tolerance_s, or
+// later than the forecast's end, can no longer be met and is skipped. The goal
+// is never skipped. If the chosen target is impassable the next is tried.
+//
+// Correction: delta = measured DAC - the forecast's depth-averaged current at
+// the fix and time (mean over the mission's dive depths); the corrected
+// current is forecast + delta * exp(-distance / dac_length_scale_m) *
+// exp(-|t - t_fix| / dac_time_scale_s).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "current_field.hpp"
+#include "planner.hpp"
+#include "replan_inputs.hpp"
+#include "tile_current_model.hpp"
+
+namespace glidepath {
+
+enum class ReplanStatus : std::uint8_t {
+    planned = 0,       // a route to the chosen target
+    partial,           // compute deadline: the best partial route toward it
+    no_target_left,    // every target passed, unmet or impassable
+    bad_request,       // the fix is outside the tile or not navigable, bad plan values
+    capacity_exceeded, // the replanning area needs more than the configured capacity
+};
+
+const char* replan_status_name(ReplanStatus status);
+
+// The forecast plus a measured depth-averaged current difference that decays
+// with distance from the fix and with time.
+class CorrectedField final : public CurrentField {
+public:
+    CorrectedField(const CurrentField& forecast, PlanePoint fix, double t_fix_utc_s, double delta_u_m_s,
+                   double delta_v_m_s, double length_scale_m, double time_scale_s);
+    CurrentSample sample(double x_m, double y_m, double depth_m, double t_utc_s) const override;
+    double seabed_depth_m(double x_m, double y_m) const override { return forecast_.seabed_depth_m(x_m, y_m); }
+    double first_time_utc_s() const override { return forecast_.first_time_utc_s(); }
+    double last_time_utc_s() const override { return forecast_.last_time_utc_s(); }
+
+private:
+    const CurrentField& forecast_;
+    PlanePoint fix_;
+    double t_fix_, du_, dv_, length_, time_;
+};
+
+// The forecast's depth-averaged current at a place and time over
+// [top_m, bottom_m] (clipped to the seabed): the mean of 11 samples.
+bool depth_averaged_current(const CurrentField& field, PlanePoint p, double t_utc_s, double top_m, double bottom_m,
+                            double& u_m_s, double& v_m_s);
+
+struct ReplanResult {
+    ReplanStatus status = ReplanStatus::no_target_left;
+    PlanStatus plan_status = PlanStatus::impassable;
+    int target_index = -1;           // into the plan's targets
+    double eta_utc_s = 0.0;          // at the target (or the partial route's end)
+    double lateness_s = 0.0;         // eta minus the target's planned time
+    std::size_t waypoint_count = 0;  // goto waypoints (the fix excluded)
+    PlanWaypoint waypoints[64];
+    double climb_to_m = 0.0, dive_to_m = 0.0;  // profile of the first leg
+    double dac_delta_u_m_s = 0.0, dac_delta_v_m_s = 0.0;
+    std::uint64_t expansions = 0;
+};
+
+class Replanner {
+public:
+    // Bytes setup() needs for a plan's capacities.
+    static std::size_t required_bytes(const MissionPlanFile& plan);
+    [[nodiscard]] Status setup(void* memory, std::size_t bytes, const MissionPlanFile& plan);
+
+    // Replans from `state` through `tile` (the planner never allocates).
+    ReplanResult replan(const tile::Tile& tile, const MissionPlanFile& plan, const SurfacingState& state);
+
+private:
+    Planner planner_;
+    PlanWaypoint* path_ = nullptr;
+    std::size_t path_capacity_ = 0;
+    DiveProfileSet profiles_;
+};
+
+// Writes a GliderDOS goto list of `count` waypoints (lat/lon) into `out`;
+// returns the length, or 0 if it does not fit.
+std::size_t format_goto_list(const GeoPoint* waypoints, std::size_t count, double waypoint_radius_m, const char* comment,
+                             char* out, std::size_t capacity);
+// Writes a GliderDOS yo behaviour for a dive profile; returns the length or 0.
+std::size_t format_yo(double climb_to_m, double dive_to_m, double altitude_margin_m, char* out, std::size_t capacity);
+
+}  // namespace glidepath

@@ -1,0 +1,298 @@
+// glidepath-onboard: the replanner a glider runs after each surfacing.
+//
+//   glidepath-onboard --tile FILE --plan mission_plan.gpm --state STATE --out DIR
+//                     [--goto goto_l10.ma] [--yo yo10.ma]
+//
+// Reads the tile on board, the mission plan written by `glidepath plan`, and
+// the surfacing state (replan_inputs.hpp documents both); writes DIR/GOTO
+// and, when the first leg's dive profile differs from DIR/YO, DIR/YO, each
+// atomically; appends one status line to DIR/replan.log. All memory is
+// reserved once at start-up (one block, its size in the log); planning
+// allocates nothing.
+//
+// Exit codes (the old goto file is untouched on every failure):
+//   0 planned (or partial: compute deadline, best route so far)
+//   2 usage        10 bad or unreadable tile     11 bad mission plan
+//   12 bad state   13 no reachable target left   14 cannot write outputs
+//   15 bad request or capacity (fix outside the tile or on land, area too large)
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include "replanner.hpp"
+#include "tile_reader.hpp"
+
+using namespace glidepath;
+
+namespace {
+
+enum ExitCode {
+    kOk = 0,
+    kUsage = 2,
+    kBadTile = 10,
+    kBadPlan = 11,
+    kBadState = 12,
+    kNoTarget = 13,
+    kCannotWrite = 14,
+    kBadRequest = 15,
+};
+
+char g_plan_text[64 * 1024];
+char g_state_text[4 * 1024];
+char g_goto_text[8 * 1024];
+char g_yo_text[2 * 1024];
+char g_existing_yo[4 * 1024];
+MissionPlanFile g_plan;
+SurfacingState g_state;
+Replanner g_replanner;
+
+struct Options {
+    const char* tile = nullptr;
+    const char* plan = nullptr;
+    const char* state = nullptr;
+    const char* out = nullptr;
+    const char* goto_name = "goto_l10.ma";
+    const char* yo_name = "yo10.ma";
+};
+
+// Reads a whole file into buf (capacity bytes); returns its size or -1.
+long read_file(const char* path, char* buf, std::size_t capacity) {
+    const int fd = ::open(path, O_RDONLY);
+    if (fd < 0) return -1;
+    std::size_t used = 0;
+    for (;;) {
+        if (used == capacity) {
+            char probe;
+            const ssize_t more = ::read(fd, &probe, 1);
+            ::close(fd);
+            return more == 0 ? static_cast<long>(used) : -1;  // exactly full, or larger than we accept
+        }
+        const ssize_t n = ::read(fd, buf + used, capacity - used);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) {
+            ::close(fd);
+            return -1;
+        }
+        if (n == 0) break;
+        used += static_cast<std::size_t>(n);
+    }
+    ::close(fd);
+    return static_cast<long>(used);
+}
+
+// Writes dir/name atomically (temporary file, fsync, rename).
+bool write_atomically(const char* dir, const char* name, const char* data, std::size_t size) {
+    char path[1024], temporary[1024];
+    if (std::snprintf(path, sizeof path, "%s/%s", dir, name) >= static_cast<int>(sizeof path)) return false;
+    if (std::snprintf(temporary, sizeof temporary, "%s/.%s.tmp-%ld", dir, name, static_cast<long>(::getpid())) >=
+        static_cast<int>(sizeof temporary)) {
+        return false;
+    }
+    const int fd = ::open(temporary, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd < 0) return false;
+    std::size_t written = 0;
+    while (written < size) {
+        const ssize_t n = ::write(fd, data + written, size - written);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) {
+            ::close(fd);
+            ::unlink(temporary);
+            return false;
+        }
+        written += static_cast<std::size_t>(n);
+    }
+    if (::fsync(fd) != 0 || ::close(fd) != 0 || std::rename(temporary, path) != 0) {
+        ::unlink(temporary);
+        return false;
+    }
+    return true;
+}
+
+void iso_time(double utc_s, char* out, std::size_t capacity) {
+    const time_t t = static_cast<time_t>(utc_s);
+    struct tm parts;
+    gmtime_r(&t, &parts);
+    strftime(out, capacity, "%Y-%m-%dT%H:%M:%SZ", &parts);
+}
+
+// Appends one line to dir/replan.log (and echoes it on stderr).
+void log_line(const char* dir, const char* line) {
+    std::fprintf(stderr, "%s\n", line);
+    if (dir == nullptr) return;
+    char path[1024];
+    if (std::snprintf(path, sizeof path, "%s/replan.log", dir) >= static_cast<int>(sizeof path)) return;
+    const int fd = ::open(path, O_WRONLY | O_CREAT | O_APPEND, 0644);
+    if (fd < 0) return;
+    const std::size_t length = std::strlen(line);
+    if (::write(fd, line, length) == static_cast<ssize_t>(length)) (void)::write(fd, "\n", 1);
+    ::close(fd);
+}
+
+int fail(const Options& o, int code, const char* reason) {
+    char line[600];
+    std::snprintf(line, sizeof line, "glidepath-onboard status=failed exit=%d reason=\"%s\" goto=unchanged", code, reason);
+    log_line(o.out, line);
+    return code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    Options o;
+    for (int i = 1; i + 1 < argc; i += 2) {
+        if (!std::strcmp(argv[i], "--tile")) o.tile = argv[i + 1];
+        else if (!std::strcmp(argv[i], "--plan")) o.plan = argv[i + 1];
+        else if (!std::strcmp(argv[i], "--state")) o.state = argv[i + 1];
+        else if (!std::strcmp(argv[i], "--out")) o.out = argv[i + 1];
+        else if (!std::strcmp(argv[i], "--goto")) o.goto_name = argv[i + 1];
+        else if (!std::strcmp(argv[i], "--yo")) o.yo_name = argv[i + 1];
+        else {
+            std::fprintf(stderr, "glidepath-onboard: unknown option %s\n", argv[i]);
+            return kUsage;
+        }
+    }
+    if (!o.tile || !o.plan || !o.state || !o.out || argc % 2 == 0) {
+        std::fprintf(stderr, "usage: glidepath-onboard --tile FILE --plan FILE --state FILE --out DIR [--goto NAME] [--yo NAME]\n");
+        return kUsage;
+    }
+    struct stat out_info;
+    if (::stat(o.out, &out_info) != 0 || !S_ISDIR(out_info.st_mode) || ::access(o.out, W_OK) != 0) {
+        std::fprintf(stderr, "glidepath-onboard: output folder %s is missing or not writable\n", o.out);
+        return kCannotWrite;
+    }
+
+    // Start-up: inputs, then one memory block for the tile and the planner.
+    const long plan_size = read_file(o.plan, g_plan_text, sizeof g_plan_text);
+    if (plan_size < 0) return fail(o, kBadPlan, "cannot read the mission plan file");
+    const ParseError plan_error = parse_mission_plan(g_plan_text, static_cast<std::size_t>(plan_size), g_plan);
+    if (!plan_error.ok()) {
+        char reason[200];
+        std::snprintf(reason, sizeof reason, "mission plan line %zu: %s", plan_error.line, plan_error.what);
+        return fail(o, kBadPlan, reason);
+    }
+    const long state_size = read_file(o.state, g_state_text, sizeof g_state_text);
+    if (state_size < 0) return fail(o, kBadState, "cannot read the surfacing state file");
+    const ParseError state_error = parse_surfacing_state(g_state_text, static_cast<std::size_t>(state_size), g_state);
+    if (!state_error.ok()) {
+        char reason[200];
+        std::snprintf(reason, sizeof reason, "state line %zu: %s", state_error.line, state_error.what);
+        return fail(o, kBadState, reason);
+    }
+    struct stat tile_info;
+    if (::stat(o.tile, &tile_info) != 0 || tile_info.st_size < static_cast<off_t>(tile::kHeaderSizeBytes) ||
+        tile_info.st_size > (static_cast<off_t>(1) << 30)) {
+        return fail(o, kBadTile, "tile file missing, too small or too large");
+    }
+    const std::size_t tile_bytes = static_cast<std::size_t>(tile_info.st_size);
+    std::uint8_t header_bytes[tile::kHeaderSizeBytes];
+    tile::TileHeader header;
+    {
+        const int fd = ::open(o.tile, O_RDONLY);
+        const bool read_ok = fd >= 0 && ::read(fd, header_bytes, sizeof header_bytes) == static_cast<ssize_t>(sizeof header_bytes);
+        if (fd >= 0) ::close(fd);
+        if (!read_ok) return fail(o, kBadTile, "cannot read the tile header");
+        // Header only: section bounds are checked against the whole file below.
+        tile::TileHeader probe;
+        const tile::TileError e = tile::parse_tile_header(header_bytes, sizeof header_bytes, probe);
+        if (!e.ok() && e.status != Status::tile_truncated) {
+            char reason[160];
+            std::snprintf(reason, sizeof reason, "tile: %s in %s", status_name(e.status), tile_section_name(e.section));
+            return fail(o, kBadTile, reason);
+        }
+        header = probe;
+    }
+    const std::size_t storage_bytes = header.nt * sizeof(std::int64_t) + header.nz * sizeof(float) + header.cell_count() +
+                                      header.sample_count() * sizeof(std::int16_t) + 64;
+    const std::size_t planner_bytes = Replanner::required_bytes(g_plan);
+    const std::size_t arena_bytes = tile_bytes + storage_bytes + planner_bytes + 64;
+    std::uint8_t* arena = static_cast<std::uint8_t*>(std::malloc(arena_bytes));  // the only allocation
+    if (arena == nullptr) return fail(o, kBadRequest, "cannot reserve memory for the configured capacities");
+    std::uint8_t* cursor = arena;
+    std::uint8_t* file = cursor;
+    cursor += tile_bytes;
+    if (read_file(o.tile, reinterpret_cast<char*>(file), tile_bytes) != static_cast<long>(tile_bytes)) {
+        return fail(o, kBadTile, "cannot read the tile file");
+    }
+    const auto align = [&cursor](std::size_t a) {
+        cursor = reinterpret_cast<std::uint8_t*>((reinterpret_cast<std::uintptr_t>(cursor) + a - 1) & ~(static_cast<std::uintptr_t>(a) - 1));
+    };
+    align(8);
+    tile::TileStorage storage;
+    storage.times_utc_s = reinterpret_cast<std::int64_t*>(cursor);
+    storage.time_capacity = header.nt;
+    cursor += header.nt * sizeof(std::int64_t);
+    storage.depths_m = reinterpret_cast<float*>(cursor);
+    storage.depth_capacity = header.nz;
+    cursor += header.nz * sizeof(float);
+    align(2);
+    storage.samples = reinterpret_cast<std::int16_t*>(cursor);
+    storage.sample_capacity = header.sample_count();
+    cursor += header.sample_count() * sizeof(std::int16_t);
+    storage.valid_levels = cursor;
+    storage.cell_capacity = header.cell_count();
+    cursor += header.cell_count();
+    align(16);
+    tile::Tile tile;
+    const tile::TileError tile_error = tile::load_tile(file, tile_bytes, storage, tile);
+    if (!tile_error.ok()) {
+        char reason[160];
+        std::snprintf(reason, sizeof reason, "tile: %s in %s %u", status_name(tile_error.status),
+                      tile_section_name(tile_error.section), tile_error.block_index);
+        return fail(o, kBadTile, reason);
+    }
+    if (g_replanner.setup(cursor, static_cast<std::size_t>(arena + arena_bytes - cursor), g_plan) != Status::ok) {
+        return fail(o, kBadPlan, "the dive profile parameters give no valid profile, or too little memory");
+    }
+
+    // Planning: no allocation from here on.
+    struct timespec started, ended;
+    clock_gettime(CLOCK_MONOTONIC, &started);
+    const ReplanResult result = g_replanner.replan(tile, g_plan, g_state);
+    clock_gettime(CLOCK_MONOTONIC, &ended);
+    const double compute_s = static_cast<double>(ended.tv_sec - started.tv_sec) + 1e-9 * (ended.tv_nsec - started.tv_nsec);
+    if (result.status == ReplanStatus::no_target_left) return fail(o, kNoTarget, "no reachable subordinate target left");
+    if (result.status == ReplanStatus::bad_request) return fail(o, kBadRequest, "the fix is outside the tile, on land or in too shallow water");
+    if (result.status == ReplanStatus::capacity_exceeded) return fail(o, kBadRequest, "the replanning area exceeds the configured capacity");
+
+    const TransverseMercator frame(tile.header.projection_lat0_deg, tile.header.projection_lon0_deg,
+                                   tile.header.ellipsoid_a_m, tile.header.ellipsoid_inv_f, tile.header.projection_k0);
+    GeoPoint waypoints[64];
+    for (std::size_t k = 0; k < result.waypoint_count; ++k) waypoints[k] = frame.inverse(result.waypoints[k].position);
+    char eta[32], fix_time[32], comment[200];
+    iso_time(result.eta_utc_s, eta, sizeof eta);
+    iso_time(g_state.time_utc_s, fix_time, sizeof fix_time);
+    std::snprintf(comment, sizeof comment, "glidepath-onboard replan at %s toward target %d, ETA %s", fix_time,
+                  result.target_index + 1, eta);
+    const std::size_t goto_size = format_goto_list(waypoints, result.waypoint_count, g_plan.waypoint_radius_m, comment,
+                                                   g_goto_text, sizeof g_goto_text);
+    const std::size_t yo_size = format_yo(result.climb_to_m, result.dive_to_m, g_plan.altitude_margin_m, g_yo_text, sizeof g_yo_text);
+    if (goto_size == 0 || yo_size == 0) return fail(o, kCannotWrite, "output text too long");
+    if (!write_atomically(o.out, o.goto_name, g_goto_text, goto_size)) return fail(o, kCannotWrite, "cannot write the goto file");
+    char yo_path[1024];
+    std::snprintf(yo_path, sizeof yo_path, "%s/%s", o.out, o.yo_name);
+    const long existing = read_file(yo_path, g_existing_yo, sizeof g_existing_yo);
+    const bool yo_changed = existing != static_cast<long>(yo_size) || std::memcmp(g_existing_yo, g_yo_text, yo_size) != 0;
+    if (yo_changed && !write_atomically(o.out, o.yo_name, g_yo_text, yo_size)) {
+        return fail(o, kCannotWrite, "cannot write the yo file (the goto file was written)");
+    }
+    struct rusage usage;
+    getrusage(RUSAGE_SELF, &usage);
+    char line[600];
+    std::snprintf(line, sizeof line,
+                  "glidepath-onboard status=%s fix=%s target=%d eta=%s lateness_s=%.0f waypoints=%zu profile=%.0f-%.0fm "
+                  "yo=%s dac_delta=%.3f,%.3f expansions=%llu compute_s=%.3f arena_bytes=%zu peak_rss_kib=%ld",
+                  replan_status_name(result.status), fix_time, result.target_index + 1, eta, result.lateness_s,
+                  result.waypoint_count, result.climb_to_m, result.dive_to_m, yo_changed ? "written" : "unchanged",
+                  result.dac_delta_u_m_s, result.dac_delta_v_m_s, static_cast<unsigned long long>(result.expansions),
+                  compute_s, arena_bytes, static_cast<long>(usage.ru_maxrss));
+    log_line(o.out, line);
+    std::free(arena);
+    return kOk;
+}

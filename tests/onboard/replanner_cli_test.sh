@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# glidepath-onboard as the glider runs it: exit codes, outputs, and the old
+# goto file left untouched on every failure.
+# Usage: replanner_cli_test.sh FIXTURES_DIR [EMULATOR] BINARY
+set -u
+fixtures=$1; shift
+run=("$@")
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+tile=$fixtures/tiles/uniform_4km.tile plan=$fixtures/onboard/mission_plan.gpm state=$fixtures/onboard/state_ok.txt
+
+expect_exit() {  # CODE description -- args...
+  local code=$1 what=$2; shift 3
+  "${run[@]}" "$@" >"$work/stdout" 2>"$work/stderr"; local got=$?
+  [ "$got" -eq "$code" ] || fail "$what: exit $got, wanted $code: $(cat "$work/stderr")"
+}
+
+mkdir -p "$work/out"
+expect_exit 0 "replan" -- --tile "$tile" --plan "$plan" --state "$state" --out "$work/out"
+grep -q "num_waypoints(nodim)" "$work/out/goto_l10.ma" || fail "no goto list written"
+grep -q "d_target_depth" "$work/out/yo10.ma" || fail "no yo file written"
+grep -q "status=planned" "$work/out/replan.log" || fail "no status line"
+grep -q "arena_bytes=" "$work/out/replan.log" || fail "no arena size in the log"
+cp "$work/out/goto_l10.ma" "$work/goto.before"
+
+printf 'time_utc_s 1704070800\nlat_deg forty-eight\n' >"$work/garbled.txt"
+expect_exit 12 "garbled state" -- --tile "$tile" --plan "$plan" --state "$work/garbled.txt" --out "$work/out"
+cp "$tile" "$work/corrupt.tile"
+printf 'X' | dd of="$work/corrupt.tile" bs=1 seek=400 conv=notrunc status=none
+expect_exit 10 "corrupt tile" -- --tile "$work/corrupt.tile" --plan "$plan" --state "$state" --out "$work/out"
+head -c 1000 "$tile" >"$work/short.tile"
+expect_exit 10 "truncated tile" -- --tile "$work/short.tile" --plan "$plan" --state "$state" --out "$work/out"
+printf 'format glidepath-mission-plan-1\nspeed 0.3\n' >"$work/bad.gpm"
+expect_exit 11 "bad mission plan" -- --tile "$tile" --plan "$work/bad.gpm" --state "$state" --out "$work/out"
+printf 'time_utc_s 1704070800\nlat_deg 48.55\nlon_deg -51.6\nm_water_vx 0\nm_water_vy 0\n' >"$work/on_land.txt"
+expect_exit 15 "fix on land" -- --tile "$tile" --plan "$plan" --state "$work/on_land.txt" --out "$work/out"
+expect_exit 14 "missing output folder" -- --tile "$tile" --plan "$plan" --state "$state" --out "$work/nowhere"
+expect_exit 2 "usage" -- --tile "$tile"
+cmp -s "$work/goto.before" "$work/out/goto_l10.ma" || fail "a failed replan changed the goto file"
+[ "$(grep -c 'status=failed' "$work/out/replan.log")" -ge 5 ] || fail "failures were not logged"
+ls -a "$work/out" | grep -q 'tmp-' && fail "a temporary file was left behind"
+
+[ "$failures" -eq 0 ] && echo "replanner cli tests passed"
+exit "$failures"

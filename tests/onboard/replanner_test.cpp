@@ -1,0 +1,168 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "allocation_counter.hpp"
+#include "replanner.hpp"
+#include "synthetic_tile.hpp"
+
+using namespace glidepath;
+using namespace glidepath::test;
+
+namespace {
+
+constexpr double kT0 = 1704067200.0;  // 2024-01-01T00:00:00Z
+const TransverseMercator kFrame(48.25, -51.0, 6378137.0, 298.257223563, 1.0);
+
+GeoPoint geo(double x, double y) { return kFrame.inverse(PlanePoint{x, y}); }
+
+// Targets every 30 km eastward along y = 0, planned at 0.3 m/s, the second
+// with 50 000 s of slack (a plan that expected help from the current there).
+std::string plan_text(const std::string& extra = "") {
+    std::string text = "format glidepath-mission-plan-1\nspeed_m_s 0.3\nlattice_spacing_m 2000\nstencil_radius 2\n"
+                       "max_vertices 20000\nmax_compute_s 0\n" + extra;
+    for (int k = 1; k <= 3; ++k) {
+        const GeoPoint g = geo(-60000.0 + 30000.0 * k, 0.0);
+        char line[128];
+        std::snprintf(line, sizeof line, "target %.7f %.7f %.0f\n", g.lat_deg, g.lon_deg,
+                      kT0 + 30000.0 * k / 0.3 + (k >= 2 ? 50000.0 : 0.0));
+        text += line;
+    }
+    return text;
+}
+
+std::string state_text(double t, double x, double y, double vx = 0.0, double vy = 0.0) {
+    const GeoPoint g = geo(x, y);
+    char text[256];
+    std::snprintf(text, sizeof text, "time_utc_s %.0f\nlat_deg %.7f\nlon_deg %.7f\nm_water_vx %.3f\nm_water_vy %.3f\n", t,
+                  g.lat_deg, g.lon_deg, vx, vy);
+    return text;
+}
+
+struct Setup {
+    MissionPlanFile plan;
+    std::vector<std::uint8_t> memory;
+    Replanner replanner;
+    explicit Setup(const std::string& text) {
+        REQUIRE(parse_mission_plan(text.data(), text.size(), plan).ok());
+        memory.resize(Replanner::required_bytes(plan));
+        REQUIRE(replanner.setup(memory.data(), memory.size(), plan) == Status::ok);
+    }
+    ReplanResult replan(const tile::Tile& t, const std::string& state) {
+        SurfacingState s;
+        REQUIRE(parse_surfacing_state(state.data(), state.size(), s).ok());
+        return replanner.replan(t, plan, s);
+    }
+};
+
+SyntheticTile still_water(double u = 0.0) {
+    return make_synthetic_tile(90, 50, 2000.0, {0, 50, 100, 200}, static_cast<std::int64_t>(kT0), 3600, 240,
+                               [u](double, double, double, double) { return PlaneCurrent{u, 0.0, true}; });
+}
+
+}  // namespace
+
+TEST_CASE("a replan from a fix off the planned track reaches the next target") {
+    const SyntheticTile s = still_water();
+    Setup setup(plan_text());
+    const ReplanResult r = setup.replan(s.tile, state_text(kT0 + 20000, -45000, 8000));
+    REQUIRE(r.status == ReplanStatus::planned);
+    CHECK(r.target_index == 0);  // the first target, 30 km east of the start
+    REQUIRE(r.waypoint_count >= 1);
+    const PlanWaypoint& end = r.waypoints[r.waypoint_count - 1];
+    CHECK(end.position.x_m == doctest::Approx(-30000).epsilon(1e-6));
+    CHECK(std::fabs(end.position.y_m) < 1.0);
+    // Straight across still water: ETA is distance / speed.
+    CHECK(r.eta_utc_s - (kT0 + 20000) == doctest::Approx(std::hypot(15000, 8000) / 0.3).epsilon(0.01));
+}
+
+TEST_CASE("a fix behind schedule skips a target that can no longer be met") {
+    const SyntheticTile s = still_water();
+    Setup setup(plan_text("lateness_tolerance_s 3600\n"));
+    // Target 1 was due at t0 + 100000 s; from here it takes 50000 s at best.
+    // Target 2 (due t0 + 250000 s) is 150000 s away: it can still be met.
+    const ReplanResult late = setup.replan(s.tile, state_text(kT0 + 90000, -45000, 0));
+    REQUIRE(late.status == ReplanStatus::planned);
+    CHECK(late.target_index == 1);
+    const ReplanResult on_time = setup.replan(s.tile, state_text(kT0 + 10000, -45000, 0));
+    CHECK(on_time.target_index == 0);
+    // Passed targets are skipped too: east of target 1, aim at target 2.
+    const ReplanResult passed = setup.replan(s.tile, state_text(kT0 + 10000, -25000, 0));
+    CHECK(passed.target_index == 1);
+}
+
+TEST_CASE("with no reachable target the replanner fails safe") {
+    // A head current stronger than the glider over the whole area.
+    const SyntheticTile s = still_water(-0.5);
+    Setup setup(plan_text());
+    const ReplanResult r = setup.replan(s.tile, state_text(kT0 + 1000, -55000, 0));
+    CHECK(r.status == ReplanStatus::no_target_left);
+    CHECK(r.waypoint_count == 0);
+    // A fix outside the tile is a bad request.
+    CHECK(setup.replan(s.tile, state_text(kT0 + 1000, 200000, 0)).status == ReplanStatus::bad_request);
+}
+
+TEST_CASE("the measured depth-averaged current moves the plan toward the truth") {
+    // The forecast says still water; the truth (and the glider's DAC) has a
+    // 0.15 m/s eastward current near the fix.
+    const SyntheticTile forecast = still_water();
+    Setup corrected_setup(plan_text("dac_length_scale_m 40000\ndac_time_scale_s 86400\n"));
+    Setup plain_setup(plan_text("dac_correction 0\n"));
+    const std::string state = state_text(kT0 + 1000, -55000, 0, 0.15, 0.0);
+    const ReplanResult corrected = corrected_setup.replan(forecast.tile, state);
+    const ReplanResult plain = plain_setup.replan(forecast.tile, state);
+    REQUIRE(corrected.status == ReplanStatus::planned);
+    REQUIRE(plain.status == ReplanStatus::planned);
+    CHECK(corrected.dac_delta_u_m_s == doctest::Approx(0.15).epsilon(0.02));
+    // The truth's ETA for the same 25 km: 25000 / 0.45 s.
+    const double truth_s = 25000 / 0.45, corrected_s = corrected.eta_utc_s - (kT0 + 1000), plain_s = plain.eta_utc_s - (kT0 + 1000);
+    MESSAGE("ETA to the next target: forecast only " << plain_s << " s, corrected " << corrected_s << " s, truth " << truth_s << " s");
+    CHECK(corrected_s < plain_s);
+    CHECK(std::fabs(corrected_s - truth_s) < std::fabs(plain_s - truth_s));
+}
+
+TEST_CASE("replanning makes no heap allocation") {
+    const SyntheticTile s = still_water(0.05);
+    Setup setup(plan_text());
+    SurfacingState state;
+    const std::string text = state_text(kT0 + 20000, -45000, 5000, 0.1, 0.02);
+    REQUIRE(parse_surfacing_state(text.data(), text.size(), state).ok());
+    const AllocationScope scope;
+    const ReplanResult r = setup.replanner.replan(s.tile, setup.plan, state);
+    GeoPoint points[64];
+    for (std::size_t k = 0; k < r.waypoint_count; ++k) points[k] = kFrame.inverse(r.waypoints[k].position);
+    char goto_text[8192], yo_text[2048];
+    const std::size_t goto_size = format_goto_list(points, r.waypoint_count, 500, "test", goto_text, sizeof goto_text);
+    const std::size_t yo_size = format_yo(r.climb_to_m, r.dive_to_m, 5, yo_text, sizeof yo_text);
+    CHECK(scope.allocations() == 0);
+    CHECK(r.status == ReplanStatus::planned);
+    CHECK(goto_size > 0);
+    CHECK(yo_size > 0);
+    CHECK(std::strstr(goto_text, "num_waypoints(nodim)") != nullptr);
+}
+
+TEST_CASE("garbled state lines and mission plans are refused with the line") {
+    SurfacingState s;
+    const std::string missing = "time_utc_s 1\nlat_deg 48\nlon_deg -51\nm_water_vx 0\n";
+    CHECK_FALSE(parse_surfacing_state(missing.data(), missing.size(), s).ok());
+    const std::string garbled = "time_utc_s 1\nlat_deg 4x8\n";
+    const ParseError e = parse_surfacing_state(garbled.data(), garbled.size(), s);
+    CHECK(e.line == 2);
+    const std::string twice = "time_utc_s 1\ntime_utc_s 2\n";
+    CHECK(std::strcmp(parse_surfacing_state(twice.data(), twice.size(), s).what, "key given twice") == 0);
+    const std::string out_of_range = "time_utc_s 1\nlat_deg 95\nlon_deg 0\nm_water_vx 0\nm_water_vy 0\n";
+    CHECK_FALSE(parse_surfacing_state(out_of_range.data(), out_of_range.size(), s).ok());
+    MissionPlanFile p;
+    const std::string unknown = "format glidepath-mission-plan-1\nspeed 0.3\n";
+    CHECK(parse_mission_plan(unknown.data(), unknown.size(), p).line == 2);
+    const std::string no_format = "speed_m_s 0.3\n";
+    CHECK_FALSE(parse_mission_plan(no_format.data(), no_format.size(), p).ok());
+    const std::string no_targets = "format glidepath-mission-plan-1\n";
+    CHECK_FALSE(parse_mission_plan(no_targets.data(), no_targets.size(), p).ok());
+    const std::string good = plan_text();
+    CHECK(parse_mission_plan(good.data(), good.size(), p).ok());
+    CHECK(p.target_count == 3);
+}
