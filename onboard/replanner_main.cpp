@@ -53,6 +53,12 @@ MissionPlanFile g_plan;
 SurfacingState g_state;
 Replanner g_replanner;
 
+// The start-up memory block, released on every way out of main.
+struct Arena {
+    std::uint8_t* bytes = nullptr;
+    ~Arena() { std::free(bytes); }
+};
+
 struct Options {
     const char* tile = nullptr;
     const char* plan = nullptr;
@@ -212,7 +218,9 @@ int main(int argc, char** argv) {
                                       header.sample_count() * sizeof(std::int16_t) + 64;
     const std::size_t planner_bytes = Replanner::required_bytes(g_plan);
     const std::size_t arena_bytes = tile_bytes + storage_bytes + planner_bytes + 64;
-    std::uint8_t* arena = static_cast<std::uint8_t*>(std::malloc(arena_bytes));  // the only allocation
+    Arena block;
+    block.bytes = static_cast<std::uint8_t*>(std::malloc(arena_bytes));  // the only allocation
+    std::uint8_t* const arena = block.bytes;
     if (arena == nullptr) return fail(o, kBadRequest, "cannot reserve memory for the configured capacities");
     std::uint8_t* cursor = arena;
     std::uint8_t* file = cursor;
@@ -293,6 +301,5 @@ int main(int argc, char** argv) {
                   result.dac_delta_u_m_s, result.dac_delta_v_m_s, static_cast<unsigned long long>(result.expansions),
                   compute_s, arena_bytes, static_cast<long>(usage.ru_maxrss));
     log_line(o.out, line);
-    std::free(arena);
     return kOk;
 }
