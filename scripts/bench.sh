@@ -55,7 +55,7 @@ dive_to_levels 4
 max_climb_to_m 150
 lattice_spacing_m 1000
 stencil_radius 2
-region_margin_m 10000
+region_margin_m 30000
 max_vertices 20000
 max_compute_s 0
 target 48.25 -50.663 1704240000
