@@ -12,7 +12,8 @@
 //
 // Exit codes (the old goto file is untouched on every failure):
 //   0 planned (or partial: compute deadline, best route so far)
-//   2 usage        10 bad or unreadable tile     11 bad mission plan
+//   2 usage        10 bad, unreadable or stale tile (forecast ended before the fix)
+//   11 bad mission plan
 //   12 bad state   13 no reachable target left   14 cannot write outputs
 //   15 bad request or capacity (fix outside the tile or on land, area too large)
 #include <fcntl.h>
@@ -253,6 +254,12 @@ int main(int argc, char** argv) {
         char reason[160];
         std::snprintf(reason, sizeof reason, "tile: %s in %s %u", status_name(tile_error.status),
                       tile_section_name(tile_error.section), tile_error.block_index);
+        return fail(o, kBadTile, reason);
+    }
+    if (g_state.time_utc_s > static_cast<double>(tile.times_utc_s[tile.header.nt - 1])) {
+        char reason[160], end[32];
+        iso_time(static_cast<double>(tile.times_utc_s[tile.header.nt - 1]), end, sizeof end);
+        std::snprintf(reason, sizeof reason, "stale tile: its forecast ended at %s, before the fix", end);
         return fail(o, kBadTile, reason);
     }
     if (g_replanner.setup(cursor, static_cast<std::size_t>(arena + arena_bytes - cursor), g_plan) != Status::ok) {
