@@ -3,6 +3,7 @@
 add_library(glidepath_host STATIC
   atomic_file.cpp
   axis_interpolation.cpp
+  glider_simulator.cpp
   gridded_current_model.cpp
   parallel_leg_cost.cpp
   thread_pool.cpp

@@ -44,6 +44,7 @@ if(NOT GLIDEPATH_ONBOARD_ONLY)
     host/cf_time_test.cpp
     host/gridded_current_model_test.cpp
     host/plan_test.cpp
+    host/glider_simulator_test.cpp
     host/crc32_zlib_test.cpp
     host/forecast_source_test.cpp
     host/projection_test.cpp

@@ -1,0 +1,69 @@
+// A modelled Slocum flying goto lists through a "true" ocean it never sees:
+// saw-tooth yos between climb-to and dive-to depths at a vertical speed,
+// horizontal speed V through the water, the true current at each moment and
+// depth (explicit steps of dt_s), steering toward the waypoint aimed off by
+// the depth-averaged current it estimated at its last surfacing (aim point =
+// waypoint - T * DAC, T the time to go), switching waypoints inside the
+// radius. It surfaces on a timer and at the end of each list, drifts with the
+// surface current, takes a GPS fix, estimates the DAC from its dead-reckoning
+// error, and may be handed a new goto list (the onboard replanner).
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "current_field.hpp"
+#include "transverse_mercator.hpp"
+
+namespace glidepath {
+
+struct GliderModel {
+    double speed_m_s = 0.3;            // horizontal, through the water
+    double vertical_speed_m_s = 0.15;  // dive and climb
+    double surface_interval_s = 4 * 3600.0;
+    double surface_drift_s = 900.0;    // at the surface: GPS, Iridium
+    double waypoint_radius_m = 500.0;
+    double goal_radius_m = 500.0;
+    double dt_s = 10.0;                // integration step
+    bool current_correction = true;    // u_use_current_correction
+};
+
+struct GotoPlan {
+    std::vector<PlanePoint> waypoints;
+    double climb_to_m = 0.0, dive_to_m = 100.0;
+};
+
+struct TrackPoint {
+    double t_utc_s, x_m, y_m, depth_m, heading_deg, estimated_u, estimated_v, true_u, true_v;
+};
+
+struct SurfacingRecord {
+    double t_utc_s, x_m, y_m, dac_u_m_s, dac_v_m_s;
+    bool replanned;
+    double replan_compute_s;
+};
+
+struct SimulationOutcome {
+    bool arrived = false;
+    std::string stop_reason;  // when not arrived
+    double arrival_utc_s = 0.0;
+    double ground_track_m = 0.0;
+    std::size_t surfacings = 0, replans = 0;
+    double replan_compute_s = 0.0, integration_s = 0.0;
+    std::vector<TrackPoint> track;  // one point per minute
+    std::vector<SurfacingRecord> surfacing_log;
+};
+
+// Called at each surfacing with (time, position, DAC estimate in x/y); may
+// return a new goto list to fly instead of the rest of the current one.
+using ReplanCallback = std::function<std::optional<GotoPlan>(double t_utc_s, PlanePoint fix, double dac_u, double dac_v)>;
+
+// Flies `lists` (in order) from `start` at `depart_utc_s` until within the
+// goal radius of `goal`, or `max_duration_s`.
+SimulationOutcome simulate_glider(const CurrentField& truth, const GliderModel& model, PlanePoint start,
+                                  double depart_utc_s, PlanePoint goal, const std::vector<GotoPlan>& lists,
+                                  const ReplanCallback& replan, double max_duration_s);
+
+}  // namespace glidepath
