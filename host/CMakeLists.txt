@@ -13,6 +13,7 @@ add_library(glidepath_host STATIC
   horizontal_locator.cpp
   mission.cpp
   mission_planner.cpp
+  mission_simulation.cpp
   output_folder.cpp
   plan_map.cpp
   plan_outputs.cpp

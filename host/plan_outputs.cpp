@@ -252,28 +252,6 @@ std::string csv(const PlannedMission& plan) {
     return out.str();
 }
 
-// The compact file the onboard replanner reads (onboard/replan_inputs.hpp).
-std::string mission_plan_file(const PlannedMission& plan) {
-    const Mission& m = plan.mission;
-    std::ostringstream out;
-    out << "format glidepath-mission-plan-1\n";
-    out << "# written by glidepath plan; keys documented in onboard/replan_inputs.hpp\n";
-    out << "speed_m_s " << m.speed_m_s << "\n";
-    out << "min_depth_m " << m.dive.min_depth_m << "\nmax_depth_m " << m.dive.max_depth_m << "\n";
-    out << "max_climb_to_m " << m.dive.max_climb_to_m << "\nmin_amplitude_m " << m.dive.min_amplitude_m << "\n";
-    out << "climb_to_levels " << static_cast<int>(m.dive.climb_to_levels) << "\ndive_to_levels "
-        << static_cast<int>(m.dive.dive_to_levels) << "\n";
-    out << "altitude_margin_m " << m.altitude_margin_m << "\nmin_dive_depth_m " << m.min_dive_depth_m << "\n";
-    out << "lattice_spacing_m " << *m.lattice_spacing_m << "\nstencil_radius " << m.stencil_radius << "\n";
-    out << "max_waypoints " << m.max_waypoints_per_list << "\nwaypoint_radius_m " << m.waypoint_radius_m << "\n";
-    for (const RouteWaypoint& t : plan.subordinate_targets) {
-        char line[128];
-        std::snprintf(line, sizeof line, "target %.6f %.6f %.0f\n", t.geo.lat_deg, t.geo.lon_deg, t.plan.arrival_utc_s);
-        out << line;
-    }
-    return out.str();
-}
-
 }  // namespace
 
 std::string gliderdos_coordinate(double degrees, bool longitude) {
@@ -322,6 +300,28 @@ std::vector<GeoPosition> read_goto_file(const std::string& path) {
     return points;
 }
 
+// The compact file the onboard replanner reads (onboard/replan_inputs.hpp).
+std::string mission_plan_text(const PlannedMission& plan) {
+    const Mission& m = plan.mission;
+    std::ostringstream out;
+    out << "format glidepath-mission-plan-1\n";
+    out << "# written by glidepath plan; keys documented in onboard/replan_inputs.hpp\n";
+    out << "speed_m_s " << m.speed_m_s << "\n";
+    out << "min_depth_m " << m.dive.min_depth_m << "\nmax_depth_m " << m.dive.max_depth_m << "\n";
+    out << "max_climb_to_m " << m.dive.max_climb_to_m << "\nmin_amplitude_m " << m.dive.min_amplitude_m << "\n";
+    out << "climb_to_levels " << static_cast<int>(m.dive.climb_to_levels) << "\ndive_to_levels "
+        << static_cast<int>(m.dive.dive_to_levels) << "\n";
+    out << "altitude_margin_m " << m.altitude_margin_m << "\nmin_dive_depth_m " << m.min_dive_depth_m << "\n";
+    out << "lattice_spacing_m " << *m.lattice_spacing_m << "\nstencil_radius " << m.stencil_radius << "\n";
+    out << "max_waypoints " << m.max_waypoints_per_list << "\nwaypoint_radius_m " << m.waypoint_radius_m << "\n";
+    for (const RouteWaypoint& t : plan.subordinate_targets) {
+        char line[128];
+        std::snprintf(line, sizeof line, "target %.6f %.6f %.0f\n", t.geo.lat_deg, t.geo.lon_deg, t.plan.arrival_utc_s);
+        out << line;
+    }
+    return out.str();
+}
+
 std::string format_duration(double seconds) {
     const long long total = std::llround(seconds);
     char text[48];
@@ -338,7 +338,7 @@ void write_plan_outputs(const std::string& folder, const PlannedMission& plan, c
                               goto_file(plan.goto_lists[k], k, plan.goto_lists.size(), plan, context));
         write_file_atomically(folder + "/yo" + std::to_string(10 + k) + ".ma", yo_file(plan.goto_lists[k], k, plan));
     }
-    write_file_atomically(folder + "/mission_plan.gpm", mission_plan_file(plan));
+    write_file_atomically(folder + "/mission_plan.gpm", mission_plan_text(plan));
     write_file_atomically(folder + "/route.geojson", geojson(plan));
     write_file_atomically(folder + "/route.kml", kml(plan));
     write_file_atomically(folder + "/route.gpx", gpx(plan));

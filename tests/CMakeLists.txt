@@ -45,6 +45,7 @@ if(NOT GLIDEPATH_ONBOARD_ONLY)
     host/gridded_current_model_test.cpp
     host/plan_test.cpp
     host/glider_simulator_test.cpp
+    host/mission_simulation_test.cpp
     host/crc32_zlib_test.cpp
     host/forecast_source_test.cpp
     host/projection_test.cpp
