@@ -9,6 +9,7 @@ add_library(glidepath_host STATIC
   thread_pool.cpp
   cf_time.cpp
   command_line_values.cpp
+  forecast_loading.cpp
   forecast_source.cpp
   horizontal_locator.cpp
   mission.cpp
@@ -32,6 +33,6 @@ target_link_libraries(glidepath_host PUBLIC glidepath_onboard netCDF::netcdf PRO
   tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 target_compile_options(glidepath_host PRIVATE -Wall -Wextra)
 
-add_executable(glidepath main.cpp tiles_command.cpp info_command.cpp plan_command.cpp)
+add_executable(glidepath main.cpp tiles_command.cpp info_command.cpp plan_command.cpp sim_command.cpp)
 target_link_libraries(glidepath PRIVATE glidepath_host CLI11::CLI11)
 target_compile_options(glidepath PRIVATE -Wall -Wextra)

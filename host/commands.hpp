@@ -11,5 +11,6 @@ namespace glidepath {
 void add_tiles_command(CLI::App& app);
 void add_info_command(CLI::App& app);
 void add_plan_command(CLI::App& app);
+void add_sim_command(CLI::App& app);
 
 }  // namespace glidepath

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
     glidepath::add_tiles_command(app);
     glidepath::add_info_command(app);
     glidepath::add_plan_command(app);
+    glidepath::add_sim_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {

@@ -12,6 +12,7 @@
 #include "cf_time.hpp"
 #include "command_line_values.hpp"
 #include "commands.hpp"
+#include "forecast_loading.hpp"
 #include "forecast_source.hpp"
 #include "glidepath/tile_format.hpp"
 #include "input_error.hpp"
@@ -36,59 +37,6 @@ struct PlanOptions {
     bool compare_interpolation = false;
     std::string command_line;
 };
-
-bool is_tile_file(const std::string& path) {
-    std::FILE* file = std::fopen(path.c_str(), "rb");
-    if (!file) return false;
-    std::uint8_t magic[8] = {};
-    const std::size_t read = std::fread(magic, 1, sizeof magic, file);
-    std::fclose(file);
-    return read == sizeof magic && std::equal(magic, magic + 8, tile::kMagic);
-}
-
-// The forecast as a tile: read it, or convert the netCDF files for the
-// mission's area on the fly.
-LoadedTile load_forecast(const PlanOptions& options, const Mission& mission) {
-    if (options.inputs.size() == 1 && is_tile_file(options.inputs[0])) return load_tile_file(options.inputs[0]);
-    ForecastOpenOptions open;
-    open.u_name = options.u_name;
-    open.v_name = options.v_name;
-    const ForecastSource source = open_forecast(options.inputs, open);
-    TileRequest request;
-    if (mission.region) {
-        request.region = mission.region;
-    } else if (mission.start && mission.goal) {
-        const double lat_margin = mission.region_margin_km / 111.0;
-        const double mid_lat = 0.5 * (mission.start->lat_deg + mission.goal->lat_deg);
-        const double lon_margin = mission.region_margin_km / (111.0 * std::max(0.1, std::cos(mid_lat * M_PI / 180.0)));
-        double west = std::min(mission.start->lon_deg, mission.goal->lon_deg) - lon_margin;
-        double east = std::max(mission.start->lon_deg, mission.goal->lon_deg) + lon_margin;
-        GeoBox box{std::min(mission.start->lat_deg, mission.goal->lat_deg) - lat_margin, west,
-                   std::max(mission.start->lat_deg, mission.goal->lat_deg) + lat_margin, east};
-        // Clip to the forecast's coverage (a basin-wide file needs no more).
-        const GeoBox coverage = grid_coverage(source.u.grid);
-        box.south_deg = std::max(box.south_deg, coverage.south_deg);
-        box.north_deg = std::min(box.north_deg, coverage.north_deg);
-        const double centre = box.centre_lon_deg();
-        const double cw = unwrap_longitude(coverage.west_deg, centre), ce = cw + (coverage.east_deg - coverage.west_deg);
-        if (ce - cw < 359.0) {
-            box.west_deg = std::max(unwrap_longitude(box.west_deg, centre), cw);
-            box.east_deg = std::min(unwrap_longitude(box.east_deg, centre), ce);
-        }
-        if (!(box.north_deg > box.south_deg) || !(box.east_deg > box.west_deg)) {
-            throw InputError("the mission area does not overlap the forecast");
-        }
-        request.region = box;
-    }
-    request.spacing_m = mission.tile_spacing_m;
-    request.depth_max_m = mission.tile_depth_max_m;
-    std::string label = options.inputs.front();
-    if (label.find_last_of('/') != std::string::npos) label = label.substr(label.find_last_of('/') + 1);
-    request.source_label = label;
-    request.created_utc_s = static_cast<std::int64_t>(std::time(nullptr));
-    TileBuildReport report;
-    return load_tile_bytes(encode_tile(build_tile(source, request, report)), options.inputs.front() + " (converted)");
-}
 
 Mission mission_from(const PlanOptions& options) {
     Mission m = options.mission_file.empty() ? Mission{} : read_mission_file(options.mission_file);
@@ -125,7 +73,7 @@ void run_plan(const PlanOptions& options) {
     const bool terminal = isatty(STDERR_FILENO) != 0;
     Mission mission = mission_from(options);
     if (terminal) std::fprintf(stderr, "glidepath: reading the forecast...\r");
-    const LoadedTile tile = load_forecast(options, mission);
+    const LoadedTile tile = load_forecast(options.inputs, options.u_name, options.v_name, mission);
     PlanContext context;
     context.forecast_name = options.inputs.front();
     context.command_line = options.command_line;

@@ -66,5 +66,13 @@ expect 2 "cannot create the output folder" -- "${plan[@]}" --out "$work/a_file/o
 [ "$(snapshot)" = "$before" ] || fail "a failed plan changed the earlier outputs"
 ls "$work" | grep -qE '\.(tmp|old)-' && fail "a temporary output folder was left behind"
 
+# Simulation: the four scenarios through a perturbed truth, every output written.
+"$fixture" --flow tidal_jet --hours 96 --step-hours 3 --shift-hours 2 --scale 1.2 --out "$work/truth.nc" || fail "perturbed fixture"
+printf '[mission]\nstart = [48.0, -51.5]\ngoal = [48.3, -50.9]\ndepart = "2024-01-01T00:00:00Z"\n[tiles]\nspacing_m = 3000.0\ndepth_max_m = 200.0\n' >"$work/sim.toml"
+expect 0 "(c) host plan, onboard replanning" -- "$glidepath" sim --truth "$work/truth.nc" --forecast "$work/plan.nc" --mission "$work/sim.toml" --out "$work/sim"
+for f in track.csv surfacings.csv sim.svg summary.txt; do [ -s "$work/sim/$f" ] || fail "sim wrote no $f"; done
+xmllint --noout "$work/sim/sim.svg" || fail "sim.svg is not well-formed XML"
+expect 2 "must be a table\|unknown key" -- "$glidepath" sim --truth "$work/truth.nc" --forecast "$work/plan.nc" --mission "$work/bad.toml" --out "$work/sim"
+
 [ "$failures" -eq 0 ] && echo "cli tests passed"
 exit "$failures"
