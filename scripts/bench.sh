@@ -71,3 +71,25 @@ valgrind --tool=callgrind --callgrind-out-file="$work/replan.cg" build/native/on
 for arch in aarch64 armhf; do
   [ -x "build/$arch/onboard/glidepath-onboard" ] && echo "bench replan binary_$arch=$(stat -c %s "build/$arch/onboard/glidepath-onboard")"
 done
+
+# Simulation (issue 7): a 10-day mission with a replan every 4 h, through a
+# perturbed truth (tide 3 h later, 30% stronger, an extra eddy): wall time
+# and its split between glider integration and replanning.
+cmake --build build/native -j "$(nproc)" --target glidepath glidepath-fixture
+build/native/fixtures/generator/glidepath-fixture --flow tidal_jet --speed 0.35 --hours 336 --step-hours 3 --out "$work/sim_forecast.nc"
+build/native/fixtures/generator/glidepath-fixture --flow tidal_jet --speed 0.35 --hours 336 --step-hours 3 --shift-hours 3 \
+  --scale 1.3 --eddy 0.5,0.45,0.25 --eddy-radius-km 20 --out "$work/sim_truth.nc"
+cat >"$work/sim.toml" <<TOML
+[mission]
+start = [48.60, -49.90]
+goal = [47.90, -52.20]
+depart = "2024-01-01T00:00:00Z"
+[glider]
+speed_m_s = 0.25
+[tiles]
+depth_max_m = 200.0
+TOML
+start=$(date +%s.%N)
+build/native/host/glidepath sim --truth "$work/sim_truth.nc" --forecast "$work/sim_forecast.nc" --mission "$work/sim.toml" --out "$work/sim_out"
+end=$(date +%s.%N)
+echo "bench sim wall_s=$(echo "$end - $start" | bc)"
