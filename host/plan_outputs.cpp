@@ -12,6 +12,7 @@
 #include "cf_time.hpp"
 #include "input_error.hpp"
 #include "plan_map.hpp"
+#include "replanner.hpp"
 
 namespace glidepath {
 
@@ -255,15 +256,9 @@ std::string csv(const PlannedMission& plan) {
 }  // namespace
 
 std::string gliderdos_coordinate(double degrees, bool longitude) {
-    const double magnitude = std::fabs(degrees);
-    double whole = std::floor(magnitude);
-    double minutes = (magnitude - whole) * 60.0;
-    if (std::round(minutes * 10000.0) >= 600000.0) {  // 59.99995' rounds up to the next degree
-        whole += 1.0;
-        minutes = 0.0;
-    }
+    (void)longitude;  // the width of the degrees follows from the value
     char text[32];
-    std::snprintf(text, sizeof text, longitude ? "%s%.0f%07.4f" : "%s%.0f%07.4f", degrees < 0 ? "-" : "", whole, minutes);
+    format_gliderdos_coordinate(degrees, text, sizeof text);
     return text;
 }
 

@@ -211,6 +211,16 @@ ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& pl
     return result;
 }
 
+void format_gliderdos_coordinate(double degrees, char* out, std::size_t capacity) {
+    const double magnitude = std::fabs(degrees);
+    double whole = std::floor(magnitude), minutes = (magnitude - whole) * 60.0;
+    if (std::round(minutes * 10000.0) >= 600000.0) {  // 59.99995' rounds up to the next degree
+        whole += 1.0;
+        minutes = 0.0;
+    }
+    std::snprintf(out, capacity, "%s%.0f%07.4f", degrees < 0 ? "-" : "", whole, minutes);
+}
+
 std::size_t format_goto_list(const GeoPoint* waypoints, std::size_t count, double waypoint_radius_m, const char* comment,
                              char* out, std::size_t capacity) {
     std::size_t used = 0;
@@ -238,16 +248,8 @@ std::size_t format_goto_list(const GeoPoint* waypoints, std::size_t count, doubl
     if (!put(line)) return 0;
     for (std::size_t k = 0; k < count; ++k) {
         char lon[24], lat[24];
-        for (int axis = 0; axis < 2; ++axis) {
-            const double degrees = axis == 0 ? waypoints[k].lon_deg : waypoints[k].lat_deg;
-            const double magnitude = std::fabs(degrees);
-            double whole = std::floor(magnitude), minutes = (magnitude - whole) * 60.0;
-            if (std::round(minutes * 10000.0) >= 600000.0) {
-                whole += 1.0;
-                minutes = 0.0;
-            }
-            std::snprintf(axis == 0 ? lon : lat, 24, "%s%.0f%07.4f", degrees < 0 ? "-" : "", whole, minutes);
-        }
+        format_gliderdos_coordinate(waypoints[k].lon_deg, lon, sizeof lon);
+        format_gliderdos_coordinate(waypoints[k].lat_deg, lat, sizeof lat);
         std::snprintf(line, sizeof line, "%s\t%s\n", lon, lat);
         if (!put(line)) return 0;
     }
