@@ -307,7 +307,9 @@ std::string mission_plan_text(const PlannedMission& plan) {
     out << "climb_to_levels " << static_cast<int>(m.dive.climb_to_levels) << "\ndive_to_levels "
         << static_cast<int>(m.dive.dive_to_levels) << "\n";
     out << "altitude_margin_m " << m.altitude_margin_m << "\nmin_dive_depth_m " << m.min_dive_depth_m << "\n";
-    out << "lattice_spacing_m " << *m.lattice_spacing_m << "\nstencil_radius " << m.stencil_radius << "\n";
+    // Onboard replans use at most 16 directions: a glider's processor, and a
+    // replan covers one subordinate leg, not the whole mission.
+    out << "lattice_spacing_m " << *m.lattice_spacing_m << "\nstencil_radius " << std::min(m.stencil_radius, 2) << "\n";
     out << "max_waypoints " << m.max_waypoints_per_list << "\nwaypoint_radius_m " << m.waypoint_radius_m << "\n";
     for (const RouteWaypoint& t : plan.subordinate_targets) {
         char line[128];
