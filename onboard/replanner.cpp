@@ -89,6 +89,15 @@ Status Replanner::setup(void* memory, std::size_t bytes, const MissionPlanFile& 
     return profiles_.build(plan.dive);
 }
 
+double Replanner::max_current_m_s(const tile::Tile& tile) {
+    if (tile.samples != max_current_samples_ || tile.header.created_utc_s != max_current_created_utc_s_) {
+        max_current_m_s_ = TileCurrentModel(tile, InterpolationMethods{}).max_speed_m_s();
+        max_current_samples_ = tile.samples;
+        max_current_created_utc_s_ = tile.header.created_utc_s;
+    }
+    return max_current_m_s_;
+}
+
 ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& plan, const SurfacingState& state) {
     ReplanResult result;
     const tile::TileHeader& h = tile.header;
@@ -123,7 +132,7 @@ ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& pl
     }
     const CorrectedField corrected(forecast, fix, now, result.dac_delta_u_m_s, result.dac_delta_v_m_s,
                                    plan.dac_length_scale_m, plan.dac_time_scale_s);
-    const double bound_speed = plan.speed_m_s + forecast.max_speed_m_s() +
+    const double bound_speed = plan.speed_m_s + max_current_m_s(tile) +
                                std::hypot(result.dac_delta_u_m_s, result.dac_delta_v_m_s);
 
     PlanePoint targets[kMaxTargets];

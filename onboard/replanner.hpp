@@ -82,7 +82,13 @@ public:
     ReplanResult replan(const tile::Tile& tile, const MissionPlanFile& plan, const SurfacingState& state);
 
 private:
+    // The tile's largest current, scanned once per tile (it bounds A*).
+    double max_current_m_s(const tile::Tile& tile);
+
     Planner planner_;
+    const std::int16_t* max_current_samples_ = nullptr;
+    std::int64_t max_current_created_utc_s_ = 0;
+    double max_current_m_s_ = 0.0;
     PlanWaypoint* path_ = nullptr;
     std::size_t path_capacity_ = 0;
     DiveProfileSet profiles_;
