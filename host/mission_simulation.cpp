@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <sstream>
 
 #include "input_error.hpp"
@@ -37,8 +38,11 @@ MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile&
     MissionSimulation sim;
     const auto started = std::chrono::steady_clock::now();
     const MissionField forecast_field(forecast, mission), truth_field(truth, mission);
+    // The two host plans are independent: made side by side.
+    std::future<PlannedMission> truth_planning =
+        std::async(std::launch::async, [&] { return plan_mission(truth, truth_field, mission); });
     const PlannedMission forecast_plan = plan_mission(forecast, forecast_field, mission);
-    const PlannedMission truth_plan = plan_mission(truth, truth_field, mission);
+    const PlannedMission truth_plan = truth_planning.get();
     sim.planning_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     sim.depart_utc_s = forecast_plan.request.depart_utc_s;
     const PlanePoint start = forecast_plan.request.start, goal = forecast_plan.request.goal;
@@ -51,11 +55,6 @@ MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile&
     const GotoPlan straight{{goal}, planned.front().climb_to_m, planned.front().dive_to_m};
     const double planned_s = forecast_plan.route.back().plan.arrival_utc_s - sim.depart_utc_s;
 
-    sim.scenarios.push_back({"(a) straight line, current correction",
-                             simulate_glider(ocean, glider, start, sim.depart_utc_s, goal, {straight}, nullptr, max_duration_s), 0.0});
-    sim.scenarios.push_back({"(b) host plan, no replanning",
-                             simulate_glider(ocean, glider, start, sim.depart_utc_s, goal, planned, nullptr, max_duration_s),
-                             planned_s});
 
     // (c): the onboard replanner, fed what the binary is fed.
     const std::string plan_text = mission_plan_text(forecast_plan);
@@ -91,13 +90,21 @@ MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile&
         if (r.target_index + 1 < static_cast<int>(plan_file.target_count)) fresh.waypoints.push_back(goal);
         return fresh;
     };
-    sim.scenarios.push_back({"(c) host plan, onboard replanning",
-                             simulate_glider(ocean, glider, start, sim.depart_utc_s, goal, planned, replan, max_duration_s),
+    // (c), the long one, flies on its own thread beside (a), (b) and (d).
+    std::future<SimulationOutcome> replanned = std::async(std::launch::async, [&] {
+        return simulate_glider(ocean, glider, start, sim.depart_utc_s, goal, planned, replan, max_duration_s);
+    });
+    sim.scenarios.push_back({"(a) straight line, current correction",
+                             simulate_glider(ocean, glider, start, sim.depart_utc_s, goal, {straight}, nullptr, max_duration_s), 0.0});
+    sim.scenarios.push_back({"(b) host plan, no replanning",
+                             simulate_glider(ocean, glider, start, sim.depart_utc_s, goal, planned, nullptr, max_duration_s),
                              planned_s});
-    sim.scenarios.push_back({"(d) plan made with the truth",
-                             simulate_glider(ocean, glider, start, sim.depart_utc_s, goal, goto_plans(truth_plan), nullptr,
-                                             max_duration_s),
+    const SimulationOutcome truth_flown = simulate_glider(ocean, glider, start, sim.depart_utc_s, goal,
+                                                          goto_plans(truth_plan), nullptr, max_duration_s);
+    sim.scenarios.push_back({"(c) host plan, onboard replanning", replanned.get(), planned_s});
+    sim.scenarios.push_back({"(d) plan made with the truth", truth_flown,
                              truth_plan.route.back().plan.arrival_utc_s - sim.depart_utc_s});
+    sim.scenarios_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() - sim.planning_s;
     return sim;
 }
 
@@ -115,7 +122,8 @@ std::string simulation_table(const MissionSimulation& simulation) {
                       o.surfacings, o.replans, o.replan_compute_s, o.arrived ? "" : ("  (" + o.stop_reason + ")").c_str());
         out << line;
     }
-    std::snprintf(line, sizeof line, "host planning (both plans) %.3f s\n", simulation.planning_s);
+    std::snprintf(line, sizeof line, "host planning (both plans, side by side) %.3f s wall; flying the four scenarios %.3f s wall\n",
+                  simulation.planning_s, simulation.scenarios_s);
     out << line;
     return out.str();
 }

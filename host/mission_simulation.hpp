@@ -24,7 +24,8 @@ struct ScenarioResult {
 struct MissionSimulation {
     double depart_utc_s = 0.0;
     std::vector<ScenarioResult> scenarios;  // a, b, c, d
-    double planning_s = 0.0;                // host planning, both plans
+    double planning_s = 0.0;                // host planning, both plans (wall time, made side by side)
+    double scenarios_s = 0.0;               // flying a-d (wall time; c on its own thread)
 };
 
 // Runs the four scenarios; `forecast` and `truth` must share the tile frame.

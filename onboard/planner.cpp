@@ -274,7 +274,10 @@ PlanResult Planner::plan(const CurrentField& field, const PlanRequest& request, 
         const PlanePoint from = position(u), to = position(v);
         if (!segment_navigable(from, to)) return;
         ++result.edges_evaluated;
-        const LegTime step = leg_travel_time(field, from, to, *request.profiles, arrival_[u], request.travel);
+        // A leg arriving no earlier than v's tentative arrival is of no use:
+        // its costing may stop there.
+        const double limit_s = arrival_[v] < kInfinity ? arrival_[v] - arrival_[u] : kNoTimeLimit;
+        const LegTime step = leg_travel_time(field, from, to, *request.profiles, arrival_[u], request.travel, limit_s);
         if (!step.passable()) return;
         const double arrival = arrival_[u] + step.time_s;
         if (arrival < arrival_[v]) {

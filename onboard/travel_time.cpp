@@ -63,13 +63,14 @@ const char* leg_outcome_name(LegOutcome outcome) {
         case LegOutcome::impassable_cross_current: return "impassable_cross_current";
         case LegOutcome::impassable_head_current: return "impassable_head_current";
         case LegOutcome::not_navigable: return "not_navigable";
+        case LegOutcome::over_time_limit: return "over_time_limit";
     }
     return "unknown";
 }
 
 LegTime travel_time_segment(const CurrentField& field, PlanePoint from, PlanePoint to, double from_depth_m,
                             double to_depth_m, double t_start_utc_s, const TravelSettings& settings,
-                            double speed_hint_m_s) {
+                            double speed_hint_m_s, double limit_s) {
     LegTime result;
     const double ex = to.x_m - from.x_m, ey = to.y_m - from.y_m;
     const double length_m = std::hypot(ex, ey);
@@ -103,6 +104,10 @@ LegTime travel_time_segment(const CurrentField& field, PlanePoint from, PlanePoi
         t += step_m / mid.speed_m_s;
         s += step_m;
         previous_speed_m_s = mid.speed_m_s;
+        if (t - t_start_utc_s > limit_s) {
+            result.outcome = LegOutcome::over_time_limit;
+            return result;
+        }
     }
     result.end_speed_m_s = previous_speed_m_s;
     result.time_s = t - t_start_utc_s;
@@ -110,7 +115,7 @@ LegTime travel_time_segment(const CurrentField& field, PlanePoint from, PlanePoi
 }
 
 LegTime travel_time_glider(const CurrentField& field, PlanePoint from, PlanePoint to, const DiveProfile& profile,
-                           double t_start_utc_s, const TravelSettings& settings) {
+                           double t_start_utc_s, const TravelSettings& settings, double limit_s) {
     const double h = settings.segment_fraction > 0.0 && settings.segment_fraction <= 1.0 ? settings.segment_fraction : 1.0;
     const long segments = static_cast<long>(std::ceil(1.0 / h - 1e-12));
     const double sx = (to.x_m - from.x_m) / static_cast<double>(segments);
@@ -121,7 +126,7 @@ LegTime travel_time_glider(const CurrentField& field, PlanePoint from, PlanePoin
     for (long i = 0; i < segments; ++i) {
         const PlanePoint end{start.x_m + sx, start.y_m + sy};
         const LegTime segment = travel_time_segment(field, start, end, profile.climb_to_m, profile.dive_to_m, t,
-                                                    settings, result.end_speed_m_s);
+                                                    settings, result.end_speed_m_s, limit_s - (t - t_start_utc_s));
         if (!segment.passable()) return segment;
         result.end_speed_m_s = segment.end_speed_m_s;
         result.used_held_forecast = result.used_held_forecast || segment.used_held_forecast;
@@ -138,11 +143,14 @@ LegTime choose_profile(const LegTime* times, const DiveProfileSet& profiles, con
         if (times[i].passable() && (best < 0 || times[i].time_s < times[best].time_s)) best = static_cast<int>(i);
     }
     if (best < 0) {
-        // Report the most telling reason: a current that defeats the glider
+        // Report the most telling reason: a leg abandoned over the caller's
+        // limit (it may be passable), then a current that defeats the glider
         // over a missing-water one, since it may change with another profile.
         LegTime result = profiles.size() ? times[0] : LegTime{};
         for (std::size_t i = 0; i < profiles.size(); ++i) {
-            if (times[i].outcome != LegOutcome::not_navigable) result = times[i];
+            if (times[i].outcome != LegOutcome::not_navigable && result.outcome != LegOutcome::over_time_limit) {
+                result = times[i];
+            }
         }
         result.profile_index = -1;
         return result;
@@ -164,12 +172,27 @@ LegTime choose_profile(const LegTime* times, const DiveProfileSet& profiles, con
 }
 
 LegTime leg_travel_time(const CurrentField& field, PlanePoint from, PlanePoint to, const DiveProfileSet& profiles,
-                        double t_start_utc_s, const TravelSettings& settings) {
+                        double t_start_utc_s, const TravelSettings& settings, double limit_s) {
+    // A profile slower than `bound_s` can be neither chosen nor kept: for
+    // fastest, slower than the fastest so far or than the caller's limit; for
+    // deepest_within_margin, outside the margin of the fastest so far (the
+    // caller's limit is not applied there, as a deeper, slower choice over the
+    // limit must still be reported as such and not replaced by a faster one).
+    const bool fastest = settings.choice == ProfileChoice::fastest;
+    double bound_s = fastest ? limit_s : kNoTimeLimit;
     LegTime times[kMaxDiveProfiles];
     for (std::size_t i = 0; i < profiles.size(); ++i) {
-        times[i] = travel_time_glider(field, from, to, profiles[i], t_start_utc_s, settings);
+        times[i] = travel_time_glider(field, from, to, profiles[i], t_start_utc_s, settings, bound_s);
+        if (!times[i].passable()) continue;
+        const double profile_bound_s = fastest ? times[i].time_s : times[i].time_s * (1.0 + settings.deep_margin_fraction);
+        if (profile_bound_s < bound_s) bound_s = profile_bound_s;
     }
-    return choose_profile(times, profiles, settings);
+    LegTime result = choose_profile(times, profiles, settings);
+    if (result.passable() && result.time_s > limit_s) {
+        result = LegTime{};
+        result.outcome = LegOutcome::over_time_limit;
+    }
+    return result;
 }
 
 }  // namespace glidepath

@@ -30,7 +30,11 @@ enum class LegOutcome : std::uint8_t {
     impassable_cross_current,  // |c_cross| > V somewhere on the leg
     impassable_head_current,   // ground speed not positive somewhere on the leg
     not_navigable,             // outside the tile, land, or too shallow (see blocking_status)
+    over_time_limit,           // abandoned: it would take longer than the caller's limit_s
 };
+
+// No limit on a leg's travel time.
+constexpr double kNoTimeLimit = 1e300;
 
 const char* leg_outcome_name(LegOutcome outcome);
 
@@ -63,23 +67,30 @@ struct LegTime {
 // to_depth_m (depth varies linearly along it, clipped to the seabed minus the
 // altitude margin), starting at t_start_utc_s. `speed_hint_m_s`, the ground
 // speed just before (a previous segment's end_speed_m_s), times the first
-// step; without one (0) the start is sampled once for it.
+// step; without one (0) the start is sampled once for it. Integration stops
+// with over_time_limit as soon as the time so far exceeds limit_s.
 LegTime travel_time_segment(const CurrentField& field, PlanePoint from, PlanePoint to, double from_depth_m,
                             double to_depth_m, double t_start_utc_s, const TravelSettings& settings,
-                            double speed_hint_m_s = 0.0);
+                            double speed_hint_m_s = 0.0, double limit_s = kNoTimeLimit);
 
 // TRAVELTIME-GLIDER (Table I): the leg as ceil(1/h) segments, each a dive from
 // the profile's climb-to to its dive-to depth, each starting when the previous
-// ended; impassable propagates.
+// ended; impassable propagates, and so does over_time_limit (limit_s).
 LegTime travel_time_glider(const CurrentField& field, PlanePoint from, PlanePoint to, const DiveProfile& profile,
-                           double t_start_utc_s, const TravelSettings& settings);
+                           double t_start_utc_s, const TravelSettings& settings, double limit_s = kNoTimeLimit);
 
 // Chooses among per-profile results (`times[i]` for profiles[i]) as
 // settings.choice says; the result's profile_index names the choice.
 LegTime choose_profile(const LegTime* times, const DiveProfileSet& profiles, const TravelSettings& settings);
 
-// The leg's cost over all profiles (Section III.B), sequentially.
+// The leg's cost over all profiles (Section III.B), sequentially, as
+// choose_profile would pick it from every profile's full result. Profiles
+// that cannot be chosen are abandoned early (branch and bound): slower than
+// the fastest so far (or than its margin, for deepest_within_margin). With
+// limit_s, a caller that discards legs slower than limit_s gets
+// over_time_limit instead of a time it would discard; the answer for any leg
+// it keeps is unchanged.
 LegTime leg_travel_time(const CurrentField& field, PlanePoint from, PlanePoint to, const DiveProfileSet& profiles,
-                        double t_start_utc_s, const TravelSettings& settings);
+                        double t_start_utc_s, const TravelSettings& settings, double limit_s = kNoTimeLimit);
 
 }  // namespace glidepath

@@ -89,7 +89,15 @@ speed_m_s = 0.25
 [tiles]
 depth_max_m = 200.0
 TOML
+# The forecasts become tiles first (what a glider carries; timed apart),
+# then the simulation runs on the tiles.
 start=$(date +%s.%N)
-build/native/host/glidepath sim --truth "$work/sim_truth.nc" --forecast "$work/sim_forecast.nc" --mission "$work/sim.toml" --out "$work/sim_out"
+build/native/host/glidepath tiles "$work/sim_forecast.nc" --depth 0,200 --quiet --out "$work/sim_forecast.tile"
+build/native/host/glidepath tiles "$work/sim_truth.nc" --depth 0,200 --quiet --out "$work/sim_truth.tile"
 end=$(date +%s.%N)
-echo "bench sim wall_s=$(echo "$end - $start" | bc)"
+echo "bench sim tile_conversion_two_forecasts_s=$(echo "$end - $start" | bc)"
+start=$(date +%s.%N)
+build/native/host/glidepath sim --truth "$work/sim_truth.tile" --forecast "$work/sim_forecast.tile" --mission "$work/sim.toml" \
+  --out "$work/sim_out" | tee "$work/sim_stdout.txt"
+end=$(date +%s.%N)
+echo "bench sim wall_s=$(echo "$end - $start" | bc) $(sed -n 's/^host planning.* \([0-9.]*\) s wall; flying the four scenarios \([0-9.]*\) s wall/host_planning_s=\1 scenarios_s=\2/p' "$work/sim_stdout.txt") $(sed -n 's/^glider integration \([0-9.]*\) s, onboard replanning \([0-9.]*\) s.*/integration_s=\1 replanning_s=\2/p' "$work/sim_stdout.txt")"
