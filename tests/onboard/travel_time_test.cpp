@@ -241,3 +241,49 @@ TEST_CASE("costing a leg over ten profiles makes no heap allocation") {
     CHECK(scope.allocations() == 0);
     CHECK(total > 0.0);
 }
+
+TEST_CASE("bounded leg costing gives the unbounded answer, or over_time_limit exactly when that answer is slower") {
+    // Oracle: every profile costed in full, then chosen (what leg_travel_time
+    // did before it abandoned profiles early).
+    const fixtures::AnalyticFlow shear = flow(fixtures::FlowKind::depth_shear, 0.3);
+    const SyntheticTile s = make_synthetic_tile(110, 80, 2000.0, {0, 10, 20, 50, 100, 150, 200}, 0, 3600, 2, plane_field_of(shear));
+    const TileCurrentModel model(s.tile, InterpolationMethods{});
+    DiveProfileSet profiles;
+    REQUIRE(profiles.build(DiveProfileParameters{}) == Status::ok);
+    int kept = 0, abandoned = 0;
+    for (const ProfileChoice choice : {ProfileChoice::fastest, ProfileChoice::deepest_within_margin}) {
+        TravelSettings settings;
+        settings.speed_m_s = 0.35;
+        settings.choice = choice;
+        settings.deep_margin_fraction = 0.2;
+        for (int k = 0; k < 24; ++k) {
+            const double angle = 2.0 * kPi * k / 24.0;
+            const PlanePoint from{-40000, 0}, to{-40000 + 15000 * std::cos(angle), 15000 * std::sin(angle)};
+            LegTime every[kMaxDiveProfiles];
+            for (std::size_t i = 0; i < profiles.size(); ++i) {
+                every[i] = travel_time_glider(model, from, to, profiles[i], 0, settings);
+            }
+            const LegTime oracle = choose_profile(every, profiles, settings);
+            const LegTime unbounded = leg_travel_time(model, from, to, profiles, 0, settings);
+            REQUIRE(unbounded.outcome == oracle.outcome);
+            if (!oracle.passable()) continue;
+            CHECK(unbounded.time_s == oracle.time_s);
+            CHECK(unbounded.profile_index == oracle.profile_index);
+            for (const double fraction : {0.5, 0.99, 1.0, 1.01, 2.0}) {
+                const double limit_s = oracle.time_s * fraction;
+                const LegTime bounded = leg_travel_time(model, from, to, profiles, 0, settings, limit_s);
+                if (oracle.time_s <= limit_s) {
+                    ++kept;
+                    REQUIRE(bounded.passable());
+                    CHECK(bounded.time_s == oracle.time_s);
+                    CHECK(bounded.profile_index == oracle.profile_index);
+                } else {
+                    ++abandoned;
+                    CHECK(bounded.outcome == LegOutcome::over_time_limit);
+                }
+            }
+        }
+    }
+    CHECK(kept > 50);
+    CHECK(abandoned > 50);
+}
