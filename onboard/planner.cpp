@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "memory_carving.hpp"
+
 namespace glidepath {
 
 namespace {
@@ -37,16 +39,6 @@ std::size_t make_stencil(int radius, Offset* offsets) {
     return count;
 }
 
-// Carves `count` objects of T from a byte cursor, aligned; nullptr if short.
-template <class T>
-T* carve(std::uint8_t*& cursor, std::uint8_t* end, std::size_t count) {
-    const std::uintptr_t address = reinterpret_cast<std::uintptr_t>(cursor);
-    const std::uintptr_t aligned = (address + alignof(T) - 1) & ~(static_cast<std::uintptr_t>(alignof(T)) - 1);
-    std::uint8_t* start = reinterpret_cast<std::uint8_t*>(aligned);
-    if (start + sizeof(T) * count > end) return nullptr;
-    cursor = start + sizeof(T) * count;
-    return reinterpret_cast<T*>(start);
-}
 
 bool point_in_polygon(PlanePoint p, const RestrictedArea& area) {
     bool inside = false;
@@ -244,7 +236,8 @@ PlanResult Planner::plan(const CurrentField& field, const PlanRequest& request, 
     const auto position = [&](std::uint32_t v) {
         if (v == start) return request.start;
         if (v == goal) return request.goal;
-        return PlanePoint{request.region_min.x_m + (v % nx) * spacing, request.region_min.y_m + (v / nx) * spacing};
+        const std::uint32_t column = v % nx, row = v / nx;
+        return PlanePoint{request.region_min.x_m + column * spacing, request.region_min.y_m + row * spacing};
     };
     const double bound_speed = request.travel.speed_m_s + (request.max_current_m_s > 0 ? request.max_current_m_s : 0.0);
     const auto time_to_go = [&](PlanePoint p) { return distance(p, request.goal) / bound_speed; };
@@ -384,9 +377,7 @@ std::size_t Planner::smooth(const CurrentField& field, const PlanRequest& reques
             merge = true;
             const double t2 = travel(i_path - 1, i_path, tt[i_path - 1]);
             const double t_sum = travel(i_start, i_path, tt[i_start]);  // III
-            if (t_sum == kInfinity) {
-                merge = false;
-            } else if (t1 + t2 < t_sum) {  // IV
+            if (t_sum == kInfinity || t1 + t2 < t_sum) {  // impassable, or IV: slower merged
                 merge = false;
             } else {
                 // V: the rest of the path from the merged arrival must not

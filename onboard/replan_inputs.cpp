@@ -10,7 +10,7 @@ namespace {
 
 // One line split into at most four whitespace-separated words, in place.
 struct Line {
-    char words[4][64];
+    char words[4][64] = {};
     int count = 0;
     bool too_long = false;
 };

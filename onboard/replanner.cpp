@@ -3,6 +3,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "memory_carving.hpp"
+#include "text_buffer.hpp"
+
 namespace glidepath {
 
 namespace {
@@ -82,10 +85,9 @@ Status Replanner::setup(void* memory, std::size_t bytes, const MissionPlanFile& 
     const Status status = planner_.setup(memory, planner_bytes, capacity);
     if (status != Status::ok) return status;
     std::uint8_t* rest = static_cast<std::uint8_t*>(memory) + planner_bytes;
-    const std::uintptr_t aligned = (reinterpret_cast<std::uintptr_t>(rest) + alignof(PlanWaypoint) - 1) &
-                                   ~(static_cast<std::uintptr_t>(alignof(PlanWaypoint)) - 1);
-    path_ = reinterpret_cast<PlanWaypoint*>(aligned);
     path_capacity_ = static_cast<std::size_t>(plan.max_vertices) + 2;
+    path_ = carve<PlanWaypoint>(rest, static_cast<std::uint8_t*>(memory) + bytes, path_capacity_);
+    if (path_ == nullptr) return Status::invalid_parameters;
     return profiles_.build(plan.dive);
 }
 
@@ -116,7 +118,7 @@ ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& pl
         return result;
     }
     // The measured DAC is east/north; the tile's components are along x/y.
-    double east_x, east_y, north_x, north_y;
+    double east_x = 0.0, east_y = 0.0, north_x = 0.0, north_y = 0.0;
     {
         const PlanePoint pe = frame.forward(GeoPoint{state.lat_deg, state.lon_deg + 1e-5});
         const PlanePoint pn = frame.forward(GeoPoint{state.lat_deg + 1e-5, state.lon_deg});
@@ -227,58 +229,44 @@ void format_gliderdos_coordinate(double degrees, char* out, std::size_t capacity
         whole += 1.0;
         minutes = 0.0;
     }
-    std::snprintf(out, capacity, "%s%.0f%07.4f", degrees < 0 ? "-" : "", whole, minutes);
+    TextBuffer text(out, capacity);
+    text.append("%s%.0f%07.4f", degrees < 0 ? "-" : "", whole, minutes);
 }
 
 std::size_t format_goto_list(const GeoPoint* waypoints, std::size_t count, double waypoint_radius_m, const char* comment,
                              char* out, std::size_t capacity) {
-    std::size_t used = 0;
-    const auto put = [&](const char* text) {
-        const int n = std::snprintf(out + used, capacity - used, "%s", text);
-        if (n < 0 || used + static_cast<std::size_t>(n) >= capacity) return false;
-        used += static_cast<std::size_t>(n);
-        return true;
-    };
-    char line[160];
-    std::snprintf(line, sizeof line, "behavior_name=goto_list\n# %s\n<start:b_arg>\n", comment);
-    if (!put(line)) return 0;
-    std::snprintf(line, sizeof line,
-                  "\tb_arg: num_legs_to_run(nodim) -2 # traverse the list once\n"
-                  "\tb_arg: start_when(enum) 0 # BAW_IMMEDIATELY\n"
-                  "\tb_arg: list_stop_when(enum) 7 # BAW_WHEN_WPT_DIST\n");
-    if (!put(line)) return 0;
-    std::snprintf(line, sizeof line,
-                  "\tb_arg: initial_wpt(enum) 0 # first waypoint\n"
-                  "\tb_arg: list_when_wpt_dist(m) %.0f\n\tb_arg: end_action(enum) 0 # quit\n",
-                  waypoint_radius_m < 10.0 ? 10.0 : waypoint_radius_m);
-    if (!put(line)) return 0;
-    std::snprintf(line, sizeof line, "\tb_arg: num_waypoints(nodim) %u\n<end:b_arg>\n<start:waypoints>\n",
-                  static_cast<unsigned>(count));
-    if (!put(line)) return 0;
+    TextBuffer text(out, capacity);
+    text.append("behavior_name=goto_list\n# %s\n<start:b_arg>\n", comment);
+    text.append("\tb_arg: num_legs_to_run(nodim) -2 # traverse the list once\n"
+                "\tb_arg: start_when(enum) 0 # BAW_IMMEDIATELY\n"
+                "\tb_arg: list_stop_when(enum) 7 # BAW_WHEN_WPT_DIST\n");
+    text.append("\tb_arg: initial_wpt(enum) 0 # first waypoint\n"
+                "\tb_arg: list_when_wpt_dist(m) %.0f\n\tb_arg: end_action(enum) 0 # quit\n",
+                waypoint_radius_m < 10.0 ? 10.0 : waypoint_radius_m);
+    text.append("\tb_arg: num_waypoints(nodim) %u\n<end:b_arg>\n<start:waypoints>\n", static_cast<unsigned>(count));
     for (std::size_t k = 0; k < count; ++k) {
         char lon[24], lat[24];
         format_gliderdos_coordinate(waypoints[k].lon_deg, lon, sizeof lon);
         format_gliderdos_coordinate(waypoints[k].lat_deg, lat, sizeof lat);
-        std::snprintf(line, sizeof line, "%s\t%s\n", lon, lat);
-        if (!put(line)) return 0;
+        text.append("%s\t%s\n", lon, lat);
     }
-    if (!put("<end:waypoints>\n")) return 0;
-    return used;
+    text.append("<end:waypoints>\n");
+    return text.overflowed() ? 0 : text.size();
 }
 
 std::size_t format_yo(double climb_to_m, double dive_to_m, double altitude_margin_m, char* out, std::size_t capacity) {
     const auto clamp = [](double d) { return d < 3.0 ? 3.0 : (d > 1000.0 ? 1000.0 : d); };
-    const int n = std::snprintf(out, capacity,
-                                "behavior_name=yo\n# glidepath-onboard: climb to %.1f m, dive to %.1f m\n<start:b_arg>\n"
-                                "\tb_arg: start_when(enum) 2 # pitch idle\n"
-                                "\tb_arg: num_half_cycles_to_do(nodim) -1\n"
-                                "\tb_arg: d_target_depth(m) %.1f\n\tb_arg: d_target_altitude(m) %.1f\n"
-                                "\tb_arg: d_use_pitch(enum) 3\n\tb_arg: d_pitch_value(X) -0.4538\n"
-                                "\tb_arg: c_target_depth(m) %.1f\n\tb_arg: c_target_altitude(m) -1\n"
-                                "\tb_arg: c_use_pitch(enum) 3\n\tb_arg: c_pitch_value(X) 0.4538\n"
-                                "\tb_arg: end_action(enum) 2 # resume\n<end:b_arg>\n",
-                                climb_to_m, dive_to_m, clamp(dive_to_m), altitude_margin_m, clamp(climb_to_m));
-    return n > 0 && static_cast<std::size_t>(n) < capacity ? static_cast<std::size_t>(n) : 0;
+    TextBuffer text(out, capacity);
+    text.append("behavior_name=yo\n# glidepath-onboard: climb to %.1f m, dive to %.1f m\n<start:b_arg>\n"
+                "\tb_arg: start_when(enum) 2 # pitch idle\n"
+                "\tb_arg: num_half_cycles_to_do(nodim) -1\n"
+                "\tb_arg: d_target_depth(m) %.1f\n\tb_arg: d_target_altitude(m) %.1f\n"
+                "\tb_arg: d_use_pitch(enum) 3\n\tb_arg: d_pitch_value(X) -0.4538\n"
+                "\tb_arg: c_target_depth(m) %.1f\n\tb_arg: c_target_altitude(m) -1\n"
+                "\tb_arg: c_use_pitch(enum) 3\n\tb_arg: c_pitch_value(X) 0.4538\n"
+                "\tb_arg: end_action(enum) 2 # resume\n<end:b_arg>\n",
+                climb_to_m, dive_to_m, clamp(dive_to_m), altitude_margin_m, clamp(climb_to_m));
+    return text.overflowed() ? 0 : text.size();
 }
 
 }  // namespace glidepath

@@ -6,7 +6,9 @@
 // Reads the tile on board, the mission plan written by `glidepath plan`, and
 // the surfacing state (replan_inputs.hpp documents both); writes DIR/GOTO
 // and, when the first leg's dive profile differs from DIR/YO, DIR/YO, each
-// atomically; appends one status line to DIR/replan.log. All memory is
+// atomically; appends one status line to DIR/replan.log; keeps the accepted
+// state as DIR/replan.last_state and refuses (exit 12) a later state whose
+// fix time is earlier than it (time going backwards). All memory is
 // reserved once at start-up (one block, its size in the log); planning
 // allocates nothing.
 //
@@ -14,7 +16,7 @@
 //   0 planned (or partial: compute deadline, best route so far)
 //   2 usage        10 bad, unreadable or stale tile (forecast ended before the fix)
 //   11 bad mission plan
-//   12 bad state   13 no reachable target left   14 cannot write outputs
+//   12 bad state (garbled, or older than the last replan's)   13 no reachable target left   14 cannot write outputs
 //   15 bad request or capacity (fix outside the tile or on land, area too large)
 #include <fcntl.h>
 #include <sys/resource.h>
@@ -27,7 +29,9 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "memory_carving.hpp"
 #include "replanner.hpp"
+#include "text_buffer.hpp"
 #include "tile_reader.hpp"
 
 using namespace glidepath;
@@ -76,7 +80,7 @@ long read_file(const char* path, char* buf, std::size_t capacity) {
     std::size_t used = 0;
     for (;;) {
         if (used == capacity) {
-            char probe;
+            char probe = 0;
             const ssize_t more = ::read(fd, &probe, 1);
             ::close(fd);
             return more == 0 ? static_cast<long>(used) : -1;  // exactly full, or larger than we accept
@@ -97,9 +101,8 @@ long read_file(const char* path, char* buf, std::size_t capacity) {
 // Writes dir/name atomically (temporary file, fsync, rename).
 bool write_atomically(const char* dir, const char* name, const char* data, std::size_t size) {
     char path[1024], temporary[1024];
-    if (std::snprintf(path, sizeof path, "%s/%s", dir, name) >= static_cast<int>(sizeof path)) return false;
-    if (std::snprintf(temporary, sizeof temporary, "%s/.%s.tmp-%ld", dir, name, static_cast<long>(::getpid())) >=
-        static_cast<int>(sizeof temporary)) {
+    if (!TextBuffer(path, sizeof path).append("%s/%s", dir, name)) return false;
+    if (!TextBuffer(temporary, sizeof temporary).append("%s/.%s.tmp-%ld", dir, name, static_cast<long>(::getpid()))) {
         return false;
     }
     const int fd = ::open(temporary, O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -122,19 +125,37 @@ bool write_atomically(const char* dir, const char* name, const char* data, std::
     return true;
 }
 
+// A copy of the state of the last successful replan, kept as
+// DIR/replan.last_state, so that a state older than it is refused.
+constexpr const char* kLastStateName = "replan.last_state";
+char g_last_state_text[4 * 1024];
+
+// True and its fix time when DIR/replan.last_state exists and parses.
+bool read_last_fix(const char* dir, double& utc_s) {
+    char path[1024];
+    if (!TextBuffer(path, sizeof path).append("%s/%s", dir, kLastStateName)) return false;
+    const long size = read_file(path, g_last_state_text, sizeof g_last_state_text);
+    SurfacingState last;
+    if (size <= 0 || !parse_surfacing_state(g_last_state_text, static_cast<std::size_t>(size), last).ok()) return false;
+    utc_s = last.time_utc_s;
+    return true;
+}
+
 void iso_time(double utc_s, char* out, std::size_t capacity) {
     const time_t t = static_cast<time_t>(utc_s);
-    struct tm parts;
-    gmtime_r(&t, &parts);
-    strftime(out, capacity, "%Y-%m-%dT%H:%M:%SZ", &parts);
+    struct tm parts {};
+    if (capacity > 0) out[0] = '\0';
+    if (gmtime_r(&t, &parts) != nullptr && strftime(out, capacity, "%Y-%m-%dT%H:%M:%SZ", &parts) == 0 && capacity > 0) {
+        out[0] = '\0';
+    }
 }
 
 // Appends one line to dir/replan.log (and echoes it on stderr).
 void log_line(const char* dir, const char* line) {
-    std::fprintf(stderr, "%s\n", line);
+    (void)std::fprintf(stderr, "%s\n", line);
     if (dir == nullptr) return;
     char path[1024];
-    if (std::snprintf(path, sizeof path, "%s/replan.log", dir) >= static_cast<int>(sizeof path)) return;
+    if (!TextBuffer(path, sizeof path).append("%s/replan.log", dir)) return;
     const int fd = ::open(path, O_WRONLY | O_CREAT | O_APPEND, 0644);
     if (fd < 0) return;
     const std::size_t length = std::strlen(line);
@@ -144,8 +165,8 @@ void log_line(const char* dir, const char* line) {
 
 int fail(const Options& o, int code, const char* reason) {
     char line[600];
-    std::snprintf(line, sizeof line, "glidepath-onboard status=failed exit=%d reason=\"%s\" goto=unchanged", code, reason);
-    log_line(o.out, line);
+    TextBuffer(line, sizeof line).append("glidepath-onboard status=failed exit=%d reason=\"%s\" goto=unchanged", code, reason);
+    log_line(o.out, line);  // a reason too long for the line is cut short, never lost whole
     return code;
 }
 
@@ -161,17 +182,17 @@ int main(int argc, char** argv) {
         else if (!std::strcmp(argv[i], "--goto")) o.goto_name = argv[i + 1];
         else if (!std::strcmp(argv[i], "--yo")) o.yo_name = argv[i + 1];
         else {
-            std::fprintf(stderr, "glidepath-onboard: unknown option %s\n", argv[i]);
+            (void)std::fprintf(stderr, "glidepath-onboard: unknown option %s\n", argv[i]);
             return kUsage;
         }
     }
     if (!o.tile || !o.plan || !o.state || !o.out || argc % 2 == 0) {
-        std::fprintf(stderr, "usage: glidepath-onboard --tile FILE --plan FILE --state FILE --out DIR [--goto NAME] [--yo NAME]\n");
+        (void)std::fprintf(stderr, "usage: glidepath-onboard --tile FILE --plan FILE --state FILE --out DIR [--goto NAME] [--yo NAME]\n");
         return kUsage;
     }
-    struct stat out_info;
+    struct stat out_info {};
     if (::stat(o.out, &out_info) != 0 || !S_ISDIR(out_info.st_mode) || ::access(o.out, W_OK) != 0) {
-        std::fprintf(stderr, "glidepath-onboard: output folder %s is missing or not writable\n", o.out);
+        (void)std::fprintf(stderr, "glidepath-onboard: output folder %s is missing or not writable\n", o.out);
         return kCannotWrite;
     }
 
@@ -181,7 +202,7 @@ int main(int argc, char** argv) {
     const ParseError plan_error = parse_mission_plan(g_plan_text, static_cast<std::size_t>(plan_size), g_plan);
     if (!plan_error.ok()) {
         char reason[200];
-        std::snprintf(reason, sizeof reason, "mission plan line %zu: %s", plan_error.line, plan_error.what);
+        TextBuffer(reason, sizeof reason).append("mission plan line %zu: %s", plan_error.line, plan_error.what);
         return fail(o, kBadPlan, reason);
     }
     const long state_size = read_file(o.state, g_state_text, sizeof g_state_text);
@@ -189,10 +210,19 @@ int main(int argc, char** argv) {
     const ParseError state_error = parse_surfacing_state(g_state_text, static_cast<std::size_t>(state_size), g_state);
     if (!state_error.ok()) {
         char reason[200];
-        std::snprintf(reason, sizeof reason, "state line %zu: %s", state_error.line, state_error.what);
+        TextBuffer(reason, sizeof reason).append("state line %zu: %s", state_error.line, state_error.what);
         return fail(o, kBadState, reason);
     }
-    struct stat tile_info;
+    double last_fix_utc_s = 0.0;
+    if (read_last_fix(o.out, last_fix_utc_s) && g_state.time_utc_s < last_fix_utc_s) {
+        char reason[200], last[32], now[32];
+        iso_time(last_fix_utc_s, last, sizeof last);
+        iso_time(g_state.time_utc_s, now, sizeof now);
+        TextBuffer(reason, sizeof reason)
+            .append("state time_utc_s %s is earlier than the last replan's fix %s: time going backwards", now, last);
+        return fail(o, kBadState, reason);
+    }
+    struct stat tile_info {};
     if (::stat(o.tile, &tile_info) != 0 || tile_info.st_size < static_cast<off_t>(tile::kHeaderSizeBytes) ||
         tile_info.st_size > (static_cast<off_t>(1) << 30)) {
         return fail(o, kBadTile, "tile file missing, too small or too large");
@@ -210,7 +240,7 @@ int main(int argc, char** argv) {
         const tile::TileError e = tile::parse_tile_header(header_bytes, sizeof header_bytes, probe);
         if (!e.ok() && e.status != Status::tile_truncated) {
             char reason[160];
-            std::snprintf(reason, sizeof reason, "tile: %s in %s", status_name(e.status), tile_section_name(e.section));
+            TextBuffer(reason, sizeof reason).append("tile: %s in %s", status_name(e.status), tile_section_name(e.section));
             return fail(o, kBadTile, reason);
         }
         header = probe;
@@ -229,37 +259,33 @@ int main(int argc, char** argv) {
     if (read_file(o.tile, reinterpret_cast<char*>(file), tile_bytes) != static_cast<long>(tile_bytes)) {
         return fail(o, kBadTile, "cannot read the tile file");
     }
-    const auto align = [&cursor](std::size_t a) {
-        cursor = reinterpret_cast<std::uint8_t*>((reinterpret_cast<std::uintptr_t>(cursor) + a - 1) & ~(static_cast<std::uintptr_t>(a) - 1));
-    };
-    align(8);
+    std::uint8_t* const arena_end = arena + arena_bytes;
     tile::TileStorage storage;
-    storage.times_utc_s = reinterpret_cast<std::int64_t*>(cursor);
+    storage.times_utc_s = carve<std::int64_t>(cursor, arena_end, header.nt);
     storage.time_capacity = header.nt;
-    cursor += header.nt * sizeof(std::int64_t);
-    storage.depths_m = reinterpret_cast<float*>(cursor);
+    storage.depths_m = carve<float>(cursor, arena_end, header.nz);
     storage.depth_capacity = header.nz;
-    cursor += header.nz * sizeof(float);
-    align(2);
-    storage.samples = reinterpret_cast<std::int16_t*>(cursor);
+    storage.samples = carve<std::int16_t>(cursor, arena_end, header.sample_count());
     storage.sample_capacity = header.sample_count();
-    cursor += header.sample_count() * sizeof(std::int16_t);
-    storage.valid_levels = cursor;
+    storage.valid_levels = carve<std::uint8_t>(cursor, arena_end, header.cell_count());
     storage.cell_capacity = header.cell_count();
-    cursor += header.cell_count();
-    align(16);
+    if (storage.times_utc_s == nullptr || storage.depths_m == nullptr || storage.samples == nullptr ||
+        storage.valid_levels == nullptr) {
+        return fail(o, kBadRequest, "internal: the start-up block is too small for the tile");
+    }
     tile::Tile tile;
     const tile::TileError tile_error = tile::load_tile(file, tile_bytes, storage, tile);
     if (!tile_error.ok()) {
         char reason[160];
-        std::snprintf(reason, sizeof reason, "tile: %s in %s %u", status_name(tile_error.status),
-                      tile_section_name(tile_error.section), tile_error.block_index);
+        TextBuffer(reason, sizeof reason)
+            .append("tile: %s in %s %u", status_name(tile_error.status), tile_section_name(tile_error.section),
+                    tile_error.block_index);
         return fail(o, kBadTile, reason);
     }
     if (g_state.time_utc_s > static_cast<double>(tile.times_utc_s[tile.header.nt - 1])) {
         char reason[160], end[32];
         iso_time(static_cast<double>(tile.times_utc_s[tile.header.nt - 1]), end, sizeof end);
-        std::snprintf(reason, sizeof reason, "stale tile: its forecast ended at %s, before the fix", end);
+        TextBuffer(reason, sizeof reason).append("stale tile: its forecast ended at %s, before the fix", end);
         return fail(o, kBadTile, reason);
     }
     if (g_replanner.setup(cursor, static_cast<std::size_t>(arena + arena_bytes - cursor), g_plan) != Status::ok) {
@@ -267,10 +293,10 @@ int main(int argc, char** argv) {
     }
 
     // Planning: no allocation from here on.
-    struct timespec started, ended;
-    clock_gettime(CLOCK_MONOTONIC, &started);
+    struct timespec started {}, ended {};
+    (void)clock_gettime(CLOCK_MONOTONIC, &started);
     const ReplanResult result = g_replanner.replan(tile, g_plan, g_state);
-    clock_gettime(CLOCK_MONOTONIC, &ended);
+    (void)clock_gettime(CLOCK_MONOTONIC, &ended);
     const double compute_s = static_cast<double>(ended.tv_sec - started.tv_sec) + 1e-9 * (ended.tv_nsec - started.tv_nsec);
     if (result.status == ReplanStatus::no_target_left) return fail(o, kNoTarget, "no reachable subordinate target left");
     if (result.status == ReplanStatus::bad_request) return fail(o, kBadRequest, "the fix is outside the tile, on land or in too shallow water");
@@ -283,30 +309,34 @@ int main(int argc, char** argv) {
     char eta[32], fix_time[32], comment[200];
     iso_time(result.eta_utc_s, eta, sizeof eta);
     iso_time(g_state.time_utc_s, fix_time, sizeof fix_time);
-    std::snprintf(comment, sizeof comment, "glidepath-onboard replan at %s toward target %d, ETA %s", fix_time,
-                  result.target_index + 1, eta);
+    TextBuffer(comment, sizeof comment)
+        .append("glidepath-onboard replan at %s toward target %d, ETA %s", fix_time, result.target_index + 1, eta);
     const std::size_t goto_size = format_goto_list(waypoints, result.waypoint_count, g_plan.waypoint_radius_m, comment,
                                                    g_goto_text, sizeof g_goto_text);
     const std::size_t yo_size = format_yo(result.climb_to_m, result.dive_to_m, g_plan.altitude_margin_m, g_yo_text, sizeof g_yo_text);
     if (goto_size == 0 || yo_size == 0) return fail(o, kCannotWrite, "output text too long");
     if (!write_atomically(o.out, o.goto_name, g_goto_text, goto_size)) return fail(o, kCannotWrite, "cannot write the goto file");
     char yo_path[1024];
-    std::snprintf(yo_path, sizeof yo_path, "%s/%s", o.out, o.yo_name);
-    const long existing = read_file(yo_path, g_existing_yo, sizeof g_existing_yo);
+    const long existing = TextBuffer(yo_path, sizeof yo_path).append("%s/%s", o.out, o.yo_name)
+                              ? read_file(yo_path, g_existing_yo, sizeof g_existing_yo)
+                              : -1;
     const bool yo_changed = existing != static_cast<long>(yo_size) || std::memcmp(g_existing_yo, g_yo_text, yo_size) != 0;
     if (yo_changed && !write_atomically(o.out, o.yo_name, g_yo_text, yo_size)) {
         return fail(o, kCannotWrite, "cannot write the yo file (the goto file was written)");
     }
-    struct rusage usage;
-    getrusage(RUSAGE_SELF, &usage);
+    if (!write_atomically(o.out, kLastStateName, g_state_text, static_cast<std::size_t>(state_size))) {
+        return fail(o, kCannotWrite, "cannot record the fix time (the goto and yo files were written)");
+    }
+    struct rusage usage {};
+    (void)getrusage(RUSAGE_SELF, &usage);
     char line[600];
-    std::snprintf(line, sizeof line,
-                  "glidepath-onboard status=%s fix=%s target=%d eta=%s lateness_s=%.0f waypoints=%zu profile=%.0f-%.0fm "
-                  "yo=%s dac_delta=%.3f,%.3f expansions=%llu compute_s=%.3f arena_bytes=%zu peak_rss_kib=%ld",
-                  replan_status_name(result.status), fix_time, result.target_index + 1, eta, result.lateness_s,
-                  result.waypoint_count, result.climb_to_m, result.dive_to_m, yo_changed ? "written" : "unchanged",
-                  result.dac_delta_u_m_s, result.dac_delta_v_m_s, static_cast<unsigned long long>(result.expansions),
-                  compute_s, arena_bytes, static_cast<long>(usage.ru_maxrss));
+    TextBuffer(line, sizeof line)
+        .append("glidepath-onboard status=%s fix=%s target=%d eta=%s lateness_s=%.0f waypoints=%zu profile=%.0f-%.0fm "
+                "yo=%s dac_delta=%.3f,%.3f expansions=%llu compute_s=%.3f arena_bytes=%zu peak_rss_kib=%ld",
+                replan_status_name(result.status), fix_time, result.target_index + 1, eta, result.lateness_s,
+                result.waypoint_count, result.climb_to_m, result.dive_to_m, yo_changed ? "written" : "unchanged",
+                result.dac_delta_u_m_s, result.dac_delta_v_m_s, static_cast<unsigned long long>(result.expansions),
+                compute_s, arena_bytes, static_cast<long>(usage.ru_maxrss));
     log_line(o.out, line);
     return kOk;
 }

@@ -25,14 +25,15 @@ bool TileCurrentModel::nearest_cell(double fx, double fy, std::size_t& ix, std::
     if (!(fx >= -0.5 && fx <= static_cast<double>(nx_) - 0.5 && fy >= -0.5 && fy <= static_cast<double>(ny_) - 0.5)) {
         return false;
     }
-    // fx, fy >= -0.5 here, so truncation of fx + 0.5 rounds to nearest.
-    ix = clamp_index(static_cast<long>(fx + 0.5), nx_);
-    iy = clamp_index(static_cast<long>(fy + 0.5), ny_);
+    // fx, fy >= -0.5 here, so truncation of fx + 0.5 rounds to nearest
+    // (and costs less than std::lround on this hot path).
+    ix = clamp_index(static_cast<long>(fx + 0.5), nx_);  // NOLINT(bugprone-incorrect-roundings)
+    iy = clamp_index(static_cast<long>(fy + 0.5), ny_);  // NOLINT(bugprone-incorrect-roundings)
     return true;
 }
 
 TileCurrentModel::Stencil TileCurrentModel::stencil(double fx, double fy, std::size_t ix, std::size_t iy) const {
-    Stencil s;
+    Stencil s{};
     if (methods_.horizontal == HorizontalInterpolation::nearest) {
         s.cells[0] = iy * nx_ + ix;
         s.weights[0] = 1.0;
@@ -63,7 +64,7 @@ TileCurrentModel::Stencil TileCurrentModel::stencil(double fx, double fy, std::s
     }
     s.count = 4;
     // The nearest cell is the stencil corner on fx's and fy's rounded side.
-    s.nearest = static_cast<std::size_t>((ix != xa ? 1 : 0) + (iy != ya ? 2 : 0));
+    s.nearest = (ix != xa ? std::size_t{1} : std::size_t{0}) + (iy != ya ? std::size_t{2} : std::size_t{0});
     return s;
 }
 
@@ -171,7 +172,7 @@ CurrentSample TileCurrentModel::sample(double x_m, double y_m, double depth_m, d
     // every stencil cell (nearly always), the three steps fold into one
     // weighted sum over cells and (time, level) planes.
     const Stencil st = stencil(fx, fy, ix, iy);
-    double u, v;
+    double u = 0.0, v = 0.0;
     if (z1 < st.all_wet_levels) {
         const std::size_t o00 = t0 * time_stride_ + z0 * level_stride_, o01 = t0 * time_stride_ + z1 * level_stride_;
         const std::size_t o10 = t1 * time_stride_ + z0 * level_stride_, o11 = t1 * time_stride_ + z1 * level_stride_;
@@ -186,7 +187,7 @@ CurrentSample TileCurrentModel::sample(double x_m, double y_m, double depth_m, d
         u = sum_u;
         v = sum_v;
     } else {
-        double u00, v00, u01 = 0, v01 = 0, u10 = 0, v10 = 0, u11 = 0, v11 = 0;
+        double u00 = 0, v00 = 0, u01 = 0, v01 = 0, u10 = 0, v10 = 0, u11 = 0, v11 = 0;
         horizontal(st, t0, z0, u00, v00);
         if (z1 != z0) horizontal(st, t0, z1, u01, v01);
         const double ut0 = z1 != z0 ? u00 + wz * (u01 - u00) : u00;

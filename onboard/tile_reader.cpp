@@ -157,8 +157,8 @@ TileError decode_tile_block(const TileHeader& header, const std::uint8_t* valid_
                             const std::uint8_t* block_bytes, std::size_t block_size_bytes, std::int16_t* samples) {
     if (block_index >= header.block_count()) return fail(Status::tile_inconsistent_sizes, TileSection::block, block_index);
     const std::size_t nx = header.nx, ny = header.ny, nz = header.nz;
-    const std::size_t x0 = (block_index % header.blocks_x()) * header.block_cells;
-    const std::size_t y0 = (block_index / header.blocks_x()) * header.block_cells;
+    const std::size_t x0 = static_cast<std::size_t>(block_index % header.blocks_x()) * header.block_cells;
+    const std::size_t y0 = static_cast<std::size_t>(block_index / header.blocks_x()) * header.block_cells;
     const std::size_t x1 = (x0 + header.block_cells < nx) ? x0 + header.block_cells : nx;
     const std::size_t y1 = (y0 + header.block_cells < ny) ? y0 + header.block_cells : ny;
 
@@ -205,7 +205,7 @@ TileError decode_tile_block(const TileHeader& header, const std::uint8_t* valid_
                             planar, has_a, has_a ? field_at(temporal, x - 1, y) : 0, has_b, has_b ? field_at(temporal, x, y - 1) : 0,
                             has_c, has_c ? field_at(temporal, x - 1, y - 1) : 0);
                         const std::uint32_t quotient = bits.read_unary(kRiceEscapeQuotient);
-                        std::uint32_t code;
+                        std::uint32_t code = 0;
                         if (quotient >= kRiceEscapeQuotient) {
                             code = bits.read_bits(kRiceEscapeBits);
                         } else {
@@ -250,7 +250,7 @@ TileError load_tile(const std::uint8_t* bytes, std::size_t size_bytes, const Til
         }
     }
     for (std::size_t z = 0; z < header.nz; ++z) {
-        const float depth_m = le::load_f32(axes + 8 * header.nt + 4 * z);
+        const float depth_m = le::load_f32(axes + 8 * static_cast<std::size_t>(header.nt) + 4 * z);
         if (!std::isfinite(depth_m) || depth_m < 0.0f || (z > 0 && depth_m <= storage.depths_m[z - 1])) {
             return fail(Status::tile_inconsistent_sizes, TileSection::axes);
         }

@@ -33,8 +33,8 @@ private:
     double lat0_deg_, lon0_deg_;
     double k0_a_rect_;  // k0 times the rectifying radius A
     double e_;          // eccentricity
-    double alpha_[6];   // forward series coefficients
-    double beta_[6];    // inverse series coefficients
+    double alpha_[6] = {};   // forward series coefficients
+    double beta_[6] = {};    // inverse series coefficients
     double y0_m_;       // northing of (lat0, lon0) before the shift to the origin
 };
 

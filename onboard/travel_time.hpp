@@ -54,12 +54,12 @@ struct TravelSettings {
 };
 
 struct LegTime {
-    LegOutcome outcome = LegOutcome::passable;
     double time_s = 0.0;               // valid when passable
-    int profile_index = -1;            // chosen profile (leg_travel_time), else -1
-    bool used_held_forecast = false;   // sampled beyond the forecast's time span
-    SampleStatus blocking_status = SampleStatus::ok;  // why not navigable
     double end_speed_m_s = 0.0;        // ground speed over the last step (times the next segment)
+    int profile_index = -1;            // chosen profile (leg_travel_time), else -1
+    LegOutcome outcome = LegOutcome::passable;
+    SampleStatus blocking_status = SampleStatus::ok;  // why not navigable
+    bool used_held_forecast = false;   // sampled beyond the forecast's time span
     bool passable() const { return outcome == LegOutcome::passable; }
 };
 

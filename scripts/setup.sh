@@ -1,19 +1,22 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages glidepath needs, only those missing.
-# Usage: scripts/setup.sh [host|cross|all|bench]   (default: host)
+# Usage: scripts/setup.sh [host|cross|check|all|bench]   (default: host)
+#   check: clang for the fuzz targets and clang-tidy; all: host, cross and check
 set -euo pipefail
 what=${1:-host}
 host_packages=(cmake make g++ pkg-config libnetcdf-dev netcdf-bin libproj-dev proj-data libeigen3-dev
   doctest-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev zlib1g-dev libxml2-utils)
 cross_packages=(g++-aarch64-linux-gnu g++-arm-linux-gnueabihf qemu-user binutils-aarch64-linux-gnu
   binutils-arm-linux-gnueabihf)
+check_packages=(clang-14 libclang-rt-14-dev clang-tidy-14)
 bench_packages=(libboost-graph-dev valgrind)
 case "$what" in
   host) wanted=("${host_packages[@]}") ;;
   cross) wanted=("${cross_packages[@]}") ;;
-  all) wanted=("${host_packages[@]}" "${cross_packages[@]}") ;;
-  bench) wanted=("${host_packages[@]}" "${cross_packages[@]}" "${bench_packages[@]}") ;;
-  *) echo "usage: $0 [host|cross|all|bench]" >&2; exit 2 ;;
+  check) wanted=("${check_packages[@]}") ;;
+  all) wanted=("${host_packages[@]}" "${cross_packages[@]}" "${check_packages[@]}") ;;
+  bench) wanted=("${host_packages[@]}" "${cross_packages[@]}" "${check_packages[@]}" "${bench_packages[@]}") ;;
+  *) echo "usage: $0 [host|cross|check|all|bench]" >&2; exit 2 ;;
 esac
 missing=()
 for package in "${wanted[@]}"; do

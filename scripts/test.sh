@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Runs every test: the native host build and tests, the onboard tests
-# cross-built for aarch64 and armhf and run under qemu, and the onboard
-# tests again natively under AddressSanitizer and UBSan; then checks the
-# cross-built replanner binaries (static, no host libraries, identical plans).
+# cross-built for aarch64 and armhf and run under qemu, the whole suite again
+# (host and onboard) under AddressSanitizer and UBSan; checks the cross-built
+# replanner binaries (static, no host libraries, identical plans); clang-tidy
+# on onboard/ and shared/; and a short bounded run of each fuzz target.
 # Usage: scripts/test.sh          (installs what is missing first)
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -22,7 +23,9 @@ run_build() {  # name, cmake arguments...
 run_build native
 run_build aarch64 -DCMAKE_TOOLCHAIN_FILE="$top/toolchains/aarch64-linux-gnu.cmake"
 run_build armhf -DCMAKE_TOOLCHAIN_FILE="$top/toolchains/arm-linux-gnueabihf.cmake"
-run_build sanitize -DGLIDEPATH_ONBOARD_ONLY=ON -DGLIDEPATH_SANITIZE=ON
+run_build sanitize -DGLIDEPATH_SANITIZE=ON
 echo "=== onboard binaries: static, host-free, identical plans across architectures"
 tests/onboard/onboard_binaries_test.sh "$top/build" "$top/fixtures"
+echo "=== clang-tidy: onboard/ and shared/"
+scripts/tidy.sh
 echo "=== all tests passed"

@@ -24,14 +24,14 @@ inline std::int64_t load_i64(const std::uint8_t* p) { return static_cast<std::in
 
 inline double load_f64(const std::uint8_t* p) {
     const std::uint64_t bits = load_u64(p);
-    double value;
+    double value = 0.0;
     std::memcpy(&value, &bits, sizeof value);
     return value;
 }
 
 inline float load_f32(const std::uint8_t* p) {
     const std::uint32_t bits = load_u32(p);
-    float value;
+    float value = 0.0f;
     std::memcpy(&value, &bits, sizeof value);
     return value;
 }
@@ -52,13 +52,13 @@ inline void store_u64(std::uint8_t* p, std::uint64_t v) {
 inline void store_i64(std::uint8_t* p, std::int64_t v) { store_u64(p, static_cast<std::uint64_t>(v)); }
 
 inline void store_f64(std::uint8_t* p, double v) {
-    std::uint64_t bits;
+    std::uint64_t bits = 0;
     std::memcpy(&bits, &v, sizeof bits);
     store_u64(p, bits);
 }
 
 inline void store_f32(std::uint8_t* p, float v) {
-    std::uint32_t bits;
+    std::uint32_t bits = 0;
     std::memcpy(&bits, &v, sizeof bits);
     store_u32(p, bits);
 }

@@ -24,6 +24,17 @@ grep -q "d_target_depth" "$work/out/yo10.ma" || fail "no yo file written"
 grep -q "status=planned" "$work/out/replan.log" || fail "no status line"
 grep -q "arena_bytes=" "$work/out/replan.log" || fail "no arena size in the log"
 cp "$work/out/goto_l10.ma" "$work/goto.before"
+cmp -s "$state" "$work/out/replan.last_state" || fail "the accepted state was not kept as replan.last_state"
+expect_exit 0 "the same surfacing again" -- --tile "$tile" --plan "$plan" --state "$state" --out "$work/out"
+cmp -s "$work/goto.before" "$work/out/goto_l10.ma" || fail "the same surfacing gave another goto file"
+
+sed 's/^time_utc_s .*/time_utc_s 1704063600/' "$state" >"$work/earlier.txt"
+expect_exit 12 "time going backwards" -- --tile "$tile" --plan "$plan" --state "$work/earlier.txt" --out "$work/out"
+grep -q "time going backwards" "$work/out/replan.log" || fail "time going backwards not logged"
+# A full disk (no byte may be written): the write fails, nothing half-written.
+( trap '' XFSZ; ulimit -f 0; "${run[@]}" --tile "$tile" --plan "$plan" --state "$state" --out "$work/out" ) \
+  >"$work/stdout" 2>"$work/stderr"
+[ $? -eq 14 ] || fail "full disk: wanted exit 14: $(cat "$work/stderr")"
 
 printf 'time_utc_s 1704070800\nlat_deg forty-eight\n' >"$work/garbled.txt"
 expect_exit 12 "garbled state" -- --tile "$tile" --plan "$plan" --state "$work/garbled.txt" --out "$work/out"
