@@ -3,6 +3,7 @@
 #include <toml++/toml.h>
 
 #include <cmath>
+#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -82,6 +83,7 @@ public:
             else if (auto i = n.as_integer()) v[k] = static_cast<double>(i->get());
             else throw InputError(what + " must hold numbers [latitude, longitude]");
         }
+        if (!std::isfinite(v[0]) || !std::isfinite(v[1])) throw InputError(what + ": latitude and longitude must be finite");
         if (std::fabs(v[0]) > 90.0) throw InputError(what + ": latitude " + std::to_string(v[0]) + " beyond 90 degrees");
         return GeoPosition{v[0], v[1]};
     }
@@ -90,6 +92,40 @@ private:
     const toml::table& table_;
     std::string path_, where_;
 };
+
+// Where a closed polygon's edges cross or touch, other than neighbours at
+// their shared corner ("edges 1 and 3"), in latitude/longitude; none: nullopt.
+std::optional<std::string> self_intersection(const std::vector<GeoPosition>& p) {
+    const std::size_t n = p.size();
+    const auto cross = [](const GeoPosition& o, const GeoPosition& a, const GeoPosition& b) {
+        return (a.lon_deg - o.lon_deg) * (b.lat_deg - o.lat_deg) - (a.lat_deg - o.lat_deg) * (b.lon_deg - o.lon_deg);
+    };
+    const auto on_segment = [](const GeoPosition& a, const GeoPosition& b, const GeoPosition& q) {
+        return std::fmin(a.lon_deg, b.lon_deg) <= q.lon_deg && q.lon_deg <= std::fmax(a.lon_deg, b.lon_deg) &&
+               std::fmin(a.lat_deg, b.lat_deg) <= q.lat_deg && q.lat_deg <= std::fmax(a.lat_deg, b.lat_deg);
+    };
+    const auto sign = [](double v) { return (v > 0.0) - (v < 0.0); };
+    for (std::size_t i = 0; i < n; ++i) {
+        const GeoPosition &a = p[i], &b = p[(i + 1) % n];
+        if (a.lat_deg == b.lat_deg && a.lon_deg == b.lon_deg) {
+            return "points " + std::to_string(i + 1) + " and " + std::to_string((i + 1) % n + 1) + " are the same";
+        }
+        for (std::size_t j = i + 1; j < n; ++j) {
+            if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // neighbours share a corner
+            const GeoPosition &c = p[j], &d = p[(j + 1) % n];
+            const int d1 = sign(cross(c, d, a)), d2 = sign(cross(c, d, b)), d3 = sign(cross(a, b, c)), d4 = sign(cross(a, b, d));
+            const bool proper = d1 * d2 < 0 && d3 * d4 < 0;
+            const bool touching = (d1 == 0 && on_segment(c, d, a)) || (d2 == 0 && on_segment(c, d, b)) ||
+                                  (d3 == 0 && on_segment(a, b, c)) || (d4 == 0 && on_segment(a, b, d));
+            if (proper || touching) {
+                return "edges " + std::to_string(i + 1) + " (points " + std::to_string(i + 1) + "-" +
+                       std::to_string((i + 1) % n + 1) + ") and " + std::to_string(j + 1) + " (points " +
+                       std::to_string(j + 1) + "-" + std::to_string((j + 1) % n + 1) + ")";
+            }
+        }
+    }
+    return std::nullopt;
+}
 
 const toml::table& subtable(const toml::table& root, const std::string& key, const std::string& path) {
     static const toml::table empty;
@@ -109,9 +145,18 @@ GeoPosition parse_position(const std::string& text, const std::string& option) {
 }
 
 Mission read_mission_file(const std::string& path) {
+    std::ifstream file(path, std::ios::binary);
+    if (!file) throw InputError(path + ": cannot open the mission file");
+    std::ostringstream text;
+    text << file.rdbuf();
+    if (file.bad()) throw InputError(path + ": cannot read the mission file");
+    return parse_mission_text(text.str(), path);
+}
+
+Mission parse_mission_text(const std::string& text, const std::string& path) {
     toml::table root;
     try {
-        root = toml::parse_file(path);
+        root = toml::parse(text, path);
     } catch (const toml::parse_error& error) {
         std::ostringstream message;
         message << path << ":" << error.source().begin.line << ":" << error.source().begin.column << ": "
@@ -207,6 +252,14 @@ Mission read_mission_file(const std::string& path) {
                 const std::string what = area.name("polygon") + " point " + std::to_string(v + 1);
                 if (!point || point->size() != 2) throw InputError(what + " must be [latitude, longitude]");
                 polygon.vertices.push_back(TableReader::to_position(*point, what));
+            }
+            // An explicitly closed ring (last point = first) is the same polygon.
+            const GeoPosition &first = polygon.vertices.front(), &last = polygon.vertices.back();
+            if (polygon.vertices.size() > 3 && first.lat_deg == last.lat_deg && first.lon_deg == last.lon_deg) {
+                polygon.vertices.pop_back();
+            }
+            if (const std::optional<std::string> crossing = self_intersection(polygon.vertices)) {
+                throw InputError(area.name("polygon") + " ('" + polygon.name + "') crosses itself: " + *crossing);
             }
             m.restricted_areas.push_back(std::move(polygon));
         }

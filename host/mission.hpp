@@ -63,6 +63,8 @@ struct Mission {
 
 // Reads a mission file; throws InputError naming the file and key.
 Mission read_mission_file(const std::string& path);
+// Parses mission text (TOML); `path` names it in messages. Throws InputError.
+Mission parse_mission_text(const std::string& text, const std::string& path);
 // Parses "LAT,LON" in decimal degrees; throws InputError naming `option`.
 GeoPosition parse_position(const std::string& text, const std::string& option);
 

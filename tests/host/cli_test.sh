@@ -4,7 +4,9 @@
 set -u
 glidepath=$1 fixture=$2 data=$3
 work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+mounts=()
+cleanup() { for m in "${mounts[@]}"; do umount "$m" 2>/dev/null; done; rm -rf "$work"; }
+trap cleanup EXIT
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
@@ -63,8 +65,44 @@ expect 2 "outside the forecast" -- "$glidepath" plan "$work/plan.tile" --start 4
 expect 2 "outside the mission region" -- "$glidepath" plan "$work/plan.tile" --start 48.0,-51.5 --goal 55.0,-40.0 --depart 2024-01-01T00:00:00Z --out "$work/out"
 touch "$work/a_file"
 expect 2 "cannot create the output folder" -- "${plan[@]}" --out "$work/a_file/out"
+printf '[[restricted_areas]]\nname = "bow tie"\npolygon = [[48.1, -51.3], [48.2, -51.1], [48.2, -51.3], [48.1, -51.1]]\n' >"$work/tie.toml"
+expect 2 "('bow tie') crosses itself" -- "${plan[@]}" --mission "$work/tie.toml" --out "$work/out"
 [ "$(snapshot)" = "$before" ] || fail "a failed plan changed the earlier outputs"
 ls "$work" | grep -qE '\.(tmp|old)-' && fail "a temporary output folder was left behind"
+
+# Goal unreachable: a 0.5 m/s current everywhere against a 0.3 m/s glider.
+"$fixture" --flow uniform --speed 0.5 --direction 90 --hours 48 --out "$work/river.nc" || fail "fixture generator"
+expect 2 "no route from" -- "$glidepath" plan "$work/river.nc" --start 48.3,-50.9 --goal 48.0,-51.5 --depart 2024-01-01T00:00:00Z --out "$work/river"
+[ -e "$work/river" ] && fail "an impassable plan left an output folder"
+
+# Output folder on a read-only file system, and on a full one. Needs a tmpfs
+# mount (root) or, for read-only, a non-root user; otherwise the full disk is
+# imitated by a file-size limit and the read-only case is reported skipped.
+small_fs() {  # DIR OPTIONS: mounts a tmpfs there; false if not allowed
+  mkdir -p "$1" && mount -t tmpfs -o "$2" glidepath-test "$1" 2>/dev/null && mounts+=("$1")
+}
+if small_fs "$work/ro" size=4m; then
+  expect 0 "smoothed path" -- "${plan[@]}" --out "$work/ro/out"
+  ro_before=$(cd "$work/ro/out" && md5sum ./*)
+  mount -o remount,ro "$work/ro" || fail "remount read-only"
+  expect 2 "Read-only file system" -- "${plan[@]}" --out "$work/ro/out"
+  [ "$(cd "$work/ro/out" && md5sum ./*)" = "$ro_before" ] || fail "a read-only output folder lost its outputs"
+elif [ "$(id -u)" -ne 0 ]; then
+  mkdir -p "$work/ro" && chmod a-w "$work/ro"
+  expect 2 "cannot create the output folder" -- "${plan[@]}" --out "$work/ro/out"
+else
+  echo "SKIP: read-only output folder (root without mount permission)"
+fi
+if small_fs "$work/full" size=64k; then
+  expect 2 "No space left on device" -- "${plan[@]}" --out "$work/full/out"
+else
+  mkdir -p "$work/full"
+  out=$( (trap '' XFSZ; ulimit -f 4; "${plan[@]}" --out "$work/full/out") 2>&1 ); got=$?
+  [ "$got" -eq 2 ] || fail "full disk: exit $got (wanted 2): $out"
+  grep -q "File too large" <<<"$out" || fail "full disk: no message naming the failed write: $out"
+fi
+[ -e "$work/full/out" ] && fail "a plan on a full disk left a partial output folder"
+ls -a "$work/full" | grep -qE '\.(tmp|old)-' && fail "a plan on a full disk left a temporary folder"
 
 # Simulation: the four scenarios through a perturbed truth, every output written.
 "$fixture" --flow tidal_jet --hours 96 --step-hours 3 --shift-hours 2 --scale 1.2 --out "$work/truth.nc" || fail "perturbed fixture"

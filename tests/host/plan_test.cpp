@@ -176,6 +176,24 @@ TEST_CASE("mission files: unknown keys and wrong types are refused, naming the k
     CHECK_THROWS_WITH_AS(read_mission_file(write("[mission\n")), doctest::Contains("m.toml:1"), InputError);
     CHECK_THROWS_WITH_AS(read_mission_file(write("[[restricted_areas]]\npolygon = [[1, 2], [3, 4]]\n")),
                          doctest::Contains("at least 3"), InputError);
+    CHECK_THROWS_WITH_AS(read_mission_file(write("[mission]\nstart = [nan, -52.2]\n")), doctest::Contains("must be finite"),
+                         InputError);
+    CHECK_THROWS_WITH_AS(read_mission_file(folder.path("absent.toml")), doctest::Contains("absent.toml: cannot open"),
+                         InputError);
+    // A bow tie: edges 1 and 3 cross.
+    CHECK_THROWS_WITH_AS(
+        read_mission_file(write("[[restricted_areas]]\nname = \"tie\"\npolygon = [[0, 0], [1, 1], [1, 0], [0, 1]]\n")),
+        doctest::Contains("('tie') crosses itself: edges 1 (points 1-2) and 3 (points 3-4)"), InputError);
+    // A vertex touching a non-neighbouring edge, and a repeated point.
+    CHECK_THROWS_WITH_AS(read_mission_file(write("[[restricted_areas]]\npolygon = [[0, 0], [0, 2], [1, 1], [0, 1], [-1, 1]]\n")),
+                         doctest::Contains("crosses itself"), InputError);
+    CHECK_THROWS_WITH_AS(read_mission_file(write("[[restricted_areas]]\npolygon = [[0, 0], [0, 0], [1, 1], [1, 0]]\n")),
+                         doctest::Contains("points 1 and 2 are the same"), InputError);
+    // Simple polygons pass, convex or not, and an explicitly closed ring is the same polygon.
+    CHECK(read_mission_file(write("[[restricted_areas]]\npolygon = [[0, 0], [0, 2], [2, 2], [1, 1], [2, 0]]\n"))
+              .restricted_areas.at(0).vertices.size() == 5);
+    CHECK(read_mission_file(write("[[restricted_areas]]\npolygon = [[0, 0], [0, 1], [1, 1], [0, 0]]\n"))
+              .restricted_areas.at(0).vertices.size() == 3);
     const Mission m = read_mission_file(write("[mission]\nstart = [47.9, -52.2]\ndepart = \"2024-01-01T00:00:00Z\"\n"));
     CHECK(m.start->lat_deg == 47.9);
     CHECK(*m.depart_utc_s == 1704067200);
