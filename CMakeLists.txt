@@ -14,6 +14,7 @@ endif()
 
 option(GLIDEPATH_ONBOARD_ONLY "Build only the onboard library and its tests (cross and sanitizer builds)" OFF)
 option(GLIDEPATH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(GLIDEPATH_FUZZ "Build the libFuzzer targets (clang; scripts/fuzz.sh)" OFF)
 option(GLIDEPATH_STATIC_LINK "Link executables statically (set by the ARM toolchain files)" OFF)
 set(GLIDEPATH_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
     "Folder of real ocean-model files used by tests (../shared/data beside the project)")
@@ -28,6 +29,13 @@ endif()
 if(GLIDEPATH_SANITIZE)
   # vptr checks need RTTI, which onboard code is built without.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(GLIDEPATH_FUZZ)
+  # Everything instrumented for libFuzzer's coverage; only the fuzz_*
+  # executables link libFuzzer's main (tests/fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(GLIDEPATH_STATIC_LINK)

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 #include "input_error.hpp"
@@ -79,7 +80,7 @@ bool parse_civil_time(const std::string& raw, CivilTime& time) {
     const std::string text = trim(raw);
     int year = 0, month = 0, day = 0, consumed = 0;
     if (std::sscanf(text.c_str(), "%d-%d-%d%n", &year, &month, &day, &consumed) != 3) return false;
-    if (month < 1 || month > 12 || day < 1 || day > 31) return false;
+    if (year < -9999 || year > 9999 || month < 1 || month > 12 || day < 1 || day > 31) return false;
     time = CivilTime{};
     time.year = year;
     time.month = month;
@@ -112,12 +113,25 @@ bool parse_civil_time(const std::string& raw, CivilTime& time) {
         if (zone[0] == '+') sign = 1;
         if (zone[0] == '-') sign = -1;
         if (sign == 0) return false;
+        // +h, +hh, +hhmm, +h:mm or +hh:mm
         int hh = 0, mm = 0;
-        if (std::sscanf(zone.c_str() + 1, "%d:%d", &hh, &mm) < 1) return false;
-        if (zone.find(':') == std::string::npos && zone.size() == 5) {  // +hhmm
-            hh = std::stoi(zone.substr(1, 2));
-            mm = std::stoi(zone.substr(3, 2));
+        std::size_t k = 1;
+        const auto is_digit = [&zone](std::size_t i) { return i < zone.size() && zone[i] >= '0' && zone[i] <= '9'; };
+        while (is_digit(k)) ++k;
+        const std::size_t run = k - 1;
+        if (run == 4 && k == zone.size()) {
+            hh = (zone[1] - '0') * 10 + (zone[2] - '0');
+            mm = (zone[3] - '0') * 10 + (zone[4] - '0');
+        } else if (run == 1 || run == 2) {
+            for (std::size_t i = 1; i < k; ++i) hh = hh * 10 + (zone[i] - '0');
+            if (k < zone.size()) {
+                if (zone[k] != ':' || !is_digit(k + 1) || !is_digit(k + 2) || k + 3 != zone.size()) return false;
+                mm = (zone[k + 1] - '0') * 10 + (zone[k + 2] - '0');
+            }
+        } else {
+            return false;
         }
+        if (hh > 23 || mm > 59) return false;
         time.utc_offset_minutes = sign * (hh * 60 + mm);
     }
     return true;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -263,7 +264,11 @@ std::string gliderdos_coordinate(double degrees, bool longitude) {
 }
 
 double parse_gliderdos_coordinate(const std::string& text) {
-    const double value = std::stod(text);
+    char* end = nullptr;
+    const double value = std::strtod(text.c_str(), &end);
+    if (end == text.c_str() || *end != '\0' || !std::isfinite(value)) {
+        throw InputError("'" + text + "' is not a GliderDOS coordinate (DDMM.MMMM)");
+    }
     const double magnitude = std::fabs(value);
     const double whole = std::floor(magnitude / 100.0);
     const double degrees = whole + (magnitude - 100.0 * whole) / 60.0;
@@ -281,7 +286,12 @@ std::vector<GeoPosition> read_goto_file(const std::string& path) {
         if (hash != std::string::npos) line = line.substr(0, hash);
         if (line.find("<start:waypoints>") != std::string::npos) { in_waypoints = true; continue; }
         if (line.find("<end:waypoints>") != std::string::npos) { in_waypoints = false; continue; }
-        if (line.find("num_waypoints(nodim)") != std::string::npos) declared = std::stol(line.substr(line.find(')') + 1));
+        if (line.find("num_waypoints(nodim)") != std::string::npos) {
+            const std::string count = line.substr(line.find(')') + 1);
+            char* end = nullptr;
+            declared = std::strtol(count.c_str(), &end, 10);
+            if (end == count.c_str()) throw InputError(path + ": num_waypoints has no number: '" + line + "'");
+        }
         if (!in_waypoints) continue;
         std::istringstream fields(line);
         std::string lon, lat;

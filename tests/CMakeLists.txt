@@ -64,3 +64,4 @@ if(NOT GLIDEPATH_ONBOARD_ONLY)
   add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/host/cli_test.sh
     $<TARGET_FILE:glidepath> $<TARGET_FILE:glidepath-fixture> ${GLIDEPATH_SHARED_DATA_DIR})
 endif()
+add_subdirectory(fuzz)

@@ -66,3 +66,19 @@ TEST_CASE("ISO 8601 text round-trips") {
     CHECK(parse_iso8601_utc("2024-01-01", "x") == 1704067200);
     CHECK_THROWS_WITH_AS(parse_iso8601_utc("tomorrow", "--depart"), doctest::Contains("--depart"), InputError);
 }
+
+TEST_CASE("UTC offsets: every written form is read, anything else is refused, never thrown past InputError") {
+    const std::int64_t midnight = parse_iso8601_utc("2024-01-01T00:00:00Z", "t");
+    CHECK(parse_iso8601_utc("2024-01-01T00:00:00+0130", "t") == midnight - 5400);
+    CHECK(parse_iso8601_utc("2024-01-01T00:00:00-01:30", "t") == midnight + 5400);
+    CHECK(parse_iso8601_utc("2024-01-01T00:00:00+1:30", "t") == midnight - 5400);
+    CHECK(parse_iso8601_utc("2024-01-01T00:00:00+02", "t") == midnight - 7200);
+    CHECK(CfTimeAxis("hours since 2024-01-01 00:00:00 +0:00", "standard", "t").to_utc_seconds(0) == midnight);
+    // Found by fuzzing (tests/fuzz/regressions/mission_file): a four-character
+    // offset that is not digits made std::stoi throw std::invalid_argument.
+    for (const char* bad : {"2024-01-01T00:00:00+0a00", "2024-01-01T00:00:00+12345", "2024-01-01T00:00:00+25:00",
+                            "2024-01-01T00:00:00+1:3", "2024-01-01T00:00:00+", "99999-01-01T00:00:00Z"}) {
+        CAPTURE(bad);
+        CHECK_THROWS_AS(parse_iso8601_utc(bad, "mission.depart"), InputError);
+    }
+}
