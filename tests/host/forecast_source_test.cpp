@@ -2,6 +2,8 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 
 #include "forecast_source.hpp"
 #include "input_error.hpp"
@@ -169,4 +171,36 @@ TEST_CASE("values that are neither plausible currents nor declared fill are refu
     TileRequest request;
     TileBuildReport report;
     CHECK_THROWS_WITH_AS(build_tile(source, request, report), doctest::Contains("not a plausible ocean current"), InputError);
+}
+
+TEST_CASE("a truncated netCDF file and non-monotonic horizontal axes are refused, naming file and axis") {
+    const TemporaryFolder folder;
+    Layout layout;
+    write_forecast(folder.path("whole.nc"), layout);
+    {
+        // The first half of a valid file: the header survives, the data does not.
+        std::ifstream in(folder.path("whole.nc"), std::ios::binary);
+        const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        std::ofstream(folder.path("cut.nc"), std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+    }
+    bool refused = false;
+    try {
+        const ForecastSource source = open(folder.path("cut.nc"));
+        TileRequest request;
+        request.spacing_m = 5000.0;
+        TileBuildReport report;
+        (void)build_tile(source, request, report);
+    } catch (const InputError& error) {
+        refused = true;
+        CHECK(std::string(error.what()).find("cut.nc") != std::string::npos);
+    }
+    CHECK(refused);
+    layout.lats = {47.0, 47.2, 47.1};
+    write_forecast(folder.path("zigzag.nc"), layout);
+    const ForecastSource zigzag = open(folder.path("zigzag.nc"));
+    TileRequest request;
+    request.spacing_m = 2000.0;
+    TileBuildReport report;
+    CHECK_THROWS_WITH_AS((void)build_tile(zigzag, request, report), doctest::Contains("latitude axis 'lat' is not strictly monotonic"),
+                         InputError);
 }

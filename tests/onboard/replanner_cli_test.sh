@@ -6,7 +6,8 @@ set -u
 fixtures=$1; shift
 run=("$@")
 work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+cleanup() { umount "$work/ro" 2>/dev/null; rm -rf "$work"; }
+trap cleanup EXIT
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 tile=$fixtures/tiles/uniform_4km.tile plan=$fixtures/onboard/mission_plan.gpm state=$fixtures/onboard/state_ok.txt
@@ -52,6 +53,16 @@ printf 'time_utc_s 1704070800\nlat_deg 48.55\nlon_deg -51.6\nm_water_vx 0\nm_wat
 expect_exit 15 "fix on land" -- --tile "$tile" --plan "$plan" --state "$work/on_land.txt" --out "$work/out"
 expect_exit 14 "missing output folder" -- --tile "$tile" --plan "$plan" --state "$state" --out "$work/nowhere"
 expect_exit 2 "usage" -- --tile "$tile"
+# An output folder on a read-only file system (needs a tmpfs mount: root).
+if mkdir -p "$work/ro" && mount -t tmpfs -o size=1m glidepath-test "$work/ro" 2>/dev/null; then
+  expect_exit 0 "replan into the tmpfs" -- --tile "$tile" --plan "$plan" --state "$state" --out "$work/ro"
+  cp "$work/ro/goto_l10.ma" "$work/ro_goto.before"
+  mount -o remount,ro "$work/ro"
+  expect_exit 14 "read-only output folder" -- --tile "$tile" --plan "$plan" --state "$state" --out "$work/ro"
+  cmp -s "$work/ro_goto.before" "$work/ro/goto_l10.ma" || fail "a read-only output folder lost its goto file"
+else
+  echo "SKIP: read-only output folder (no permission to mount a tmpfs)"
+fi
 cmp -s "$work/goto.before" "$work/out/goto_l10.ma" || fail "a failed replan changed the goto file"
 [ "$(grep -c 'status=failed' "$work/out/replan.log")" -ge 5 ] || fail "failures were not logged"
 ls -a "$work/out" | grep -q 'tmp-' && fail "a temporary file was left behind"
