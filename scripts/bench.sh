@@ -1,11 +1,23 @@
 #!/usr/bin/env bash
-# Runs the benchmarks by hand (never in CI) and prints their figures, one
-# "bench <name> key=value ..." line each. Needs ../shared/data.
+# Runs every benchmark by hand (never in CI) and prints their figures, one
+# "bench <name> key=value ..." line each; keeps the whole log in
+# build/bench/bench.log and writes the Markdown table of every figure to
+# docs/benchmarks-latest.md (scripts/bench_table.sh). Needs ../shared/data.
 # Usage: scripts/bench.sh
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 cd "$top"
 scripts/setup.sh bench
+mkdir -p build/bench
+if [ "${GLIDEPATH_BENCH_LOGGING:-}" != 1 ]; then
+  # Re-run this script with its output kept, then write the table.
+  GLIDEPATH_BENCH_LOGGING=1 "$0" "$@" 2>&1 | tee build/bench/bench.log
+  [ "${PIPESTATUS[0]}" -eq 0 ] || { echo "bench: a benchmark failed; table not written" >&2; exit 1; }
+  scripts/bench_table.sh build/bench/bench.log >docs/benchmarks-latest.md.tmp
+  mv docs/benchmarks-latest.md.tmp docs/benchmarks-latest.md
+  echo "bench: table written to docs/benchmarks-latest.md"
+  exit 0
+fi
 cmake -S . -B build/native -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build build/native -j "$(nproc)" --target tile_size_bench glidepath-fixture
 data=../shared/data
@@ -66,10 +78,16 @@ start=$(date +%s.%N)
 build/native/onboard/glidepath-onboard --tile "$work/replan.tile" --plan "$work/replan.gpm" --state "$work/replan_state.txt" --out "$work/replan_out"
 end=$(date +%s.%N)
 echo "bench replan wall_s=$(echo "$end - $start" | bc) tile_bytes=$(stat -c %s "$work/replan.tile")"
+tail -1 "$work/replan_out/replan.log" | grep -o 'compute_s=[0-9.]* arena_bytes=[0-9]* peak_rss_kib=[0-9]*' | sed 's/^/bench replan /'
+rm -f "$work/replan_out/replan.last_state"
 valgrind --tool=callgrind --callgrind-out-file="$work/replan.cg" build/native/onboard/glidepath-onboard --tile "$work/replan.tile" \
   --plan "$work/replan.gpm" --state "$work/replan_state.txt" --out "$work/replan_out" 2>&1 | grep -E "refs" | sed 's/.*refs: */bench replan callgrind_instructions=/'
+# The replan's aarch64 instruction count is not taken: qemu -singlestep
+# logs about a million instructions a second, over an hour for this replan
+# (the per-sample and per-leg aarch64 counts above are, and run 0.82-0.84 of
+# the x86-64 counts).
 for arch in aarch64 armhf; do
-  [ -x "build/$arch/onboard/glidepath-onboard" ] && echo "bench replan binary_$arch=$(stat -c %s "build/$arch/onboard/glidepath-onboard")"
+  [ -x "build/$arch/onboard/glidepath-onboard" ] && echo "bench replan binary_${arch}_bytes=$(stat -c %s "build/$arch/onboard/glidepath-onboard")"
 done
 
 # Simulation (issue 7): a 10-day mission with a replan every 4 h, through a
