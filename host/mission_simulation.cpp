@@ -29,7 +29,8 @@ std::vector<GotoPlan> goto_plans(const PlannedMission& plan) {
 }  // namespace
 
 MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile& truth, const Mission& mission,
-                                   const GliderModel& model, double max_duration_s) {
+                                   const GliderModel& model, double max_duration_s,
+                                   const SimulationProgress& progress) {
     const tile::TileHeader& fh = forecast.tile.header;
     const tile::TileHeader& th = truth.tile.header;
     if (fh.projection_lat0_deg != th.projection_lat0_deg || fh.projection_lon0_deg != th.projection_lon0_deg) {
@@ -66,7 +67,9 @@ MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile&
     if (replanner.setup(memory.data(), memory.size(), plan_file) != Status::ok) throw InputError("replanner set-up failed");
     const TransverseMercator frame(fh.projection_lat0_deg, fh.projection_lon0_deg, fh.ellipsoid_a_m, fh.ellipsoid_inv_f,
                                    fh.projection_k0);
+    std::size_t replans_so_far = 0;
     const ReplanCallback replan = [&](double t, PlanePoint fix, double dac_u, double dac_v) -> std::optional<GotoPlan> {
+        if (progress) progress(t - sim.depart_utc_s, replans_so_far++);
         SurfacingState state;
         state.time_utc_s = t;
         const GeoPoint g = frame.inverse(fix);

@@ -7,6 +7,7 @@
 //   (d) a plan made with the truth, flown without replanning (the best case).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -28,9 +29,14 @@ struct MissionSimulation {
     double scenarios_s = 0.0;               // flying a-d (wall time; c on its own thread)
 };
 
+// Told how far the longest scenario, (c), has flown: simulated seconds since
+// departure and replans so far; called from (c)'s thread at each surfacing.
+using SimulationProgress = std::function<void(double flown_s, std::size_t replans)>;
+
 // Runs the four scenarios; `forecast` and `truth` must share the tile frame.
 MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile& truth, const Mission& mission,
-                                   const GliderModel& model, double max_duration_s);
+                                   const GliderModel& model, double max_duration_s,
+                                   const SimulationProgress& progress = nullptr);
 
 // The summary table printed by `glidepath sim`.
 std::string simulation_table(const MissionSimulation& simulation);

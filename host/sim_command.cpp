@@ -146,8 +146,13 @@ void run_sim(const SimOptions& o) {
     if (!(model.surface_interval_s > 0 && model.dt_s > 0 && model.vertical_speed_m_s > 0)) {
         throw InputError("--surface-hours, --dt and --vertical-speed must be positive");
     }
-    if (terminal) std::fprintf(stderr, "glidepath sim: flying four missions...                \r");
-    const MissionSimulation sim = simulate_mission(forecast, truth, mission, model, o.max_days * 86400.0);
+    if (terminal) std::fprintf(stderr, "glidepath sim: planning with the forecast and with the truth...\r");
+    const SimulationProgress progress = [&](double flown_s, std::size_t replans) {
+        if (!terminal) return;
+        std::fprintf(stderr, "glidepath sim: flying (a)-(d); (c) at day %.1f of at most %.0f, %zu replans     \r",
+                     flown_s / 86400.0, o.max_days, replans);
+    };
+    const MissionSimulation sim = simulate_mission(forecast, truth, mission, model, o.max_days * 86400.0, progress);
     const tile::TileHeader& h = forecast.tile.header;
     const TransverseMercator frame(h.projection_lat0_deg, h.projection_lon0_deg, h.ellipsoid_a_m, h.ellipsoid_inv_f,
                                    h.projection_k0);
@@ -158,7 +163,7 @@ void run_sim(const SimOptions& o) {
     const std::string table = simulation_table(sim);
     write_file_atomically(folder.path() + "/summary.txt", table);
     folder.commit();
-    if (terminal) std::fprintf(stderr, "                                                      \r");
+    if (terminal) std::fprintf(stderr, "%90s\r", "");
     std::fputs(table.c_str(), stdout);
     double integration = 0, replanning = 0;
     for (const ScenarioResult& s : sim.scenarios) {
