@@ -12,6 +12,7 @@
 #include "glidepath/tile_format.hpp"
 #include "tile_current_model.hpp"
 #include "tile_reader.hpp"
+#include "tile_test_support.hpp"
 
 namespace {
 
@@ -53,14 +54,9 @@ void load_and_sample(const std::uint8_t* bytes, std::size_t size) {
     if (!tile::parse_tile_header(bytes, size, header).ok()) return;
     FUZZ_CHECK(header.nx > 0 && header.ny > 0 && header.nz > 0 && header.nt > 0);
     if (header.sample_count() > kMaxFuzzSamples) return;
-    std::vector<std::int64_t> times(header.nt);
-    std::vector<float> depths(header.nz);
-    std::vector<std::uint8_t> levels(header.cell_count());
-    std::vector<std::int16_t> samples(header.sample_count());
-    const tile::TileStorage storage{times.data(), times.size(), depths.data(), depths.size(),
-                                    levels.data(), levels.size(), samples.data(), samples.size()};
-    tile::Tile tile;
-    if (!tile::load_tile(bytes, size, storage, tile).ok()) return;
+    const test::OwnedTile owned = test::load_owned(std::vector<std::uint8_t>(bytes, bytes + size));
+    if (!owned.error.ok()) return;
+    const tile::Tile& tile = owned.tile;
     // Accepted: the axes are sane and every sample is a value or no-data.
     for (std::size_t t = 1; t < header.nt; ++t) FUZZ_CHECK(tile.times_utc_s[t] > tile.times_utc_s[t - 1]);
     for (std::size_t z = 0; z < header.nz; ++z) FUZZ_CHECK(std::isfinite(tile.depths_m[z]) && tile.depths_m[z] >= 0.0f);
