@@ -169,26 +169,12 @@ std::string goto_file(const GotoList& list, std::size_t index, std::size_t count
 }
 
 std::string yo_file(const GotoList& list, std::size_t index, const PlannedMission& plan) {
-    // Masterdata bounds target depths to 3-1000 m.
-    const double dive_to = std::clamp(list.dive_to_m, 3.0, 1000.0), climb_to = std::clamp(list.climb_to_m, 3.0, 1000.0);
-    std::ostringstream out;
-    out << "behavior_name=yo\n";
-    out << "# glidepath dive profile for goto_l" << (10 + index) << ".ma: climb to " << fixed(list.climb_to_m, 1)
-        << " m, dive to " << fixed(list.dive_to_m, 1) << " m (target depths clamped to 3-1000 m)\n";
-    out << "<start:b_arg>\n";
-    out << "\tb_arg: start_when(enum) 2 # pitch idle\n";
-    out << "\tb_arg: num_half_cycles_to_do(nodim) -1 # until the goto list ends\n";
-    out << "\tb_arg: d_target_depth(m) " << fixed(dive_to, 1) << "\n";
-    out << "\tb_arg: d_target_altitude(m) " << fixed(plan.mission.altitude_margin_m, 1) << "\n";
-    out << "\tb_arg: d_use_pitch(enum) 3 # servo on pitch\n";
-    out << "\tb_arg: d_pitch_value(X) -0.4538 # -26 deg\n";
-    out << "\tb_arg: c_target_depth(m) " << fixed(climb_to, 1) << "\n";
-    out << "\tb_arg: c_target_altitude(m) -1\n";
-    out << "\tb_arg: c_use_pitch(enum) 3 # servo on pitch\n";
-    out << "\tb_arg: c_pitch_value(X) 0.4538 # 26 deg\n";
-    out << "\tb_arg: end_action(enum) 2 # resume\n";
-    out << "<end:b_arg>\n";
-    return out.str();
+    const std::string comment = "glidepath dive profile for goto_l" + std::to_string(10 + index) + ".ma";
+    char text[2048];
+    const std::size_t size =
+        format_yo(list.climb_to_m, list.dive_to_m, plan.mission.altitude_margin_m, comment.c_str(), text, sizeof text);
+    if (size == 0) throw InputError("internal: the yo file text does not fit its buffer");
+    return std::string(text, size);
 }
 
 std::string geojson(const PlannedMission& plan) {

@@ -254,18 +254,21 @@ std::size_t format_goto_list(const GeoPoint* waypoints, std::size_t count, doubl
     return text.overflowed() ? 0 : text.size();
 }
 
-std::size_t format_yo(double climb_to_m, double dive_to_m, double altitude_margin_m, char* out, std::size_t capacity) {
+std::size_t format_yo(double climb_to_m, double dive_to_m, double altitude_margin_m, const char* comment, char* out,
+                      std::size_t capacity) {
+    // Masterdata bounds target depths to 3-1000 m.
     const auto clamp = [](double d) { return d < 3.0 ? 3.0 : (d > 1000.0 ? 1000.0 : d); };
     TextBuffer text(out, capacity);
-    text.append("behavior_name=yo\n# glidepath-onboard: climb to %.1f m, dive to %.1f m\n<start:b_arg>\n"
+    text.append("behavior_name=yo\n# %s: climb to %.1f m, dive to %.1f m (target depths clamped to 3-1000 m)\n"
+                "<start:b_arg>\n"
                 "\tb_arg: start_when(enum) 2 # pitch idle\n"
-                "\tb_arg: num_half_cycles_to_do(nodim) -1\n"
+                "\tb_arg: num_half_cycles_to_do(nodim) -1 # until the goto list ends\n"
                 "\tb_arg: d_target_depth(m) %.1f\n\tb_arg: d_target_altitude(m) %.1f\n"
-                "\tb_arg: d_use_pitch(enum) 3\n\tb_arg: d_pitch_value(X) -0.4538\n"
+                "\tb_arg: d_use_pitch(enum) 3 # servo on pitch\n\tb_arg: d_pitch_value(X) -0.4538 # -26 deg\n"
                 "\tb_arg: c_target_depth(m) %.1f\n\tb_arg: c_target_altitude(m) -1\n"
-                "\tb_arg: c_use_pitch(enum) 3\n\tb_arg: c_pitch_value(X) 0.4538\n"
+                "\tb_arg: c_use_pitch(enum) 3 # servo on pitch\n\tb_arg: c_pitch_value(X) 0.4538 # 26 deg\n"
                 "\tb_arg: end_action(enum) 2 # resume\n<end:b_arg>\n",
-                climb_to_m, dive_to_m, clamp(dive_to_m), altitude_margin_m, clamp(climb_to_m));
+                comment, climb_to_m, dive_to_m, clamp(dive_to_m), altitude_margin_m, clamp(climb_to_m));
     return text.overflowed() ? 0 : text.size();
 }
 

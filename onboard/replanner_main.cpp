@@ -313,7 +313,10 @@ int main(int argc, char** argv) {
         .append("glidepath-onboard replan at %s toward target %d, ETA %s", fix_time, result.target_index + 1, eta);
     const std::size_t goto_size = format_goto_list(waypoints, result.waypoint_count, g_plan.waypoint_radius_m, comment,
                                                    g_goto_text, sizeof g_goto_text);
-    const std::size_t yo_size = format_yo(result.climb_to_m, result.dive_to_m, g_plan.altitude_margin_m, g_yo_text, sizeof g_yo_text);
+    char yo_comment[200];
+    TextBuffer(yo_comment, sizeof yo_comment).append("glidepath dive profile for %s", o.goto_name);
+    const std::size_t yo_size =
+        format_yo(result.climb_to_m, result.dive_to_m, g_plan.altitude_margin_m, yo_comment, g_yo_text, sizeof g_yo_text);
     if (goto_size == 0 || yo_size == 0) return fail(o, kCannotWrite, "output text too long");
     if (!write_atomically(o.out, o.goto_name, g_goto_text, goto_size)) return fail(o, kCannotWrite, "cannot write the goto file");
     char yo_path[1024];

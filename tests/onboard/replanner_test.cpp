@@ -136,7 +136,7 @@ TEST_CASE("replanning makes no heap allocation") {
     for (std::size_t k = 0; k < r.waypoint_count; ++k) points[k] = kFrame.inverse(r.waypoints[k].position);
     char goto_text[8192], yo_text[2048];
     const std::size_t goto_size = format_goto_list(points, r.waypoint_count, 500, "test", goto_text, sizeof goto_text);
-    const std::size_t yo_size = format_yo(r.climb_to_m, r.dive_to_m, 5, yo_text, sizeof yo_text);
+    const std::size_t yo_size = format_yo(r.climb_to_m, r.dive_to_m, 5, "test", yo_text, sizeof yo_text);
     CHECK(scope.allocations() == 0);
     CHECK(r.status == ReplanStatus::planned);
     CHECK(goto_size > 0);
