@@ -163,9 +163,11 @@ void log_line(const char* dir, const char* line) {
     ::close(fd);
 }
 
-int fail(const Options& o, int code, const char* reason) {
+// Logs a failure; `goto_file` says whether the goto file was left as it was.
+int fail(const Options& o, int code, const char* reason, const char* goto_file = "unchanged") {
     char line[600];
-    TextBuffer(line, sizeof line).append("glidepath-onboard status=failed exit=%d reason=\"%s\" goto=unchanged", code, reason);
+    TextBuffer(line, sizeof line)
+        .append("glidepath-onboard status=failed exit=%d reason=\"%s\" goto=%s", code, reason, goto_file);
     log_line(o.out, line);  // a reason too long for the line is cut short, never lost whole
     return code;
 }
@@ -318,6 +320,11 @@ int main(int argc, char** argv) {
     const std::size_t yo_size =
         format_yo(result.climb_to_m, result.dive_to_m, g_plan.altitude_margin_m, yo_comment, g_yo_text, sizeof g_yo_text);
     if (goto_size == 0 || yo_size == 0) return fail(o, kCannotWrite, "output text too long");
+    // The fix is recorded first: a replan whose goto file was written is
+    // never left unrecorded (a retry of the same surfacing is still accepted).
+    if (!write_atomically(o.out, kLastStateName, g_state_text, static_cast<std::size_t>(state_size))) {
+        return fail(o, kCannotWrite, "cannot record the fix in replan.last_state");
+    }
     if (!write_atomically(o.out, o.goto_name, g_goto_text, goto_size)) return fail(o, kCannotWrite, "cannot write the goto file");
     char yo_path[1024];
     const long existing = TextBuffer(yo_path, sizeof yo_path).append("%s/%s", o.out, o.yo_name)
@@ -325,10 +332,7 @@ int main(int argc, char** argv) {
                               : -1;
     const bool yo_changed = existing != static_cast<long>(yo_size) || std::memcmp(g_existing_yo, g_yo_text, yo_size) != 0;
     if (yo_changed && !write_atomically(o.out, o.yo_name, g_yo_text, yo_size)) {
-        return fail(o, kCannotWrite, "cannot write the yo file (the goto file was written)");
-    }
-    if (!write_atomically(o.out, kLastStateName, g_state_text, static_cast<std::size_t>(state_size))) {
-        return fail(o, kCannotWrite, "cannot record the fix time (the goto and yo files were written)");
+        return fail(o, kCannotWrite, "cannot write the yo file", "written");
     }
     struct rusage usage {};
     (void)getrusage(RUSAGE_SELF, &usage);
