@@ -1,5 +1,5 @@
 # glidepath: mission planner for underwater gliders in time-varying currents.
-# One build describes both sides: the onboard library (C++17, std + Eigen,
+# One build describes both sides: the onboard library (C++17, standard library only,
 # no exceptions, no RTTI) and, unless GLIDEPATH_ONBOARD_ONLY, the host tools.
 cmake_minimum_required(VERSION 3.20)
 project(glidepath VERSION 0.1.0 LANGUAGES CXX)
@@ -45,7 +45,6 @@ endif()
 # Flags every onboard translation unit gets.
 set(GLIDEPATH_ONBOARD_FLAGS -Wall -Wextra -Werror -fno-exceptions -fno-rtti)
 
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 enable_testing()
 find_path(DOCTEST_INCLUDE_DIR doctest/doctest.h REQUIRED)

@@ -13,12 +13,12 @@
 #include <string>
 #include <vector>
 
-#include "forecast_source.hpp"
-#include "input_error.hpp"
-#include "tile_builder.hpp"
+#include "ingest/forecast_source.hpp"
+#include "common/input_error.hpp"
+#include "ingest/tile_builder.hpp"
 #include "tile_current_model.hpp"
-#include "tile_encoder.hpp"
-#include "tile_file.hpp"
+#include "ingest/tile_encoder.hpp"
+#include "ingest/tile_file.hpp"
 #include "transverse_mercator.hpp"
 
 using namespace glidepath;

@@ -10,12 +10,12 @@
 #include <string>
 #include <sys/stat.h>
 
-#include "command_line_values.hpp"
-#include "forecast_source.hpp"
-#include "input_error.hpp"
-#include "tile_builder.hpp"
-#include "tile_encoder.hpp"
-#include "tile_file.hpp"
+#include "common/command_line_values.hpp"
+#include "ingest/forecast_source.hpp"
+#include "common/input_error.hpp"
+#include "ingest/tile_builder.hpp"
+#include "ingest/tile_encoder.hpp"
+#include "ingest/tile_file.hpp"
 
 namespace {
 

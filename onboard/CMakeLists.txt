@@ -1,4 +1,4 @@
-# The onboard library: standard library and Eigen only, no heap after setup,
+# The onboard library: standard library only, no heap after setup,
 # no exceptions, no RTTI. Never includes host headers.
 add_library(glidepath_onboard STATIC
   dive_profiles.cpp
@@ -11,7 +11,7 @@ add_library(glidepath_onboard STATIC
   travel_time.cpp
 )
 target_include_directories(glidepath_onboard PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(glidepath_onboard PUBLIC glidepath_shared Eigen3::Eigen)
+target_link_libraries(glidepath_onboard PUBLIC glidepath_shared)
 target_compile_options(glidepath_onboard PRIVATE ${GLIDEPATH_ONBOARD_FLAGS})
 
 # The replanner binary a glider runs after each surfacing.

@@ -4,7 +4,7 @@
 #   check: clang for the fuzz targets and clang-tidy; all: host, cross and check
 set -euo pipefail
 what=${1:-host}
-host_packages=(cmake make g++ pkg-config libnetcdf-dev netcdf-bin libproj-dev proj-data libeigen3-dev
+host_packages=(cmake make g++ pkg-config libnetcdf-dev netcdf-bin libproj-dev proj-data
   doctest-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev zlib1g-dev libxml2-utils)
 cross_packages=(g++-aarch64-linux-gnu g++-arm-linux-gnueabihf qemu-user binutils-aarch64-linux-gnu
   binutils-arm-linux-gnueabihf)

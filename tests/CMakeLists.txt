@@ -40,18 +40,18 @@ if(NOT GLIDEPATH_ONBOARD_ONLY)
   find_package(ZLIB REQUIRED)
   add_executable(host_tests
     test_main.cpp
-    host/axis_interpolation_test.cpp
-    host/cf_time_test.cpp
-    host/gridded_current_model_test.cpp
-    host/plan_test.cpp
-    host/glider_simulator_test.cpp
-    host/mission_simulation_test.cpp
-    host/crc32_zlib_test.cpp
-    host/forecast_source_test.cpp
-    host/projection_test.cpp
-    host/real_data_test.cpp
-    host/tile_round_trip_test.cpp
-    host/atomic_file_test.cpp
+    host/ingest/axis_interpolation_test.cpp
+    host/ingest/cf_time_test.cpp
+    host/model/gridded_current_model_test.cpp
+    host/plan/plan_test.cpp
+    host/sim/glider_simulator_test.cpp
+    host/sim/mission_simulation_test.cpp
+    host/ingest/crc32_zlib_test.cpp
+    host/ingest/forecast_source_test.cpp
+    host/ingest/projection_test.cpp
+    host/ingest/real_data_test.cpp
+    host/ingest/tile_round_trip_test.cpp
+    host/common/atomic_file_test.cpp
     host/temporary_folder.cpp
   )
   target_include_directories(host_tests PRIVATE ${GLIDEPATH_DOCTEST_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
@@ -61,7 +61,7 @@ if(NOT GLIDEPATH_ONBOARD_ONLY)
   add_test(NAME host_tests COMMAND host_tests)
 
   # The command line as a user meets it.
-  add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/host/cli_test.sh
+  add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/host/cli/cli_test.sh
     $<TARGET_FILE:glidepath> $<TARGET_FILE:glidepath-fixture> ${GLIDEPATH_SHARED_DATA_DIR})
 endif()
 add_subdirectory(fuzz)

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "fuzz_check.hpp"
-#include "input_error.hpp"
-#include "mission.hpp"
+#include "common/input_error.hpp"
+#include "plan/mission.hpp"
 
 using namespace glidepath;
 

@@ -1,0 +1,100 @@
+// glidepath tiles: real CF netCDF forecasts into a compact tile file.
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <memory>
+
+#include "common/atomic_file.hpp"
+#include "common/command_line_values.hpp"
+#include "cli/commands.hpp"
+#include "ingest/forecast_source.hpp"
+#include "common/input_error.hpp"
+#include "ingest/tile_builder.hpp"
+#include "ingest/tile_encoder.hpp"
+#include "ingest/tile_file.hpp"
+#include "ingest/tile_summary.hpp"
+
+namespace glidepath {
+
+namespace {
+
+struct TilesOptions {
+    std::vector<std::string> inputs;
+    std::string out, region, depth = "0,1000", time, method = "bilinear", u_name, v_name;
+    double spacing_m = 2000.0;
+    int block_cells = 16;
+    bool quiet = false;
+};
+
+void run_tiles(const TilesOptions& options) {
+    const auto started = std::chrono::steady_clock::now();
+    ForecastOpenOptions open_options;
+    open_options.u_name = options.u_name;
+    open_options.v_name = options.v_name;
+    const ForecastSource source = open_forecast(options.inputs, open_options);
+
+    TileRequest request;
+    if (!options.region.empty()) request.region = parse_region(options.region, "--region");
+    const std::vector<double> depth = parse_number_list(options.depth, 2, "--depth (MIN,MAX metres)");
+    request.depth_min_m = depth[0];
+    request.depth_max_m = depth[1];
+    if (!options.time.empty()) {
+        const auto window = parse_time_window(options.time, "--time");
+        request.time_start_utc_s = window.first;
+        request.time_end_utc_s = window.second;
+    }
+    request.spacing_m = options.spacing_m;
+    request.method = parse_resample_method(options.method, "--method");
+    if (options.block_cells < 1 || options.block_cells > 256) throw InputError("--block: must be 1-256 cells");
+    request.block_cells = static_cast<std::uint16_t>(options.block_cells);
+    std::string label = options.inputs.front();
+    const std::size_t slash = label.find_last_of('/');
+    if (slash != std::string::npos) label = label.substr(slash + 1);
+    request.source_label = label;
+    request.created_utc_s = static_cast<std::int64_t>(std::time(nullptr));
+
+    TileBuildReport report;
+    const TileContent content = build_tile(source, request, report);
+    const std::vector<std::uint8_t> bytes = encode_tile(content);
+    // Verify what we wrote with the onboard reader before it replaces anything.
+    const LoadedTile check = load_tile_bytes(bytes, options.out + " (before writing)");
+    write_file_atomically(options.out, bytes.data(), bytes.size());
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (options.quiet) return;
+    for (const std::string& note : report.notes) std::printf("note: %s\n", note.c_str());
+    std::printf("wrote %s (%zu bytes) in %.3f s, %s resampling from u=%s v=%s\n", options.out.c_str(), bytes.size(),
+                seconds, resample_method_name(request.method), source.u.name.c_str(), source.v.name.c_str());
+    std::fputs(summarise_tile(check, options.out).c_str(), stdout);
+}
+
+}  // namespace
+
+void add_tiles_command(CLI::App& app) {
+    auto options = std::make_shared<TilesOptions>();
+    CLI::App* command = app.add_subcommand(
+        "tiles", "Convert CF netCDF ocean forecasts into a compact, verified glidepath tile file");
+    command->add_option("forecast", options->inputs,
+                        "netCDF file(s); u and v may be in separate files")
+        ->required()
+        ->check(CLI::ExistingFile);
+    command->add_option("--out,-o", options->out, "tile file to write (atomically)")->required();
+    command->add_option("--region", options->region,
+                        "S,W,N,E in degrees (default: the forecast's coverage, at most 2000 km a side)");
+    command->add_option("--depth", options->depth, "MIN,MAX depth in metres to keep, plus one level beyond each")
+        ->capture_default_str();
+    command->add_option("--time", options->time,
+                        "START,END in ISO 8601 UTC to keep, plus one step beyond each (default: all)");
+    command->add_option("--spacing", options->spacing_m, "grid spacing of the tile in metres")->capture_default_str();
+    command->add_option("--method", options->method, "x/y resampling: nearest, bilinear or bicubic")
+        ->capture_default_str();
+    command->add_option("--u", options->u_name, "name of the eastward (or grid-x) velocity variable");
+    command->add_option("--v", options->v_name, "name of the northward (or grid-y) velocity variable");
+    command->add_option("--block", options->block_cells, "block edge in cells (unit of partial updates)")
+        ->capture_default_str();
+    command->add_flag("--quiet,-q", options->quiet, "print nothing on success");
+    command->callback([options] { run_tiles(*options); });
+}
+
+}  // namespace glidepath

@@ -1,0 +1,20 @@
+// Parsers for the comma-separated values of command-line options; each
+// throws InputError naming the option.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ingest/horizontal_locator.hpp"
+
+namespace glidepath {
+
+// "a,b,c" to numbers; exactly `count` of them.
+std::vector<double> parse_number_list(const std::string& text, std::size_t count, const std::string& option);
+// "S,W,N,E" in degrees.
+GeoBox parse_region(const std::string& text, const std::string& option);
+// "START,END" as ISO 8601 times.
+std::pair<std::int64_t, std::int64_t> parse_time_window(const std::string& text, const std::string& option);
+
+}  // namespace glidepath

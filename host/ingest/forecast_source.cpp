@@ -1,0 +1,530 @@
+#include "ingest/forecast_source.hpp"
+
+#include <netcdf.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <sstream>
+
+#include "ingest/cf_time.hpp"
+#include "common/input_error.hpp"
+
+namespace glidepath {
+
+namespace {
+
+std::string lower(std::string text) {
+    for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return text;
+}
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+std::string attr(const NetcdfFile& file, const std::string& var, const std::string& name) {
+    return file.text_attribute(var, name).value_or("");
+}
+
+std::vector<std::string> split_words(const std::string& text) {
+    std::istringstream stream(text);
+    std::vector<std::string> words;
+    for (std::string word; stream >> word;) words.push_back(word);
+    return words;
+}
+
+// What role a candidate velocity variable plays, best first.
+enum class Component { u, v };
+
+struct Candidate {
+    const NetcdfFile* file = nullptr;
+    std::string name;
+    int rank = 99;               // lower is better
+    bool says_east_north = false;  // standard_name/name/long_name say eastward/northward
+};
+
+// Classifies a variable as a u or v candidate, returning its rank (99 = no).
+int candidate_rank(const NetcdfFile& file, const std::string& var, Component component, bool& east_north) {
+    const std::string standard = lower(attr(file, var, "standard_name"));
+    const std::string long_name = lower(attr(file, var, "long_name"));
+    const std::string name = lower(var);
+    const char* geo = component == Component::u ? "eastward" : "northward";
+    const char* axis = component == Component::u ? "x" : "y";
+    east_north = false;
+    if (contains(standard, geo) && contains(standard, "sea_water_velocity")) {
+        east_north = true;
+        return contains(standard, "barotropic") || contains(standard, "tide") ? 2 : 1;
+    }
+    if (contains(standard, std::string("sea_water_") + axis + "_velocity") ||
+        contains(standard, std::string(axis) + "_sea_water_velocity") ||
+        contains(standard, std::string("sea_water_surface_") + axis + "_velocity")) {
+        return 3;
+    }
+    if (!standard.empty()) return 99;  // some other quantity
+    struct Common { const char* u; const char* v; bool east_north; };
+    static const Common kCommon[] = {{"uo", "vo", true}, {"water_u", "water_v", true},
+                                     {"u_eastward", "v_northward", true}, {"u", "v", false}};
+    for (std::size_t i = 0; i < sizeof kCommon / sizeof kCommon[0]; ++i) {
+        if (name == (component == Component::u ? kCommon[i].u : kCommon[i].v)) {
+            east_north = kCommon[i].east_north || contains(long_name, geo);
+            return 4 + static_cast<int>(i);
+        }
+    }
+    return 99;
+}
+
+bool is_longitude(const NetcdfFile& file, const std::string& var) {
+    const std::string units = lower(attr(file, var, "units"));
+    const std::string standard = lower(attr(file, var, "standard_name"));
+    const std::string name = lower(var);
+    if (standard == "longitude" || contains(standard, "grid_longitude")) return true;
+    if (units == "degrees_east" || units == "degree_east" || units == "degrees_e" || units == "degree_e" ||
+        units == "degreee" || units == "degreese") {
+        return true;
+    }
+    if (!units.empty() && units != "degrees" && units != "degree") return false;
+    return name == "lon" || name == "longitude" || name == "nav_lon" || name.rfind("lon_", 0) == 0 ||
+           name == "glamt" || name == "x_lon";
+}
+
+bool is_latitude(const NetcdfFile& file, const std::string& var) {
+    const std::string units = lower(attr(file, var, "units"));
+    const std::string standard = lower(attr(file, var, "standard_name"));
+    const std::string name = lower(var);
+    if (standard == "latitude" || contains(standard, "grid_latitude")) return true;
+    if (units == "degrees_north" || units == "degree_north" || units == "degrees_n" || units == "degree_n" ||
+        units == "degreen" || units == "degreesn") {
+        return true;
+    }
+    if (!units.empty() && units != "degrees" && units != "degree") return false;
+    return name == "lat" || name == "latitude" || name == "nav_lat" || name.rfind("lat_", 0) == 0 ||
+           name == "gphit";
+}
+
+bool same_dims(const std::vector<NetcdfDimension>& a, const std::vector<NetcdfDimension>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        if (a[i].name != b[i].name) return false;
+    }
+    return true;
+}
+
+// Reads a coordinate-like variable with scale_factor/add_offset applied.
+std::vector<double> read_scaled(const NetcdfFile& file, const std::string& var) {
+    std::vector<double> values = file.read_all(var);
+    const double scale = file.numeric_attribute(var, "scale_factor").value_or(std::vector<double>{1.0})[0];
+    const double offset = file.numeric_attribute(var, "add_offset").value_or(std::vector<double>{0.0})[0];
+    const auto fill = file.numeric_attribute(var, "_FillValue");
+    const auto missing = file.numeric_attribute(var, "missing_value");
+    for (double& value : values) {
+        const bool is_fill = (fill && value == (*fill)[0]) || (missing && value == (*missing)[0]);
+        value = is_fill ? std::nan("") : value * scale + offset;
+    }
+    return values;
+}
+
+bool is_time_coordinate(const NetcdfFile& file, const std::string& var) {
+    const std::string standard = lower(attr(file, var, "standard_name"));
+    const std::string axis = lower(attr(file, var, "axis"));
+    const std::string units = lower(attr(file, var, "units"));
+    const std::string name = lower(var);
+    return standard == "time" || axis == "t" || contains(units, " since ") || name == "time" || name == "ocean_time" ||
+           name == "time_counter" || name == "t";
+}
+
+bool is_vertical_coordinate(const NetcdfFile& file, const std::string& var) {
+    const std::string standard = lower(attr(file, var, "standard_name"));
+    const std::string axis = lower(attr(file, var, "axis"));
+    const std::string cartesian = lower(attr(file, var, "cartesian_axis"));
+    const std::string name = lower(var);
+    return axis == "z" || cartesian == "z" || file.text_attribute(var, "positive").has_value() || standard == "depth" ||
+           contains(standard, "ocean_s_coordinate") || contains(standard, "ocean_sigma") ||
+           file.text_attribute(var, "formula_terms").has_value() || name == "depth" || name == "z" || name == "lev" ||
+           name == "level" || name == "st_ocean" || name == "sw_ocean" || name == "depthu" || name == "depthv" ||
+           name == "deptht" || name == "s_rho" || name == "s_w";
+}
+
+// Depths (positive down, metres) of a vertical coordinate variable; refuses
+// parametric coordinates whose formula terms are missing.
+std::vector<double> vertical_depths_m(const NetcdfFile& file, const std::string& var) {
+    const std::string where = file.path() + ": vertical coordinate '" + var + "'";
+    const std::string standard = lower(attr(file, var, "standard_name"));
+    const auto formula_terms = file.text_attribute(var, "formula_terms");
+    if (formula_terms || contains(standard, "ocean_s_coordinate") || contains(standard, "ocean_sigma")) {
+        std::vector<std::string> missing;
+        if (formula_terms) {
+            const std::vector<std::string> words = split_words(*formula_terms);
+            for (std::size_t i = 1; i < words.size(); i += 2) {
+                if (!file.has_variable(words[i])) missing.push_back(words[i]);
+            }
+        }
+        std::string message = where + " is a parametric (" + (standard.empty() ? "sigma" : standard) +
+                              ") coordinate: layer depths cannot be established";
+        if (!formula_terms) {
+            message += " (no formula_terms attribute)";
+        } else if (!missing.empty()) {
+            message += ": formula_terms '" + *formula_terms + "' name variables missing from the file:";
+            for (const std::string& name : missing) message += " " + name;
+        } else {
+            message += ": converting parametric levels to depths is not supported yet; subset the model to z levels";
+        }
+        throw InputError(message);
+    }
+    std::vector<double> values = read_scaled(file, var);
+    for (double value : values) {
+        if (!std::isfinite(value)) throw InputError(where + " has a missing or non-finite value");
+    }
+    const bool all_zero = std::all_of(values.begin(), values.end(), [](double d) { return d == 0.0; });
+    const std::string units = lower(attr(file, var, "units"));
+    double to_m = 1.0;
+    if (units == "m" || units == "meter" || units == "meters" || units == "metre" || units == "metres") {
+        to_m = 1.0;
+    } else if (units == "cm") {
+        to_m = 0.01;
+    } else if (units == "km") {
+        to_m = 1000.0;
+    } else if (units.empty() && all_zero) {
+        to_m = 1.0;
+    } else if (units.empty()) {
+        throw InputError(where + " has no units; refusing to guess the depths");
+    } else {
+        throw InputError(where + " has units '" + units + "', which are not a length (m expected)");
+    }
+    const std::string positive = lower(attr(file, var, "positive"));
+    bool positive_down;
+    if (positive == "down") {
+        positive_down = true;
+    } else if (positive == "up") {
+        positive_down = false;
+    } else if (positive.empty() && (standard == "depth" || contains(lower(var), "depth") || lower(var) == "st_ocean") &&
+               std::all_of(values.begin(), values.end(), [](double d) { return d >= 0.0; })) {
+        positive_down = true;  // CF: standard_name depth is positive down
+    } else {
+        throw InputError(where + " has no 'positive' attribute; cannot tell whether depths increase up or down");
+    }
+    for (double& value : values) value = (positive_down ? value : -value) * to_m;
+    return values;
+}
+
+double velocity_units_to_m_s(const NetcdfFile& file, const std::string& var) {
+    const std::string units = lower(attr(file, var, "units"));
+    static const char* kMetresPerSecond[] = {"m s-1", "m/s", "meter second-1", "meters second-1", "metre second-1",
+                                             "metres second-1", "meter/sec", "meters/sec", "m/sec", "meter/second",
+                                             "meters/second", "metres/second", "metre/second", "m.s-1", "m s**-1",
+                                             "m sec-1", "ms-1", "m*s-1"};
+    for (const char* candidate : kMetresPerSecond) {
+        if (units == candidate) return 1.0;
+    }
+    if (units == "cm s-1" || units == "cm/s" || units == "centimeter/sec" || units == "cm/sec") return 0.01;
+    if (units == "mm s-1" || units == "mm/s") return 0.001;
+    if (units.empty()) {
+        const std::string long_name = lower(attr(file, var, "long_name"));
+        if (contains(long_name, "(m/s)") || contains(long_name, "m s-1") || contains(long_name, "[m/s]")) return 1.0;
+        throw InputError(file.path() + ": " + var + " has no 'units' attribute (nor units in its long_name); refusing to guess");
+    }
+    throw InputError(file.path() + ": " + var + " has units '" + units + "', which are not a velocity (m s-1 expected)");
+}
+
+// Finds the horizontal lon/lat for a variable whose last two dims are (y, x).
+HorizontalGrid find_horizontal_grid(const NetcdfFile& file, const std::string& var,
+                                    const std::vector<NetcdfDimension>& dims) {
+    const NetcdfDimension& y_dim = dims[dims.size() - 2];
+    const NetcdfDimension& x_dim = dims[dims.size() - 1];
+    HorizontalGrid grid;
+    grid.ny = y_dim.length;
+    grid.nx = x_dim.length;
+    // 1-D coordinate variables named like the dimensions.
+    if (file.has_variable(x_dim.name) && file.has_variable(y_dim.name) && file.dimensions(x_dim.name).size() == 1 &&
+        file.dimensions(y_dim.name).size() == 1 && is_longitude(file, x_dim.name) && is_latitude(file, y_dim.name)) {
+        grid.curvilinear = false;
+        grid.lon_variable = x_dim.name;
+        grid.lat_variable = y_dim.name;
+        grid.lon_deg = read_scaled(file, x_dim.name);
+        grid.lat_deg = read_scaled(file, y_dim.name);
+        return grid;
+    }
+    // 2-D auxiliary coordinates: first those the variable names, then any.
+    std::vector<std::string> candidates = split_words(attr(file, var, "coordinates"));
+    for (const std::string& name : file.variable_names()) candidates.push_back(name);
+    const std::vector<NetcdfDimension> horizontal = {y_dim, x_dim};
+    for (const std::string& name : candidates) {
+        if (!file.has_variable(name) || !same_dims(file.dimensions(name), horizontal)) continue;
+        if (grid.lon_variable.empty() && is_longitude(file, name)) grid.lon_variable = name;
+        if (grid.lat_variable.empty() && is_latitude(file, name)) grid.lat_variable = name;
+    }
+    if (grid.lon_variable.empty() || grid.lat_variable.empty()) {
+        throw InputError(file.path() + ": " + var + ": cannot find its longitude and latitude (neither 1-D coordinate "
+                         "variables '" + x_dim.name + "', '" + y_dim.name + "' nor 2-D coordinates on (" + y_dim.name +
+                         ", " + x_dim.name + ")); an unstructured or projected grid without lat/lon is not supported");
+    }
+    grid.curvilinear = true;
+    grid.lon_deg = read_scaled(file, grid.lon_variable);
+    grid.lat_deg = read_scaled(file, grid.lat_variable);
+    return grid;
+}
+
+// Fills the dimension roles, grid, packing and validity of a gridded variable.
+GriddedVariable describe_variable(const NetcdfFile& file, const std::string& var, bool is_velocity) {
+    GriddedVariable gridded;
+    gridded.file = &file;
+    gridded.name = var;
+    gridded.dims = file.dimensions(var);
+    if (gridded.dims.size() < 2) throw InputError(gridded.where() + ": needs at least two horizontal dimensions");
+    if (gridded.dims.size() > 4) throw InputError(gridded.where() + ": more than four dimensions is not supported");
+    for (std::size_t d = 0; d + 2 < gridded.dims.size(); ++d) {
+        const std::string& dim_name = gridded.dims[d].name;
+        const bool has_coordinate = file.has_variable(dim_name) && file.dimensions(dim_name).size() == 1;
+        if (has_coordinate && is_time_coordinate(file, dim_name)) {
+            gridded.time_dim = static_cast<int>(d);
+        } else if (has_coordinate && is_vertical_coordinate(file, dim_name)) {
+            gridded.depth_dim = static_cast<int>(d);
+        } else if (gridded.dims[d].length == 1 && !has_coordinate) {
+            continue;  // a degenerate dimension without meaning
+        } else if (!has_coordinate && (lower(dim_name) == "time" || lower(dim_name) == "ocean_time")) {
+            throw InputError(gridded.where() + ": time dimension '" + dim_name + "' has no coordinate variable");
+        } else {
+            throw InputError(gridded.where() + ": dimension '" + dim_name +
+                             "' is neither a time nor a vertical coordinate (no coordinate variable says which)");
+        }
+    }
+    const std::size_t y_index = gridded.dims.size() - 2;
+    for (std::size_t d : {y_index, y_index + 1}) {
+        const std::string& dim_name = gridded.dims[d].name;
+        if (file.has_variable(dim_name) && file.dimensions(dim_name).size() == 1 &&
+            (is_time_coordinate(file, dim_name) || is_vertical_coordinate(file, dim_name)) &&
+            !is_longitude(file, dim_name) && !is_latitude(file, dim_name)) {
+            throw InputError(gridded.where() + ": its last two dimensions must be horizontal (y, x), but '" + dim_name +
+                             "' is a time or vertical coordinate");
+        }
+        if (gridded.dims[d].length == 0) throw InputError(gridded.where() + ": dimension '" + dim_name + "' has zero length");
+    }
+    gridded.grid = find_horizontal_grid(file, var, gridded.dims);
+    for (double value : gridded.grid.lat_deg) {
+        if (!std::isfinite(value) || std::fabs(value) > 90.0) {
+            throw InputError(file.path() + ": " + gridded.grid.lat_variable + ": latitude missing, NaN or beyond 90 degrees");
+        }
+    }
+    for (double value : gridded.grid.lon_deg) {
+        if (!std::isfinite(value)) throw InputError(file.path() + ": " + gridded.grid.lon_variable + ": longitude missing or NaN");
+    }
+
+    gridded.scale_factor = file.numeric_attribute(var, "scale_factor").value_or(std::vector<double>{1.0})[0];
+    gridded.add_offset = file.numeric_attribute(var, "add_offset").value_or(std::vector<double>{0.0})[0];
+    if (auto fill = file.numeric_attribute(var, "_FillValue")) {
+        gridded.fill_raw.insert(gridded.fill_raw.end(), fill->begin(), fill->end());
+    } else {
+        // netCDF's default fills apply when a variable declares none.
+        gridded.fill_raw.push_back(NC_FILL_FLOAT);
+        gridded.fill_raw.push_back(NC_FILL_DOUBLE);
+        gridded.fill_raw.push_back(NC_FILL_SHORT);
+    }
+    if (auto missing = file.numeric_attribute(var, "missing_value")) {
+        gridded.fill_raw.insert(gridded.fill_raw.end(), missing->begin(), missing->end());
+    }
+    if (auto range = file.numeric_attribute(var, "valid_range"); range && range->size() == 2) {
+        gridded.valid_min_raw = (*range)[0];
+        gridded.valid_max_raw = (*range)[1];
+    }
+    if (auto vmin = file.numeric_attribute(var, "valid_min")) gridded.valid_min_raw = (*vmin)[0];
+    if (auto vmax = file.numeric_attribute(var, "valid_max")) gridded.valid_max_raw = (*vmax)[0];
+    // valid_min/max are in packed units for packed data; CMEMS writes them in
+    // physical units for unpacked floats, where both readings coincide.
+    if (is_velocity) gridded.to_si = velocity_units_to_m_s(file, var);
+
+    const std::vector<NetcdfDimension> horizontal = {gridded.dims[y_index], gridded.dims[y_index + 1]};
+    for (const std::string& name : file.variable_names()) {
+        if (lower(name).rfind("mask", 0) == 0 && same_dims(file.dimensions(name), horizontal)) {
+            gridded.mask_variable = name;
+            gridded.mask_scale = file.numeric_attribute(name, "scale_factor").value_or(std::vector<double>{1.0})[0];
+            gridded.mask_offset = file.numeric_attribute(name, "add_offset").value_or(std::vector<double>{0.0})[0];
+            break;
+        }
+    }
+    return gridded;
+}
+
+std::vector<double> time_axis_utc(const GriddedVariable& var) {
+    if (var.time_dim < 0) {
+        throw InputError(var.where() + ": has no time dimension; a forecast needs a time coordinate");
+    }
+    const std::string& name = var.dims[static_cast<std::size_t>(var.time_dim)].name;
+    const std::string where = var.file->path() + ": time coordinate '" + name + "'";
+    const auto units = var.file->text_attribute(name, "units");
+    if (!units) throw InputError(where + " has no units; its epoch is unknown, refusing to guess");
+    const CfTimeAxis axis(*units, var.file->text_attribute(name, "calendar").value_or(""), where);
+    std::vector<double> times;
+    for (double value : var.file->read_all(name)) {
+        if (!std::isfinite(value)) throw InputError(where + " has a missing or NaN value");
+        times.push_back(axis.to_utc_seconds(value));
+    }
+    for (std::size_t i = 1; i < times.size(); ++i) {
+        if (!(times[i] > times[i - 1])) {
+            throw InputError(where + ": times are not strictly increasing (step " + std::to_string(i) +
+                             (times[i] == times[i - 1] ? " duplicates the previous time)" : " goes backwards)"));
+        }
+    }
+    if (times.empty()) throw InputError(where + " is empty");
+    return times;
+}
+
+std::vector<double> depth_axis_m(const GriddedVariable& var, std::vector<std::string>& notes) {
+    if (var.depth_dim >= 0) {
+        const std::string& name = var.dims[static_cast<std::size_t>(var.depth_dim)].name;
+        std::vector<double> depths = vertical_depths_m(*var.file, name);
+        for (std::size_t i = 1; i < depths.size(); ++i) {
+            if (!(depths[i] > depths[i - 1])) {
+                throw InputError(var.file->path() + ": vertical coordinate '" + name +
+                                 "' is not strictly monotonic downwards");
+            }
+        }
+        return depths;
+    }
+    // A scalar vertical coordinate named by `coordinates`.
+    for (const std::string& name : split_words(attr(*var.file, var.name, "coordinates"))) {
+        if (var.file->has_variable(name) && var.file->dimensions(name).empty() &&
+            is_vertical_coordinate(*var.file, name)) {
+            return vertical_depths_m(*var.file, name);
+        }
+    }
+    notes.push_back(var.where() + ": no vertical coordinate; taken as a single surface layer (0 m)");
+    return {0.0};
+}
+
+std::vector<Candidate> find_candidates(const std::vector<std::unique_ptr<NetcdfFile>>& files, Component component,
+                                       const std::string& explicit_name) {
+    std::vector<Candidate> found;
+    for (const auto& file : files) {
+        for (const std::string& name : file->variable_names()) {
+            Candidate candidate;
+            candidate.file = file.get();
+            candidate.name = name;
+            if (!explicit_name.empty()) {
+                if (name != explicit_name) continue;
+                int unused_rank = candidate_rank(*file, name, component, candidate.says_east_north);
+                (void)unused_rank;
+                candidate.rank = 0;
+            } else {
+                candidate.rank = candidate_rank(*file, name, component, candidate.says_east_north);
+                if (candidate.rank >= 99 || file->dimensions(name).size() < 2) continue;
+            }
+            found.push_back(candidate);
+        }
+    }
+    std::stable_sort(found.begin(), found.end(), [](const Candidate& a, const Candidate& b) {
+        if (a.rank != b.rank) return a.rank < b.rank;
+        return a.file->dimensions(a.name).size() > b.file->dimensions(b.name).size();
+    });
+    return found;
+}
+
+}  // namespace
+
+std::vector<double> GriddedVariable::read_slab(std::size_t time_index, std::size_t depth_index,
+                                               const GridWindow& window) const {
+    std::vector<std::size_t> start(dims.size(), 0), count(dims.size(), 1);
+    if (time_dim >= 0) start[static_cast<std::size_t>(time_dim)] = time_index;
+    if (depth_dim >= 0) start[static_cast<std::size_t>(depth_dim)] = depth_index;
+    start[dims.size() - 2] = window.j0;
+    start[dims.size() - 1] = window.i0;
+    count[dims.size() - 2] = window.ny();
+    count[dims.size() - 1] = window.nx();
+    std::vector<double> values = file->read(name, start, count);
+    std::vector<double> mask;
+    if (!mask_variable.empty()) mask = file->read(mask_variable, {window.j0, window.i0}, {window.ny(), window.nx()});
+    for (std::size_t k = 0; k < values.size(); ++k) {
+        double& value = values[k];
+        bool invalid = !std::isfinite(value);
+        for (double fill : fill_raw) invalid = invalid || value == fill || (std::isnan(fill) && std::isnan(value));
+        if (valid_min_raw && value < *valid_min_raw) invalid = true;
+        if (valid_max_raw && value > *valid_max_raw) invalid = true;
+        if (!mask.empty() && !(mask[k] * mask_scale + mask_offset > 0.5)) invalid = true;  // mask 0 = land
+        value = invalid ? std::nan("") : (value * scale_factor + add_offset) * to_si;
+    }
+    return values;
+}
+
+ForecastSource open_forecast(const std::vector<std::string>& paths, const ForecastOpenOptions& options) {
+    if (paths.empty()) throw InputError("no forecast file given");
+    if (options.u_name.empty() != options.v_name.empty()) {
+        throw InputError("--u and --v must be given together (got only one of them)");
+    }
+    ForecastSource source;
+    for (const std::string& path : paths) source.files.push_back(std::make_unique<NetcdfFile>(path));
+
+    const std::vector<Candidate> us = find_candidates(source.files, Component::u, options.u_name);
+    const std::vector<Candidate> vs = find_candidates(source.files, Component::v, options.v_name);
+    std::string files_list;
+    for (const std::string& path : paths) files_list += (files_list.empty() ? "" : ", ") + path;
+    if (us.empty() || vs.empty()) {
+        const std::string which = us.empty() ? (options.u_name.empty() ? "eastward (u)" : "'" + options.u_name + "'")
+                                             : (options.v_name.empty() ? "northward (v)" : "'" + options.v_name + "'");
+        throw InputError(files_list + ": no " + which +
+                         " velocity variable found (looked for CF standard_name eastward/northward_sea_water_velocity, "
+                         "sea_water_x/y_velocity, then uo/vo, water_u/water_v, u_eastward/v_northward, u/v; name them "
+                         "with --u and --v)");
+    }
+    // Pair the best u with the best v of the same rank family.
+    const Candidate& u = us.front();
+    const Candidate* v_match = &vs.front();
+    for (const Candidate& candidate : vs) {
+        if (candidate.rank == u.rank) {
+            v_match = &candidate;
+            break;
+        }
+    }
+    source.u = describe_variable(*u.file, u.name, true);
+    source.v = describe_variable(*v_match->file, v_match->name, true);
+
+    // Axes: taken from u, and v must agree.
+    source.times_utc_s = time_axis_utc(source.u);
+    const std::vector<double> v_times = time_axis_utc(source.v);
+    if (v_times != source.times_utc_s) {
+        throw InputError(source.v.where() + ": time axis differs from that of " + source.u.where());
+    }
+    source.depths_m = depth_axis_m(source.u, source.notes);
+    std::vector<std::string> v_notes;
+    if (depth_axis_m(source.v, v_notes) != source.depths_m) {
+        throw InputError(source.v.where() + ": depth levels differ from those of " + source.u.where());
+    }
+
+    // Orientation.
+    const bool u_east = u.says_east_north;
+    const bool v_north = v_match->says_east_north;
+    if (u_east && v_north) {
+        source.grid_relative = false;
+    } else if (!source.u.grid.curvilinear && !source.v.grid.curvilinear) {
+        source.grid_relative = false;
+        source.notes.push_back(source.u.where() + " and " + source.v.name +
+                               " are grid-relative on a rectilinear lon/lat grid (1-D '" + source.u.grid.lon_variable +
+                               "', '" + source.u.grid.lat_variable + "'), so grid x is east and grid y is north");
+    } else {
+        source.grid_relative = true;
+        for (const auto& file : source.files) {
+            for (const std::string& name : file->variable_names()) {
+                const std::string standard = lower(attr(*file, name, "standard_name"));
+                if ((lower(name) == "angle" || contains(standard, "angle_of_rotation")) && file->dimensions(name).size() == 2) {
+                    GriddedVariable angle = describe_variable(*file, name, false);
+                    const std::string units = lower(attr(*file, name, "units"));
+                    if (units == "degrees" || units == "degree") {
+                        angle.to_si = 3.14159265358979323846 / 180.0;
+                    } else if (units != "radians" && units != "radian" && !units.empty()) {
+                        throw InputError(angle.where() + ": grid angle units '" + units + "' are neither radians nor degrees");
+                    }
+                    angle.mask_variable.clear();
+                    source.angle = std::move(angle);
+                    break;
+                }
+            }
+            if (source.angle) break;
+        }
+        if (!source.angle) {
+            throw InputError(source.u.where() + " and " + source.v.name +
+                             " are relative to a curvilinear grid and no 'angle' variable gives the grid's rotation "
+                             "to east/north; refusing to guess the orientation");
+        }
+        source.notes.push_back(source.u.where() + ", " + source.v.name + ": grid-relative, rotated to east/north by '" +
+                               source.angle->name + "'");
+    }
+    return source;
+}
+
+}  // namespace glidepath

@@ -1,0 +1,76 @@
+// An ocean forecast opened from one or more CF netCDF files: the velocity
+// pair, its horizontal grids (1-D or 2-D lon/lat, each component on its own
+// grid for staggered models), depth and time axes, packing and fill, and how
+// to turn grid-relative components into east/north. Everything that cannot be
+// established is refused with an InputError naming the file and variable.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ingest/netcdf_file.hpp"
+
+namespace glidepath {
+
+// Longitudes and latitudes of a horizontal grid, in degrees; longitudes are
+// raw from the file (any multiple of 360 offset).
+struct HorizontalGrid {
+    bool curvilinear = false;    // 2-D lon/lat arrays instead of 1-D axes
+    std::string lon_variable, lat_variable;
+    std::size_t ny = 0, nx = 0;  // lengths of the (y, x) dimensions
+    std::vector<double> lon_deg;  // nx (1-D) or ny*nx (2-D, row-major)
+    std::vector<double> lat_deg;  // ny (1-D) or ny*nx
+    double lon_at(std::size_t j, std::size_t i) const { return curvilinear ? lon_deg[j * nx + i] : lon_deg[i]; }
+    double lat_at(std::size_t j, std::size_t i) const { return curvilinear ? lat_deg[j * nx + i] : lat_deg[j]; }
+};
+
+// Index window [j0, j1) x [i0, i1) of a horizontal grid.
+struct GridWindow {
+    std::size_t j0 = 0, j1 = 0, i0 = 0, i1 = 0;
+    std::size_t ny() const { return j1 - j0; }
+    std::size_t nx() const { return i1 - i0; }
+};
+
+// One gridded 2-D-per-level field variable (a velocity component or the grid
+// angle) with everything needed to read it as physical values.
+struct GriddedVariable {
+    const NetcdfFile* file = nullptr;
+    std::string name;
+    std::vector<NetcdfDimension> dims;
+    int time_dim = -1;   // index into dims, or -1
+    int depth_dim = -1;  // index into dims, or -1
+    HorizontalGrid grid;
+    double scale_factor = 1.0, add_offset = 0.0;
+    double to_si = 1.0;  // multiplies scaled values into m/s (or radians)
+    std::vector<double> fill_raw;     // _FillValue / missing_value / default fill
+    std::optional<double> valid_min_raw, valid_max_raw;
+    std::string mask_variable;  // 2-D land/sea mask on the same grid, 0 = land
+    double mask_scale = 1.0, mask_offset = 0.0;
+
+    std::string where() const { return file->path() + ": " + name; }
+    // Reads level `depth_index` at `time_index` over `window` as physical
+    // values (scaled, in SI units), NaN where fill, out of range or masked.
+    std::vector<double> read_slab(std::size_t time_index, std::size_t depth_index, const GridWindow& window) const;
+};
+
+struct ForecastSource {
+    std::vector<std::unique_ptr<NetcdfFile>> files;
+    GriddedVariable u, v;            // east/north, or grid x/y when grid_relative
+    bool grid_relative = false;      // u, v along the grid's own axes
+    std::optional<GriddedVariable> angle;  // radians from east to grid x, when grid_relative
+    std::vector<double> depths_m;    // per level of the depth dimension, positive down
+    std::vector<double> times_utc_s; // per step of the time dimension, ascending
+    std::vector<std::string> notes;  // decisions taken while reading, for the user
+};
+
+struct ForecastOpenOptions {
+    std::string u_name, v_name;  // explicit variable names (both or neither)
+};
+
+// Opens the files and establishes the velocity pair and its axes.
+ForecastSource open_forecast(const std::vector<std::string>& paths, const ForecastOpenOptions& options);
+
+}  // namespace glidepath

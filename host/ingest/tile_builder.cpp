@@ -1,0 +1,342 @@
+#include "ingest/tile_builder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "ingest/cf_time.hpp"
+#include "common/cubic_convolution.hpp"
+#include "glidepath/tile_format.hpp"
+#include "common/input_error.hpp"
+#include "ingest/proj_transform.hpp"
+
+namespace glidepath {
+
+namespace {
+
+constexpr double kPlausibleSpeedLimitM_s = 20.0;  // no ocean current is faster
+constexpr double kMetresPerDegreeLat = 111320.0;
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+constexpr std::size_t kWindowMarginCells = 3;
+
+bool valid(double value) { return !std::isnan(value); }
+
+double node(const std::vector<double>& slab, std::size_t nx, long j, long i) {
+    return slab[static_cast<std::size_t>(j) * nx + static_cast<std::size_t>(i)];
+}
+
+double bilinear(const std::vector<double>& slab, std::size_t ny, std::size_t nx, const FractionalIndex& f) {
+    const long nearest_j = std::lround(f.j), nearest_i = std::lround(f.i);
+    if (!valid(node(slab, nx, nearest_j, nearest_i))) return std::nan("");
+    const long j0 = ny < 2 ? 0 : std::clamp<long>(static_cast<long>(std::floor(f.j)), 0, static_cast<long>(ny) - 2);
+    const long i0 = nx < 2 ? 0 : std::clamp<long>(static_cast<long>(std::floor(f.i)), 0, static_cast<long>(nx) - 2);
+    const double tj = ny < 2 ? 0.0 : f.j - static_cast<double>(j0);
+    const double ti = nx < 2 ? 0.0 : f.i - static_cast<double>(i0);
+    double sum = 0.0, weight_sum = 0.0;
+    for (long dj = 0; dj <= (ny < 2 ? 0 : 1); ++dj) {
+        for (long di = 0; di <= (nx < 2 ? 0 : 1); ++di) {
+            const double value = node(slab, nx, j0 + dj, i0 + di);
+            const double weight = (dj ? tj : 1.0 - tj) * (di ? ti : 1.0 - ti);
+            if (!valid(value) || weight <= 0.0) continue;
+            sum += weight * value;
+            weight_sum += weight;
+        }
+    }
+    // Weights of the valid nodes renormalised: near land the field is
+    // extended from its wet neighbours, never from fill values.
+    return weight_sum > 0.0 ? sum / weight_sum : node(slab, nx, nearest_j, nearest_i);
+}
+
+double bicubic(const std::vector<double>& slab, std::size_t ny, std::size_t nx, const FractionalIndex& f) {
+    const long j0 = static_cast<long>(std::floor(f.j)), i0 = static_cast<long>(std::floor(f.i));
+    if (j0 < 1 || i0 < 1 || j0 + 2 >= static_cast<long>(ny) || i0 + 2 >= static_cast<long>(nx)) {
+        return bilinear(slab, ny, nx, f);
+    }
+    double wj[4], wi[4];
+    cubic_convolution_weights(f.j - static_cast<double>(j0), wj);
+    cubic_convolution_weights(f.i - static_cast<double>(i0), wi);
+    double sum = 0.0;
+    for (long dj = -1; dj <= 2; ++dj) {
+        for (long di = -1; di <= 2; ++di) {
+            const double value = node(slab, nx, j0 + dj, i0 + di);
+            if (!valid(value)) return bilinear(slab, ny, nx, f);  // needs all 16 wet nodes
+            sum += wj[dj + 1] * wi[di + 1] * value;
+        }
+    }
+    return sum;
+}
+
+double interpolate(const std::vector<double>& slab, const GridWindow& window, const FractionalIndex& f,
+                   ResampleMethod method) {
+    switch (method) {
+        case ResampleMethod::nearest: return node(slab, window.nx(), std::lround(f.j), std::lround(f.i));
+        case ResampleMethod::bilinear: return bilinear(slab, window.ny(), window.nx(), f);
+        case ResampleMethod::bicubic: return bicubic(slab, window.ny(), window.nx(), f);
+    }
+    return std::nan("");
+}
+
+// Indices of axis values in [lo, hi], plus the nearest outside on each side
+// so that interpolation up to the bounds has both neighbours.
+std::vector<std::size_t> select_bracketing(const std::vector<double>& axis, double lo, double hi) {
+    std::vector<std::size_t> selected;
+    for (std::size_t k = 0; k < axis.size(); ++k) {
+        const bool inside = axis[k] >= lo && axis[k] <= hi;
+        const bool before = k + 1 < axis.size() && axis[k] < lo && axis[k + 1] > lo;
+        const bool after = k > 0 && axis[k] > hi && axis[k - 1] < hi;
+        if (inside || before || after) selected.push_back(k);
+    }
+    return selected;
+}
+
+struct CellGeometry {
+    double lat_deg, lon_deg;
+    double east_x, east_y, north_x, north_y;  // unit vectors of east and north in the plane
+};
+
+void check_plausible(const std::vector<double>& slab, const GriddedVariable& var) {
+    for (double value : slab) {
+        if (valid(value) && std::fabs(value) > kPlausibleSpeedLimitM_s) {
+            throw InputError(var.where() + ": value " + std::to_string(value) +
+                             " m/s is not a plausible ocean current and is not declared as _FillValue or missing_value");
+        }
+    }
+}
+
+}  // namespace
+
+ResampleMethod parse_resample_method(const std::string& text, const std::string& field) {
+    if (text == "nearest") return ResampleMethod::nearest;
+    if (text == "bilinear") return ResampleMethod::bilinear;
+    if (text == "bicubic") return ResampleMethod::bicubic;
+    throw InputError(field + ": '" + text + "' is not one of nearest, bilinear, bicubic");
+}
+
+const char* resample_method_name(ResampleMethod method) {
+    switch (method) {
+        case ResampleMethod::nearest: return "nearest";
+        case ResampleMethod::bilinear: return "bilinear";
+        case ResampleMethod::bicubic: return "bicubic";
+    }
+    return "unknown";
+}
+
+TileContent build_tile(const ForecastSource& source, const TileRequest& request, TileBuildReport& report) {
+    if (!(request.spacing_m > 0.0) || !std::isfinite(request.spacing_m)) {
+        throw InputError("--spacing: must be a positive number of metres");
+    }
+    if (!(request.velocity_step_m_s > 0.0)) throw InputError("velocity step must be positive");
+    if (request.depth_max_m < request.depth_min_m) throw InputError("--depth: minimum is deeper than maximum");
+    report.notes = source.notes;
+    report.source_time_steps = source.times_utc_s.size();
+    report.source_depth_levels = source.depths_m.size();
+
+    // Region.
+    GeoBox region = request.region.value_or(grid_coverage(source.u.grid));
+    if (!request.region) report.notes.push_back("no --region given: using the forecast's coverage");
+    if (!(region.north_deg >= region.south_deg) || std::fabs(region.north_deg) > 89.0 || std::fabs(region.south_deg) > 89.0) {
+        throw InputError("--region: south must not exceed north, and both must lie within 89 degrees of the equator");
+    }
+    const double lat0 = region.centre_lat_deg();
+    const double lon0 = region.centre_lon_deg();
+    const double width_m = (region.east_unwrapped_deg() - region.west_deg) * kMetresPerDegreeLat *
+                           std::cos(lat0 * kDegToRad);
+    const double height_m = (region.north_deg - region.south_deg) * kMetresPerDegreeLat;
+    if (width_m > 2.0e6 || height_m > 2.0e6) {
+        throw InputError("region of about " + std::to_string(static_cast<long>(width_m / 1000)) + " x " +
+                         std::to_string(static_cast<long>(height_m / 1000)) +
+                         " km is too large for one local frame (at most 2000 km a side); give a smaller --region");
+    }
+    report.region = region;
+
+    // Local frame and the regular grid covering the projected region.
+    const ProjTransverseMercator projection(lat0, lon0);
+    double x_min = std::numeric_limits<double>::max(), x_max = -x_min, y_min = x_min, y_max = -x_min;
+    const double east = region.east_unwrapped_deg();
+    for (int k = 0; k <= 64; ++k) {
+        const double f = k / 64.0;
+        const double lons[2] = {region.west_deg + f * (east - region.west_deg), region.west_deg + f * (east - region.west_deg)};
+        const double lats[2] = {region.south_deg, region.north_deg};
+        const double side_lats[2] = {region.south_deg + f * (region.north_deg - region.south_deg),
+                                     region.south_deg + f * (region.north_deg - region.south_deg)};
+        const double side_lons[2] = {region.west_deg, east};
+        for (int s = 0; s < 2; ++s) {
+            double x, y;
+            projection.forward(lats[s], lons[s], x, y);
+            x_min = std::min(x_min, x), x_max = std::max(x_max, x), y_min = std::min(y_min, y), y_max = std::max(y_max, y);
+            projection.forward(side_lats[s], side_lons[s], x, y);
+            x_min = std::min(x_min, x), x_max = std::max(x_max, x), y_min = std::min(y_min, y), y_max = std::max(y_max, y);
+        }
+    }
+    TileContent content;
+    const double cells_x = std::ceil((x_max - x_min) / request.spacing_m);
+    const double cells_y = std::ceil((y_max - y_min) / request.spacing_m);
+    if (cells_x > tile::kMaxCellsPerAxis || cells_y > tile::kMaxCellsPerAxis || cells_x * cells_y > 5.0e7) {
+        throw InputError("--spacing: " + std::to_string(request.spacing_m) + " m over this region gives " +
+                         std::to_string(static_cast<long>(cells_x)) + " x " + std::to_string(static_cast<long>(cells_y)) +
+                         " cells, too many for one tile");
+    }
+    content.nx = static_cast<std::uint32_t>(std::max(1.0, cells_x));
+    content.ny = static_cast<std::uint32_t>(std::max(1.0, cells_y));
+    content.spacing_m = request.spacing_m;
+    content.origin_x_m = 0.5 * (x_min + x_max) - 0.5 * (content.nx - 1) * request.spacing_m;
+    content.origin_y_m = 0.5 * (y_min + y_max) - 0.5 * (content.ny - 1) * request.spacing_m;
+    content.projection_lat0_deg = lat0;
+    content.projection_lon0_deg = lon0;
+    content.ellipsoid_a_m = kWgs84SemiMajorAxisM;
+    content.ellipsoid_inv_f = kWgs84InverseFlattening;
+    content.projection_k0 = 1.0;
+    content.velocity_step_m_s = request.velocity_step_m_s;
+    content.block_cells = request.block_cells;
+    content.created_utc_s = request.created_utc_s;
+    content.source_label = request.source_label;
+
+    // Levels and times to keep.
+    const std::vector<std::size_t> levels = select_bracketing(source.depths_m, request.depth_min_m, request.depth_max_m);
+    if (levels.empty()) {
+        throw InputError("--depth: no depth level of the forecast lies in or next to " + std::to_string(request.depth_min_m) +
+                         "-" + std::to_string(request.depth_max_m) + " m (levels span " + std::to_string(source.depths_m.front()) +
+                         "-" + std::to_string(source.depths_m.back()) + " m)");
+    }
+    if (levels.size() > tile::kMaxDepthLevels) throw InputError("--depth: more than 255 depth levels selected");
+    const double t_lo = request.time_start_utc_s ? static_cast<double>(*request.time_start_utc_s) : -1e300;
+    const double t_hi = request.time_end_utc_s ? static_cast<double>(*request.time_end_utc_s) : 1e300;
+    if (t_hi < t_lo) throw InputError("--time: start is after end");
+    const std::vector<std::size_t> steps = select_bracketing(source.times_utc_s, t_lo, t_hi);
+    if (steps.empty()) {
+        throw InputError("--time: the window misses the forecast, which runs from " +
+                         format_iso8601_utc(static_cast<std::int64_t>(source.times_utc_s.front())) + " to " +
+                         format_iso8601_utc(static_cast<std::int64_t>(source.times_utc_s.back())));
+    }
+    if (steps.size() > 65535) throw InputError("--time: more than 65535 time steps selected");
+    for (std::size_t z : levels) content.depths_m.push_back(static_cast<float>(source.depths_m[z]));
+    for (std::size_t t : steps) content.times_utc_s.push_back(std::llround(source.times_utc_s[t]));
+    for (std::size_t t = 1; t < content.times_utc_s.size(); ++t) {
+        if (content.times_utc_s[t] <= content.times_utc_s[t - 1]) {
+            throw InputError(source.u.where() + ": two time steps fall within the same UTC second");
+        }
+    }
+
+    // Where every cell lies, and where that is in each source grid.
+    const std::size_t cells = static_cast<std::size_t>(content.nx) * content.ny;
+    std::vector<CellGeometry> geometry(cells);
+    for (std::size_t y = 0; y < content.ny; ++y) {
+        for (std::size_t x = 0; x < content.nx; ++x) {
+            CellGeometry& g = geometry[y * content.nx + x];
+            projection.inverse(content.origin_x_m + x * request.spacing_m, content.origin_y_m + y * request.spacing_m,
+                               g.lat_deg, g.lon_deg);
+            constexpr double kStepDeg = 1e-5;
+            double x0, y0, xe, ye, xn, yn;
+            projection.forward(g.lat_deg, g.lon_deg, x0, y0);
+            projection.forward(g.lat_deg, g.lon_deg + kStepDeg, xe, ye);
+            projection.forward(g.lat_deg + kStepDeg, g.lon_deg, xn, yn);
+            const double east_length = std::hypot(xe - x0, ye - y0), north_length = std::hypot(xn - x0, yn - y0);
+            g.east_x = (xe - x0) / east_length, g.east_y = (ye - y0) / east_length;
+            g.north_x = (xn - x0) / north_length, g.north_y = (yn - y0) / north_length;
+        }
+    }
+    const double tolerance_deg = 0.5 * request.spacing_m / (kMetresPerDegreeLat * std::cos(lat0 * kDegToRad));
+    const auto locate_all = [&](const GriddedVariable& var, GridWindow& window) {
+        window = window_for_box(var.grid, region, kWindowMarginCells, var.where());
+        const HorizontalLocator locator(var.grid, window, lon0, tolerance_deg);
+        std::vector<std::optional<FractionalIndex>> where(cells);
+        for (std::size_t c = 0; c < cells; ++c) where[c] = locator.locate(geometry[c].lat_deg, geometry[c].lon_deg);
+        return where;
+    };
+    GridWindow u_window, v_window, angle_window;
+    const auto u_where = locate_all(source.u, u_window);
+    const auto v_where = locate_all(source.v, v_window);
+    std::vector<double> cos_angle, sin_angle;
+    if (source.grid_relative) {
+        const auto angle_where = locate_all(*source.angle, angle_window);
+        const std::vector<double> angle_slab = source.angle->read_slab(0, 0, angle_window);
+        cos_angle.assign(cells, std::nan(""));
+        sin_angle.assign(cells, std::nan(""));
+        for (std::size_t c = 0; c < cells; ++c) {
+            if (!angle_where[c]) continue;
+            const double angle = bilinear(angle_slab, angle_window.ny(), angle_window.nx(), *angle_where[c]);
+            cos_angle[c] = std::cos(angle);
+            sin_angle[c] = std::sin(angle);
+        }
+    }
+
+    // Stream time steps and levels: read, resample, rotate, quantise.
+    const std::size_t nz = content.nz(), nt = content.nt();
+    content.samples.assign(cells * nz * nt * 2, tile::kNoDataSample);
+    std::vector<float> errors(content.samples.size(), 0.0f);
+    std::vector<std::uint8_t> valid_everywhen(cells * nz, 1);
+    for (std::size_t t = 0; t < nt; ++t) {
+        for (std::size_t z = 0; z < nz; ++z) {
+            const std::vector<double> u_slab = source.u.read_slab(steps[t], levels[z], u_window);
+            const std::vector<double> v_slab = source.v.read_slab(steps[t], levels[z], v_window);
+            check_plausible(u_slab, source.u);
+            check_plausible(v_slab, source.v);
+            for (std::size_t y = 0; y < content.ny; ++y) {
+                for (std::size_t x = 0; x < content.nx; ++x) {
+                    const std::size_t c = y * content.nx + x;
+                    double u = u_where[c] ? interpolate(u_slab, u_window, *u_where[c], request.method) : std::nan("");
+                    double v = v_where[c] ? interpolate(v_slab, v_window, *v_where[c], request.method) : std::nan("");
+                    if (source.grid_relative) {
+                        const double east_m_s = u * cos_angle[c] - v * sin_angle[c];
+                        const double north_m_s = u * sin_angle[c] + v * cos_angle[c];
+                        u = east_m_s;
+                        v = north_m_s;
+                    }
+                    if (!valid(u) || !valid(v)) {
+                        valid_everywhen[c * nz + z] = 0;
+                        continue;
+                    }
+                    const CellGeometry& g = geometry[c];
+                    const double plane[2] = {u * g.east_x + v * g.north_x, u * g.east_y + v * g.north_y};
+                    report.max_speed_m_s = std::max(report.max_speed_m_s, std::hypot(u, v));
+                    for (std::size_t comp = 0; comp < 2; ++comp) {
+                        const double q = std::nearbyint(plane[comp] / request.velocity_step_m_s);
+                        const std::size_t index = tile::sample_index(t, z, y, x, comp, content.nx, content.ny, nz);
+                        content.samples[index] = static_cast<std::int16_t>(std::clamp(q, -32767.0, 32767.0));
+                        errors[index] = static_cast<float>(content.samples[index] * request.velocity_step_m_s - plane[comp]);
+                    }
+                }
+            }
+        }
+    }
+
+    // Each cell keeps the levels that are wet from the surface down at every
+    // time step; deeper ones are seabed.
+    content.valid_levels.assign(cells, 0);
+    if (request.keep_plane_values) report.plane_values_m_s.assign(content.samples.size(), std::nanf(""));
+    double max_error = 0.0, sum_squares = 0.0;
+    std::size_t counted = 0;
+    for (std::size_t c = 0; c < cells; ++c) {
+        std::size_t wet = 0;
+        while (wet < nz && valid_everywhen[c * nz + wet]) ++wet;
+        content.valid_levels[c] = static_cast<std::uint8_t>(wet);
+        if (wet > 0) ++report.water_cells;
+        const std::size_t y = c / content.nx, x = c % content.nx;
+        for (std::size_t t = 0; t < nt; ++t) {
+            for (std::size_t z = 0; z < nz; ++z) {
+                for (std::size_t comp = 0; comp < 2; ++comp) {
+                    const std::size_t index = tile::sample_index(t, z, y, x, comp, content.nx, content.ny, nz);
+                    if (z >= wet) {
+                        content.samples[index] = tile::kNoDataSample;
+                        continue;
+                    }
+                    if (request.keep_plane_values) {
+                        report.plane_values_m_s[index] =
+                            static_cast<float>(content.samples[index] * request.velocity_step_m_s - errors[index]);
+                    }
+                    max_error = std::max(max_error, static_cast<double>(std::fabs(errors[index])));
+                    sum_squares += static_cast<double>(errors[index]) * errors[index];
+                    ++counted;
+                }
+            }
+        }
+    }
+    content.max_quantisation_error_m_s = max_error;
+    content.rms_quantisation_error_m_s = counted ? std::sqrt(sum_squares / static_cast<double>(counted)) : 0.0;
+    if (report.water_cells == 0) {
+        throw InputError(source.u.where() + ": no water in the region (every cell is land, fill or outside the forecast)");
+    }
+    return content;
+}
+
+}  // namespace glidepath

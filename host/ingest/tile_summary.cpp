@@ -1,0 +1,90 @@
+#include "ingest/tile_summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+
+#include "ingest/cf_time.hpp"
+#include "transverse_mercator.hpp"
+
+namespace glidepath {
+
+namespace {
+
+void append(std::string& text, const char* format, ...) {
+    char buffer[1024];
+    va_list args;
+    va_start(args, format);
+    std::vsnprintf(buffer, sizeof buffer, format, args);
+    va_end(args);
+    text += buffer;
+}
+
+}  // namespace
+
+std::string summarise_tile(const LoadedTile& loaded, const std::string& name) {
+    const tile::Tile& t = loaded.tile;
+    const tile::TileHeader& h = t.header;
+    std::string text;
+    append(text, "file:         %s (%zu bytes)\n", name.c_str(), loaded.bytes.size());
+    append(text, "format:       glidepath tile v%u, all CRCs verified\n", h.format_version);
+    append(text, "source:       %s\n", h.source_label);
+    append(text, "created:      %s\n", format_iso8601_utc(h.created_utc_s).c_str());
+    append(text, "projection:   transverse Mercator lat0=%.6f lon0=%.6f k0=%.6f, ellipsoid a=%.3f m 1/f=%.9f\n",
+           h.projection_lat0_deg, h.projection_lon0_deg, h.projection_k0, h.ellipsoid_a_m, h.ellipsoid_inv_f);
+    append(text, "grid:         %u x %u cells of %.1f m (%.1f x %.1f km), origin (%.1f, %.1f) m, %u blocks of %u cells\n",
+           h.nx, h.ny, h.spacing_m, h.nx * h.spacing_m / 1000.0, h.ny * h.spacing_m / 1000.0, h.origin_x_m, h.origin_y_m,
+           h.block_count(), h.block_cells);
+
+    const TransverseMercator projection(h.projection_lat0_deg, h.projection_lon0_deg, h.ellipsoid_a_m, h.ellipsoid_inv_f,
+                                        h.projection_k0);
+    double lat_min = 90, lat_max = -90, lon_min = 1e9, lon_max = -1e9;
+    const double half = 0.5 * h.spacing_m;
+    for (int corner = 0; corner < 4; ++corner) {
+        const double x = h.origin_x_m - half + ((corner & 1) ? h.nx * h.spacing_m : 0.0);
+        const double y = h.origin_y_m - half + ((corner & 2) ? h.ny * h.spacing_m : 0.0);
+        const GeoPoint p = projection.inverse(PlanePoint{x, y});
+        double lon = p.lon_deg;
+        if (lon - h.projection_lon0_deg > 180.0) lon -= 360.0;
+        if (lon - h.projection_lon0_deg < -180.0) lon += 360.0;
+        lat_min = std::min(lat_min, p.lat_deg), lat_max = std::max(lat_max, p.lat_deg);
+        lon_min = std::min(lon_min, lon), lon_max = std::max(lon_max, lon);
+    }
+    append(text, "coverage:     lat %.4f to %.4f, lon %.4f to %.4f (outer cell edges)\n", lat_min, lat_max, lon_min, lon_max);
+
+    append(text, "depths (%u):  ", h.nz);
+    for (std::size_t z = 0; z < h.nz; ++z) append(text, "%s%.2f", z ? ", " : "", t.depths_m[z]);
+    append(text, " m\n");
+    append(text, "times (%u):   %s to %s", h.nt, format_iso8601_utc(t.times_utc_s[0]).c_str(),
+           format_iso8601_utc(t.times_utc_s[h.nt - 1]).c_str());
+    if (h.nt > 1) append(text, ", mean step %.0f s", static_cast<double>(t.times_utc_s[h.nt - 1] - t.times_utc_s[0]) / (h.nt - 1));
+    append(text, "\n");
+
+    std::size_t water = 0, full_depth = 0;
+    for (std::size_t c = 0; c < h.cell_count(); ++c) {
+        water += t.valid_levels[c] > 0;
+        full_depth += t.valid_levels[c] == h.nz;
+    }
+    append(text, "water:        %zu of %zu cells (%.1f%%), %zu with every level; land/seabed from fill values\n", water,
+           h.cell_count(), 100.0 * water / h.cell_count(), full_depth);
+
+    double max_speed = 0.0, sum_speed = 0.0;
+    std::size_t speeds = 0;
+    for (std::size_t s = 0; s + 1 < h.sample_count(); s += 2) {
+        if (t.samples[s] == tile::kNoDataSample) continue;
+        const double speed = std::hypot(t.samples[s], t.samples[s + 1]) * h.velocity_step_m_s;
+        max_speed = std::max(max_speed, speed);
+        sum_speed += speed;
+        ++speeds;
+    }
+    append(text, "currents:     max %.3f m/s, mean %.3f m/s over %zu samples (grid x/y components)\n", max_speed,
+           speeds ? sum_speed / speeds : 0.0, speeds);
+    append(text, "quantisation: step %.6f m/s; error against the resampled source max %.3f mm/s, rms %.3f mm/s\n",
+           h.velocity_step_m_s, h.max_quantisation_error_m_s * 1000.0, h.rms_quantisation_error_m_s * 1000.0);
+    append(text, "compactness:  %.3f bytes per stored velocity component (%zu components)\n",
+           speeds ? static_cast<double>(loaded.bytes.size()) / (2.0 * speeds) : 0.0, 2 * speeds);
+    return text;
+}
+
+}  // namespace glidepath

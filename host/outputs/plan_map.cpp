@@ -1,0 +1,186 @@
+#include "outputs/plan_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "ingest/cf_time.hpp"
+
+namespace glidepath {
+
+namespace {
+
+std::string f1(double v) {
+    char t[32];
+    std::snprintf(t, sizeof t, "%.1f", v);
+    return t;
+}
+
+// A perceptually ordered ramp (dark blue - teal - yellow) for speed 0..1.
+std::string speed_colour(double fraction) {
+    fraction = std::clamp(fraction, 0.0, 1.0);
+    const double stops[5][3] = {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
+    const double position = fraction * 4.0;
+    const int k = std::min(3, static_cast<int>(position));
+    const double t = position - k;
+    char text[16];
+    std::snprintf(text, sizeof text, "#%02x%02x%02x", static_cast<int>(stops[k][0] + t * (stops[k + 1][0] - stops[k][0])),
+                  static_cast<int>(stops[k][1] + t * (stops[k + 1][1] - stops[k][1])),
+                  static_cast<int>(stops[k][2] + t * (stops[k + 1][2] - stops[k][2])));
+    return text;
+}
+
+}  // namespace
+
+std::string plan_map_svg(const PlannedMission& plan, const LoadedTile& tile, const MissionField& mission_field) {
+    const PlanRequest& r = plan.request;
+    const double width_m = r.region_max.x_m - r.region_min.x_m, height_m = r.region_max.y_m - r.region_min.y_m;
+    const double map_w = 900.0, scale = map_w / width_m, map_h = height_m * scale;
+    const double left = 20, top = 50, legend_h = 120;
+    const auto sx = [&](double x) { return left + (x - r.region_min.x_m) * scale; };
+    const auto sy = [&](double y) { return top + (r.region_max.y_m - y) * scale; };
+    std::ostringstream svg;
+    svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+    svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << f1(map_w + 2 * left) << "\" height=\""
+        << f1(map_h + top + legend_h) << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
+    svg << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+    svg << "<text x=\"" << left << "\" y=\"22\" font-size=\"16\">glidepath plan: departure "
+        << format_iso8601_utc(static_cast<std::int64_t>(r.depart_utc_s)) << ", arrival "
+        << format_iso8601_utc(static_cast<std::int64_t>(plan.route.back().plan.arrival_utc_s)) << "</text>\n";
+    svg << "<text x=\"" << left << "\" y=\"40\">currents at departure, near the surface; "
+        << plan.field_description << "</text>\n";
+    svg << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << f1(map_w) << "\" height=\"" << f1(map_h)
+        << "\" fill=\"#eef4fa\" stroke=\"#888\"/>\n";
+
+    // Land and no-data cells of the tile within the region.
+    const tile::TileHeader& h = tile.tile.header;
+    svg << "<g fill=\"#c9b79c\" stroke=\"none\">\n";
+    for (std::uint32_t y = 0; y < h.ny; ++y) {
+        for (std::uint32_t x = 0; x < h.nx; ++x) {
+            if (tile.tile.valid_levels[y * h.nx + x] != 0) continue;
+            const double cx = h.origin_x_m + x * h.spacing_m, cy = h.origin_y_m + y * h.spacing_m;
+            if (cx < r.region_min.x_m - h.spacing_m || cx > r.region_max.x_m + h.spacing_m ||
+                cy < r.region_min.y_m - h.spacing_m || cy > r.region_max.y_m + h.spacing_m) {
+                continue;
+            }
+            std::uint32_t run = 1;  // merge a row of land cells into one rectangle
+            while (x + run < h.nx && tile.tile.valid_levels[y * h.nx + x + run] == 0) ++run;
+            const double x0 = std::max(r.region_min.x_m, cx - 0.5 * h.spacing_m);
+            const double x1 = std::min(r.region_max.x_m, cx + (run - 0.5) * h.spacing_m);
+            const double y0 = std::max(r.region_min.y_m, cy - 0.5 * h.spacing_m);
+            const double y1 = std::min(r.region_max.y_m, cy + 0.5 * h.spacing_m);
+            if (x1 > x0 && y1 > y0) {
+                svg << "<rect x=\"" << f1(sx(x0)) << "\" y=\"" << f1(sy(y1)) << "\" width=\"" << f1((x1 - x0) * scale)
+                    << "\" height=\"" << f1((y1 - y0) * scale) << "\"/>\n";
+            }
+            x += run - 1;
+        }
+    }
+    svg << "</g>\n";
+
+    // Current arrows at departure.
+    const CurrentField& field = mission_field.field();
+    const double step_m = width_m / 36.0;
+    double max_speed = 0.05;
+    for (double y = r.region_min.y_m + 0.5 * step_m; y < r.region_max.y_m; y += step_m) {
+        for (double x = r.region_min.x_m + 0.5 * step_m; x < r.region_max.x_m; x += step_m) {
+            const CurrentSample c = field.sample(x, y, 0.0, r.depart_utc_s);
+            if (has_current(c.status)) max_speed = std::max(max_speed, std::hypot(c.u_m_s, c.v_m_s));
+        }
+    }
+    const double arrow_px_per_m_s = 0.9 * step_m * scale / max_speed;
+    svg << "<g stroke-width=\"1.6\" fill=\"none\">\n";
+    for (double y = r.region_min.y_m + 0.5 * step_m; y < r.region_max.y_m; y += step_m) {
+        for (double x = r.region_min.x_m + 0.5 * step_m; x < r.region_max.x_m; x += step_m) {
+            const CurrentSample c = field.sample(x, y, 0.0, r.depart_utc_s);
+            if (!has_current(c.status)) continue;
+            const double speed = std::hypot(c.u_m_s, c.v_m_s);
+            if (speed < 1e-4) continue;
+            const double x0 = sx(x), y0 = sy(y);
+            const double x1 = x0 + c.u_m_s * arrow_px_per_m_s, y1 = y0 - c.v_m_s * arrow_px_per_m_s;
+            const double ux = (x1 - x0) / (speed * arrow_px_per_m_s), uy = (y1 - y0) / (speed * arrow_px_per_m_s);
+            const double head = std::min(6.0, 0.35 * speed * arrow_px_per_m_s);
+            const std::string colour = speed_colour(speed / max_speed);
+            svg << "<path stroke=\"" << colour << "\" d=\"M" << f1(x0) << " " << f1(y0) << " L" << f1(x1) << " " << f1(y1)
+                << " M" << f1(x1 - head * (ux - 0.5 * uy)) << " " << f1(y1 - head * (uy + 0.5 * ux)) << " L" << f1(x1)
+                << " " << f1(y1) << " L" << f1(x1 - head * (ux + 0.5 * uy)) << " " << f1(y1 - head * (uy - 0.5 * ux))
+                << "\"/>\n";
+        }
+    }
+    svg << "</g>\n";
+
+    // Restricted areas.
+    for (const RestrictedArea& area : plan.areas) {
+        svg << "<polygon fill=\"#e34a33\" fill-opacity=\"0.25\" stroke=\"#b30000\" stroke-width=\"1.5\" points=\"";
+        for (std::size_t k = 0; k < area.vertex_count; ++k) {
+            svg << f1(sx(area.vertices[k].x_m)) << "," << f1(sy(area.vertices[k].y_m)) << " ";
+        }
+        svg << "\"/>\n";
+    }
+    const auto polyline = [&](const std::vector<RouteWaypoint>& points, const char* style) {
+        svg << "<polyline fill=\"none\" " << style << " points=\"";
+        for (const RouteWaypoint& w : points) svg << f1(sx(w.plan.position.x_m)) << "," << f1(sy(w.plan.position.y_m)) << " ";
+        svg << "\"/>\n";
+    };
+    svg << "<line x1=\"" << f1(sx(r.start.x_m)) << "\" y1=\"" << f1(sy(r.start.y_m)) << "\" x2=\"" << f1(sx(r.goal.x_m))
+        << "\" y2=\"" << f1(sy(r.goal.y_m)) << "\" stroke=\"black\" stroke-width=\"1.5\" stroke-dasharray=\"2 4\"/>\n";
+    polyline(plan.unsmoothed, "stroke=\"#555\" stroke-width=\"1.5\" stroke-dasharray=\"6 3\"");
+    polyline(plan.route, "stroke=\"#d7301f\" stroke-width=\"3\"");
+    for (const RouteWaypoint& w : plan.route) {
+        svg << "<circle cx=\"" << f1(sx(w.plan.position.x_m)) << "\" cy=\"" << f1(sy(w.plan.position.y_m))
+            << "\" r=\"3\" fill=\"#d7301f\"/>\n";
+    }
+    for (const RouteWaypoint& t : plan.subordinate_targets) {
+        const double x = sx(t.plan.position.x_m), y = sy(t.plan.position.y_m);
+        svg << "<path d=\"M" << f1(x) << " " << f1(y - 7) << " L" << f1(x + 7) << " " << f1(y) << " L" << f1(x) << " "
+            << f1(y + 7) << " L" << f1(x - 7) << " " << f1(y) << " Z\" fill=\"#fdae61\" stroke=\"black\"/>\n";
+    }
+    svg << "<circle cx=\"" << f1(sx(r.start.x_m)) << "\" cy=\"" << f1(sy(r.start.y_m))
+        << "\" r=\"7\" fill=\"#1a9850\" stroke=\"black\"/>\n";
+    svg << "<circle cx=\"" << f1(sx(r.goal.x_m)) << "\" cy=\"" << f1(sy(r.goal.y_m))
+        << "\" r=\"7\" fill=\"#d73027\" stroke=\"black\"/>\n";
+
+    // Scale bar: a round number of km about a fifth of the width.
+    const double target_km = width_m / 5000.0;
+    const double magnitude = std::pow(10.0, std::floor(std::log10(target_km)));
+    const double bar_km = target_km / magnitude >= 5 ? 5 * magnitude : target_km / magnitude >= 2 ? 2 * magnitude : magnitude;
+    const double bar_y = top + map_h + 25;
+    svg << "<line x1=\"" << left << "\" y1=\"" << f1(bar_y) << "\" x2=\"" << f1(left + bar_km * 1000 * scale) << "\" y2=\""
+        << f1(bar_y) << "\" stroke=\"black\" stroke-width=\"4\"/>\n";
+    svg << "<text x=\"" << left << "\" y=\"" << f1(bar_y + 18) << "\">" << bar_km << " km</text>\n";
+    // Legend.
+    const double lx = left + 200, ly = top + map_h + 18;
+    svg << "<g>\n";
+    svg << "<line x1=\"" << lx << "\" y1=\"" << ly << "\" x2=\"" << lx + 30 << "\" y2=\"" << ly
+        << "\" stroke=\"#d7301f\" stroke-width=\"3\"/><text x=\"" << lx + 36 << "\" y=\"" << ly + 4
+        << "\">planned (smoothed) route</text>\n";
+    svg << "<line x1=\"" << lx << "\" y1=\"" << ly + 18 << "\" x2=\"" << lx + 30 << "\" y2=\"" << ly + 18
+        << "\" stroke=\"#555\" stroke-width=\"1.5\" stroke-dasharray=\"6 3\"/><text x=\"" << lx + 36 << "\" y=\""
+        << ly + 22 << "\">unsmoothed lattice path</text>\n";
+    svg << "<line x1=\"" << lx << "\" y1=\"" << ly + 36 << "\" x2=\"" << lx + 30 << "\" y2=\"" << ly + 36
+        << "\" stroke=\"black\" stroke-width=\"1.5\" stroke-dasharray=\"2 4\"/><text x=\"" << lx + 36 << "\" y=\""
+        << ly + 40 << "\">straight line</text>\n";
+    svg << "<rect x=\"" << lx + 220 << "\" y=\"" << ly - 6 << "\" width=\"14\" height=\"12\" fill=\"#c9b79c\"/><text x=\""
+        << lx + 240 << "\" y=\"" << ly + 4 << "\">land / no data</text>\n";
+    svg << "<rect x=\"" << lx + 220 << "\" y=\"" << ly + 12 << "\" width=\"14\" height=\"12\" fill=\"#e34a33\" "
+        << "fill-opacity=\"0.25\" stroke=\"#b30000\"/><text x=\"" << lx + 240 << "\" y=\"" << ly + 22
+        << "\">restricted area</text>\n";
+    svg << "<circle cx=\"" << lx + 227 << "\" cy=\"" << ly + 36 << "\" r=\"5\" fill=\"#1a9850\" stroke=\"black\"/><text x=\""
+        << lx + 240 << "\" y=\"" << ly + 40 << "\">start</text>\n";
+    svg << "<circle cx=\"" << lx + 287 << "\" cy=\"" << ly + 36 << "\" r=\"5\" fill=\"#d73027\" stroke=\"black\"/><text x=\""
+        << lx + 297 << "\" y=\"" << ly + 40 << "\">goal</text>\n";
+    svg << "<path d=\"M" << lx + 337 << " " << ly + 30 << " l6 6 l-6 6 l-6 -6 Z\" fill=\"#fdae61\" stroke=\"black\"/><text x=\""
+        << lx + 347 << "\" y=\"" << ly + 40 << "\">subordinate target</text>\n";
+    for (int k = 0; k <= 10; ++k) {
+        svg << "<rect x=\"" << f1(lx + 500 + 16 * k) << "\" y=\"" << ly - 6 << "\" width=\"16\" height=\"12\" fill=\""
+            << speed_colour(k / 10.0) << "\"/>\n";
+    }
+    char label[96];
+    std::snprintf(label, sizeof label, "current speed 0 - %.2f m/s", max_speed);
+    svg << "<text x=\"" << lx + 500 << "\" y=\"" << ly + 22 << "\">" << label << "</text>\n";
+    svg << "</g>\n</svg>\n";
+    return svg.str();
+}
+
+}  // namespace glidepath

@@ -1,0 +1,372 @@
+#include "outputs/plan_outputs.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "common/atomic_file.hpp"
+#include "ingest/cf_time.hpp"
+#include "common/input_error.hpp"
+#include "outputs/plan_map.hpp"
+#include "replanner.hpp"
+
+namespace glidepath {
+
+namespace {
+
+std::string iso(double utc_s) { return format_iso8601_utc(static_cast<std::int64_t>(std::llround(utc_s))); }
+
+std::string fixed(double value, int decimals) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.*f", decimals, value);
+    return text;
+}
+
+const char* choice_name(ProfileChoice choice) {
+    return choice == ProfileChoice::fastest ? "fastest" : "deepest";
+}
+
+nlohmann::json waypoint_json(const RouteWaypoint& w, double depart_utc_s) {
+    return {{"lat", w.geo.lat_deg},
+            {"lon", w.geo.lon_deg},
+            {"x_m", w.plan.position.x_m},
+            {"y_m", w.plan.position.y_m},
+            {"time", iso(w.plan.arrival_utc_s)},
+            {"elapsed_s", w.plan.arrival_utc_s - depart_utc_s},
+            {"climb_to_m", w.climb_to_m},
+            {"dive_to_m", w.dive_to_m}};
+}
+
+std::string plan_json(const PlannedMission& plan, const PlanContext& context) {
+    const Mission& m = plan.mission;
+    const double depart = plan.request.depart_utc_s;
+    nlohmann::json waypoints = nlohmann::json::array(), targets = nlohmann::json::array(), lists = nlohmann::json::array(),
+                   areas = nlohmann::json::array(), profiles = nlohmann::json::array();
+    for (const RouteWaypoint& w : plan.route) waypoints.push_back(waypoint_json(w, depart));
+    for (const RouteWaypoint& t : plan.subordinate_targets) {
+        targets.push_back({{"lat", t.geo.lat_deg}, {"lon", t.geo.lon_deg}, {"time", iso(t.plan.arrival_utc_s)},
+                           {"elapsed_s", t.plan.arrival_utc_s - depart}});
+    }
+    for (std::size_t k = 0; k < plan.goto_lists.size(); ++k) {
+        lists.push_back({{"file", "goto_l" + std::to_string(10 + k) + ".ma"},
+                         {"yo_file", "yo" + std::to_string(10 + k) + ".ma"},
+                         {"waypoints", plan.goto_lists[k].waypoints.size()},
+                         {"climb_to_m", plan.goto_lists[k].climb_to_m},
+                         {"dive_to_m", plan.goto_lists[k].dive_to_m}});
+    }
+    for (const NamedPolygon& area : m.restricted_areas) {
+        nlohmann::json vertices = nlohmann::json::array();
+        for (const GeoPosition& g : area.vertices) vertices.push_back({g.lat_deg, g.lon_deg});
+        areas.push_back({{"name", area.name}, {"polygon", vertices}});
+    }
+    for (std::size_t k = 0; k < plan.profiles.size(); ++k) {
+        profiles.push_back({{"climb_to_m", plan.profiles[k].climb_to_m}, {"dive_to_m", plan.profiles[k].dive_to_m}});
+    }
+    const double arrival = plan.route.back().plan.arrival_utc_s;
+    nlohmann::json straight = {{"travel_time_s", nullptr},
+                               {"travel_time_no_current_s", plan.straight_line_no_current_s},
+                               {"length_m", plan.straight_line_length_m}};
+    if (plan.straight_line_time_s) straight["travel_time_s"] = *plan.straight_line_time_s;
+    nlohmann::json json = {
+        {"status", plan_status_name(plan.search.status)},
+        {"departure", iso(depart)},
+        {"arrival", iso(arrival)},
+        {"travel_time_s", arrival - depart},
+        {"travel_time", format_duration(arrival - depart)},
+        {"path_length_m", plan.route_length_m},
+        {"compute_time_s", plan.compute_s},
+        {"waypoints_unsmoothed", plan.unsmoothed.size()},
+        {"unsmoothed_travel_time_s", plan.search.arrival_utc_s - depart},
+        {"unsmoothed_path_length_m", plan.search.path_length_m},
+        {"used_forecast_beyond_its_end", plan.search.used_held_forecast},
+        {"waypoints", waypoints},
+        {"straight_line", straight},
+        {"subordinate_targets", targets},
+        {"goto_lists", lists},
+        {"search", {{"expansions", plan.search.expansions}, {"edges_evaluated", plan.search.edges_evaluated}}},
+        {"projection", {{"proj", plan.projection},
+                        {"lat0_deg", plan.frame_lat0_deg},
+                        {"lon0_deg", plan.frame_lon0_deg},
+                        {"ellipsoid", "WGS84"},
+                        {"x_y", "metres east and north of (lat0, lon0) in the transverse Mercator plane"}}},
+        {"forecast", context.forecast_name},
+        {"created", iso(static_cast<double>(context.created_utc_s))},
+        {"command", context.command_line},
+        {"settings",
+         {{"start", {m.start->lat_deg, m.start->lon_deg}},
+          {"goal", {m.goal->lat_deg, m.goal->lon_deg}},
+          {"depart", iso(depart)},
+          {"speed_m_s", m.speed_m_s},
+          {"dive",
+           {{"min_depth_m", m.dive.min_depth_m},
+            {"max_depth_m", m.dive.max_depth_m},
+            {"max_climb_to_m", m.dive.max_climb_to_m},
+            {"min_amplitude_m", m.dive.min_amplitude_m},
+            {"climb_to_levels", m.dive.climb_to_levels},
+            {"dive_to_levels", m.dive.dive_to_levels},
+            {"altitude_margin_m", m.altitude_margin_m},
+            {"choice", choice_name(m.profile_choice)},
+            {"deep_margin", m.deep_margin_fraction},
+            {"min_dive_depth_m", m.min_dive_depth_m},
+            {"profiles", profiles}}},
+          {"graph",
+           {{"spacing_m", *m.lattice_spacing_m},
+            {"stencil_radius", m.stencil_radius},
+            {"directions", m.stencil_radius == 1 ? 8 : m.stencil_radius == 2 ? 16 : m.stencil_radius == 3 ? 32 : m.stencil_radius == 4 ? 48 : 80},
+            {"algorithm", m.algorithm == SearchAlgorithm::astar ? "astar" : "dijkstra"},
+            {"max_compute_s", m.max_compute_s}}},
+          {"interpolation",
+           {{"horizontal", resample_method_name(m.horizontal)},
+            {"depth", axis_method_name(m.depth_method)},
+            {"time", axis_method_name(m.time_method)},
+            {"model", plan.field_description}}},
+          {"region",
+           {{"min_x_m", plan.request.region_min.x_m},
+            {"min_y_m", plan.request.region_min.y_m},
+            {"max_x_m", plan.request.region_max.x_m},
+            {"max_y_m", plan.request.region_max.y_m},
+            {"margin_km", m.region_margin_km},
+            {"given", m.region.has_value()}}},
+          {"restricted_areas", areas},
+          {"travel", {{"step_m", plan.request.travel.step_m}, {"step_s", plan.request.travel.step_s},
+                      {"segment_fraction", plan.request.travel.segment_fraction}}},
+          {"output",
+           {{"waypoint_radius_m", m.waypoint_radius_m},
+            {"subordinate_target_spacing_km", m.subordinate_target_spacing_km},
+            {"max_waypoints_per_list", m.max_waypoints_per_list},
+            {"extra_time_for_fewer_waypoints_s", m.extra_time_for_fewer_waypoints_s}}}}}};
+    return json.dump(2) + "\n";
+}
+
+std::string goto_file(const GotoList& list, std::size_t index, std::size_t count, const PlannedMission& plan,
+                      const PlanContext& context) {
+    std::ostringstream out;
+    out << "behavior_name=goto_list\n";
+    out << "# glidepath goto list " << (index + 1) << " of " << count << ", from " << context.forecast_name
+        << ", written " << iso(static_cast<double>(context.created_utc_s)) << "\n";
+    out << "# ends at subordinate target planned for " << iso(list.waypoints.back().plan.arrival_utc_s) << "\n";
+    out << "<start:b_arg>\n";
+    out << "\tb_arg: num_legs_to_run(nodim) -2 # traverse the list once\n";
+    out << "\tb_arg: start_when(enum) 0 # BAW_IMMEDIATELY\n";
+    out << "\tb_arg: list_stop_when(enum) 7 # BAW_WHEN_WPT_DIST\n";
+    out << "\tb_arg: initial_wpt(enum) 0 # first waypoint\n";
+    out << "\tb_arg: list_when_wpt_dist(m) " << fixed(std::max(10.0, plan.mission.waypoint_radius_m), 0) << "\n";
+    out << "\tb_arg: end_action(enum) 0 # quit: the next list takes over\n";
+    out << "\tb_arg: num_waypoints(nodim) " << list.waypoints.size() << "\n";
+    out << "<end:b_arg>\n";
+    out << "<start:waypoints>\n";
+    for (const RouteWaypoint& w : list.waypoints) {
+        out << gliderdos_coordinate(w.geo.lon_deg, true) << "\t" << gliderdos_coordinate(w.geo.lat_deg, false)
+            << " # planned " << iso(w.plan.arrival_utc_s) << "\n";
+    }
+    out << "<end:waypoints>\n";
+    return out.str();
+}
+
+std::string yo_file(const GotoList& list, std::size_t index, const PlannedMission& plan) {
+    const std::string comment = "glidepath dive profile for goto_l" + std::to_string(10 + index) + ".ma";
+    char text[2048];
+    const std::size_t size =
+        format_yo(list.climb_to_m, list.dive_to_m, plan.mission.altitude_margin_m, comment.c_str(), text, sizeof text);
+    if (size == 0) throw InputError("internal: the yo file text does not fit its buffer");
+    return std::string(text, size);
+}
+
+std::string geojson(const PlannedMission& plan) {
+    nlohmann::json line = nlohmann::json::array();
+    nlohmann::json features = nlohmann::json::array();
+    for (const RouteWaypoint& w : plan.route) line.push_back({w.geo.lon_deg, w.geo.lat_deg});
+    features.push_back({{"type", "Feature"},
+                        {"geometry", {{"type", "LineString"}, {"coordinates", line}}},
+                        {"properties", {{"name", "planned route"},
+                                        {"departure", iso(plan.request.depart_utc_s)},
+                                        {"arrival", iso(plan.route.back().plan.arrival_utc_s)}}}});
+    for (std::size_t k = 0; k < plan.route.size(); ++k) {
+        const RouteWaypoint& w = plan.route[k];
+        features.push_back({{"type", "Feature"},
+                            {"geometry", {{"type", "Point"}, {"coordinates", {w.geo.lon_deg, w.geo.lat_deg}}}},
+                            {"properties", {{"name", "WP" + std::to_string(k)},
+                                            {"time", iso(w.plan.arrival_utc_s)},
+                                            {"climb_to_m", w.climb_to_m},
+                                            {"dive_to_m", w.dive_to_m}}}});
+    }
+    return nlohmann::json({{"type", "FeatureCollection"}, {"features", features}}).dump(2) + "\n";
+}
+
+std::string kml(const PlannedMission& plan) {
+    std::ostringstream out;
+    out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n";
+    out << "<name>glidepath route</name>\n<Placemark><name>planned route</name><LineString><tessellate>1</tessellate><coordinates>\n";
+    for (const RouteWaypoint& w : plan.route) out << fixed(w.geo.lon_deg, 6) << "," << fixed(w.geo.lat_deg, 6) << ",0\n";
+    out << "</coordinates></LineString></Placemark>\n";
+    for (std::size_t k = 0; k < plan.route.size(); ++k) {
+        const RouteWaypoint& w = plan.route[k];
+        out << "<Placemark><name>WP" << k << "</name><TimeStamp><when>" << iso(w.plan.arrival_utc_s)
+            << "</when></TimeStamp><Point><coordinates>" << fixed(w.geo.lon_deg, 6) << "," << fixed(w.geo.lat_deg, 6)
+            << ",0</coordinates></Point></Placemark>\n";
+    }
+    out << "</Document>\n</kml>\n";
+    return out.str();
+}
+
+std::string gpx(const PlannedMission& plan) {
+    std::ostringstream out;
+    out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+           "<gpx version=\"1.1\" creator=\"glidepath\" xmlns=\"http://www.topografix.com/GPX/1/1\">\n<rte><name>glidepath route</name>\n";
+    for (std::size_t k = 0; k < plan.route.size(); ++k) {
+        const RouteWaypoint& w = plan.route[k];
+        out << "<rtept lat=\"" << fixed(w.geo.lat_deg, 6) << "\" lon=\"" << fixed(w.geo.lon_deg, 6) << "\"><time>"
+            << iso(w.plan.arrival_utc_s) << "</time><name>WP" << k << "</name></rtept>\n";
+    }
+    out << "</rte>\n</gpx>\n";
+    return out.str();
+}
+
+std::string csv(const PlannedMission& plan) {
+    std::ostringstream out;
+    out << "index,lat,lon,x_m,y_m,time,elapsed_s,climb_to_m,dive_to_m\n";
+    for (std::size_t k = 0; k < plan.route.size(); ++k) {
+        const RouteWaypoint& w = plan.route[k];
+        out << k << "," << fixed(w.geo.lat_deg, 6) << "," << fixed(w.geo.lon_deg, 6) << "," << fixed(w.plan.position.x_m, 1)
+            << "," << fixed(w.plan.position.y_m, 1) << "," << iso(w.plan.arrival_utc_s) << ","
+            << fixed(w.plan.arrival_utc_s - plan.request.depart_utc_s, 0) << "," << fixed(w.climb_to_m, 1) << ","
+            << fixed(w.dive_to_m, 1) << "\n";
+    }
+    return out.str();
+}
+
+}  // namespace
+
+std::string gliderdos_coordinate(double degrees, bool longitude) {
+    (void)longitude;  // the width of the degrees follows from the value
+    char text[32];
+    format_gliderdos_coordinate(degrees, text, sizeof text);
+    return text;
+}
+
+double parse_gliderdos_coordinate(const std::string& text) {
+    char* end = nullptr;
+    const double value = std::strtod(text.c_str(), &end);
+    if (end == text.c_str() || *end != '\0' || !std::isfinite(value)) {
+        throw InputError("'" + text + "' is not a GliderDOS coordinate (DDMM.MMMM)");
+    }
+    const double magnitude = std::fabs(value);
+    const double whole = std::floor(magnitude / 100.0);
+    const double degrees = whole + (magnitude - 100.0 * whole) / 60.0;
+    return value < 0 ? -degrees : degrees;
+}
+
+std::vector<GeoPosition> read_goto_file(const std::string& path) {
+    std::ifstream stream(path);
+    if (!stream) throw InputError(path + ": cannot open");
+    std::vector<GeoPosition> points;
+    bool in_waypoints = false;
+    long declared = -1;
+    for (std::string line; std::getline(stream, line);) {
+        const std::size_t hash = line.find('#');
+        if (hash != std::string::npos) line = line.substr(0, hash);
+        if (line.find("<start:waypoints>") != std::string::npos) { in_waypoints = true; continue; }
+        if (line.find("<end:waypoints>") != std::string::npos) { in_waypoints = false; continue; }
+        if (line.find("num_waypoints(nodim)") != std::string::npos) {
+            const std::string count = line.substr(line.find(')') + 1);
+            char* end = nullptr;
+            declared = std::strtol(count.c_str(), &end, 10);
+            if (end == count.c_str()) throw InputError(path + ": num_waypoints has no number: '" + line + "'");
+        }
+        if (!in_waypoints) continue;
+        std::istringstream fields(line);
+        std::string lon, lat;
+        if (!(fields >> lon >> lat)) continue;
+        points.push_back(GeoPosition{parse_gliderdos_coordinate(lat), parse_gliderdos_coordinate(lon)});
+    }
+    if (declared != static_cast<long>(points.size())) {
+        throw InputError(path + ": num_waypoints " + std::to_string(declared) + " does not match the " +
+                         std::to_string(points.size()) + " waypoint lines");
+    }
+    return points;
+}
+
+// The compact file the onboard replanner reads (onboard/replan_inputs.hpp).
+std::string mission_plan_text(const PlannedMission& plan) {
+    const Mission& m = plan.mission;
+    std::ostringstream out;
+    out << "format glidepath-mission-plan-1\n";
+    out << "# written by glidepath plan; keys documented in onboard/replan_inputs.hpp\n";
+    out << "speed_m_s " << m.speed_m_s << "\n";
+    out << "min_depth_m " << m.dive.min_depth_m << "\nmax_depth_m " << m.dive.max_depth_m << "\n";
+    out << "max_climb_to_m " << m.dive.max_climb_to_m << "\nmin_amplitude_m " << m.dive.min_amplitude_m << "\n";
+    out << "climb_to_levels " << static_cast<int>(m.dive.climb_to_levels) << "\ndive_to_levels "
+        << static_cast<int>(m.dive.dive_to_levels) << "\n";
+    out << "altitude_margin_m " << m.altitude_margin_m << "\nmin_dive_depth_m " << m.min_dive_depth_m << "\n";
+    // Onboard replans use at most 16 directions: a glider's processor, and a
+    // replan covers one subordinate leg, not the whole mission.
+    out << "lattice_spacing_m " << *m.lattice_spacing_m << "\nstencil_radius " << std::min(m.stencil_radius, 2) << "\n";
+    out << "max_waypoints " << m.max_waypoints_per_list << "\nwaypoint_radius_m " << m.waypoint_radius_m << "\n";
+    for (const RouteWaypoint& t : plan.subordinate_targets) {
+        char line[128];
+        std::snprintf(line, sizeof line, "target %.6f %.6f %.0f\n", t.geo.lat_deg, t.geo.lon_deg, t.plan.arrival_utc_s);
+        out << line;
+    }
+    return out.str();
+}
+
+std::string format_duration(double seconds) {
+    const long long total = std::llround(seconds);
+    char text[48];
+    std::snprintf(text, sizeof text, "%02lld:%02lld:%02lld:%02lld", total / 86400, (total / 3600) % 24, (total / 60) % 60,
+                  total % 60);
+    return text;
+}
+
+void write_plan_outputs(const std::string& folder, const PlannedMission& plan, const LoadedTile& tile,
+                        const MissionField& field, const PlanContext& context) {
+    write_file_atomically(folder + "/plan.json", plan_json(plan, context));
+    for (std::size_t k = 0; k < plan.goto_lists.size(); ++k) {
+        write_file_atomically(folder + "/goto_l" + std::to_string(10 + k) + ".ma",
+                              goto_file(plan.goto_lists[k], k, plan.goto_lists.size(), plan, context));
+        write_file_atomically(folder + "/yo" + std::to_string(10 + k) + ".ma", yo_file(plan.goto_lists[k], k, plan));
+    }
+    write_file_atomically(folder + "/mission_plan.gpm", mission_plan_text(plan));
+    write_file_atomically(folder + "/route.geojson", geojson(plan));
+    write_file_atomically(folder + "/route.kml", kml(plan));
+    write_file_atomically(folder + "/route.gpx", gpx(plan));
+    write_file_atomically(folder + "/route.csv", csv(plan));
+    write_file_atomically(folder + "/map.svg", plan_map_svg(plan, tile, field));
+}
+
+std::string plan_summary(const PlannedMission& plan) {
+    std::ostringstream out;
+    const double depart = plan.request.depart_utc_s;
+    out << "glidepath plan: " << plan_status_name(plan.search.status) << ", departure " << iso(depart) << ", arrival "
+        << iso(plan.route.back().plan.arrival_utc_s) << "\n";
+    out << "                          travel time   path length   waypoints\n";
+    char line[160];
+    std::snprintf(line, sizeof line, "smoothed path             %-13s %8.2f km   %zu\n",
+                  format_duration(plan.route.back().plan.arrival_utc_s - depart).c_str(), plan.route_length_m / 1000.0,
+                  plan.route.size());
+    out << line;
+    std::snprintf(line, sizeof line, "unsmoothed path           %-13s %8.2f km   %zu\n",
+                  format_duration(plan.search.arrival_utc_s - depart).c_str(), plan.search.path_length_m / 1000.0,
+                  plan.unsmoothed.size());
+    out << line;
+    std::snprintf(line, sizeof line, "straight line             %-13s %8.2f km\n",
+                  plan.straight_line_time_s ? format_duration(*plan.straight_line_time_s).c_str() : "NaN (impassable)",
+                  plan.straight_line_length_m / 1000.0);
+    out << line;
+    std::snprintf(line, sizeof line, "straight line, no current %-13s %8.2f km\n",
+                  format_duration(plan.straight_line_no_current_s).c_str(), plan.straight_line_length_m / 1000.0);
+    out << line;
+    std::snprintf(line, sizeof line, "computing time %.3f s (%llu expansions, %llu edges); %zu goto lists; model %s\n",
+                  plan.compute_s, static_cast<unsigned long long>(plan.search.expansions),
+                  static_cast<unsigned long long>(plan.search.edges_evaluated), plan.goto_lists.size(),
+                  plan.field_description.c_str());
+    out << line;
+    return out.str();
+}
+
+}  // namespace glidepath

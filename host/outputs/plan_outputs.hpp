@@ -1,0 +1,37 @@
+// The files a planned mission is delivered as: plan.json, GliderDOS goto and
+// yo files, GeoJSON/KML/GPX/CSV routes, the SVG map, and the summary in the
+// paper's terms. All writers go into one folder, which the plan command
+// swaps into place only when everything was written.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "plan/mission_planner.hpp"
+
+namespace glidepath {
+
+struct PlanContext {
+    std::string forecast_name;
+    std::string command_line;
+    std::int64_t created_utc_s = 0;
+};
+
+// "[-]DDDMM.MMMM" (longitude) or "[-]DDMM.MMMM" (latitude), negative west/south.
+std::string gliderdos_coordinate(double degrees, bool longitude);
+// Parses a GliderDOS coordinate back to degrees.
+double parse_gliderdos_coordinate(const std::string& text);
+// Reads the waypoints (lat, lon) of a goto_lNN.ma file; throws InputError.
+std::vector<GeoPosition> read_goto_file(const std::string& path);
+// mission_plan.gpm: what the onboard replanner reads (onboard/replan_inputs.hpp).
+std::string mission_plan_text(const PlannedMission& plan);
+// "d:hh:mm:ss".
+std::string format_duration(double seconds);
+
+// Writes every output file of `plan` into `folder` (which must exist).
+void write_plan_outputs(const std::string& folder, const PlannedMission& plan, const LoadedTile& tile,
+                        const MissionField& field, const PlanContext& context);
+// The summary printed on stdout (the paper's Table V terms).
+std::string plan_summary(const PlannedMission& plan);
+
+}  // namespace glidepath

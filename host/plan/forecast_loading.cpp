@@ -1,0 +1,68 @@
+#include "plan/forecast_loading.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+
+#include "ingest/forecast_source.hpp"
+#include "glidepath/tile_format.hpp"
+#include "common/input_error.hpp"
+#include "ingest/tile_builder.hpp"
+#include "ingest/tile_encoder.hpp"
+
+namespace glidepath {
+
+bool is_tile_file(const std::string& path) {
+    std::FILE* file = std::fopen(path.c_str(), "rb");
+    if (!file) return false;
+    std::uint8_t magic[8] = {};
+    const std::size_t read = std::fread(magic, 1, sizeof magic, file);
+    std::fclose(file);
+    return read == sizeof magic && std::equal(magic, magic + 8, tile::kMagic);
+}
+
+LoadedTile load_forecast(const std::vector<std::string>& inputs, const std::string& u_name, const std::string& v_name,
+                         const Mission& mission) {
+    if (inputs.size() == 1 && is_tile_file(inputs[0])) return load_tile_file(inputs[0]);
+    ForecastOpenOptions open;
+    open.u_name = u_name;
+    open.v_name = v_name;
+    const ForecastSource source = open_forecast(inputs, open);
+    TileRequest request;
+    if (mission.region) {
+        request.region = mission.region;
+    } else if (mission.start && mission.goal) {
+        const double lat_margin = mission.region_margin_km / 111.0;
+        const double mid_lat = 0.5 * (mission.start->lat_deg + mission.goal->lat_deg);
+        const double lon_margin = mission.region_margin_km / (111.0 * std::max(0.1, std::cos(mid_lat * M_PI / 180.0)));
+        double west = std::min(mission.start->lon_deg, mission.goal->lon_deg) - lon_margin;
+        double east = std::max(mission.start->lon_deg, mission.goal->lon_deg) + lon_margin;
+        GeoBox box{std::min(mission.start->lat_deg, mission.goal->lat_deg) - lat_margin, west,
+                   std::max(mission.start->lat_deg, mission.goal->lat_deg) + lat_margin, east};
+        // Clip to the forecast's coverage (a basin-wide file needs no more).
+        const GeoBox coverage = grid_coverage(source.u.grid);
+        box.south_deg = std::max(box.south_deg, coverage.south_deg);
+        box.north_deg = std::min(box.north_deg, coverage.north_deg);
+        const double centre = box.centre_lon_deg();
+        const double cw = unwrap_longitude(coverage.west_deg, centre), ce = cw + (coverage.east_deg - coverage.west_deg);
+        if (ce - cw < 359.0) {
+            box.west_deg = std::max(unwrap_longitude(box.west_deg, centre), cw);
+            box.east_deg = std::min(unwrap_longitude(box.east_deg, centre), ce);
+        }
+        if (!(box.north_deg > box.south_deg) || !(box.east_deg > box.west_deg)) {
+            throw InputError("the mission area does not overlap the forecast");
+        }
+        request.region = box;
+    }
+    request.spacing_m = mission.tile_spacing_m;
+    request.depth_max_m = mission.tile_depth_max_m;
+    std::string label = inputs.front();
+    if (label.find_last_of('/') != std::string::npos) label = label.substr(label.find_last_of('/') + 1);
+    request.source_label = label;
+    request.created_utc_s = static_cast<std::int64_t>(std::time(nullptr));
+    TileBuildReport report;
+    return load_tile_bytes(encode_tile(build_tile(source, request, report)), inputs.front() + " (converted)");
+}
+
+}  // namespace glidepath

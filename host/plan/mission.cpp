@@ -1,0 +1,283 @@
+#include "plan/mission.hpp"
+
+#include <toml++/toml.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "ingest/cf_time.hpp"
+#include "common/command_line_values.hpp"
+#include "common/input_error.hpp"
+
+namespace glidepath {
+
+namespace {
+
+class TableReader {
+public:
+    TableReader(const toml::table& table, std::string path, std::string where)
+        : table_(table), path_(std::move(path)), where_(std::move(where)) {}
+
+    // Fails on any key not in `known`.
+    void only(const std::set<std::string>& known) const {
+        for (const auto& [key, node] : table_) {
+            (void)node;
+            if (!known.count(std::string(key.str()))) {
+                std::string list;
+                for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+                throw InputError(path_ + ": unknown key '" + where_ + std::string(key.str()) + "' (known in this table: " +
+                                 list + ")");
+            }
+        }
+    }
+    std::string name(const std::string& key) const { return path_ + ": '" + where_ + key + "'"; }
+    const toml::node* get(const std::string& key) const { return table_.get(key); }
+
+    void number(const std::string& key, double& out) const {
+        if (const toml::node* node = get(key)) {
+            if (auto f = node->as_floating_point()) out = f->get();
+            else if (auto i = node->as_integer()) out = static_cast<double>(i->get());
+            else throw InputError(name(key) + " must be a number");
+            if (!std::isfinite(out)) throw InputError(name(key) + " must be finite");
+        }
+    }
+    void optional_number(const std::string& key, std::optional<double>& out) const {
+        if (get(key)) {
+            double value = 0;
+            number(key, value);
+            out = value;
+        }
+    }
+    void integer(const std::string& key, int& out, int lo, int hi) const {
+        if (const toml::node* node = get(key)) {
+            const auto i = node->as_integer();
+            if (!i) throw InputError(name(key) + " must be an integer");
+            if (i->get() < lo || i->get() > hi) {
+                throw InputError(name(key) + " must be between " + std::to_string(lo) + " and " + std::to_string(hi));
+            }
+            out = static_cast<int>(i->get());
+        }
+    }
+    std::optional<std::string> text(const std::string& key) const {
+        if (const toml::node* node = get(key)) {
+            const auto s = node->as_string();
+            if (!s) throw InputError(name(key) + " must be a string");
+            return s->get();
+        }
+        return std::nullopt;
+    }
+    std::optional<GeoPosition> position(const std::string& key) const {
+        const toml::node* node = get(key);
+        if (!node) return std::nullopt;
+        const toml::array* array = node->as_array();
+        if (!array || array->size() != 2) throw InputError(name(key) + " must be [latitude, longitude] in degrees");
+        return to_position(*array, name(key));
+    }
+    static GeoPosition to_position(const toml::array& array, const std::string& what) {
+        double v[2];
+        for (int k = 0; k < 2; ++k) {
+            const toml::node& n = *array.get(k);
+            if (auto f = n.as_floating_point()) v[k] = f->get();
+            else if (auto i = n.as_integer()) v[k] = static_cast<double>(i->get());
+            else throw InputError(what + " must hold numbers [latitude, longitude]");
+        }
+        if (!std::isfinite(v[0]) || !std::isfinite(v[1])) throw InputError(what + ": latitude and longitude must be finite");
+        if (std::fabs(v[0]) > 90.0) throw InputError(what + ": latitude " + std::to_string(v[0]) + " beyond 90 degrees");
+        return GeoPosition{v[0], v[1]};
+    }
+
+private:
+    const toml::table& table_;
+    std::string path_, where_;
+};
+
+// Where a closed polygon's edges cross or touch, other than neighbours at
+// their shared corner ("edges 1 and 3"), in latitude/longitude; none: nullopt.
+std::optional<std::string> self_intersection(const std::vector<GeoPosition>& p) {
+    const std::size_t n = p.size();
+    const auto cross = [](const GeoPosition& o, const GeoPosition& a, const GeoPosition& b) {
+        return (a.lon_deg - o.lon_deg) * (b.lat_deg - o.lat_deg) - (a.lat_deg - o.lat_deg) * (b.lon_deg - o.lon_deg);
+    };
+    const auto on_segment = [](const GeoPosition& a, const GeoPosition& b, const GeoPosition& q) {
+        return std::fmin(a.lon_deg, b.lon_deg) <= q.lon_deg && q.lon_deg <= std::fmax(a.lon_deg, b.lon_deg) &&
+               std::fmin(a.lat_deg, b.lat_deg) <= q.lat_deg && q.lat_deg <= std::fmax(a.lat_deg, b.lat_deg);
+    };
+    const auto sign = [](double v) { return (v > 0.0) - (v < 0.0); };
+    for (std::size_t i = 0; i < n; ++i) {
+        const GeoPosition &a = p[i], &b = p[(i + 1) % n];
+        if (a.lat_deg == b.lat_deg && a.lon_deg == b.lon_deg) {
+            return "points " + std::to_string(i + 1) + " and " + std::to_string((i + 1) % n + 1) + " are the same";
+        }
+        for (std::size_t j = i + 1; j < n; ++j) {
+            if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // neighbours share a corner
+            const GeoPosition &c = p[j], &d = p[(j + 1) % n];
+            const int d1 = sign(cross(c, d, a)), d2 = sign(cross(c, d, b)), d3 = sign(cross(a, b, c)), d4 = sign(cross(a, b, d));
+            const bool proper = d1 * d2 < 0 && d3 * d4 < 0;
+            const bool touching = (d1 == 0 && on_segment(c, d, a)) || (d2 == 0 && on_segment(c, d, b)) ||
+                                  (d3 == 0 && on_segment(a, b, c)) || (d4 == 0 && on_segment(a, b, d));
+            if (proper || touching) {
+                return "edges " + std::to_string(i + 1) + " (points " + std::to_string(i + 1) + "-" +
+                       std::to_string((i + 1) % n + 1) + ") and " + std::to_string(j + 1) + " (points " +
+                       std::to_string(j + 1) + "-" + std::to_string((j + 1) % n + 1) + ")";
+            }
+        }
+    }
+    return std::nullopt;
+}
+
+const toml::table& subtable(const toml::table& root, const std::string& key, const std::string& path) {
+    static const toml::table empty;
+    const toml::node* node = root.get(key);
+    if (!node) return empty;
+    const toml::table* table = node->as_table();
+    if (!table) throw InputError(path + ": '" + key + "' must be a table ([" + key + "])");
+    return *table;
+}
+
+}  // namespace
+
+GeoPosition parse_position(const std::string& text, const std::string& option) {
+    const std::vector<double> v = parse_number_list(text, 2, option + " (LAT,LON)");
+    if (std::fabs(v[0]) > 90.0) throw InputError(option + ": latitude " + std::to_string(v[0]) + " beyond 90 degrees");
+    return GeoPosition{v[0], v[1]};
+}
+
+Mission read_mission_file(const std::string& path) {
+    std::ifstream file(path, std::ios::binary);
+    if (!file) throw InputError(path + ": cannot open the mission file");
+    std::ostringstream text;
+    text << file.rdbuf();
+    if (file.bad()) throw InputError(path + ": cannot read the mission file");
+    return parse_mission_text(text.str(), path);
+}
+
+Mission parse_mission_text(const std::string& text, const std::string& path) {
+    toml::table root;
+    try {
+        root = toml::parse(text, path);
+    } catch (const toml::parse_error& error) {
+        std::ostringstream message;
+        message << path << ":" << error.source().begin.line << ":" << error.source().begin.column << ": "
+                << error.description();
+        throw InputError(message.str());
+    }
+    Mission m;
+    const TableReader top(root, path, "");
+    top.only({"mission", "glider", "dive", "graph", "interpolation", "region", "restricted_areas", "output", "tiles"});
+
+    const TableReader mission(subtable(root, "mission", path), path, "mission.");
+    mission.only({"start", "goal", "depart"});
+    m.start = mission.position("start");
+    m.goal = mission.position("goal");
+    if (auto depart = mission.text("depart")) m.depart_utc_s = parse_iso8601_utc(*depart, mission.name("depart"));
+
+    const TableReader glider(subtable(root, "glider", path), path, "glider.");
+    glider.only({"speed_m_s"});
+    glider.number("speed_m_s", m.speed_m_s);
+
+    const TableReader dive(subtable(root, "dive", path), path, "dive.");
+    dive.only({"min_depth_m", "max_depth_m", "max_climb_to_m", "min_amplitude_m", "climb_to_levels", "dive_to_levels",
+               "altitude_margin_m", "choice", "deep_margin", "min_dive_depth_m"});
+    dive.number("min_depth_m", m.dive.min_depth_m);
+    dive.number("max_depth_m", m.dive.max_depth_m);
+    dive.number("max_climb_to_m", m.dive.max_climb_to_m);
+    dive.number("min_amplitude_m", m.dive.min_amplitude_m);
+    int climb_levels = m.dive.climb_to_levels, dive_levels = m.dive.dive_to_levels;
+    dive.integer("climb_to_levels", climb_levels, 1, 16);
+    dive.integer("dive_to_levels", dive_levels, 1, 16);
+    m.dive.climb_to_levels = static_cast<std::uint8_t>(climb_levels);
+    m.dive.dive_to_levels = static_cast<std::uint8_t>(dive_levels);
+    dive.number("altitude_margin_m", m.altitude_margin_m);
+    dive.number("deep_margin", m.deep_margin_fraction);
+    dive.number("min_dive_depth_m", m.min_dive_depth_m);
+    if (auto choice = dive.text("choice")) {
+        if (*choice == "fastest") m.profile_choice = ProfileChoice::fastest;
+        else if (*choice == "deepest") m.profile_choice = ProfileChoice::deepest_within_margin;
+        else throw InputError(dive.name("choice") + " must be \"fastest\" or \"deepest\"");
+    }
+
+    const TableReader graph(subtable(root, "graph", path), path, "graph.");
+    graph.only({"spacing_m", "stencil_radius", "algorithm", "max_compute_s"});
+    graph.optional_number("spacing_m", m.lattice_spacing_m);
+    graph.integer("stencil_radius", m.stencil_radius, 1, 5);
+    graph.number("max_compute_s", m.max_compute_s);
+    if (auto algorithm = graph.text("algorithm")) {
+        if (*algorithm == "astar") m.algorithm = SearchAlgorithm::astar;
+        else if (*algorithm == "dijkstra") m.algorithm = SearchAlgorithm::dijkstra;
+        else throw InputError(graph.name("algorithm") + " must be \"astar\" or \"dijkstra\"");
+    }
+
+    const TableReader interpolation(subtable(root, "interpolation", path), path, "interpolation.");
+    interpolation.only({"horizontal", "depth", "time"});
+    if (auto h = interpolation.text("horizontal")) m.horizontal = parse_resample_method(*h, interpolation.name("horizontal"));
+    if (auto d = interpolation.text("depth")) m.depth_method = parse_axis_method(*d, interpolation.name("depth"));
+    if (auto t = interpolation.text("time")) m.time_method = parse_axis_method(*t, interpolation.name("time"));
+
+    const TableReader region(subtable(root, "region", path), path, "region.");
+    region.only({"south", "west", "north", "east", "margin_km"});
+    region.number("margin_km", m.region_margin_km);
+    if (region.get("south") || region.get("west") || region.get("north") || region.get("east")) {
+        GeoBox box;
+        for (const char* key : {"south", "west", "north", "east"}) {
+            if (!region.get(key)) throw InputError(region.name(key) + " is missing (give all of south, west, north, east)");
+        }
+        region.number("south", box.south_deg);
+        region.number("west", box.west_deg);
+        region.number("north", box.north_deg);
+        region.number("east", box.east_deg);
+        if (box.south_deg >= box.north_deg) throw InputError(region.name("south") + " must be south of north");
+        m.region = box;
+    }
+
+    if (const toml::node* areas = root.get("restricted_areas")) {
+        const toml::array* list = areas->as_array();
+        if (!list) throw InputError(path + ": 'restricted_areas' must be an array of tables ([[restricted_areas]])");
+        for (std::size_t k = 0; k < list->size(); ++k) {
+            const toml::table* table = list->get(k)->as_table();
+            const std::string where = "restricted_areas[" + std::to_string(k) + "].";
+            if (!table) throw InputError(path + ": '" + where + "' must be a table");
+            const TableReader area(*table, path, where);
+            area.only({"name", "polygon"});
+            NamedPolygon polygon;
+            polygon.name = area.text("name").value_or("area " + std::to_string(k + 1));
+            const toml::node* vertices = area.get("polygon");
+            const toml::array* array = vertices ? vertices->as_array() : nullptr;
+            if (!array || array->size() < 3) {
+                throw InputError(area.name("polygon") + " must be a list of at least 3 [latitude, longitude] points");
+            }
+            for (std::size_t v = 0; v < array->size(); ++v) {
+                const toml::array* point = array->get(v)->as_array();
+                const std::string what = area.name("polygon") + " point " + std::to_string(v + 1);
+                if (!point || point->size() != 2) throw InputError(what + " must be [latitude, longitude]");
+                polygon.vertices.push_back(TableReader::to_position(*point, what));
+            }
+            // An explicitly closed ring (last point = first) is the same polygon.
+            const GeoPosition &first = polygon.vertices.front(), &last = polygon.vertices.back();
+            if (polygon.vertices.size() > 3 && first.lat_deg == last.lat_deg && first.lon_deg == last.lon_deg) {
+                polygon.vertices.pop_back();
+            }
+            if (const std::optional<std::string> crossing = self_intersection(polygon.vertices)) {
+                throw InputError(area.name("polygon") + " ('" + polygon.name + "') crosses itself: " + *crossing);
+            }
+            m.restricted_areas.push_back(std::move(polygon));
+        }
+    }
+
+    const TableReader output(subtable(root, "output", path), path, "output.");
+    output.only({"waypoint_radius_m", "subordinate_target_spacing_km", "max_waypoints_per_list",
+                 "extra_time_for_fewer_waypoints_s"});
+    output.number("waypoint_radius_m", m.waypoint_radius_m);
+    output.number("subordinate_target_spacing_km", m.subordinate_target_spacing_km);
+    output.integer("max_waypoints_per_list", m.max_waypoints_per_list, 1, 64);
+    output.number("extra_time_for_fewer_waypoints_s", m.extra_time_for_fewer_waypoints_s);
+
+    const TableReader tiles(subtable(root, "tiles", path), path, "tiles.");
+    tiles.only({"spacing_m", "depth_max_m"});
+    tiles.number("spacing_m", m.tile_spacing_m);
+    tiles.number("depth_max_m", m.tile_depth_max_m);
+    return m;
+}
+
+}  // namespace glidepath

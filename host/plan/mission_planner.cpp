@@ -1,0 +1,299 @@
+#include "plan/mission_planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "ingest/cf_time.hpp"
+#include "common/input_error.hpp"
+
+namespace glidepath {
+
+namespace {
+
+TransverseMercator frame_of(const LoadedTile& tile) {
+    const tile::TileHeader& h = tile.tile.header;
+    return TransverseMercator(h.projection_lat0_deg, h.projection_lon0_deg, h.ellipsoid_a_m, h.ellipsoid_inv_f,
+                              h.projection_k0);
+}
+
+// The planner memory a request's lattice and navigability mask need.
+PlannerCapacity capacity_for(const PlanRequest& r) {
+    const double nx = std::floor((r.region_max.x_m - r.region_min.x_m) / r.lattice_spacing_m) + 1;
+    const double ny = std::floor((r.region_max.y_m - r.region_min.y_m) / r.lattice_spacing_m) + 1;
+    if (nx * ny > 4.0e6) {
+        throw InputError("the lattice would have " + std::to_string(static_cast<long>(nx * ny)) +
+                         " vertices; use a coarser [graph] spacing_m or a smaller region");
+    }
+    PlannerCapacity capacity;
+    capacity.max_vertices = static_cast<std::uint32_t>(nx * ny) + 1;
+    capacity.max_mask_cells = static_cast<std::uint32_t>((2 * nx + 2) * (2 * ny + 2));
+    return capacity;
+}
+
+std::string describe_position(GeoPosition p) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.4f,%.4f", p.lat_deg, p.lon_deg);
+    return text;
+}
+
+}  // namespace
+
+MissionField::MissionField(const LoadedTile& tile, const Mission& mission) {
+    const bool onboard_methods = mission.horizontal != ResampleMethod::bicubic &&
+                                 (mission.depth_method == AxisMethod::nearest || mission.depth_method == AxisMethod::linear) &&
+                                 (mission.time_method == AxisMethod::nearest || mission.time_method == AxisMethod::linear);
+    description_ = std::string(resample_method_name(mission.horizontal)) + "/" + axis_method_name(mission.depth_method) +
+                   "/" + axis_method_name(mission.time_method);
+    if (onboard_methods) {
+        InterpolationMethods methods;
+        methods.horizontal = mission.horizontal == ResampleMethod::nearest ? HorizontalInterpolation::nearest
+                                                                           : HorizontalInterpolation::bilinear;
+        methods.depth = mission.depth_method == AxisMethod::nearest ? AxisInterpolation::nearest : AxisInterpolation::linear;
+        methods.time = mission.time_method == AxisMethod::nearest ? AxisInterpolation::nearest : AxisInterpolation::linear;
+        onboard_ = std::make_unique<TileCurrentModel>(tile.tile, methods);
+        field_ = onboard_.get();
+        description_ += " (the onboard model)";
+    } else {
+        grid_ = std::make_unique<GriddedCurrents>(GriddedCurrents::from_tile(tile.tile));
+        host_ = std::make_unique<GriddedCurrentModel>(*grid_, HostInterpolation{mission.horizontal, mission.depth_method,
+                                                                               mission.time_method});
+        field_ = host_.get();
+        description_ += " (host model)";
+    }
+}
+
+PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_field, const Mission& input) {
+    const auto started = std::chrono::steady_clock::now();
+    PlannedMission plan;
+    plan.mission = input;
+    Mission& m = plan.mission;
+    if (!m.start) throw InputError("no start: give --start LAT,LON or [mission] start");
+    if (!m.goal) throw InputError("no goal: give --goal LAT,LON or [mission] goal");
+    if (!m.depart_utc_s) throw InputError("no departure: give --depart ISO8601 or [mission] depart");
+    if (!(m.speed_m_s > 0.05 && m.speed_m_s < 5.0)) throw InputError("glider speed must be between 0.05 and 5 m/s");
+    const CurrentField& field = mission_field.field();
+    plan.field_description = mission_field.description();
+    const tile::TileHeader& h = tile.tile.header;
+    const TransverseMercator frame = frame_of(tile);
+    char proj[200];
+    std::snprintf(proj, sizeof proj, "+proj=tmerc +lat_0=%.12g +lon_0=%.12g +k=%.12g +x_0=0 +y_0=0 +ellps=WGS84 +units=m",
+                  h.projection_lat0_deg, h.projection_lon0_deg, h.projection_k0);
+    plan.projection = proj;
+    plan.frame_lat0_deg = h.projection_lat0_deg;
+    plan.frame_lon0_deg = h.projection_lon0_deg;
+
+    PlanRequest& r = plan.request;
+    r.start = frame.forward(GeoPoint{m.start->lat_deg, m.start->lon_deg});
+    r.goal = frame.forward(GeoPoint{m.goal->lat_deg, m.goal->lon_deg});
+    r.depart_utc_s = static_cast<double>(*m.depart_utc_s);
+
+    // Region: the tile's extent, cut to the mission's region or to the
+    // start-goal box with a margin.
+    const PlanePoint tile_min{h.origin_x_m, h.origin_y_m};
+    const PlanePoint tile_max{h.origin_x_m + (h.nx - 1) * h.spacing_m, h.origin_y_m + (h.ny - 1) * h.spacing_m};
+    PlanePoint lo{std::min(r.start.x_m, r.goal.x_m), std::min(r.start.y_m, r.goal.y_m)};
+    PlanePoint hi{std::max(r.start.x_m, r.goal.x_m), std::max(r.start.y_m, r.goal.y_m)};
+    if (m.region) {
+        const GeoBox& b = *m.region;
+        const double east = b.east_unwrapped_deg();
+        lo = PlanePoint{1e300, 1e300};
+        hi = PlanePoint{-1e300, -1e300};
+        for (int k = 0; k <= 16; ++k) {
+            const double f = k / 16.0;
+            for (const GeoPoint g : {GeoPoint{b.south_deg, b.west_deg + f * (east - b.west_deg)},
+                                     GeoPoint{b.north_deg, b.west_deg + f * (east - b.west_deg)},
+                                     GeoPoint{b.south_deg + f * (b.north_deg - b.south_deg), b.west_deg},
+                                     GeoPoint{b.south_deg + f * (b.north_deg - b.south_deg), east}}) {
+                const PlanePoint p = frame.forward(g);
+                lo = PlanePoint{std::min(lo.x_m, p.x_m), std::min(lo.y_m, p.y_m)};
+                hi = PlanePoint{std::max(hi.x_m, p.x_m), std::max(hi.y_m, p.y_m)};
+            }
+        }
+    } else {
+        const double margin = m.region_margin_km * 1000.0;
+        lo = PlanePoint{lo.x_m - margin, lo.y_m - margin};
+        hi = PlanePoint{hi.x_m + margin, hi.y_m + margin};
+    }
+    r.region_min = PlanePoint{std::max(lo.x_m, tile_min.x_m), std::max(lo.y_m, tile_min.y_m)};
+    r.region_max = PlanePoint{std::min(hi.x_m, tile_max.x_m), std::min(hi.y_m, tile_max.y_m)};
+    if (!(r.region_max.x_m > r.region_min.x_m && r.region_max.y_m > r.region_min.y_m)) {
+        throw InputError("the mission region does not overlap the forecast tile");
+    }
+
+    // Lattice: by default the forecast's own spacing (at least 1 km, at most
+    // 5 km) and 32 directions; see docs/planning.md for the convergence study.
+    if (!m.lattice_spacing_m) m.lattice_spacing_m = std::clamp(h.spacing_m, 1000.0, 5000.0);
+    if (!(*m.lattice_spacing_m >= 100.0)) throw InputError("[graph] spacing_m must be at least 100 m");
+    r.lattice_spacing_m = *m.lattice_spacing_m;
+    r.stencil_radius = static_cast<std::uint8_t>(m.stencil_radius);
+    r.min_dive_depth_m = m.min_dive_depth_m;
+    r.algorithm = m.algorithm;
+    r.max_compute_s = m.max_compute_s;
+    if (plan.profiles.build(m.dive) != Status::ok) {
+        throw InputError("[dive]: these depths give no valid dive profile (need max_depth_m >= min_depth_m + "
+                         "min_amplitude_m, max_climb_to_m >= min_depth_m, at most 64 profiles)");
+    }
+    r.profiles = &plan.profiles;
+    r.travel.speed_m_s = m.speed_m_s;
+    r.travel.altitude_margin_m = m.altitude_margin_m;
+    r.travel.choice = m.profile_choice;
+    r.travel.deep_margin_fraction = m.deep_margin_fraction;
+    // The largest current in the tile bounds the A* heuristic. Interpolated
+    // values never exceed the samples for the onboard methods; the margin
+    // covers the host's cubic overshoot.
+    const double max_current = TileCurrentModel(tile.tile, InterpolationMethods{}).max_speed_m_s();
+    r.max_current_m_s = max_current * 1.2 + 0.002;
+
+    // Restricted areas into the plane.
+    for (const NamedPolygon& polygon : m.restricted_areas) {
+        for (const GeoPosition& g : polygon.vertices) plan.area_vertices.push_back(frame.forward(GeoPoint{g.lat_deg, g.lon_deg}));
+    }
+    std::size_t offset = 0;
+    for (const NamedPolygon& polygon : m.restricted_areas) {
+        plan.areas.push_back(RestrictedArea{plan.area_vertices.data() + offset, polygon.vertices.size()});
+        offset += polygon.vertices.size();
+    }
+    r.areas = plan.areas.data();
+    r.area_count = plan.areas.size();
+
+    PlannerCapacity capacity = capacity_for(r);
+    capacity.max_waypoints = capacity.max_vertices + 2;
+    std::vector<std::uint8_t> memory(Planner::required_bytes(capacity));
+    Planner planner;
+    if (planner.setup(memory.data(), memory.size(), capacity) != Status::ok) throw InputError("planner set-up failed");
+    std::vector<PlanWaypoint> path(capacity.max_waypoints);
+    plan.search = planner.plan(field, r, path.data(), path.size());
+    switch (plan.search.status) {
+        case PlanStatus::reached: break;
+        case PlanStatus::invalid_request: {
+            const PlanProblem p = plan.search.problem;
+            if (p == PlanProblem::start_outside_region) throw InputError("--start " + describe_position(*m.start) + " lies outside the mission region and forecast tile");
+            if (p == PlanProblem::goal_outside_region) throw InputError("--goal " + describe_position(*m.goal) + " lies outside the mission region and forecast tile");
+            if (p == PlanProblem::start_not_navigable) throw InputError("--start " + describe_position(*m.start) + " is on land, in a restricted area or shallower than " + std::to_string(m.min_dive_depth_m) + " m");
+            if (p == PlanProblem::goal_not_navigable) throw InputError("--goal " + describe_position(*m.goal) + " is on land, in a restricted area or shallower than " + std::to_string(m.min_dive_depth_m) + " m");
+            if (p == PlanProblem::departure_outside_forecast) {
+                throw InputError("--depart " + format_iso8601_utc(*m.depart_utc_s) + " is outside the forecast, which runs from " +
+                                 format_iso8601_utc(static_cast<std::int64_t>(field.first_time_utc_s())) + " to " +
+                                 format_iso8601_utc(static_cast<std::int64_t>(field.last_time_utc_s())));
+            }
+            throw InputError(std::string("the planning request is invalid: ") + plan_problem_name(p));
+        }
+        case PlanStatus::impassable:
+            throw InputError("no route from " + describe_position(*m.start) + " to " + describe_position(*m.goal) +
+                             ": every path is blocked by land, restricted areas or currents stronger than the glider");
+        case PlanStatus::budget_exhausted:
+            throw InputError("the compute budget ([graph] max_compute_s) ran out before the goal was reached");
+        case PlanStatus::capacity_exceeded: throw InputError("the route needs more memory than the planner was given");
+    }
+    const std::size_t unsmoothed = plan.search.waypoint_count;
+    std::vector<PlanWaypoint> lattice_path(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(unsmoothed));
+    std::size_t count = planner.smooth(field, r, path.data(), unsmoothed);
+    if (m.extra_time_for_fewer_waypoints_s > 0.0) {
+        count = planner.reduce(field, r, path.data(), count, static_cast<std::size_t>(m.max_waypoints_per_list) + 1,
+                               m.extra_time_for_fewer_waypoints_s);
+    }
+    plan.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+
+    const auto to_route = [&](const PlanWaypoint& w) {
+        RouteWaypoint out;
+        out.plan = w;
+        const GeoPoint g = frame.inverse(w.position);
+        out.geo = GeoPosition{g.lat_deg, g.lon_deg};
+        if (w.profile_index >= 0) {
+            out.climb_to_m = plan.profiles[static_cast<std::size_t>(w.profile_index)].climb_to_m;
+            out.dive_to_m = plan.profiles[static_cast<std::size_t>(w.profile_index)].dive_to_m;
+        }
+        return out;
+    };
+    for (const PlanWaypoint& w : lattice_path) plan.unsmoothed.push_back(to_route(w));
+    for (std::size_t k = 0; k < count; ++k) plan.route.push_back(to_route(path[k]));
+    // Waypoints report the geographic start and goal exactly as given.
+    plan.route.front().geo = *m.start;
+    plan.route.back().geo = *m.goal;
+    for (std::size_t k = 1; k < plan.route.size(); ++k) {
+        plan.route_length_m += std::hypot(plan.route[k].plan.position.x_m - plan.route[k - 1].plan.position.x_m,
+                                          plan.route[k].plan.position.y_m - plan.route[k - 1].plan.position.y_m);
+    }
+
+    // Straight line, with and without current.
+    plan.straight_line_length_m = std::hypot(r.goal.x_m - r.start.x_m, r.goal.y_m - r.start.y_m);
+    plan.straight_line_no_current_s = plan.straight_line_length_m / m.speed_m_s;
+    const LegTime straight = planner.leg(field, r, r.start, r.goal, r.depart_utc_s);
+    if (straight.passable()) plan.straight_line_time_s = straight.time_s;
+
+    // Subordinate targets: a route waypoint at least every spacing along the
+    // route (the first waypoint past each multiple), and the goal.
+    const double spacing_m = std::max(1.0, m.subordinate_target_spacing_km * 1000.0);
+    double along = 0.0, next_target = spacing_m;
+    std::vector<std::size_t> target_indices;
+    for (std::size_t k = 1; k < plan.route.size(); ++k) {
+        along += std::hypot(plan.route[k].plan.position.x_m - plan.route[k - 1].plan.position.x_m,
+                            plan.route[k].plan.position.y_m - plan.route[k - 1].plan.position.y_m);
+        if (along >= next_target || k + 1 == plan.route.size()) {
+            target_indices.push_back(k);
+            while (next_target <= along) next_target += spacing_m;
+        }
+    }
+    for (std::size_t index : target_indices) plan.subordinate_targets.push_back(plan.route[index]);
+
+    // Goto lists: the waypoints up to each subordinate target, split so that
+    // none holds more than max_waypoints_per_list; never truncated.
+    std::size_t first = 1;
+    for (std::size_t target : target_indices) {
+        for (std::size_t begin = first; begin <= target;) {
+            const std::size_t end = std::min(target + 1, begin + static_cast<std::size_t>(m.max_waypoints_per_list));
+            GotoList list;
+            std::map<std::pair<double, double>, double> distance_by_profile;
+            for (std::size_t k = begin; k < end; ++k) {
+                list.waypoints.push_back(plan.route[k]);
+                const double leg_m = std::hypot(plan.route[k].plan.position.x_m - plan.route[k - 1].plan.position.x_m,
+                                                plan.route[k].plan.position.y_m - plan.route[k - 1].plan.position.y_m);
+                distance_by_profile[{plan.route[k].climb_to_m, plan.route[k].dive_to_m}] += leg_m;
+            }
+            double longest = -1.0;
+            for (const auto& [profile, metres] : distance_by_profile) {
+                if (metres > longest) {
+                    longest = metres;
+                    list.climb_to_m = profile.first;
+                    list.dive_to_m = profile.second;
+                }
+            }
+            plan.goto_lists.push_back(std::move(list));
+            begin = end;
+        }
+        first = target + 1;
+    }
+    return plan;
+}
+
+std::optional<double> simulate_route(const LoadedTile& tile, const MissionField& field, const PlannedMission& plan,
+                                     const std::vector<GeoPosition>& route) {
+    const TransverseMercator frame = frame_of(tile);
+    PlanRequest r = plan.request;
+    r.profiles = &plan.profiles;
+    r.areas = plan.areas.data();
+    PlannerCapacity capacity = capacity_for(r);
+    capacity.max_waypoints = static_cast<std::uint32_t>(route.size()) + 2;
+    std::vector<std::uint8_t> memory(Planner::required_bytes(capacity));
+    Planner planner;
+    if (planner.setup(memory.data(), memory.size(), capacity) != Status::ok) return std::nullopt;
+    // A zero-expansion plan builds the planner's navigability mask.
+    PlanRequest probe = r;
+    probe.max_expansions = 1;
+    std::vector<PlanWaypoint> scratch(capacity.max_waypoints);
+    (void)planner.plan(field.field(), probe, scratch.data(), scratch.size());
+    std::vector<PlanWaypoint> waypoints;
+    for (const GeoPosition& g : route) {
+        PlanWaypoint w;
+        w.position = frame.forward(GeoPoint{g.lat_deg, g.lon_deg});
+        waypoints.push_back(w);
+    }
+    waypoints.front().arrival_utc_s = r.depart_utc_s;
+    if (!planner.simulate(field.field(), r, waypoints.data(), waypoints.size())) return std::nullopt;
+    return waypoints.back().arrival_utc_s;
+}
+
+}  // namespace glidepath

@@ -1,0 +1,78 @@
+// Plans a whole mission on the host with the shared onboard planner: resolves
+// the defaults (region, lattice), builds the current model the mission asks
+// for, searches, smooths, optionally reduces waypoints, costs the straight
+// line, and splits the route into subordinate targets and goto lists.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "current_field.hpp"
+#include "model/gridded_current_model.hpp"
+#include "plan/mission.hpp"
+#include "planner.hpp"
+#include "tile_current_model.hpp"
+#include "ingest/tile_file.hpp"
+#include "transverse_mercator.hpp"
+
+namespace glidepath {
+
+// The current model a mission plans with, over a loaded tile.
+class MissionField {
+public:
+    MissionField(const LoadedTile& tile, const Mission& mission);
+    const CurrentField& field() const { return *field_; }
+    // "bilinear/linear/linear (onboard model)" and the like.
+    const std::string& description() const { return description_; }
+
+private:
+    std::unique_ptr<TileCurrentModel> onboard_;
+    std::unique_ptr<GriddedCurrents> grid_;
+    std::unique_ptr<GriddedCurrentModel> host_;
+    const CurrentField* field_ = nullptr;
+    std::string description_;
+};
+
+struct RouteWaypoint {
+    GeoPosition geo;
+    PlanWaypoint plan;
+    double climb_to_m = 0.0, dive_to_m = 0.0;  // profile of the leg into this waypoint
+};
+
+struct GotoList {
+    std::vector<RouteWaypoint> waypoints;  // in flying order, ending at a subordinate target
+    double climb_to_m = 0.0, dive_to_m = 0.0;  // the profile flown longest in this list
+};
+
+struct PlannedMission {
+    Mission mission;  // with every default resolved
+    PlanRequest request;
+    DiveProfileSet profiles;
+    std::vector<PlanePoint> area_vertices;    // restricted areas in plane metres (request.areas points here)
+    std::vector<RestrictedArea> areas;
+    PlanResult search;
+    std::vector<RouteWaypoint> unsmoothed, route;
+    std::vector<RouteWaypoint> subordinate_targets;
+    std::vector<GotoList> goto_lists;
+    std::optional<double> straight_line_time_s;  // nullopt: impassable
+    double straight_line_no_current_s = 0.0, straight_line_length_m = 0.0;
+    double route_length_m = 0.0;
+    double compute_s = 0.0;
+    std::string projection;  // PROJ string of the tile's frame
+    double frame_lat0_deg = 0.0, frame_lon0_deg = 0.0;
+    std::string field_description;
+};
+
+// Plans `mission` through `field` over `tile`; throws InputError for bad
+// requests (start on land, departure outside the forecast, ...) and when no
+// route exists.
+PlannedMission plan_mission(const LoadedTile& tile, const MissionField& field, const Mission& mission);
+
+// Re-flies a route (e.g. read back from goto files) through the field with the
+// planner's cost; returns the arrival, or nullopt if a leg is impassable.
+std::optional<double> simulate_route(const LoadedTile& tile, const MissionField& field, const PlannedMission& plan,
+                                     const std::vector<GeoPosition>& route);
+
+}  // namespace glidepath

@@ -1,0 +1,121 @@
+#include "sim/glider_simulator.hpp"
+
+#include <chrono>
+#include <cmath>
+
+namespace glidepath {
+
+SimulationOutcome simulate_glider(const CurrentField& truth, const GliderModel& model, PlanePoint start,
+                                  double depart_utc_s, PlanePoint goal, const std::vector<GotoPlan>& lists,
+                                  const ReplanCallback& replan, double max_duration_s) {
+    SimulationOutcome out;
+    const auto started = std::chrono::steady_clock::now();
+    double t = depart_utc_s, x = start.x_m, y = start.y_m;
+    std::vector<GotoPlan> queue = lists;
+    std::size_t list = 0, waypoint = 0;
+    double dac_u = 0.0, dac_v = 0.0;           // estimate applied during the dive
+    double dr_x = x, dr_y = y, dive_start = t; // dead reckoning since the dive began
+    double depth = 0.0;
+    bool descending = true;
+    double last_track_t = -1e300;
+    const double pi = 3.14159265358979323846;
+
+    const auto surface = [&](bool end_of_list) {
+        // The fix, and the depth-averaged current from the dead-reckoning error.
+        const double under_s = t - dive_start;
+        if (under_s > 60.0) {
+            dac_u = (x - dr_x) / under_s;
+            dac_v = (y - dr_y) / under_s;
+        }
+        ++out.surfacings;
+        SurfacingRecord record{t, x, y, dac_u, dac_v, false, 0.0};
+        // Drift at the surface.
+        for (double s = 0; s < model.surface_drift_s; s += model.dt_s) {
+            const CurrentSample c = truth.sample(x, y, 0.0, t);
+            if (has_current(c.status)) {
+                x += c.u_m_s * model.dt_s;
+                y += c.v_m_s * model.dt_s;
+                out.ground_track_m += std::hypot(c.u_m_s, c.v_m_s) * model.dt_s;
+            }
+            t += model.dt_s;
+        }
+        if (end_of_list && list < queue.size()) {
+            ++list;
+            waypoint = 0;
+        }
+        if (replan) {
+            const auto replan_started = std::chrono::steady_clock::now();
+            const std::optional<GotoPlan> fresh = replan(t, PlanePoint{x, y}, dac_u, dac_v);
+            record.replan_compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - replan_started).count();
+            out.replan_compute_s += record.replan_compute_s;
+            if (fresh && !fresh->waypoints.empty()) {
+                queue.resize(list);
+                queue.push_back(*fresh);
+                waypoint = 0;
+                record.replanned = true;
+                ++out.replans;
+            }
+        }
+        out.surfacing_log.push_back(record);
+        dr_x = x;
+        dr_y = y;
+        dive_start = t;
+        depth = 0.0;
+        descending = true;
+    };
+
+    while (t - depart_utc_s < max_duration_s) {
+        if (std::hypot(goal.x_m - x, goal.y_m - y) <= model.goal_radius_m) {
+            out.arrived = true;
+            out.arrival_utc_s = t;
+            break;
+        }
+        if (list >= queue.size()) queue.push_back(GotoPlan{{goal}, 0.0, queue.empty() ? 100.0 : queue.back().dive_to_m});
+        const GotoPlan& plan = queue[list];
+        const PlanePoint target = plan.waypoints[waypoint];
+        if (std::hypot(target.x_m - x, target.y_m - y) <= model.waypoint_radius_m) {
+            if (++waypoint >= plan.waypoints.size()) surface(true);
+            continue;
+        }
+        if (t - dive_start >= model.surface_interval_s) {
+            surface(false);
+            continue;
+        }
+        // Steering: toward the waypoint, aimed off by the estimated current.
+        const double to_go = std::hypot(target.x_m - x, target.y_m - y);
+        const double time_to_go = to_go / model.speed_m_s;
+        const double aim_x = target.x_m - (model.current_correction ? time_to_go * dac_u : 0.0);
+        const double aim_y = target.y_m - (model.current_correction ? time_to_go * dac_v : 0.0);
+        const double heading = std::atan2(aim_y - y, aim_x - x);
+        const double hx = std::cos(heading), hy = std::sin(heading);
+        // The saw-tooth.
+        depth += (descending ? 1.0 : -1.0) * model.vertical_speed_m_s * model.dt_s;
+        const double seabed = truth.seabed_depth_m(x, y);
+        const double bottom = std::fmin(plan.dive_to_m, seabed - 5.0);
+        if (descending && depth >= bottom) descending = false;
+        if (!descending && depth <= plan.climb_to_m) descending = true;
+        if (depth < 0.0) depth = 0.0;
+        const CurrentSample c = truth.sample(x, y, depth, t);
+        if (!has_current(c.status)) {
+            out.stop_reason = c.status == SampleStatus::outside_region ? "left the forecast region" : "ran aground";
+            break;
+        }
+        const double vx = model.speed_m_s * hx + c.u_m_s, vy = model.speed_m_s * hy + c.v_m_s;
+        x += vx * model.dt_s;
+        y += vy * model.dt_s;
+        dr_x += model.speed_m_s * hx * model.dt_s;
+        dr_y += model.speed_m_s * hy * model.dt_s;
+        out.ground_track_m += std::hypot(vx, vy) * model.dt_s;
+        t += model.dt_s;
+        if (t - last_track_t >= 60.0) {
+            out.track.push_back(TrackPoint{t, x, y, depth, std::fmod(450.0 - heading * 180.0 / pi, 360.0), dac_u, dac_v,
+                                           c.u_m_s, c.v_m_s});
+            last_track_t = t;
+        }
+    }
+    if (!out.arrived && out.stop_reason.empty()) out.stop_reason = "out of time";
+    out.integration_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() - out.replan_compute_s;
+    return out;
+}
+
+}  // namespace glidepath

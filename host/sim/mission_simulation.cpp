@@ -1,0 +1,134 @@
+#include "sim/mission_simulation.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <future>
+#include <sstream>
+
+#include "common/input_error.hpp"
+#include "outputs/plan_outputs.hpp"
+#include "replanner.hpp"
+
+namespace glidepath {
+
+namespace {
+
+std::vector<GotoPlan> goto_plans(const PlannedMission& plan) {
+    std::vector<GotoPlan> lists;
+    for (const GotoList& list : plan.goto_lists) {
+        GotoPlan g;
+        for (const RouteWaypoint& w : list.waypoints) g.waypoints.push_back(w.plan.position);
+        g.climb_to_m = list.climb_to_m;
+        g.dive_to_m = list.dive_to_m;
+        lists.push_back(g);
+    }
+    return lists;
+}
+
+}  // namespace
+
+MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile& truth, const Mission& mission,
+                                   const GliderModel& model, double max_duration_s,
+                                   const SimulationProgress& progress) {
+    const tile::TileHeader& fh = forecast.tile.header;
+    const tile::TileHeader& th = truth.tile.header;
+    if (fh.projection_lat0_deg != th.projection_lat0_deg || fh.projection_lon0_deg != th.projection_lon0_deg) {
+        throw InputError("the truth and the forecast tiles have different frames (lat0/lon0); make both for the same region");
+    }
+    MissionSimulation sim;
+    const auto started = std::chrono::steady_clock::now();
+    const MissionField forecast_field(forecast, mission), truth_field(truth, mission);
+    // The two host plans are independent: made side by side.
+    std::future<PlannedMission> truth_planning =
+        std::async(std::launch::async, [&] { return plan_mission(truth, truth_field, mission); });
+    const PlannedMission forecast_plan = plan_mission(forecast, forecast_field, mission);
+    const PlannedMission truth_plan = truth_planning.get();
+    sim.planning_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    sim.depart_utc_s = forecast_plan.request.depart_utc_s;
+    const PlanePoint start = forecast_plan.request.start, goal = forecast_plan.request.goal;
+    const CurrentField& ocean = truth_field.field();
+
+    GliderModel glider = model;
+    glider.speed_m_s = mission.speed_m_s;
+    glider.waypoint_radius_m = mission.waypoint_radius_m;
+    const std::vector<GotoPlan> planned = goto_plans(forecast_plan);
+    const GotoPlan straight{{goal}, planned.front().climb_to_m, planned.front().dive_to_m};
+    const double planned_s = forecast_plan.route.back().plan.arrival_utc_s - sim.depart_utc_s;
+
+
+    // (c): the onboard replanner, fed what the binary is fed.
+    const std::string plan_text = mission_plan_text(forecast_plan);
+    MissionPlanFile plan_file;
+    const ParseError parsed = parse_mission_plan(plan_text.data(), plan_text.size(), plan_file);
+    if (!parsed.ok()) throw InputError(std::string("internal: mission plan text does not parse: ") + parsed.what);
+    std::vector<std::uint8_t> memory(Replanner::required_bytes(plan_file));
+    Replanner replanner;
+    if (replanner.setup(memory.data(), memory.size(), plan_file) != Status::ok) throw InputError("replanner set-up failed");
+    const TransverseMercator frame(fh.projection_lat0_deg, fh.projection_lon0_deg, fh.ellipsoid_a_m, fh.ellipsoid_inv_f,
+                                   fh.projection_k0);
+    std::size_t replans_so_far = 0;
+    const ReplanCallback replan = [&](double t, PlanePoint fix, double dac_u, double dac_v) -> std::optional<GotoPlan> {
+        if (progress) progress(t - sim.depart_utc_s, replans_so_far++);
+        SurfacingState state;
+        state.time_utc_s = t;
+        const GeoPoint g = frame.inverse(fix);
+        state.lat_deg = g.lat_deg;
+        state.lon_deg = g.lon_deg;
+        // Plane components back to east/north (the replanner rotates them again).
+        const PlanePoint pe = frame.forward(GeoPoint{g.lat_deg, g.lon_deg + 1e-5});
+        const PlanePoint pn = frame.forward(GeoPoint{g.lat_deg + 1e-5, g.lon_deg});
+        const double ex = pe.x_m - fix.x_m, ey = pe.y_m - fix.y_m, nx = pn.x_m - fix.x_m, ny = pn.y_m - fix.y_m;
+        const double le = std::hypot(ex, ey), ln = std::hypot(nx, ny);
+        state.water_vx_m_s = (dac_u * ex + dac_v * ey) / le;
+        state.water_vy_m_s = (dac_u * nx + dac_v * ny) / ln;
+        if (t > forecast.tile.times_utc_s[fh.nt - 1]) return std::nullopt;  // stale tile: keep flying the old list
+        const ReplanResult r = replanner.replan(forecast.tile, plan_file, state);
+        if (r.status != ReplanStatus::planned && r.status != ReplanStatus::partial) return std::nullopt;
+        GotoPlan fresh;
+        for (std::size_t k = 0; k < r.waypoint_count; ++k) fresh.waypoints.push_back(r.waypoints[k].position);
+        fresh.climb_to_m = r.climb_to_m;
+        fresh.dive_to_m = r.dive_to_m;
+        // After the list, head for the goal (the next surfacing replans).
+        if (r.target_index + 1 < static_cast<int>(plan_file.target_count)) fresh.waypoints.push_back(goal);
+        return fresh;
+    };
+    // (c), the long one, flies on its own thread beside (a), (b) and (d).
+    std::future<SimulationOutcome> replanned = std::async(std::launch::async, [&] {
+        return simulate_glider(ocean, glider, start, sim.depart_utc_s, goal, planned, replan, max_duration_s);
+    });
+    sim.scenarios.push_back({"(a) straight line, current correction",
+                             simulate_glider(ocean, glider, start, sim.depart_utc_s, goal, {straight}, nullptr, max_duration_s), 0.0});
+    sim.scenarios.push_back({"(b) host plan, no replanning",
+                             simulate_glider(ocean, glider, start, sim.depart_utc_s, goal, planned, nullptr, max_duration_s),
+                             planned_s});
+    const SimulationOutcome truth_flown = simulate_glider(ocean, glider, start, sim.depart_utc_s, goal,
+                                                          goto_plans(truth_plan), nullptr, max_duration_s);
+    sim.scenarios.push_back({"(c) host plan, onboard replanning", replanned.get(), planned_s});
+    sim.scenarios.push_back({"(d) plan made with the truth", truth_flown,
+                             truth_plan.route.back().plan.arrival_utc_s - sim.depart_utc_s});
+    sim.scenarios_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() - sim.planning_s;
+    return sim;
+}
+
+std::string simulation_table(const MissionSimulation& simulation) {
+    std::ostringstream out;
+    char line[256];
+    std::snprintf(line, sizeof line, "%-40s %-13s %-13s %10s %10s %7s %12s\n", "scenario", "travel time", "planned",
+                  "track km", "surfacings", "replans", "replan cpu s");
+    out << line;
+    for (const ScenarioResult& s : simulation.scenarios) {
+        const SimulationOutcome& o = s.outcome;
+        std::snprintf(line, sizeof line, "%-40s %-13s %-13s %10.2f %10zu %7zu %12.3f%s\n", s.name.c_str(),
+                      o.arrived ? format_duration(o.arrival_utc_s - simulation.depart_utc_s).c_str() : "not arrived",
+                      s.planned_travel_s > 0 ? format_duration(s.planned_travel_s).c_str() : "-", o.ground_track_m / 1000.0,
+                      o.surfacings, o.replans, o.replan_compute_s, o.arrived ? "" : ("  (" + o.stop_reason + ")").c_str());
+        out << line;
+    }
+    std::snprintf(line, sizeof line, "host planning (both plans, side by side) %.3f s wall; flying the four scenarios %.3f s wall\n",
+                  simulation.planning_s, simulation.scenarios_s);
+    out << line;
+    return out.str();
+}
+
+}  // namespace glidepath

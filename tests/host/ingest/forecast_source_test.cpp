@@ -1,0 +1,206 @@
+// Bad and unusual inputs to forecast ingestion, built as small netCDF files.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <fstream>
+#include <iterator>
+
+#include "ingest/forecast_source.hpp"
+#include "common/input_error.hpp"
+#include "host/netcdf_builder.hpp"
+#include "ingest/tile_builder.hpp"
+
+using namespace glidepath;
+using glidepath::test::NetcdfBuilder;
+using glidepath::test::TemporaryFolder;
+
+namespace {
+
+struct Layout {
+    std::string u_name = "uo", v_name = "vo";
+    std::string u_standard = "eastward_sea_water_velocity", v_standard = "northward_sea_water_velocity";
+    std::string time_units = "hours since 2024-01-01 00:00:00";
+    std::vector<double> times = {0, 1};
+    std::vector<double> depths = {0, 50};
+    std::vector<double> lats = {47.0, 47.1, 47.2};
+    std::string velocity_units = "m s-1";
+    bool with_time_units = true;
+    bool depth_positive = true;
+};
+
+// A 2-time, 2-depth, 3x3 forecast with u = 0.1, v = -0.2 everywhere.
+void write_forecast(const std::string& path, const Layout& layout) {
+    NetcdfBuilder nc(path);
+    nc.dim("time", layout.times.size()).dim("depth", layout.depths.size()).dim("lat", layout.lats.size()).dim("lon", 3);
+    std::map<std::string, std::string> time_attributes = {{"standard_name", "time"}};
+    if (layout.with_time_units) time_attributes["units"] = layout.time_units;
+    nc.var("time", NC_DOUBLE, {"time"}, layout.times, time_attributes);
+    std::map<std::string, std::string> depth_attributes = {{"units", "m"}, {"axis", "Z"}};
+    if (layout.depth_positive) depth_attributes["positive"] = "down";
+    nc.var("depth", NC_DOUBLE, {"depth"}, layout.depths, depth_attributes);
+    nc.var("lat", NC_DOUBLE, {"lat"}, layout.lats, {{"units", "degrees_north"}});
+    nc.var("lon", NC_DOUBLE, {"lon"}, {-52.0, -51.9, -51.8}, {{"units", "degrees_east"}});
+    const std::size_t n = layout.times.size() * layout.depths.size() * layout.lats.size() * 3;
+    std::map<std::string, std::string> u_attributes = {{"units", layout.velocity_units}};
+    std::map<std::string, std::string> v_attributes = {{"units", layout.velocity_units}};
+    if (!layout.u_standard.empty()) u_attributes["standard_name"] = layout.u_standard;
+    if (!layout.v_standard.empty()) v_attributes["standard_name"] = layout.v_standard;
+    nc.var(layout.u_name, NC_FLOAT, {"time", "depth", "lat", "lon"}, std::vector<double>(n, 0.1), u_attributes);
+    nc.var(layout.v_name, NC_FLOAT, {"time", "depth", "lat", "lon"}, std::vector<double>(n, -0.2), v_attributes);
+}
+
+ForecastSource open(const std::string& path, const std::string& u = "", const std::string& v = "") {
+    ForecastOpenOptions options;
+    options.u_name = u;
+    options.v_name = v;
+    return open_forecast({path}, options);
+}
+
+}  // namespace
+
+TEST_CASE("velocity variables are found by standard name, then by common names, or as told") {
+    const TemporaryFolder folder;
+    Layout layout;
+    layout.u_name = "eastward_current";
+    layout.v_name = "northward_current";
+    write_forecast(folder.path("a.nc"), layout);
+    ForecastSource source = open(folder.path("a.nc"));
+    CHECK(source.u.name == "eastward_current");
+    CHECK(source.v.name == "northward_current");
+    CHECK_FALSE(source.grid_relative);
+    CHECK(source.depths_m == std::vector<double>{0, 50});
+    CHECK(source.times_utc_s[1] - source.times_utc_s[0] == 3600.0);
+
+    layout = Layout{};
+    layout.u_name = "water_u";
+    layout.v_name = "water_v";
+    layout.u_standard = layout.v_standard = "";
+    write_forecast(folder.path("b.nc"), layout);
+    source = open(folder.path("b.nc"));
+    CHECK(source.u.name == "water_u");
+
+    layout.u_name = "speed_east";
+    layout.v_name = "speed_north";
+    write_forecast(folder.path("c.nc"), layout);
+    CHECK_THROWS_WITH_AS(open(folder.path("c.nc")), doctest::Contains("no eastward (u) velocity variable found"), InputError);
+    source = open(folder.path("c.nc"), "speed_east", "speed_north");
+    CHECK(source.v.name == "speed_north");
+    CHECK_THROWS_WITH_AS(open(folder.path("c.nc"), "speed_east", ""), doctest::Contains("--u and --v"), InputError);
+    CHECK_THROWS_WITH_AS(open(folder.path("c.nc"), "speed_east", "nope"), doctest::Contains("'nope'"), InputError);
+}
+
+TEST_CASE("time axes without an epoch, with duplicates or going backwards are refused") {
+    const TemporaryFolder folder;
+    Layout layout;
+    layout.time_units = "hours";
+    write_forecast(folder.path("a.nc"), layout);
+    CHECK_THROWS_WITH_AS(open(folder.path("a.nc")), doctest::Contains("no epoch"), InputError);
+    layout = Layout{};
+    layout.with_time_units = false;
+    write_forecast(folder.path("b.nc"), layout);
+    CHECK_THROWS_WITH_AS(open(folder.path("b.nc")), doctest::Contains("time coordinate 'time' has no units"), InputError);
+    layout = Layout{};
+    layout.times = {1, 1};
+    write_forecast(folder.path("c.nc"), layout);
+    CHECK_THROWS_WITH_AS(open(folder.path("c.nc")), doctest::Contains("duplicates"), InputError);
+    layout.times = {2, 1};
+    write_forecast(folder.path("d.nc"), layout);
+    CHECK_THROWS_WITH_AS(open(folder.path("d.nc")), doctest::Contains("backwards"), InputError);
+}
+
+TEST_CASE("depth axes must say which way is down and be monotonic") {
+    const TemporaryFolder folder;
+    Layout layout;
+    layout.depth_positive = false;
+    layout.depths = {-10, 50};  // negative values and no 'positive': cannot tell
+    write_forecast(folder.path("a.nc"), layout);
+    CHECK_THROWS_WITH_AS(open(folder.path("a.nc")), doctest::Contains("positive"), InputError);
+    layout = Layout{};
+    layout.depths = {50, 10};
+    write_forecast(folder.path("b.nc"), layout);
+    CHECK_THROWS_WITH_AS(open(folder.path("b.nc")), doctest::Contains("not strictly monotonic"), InputError);
+}
+
+TEST_CASE("velocity units are checked, and cm/s are converted") {
+    const TemporaryFolder folder;
+    Layout layout;
+    layout.velocity_units = "knots";
+    write_forecast(folder.path("a.nc"), layout);
+    CHECK_THROWS_WITH_AS(open(folder.path("a.nc")), doctest::Contains("'knots'"), InputError);
+    layout.velocity_units = "cm/s";
+    write_forecast(folder.path("b.nc"), layout);
+    CHECK(open(folder.path("b.nc")).u.to_si == 0.01);
+}
+
+TEST_CASE("NaN coordinates and zero-length dimensions are refused") {
+    const TemporaryFolder folder;
+    Layout layout;
+    layout.lats = {47.0, std::nan(""), 47.2};
+    write_forecast(folder.path("a.nc"), layout);
+    CHECK_THROWS_WITH_AS(open(folder.path("a.nc")), doctest::Contains("latitude missing, NaN"), InputError);
+    layout = Layout{};
+    layout.lats = {};
+    write_forecast(folder.path("b.nc"), layout);
+    CHECK_THROWS_WITH_AS(open(folder.path("b.nc")), doctest::Contains("zero length"), InputError);
+}
+
+TEST_CASE("a file that is not netCDF is refused with its name") {
+    const TemporaryFolder folder;
+    {
+        NetcdfBuilder nothing(folder.path("empty.nc"));
+    }
+    CHECK_THROWS_WITH_AS(open(folder.path("empty.nc")), doctest::Contains("no eastward"), InputError);
+    const std::string text = folder.path("text.nc");
+    FILE* file = std::fopen(text.c_str(), "w");
+    std::fputs("not netcdf", file);
+    std::fclose(file);
+    CHECK_THROWS_WITH_AS(open(text), doctest::Contains("text.nc: cannot open as netCDF"), InputError);
+}
+
+TEST_CASE("values that are neither plausible currents nor declared fill are refused") {
+    const TemporaryFolder folder;
+    NetcdfBuilder nc(folder.path("a.nc"));
+    nc.dim("time", 1).dim("lat", 2).dim("lon", 2);
+    nc.var("time", NC_DOUBLE, {"time"}, {0}, {{"units", "hours since 2024-01-01"}});
+    nc.var("lat", NC_DOUBLE, {"lat"}, {47.0, 47.1}, {{"units", "degrees_north"}});
+    nc.var("lon", NC_DOUBLE, {"lon"}, {-52.0, -51.9}, {{"units", "degrees_east"}});
+    nc.var("uo", NC_FLOAT, {"time", "lat", "lon"}, {0.1, 1e30, 0.1, 0.1}, {{"units", "m s-1"}});
+    nc.var("vo", NC_FLOAT, {"time", "lat", "lon"}, {0.1, 0.1, 0.1, 0.1}, {{"units", "m s-1"}});
+    nc.close();
+    const ForecastSource source = open(folder.path("a.nc"));
+    TileRequest request;
+    TileBuildReport report;
+    CHECK_THROWS_WITH_AS(build_tile(source, request, report), doctest::Contains("not a plausible ocean current"), InputError);
+}
+
+TEST_CASE("a truncated netCDF file and non-monotonic horizontal axes are refused, naming file and axis") {
+    const TemporaryFolder folder;
+    Layout layout;
+    write_forecast(folder.path("whole.nc"), layout);
+    {
+        // The first half of a valid file: the header survives, the data does not.
+        std::ifstream in(folder.path("whole.nc"), std::ios::binary);
+        const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        std::ofstream(folder.path("cut.nc"), std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+    }
+    bool refused = false;
+    try {
+        const ForecastSource source = open(folder.path("cut.nc"));
+        TileRequest request;
+        request.spacing_m = 5000.0;
+        TileBuildReport report;
+        (void)build_tile(source, request, report);
+    } catch (const InputError& error) {
+        refused = true;
+        CHECK(std::string(error.what()).find("cut.nc") != std::string::npos);
+    }
+    CHECK(refused);
+    layout.lats = {47.0, 47.2, 47.1};
+    write_forecast(folder.path("zigzag.nc"), layout);
+    const ForecastSource zigzag = open(folder.path("zigzag.nc"));
+    TileRequest request;
+    request.spacing_m = 2000.0;
+    TileBuildReport report;
+    CHECK_THROWS_WITH_AS((void)build_tile(zigzag, request, report), doctest::Contains("latitude axis 'lat' is not strictly monotonic"),
+                         InputError);
+}

@@ -1,0 +1,217 @@
+// Whole missions on the host: the demo mission end to end with every output
+// read back, and a real-data crossing on the Copernicus file re-simulated
+// from the goto files it wrote.
+#include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "ingest/cf_time.hpp"
+#include "fixture_paths.hpp"
+#include "fixture_writer.hpp"
+#include "ingest/forecast_source.hpp"
+#include "common/input_error.hpp"
+#include "plan/mission.hpp"
+#include "plan/mission_planner.hpp"
+#include "host/netcdf_builder.hpp"
+#include "outputs/plan_outputs.hpp"
+#include "ingest/tile_builder.hpp"
+#include "ingest/tile_encoder.hpp"
+
+using namespace glidepath;
+
+namespace {
+
+nlohmann::json read_json(const std::string& path) {
+    std::ifstream stream(path);
+    REQUIRE_MESSAGE(stream.good(), "missing " << path);
+    return nlohmann::json::parse(stream);  // throws on malformed JSON
+}
+
+// The demo forecast (as scripts/demo.sh makes it), converted in memory.
+LoadedTile demo_tile(const std::string& folder) {
+    fixtures::FlowParameters p;
+    p.kind = fixtures::FlowKind::tidal_jet;
+    p.speed_m_s = 0.35;
+    const fixtures::AnalyticFlow flow(p, fixtures::FixtureBox{});
+    fixtures::FixtureGrid grid;
+    grid.duration_h = 240;
+    grid.step_h = 3;
+    fixtures::write_fixture(folder + "/demo.nc", flow, grid, {}, "plan test");
+    const ForecastSource source = open_forecast({folder + "/demo.nc"}, {});
+    TileRequest request;
+    request.region = GeoBox{47.6, -52.4, 48.9, -49.6};
+    request.depth_max_m = 200;
+    TileBuildReport report;
+    return load_tile_bytes(encode_tile(build_tile(source, request, report)), "demo");
+}
+
+}  // namespace
+
+TEST_CASE("the demo mission plans end to end and every output reads back") {
+    const test::TemporaryFolder folder;
+    const LoadedTile tile = demo_tile(folder.path());
+    const Mission mission = read_mission_file(test::fixtures_dir() + "/demo/mission.toml");
+    const MissionField field(tile, mission);
+    const PlannedMission plan = plan_mission(tile, field, mission);
+    REQUIRE(plan.search.status == PlanStatus::reached);
+    const std::string out = folder.path("out");
+    std::filesystem::create_directory(out);
+    write_plan_outputs(out, plan, tile, field, PlanContext{"demo.nc", "test", 0});
+
+    const nlohmann::json json = read_json(out + "/plan.json");
+    CHECK(json["status"] == "reached");
+    CHECK(json["departure"] == "2024-01-01T00:00:00Z");
+    CHECK(json["travel_time_s"].get<double>() > 0);
+    CHECK(json["waypoints"].size() == plan.route.size());
+    CHECK(json["waypoints_unsmoothed"].get<std::size_t>() > json["waypoints"].size());
+    CHECK(json["waypoints"][0]["lat"].get<double>() == doctest::Approx(47.90));
+    CHECK(json["straight_line"]["length_m"].get<double>() > 150000);
+    CHECK(json["straight_line"].contains("travel_time_s"));
+    CHECK(json["settings"]["graph"]["directions"] == 32);
+    CHECK(json["projection"]["proj"].get<std::string>().find("+proj=tmerc") == 0);
+    CHECK_FALSE(json["subordinate_targets"].empty());
+
+    const nlohmann::json geo = read_json(out + "/route.geojson");
+    CHECK(geo["type"] == "FeatureCollection");
+    CHECK(geo["features"][0]["geometry"]["coordinates"].size() == plan.route.size());
+    CHECK(geo["features"][0]["geometry"]["coordinates"][0][0].get<double>() == doctest::Approx(-52.20));  // lon first
+
+    // Goto lists: at most 8 waypoints each, together the whole route after
+    // the start, read back to the same positions to 1e-4 minutes.
+    std::vector<GeoPosition> read_back;
+    for (std::size_t k = 0; k < plan.goto_lists.size(); ++k) {
+        const std::vector<GeoPosition> list = read_goto_file(out + "/goto_l" + std::to_string(10 + k) + ".ma");
+        CHECK(list.size() <= 8);
+        CHECK(std::filesystem::exists(out + "/yo" + std::to_string(10 + k) + ".ma"));
+        read_back.insert(read_back.end(), list.begin(), list.end());
+    }
+    REQUIRE(read_back.size() == plan.route.size() - 1);
+    for (std::size_t k = 0; k < read_back.size(); ++k) {
+        CHECK(std::fabs(read_back[k].lat_deg - plan.route[k + 1].geo.lat_deg) * 60 <= 1e-4);
+        CHECK(std::fabs(read_back[k].lon_deg - plan.route[k + 1].geo.lon_deg) * 60 <= 1e-4);
+    }
+    // The restricted area in the mission is respected by every leg.
+    const PlanRequest& r = plan.request;
+    REQUIRE(plan.areas.size() == 1);
+    for (std::size_t k = 1; k < plan.route.size(); ++k) {
+        for (int s = 0; s <= 100; ++s) {
+            const double f = s / 100.0;
+            const PlanePoint p{plan.route[k - 1].plan.position.x_m + f * (plan.route[k].plan.position.x_m - plan.route[k - 1].plan.position.x_m),
+                               plan.route[k - 1].plan.position.y_m + f * (plan.route[k].plan.position.y_m - plan.route[k - 1].plan.position.y_m)};
+            const PlanePoint* v = plan.areas[0].vertices;
+            double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
+            for (std::size_t i = 0; i < 4; ++i) {
+                xmin = std::fmin(xmin, v[i].x_m), xmax = std::fmax(xmax, v[i].x_m);
+                ymin = std::fmin(ymin, v[i].y_m), ymax = std::fmax(ymax, v[i].y_m);
+            }
+            const bool inside = p.x_m > xmin + 300 && p.x_m < xmax - 300 && p.y_m > ymin + 300 && p.y_m < ymax - 300;
+            CHECK_FALSE(inside);
+        }
+    }
+    (void)r;
+    CHECK(plan_summary(plan).find("straight line, no current") != std::string::npos);
+}
+
+TEST_CASE("GliderDOS coordinates are degrees and decimal minutes, negative west and south") {
+    CHECK(gliderdos_coordinate(-52.508333333, true) == "-5230.5000");
+    CHECK(gliderdos_coordinate(44.6560, false) == "4439.3600");
+    CHECK(gliderdos_coordinate(-124.102, true) == "-12406.1200");
+    CHECK(gliderdos_coordinate(-0.5, false) == "-030.0000");
+    CHECK(gliderdos_coordinate(10.999999999, false) == "1100.0000");
+    CHECK(parse_gliderdos_coordinate("-5230.5000") == doctest::Approx(-52.508333333));
+    CHECK(parse_gliderdos_coordinate("4439.36") == doctest::Approx(44.656));
+    CHECK(format_duration(7 * 86400 + 4 * 3600 + 48 * 60 + 11) == "07:04:48:11");
+}
+
+TEST_CASE("a 210 km Labrador-shelf crossing on the Copernicus forecast plans and re-simulates to 0.5%") {
+    const std::string cmems =
+        test::shared_data_dir() + "/cmems/cmems_mod_glo_phy-cur_anfc_0.083deg_P1D-m_2024-01_100W-020E_10N-65N.nc";
+    REQUIRE_MESSAGE(std::filesystem::exists(cmems), "missing " << cmems << " (CI always has ../shared/data)");
+    const ForecastSource source = open_forecast({cmems}, {});
+    Mission mission;
+    mission.start = GeoPosition{53.0, -55.0};
+    mission.goal = GeoPosition{54.5, -53.0};
+    mission.depart_utc_s = parse_iso8601_utc("2024-01-01T00:00:00Z", "test");
+    TileRequest request;
+    request.region = GeoBox{52.4, -56.2, 55.1, -51.8};
+    request.spacing_m = 2000;
+    TileBuildReport report;
+    const LoadedTile tile = load_tile_bytes(encode_tile(build_tile(source, request, report)), "cmems");
+    const MissionField field(tile, mission);
+    const PlannedMission plan = plan_mission(tile, field, mission);
+    REQUIRE(plan.search.status == PlanStatus::reached);
+    CHECK(plan.straight_line_length_m == doctest::Approx(210000).epsilon(0.03));
+    const test::TemporaryFolder folder;
+    write_plan_outputs(folder.path(), plan, tile, field, PlanContext{"cmems", "test", 0});
+    std::vector<GeoPosition> route = {*mission.start};
+    for (std::size_t k = 0; k < plan.goto_lists.size(); ++k) {
+        const std::vector<GeoPosition> list = read_goto_file(folder.path("goto_l" + std::to_string(10 + k) + ".ma"));
+        route.insert(route.end(), list.begin(), list.end());
+    }
+    const std::optional<double> arrival = simulate_route(tile, field, plan, route);
+    REQUIRE(arrival.has_value());
+    const double planned_s = plan.route.back().plan.arrival_utc_s - plan.request.depart_utc_s;
+    const double resimulated_s = *arrival - plan.request.depart_utc_s;
+    MESSAGE("Labrador crossing: planned " << format_duration(planned_s) << ", re-simulated from the goto files "
+                                          << format_duration(resimulated_s) << ", straight line "
+                                          << (plan.straight_line_time_s ? format_duration(*plan.straight_line_time_s) : "impassable"));
+    CHECK(resimulated_s == doctest::Approx(planned_s).epsilon(0.005));
+}
+
+TEST_CASE("mission files: unknown keys and wrong types are refused, naming the key") {
+    const test::TemporaryFolder folder;
+    const auto write = [&](const std::string& text) {
+        std::ofstream(folder.path("m.toml")) << text;
+        return folder.path("m.toml");
+    };
+    CHECK_THROWS_WITH_AS(read_mission_file(write("[glider]\nspeed = 0.3\n")), doctest::Contains("unknown key 'glider.speed'"),
+                         InputError);
+    CHECK_THROWS_WITH_AS(read_mission_file(write("[mission]\nstart = \"north\"\n")), doctest::Contains("'mission.start'"),
+                         InputError);
+    CHECK_THROWS_WITH_AS(read_mission_file(write("[graph]\nstencil_radius = 9\n")), doctest::Contains("between 1 and 5"),
+                         InputError);
+    CHECK_THROWS_WITH_AS(read_mission_file(write("[mission\n")), doctest::Contains("m.toml:1"), InputError);
+    CHECK_THROWS_WITH_AS(read_mission_file(write("[[restricted_areas]]\npolygon = [[1, 2], [3, 4]]\n")),
+                         doctest::Contains("at least 3"), InputError);
+    CHECK_THROWS_WITH_AS(read_mission_file(write("[mission]\nstart = [nan, -52.2]\n")), doctest::Contains("must be finite"),
+                         InputError);
+    CHECK_THROWS_WITH_AS(read_mission_file(folder.path("absent.toml")), doctest::Contains("absent.toml: cannot open"),
+                         InputError);
+    // A bow tie: edges 1 and 3 cross.
+    CHECK_THROWS_WITH_AS(
+        read_mission_file(write("[[restricted_areas]]\nname = \"tie\"\npolygon = [[0, 0], [1, 1], [1, 0], [0, 1]]\n")),
+        doctest::Contains("('tie') crosses itself: edges 1 (points 1-2) and 3 (points 3-4)"), InputError);
+    // A vertex touching a non-neighbouring edge, and a repeated point.
+    CHECK_THROWS_WITH_AS(read_mission_file(write("[[restricted_areas]]\npolygon = [[0, 0], [0, 2], [1, 1], [0, 1], [-1, 1]]\n")),
+                         doctest::Contains("crosses itself"), InputError);
+    CHECK_THROWS_WITH_AS(read_mission_file(write("[[restricted_areas]]\npolygon = [[0, 0], [0, 0], [1, 1], [1, 0]]\n")),
+                         doctest::Contains("points 1 and 2 are the same"), InputError);
+    // Simple polygons pass, convex or not, and an explicitly closed ring is the same polygon.
+    CHECK(read_mission_file(write("[[restricted_areas]]\npolygon = [[0, 0], [0, 2], [2, 2], [1, 1], [2, 0]]\n"))
+              .restricted_areas.at(0).vertices.size() == 5);
+    CHECK(read_mission_file(write("[[restricted_areas]]\npolygon = [[0, 0], [0, 1], [1, 1], [0, 0]]\n"))
+              .restricted_areas.at(0).vertices.size() == 3);
+    const Mission m = read_mission_file(write("[mission]\nstart = [47.9, -52.2]\ndepart = \"2024-01-01T00:00:00Z\"\n"));
+    CHECK(m.start->lat_deg == 47.9);
+    CHECK(*m.depart_utc_s == 1704067200);
+}
+
+TEST_CASE("bad plans are refused with the reason: start on land, departure outside the forecast, goal outside") {
+    const test::TemporaryFolder folder;
+    const LoadedTile tile = demo_tile(folder.path());
+    Mission mission = read_mission_file(test::fixtures_dir() + "/demo/mission.toml");
+    mission.restricted_areas.clear();
+    const MissionField field(tile, mission);
+    Mission on_land = mission;
+    on_land.start = GeoPosition{48.55, -51.6};  // the island
+    CHECK_THROWS_WITH_AS(plan_mission(tile, field, on_land), doctest::Contains("is on land"), InputError);
+    Mission late = mission;
+    late.depart_utc_s = parse_iso8601_utc("2025-01-01T00:00:00Z", "test");
+    CHECK_THROWS_WITH_AS(plan_mission(tile, field, late), doctest::Contains("outside the forecast"), InputError);
+    Mission outside = mission;
+    outside.goal = GeoPosition{52.0, -40.0};
+    CHECK_THROWS_AS(plan_mission(tile, field, outside), InputError);
+}

@@ -1,0 +1,80 @@
+// The simulation harness on analytic oceans: truth equal to the forecast, and
+// a truth whose jet the forecast misplaces.
+#include <doctest/doctest.h>
+
+#include "fixture_writer.hpp"
+#include "ingest/forecast_source.hpp"
+#include "sim/mission_simulation.hpp"
+#include "host/netcdf_builder.hpp"
+#include "ingest/tile_builder.hpp"
+#include "ingest/tile_encoder.hpp"
+
+using namespace glidepath;
+
+namespace {
+
+LoadedTile jet_tile(const std::string& folder, const std::string& name, double offset_km) {
+    fixtures::FlowParameters p;
+    p.kind = fixtures::FlowKind::jet;
+    p.speed_m_s = 0.25;
+    p.jet_offset_m = offset_km * 1000.0;
+    p.island = false;
+    p.bank = false;
+    const fixtures::AnalyticFlow flow(p, fixtures::FixtureBox{});
+    fixtures::FixtureGrid grid;
+    grid.duration_h = 240;
+    grid.step_h = 12;
+    grid.depths_m = {0, 100, 200};
+    fixtures::write_fixture(folder + "/" + name + ".nc", flow, grid, {}, "simulation test");
+    const ForecastSource source = open_forecast({folder + "/" + name + ".nc"}, {});
+    TileRequest request;
+    request.region = GeoBox{47.6, -52.4, 48.9, -49.6};
+    request.spacing_m = 3000;
+    TileBuildReport report;
+    return load_tile_bytes(encode_tile(build_tile(source, request, report)), name);
+}
+
+Mission jet_mission(double lat) {
+    Mission m;
+    m.start = GeoPosition{lat, -51.9};
+    m.goal = GeoPosition{lat, -50.1};
+    m.depart_utc_s = 1704067200;
+    m.lattice_spacing_m = 3000;
+    m.stencil_radius = 2;
+    m.dive.climb_to_levels = 1;
+    m.dive.dive_to_levels = 1;
+    return m;
+}
+
+}  // namespace
+
+TEST_CASE("with the truth equal to the forecast, the planned routes arrive as predicted") {
+    const test::TemporaryFolder folder;
+    const LoadedTile ocean = jet_tile(folder.path(), "ocean", 0.0);
+    const MissionSimulation sim = simulate_mission(ocean, ocean, jet_mission(48.15), GliderModel{}, 20 * 86400.0);
+    for (const ScenarioResult& s : sim.scenarios) REQUIRE_MESSAGE(s.outcome.arrived, s.name << ": " << s.outcome.stop_reason);
+    MESSAGE(simulation_table(sim));
+    // The plan does not count the time at the surface (900 s a surfacing,
+    // drifting), and the modelled glider steers by a lagging DAC estimate,
+    // not by the planner's perfect crab: the time under way is within 3% of
+    // the plan's own prediction.
+    for (std::size_t k : {1u, 2u}) {
+        const SimulationOutcome& o = sim.scenarios[k].outcome;
+        const double under_way = o.arrival_utc_s - sim.depart_utc_s - o.surfacings * GliderModel{}.surface_drift_s;
+        CAPTURE(sim.scenarios[k].name);
+        CHECK(under_way == doctest::Approx(sim.scenarios[k].planned_travel_s).epsilon(0.03));
+    }
+}
+
+TEST_CASE("when the forecast misplaces the jet, replanning beats the plan and the truth's plan beats both") {
+    const test::TemporaryFolder folder;
+    const LoadedTile forecast = jet_tile(folder.path(), "forecast", 0.0);
+    const LoadedTile truth = jet_tile(folder.path(), "truth", 20.0);  // the real jet is 20 km further north
+    // Start and goal sit on the true jet's axis, 20 km north of the forecast's.
+    const MissionSimulation sim = simulate_mission(forecast, truth, jet_mission(48.25 + 20.0 / 111.2), GliderModel{}, 20 * 86400.0);
+    for (const ScenarioResult& s : sim.scenarios) REQUIRE_MESSAGE(s.outcome.arrived, s.name << ": " << s.outcome.stop_reason);
+    MESSAGE(simulation_table(sim));
+    const auto travel = [&](std::size_t k) { return sim.scenarios[k].outcome.arrival_utc_s - sim.depart_utc_s; };
+    CHECK(travel(2) < travel(1));           // (c) earlier than (b)
+    CHECK(travel(3) <= travel(2) * 1.01);   // (d) no later than (c), within 1%
+}
