@@ -20,6 +20,7 @@
 #include "ingest/tile_encoder.hpp"
 #include "ingest/tile_file.hpp"
 #include "transverse_mercator.hpp"
+#include "tile_frame.hpp"
 
 using namespace glidepath;
 
@@ -115,7 +116,7 @@ int main(int argc, char** argv) {
         const TileCurrentModel model(loaded.tile, InterpolationMethods{});
         const NetcdfArrays arrays = read_arrays(source);
         const tile::TileHeader& h = loaded.tile.header;
-        const TransverseMercator tm(h.projection_lat0_deg, h.projection_lon0_deg, h.ellipsoid_a_m, h.ellipsoid_inv_f, 1.0);
+        const TransverseMercator tm = tile_frame(h);
 
         std::mt19937 random(42);
         std::uniform_real_distribution<double> unit(0.0, 1.0);

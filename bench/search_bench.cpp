@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "glidepath/units.hpp"
 #include "onboard/synthetic_tile.hpp"
 #include "planner.hpp"
 #include "tile_current_model.hpp"
@@ -29,12 +30,11 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 // A meandering jet, a reversing tide that weakens with depth, and a weak
 // cross-shelf drift: currents up to about 0.4 m/s against a 0.3 m/s glider.
 test::PlaneCurrent paper_like_flow(double x, double y, double depth, double t) {
-    const double pi = 3.14159265358979323846;
-    const double axis = 25000.0 * std::sin(2 * pi * x / 200000.0);
+    const double axis = 25000.0 * std::sin(2 * kPi * x / 200000.0);
     const double c = std::cosh((y - axis) / 18000.0);
     const double jet = 0.28 / (c * c);
-    const double tide = 0.12 * std::cos(2 * pi * t / (12.42 * 3600)) * (1.0 - depth / 300.0);
-    const double slope = 2 * pi / 200000.0 * 25000.0 * std::cos(2 * pi * x / 200000.0);
+    const double tide = 0.12 * std::cos(2 * kPi * t / (12.42 * 3600)) * (1.0 - depth / 300.0);
+    const double slope = 2 * kPi / 200000.0 * 25000.0 * std::cos(2 * kPi * x / 200000.0);
     return test::PlaneCurrent{jet + tide, jet * slope * 0.5 + 0.03, true};
 }
 

@@ -4,9 +4,13 @@
 add_library(glidepath_host STATIC
   common/atomic_file.cpp
   common/command_line_values.cpp
-  ingest/axis_interpolation.cpp
+  common/utc_time.cpp
+  common/geo_types.cpp
+  common/interpolation_methods.cpp
+  common/axis_interpolation.cpp
   ingest/cf_time.cpp
   ingest/forecast_source.cpp
+  ingest/gridded_currents.cpp
   ingest/horizontal_locator.cpp
   ingest/netcdf_file.cpp
   ingest/proj_transform.cpp
@@ -15,9 +19,10 @@ add_library(glidepath_host STATIC
   ingest/tile_file.cpp
   ingest/tile_summary.cpp
   model/gridded_current_model.cpp
-  plan/forecast_loading.cpp
+  ingest/forecast_loading.cpp
   plan/mission.cpp
   plan/mission_planner.cpp
+  plan/onboard_mission_plan.cpp
   sim/glider_simulator.cpp
   sim/mission_simulation.cpp
   outputs/output_folder.cpp

@@ -2,6 +2,7 @@
 # no exceptions, no RTTI. Never includes host headers.
 add_library(glidepath_onboard STATIC
   dive_profiles.cpp
+  gliderdos_files.cpp
   planner.cpp
   replan_inputs.cpp
   replanner.cpp

@@ -24,6 +24,7 @@
 #include "current_field.hpp"
 #include "dive_profiles.hpp"
 #include "indexed_heap.hpp"
+#include "mission_defaults.hpp"
 #include "transverse_mercator.hpp"
 #include "travel_time.hpp"
 
@@ -69,9 +70,9 @@ struct PlanRequest {
     PlanePoint start, goal;
     double depart_utc_s = 0.0;
     PlanePoint region_min, region_max;  // lattice bounds, plane metres
-    double lattice_spacing_m = 2000.0;
-    std::uint8_t stencil_radius = 2;    // 16 directions
-    double min_dive_depth_m = 10.0;     // cells shallower than this are unusable
+    double lattice_spacing_m = defaults::kLatticeSpacingM;
+    std::uint8_t stencil_radius = defaults::kStencilRadius;
+    double min_dive_depth_m = defaults::kMinDiveDepthM;  // cells shallower than this are unusable
     const RestrictedArea* areas = nullptr;
     std::size_t area_count = 0;
     const DiveProfileSet* profiles = nullptr;

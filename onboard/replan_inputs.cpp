@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "text_buffer.hpp"
+
 namespace glidepath {
 
 namespace {
@@ -63,7 +65,57 @@ bool number(const char* word, double& out) {
     return true;
 }
 
+// One mission plan key: its name, how it reads and writes the struct, and
+// the values it accepts. The parser and the writer both go through this
+// table, so the file always carries every key the replanner understands.
+struct PlanKey {
+    const char* name;
+    double (*get)(const MissionPlanFile&);
+    void (*set)(MissionPlanFile&, double);
+    double min, max;
+    bool integer;
+};
+
+constexpr double kAny = 1e300;
+
+const PlanKey kPlanKeys[] = {
+    {"speed_m_s", [](const MissionPlanFile& p) { return p.speed_m_s; }, [](MissionPlanFile& p, double v) { p.speed_m_s = v; }, -kAny, kAny, false},
+    {"min_depth_m", [](const MissionPlanFile& p) { return p.dive.min_depth_m; }, [](MissionPlanFile& p, double v) { p.dive.min_depth_m = v; }, -kAny, kAny, false},
+    {"max_depth_m", [](const MissionPlanFile& p) { return p.dive.max_depth_m; }, [](MissionPlanFile& p, double v) { p.dive.max_depth_m = v; }, -kAny, kAny, false},
+    {"max_climb_to_m", [](const MissionPlanFile& p) { return p.dive.max_climb_to_m; }, [](MissionPlanFile& p, double v) { p.dive.max_climb_to_m = v; }, -kAny, kAny, false},
+    {"min_amplitude_m", [](const MissionPlanFile& p) { return p.dive.min_amplitude_m; }, [](MissionPlanFile& p, double v) { p.dive.min_amplitude_m = v; }, -kAny, kAny, false},
+    {"climb_to_levels", [](const MissionPlanFile& p) { return static_cast<double>(p.dive.climb_to_levels); }, [](MissionPlanFile& p, double v) { p.dive.climb_to_levels = static_cast<std::uint8_t>(v); }, 1, 16, true},
+    {"dive_to_levels", [](const MissionPlanFile& p) { return static_cast<double>(p.dive.dive_to_levels); }, [](MissionPlanFile& p, double v) { p.dive.dive_to_levels = static_cast<std::uint8_t>(v); }, 1, 16, true},
+    {"altitude_margin_m", [](const MissionPlanFile& p) { return p.altitude_margin_m; }, [](MissionPlanFile& p, double v) { p.altitude_margin_m = v; }, -kAny, kAny, false},
+    {"min_dive_depth_m", [](const MissionPlanFile& p) { return p.min_dive_depth_m; }, [](MissionPlanFile& p, double v) { p.min_dive_depth_m = v; }, -kAny, kAny, false},
+    {"lattice_spacing_m", [](const MissionPlanFile& p) { return p.lattice_spacing_m; }, [](MissionPlanFile& p, double v) { p.lattice_spacing_m = v; }, -kAny, kAny, false},
+    {"stencil_radius", [](const MissionPlanFile& p) { return static_cast<double>(p.stencil_radius); }, [](MissionPlanFile& p, double v) { p.stencil_radius = static_cast<int>(v); }, 1, 5, true},
+    {"onboard_max_stencil_radius", [](const MissionPlanFile& p) { return static_cast<double>(p.onboard_max_stencil_radius); }, [](MissionPlanFile& p, double v) { p.onboard_max_stencil_radius = static_cast<int>(v); }, 1, 5, true},
+    {"max_waypoints", [](const MissionPlanFile& p) { return static_cast<double>(p.max_waypoints); }, [](MissionPlanFile& p, double v) { p.max_waypoints = static_cast<int>(v); }, 1, 64, true},
+    {"waypoint_radius_m", [](const MissionPlanFile& p) { return p.waypoint_radius_m; }, [](MissionPlanFile& p, double v) { p.waypoint_radius_m = v; }, -kAny, kAny, false},
+    {"target_close_m", [](const MissionPlanFile& p) { return p.target_close_m; }, [](MissionPlanFile& p, double v) { p.target_close_m = v; }, -kAny, kAny, false},
+    {"lateness_tolerance_s", [](const MissionPlanFile& p) { return p.lateness_tolerance_s; }, [](MissionPlanFile& p, double v) { p.lateness_tolerance_s = v; }, -kAny, kAny, false},
+    {"region_margin_m", [](const MissionPlanFile& p) { return p.region_margin_m; }, [](MissionPlanFile& p, double v) { p.region_margin_m = v; }, -kAny, kAny, false},
+    {"max_compute_s", [](const MissionPlanFile& p) { return p.max_compute_s; }, [](MissionPlanFile& p, double v) { p.max_compute_s = v; }, -kAny, kAny, false},
+    {"max_vertices", [](const MissionPlanFile& p) { return static_cast<double>(p.max_vertices); }, [](MissionPlanFile& p, double v) { p.max_vertices = static_cast<std::uint32_t>(v); }, 16, 4.0e6, true},
+    {"extra_time_s", [](const MissionPlanFile& p) { return p.extra_time_s; }, [](MissionPlanFile& p, double v) { p.extra_time_s = v; }, -kAny, kAny, false},
+    {"dac_correction", [](const MissionPlanFile& p) { return p.dac_correction ? 1.0 : 0.0; }, [](MissionPlanFile& p, double v) { p.dac_correction = v != 0.0; }, -kAny, kAny, false},
+    {"dac_length_scale_m", [](const MissionPlanFile& p) { return p.dac_length_scale_m; }, [](MissionPlanFile& p, double v) { p.dac_length_scale_m = v; }, -kAny, kAny, false},
+    {"dac_time_scale_s", [](const MissionPlanFile& p) { return p.dac_time_scale_s; }, [](MissionPlanFile& p, double v) { p.dac_time_scale_s = v; }, -kAny, kAny, false},
+};
+
 }  // namespace
+
+std::size_t format_mission_plan(const MissionPlanFile& plan, char* out, std::size_t capacity) {
+    TextBuffer text(out, capacity);
+    text.append("format glidepath-mission-plan-1\n# written by glidepath plan; keys documented in onboard/replan_inputs.hpp\n");
+    for (const PlanKey& key : kPlanKeys) text.append("%s %.10g\n", key.name, key.get(plan));
+    for (std::size_t k = 0; k < plan.target_count; ++k) {
+        const MissionTarget& target = plan.targets[k];
+        text.append("target %.6f %.6f %.0f\n", target.lat_deg, target.lon_deg, target.planned_utc_s);
+    }
+    return text.overflowed() ? 0 : text.size();
+}
 
 ParseError parse_mission_plan(const char* text, std::size_t size, MissionPlanFile& plan) {
     plan = MissionPlanFile{};
@@ -95,53 +147,15 @@ ParseError parse_mission_plan(const char* text, std::size_t size, MissionPlanFil
         }
         double value = 0.0;
         if (line.count != 2 || !number(line.words[1], value)) return ParseError{line_number, "expected 'key number'"};
-        struct Field {
-            const char* key;
-            double* target;
-        };
-        double climb_levels = plan.dive.climb_to_levels, dive_levels = plan.dive.dive_to_levels;
-        double stencil = plan.stencil_radius, max_waypoints = plan.max_waypoints, max_vertices = plan.max_vertices;
-        double dac = plan.dac_correction ? 1.0 : 0.0;
-        const Field fields[] = {{"speed_m_s", &plan.speed_m_s},
-                                {"min_depth_m", &plan.dive.min_depth_m},
-                                {"max_depth_m", &plan.dive.max_depth_m},
-                                {"max_climb_to_m", &plan.dive.max_climb_to_m},
-                                {"min_amplitude_m", &plan.dive.min_amplitude_m},
-                                {"climb_to_levels", &climb_levels},
-                                {"dive_to_levels", &dive_levels},
-                                {"altitude_margin_m", &plan.altitude_margin_m},
-                                {"min_dive_depth_m", &plan.min_dive_depth_m},
-                                {"lattice_spacing_m", &plan.lattice_spacing_m},
-                                {"stencil_radius", &stencil},
-                                {"max_waypoints", &max_waypoints},
-                                {"waypoint_radius_m", &plan.waypoint_radius_m},
-                                {"target_close_m", &plan.target_close_m},
-                                {"lateness_tolerance_s", &plan.lateness_tolerance_s},
-                                {"region_margin_m", &plan.region_margin_m},
-                                {"max_compute_s", &plan.max_compute_s},
-                                {"max_vertices", &max_vertices},
-                                {"extra_time_s", &plan.extra_time_s},
-                                {"dac_correction", &dac},
-                                {"dac_length_scale_m", &plan.dac_length_scale_m},
-                                {"dac_time_scale_s", &plan.dac_time_scale_s}};
-        bool known = false;
-        for (const Field& field : fields) {
-            if (std::strcmp(key, field.key) == 0) {
-                *field.target = value;
-                known = true;
-            }
+        const PlanKey* found = nullptr;
+        for (const PlanKey& k : kPlanKeys) {
+            if (std::strcmp(key, k.name) == 0) found = &k;
         }
-        if (!known) return ParseError{line_number, "unknown key"};
-        if (climb_levels < 1 || climb_levels > 16 || dive_levels < 1 || dive_levels > 16 || stencil < 1 || stencil > 5 ||
-            max_waypoints < 1 || max_waypoints > 64 || max_vertices < 16 || max_vertices > 4.0e6) {
+        if (found == nullptr) return ParseError{line_number, "unknown key"};
+        if (!(value >= found->min && value <= found->max) || (found->integer && value != std::floor(value))) {
             return ParseError{line_number, "value out of range"};
         }
-        plan.dive.climb_to_levels = static_cast<std::uint8_t>(climb_levels);
-        plan.dive.dive_to_levels = static_cast<std::uint8_t>(dive_levels);
-        plan.stencil_radius = static_cast<int>(stencil);
-        plan.max_waypoints = static_cast<int>(max_waypoints);
-        plan.max_vertices = static_cast<std::uint32_t>(max_vertices);
-        plan.dac_correction = dac != 0.0;
+        found->set(plan, value);
     }
     if (!have_format) return ParseError{line_number, "empty file (no format line)"};
     if (plan.target_count == 0) return ParseError{line_number, "no target lines"};

@@ -8,6 +8,7 @@
 //   climb_to_levels 3 | dive_to_levels 4   the dive profile set (docs/planning.md)
 //   altitude_margin_m 5 | min_dive_depth_m 10
 //   lattice_spacing_m 2000 | stencil_radius 3
+//   onboard_max_stencil_radius 2           onboard replans use min(stencil_radius, this)
 //   max_waypoints 8 | waypoint_radius_m 500
 //   target_close_m 5000                    aim past a target closer than this
 //   lateness_tolerance_s 21600             skip a target that cannot be met within this
@@ -26,6 +27,7 @@
 #include <cstdint>
 
 #include "dive_profiles.hpp"
+#include "mission_defaults.hpp"
 
 namespace glidepath {
 
@@ -37,13 +39,14 @@ struct MissionTarget {
 };
 
 struct MissionPlanFile {
-    double speed_m_s = 0.3;
+    double speed_m_s = defaults::kSpeedMS;
     DiveProfileParameters dive;
-    double altitude_margin_m = 5.0, min_dive_depth_m = 10.0;
-    double lattice_spacing_m = 2000.0;
-    int stencil_radius = 3;
-    int max_waypoints = 8;
-    double waypoint_radius_m = 500.0;
+    double altitude_margin_m = defaults::kAltitudeMarginM, min_dive_depth_m = defaults::kMinDiveDepthM;
+    double lattice_spacing_m = defaults::kLatticeSpacingM;
+    int stencil_radius = defaults::kStencilRadius;
+    int onboard_max_stencil_radius = defaults::kOnboardMaxStencilRadius;
+    int max_waypoints = defaults::kMaxWaypointsPerList;
+    double waypoint_radius_m = defaults::kWaypointRadiusM;
     double target_close_m = 5000.0;
     double lateness_tolerance_s = 6 * 3600.0;
     double region_margin_m = 30000.0;
@@ -54,6 +57,11 @@ struct MissionPlanFile {
     double dac_length_scale_m = 20000.0, dac_time_scale_s = 6 * 3600.0;
     MissionTarget targets[kMaxTargets];
     std::size_t target_count = 0;
+
+    // The stencil an onboard replan uses.
+    int replan_stencil_radius() const {
+        return stencil_radius < onboard_max_stencil_radius ? stencil_radius : onboard_max_stencil_radius;
+    }
 };
 
 struct SurfacingState {
@@ -71,6 +79,9 @@ struct ParseError {
 
 // Parses a mission plan file held in memory (need not be NUL-terminated).
 [[nodiscard]] ParseError parse_mission_plan(const char* text, std::size_t size, MissionPlanFile& plan);
+// Writes `plan` as mission plan text, every key of the table the parser
+// reads and then the targets; returns the length, or 0 if it does not fit.
+std::size_t format_mission_plan(const MissionPlanFile& plan, char* out, std::size_t capacity);
 // Parses surfacing state lines; every key is required.
 [[nodiscard]] ParseError parse_surfacing_state(const char* text, std::size_t size, SurfacingState& state);
 

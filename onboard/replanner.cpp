@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "memory_carving.hpp"
-#include "text_buffer.hpp"
+#include "tile_frame.hpp"
 
 namespace glidepath {
 
@@ -103,8 +103,7 @@ double Replanner::max_current_m_s(const tile::Tile& tile) {
 ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& plan, const SurfacingState& state) {
     ReplanResult result;
     const tile::TileHeader& h = tile.header;
-    const TransverseMercator frame(h.projection_lat0_deg, h.projection_lon0_deg, h.ellipsoid_a_m, h.ellipsoid_inv_f,
-                                   h.projection_k0);
+    const TransverseMercator frame = tile_frame(h);
     const TileCurrentModel forecast(tile, InterpolationMethods{});
     const PlanePoint fix = frame.forward(GeoPoint{state.lat_deg, state.lon_deg});
     const double now = state.time_utc_s;
@@ -118,16 +117,9 @@ ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& pl
         return result;
     }
     // The measured DAC is east/north; the tile's components are along x/y.
-    double east_x = 0.0, east_y = 0.0, north_x = 0.0, north_y = 0.0;
-    {
-        const PlanePoint pe = frame.forward(GeoPoint{state.lat_deg, state.lon_deg + 1e-5});
-        const PlanePoint pn = frame.forward(GeoPoint{state.lat_deg + 1e-5, state.lon_deg});
-        const double le = distance(fix, pe), ln = distance(fix, pn);
-        east_x = (pe.x_m - fix.x_m) / le, east_y = (pe.y_m - fix.y_m) / le;
-        north_x = (pn.x_m - fix.x_m) / ln, north_y = (pn.y_m - fix.y_m) / ln;
-    }
-    const double measured_u = state.water_vx_m_s * east_x + state.water_vy_m_s * north_x;
-    const double measured_v = state.water_vx_m_s * east_y + state.water_vy_m_s * north_y;
+    const PlanePoint measured =
+        frame.east_north_basis(GeoPoint{state.lat_deg, state.lon_deg}).to_plane(state.water_vx_m_s, state.water_vy_m_s);
+    const double measured_u = measured.x_m, measured_v = measured.y_m;
     if (plan.dac_correction) {
         result.dac_delta_u_m_s = measured_u - forecast_u;
         result.dac_delta_v_m_s = measured_v - forecast_v;
@@ -178,7 +170,7 @@ ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& pl
             if (nx * ny <= plan.max_vertices && (2 * nx + 2) * (2 * ny + 2) <= mask_cells_for(plan.max_vertices)) break;
             request.lattice_spacing_m *= 1.25;
         }
-        request.stencil_radius = static_cast<std::uint8_t>(plan.stencil_radius);
+        request.stencil_radius = static_cast<std::uint8_t>(plan.replan_stencil_radius());
         request.min_dive_depth_m = plan.min_dive_depth_m;
         request.profiles = &profiles_;
         request.travel.speed_m_s = plan.speed_m_s;
@@ -220,56 +212,6 @@ ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& pl
     }
     result.status = ReplanStatus::no_target_left;
     return result;
-}
-
-void format_gliderdos_coordinate(double degrees, char* out, std::size_t capacity) {
-    const double magnitude = std::fabs(degrees);
-    double whole = std::floor(magnitude), minutes = (magnitude - whole) * 60.0;
-    if (std::round(minutes * 10000.0) >= 600000.0) {  // 59.99995' rounds up to the next degree
-        whole += 1.0;
-        minutes = 0.0;
-    }
-    TextBuffer text(out, capacity);
-    text.append("%s%.0f%07.4f", degrees < 0 ? "-" : "", whole, minutes);
-}
-
-std::size_t format_goto_list(const GeoPoint* waypoints, std::size_t count, double waypoint_radius_m, const char* comment,
-                             char* out, std::size_t capacity) {
-    TextBuffer text(out, capacity);
-    text.append("behavior_name=goto_list\n# %s\n<start:b_arg>\n", comment);
-    text.append("\tb_arg: num_legs_to_run(nodim) -2 # traverse the list once\n"
-                "\tb_arg: start_when(enum) 0 # BAW_IMMEDIATELY\n"
-                "\tb_arg: list_stop_when(enum) 7 # BAW_WHEN_WPT_DIST\n");
-    text.append("\tb_arg: initial_wpt(enum) 0 # first waypoint\n"
-                "\tb_arg: list_when_wpt_dist(m) %.0f\n\tb_arg: end_action(enum) 0 # quit\n",
-                waypoint_radius_m < 10.0 ? 10.0 : waypoint_radius_m);
-    text.append("\tb_arg: num_waypoints(nodim) %u\n<end:b_arg>\n<start:waypoints>\n", static_cast<unsigned>(count));
-    for (std::size_t k = 0; k < count; ++k) {
-        char lon[24], lat[24];
-        format_gliderdos_coordinate(waypoints[k].lon_deg, lon, sizeof lon);
-        format_gliderdos_coordinate(waypoints[k].lat_deg, lat, sizeof lat);
-        text.append("%s\t%s\n", lon, lat);
-    }
-    text.append("<end:waypoints>\n");
-    return text.overflowed() ? 0 : text.size();
-}
-
-std::size_t format_yo(double climb_to_m, double dive_to_m, double altitude_margin_m, const char* comment, char* out,
-                      std::size_t capacity) {
-    // Masterdata bounds target depths to 3-1000 m.
-    const auto clamp = [](double d) { return d < 3.0 ? 3.0 : (d > 1000.0 ? 1000.0 : d); };
-    TextBuffer text(out, capacity);
-    text.append("behavior_name=yo\n# %s: climb to %.1f m, dive to %.1f m (target depths clamped to 3-1000 m)\n"
-                "<start:b_arg>\n"
-                "\tb_arg: start_when(enum) 2 # pitch idle\n"
-                "\tb_arg: num_half_cycles_to_do(nodim) -1 # until the goto list ends\n"
-                "\tb_arg: d_target_depth(m) %.1f\n\tb_arg: d_target_altitude(m) %.1f\n"
-                "\tb_arg: d_use_pitch(enum) 3 # servo on pitch\n\tb_arg: d_pitch_value(X) -0.4538 # -26 deg\n"
-                "\tb_arg: c_target_depth(m) %.1f\n\tb_arg: c_target_altitude(m) -1\n"
-                "\tb_arg: c_use_pitch(enum) 3 # servo on pitch\n\tb_arg: c_pitch_value(X) 0.4538 # 26 deg\n"
-                "\tb_arg: end_action(enum) 2 # resume\n<end:b_arg>\n",
-                comment, climb_to_m, dive_to_m, clamp(dive_to_m), altitude_margin_m, clamp(climb_to_m));
-    return text.overflowed() ? 0 : text.size();
 }
 
 }  // namespace glidepath

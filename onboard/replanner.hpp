@@ -94,18 +94,4 @@ private:
     DiveProfileSet profiles_;
 };
 
-// Formats degrees as GliderDOS "[-]DDDMM.MMMM" (longitude) or "[-]DDMM.MMMM"
-// (latitude), negative west/south; out holds at least 24 chars.
-void format_gliderdos_coordinate(double degrees, char* out, std::size_t capacity);
-
-// Writes a GliderDOS goto list of `count` waypoints (lat/lon) into `out`;
-// returns the length, or 0 if it does not fit.
-std::size_t format_goto_list(const GeoPoint* waypoints, std::size_t count, double waypoint_radius_m, const char* comment,
-                             char* out, std::size_t capacity);
-// Writes a GliderDOS yo behaviour for a dive profile, `comment` on its
-// second line (the host and the replanner write the same text for the same
-// profile and goto file); returns the length or 0 if it does not fit.
-std::size_t format_yo(double climb_to_m, double dive_to_m, double altitude_margin_m, const char* comment, char* out,
-                      std::size_t capacity);
-
 }  // namespace glidepath

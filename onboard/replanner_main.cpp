@@ -33,6 +33,8 @@
 #include "replanner.hpp"
 #include "text_buffer.hpp"
 #include "tile_reader.hpp"
+#include "gliderdos_files.hpp"
+#include "tile_frame.hpp"
 
 using namespace glidepath;
 
@@ -304,10 +306,9 @@ int main(int argc, char** argv) {
     if (result.status == ReplanStatus::bad_request) return fail(o, kBadRequest, "the fix is outside the tile, on land or in too shallow water");
     if (result.status == ReplanStatus::capacity_exceeded) return fail(o, kBadRequest, "the replanning area exceeds the configured capacity");
 
-    const TransverseMercator frame(tile.header.projection_lat0_deg, tile.header.projection_lon0_deg,
-                                   tile.header.ellipsoid_a_m, tile.header.ellipsoid_inv_f, tile.header.projection_k0);
-    GeoPoint waypoints[64];
-    for (std::size_t k = 0; k < result.waypoint_count; ++k) waypoints[k] = frame.inverse(result.waypoints[k].position);
+    const TransverseMercator frame = tile_frame(tile.header);
+    GotoWaypoint waypoints[kMaxTargets];
+    for (std::size_t k = 0; k < result.waypoint_count; ++k) waypoints[k].position = frame.inverse(result.waypoints[k].position);
     char eta[32], fix_time[32], comment[200];
     iso_time(result.eta_utc_s, eta, sizeof eta);
     iso_time(g_state.time_utc_s, fix_time, sizeof fix_time);

@@ -2,12 +2,12 @@
 
 #include <cmath>
 
+#include "glidepath/units.hpp"
+
 namespace glidepath {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
 
 // Wraps an angle in degrees to [-180, 180).
 double wrap_degrees(double angle_deg) {
@@ -94,6 +94,20 @@ GeoPoint TransverseMercator::inverse(PlanePoint point) const {
     const double lambda = std::atan2(sinh_eta, cos_xi);
     const double tau = geodetic_tan(tau_prime, e_);
     return GeoPoint{std::atan(tau) / kDegToRad, wrap_degrees(lon0_deg_ + lambda / kDegToRad)};
+}
+
+EastNorthBasis TransverseMercator::east_north_basis(GeoPoint point) const {
+    constexpr double kStepDeg = 1e-5;
+    const PlanePoint p = forward(point);
+    const PlanePoint pe = forward(GeoPoint{point.lat_deg, point.lon_deg + kStepDeg});
+    const PlanePoint pn = forward(GeoPoint{point.lat_deg + kStepDeg, point.lon_deg});
+    const double le = std::hypot(pe.x_m - p.x_m, pe.y_m - p.y_m), ln = std::hypot(pn.x_m - p.x_m, pn.y_m - p.y_m);
+    EastNorthBasis basis;
+    basis.east_x = (pe.x_m - p.x_m) / le;
+    basis.east_y = (pe.y_m - p.y_m) / le;
+    basis.north_x = (pn.x_m - p.x_m) / ln;
+    basis.north_y = (pn.y_m - p.y_m) / ln;
+    return basis;
 }
 
 }  // namespace glidepath

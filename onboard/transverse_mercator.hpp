@@ -16,6 +16,25 @@ struct PlanePoint {
     double y_m = 0.0;
 };
 
+// A vector's geographic components (e.g. a current in m/s east and north).
+struct EastNorth {
+    double east = 0.0, north = 0.0;
+};
+
+// Unit vectors of geographic east and north in the plane at one point. The
+// projection is conformal, so the two are orthonormal to rounding.
+struct EastNorthBasis {
+    double east_x = 1.0, east_y = 0.0, north_x = 0.0, north_y = 1.0;
+    // An east/north vector (e.g. a current in m/s) in plane x/y.
+    PlanePoint to_plane(double east, double north) const {
+        return PlanePoint{east * east_x + north * north_x, east * east_y + north * north_y};
+    }
+    // A plane x/y vector as east/north.
+    EastNorth to_east_north(double x, double y) const {
+        return EastNorth{x * east_x + y * east_y, x * north_x + y * north_y};
+    }
+};
+
 class TransverseMercator {
 public:
     // Sets up the projection; a_m > 0, inv_f > 1, |lat0| < 90, k0 > 0.
@@ -25,6 +44,9 @@ public:
     PlanePoint forward(GeoPoint point) const;
     // Local plane (metres) to geographic; longitude in [-180, 180).
     GeoPoint inverse(PlanePoint point) const;
+
+    // East and north at `point`, by a 1e-5 degree finite difference.
+    EastNorthBasis east_north_basis(GeoPoint point) const;
 
     double lat0_deg() const { return lat0_deg_; }
     double lon0_deg() const { return lon0_deg_; }

@@ -21,6 +21,7 @@
 
 #include "current_field.hpp"
 #include "dive_profiles.hpp"
+#include "mission_defaults.hpp"
 #include "transverse_mercator.hpp"
 
 namespace glidepath {
@@ -44,11 +45,11 @@ enum class ProfileChoice : std::uint8_t {
 };
 
 struct TravelSettings {
-    double speed_m_s = 0.3;              // V: horizontal speed through the water
+    double speed_m_s = defaults::kSpeedMS;  // V: horizontal speed through the water
     double step_m = 250.0;               // integration step along a segment, at most
     double step_s = 900.0;               // integration step in travel time, about, at most
     double segment_fraction = 0.5;       // Table I's h: a leg is ceil(1/h) dives
-    double altitude_margin_m = 5.0;      // dives stop this far above the seabed
+    double altitude_margin_m = defaults::kAltitudeMarginM;  // dives stop this far above the seabed
     ProfileChoice choice = ProfileChoice::fastest;
     double deep_margin_fraction = 0.05;  // for deepest_within_margin: accepted extra time
 };

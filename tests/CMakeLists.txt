@@ -2,7 +2,8 @@
 # under qemu, sanitizers); host tests only in the full host build.
 set(GLIDEPATH_TEST_DEFINITIONS
   GLIDEPATH_FIXTURES_DIR="${CMAKE_SOURCE_DIR}/fixtures"
-  GLIDEPATH_SHARED_DATA_DIR="${GLIDEPATH_SHARED_DATA_DIR}")
+  GLIDEPATH_SHARED_DATA_DIR="${GLIDEPATH_SHARED_DATA_DIR}"
+  GLIDEPATH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(onboard_tests
   test_main.cpp
@@ -40,7 +41,7 @@ if(NOT GLIDEPATH_ONBOARD_ONLY)
   find_package(ZLIB REQUIRED)
   add_executable(host_tests
     test_main.cpp
-    host/ingest/axis_interpolation_test.cpp
+    host/common/axis_interpolation_test.cpp
     host/ingest/cf_time_test.cpp
     host/model/gridded_current_model_test.cpp
     host/plan/plan_test.cpp
@@ -52,6 +53,7 @@ if(NOT GLIDEPATH_ONBOARD_ONLY)
     host/ingest/real_data_test.cpp
     host/ingest/tile_round_trip_test.cpp
     host/common/atomic_file_test.cpp
+    host/layering_test.cpp
     host/temporary_folder.cpp
   )
   target_include_directories(host_tests PRIVATE ${GLIDEPATH_DOCTEST_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})

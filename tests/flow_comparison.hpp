@@ -7,6 +7,7 @@
 
 #include "analytic_flow.hpp"
 #include "onboard/tile_test_support.hpp"
+#include "glidepath/units.hpp"
 
 namespace glidepath::test {
 
@@ -18,8 +19,8 @@ inline bool near_boundary(const fixtures::AnalyticFlow& flow, double lat, double
     const double r = 1.5 * source_resolution_deg;
     const bool centre_wet = flow.is_water(lat, lon, depth);
     for (int k = 0; k < 16; ++k) {
-        const double a = k * M_PI / 8;
-        const bool wet = flow.is_water(lat + r * std::sin(a), lon + r * std::cos(a) / std::cos(lat * M_PI / 180), depth);
+        const double a = k * kPi / 8;
+        const bool wet = flow.is_water(lat + r * std::sin(a), lon + r * std::cos(a) / std::cos(lat * kDegToRad), depth);
         if (wet != centre_wet) return true;
     }
     return false;

@@ -9,10 +9,10 @@
 #include <memory>
 
 #include "common/atomic_file.hpp"
-#include "ingest/cf_time.hpp"
+#include "common/utc_time.hpp"
 #include "common/command_line_values.hpp"
 #include "cli/commands.hpp"
-#include "plan/forecast_loading.hpp"
+#include "ingest/forecast_loading.hpp"
 #include "ingest/forecast_source.hpp"
 #include "glidepath/tile_format.hpp"
 #include "common/input_error.hpp"
@@ -73,7 +73,7 @@ void run_plan(const PlanOptions& options) {
     const bool terminal = isatty(STDERR_FILENO) != 0;
     Mission mission = mission_from(options);
     if (terminal) std::fprintf(stderr, "glidepath: reading the forecast...\r");
-    const LoadedTile tile = load_forecast(options.inputs, options.u_name, options.v_name, mission);
+    const LoadedTile tile = load_forecast(options.inputs, options.u_name, options.v_name, forecast_area(mission));
     PlanContext context;
     context.forecast_name = options.inputs.front();
     context.command_line = options.command_line;

@@ -10,15 +10,16 @@
 #include <sstream>
 
 #include "common/atomic_file.hpp"
-#include "ingest/cf_time.hpp"
+#include "common/utc_time.hpp"
 #include "cli/commands.hpp"
-#include "plan/forecast_loading.hpp"
+#include "ingest/forecast_loading.hpp"
 #include "common/input_error.hpp"
 #include "plan/mission.hpp"
 #include "sim/mission_simulation.hpp"
 #include "outputs/output_folder.hpp"
 #include "outputs/plan_outputs.hpp"
 #include "tile_current_model.hpp"
+#include "tile_frame.hpp"
 
 namespace glidepath {
 
@@ -136,8 +137,8 @@ void run_sim(const SimOptions& o) {
     const Mission mission = read_mission_file(o.mission_file);
     const bool terminal = isatty(STDERR_FILENO) != 0;
     if (terminal) std::fprintf(stderr, "glidepath sim: reading the truth and the forecast...\r");
-    const LoadedTile truth = load_forecast(o.truth, "", "", mission);
-    const LoadedTile forecast = load_forecast(o.forecast, "", "", mission);
+    const LoadedTile truth = load_forecast(o.truth, "", "", forecast_area(mission));
+    const LoadedTile forecast = load_forecast(o.forecast, "", "", forecast_area(mission));
     GliderModel model;
     model.surface_interval_s = o.surface_hours * 3600.0;
     model.surface_drift_s = o.drift_minutes * 60.0;
@@ -153,9 +154,7 @@ void run_sim(const SimOptions& o) {
                      flown_s / 86400.0, o.max_days, replans);
     };
     const MissionSimulation sim = simulate_mission(forecast, truth, mission, model, o.max_days * 86400.0, progress);
-    const tile::TileHeader& h = forecast.tile.header;
-    const TransverseMercator frame(h.projection_lat0_deg, h.projection_lon0_deg, h.ellipsoid_a_m, h.ellipsoid_inv_f,
-                                   h.projection_k0);
+    const TransverseMercator frame = tile_frame(forecast.tile.header);
     OutputFolder folder(o.out);
     write_file_atomically(folder.path() + "/track.csv", tracks_csv(sim, frame));
     write_file_atomically(folder.path() + "/surfacings.csv", surfacings_csv(sim, frame));

@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "ingest/cf_time.hpp"
+#include "common/utc_time.hpp"
 #include "common/input_error.hpp"
 
 namespace glidepath {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "ingest/horizontal_locator.hpp"
+#include "common/geo_types.hpp"
 
 namespace glidepath {
 

@@ -1,5 +1,4 @@
-// CF time coordinates ("UNITS since EPOCH" with a calendar) to UTC seconds,
-// and ISO 8601 text to and from UTC seconds.
+// CF time coordinates ("UNITS since EPOCH" with a calendar) to UTC seconds.
 //
 // Model calendars map onto real time as follows: standard/gregorian (Julian
 // before 1582-10-15), proleptic_gregorian and julian are real time lines;
@@ -11,16 +10,12 @@
 #include <cstdint>
 #include <string>
 
+#include "common/utc_time.hpp"
+
 namespace glidepath {
 
 enum class Calendar { standard, proleptic_gregorian, julian, noleap, all_leap, day360 };
 
-struct CivilTime {
-    int year = 1970, month = 1, day = 1;
-    int hour = 0, minute = 0;
-    double second = 0.0;
-    int utc_offset_minutes = 0;
-};
 
 class CfTimeAxis {
 public:
@@ -38,15 +33,5 @@ private:
     CivilTime epoch_;
     double epoch_model_seconds_;  // epoch in the calendar's own day count
 };
-
-// Days from 1970-01-01 to a proleptic Gregorian date.
-std::int64_t days_from_civil(int year, int month, int day);
-// Parses "YYYY-MM-DD[THH:MM[:SS[.fff]]][Z|+hh:mm]" (also a space for T).
-// Returns false on malformed text.
-bool parse_civil_time(const std::string& text, CivilTime& time);
-// Parses ISO 8601 UTC text to seconds since 1970; throws InputError naming `field`.
-std::int64_t parse_iso8601_utc(const std::string& text, const std::string& field);
-// Formats seconds since 1970 as "YYYY-MM-DDTHH:MM:SSZ".
-std::string format_iso8601_utc(std::int64_t utc_s);
 
 }  // namespace glidepath

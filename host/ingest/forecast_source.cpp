@@ -9,15 +9,13 @@
 
 #include "ingest/cf_time.hpp"
 #include "common/input_error.hpp"
+#include "common/text_helpers.hpp"
+#include "glidepath/units.hpp"
 
 namespace glidepath {
 
 namespace {
 
-std::string lower(std::string text) {
-    for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return text;
-}
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
@@ -44,9 +42,9 @@ struct Candidate {
 
 // Classifies a variable as a u or v candidate, returning its rank (99 = no).
 int candidate_rank(const NetcdfFile& file, const std::string& var, Component component, bool& east_north) {
-    const std::string standard = lower(attr(file, var, "standard_name"));
-    const std::string long_name = lower(attr(file, var, "long_name"));
-    const std::string name = lower(var);
+    const std::string standard = to_lower(attr(file, var, "standard_name"));
+    const std::string long_name = to_lower(attr(file, var, "long_name"));
+    const std::string name = to_lower(var);
     const char* geo = component == Component::u ? "eastward" : "northward";
     const char* axis = component == Component::u ? "x" : "y";
     east_north = false;
@@ -73,9 +71,9 @@ int candidate_rank(const NetcdfFile& file, const std::string& var, Component com
 }
 
 bool is_longitude(const NetcdfFile& file, const std::string& var) {
-    const std::string units = lower(attr(file, var, "units"));
-    const std::string standard = lower(attr(file, var, "standard_name"));
-    const std::string name = lower(var);
+    const std::string units = to_lower(attr(file, var, "units"));
+    const std::string standard = to_lower(attr(file, var, "standard_name"));
+    const std::string name = to_lower(var);
     if (standard == "longitude" || contains(standard, "grid_longitude")) return true;
     if (units == "degrees_east" || units == "degree_east" || units == "degrees_e" || units == "degree_e" ||
         units == "degreee" || units == "degreese") {
@@ -87,9 +85,9 @@ bool is_longitude(const NetcdfFile& file, const std::string& var) {
 }
 
 bool is_latitude(const NetcdfFile& file, const std::string& var) {
-    const std::string units = lower(attr(file, var, "units"));
-    const std::string standard = lower(attr(file, var, "standard_name"));
-    const std::string name = lower(var);
+    const std::string units = to_lower(attr(file, var, "units"));
+    const std::string standard = to_lower(attr(file, var, "standard_name"));
+    const std::string name = to_lower(var);
     if (standard == "latitude" || contains(standard, "grid_latitude")) return true;
     if (units == "degrees_north" || units == "degree_north" || units == "degrees_n" || units == "degree_n" ||
         units == "degreen" || units == "degreesn") {
@@ -123,19 +121,19 @@ std::vector<double> read_scaled(const NetcdfFile& file, const std::string& var) 
 }
 
 bool is_time_coordinate(const NetcdfFile& file, const std::string& var) {
-    const std::string standard = lower(attr(file, var, "standard_name"));
-    const std::string axis = lower(attr(file, var, "axis"));
-    const std::string units = lower(attr(file, var, "units"));
-    const std::string name = lower(var);
+    const std::string standard = to_lower(attr(file, var, "standard_name"));
+    const std::string axis = to_lower(attr(file, var, "axis"));
+    const std::string units = to_lower(attr(file, var, "units"));
+    const std::string name = to_lower(var);
     return standard == "time" || axis == "t" || contains(units, " since ") || name == "time" || name == "ocean_time" ||
            name == "time_counter" || name == "t";
 }
 
 bool is_vertical_coordinate(const NetcdfFile& file, const std::string& var) {
-    const std::string standard = lower(attr(file, var, "standard_name"));
-    const std::string axis = lower(attr(file, var, "axis"));
-    const std::string cartesian = lower(attr(file, var, "cartesian_axis"));
-    const std::string name = lower(var);
+    const std::string standard = to_lower(attr(file, var, "standard_name"));
+    const std::string axis = to_lower(attr(file, var, "axis"));
+    const std::string cartesian = to_lower(attr(file, var, "cartesian_axis"));
+    const std::string name = to_lower(var);
     return axis == "z" || cartesian == "z" || file.text_attribute(var, "positive").has_value() || standard == "depth" ||
            contains(standard, "ocean_s_coordinate") || contains(standard, "ocean_sigma") ||
            file.text_attribute(var, "formula_terms").has_value() || name == "depth" || name == "z" || name == "lev" ||
@@ -147,7 +145,7 @@ bool is_vertical_coordinate(const NetcdfFile& file, const std::string& var) {
 // parametric coordinates whose formula terms are missing.
 std::vector<double> vertical_depths_m(const NetcdfFile& file, const std::string& var) {
     const std::string where = file.path() + ": vertical coordinate '" + var + "'";
-    const std::string standard = lower(attr(file, var, "standard_name"));
+    const std::string standard = to_lower(attr(file, var, "standard_name"));
     const auto formula_terms = file.text_attribute(var, "formula_terms");
     if (formula_terms || contains(standard, "ocean_s_coordinate") || contains(standard, "ocean_sigma")) {
         std::vector<std::string> missing;
@@ -174,7 +172,7 @@ std::vector<double> vertical_depths_m(const NetcdfFile& file, const std::string&
         if (!std::isfinite(value)) throw InputError(where + " has a missing or non-finite value");
     }
     const bool all_zero = std::all_of(values.begin(), values.end(), [](double d) { return d == 0.0; });
-    const std::string units = lower(attr(file, var, "units"));
+    const std::string units = to_lower(attr(file, var, "units"));
     double to_m = 1.0;
     if (units == "m" || units == "meter" || units == "meters" || units == "metre" || units == "metres") {
         to_m = 1.0;
@@ -189,13 +187,13 @@ std::vector<double> vertical_depths_m(const NetcdfFile& file, const std::string&
     } else {
         throw InputError(where + " has units '" + units + "', which are not a length (m expected)");
     }
-    const std::string positive = lower(attr(file, var, "positive"));
+    const std::string positive = to_lower(attr(file, var, "positive"));
     bool positive_down;
     if (positive == "down") {
         positive_down = true;
     } else if (positive == "up") {
         positive_down = false;
-    } else if (positive.empty() && (standard == "depth" || contains(lower(var), "depth") || lower(var) == "st_ocean") &&
+    } else if (positive.empty() && (standard == "depth" || contains(to_lower(var), "depth") || to_lower(var) == "st_ocean") &&
                std::all_of(values.begin(), values.end(), [](double d) { return d >= 0.0; })) {
         positive_down = true;  // CF: standard_name depth is positive down
     } else {
@@ -206,7 +204,7 @@ std::vector<double> vertical_depths_m(const NetcdfFile& file, const std::string&
 }
 
 double velocity_units_to_m_s(const NetcdfFile& file, const std::string& var) {
-    const std::string units = lower(attr(file, var, "units"));
+    const std::string units = to_lower(attr(file, var, "units"));
     static const char* kMetresPerSecond[] = {"m s-1", "m/s", "meter second-1", "meters second-1", "metre second-1",
                                              "metres second-1", "meter/sec", "meters/sec", "m/sec", "meter/second",
                                              "meters/second", "metres/second", "metre/second", "m.s-1", "m s**-1",
@@ -217,7 +215,7 @@ double velocity_units_to_m_s(const NetcdfFile& file, const std::string& var) {
     if (units == "cm s-1" || units == "cm/s" || units == "centimeter/sec" || units == "cm/sec") return 0.01;
     if (units == "mm s-1" || units == "mm/s") return 0.001;
     if (units.empty()) {
-        const std::string long_name = lower(attr(file, var, "long_name"));
+        const std::string long_name = to_lower(attr(file, var, "long_name"));
         if (contains(long_name, "(m/s)") || contains(long_name, "m s-1") || contains(long_name, "[m/s]")) return 1.0;
         throw InputError(file.path() + ": " + var + " has no 'units' attribute (nor units in its long_name); refusing to guess");
     }
@@ -279,7 +277,7 @@ GriddedVariable describe_variable(const NetcdfFile& file, const std::string& var
             gridded.depth_dim = static_cast<int>(d);
         } else if (gridded.dims[d].length == 1 && !has_coordinate) {
             continue;  // a degenerate dimension without meaning
-        } else if (!has_coordinate && (lower(dim_name) == "time" || lower(dim_name) == "ocean_time")) {
+        } else if (!has_coordinate && (to_lower(dim_name) == "time" || to_lower(dim_name) == "ocean_time")) {
             throw InputError(gridded.where() + ": time dimension '" + dim_name + "' has no coordinate variable");
         } else {
             throw InputError(gridded.where() + ": dimension '" + dim_name +
@@ -332,7 +330,7 @@ GriddedVariable describe_variable(const NetcdfFile& file, const std::string& var
 
     const std::vector<NetcdfDimension> horizontal = {gridded.dims[y_index], gridded.dims[y_index + 1]};
     for (const std::string& name : file.variable_names()) {
-        if (lower(name).rfind("mask", 0) == 0 && same_dims(file.dimensions(name), horizontal)) {
+        if (to_lower(name).rfind("mask", 0) == 0 && same_dims(file.dimensions(name), horizontal)) {
             gridded.mask_variable = name;
             gridded.mask_scale = file.numeric_attribute(name, "scale_factor").value_or(std::vector<double>{1.0})[0];
             gridded.mask_offset = file.numeric_attribute(name, "add_offset").value_or(std::vector<double>{0.0})[0];
@@ -500,12 +498,12 @@ ForecastSource open_forecast(const std::vector<std::string>& paths, const Foreca
         source.grid_relative = true;
         for (const auto& file : source.files) {
             for (const std::string& name : file->variable_names()) {
-                const std::string standard = lower(attr(*file, name, "standard_name"));
-                if ((lower(name) == "angle" || contains(standard, "angle_of_rotation")) && file->dimensions(name).size() == 2) {
+                const std::string standard = to_lower(attr(*file, name, "standard_name"));
+                if ((to_lower(name) == "angle" || contains(standard, "angle_of_rotation")) && file->dimensions(name).size() == 2) {
                     GriddedVariable angle = describe_variable(*file, name, false);
-                    const std::string units = lower(attr(*file, name, "units"));
+                    const std::string units = to_lower(attr(*file, name, "units"));
                     if (units == "degrees" || units == "degree") {
-                        angle.to_si = 3.14159265358979323846 / 180.0;
+                        angle.to_si = kDegToRad;
                     } else if (units != "radians" && units != "radian" && !units.empty()) {
                         throw InputError(angle.where() + ": grid angle units '" + units + "' are neither radians nor degrees");
                     }

@@ -7,26 +7,16 @@
 #include <optional>
 #include <vector>
 
+#include "common/geo_types.hpp"
 #include "ingest/forecast_source.hpp"
 
 namespace glidepath {
 
-struct GeoBox {
-    double south_deg = 0.0, west_deg = 0.0, north_deg = 0.0, east_deg = 0.0;
-    // Centre longitude, handling boxes that cross the antimeridian (east < west).
-    double centre_lon_deg() const;
-    double centre_lat_deg() const { return 0.5 * (south_deg + north_deg); }
-    // East edge unwrapped to lie within [west, west + 360).
-    double east_unwrapped_deg() const;
-};
 
 struct FractionalIndex {
     double j = 0.0;  // along y rows, relative to the window
     double i = 0.0;  // along x columns, relative to the window
 };
-
-// Longitude shifted by a multiple of 360 to lie within 180 degrees of centre.
-double unwrap_longitude(double lon_deg, double centre_lon_deg);
 
 // The index window of `grid` covering `box` plus `margin_cells` nodes; throws
 // InputError (naming `where`) if the box misses the grid or straddles the

@@ -9,6 +9,7 @@
 #include "glidepath/tile_format.hpp"
 #include "common/input_error.hpp"
 #include "ingest/proj_transform.hpp"
+#include "glidepath/units.hpp"
 
 namespace glidepath {
 
@@ -16,7 +17,6 @@ namespace {
 
 constexpr double kPlausibleSpeedLimitM_s = 20.0;  // no ocean current is faster
 constexpr double kMetresPerDegreeLat = 111320.0;
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 constexpr std::size_t kWindowMarginCells = 3;
 
 bool valid(double value) { return !std::isnan(value); }
@@ -105,21 +105,7 @@ void check_plausible(const std::vector<double>& slab, const GriddedVariable& var
 
 }  // namespace
 
-ResampleMethod parse_resample_method(const std::string& text, const std::string& field) {
-    if (text == "nearest") return ResampleMethod::nearest;
-    if (text == "bilinear") return ResampleMethod::bilinear;
-    if (text == "bicubic") return ResampleMethod::bicubic;
-    throw InputError(field + ": '" + text + "' is not one of nearest, bilinear, bicubic");
-}
 
-const char* resample_method_name(ResampleMethod method) {
-    switch (method) {
-        case ResampleMethod::nearest: return "nearest";
-        case ResampleMethod::bilinear: return "bilinear";
-        case ResampleMethod::bicubic: return "bicubic";
-    }
-    return "unknown";
-}
 
 TileContent build_tile(const ForecastSource& source, const TileRequest& request, TileBuildReport& report) {
     if (!(request.spacing_m > 0.0) || !std::isfinite(request.spacing_m)) {

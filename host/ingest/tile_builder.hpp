@@ -10,17 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "common/interpolation_methods.hpp"
 #include "ingest/forecast_source.hpp"
 #include "ingest/horizontal_locator.hpp"
 #include "ingest/tile_content.hpp"
 
 namespace glidepath {
 
-enum class ResampleMethod { nearest, bilinear, bicubic };
-
-// Parses "nearest", "bilinear" or "bicubic"; throws InputError naming `field`.
-ResampleMethod parse_resample_method(const std::string& text, const std::string& field);
-const char* resample_method_name(ResampleMethod method);
 
 struct TileRequest {
     std::optional<GeoBox> region;            // default: the forecast's coverage

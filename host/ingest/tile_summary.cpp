@@ -7,6 +7,7 @@
 
 #include "ingest/cf_time.hpp"
 #include "transverse_mercator.hpp"
+#include "tile_frame.hpp"
 
 namespace glidepath {
 
@@ -37,8 +38,7 @@ std::string summarise_tile(const LoadedTile& loaded, const std::string& name) {
            h.nx, h.ny, h.spacing_m, h.nx * h.spacing_m / 1000.0, h.ny * h.spacing_m / 1000.0, h.origin_x_m, h.origin_y_m,
            h.block_count(), h.block_cells);
 
-    const TransverseMercator projection(h.projection_lat0_deg, h.projection_lon0_deg, h.ellipsoid_a_m, h.ellipsoid_inv_f,
-                                        h.projection_k0);
+    const TransverseMercator projection = tile_frame(h);
     double lat_min = 90, lat_max = -90, lon_min = 1e9, lon_max = -1e9;
     const double half = 0.5 * h.spacing_m;
     for (int corner = 0; corner < 4; ++corner) {

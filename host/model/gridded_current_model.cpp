@@ -1,60 +1,21 @@
 #include "model/gridded_current_model.hpp"
 
 #include <cmath>
-
-#include "grid_index.hpp"
 #include <limits>
 
+#include "grid_index.hpp"
+
+#include "common/axis_interpolation.hpp"
 #include "common/cubic_convolution.hpp"
 #include "glidepath/tile_format.hpp"
 
 namespace glidepath {
 
-namespace {
-
-}  // namespace
-
-GriddedCurrents GriddedCurrents::from_tile(const tile::Tile& tile) {
-    const tile::TileHeader& h = tile.header;
-    GriddedCurrents g;
-    g.nx = h.nx;
-    g.ny = h.ny;
-    g.origin_x_m = h.origin_x_m;
-    g.origin_y_m = h.origin_y_m;
-    g.spacing_m = h.spacing_m;
-    g.depths_m.assign(tile.depths_m, tile.depths_m + h.nz);
-    for (std::size_t t = 0; t < h.nt; ++t) g.times_utc_s.push_back(static_cast<double>(tile.times_utc_s[t]));
-    g.valid_levels.assign(tile.valid_levels, tile.valid_levels + h.cell_count());
-    g.values.resize(h.sample_count());
-    for (std::size_t k = 0; k < g.values.size(); ++k) {
-        g.values[k] = tile.samples[k] == tile::kNoDataSample ? std::nanf("")
-                                                             : static_cast<float>(tile.samples[k] * h.velocity_step_m_s);
-    }
-    return g;
-}
-
-GriddedCurrents GriddedCurrents::from_forecast(const ForecastSource& source, TileRequest request) {
-    request.keep_plane_values = true;
-    TileBuildReport report;
-    const TileContent content = build_tile(source, request, report);
-    GriddedCurrents g;
-    g.nx = content.nx;
-    g.ny = content.ny;
-    g.origin_x_m = content.origin_x_m;
-    g.origin_y_m = content.origin_y_m;
-    g.spacing_m = content.spacing_m;
-    g.depths_m.assign(content.depths_m.begin(), content.depths_m.end());
-    for (std::int64_t t : content.times_utc_s) g.times_utc_s.push_back(static_cast<double>(t));
-    g.valid_levels = content.valid_levels;
-    g.values = std::move(report.plane_values_m_s);
-    return g;
-}
-
 GriddedCurrentModel::GriddedCurrentModel(const GriddedCurrents& grid, HostInterpolation methods)
     : grid_(grid), methods_(methods) {}
 
 double GriddedCurrentModel::value(std::size_t t, std::size_t z, std::size_t y, std::size_t x, std::size_t c) const {
-    return grid_.values[tile::sample_index(t, z, y, x, c, grid_.nx, grid_.ny, grid_.depths_m.size())];
+    return grid_.values_m_s[tile::sample_index(t, z, y, x, c, grid_.nx, grid_.ny, grid_.depths_m.size())];
 }
 
 double GriddedCurrentModel::horizontal(std::size_t t, std::size_t z, std::size_t c, double fx, double fy,

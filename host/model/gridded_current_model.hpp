@@ -10,10 +10,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "ingest/axis_interpolation.hpp"
+#include "common/interpolation_methods.hpp"
 #include "current_field.hpp"
-#include "ingest/tile_builder.hpp"
-#include "ingest/tile_file.hpp"
+#include "ingest/gridded_currents.hpp"
 
 namespace glidepath {
 
@@ -21,19 +20,6 @@ struct HostInterpolation {
     ResampleMethod horizontal = ResampleMethod::bilinear;
     AxisMethod depth = AxisMethod::linear;
     AxisMethod time = AxisMethod::linear;
-};
-
-// Currents on the tile grid in m/s along x/y, NaN where no data.
-struct GriddedCurrents {
-    std::uint32_t nx = 0, ny = 0;
-    double origin_x_m = 0.0, origin_y_m = 0.0, spacing_m = 0.0;
-    std::vector<double> depths_m, times_utc_s;
-    std::vector<std::uint8_t> valid_levels;
-    std::vector<float> values;  // tile::sample_index layout
-
-    static GriddedCurrents from_tile(const tile::Tile& tile);
-    // Resamples the forecast as `request` says but keeps full precision.
-    static GriddedCurrents from_forecast(const ForecastSource& source, TileRequest request);
 };
 
 class GriddedCurrentModel final : public CurrentField {

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "ingest/cf_time.hpp"
+#include "common/utc_time.hpp"
 
 namespace glidepath {
 

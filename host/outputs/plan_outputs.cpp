@@ -10,10 +10,11 @@
 #include <sstream>
 
 #include "common/atomic_file.hpp"
-#include "ingest/cf_time.hpp"
+#include "common/utc_time.hpp"
 #include "common/input_error.hpp"
 #include "outputs/plan_map.hpp"
-#include "replanner.hpp"
+#include "gliderdos_files.hpp"
+#include "plan/onboard_mission_plan.hpp"
 
 namespace glidepath {
 
@@ -145,27 +146,22 @@ std::string plan_json(const PlannedMission& plan, const PlanContext& context) {
 
 std::string goto_file(const GotoList& list, std::size_t index, std::size_t count, const PlannedMission& plan,
                       const PlanContext& context) {
-    std::ostringstream out;
-    out << "behavior_name=goto_list\n";
-    out << "# glidepath goto list " << (index + 1) << " of " << count << ", from " << context.forecast_name
-        << ", written " << iso(static_cast<double>(context.created_utc_s)) << "\n";
-    out << "# ends at subordinate target planned for " << iso(list.waypoints.back().plan.arrival_utc_s) << "\n";
-    out << "<start:b_arg>\n";
-    out << "\tb_arg: num_legs_to_run(nodim) -2 # traverse the list once\n";
-    out << "\tb_arg: start_when(enum) 0 # BAW_IMMEDIATELY\n";
-    out << "\tb_arg: list_stop_when(enum) 7 # BAW_WHEN_WPT_DIST\n";
-    out << "\tb_arg: initial_wpt(enum) 0 # first waypoint\n";
-    out << "\tb_arg: list_when_wpt_dist(m) " << fixed(std::max(10.0, plan.mission.waypoint_radius_m), 0) << "\n";
-    out << "\tb_arg: end_action(enum) 0 # quit: the next list takes over\n";
-    out << "\tb_arg: num_waypoints(nodim) " << list.waypoints.size() << "\n";
-    out << "<end:b_arg>\n";
-    out << "<start:waypoints>\n";
-    for (const RouteWaypoint& w : list.waypoints) {
-        out << gliderdos_coordinate(w.geo.lon_deg, true) << "\t" << gliderdos_coordinate(w.geo.lat_deg, false)
-            << " # planned " << iso(w.plan.arrival_utc_s) << "\n";
+    const std::string header = "glidepath goto list " + std::to_string(index + 1) + " of " + std::to_string(count) +
+                               ", from " + context.forecast_name + ", written " +
+                               iso(static_cast<double>(context.created_utc_s)) + "\nends at subordinate target planned for " +
+                               iso(list.waypoints.back().plan.arrival_utc_s);
+    std::vector<std::string> comments;
+    for (const RouteWaypoint& w : list.waypoints) comments.push_back("planned " + iso(w.plan.arrival_utc_s));
+    std::vector<GotoWaypoint> lines(list.waypoints.size());
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+        lines[k].position = GeoPoint{list.waypoints[k].geo.lat_deg, list.waypoints[k].geo.lon_deg};
+        lines[k].comment = comments[k].c_str();
     }
-    out << "<end:waypoints>\n";
-    return out.str();
+    std::vector<char> text(4096 + 256 * lines.size());
+    const std::size_t size = format_goto_list(lines.data(), lines.size(), plan.mission.waypoint_radius_m, header.c_str(),
+                                              text.data(), text.size());
+    if (size == 0) throw InputError("internal: the goto file text does not fit its buffer");
+    return std::string(text.data(), size);
 }
 
 std::string yo_file(const GotoList& list, std::size_t index, const PlannedMission& plan) {
@@ -291,37 +287,6 @@ std::vector<GeoPosition> read_goto_file(const std::string& path) {
     return points;
 }
 
-// The compact file the onboard replanner reads (onboard/replan_inputs.hpp).
-std::string mission_plan_text(const PlannedMission& plan) {
-    const Mission& m = plan.mission;
-    std::ostringstream out;
-    out << "format glidepath-mission-plan-1\n";
-    out << "# written by glidepath plan; keys documented in onboard/replan_inputs.hpp\n";
-    out << "speed_m_s " << m.speed_m_s << "\n";
-    out << "min_depth_m " << m.dive.min_depth_m << "\nmax_depth_m " << m.dive.max_depth_m << "\n";
-    out << "max_climb_to_m " << m.dive.max_climb_to_m << "\nmin_amplitude_m " << m.dive.min_amplitude_m << "\n";
-    out << "climb_to_levels " << static_cast<int>(m.dive.climb_to_levels) << "\ndive_to_levels "
-        << static_cast<int>(m.dive.dive_to_levels) << "\n";
-    out << "altitude_margin_m " << m.altitude_margin_m << "\nmin_dive_depth_m " << m.min_dive_depth_m << "\n";
-    // Onboard replans use at most 16 directions: a glider's processor, and a
-    // replan covers one subordinate leg, not the whole mission.
-    out << "lattice_spacing_m " << *m.lattice_spacing_m << "\nstencil_radius " << std::min(m.stencil_radius, 2) << "\n";
-    out << "max_waypoints " << m.max_waypoints_per_list << "\nwaypoint_radius_m " << m.waypoint_radius_m << "\n";
-    for (const RouteWaypoint& t : plan.subordinate_targets) {
-        char line[128];
-        std::snprintf(line, sizeof line, "target %.6f %.6f %.0f\n", t.geo.lat_deg, t.geo.lon_deg, t.plan.arrival_utc_s);
-        out << line;
-    }
-    return out.str();
-}
-
-std::string format_duration(double seconds) {
-    const long long total = std::llround(seconds);
-    char text[48];
-    std::snprintf(text, sizeof text, "%02lld:%02lld:%02lld:%02lld", total / 86400, (total / 3600) % 24, (total / 60) % 60,
-                  total % 60);
-    return text;
-}
 
 void write_plan_outputs(const std::string& folder, const PlannedMission& plan, const LoadedTile& tile,
                         const MissionField& field, const PlanContext& context) {
@@ -331,7 +296,7 @@ void write_plan_outputs(const std::string& folder, const PlannedMission& plan, c
                               goto_file(plan.goto_lists[k], k, plan.goto_lists.size(), plan, context));
         write_file_atomically(folder + "/yo" + std::to_string(10 + k) + ".ma", yo_file(plan.goto_lists[k], k, plan));
     }
-    write_file_atomically(folder + "/mission_plan.gpm", mission_plan_text(plan));
+    write_file_atomically(folder + "/mission_plan.gpm", onboard_mission_plan_text(plan));
     write_file_atomically(folder + "/route.geojson", geojson(plan));
     write_file_atomically(folder + "/route.kml", kml(plan));
     write_file_atomically(folder + "/route.gpx", gpx(plan));

@@ -23,10 +23,6 @@ std::string gliderdos_coordinate(double degrees, bool longitude);
 double parse_gliderdos_coordinate(const std::string& text);
 // Reads the waypoints (lat, lon) of a goto_lNN.ma file; throws InputError.
 std::vector<GeoPosition> read_goto_file(const std::string& path);
-// mission_plan.gpm: what the onboard replanner reads (onboard/replan_inputs.hpp).
-std::string mission_plan_text(const PlannedMission& plan);
-// "d:hh:mm:ss".
-std::string format_duration(double seconds);
 
 // Writes every output file of `plan` into `folder` (which must exist).
 void write_plan_outputs(const std::string& folder, const PlannedMission& plan, const LoadedTile& tile,

@@ -7,7 +7,7 @@
 #include <set>
 #include <sstream>
 
-#include "ingest/cf_time.hpp"
+#include "common/utc_time.hpp"
 #include "common/command_line_values.hpp"
 #include "common/input_error.hpp"
 
@@ -278,6 +278,17 @@ Mission parse_mission_text(const std::string& text, const std::string& path) {
     tiles.number("spacing_m", m.tile_spacing_m);
     tiles.number("depth_max_m", m.tile_depth_max_m);
     return m;
+}
+
+ForecastArea forecast_area(const Mission& mission) {
+    ForecastArea area;
+    area.region = mission.region;
+    area.start = mission.start;
+    area.goal = mission.goal;
+    area.margin_km = mission.region_margin_km;
+    area.tile_spacing_m = mission.tile_spacing_m;
+    area.depth_max_m = mission.tile_depth_max_m;
+    return area;
 }
 
 }  // namespace glidepath

@@ -8,17 +8,14 @@
 #include <string>
 #include <vector>
 
-#include "ingest/axis_interpolation.hpp"
+#include "common/geo_types.hpp"
+#include "common/interpolation_methods.hpp"
 #include "dive_profiles.hpp"
-#include "ingest/horizontal_locator.hpp"
+#include "mission_defaults.hpp"
+#include "ingest/forecast_loading.hpp"
 #include "planner.hpp"
-#include "ingest/tile_builder.hpp"
 
 namespace glidepath {
-
-struct GeoPosition {
-    double lat_deg = 0.0, lon_deg = 0.0;
-};
 
 struct NamedPolygon {
     std::string name;
@@ -30,16 +27,16 @@ struct Mission {
     std::optional<GeoPosition> start, goal;
     std::optional<std::int64_t> depart_utc_s;
     // [glider]
-    double speed_m_s = 0.3;
+    double speed_m_s = defaults::kSpeedMS;
     // [dive]
     DiveProfileParameters dive;
-    double altitude_margin_m = 5.0;
+    double altitude_margin_m = defaults::kAltitudeMarginM;
     ProfileChoice profile_choice = ProfileChoice::fastest;
     double deep_margin_fraction = 0.05;
-    double min_dive_depth_m = 10.0;
+    double min_dive_depth_m = defaults::kMinDiveDepthM;
     // [graph]
     std::optional<double> lattice_spacing_m;  // default: see choose_defaults
-    int stencil_radius = 3;                   // 32 directions
+    int stencil_radius = defaults::kStencilRadius;
     SearchAlgorithm algorithm = SearchAlgorithm::astar;
     double max_compute_s = 0.0;
     // [interpolation]
@@ -48,18 +45,21 @@ struct Mission {
     AxisMethod time_method = AxisMethod::linear;
     // [region]
     std::optional<GeoBox> region;
-    double region_margin_km = 50.0;
+    double region_margin_km = defaults::kRegionMarginKm;
     // [[restricted_areas]]
     std::vector<NamedPolygon> restricted_areas;
     // [output]
-    double waypoint_radius_m = 500.0;
-    double subordinate_target_spacing_km = 50.0;
-    int max_waypoints_per_list = 8;
+    double waypoint_radius_m = defaults::kWaypointRadiusM;
+    double subordinate_target_spacing_km = defaults::kSubordinateTargetSpacingKm;
+    int max_waypoints_per_list = defaults::kMaxWaypointsPerList;
     double extra_time_for_fewer_waypoints_s = 0.0;  // Table II marker V; 0 = off
     // [tiles] (netCDF input)
     double tile_spacing_m = 2000.0;
     double tile_depth_max_m = 1000.0;
 };
+
+// What of the mission the netCDF conversion needs.
+ForecastArea forecast_area(const Mission& mission);
 
 // Reads a mission file; throws InputError naming the file and key.
 Mission read_mission_file(const std::string& path);

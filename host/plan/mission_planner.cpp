@@ -6,17 +6,16 @@
 #include <cstdio>
 #include <map>
 
-#include "ingest/cf_time.hpp"
+#include "common/utc_time.hpp"
 #include "common/input_error.hpp"
+#include "tile_frame.hpp"
 
 namespace glidepath {
 
 namespace {
 
 TransverseMercator frame_of(const LoadedTile& tile) {
-    const tile::TileHeader& h = tile.tile.header;
-    return TransverseMercator(h.projection_lat0_deg, h.projection_lon0_deg, h.ellipsoid_a_m, h.ellipsoid_inv_f,
-                              h.projection_k0);
+    return tile_frame(tile.tile.header);
 }
 
 // The planner memory a request's lattice and navigability mask need.
@@ -57,7 +56,7 @@ MissionField::MissionField(const LoadedTile& tile, const Mission& mission) {
         field_ = onboard_.get();
         description_ += " (the onboard model)";
     } else {
-        grid_ = std::make_unique<GriddedCurrents>(GriddedCurrents::from_tile(tile.tile));
+        grid_ = std::make_unique<GriddedCurrents>(gridded_currents_from_tile(tile.tile));
         host_ = std::make_unique<GriddedCurrentModel>(*grid_, HostInterpolation{mission.horizontal, mission.depth_method,
                                                                                mission.time_method});
         field_ = host_.get();

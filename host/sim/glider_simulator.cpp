@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include "glidepath/units.hpp"
 
 namespace glidepath {
 
@@ -18,7 +19,6 @@ SimulationOutcome simulate_glider(const CurrentField& truth, const GliderModel& 
     double depth = 0.0;
     bool descending = true;
     double last_track_t = -1e300;
-    const double pi = 3.14159265358979323846;
 
     const auto surface = [&](bool end_of_list) {
         // The fix, and the depth-averaged current from the dead-reckoning error.
@@ -108,7 +108,7 @@ SimulationOutcome simulate_glider(const CurrentField& truth, const GliderModel& 
         out.ground_track_m += std::hypot(vx, vy) * model.dt_s;
         t += model.dt_s;
         if (t - last_track_t >= 60.0) {
-            out.track.push_back(TrackPoint{t, x, y, depth, std::fmod(450.0 - heading * 180.0 / pi, 360.0), dac_u, dac_v,
+            out.track.push_back(TrackPoint{t, x, y, depth, std::fmod(450.0 - heading * 180.0 / kPi, 360.0), dac_u, dac_v,
                                            c.u_m_s, c.v_m_s});
             last_track_t = t;
         }

@@ -7,8 +7,10 @@
 #include <sstream>
 
 #include "common/input_error.hpp"
-#include "outputs/plan_outputs.hpp"
+#include "common/utc_time.hpp"
+#include "plan/onboard_mission_plan.hpp"
 #include "replanner.hpp"
+#include "tile_frame.hpp"
 
 namespace glidepath {
 
@@ -58,15 +60,14 @@ MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile&
 
 
     // (c): the onboard replanner, fed what the binary is fed.
-    const std::string plan_text = mission_plan_text(forecast_plan);
+    const std::string plan_text = onboard_mission_plan_text(forecast_plan);
     MissionPlanFile plan_file;
     const ParseError parsed = parse_mission_plan(plan_text.data(), plan_text.size(), plan_file);
     if (!parsed.ok()) throw InputError(std::string("internal: mission plan text does not parse: ") + parsed.what);
     std::vector<std::uint8_t> memory(Replanner::required_bytes(plan_file));
     Replanner replanner;
     if (replanner.setup(memory.data(), memory.size(), plan_file) != Status::ok) throw InputError("replanner set-up failed");
-    const TransverseMercator frame(fh.projection_lat0_deg, fh.projection_lon0_deg, fh.ellipsoid_a_m, fh.ellipsoid_inv_f,
-                                   fh.projection_k0);
+    const TransverseMercator frame = tile_frame(fh);
     std::size_t replans_so_far = 0;
     const ReplanCallback replan = [&](double t, PlanePoint fix, double dac_u, double dac_v) -> std::optional<GotoPlan> {
         if (progress) progress(t - sim.depart_utc_s, replans_so_far++);
@@ -76,12 +77,9 @@ MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile&
         state.lat_deg = g.lat_deg;
         state.lon_deg = g.lon_deg;
         // Plane components back to east/north (the replanner rotates them again).
-        const PlanePoint pe = frame.forward(GeoPoint{g.lat_deg, g.lon_deg + 1e-5});
-        const PlanePoint pn = frame.forward(GeoPoint{g.lat_deg + 1e-5, g.lon_deg});
-        const double ex = pe.x_m - fix.x_m, ey = pe.y_m - fix.y_m, nx = pn.x_m - fix.x_m, ny = pn.y_m - fix.y_m;
-        const double le = std::hypot(ex, ey), ln = std::hypot(nx, ny);
-        state.water_vx_m_s = (dac_u * ex + dac_v * ey) / le;
-        state.water_vy_m_s = (dac_u * nx + dac_v * ny) / ln;
+        const EastNorth dac = frame.east_north_basis(g).to_east_north(dac_u, dac_v);
+        state.water_vx_m_s = dac.east;
+        state.water_vy_m_s = dac.north;
         if (t > forecast.tile.times_utc_s[fh.nt - 1]) return std::nullopt;  // stale tile: keep flying the old list
         const ReplanResult r = replanner.replan(forecast.tile, plan_file, state);
         if (r.status != ReplanStatus::planned && r.status != ReplanStatus::partial) return std::nullopt;

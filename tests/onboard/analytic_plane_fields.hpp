@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "current_field.hpp"
+#include "glidepath/units.hpp"
 
 namespace glidepath::test {
 
@@ -50,12 +51,11 @@ inline PlaneFunctionField::Function jet_flow(double speed, double y0, double wid
 inline PlaneFunctionField::Function double_gyre_flow(double amplitude, double x0, double y0, double length,
                                                      double epsilon, double period_s) {
     return [=](double x, double y, double t, double& u, double& v) {
-        const double pi = 3.14159265358979323846;
         const double X = (x - x0) / length, Y = (y - y0) / length;
-        const double s = epsilon * std::sin(2 * pi * t / period_s);
+        const double s = epsilon * std::sin(2 * kPi * t / period_s);
         const double f = s * X * X + (1 - 2 * s) * X, df = 2 * s * X + 1 - 2 * s;
-        u = -amplitude * std::sin(pi * f) * std::cos(pi * Y);
-        v = amplitude * std::cos(pi * f) * std::sin(pi * Y) * df;
+        u = -amplitude * std::sin(kPi * f) * std::cos(kPi * Y);
+        v = amplitude * std::cos(kPi * f) * std::sin(kPi * Y) * df;
     };
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "allocation_counter.hpp"
+#include "gliderdos_files.hpp"
 #include "replanner.hpp"
 #include "synthetic_tile.hpp"
 
@@ -132,8 +133,8 @@ TEST_CASE("replanning makes no heap allocation") {
     REQUIRE(parse_surfacing_state(text.data(), text.size(), state).ok());
     const AllocationScope scope;
     const ReplanResult r = setup.replanner.replan(s.tile, setup.plan, state);
-    GeoPoint points[64];
-    for (std::size_t k = 0; k < r.waypoint_count; ++k) points[k] = kFrame.inverse(r.waypoints[k].position);
+    GotoWaypoint points[64];
+    for (std::size_t k = 0; k < r.waypoint_count; ++k) points[k].position = kFrame.inverse(r.waypoints[k].position);
     char goto_text[8192], yo_text[2048];
     const std::size_t goto_size = format_goto_list(points, r.waypoint_count, 500, "test", goto_text, sizeof goto_text);
     const std::size_t yo_size = format_yo(r.climb_to_m, r.dive_to_m, 5, "test", yo_text, sizeof yo_text);

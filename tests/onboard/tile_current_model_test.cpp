@@ -6,6 +6,7 @@
 #include "allocation_counter.hpp"
 #include "synthetic_tile.hpp"
 #include "tile_current_model.hpp"
+#include "glidepath/units.hpp"
 
 using namespace glidepath;
 using namespace glidepath::test;
@@ -13,7 +14,6 @@ using namespace glidepath::test;
 namespace {
 
 constexpr double kStep = 1.0 / 512.0;  // the synthetic tiles' quantum
-constexpr double kPi = 3.14159265358979323846;
 
 fixtures::AnalyticFlow flow(fixtures::FlowKind kind, double speed = 0.3) {
     fixtures::FlowParameters p;

@@ -11,6 +11,7 @@
 
 #include "tile_reader.hpp"
 #include "transverse_mercator.hpp"
+#include "tile_frame.hpp"
 
 namespace glidepath::test {
 
@@ -45,8 +46,7 @@ inline OwnedTile load_owned(const std::vector<std::uint8_t>& bytes) {
 }
 
 inline TransverseMercator projection_of(const tile::TileHeader& h) {
-    return TransverseMercator(h.projection_lat0_deg, h.projection_lon0_deg, h.ellipsoid_a_m, h.ellipsoid_inv_f,
-                              h.projection_k0);
+    return tile_frame(h);
 }
 
 // Rotates a true east/north vector at `where` into the tile's x/y axes.

@@ -4,8 +4,10 @@
 #include <initializer_list>
 
 #include "transverse_mercator.hpp"
+#include "glidepath/units.hpp"
 
 using glidepath::GeoPoint;
+using glidepath::kDegToRad;
 using glidepath::PlanePoint;
 using glidepath::TransverseMercator;
 
@@ -56,10 +58,10 @@ TEST_CASE("the projection is conformal: equal scale east and north") {
             const PlanePoint pn = tm.forward(GeoPoint{lat + step, lon});
             const PlanePoint pe = tm.forward(GeoPoint{lat, lon + step});
             // Ellipsoid metres per degree north and east at this latitude.
-            const double phi = lat * M_PI / 180.0, e2 = (2 - 1 / kInvF) / kInvF;
+            const double phi = lat * kDegToRad, e2 = (2 - 1 / kInvF) / kInvF;
             const double w = std::sqrt(1 - e2 * std::sin(phi) * std::sin(phi));
-            const double m_north = kA * (1 - e2) / (w * w * w) * M_PI / 180.0 * step;
-            const double m_east = kA / w * std::cos(phi) * M_PI / 180.0 * step;
+            const double m_north = kA * (1 - e2) / (w * w * w) * kDegToRad * step;
+            const double m_east = kA / w * std::cos(phi) * kDegToRad * step;
             const double k_north = std::hypot(pn.x_m - p.x_m, pn.y_m - p.y_m) / m_north;
             const double k_east = std::hypot(pe.x_m - p.x_m, pe.y_m - p.y_m) / m_east;
             CHECK(k_north == doctest::Approx(k_east).epsilon(1e-6));

@@ -7,13 +7,13 @@
 #include "synthetic_tile.hpp"
 #include "tile_current_model.hpp"
 #include "travel_time.hpp"
+#include "glidepath/units.hpp"
 
 using namespace glidepath;
 using namespace glidepath::test;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // An exact uniform current everywhere: the oracle field.
 class UniformField final : public CurrentField {
@@ -166,7 +166,7 @@ TEST_CASE("tidal current: the leg time follows the tide and the cost is FIFO") {
     const PlanePoint a{-10000, 0}, b{10000, 0};
     const double period_s = 12.42 * 3600;
 
-    // Oracle: dx/dt = V + U cos(2 pi t / T) on the jet axis, fine RK4.
+    // Oracle: dx/dt = V + U cos(2 kPi t / T) on the jet axis, fine RK4.
     const auto oracle = [&](double t0) {
         double x = 0, t = t0;
         const double dt = 5.0;

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "analytic_plane_fields.hpp"
+#include "glidepath/units.hpp"
 
 namespace glidepath::test {
 
@@ -77,18 +78,17 @@ inline ZermeloResult zermelo_shot(const PlaneFunctionField& field, double speed,
 // trajectory that reaches the goal (within 50 m).
 inline ZermeloResult zermelo_optimum(const PlaneFunctionField& field, double speed, double x0, double y0, double t0,
                                      double gx, double gy, double max_time_s) {
-    const double pi = 3.14159265358979323846;
     const int scan = 180;
     double misses[scan];
     for (int k = 0; k < scan; ++k) {
-        misses[k] = zermelo_shot(field, speed, x0, y0, t0, gx, gy, -pi + 2 * pi * k / scan, max_time_s, 240.0).miss_m;
+        misses[k] = zermelo_shot(field, speed, x0, y0, t0, gx, gy, -kPi + 2 * kPi * k / scan, max_time_s, 240.0).miss_m;
     }
     ZermeloResult best;
     best.time_s = 1e300;
     for (int k = 0; k < scan; ++k) {
         const double left = misses[(k + scan - 1) % scan], right = misses[(k + 1) % scan];
         if (!(misses[k] <= left && misses[k] <= right) || misses[k] > 20000) continue;  // local minima only
-        double a = -pi + 2 * pi * (k - 1) / scan, b = -pi + 2 * pi * (k + 1) / scan;
+        double a = -kPi + 2 * kPi * (k - 1) / scan, b = -kPi + 2 * kPi * (k + 1) / scan;
         const double g = 0.5 * (std::sqrt(5.0) - 1);
         for (int it = 0; it < 40; ++it) {
             const double c = b - g * (b - a), d = a + g * (b - a);

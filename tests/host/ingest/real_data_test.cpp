@@ -18,6 +18,7 @@
 #include "ingest/tile_builder.hpp"
 #include "ingest/tile_encoder.hpp"
 #include "ingest/tile_file.hpp"
+#include "glidepath/units.hpp"
 
 using namespace glidepath;
 
@@ -71,7 +72,7 @@ double wrap180(double degrees) {
 std::optional<std::size_t> nearest_node(const Nodes& nodes, double lat, double lon) {
     double best = 1e300, second = 1e300;
     std::size_t best_index = 0;
-    const double coslat = std::cos(lat * M_PI / 180.0);
+    const double coslat = std::cos(lat * kDegToRad);
     for (std::size_t k = 0; k < nodes.lon.size(); ++k) {
         const double dx = wrap180(nodes.lon[k] - lon) * coslat, dy = nodes.lat[k] - lat;
         const double d = std::hypot(dx, dy);

@@ -4,6 +4,7 @@
 #include <random>
 
 #include "fixture_writer.hpp"
+#include "ingest/tile_builder.hpp"
 #include "model/gridded_current_model.hpp"
 #include "host/netcdf_builder.hpp"
 #include "onboard/synthetic_tile.hpp"
@@ -44,7 +45,7 @@ TEST_CASE("host bilinear/linear/linear on a tile gives the onboard model's answe
     const SyntheticTile s = make_synthetic_tile(60, 50, 2000.0, {0, 20, 50, 100, 200}, 0, 3600, 6,
                                                 plane_field_of(flow(fixtures::FlowKind::double_gyre)));
     const TileCurrentModel onboard(s.tile, InterpolationMethods{});
-    const GriddedCurrents grid = GriddedCurrents::from_tile(s.tile);
+    const GriddedCurrents grid = gridded_currents_from_tile(s.tile);
     const GriddedCurrentModel host(grid, HostInterpolation{});
     std::mt19937 random(5);
     std::uniform_real_distribution<double> ux(-62e3, 62e3), uy(-52e3, 52e3), ud(0, 250), ut(-3600, 6 * 3600);
@@ -64,7 +65,7 @@ TEST_CASE("higher-order methods are closer to the analytic flow than the onboard
     const fixtures::AnalyticFlow tide = flow(fixtures::FlowKind::tidal_jet);
     const PlaneField truth = plane_field_of(tide);
     const SyntheticTile s = make_synthetic_tile(70, 60, 2000.0, {0, 50, 100, 200}, 0, 3600, 37, truth);
-    const GriddedCurrents grid = GriddedCurrents::from_tile(s.tile);
+    const GriddedCurrents grid = gridded_currents_from_tile(s.tile);
     const double linear = rms_error(GriddedCurrentModel(grid, HostInterpolation{}), truth, 33 * 3600);
     const double cubic = rms_error(
         GriddedCurrentModel(grid, HostInterpolation{ResampleMethod::bicubic, AxisMethod::linear, AxisMethod::cubic}), truth,
@@ -92,7 +93,7 @@ TEST_CASE("straight from netCDF the host model is not quantised") {
     TileRequest request;
     request.spacing_m = 5000;
     request.depth_max_m = 100;
-    const GriddedCurrents grid = GriddedCurrents::from_forecast(source, request);
+    const GriddedCurrents grid = gridded_currents_from_forecast(source, request);
     const GriddedCurrentModel model(grid, HostInterpolation{});
     const CurrentSample c = model.sample(0, 0, 10, grid.times_utc_s[0] + 100);
     REQUIRE(c.status == SampleStatus::ok);

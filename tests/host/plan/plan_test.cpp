@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "ingest/cf_time.hpp"
+#include "common/utc_time.hpp"
 #include "fixture_paths.hpp"
 #include "fixture_writer.hpp"
 #include "ingest/forecast_source.hpp"

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <vector>
 
-#include "ingest/axis_interpolation.hpp"
+#include "common/axis_interpolation.hpp"
 
 using namespace glidepath;
 

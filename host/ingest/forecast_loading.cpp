@@ -1,4 +1,4 @@
-#include "plan/forecast_loading.hpp"
+#include "ingest/forecast_loading.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,6 +10,7 @@
 #include "common/input_error.hpp"
 #include "ingest/tile_builder.hpp"
 #include "ingest/tile_encoder.hpp"
+#include "glidepath/units.hpp"
 
 namespace glidepath {
 
@@ -23,23 +24,23 @@ bool is_tile_file(const std::string& path) {
 }
 
 LoadedTile load_forecast(const std::vector<std::string>& inputs, const std::string& u_name, const std::string& v_name,
-                         const Mission& mission) {
+                         const ForecastArea& area) {
     if (inputs.size() == 1 && is_tile_file(inputs[0])) return load_tile_file(inputs[0]);
     ForecastOpenOptions open;
     open.u_name = u_name;
     open.v_name = v_name;
     const ForecastSource source = open_forecast(inputs, open);
     TileRequest request;
-    if (mission.region) {
-        request.region = mission.region;
-    } else if (mission.start && mission.goal) {
-        const double lat_margin = mission.region_margin_km / 111.0;
-        const double mid_lat = 0.5 * (mission.start->lat_deg + mission.goal->lat_deg);
-        const double lon_margin = mission.region_margin_km / (111.0 * std::max(0.1, std::cos(mid_lat * M_PI / 180.0)));
-        double west = std::min(mission.start->lon_deg, mission.goal->lon_deg) - lon_margin;
-        double east = std::max(mission.start->lon_deg, mission.goal->lon_deg) + lon_margin;
-        GeoBox box{std::min(mission.start->lat_deg, mission.goal->lat_deg) - lat_margin, west,
-                   std::max(mission.start->lat_deg, mission.goal->lat_deg) + lat_margin, east};
+    if (area.region) {
+        request.region = area.region;
+    } else if (area.start && area.goal) {
+        const double lat_margin = area.margin_km / 111.0;
+        const double mid_lat = 0.5 * (area.start->lat_deg + area.goal->lat_deg);
+        const double lon_margin = area.margin_km / (111.0 * std::max(0.1, std::cos(mid_lat * kDegToRad)));
+        double west = std::min(area.start->lon_deg, area.goal->lon_deg) - lon_margin;
+        double east = std::max(area.start->lon_deg, area.goal->lon_deg) + lon_margin;
+        GeoBox box{std::min(area.start->lat_deg, area.goal->lat_deg) - lat_margin, west,
+                   std::max(area.start->lat_deg, area.goal->lat_deg) + lat_margin, east};
         // Clip to the forecast's coverage (a basin-wide file needs no more).
         const GeoBox coverage = grid_coverage(source.u.grid);
         box.south_deg = std::max(box.south_deg, coverage.south_deg);
@@ -55,8 +56,8 @@ LoadedTile load_forecast(const std::vector<std::string>& inputs, const std::stri
         }
         request.region = box;
     }
-    request.spacing_m = mission.tile_spacing_m;
-    request.depth_max_m = mission.tile_depth_max_m;
+    request.spacing_m = area.tile_spacing_m;
+    request.depth_max_m = area.depth_max_m;
     std::string label = inputs.front();
     if (label.find_last_of('/') != std::string::npos) label = label.substr(label.find_last_of('/') + 1);
     request.source_label = label;

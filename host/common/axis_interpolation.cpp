@@ -1,4 +1,4 @@
-#include "ingest/axis_interpolation.hpp"
+#include "common/axis_interpolation.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,23 +7,7 @@
 
 namespace glidepath {
 
-AxisMethod parse_axis_method(const std::string& text, const std::string& field) {
-    if (text == "nearest") return AxisMethod::nearest;
-    if (text == "linear") return AxisMethod::linear;
-    if (text == "cubic") return AxisMethod::cubic;
-    if (text == "akima") return AxisMethod::akima;
-    throw InputError(field + ": '" + text + "' is not one of nearest, linear, cubic, akima");
-}
 
-const char* axis_method_name(AxisMethod method) {
-    switch (method) {
-        case AxisMethod::nearest: return "nearest";
-        case AxisMethod::linear: return "linear";
-        case AxisMethod::cubic: return "cubic";
-        case AxisMethod::akima: return "akima";
-    }
-    return "unknown";
-}
 
 AxisWindow axis_window(const double* nodes, std::size_t n, double position, AxisMethod method) {
     if (n <= 1 || position <= nodes[0]) return AxisWindow{0, 1};

@@ -7,13 +7,10 @@
 #include <cstddef>
 #include <string>
 
+#include "common/interpolation_methods.hpp"
+
 namespace glidepath {
 
-enum class AxisMethod { nearest, linear, cubic, akima };
-
-// Parses "nearest", "linear", "cubic" or "akima"; throws InputError naming `field`.
-AxisMethod parse_axis_method(const std::string& text, const std::string& field);
-const char* axis_method_name(AxisMethod method);
 
 // The nodes an interpolation at `position` needs: [first, first + count).
 // `nodes` ascending, n >= 1; position clamped to [nodes[0], nodes[n-1]].

@@ -1,0 +1,38 @@
+#include "plan/onboard_mission_plan.hpp"
+
+#include <vector>
+
+#include "common/input_error.hpp"
+
+namespace glidepath {
+
+MissionPlanFile onboard_mission_plan(const PlannedMission& plan) {
+    const Mission& m = plan.mission;
+    MissionPlanFile file;
+    file.speed_m_s = m.speed_m_s;
+    file.dive = m.dive;
+    file.altitude_margin_m = m.altitude_margin_m;
+    file.min_dive_depth_m = m.min_dive_depth_m;
+    file.lattice_spacing_m = *m.lattice_spacing_m;
+    file.stencil_radius = m.stencil_radius;
+    file.max_waypoints = m.max_waypoints_per_list;
+    file.waypoint_radius_m = m.waypoint_radius_m;
+    if (plan.subordinate_targets.size() > kMaxTargets) {
+        throw InputError("the mission has " + std::to_string(plan.subordinate_targets.size()) +
+                         " subordinate targets; the onboard mission plan holds at most " + std::to_string(kMaxTargets) +
+                         " (raise subordinate_target_spacing_km)");
+    }
+    for (const RouteWaypoint& t : plan.subordinate_targets) {
+        file.targets[file.target_count++] = MissionTarget{t.geo.lat_deg, t.geo.lon_deg, t.plan.arrival_utc_s};
+    }
+    return file;
+}
+
+std::string onboard_mission_plan_text(const PlannedMission& plan) {
+    std::vector<char> text(4096 + 64 * kMaxTargets);
+    const std::size_t size = format_mission_plan(onboard_mission_plan(plan), text.data(), text.size());
+    if (size == 0) throw InputError("internal: the mission plan text does not fit its buffer");
+    return std::string(text.data(), size);
+}
+
+}  // namespace glidepath

@@ -1,0 +1,23 @@
+// The one set of mission defaults: the host's mission file (host/plan/
+// mission.hpp), the onboard mission plan file (replan_inputs.hpp) and the
+// planner's request (planner.hpp) all start from these values.
+#pragma once
+
+#include <cstdint>
+
+namespace glidepath::defaults {
+
+inline constexpr double kSpeedMS = 0.3;              // Slocum's usual planning speed through water
+inline constexpr double kAltitudeMarginM = 5.0;      // clearance kept above the seabed
+inline constexpr double kMinDiveDepthM = 10.0;       // cells shallower than this are not navigable
+inline constexpr double kLatticeSpacingM = 2000.0;   // search lattice spacing
+inline constexpr int kStencilRadius = 3;             // 32 directions (docs/planning.md)
+// Onboard replans use at most 16 directions: a glider's processor is slow,
+// and a replan covers one subordinate leg, not the whole mission.
+inline constexpr int kOnboardMaxStencilRadius = 2;
+inline constexpr int kMaxWaypointsPerList = 8;       // stock GliderDOS goto list limit
+inline constexpr double kWaypointRadiusM = 500.0;    // list_when_wpt_dist
+inline constexpr double kRegionMarginKm = 50.0;      // host: start-goal box grown by this
+inline constexpr double kSubordinateTargetSpacingKm = 50.0;
+
+}  // namespace glidepath::defaults
