@@ -77,13 +77,17 @@ int main() {
     request.lattice_spacing_m = 2500.0;
     request.stencil_radius = 2;
     request.profiles = &profiles;
-    request.max_current_m_s = max_current;
     PlannerCapacity capacity;
     capacity.max_vertices = 200 * 200;
-    capacity.max_mask_cells = 4 * 200 * 200;
+    const std::uint32_t mask_cells = 4 * 200 * 200;
     std::vector<std::uint8_t> memory(Planner::required_bytes(capacity));
+    std::vector<std::uint8_t> space_memory(PlanningSpace::required_bytes(mask_cells));
     Planner planner;
-    if (planner.setup(memory.data(), memory.size(), capacity) != Status::ok) return 3;
+    PlanningSpace space;
+    if (planner.setup(memory.data(), memory.size(), capacity) != Status::ok ||
+        space.setup(space_memory.data(), space_memory.size(), mask_cells) != Status::ok) {
+        return 3;
+    }
     std::vector<PlanWaypoint> path(capacity.max_waypoints);
 
     double dijkstra_s = 0.0;
@@ -91,11 +95,12 @@ int main() {
     for (SearchAlgorithm algorithm : {SearchAlgorithm::dijkstra, SearchAlgorithm::astar}) {
         request.algorithm = algorithm;
         const auto start = std::chrono::steady_clock::now();
-        const PlanResult result = planner.plan(model, request, path.data(), path.size());
+        if (space.build(model, request) != SpaceStatus::ready) return 3;
+        const PlanResult result = planner.plan(space, path.data(), path.size());
         const double plan_s = seconds_since(start);
         const auto smooth_start = std::chrono::steady_clock::now();
         const std::size_t smoothed =
-            result.status == PlanStatus::reached ? planner.smooth(model, request, path.data(), result.waypoint_count) : 0;
+            result.status == PlanStatus::reached ? planner.smooth(space, path.data(), result.waypoint_count) : 0;
         const double smooth_s = seconds_since(smooth_start);
         const char* name = algorithm == SearchAlgorithm::astar ? "astar" : "dijkstra";
         std::printf("bench search algorithm=%s status=%s plan_s=%.3f smooth_s=%.3f expansions=%llu edges=%llu "
@@ -110,15 +115,14 @@ int main() {
             dijkstra = result;
         }
     }
-    std::printf("bench search memory_200x200_bytes=%zu memory_200x200_mib=%.3f\n", Planner::required_bytes(capacity),
-                Planner::required_bytes(capacity) / 1048576.0);
+    const std::size_t memory_bytes = Planner::required_bytes(capacity) + PlanningSpace::required_bytes(mask_cells);
+    std::printf("bench search memory_200x200_bytes=%zu memory_200x200_mib=%.3f\n", memory_bytes, memory_bytes / 1048576.0);
 
 #ifdef GLIDEPATH_HAVE_BOOST_GRAPH
     // The same lattice as an explicit BGL graph; the weight of an edge is its
     // index, and the distance combine evaluates the time-dependent cost at
     // the arrival time so far (elapsed seconds since departure).
     request.algorithm = SearchAlgorithm::dijkstra;
-    (void)planner.plan(model, request, path.data(), path.size());  // builds the navigability mask used by leg()
     const double spacing = request.lattice_spacing_m;
     const int nx = static_cast<int>(std::floor((request.region_max.x_m - request.region_min.x_m) / spacing)) + 1;
     const int ny = static_cast<int>(std::floor((request.region_max.y_m - request.region_min.y_m) / spacing)) + 1;
@@ -163,8 +167,8 @@ int main() {
     const auto combine = [&](double elapsed_s, int edge) {
         if (elapsed_s == std::numeric_limits<double>::max()) return elapsed_s;
         ++bgl_edges;
-        const LegTime leg = planner.leg(model, request, position(ends[edge].first), position(ends[edge].second),
-                                        request.depart_utc_s + elapsed_s);
+        const LegTime leg = space.leg(position(ends[edge].first), position(ends[edge].second),
+                                      request.depart_utc_s + elapsed_s);
         return leg.passable() ? elapsed_s + leg.time_s : std::numeric_limits<double>::max();
     };
     const auto bgl_start = std::chrono::steady_clock::now();

@@ -4,6 +4,8 @@ add_library(glidepath_onboard STATIC
   dive_profiles.cpp
   gliderdos_files.cpp
   planner.cpp
+  planner_smoothing.cpp
+  planning_space.cpp
   replan_inputs.cpp
   replanner.cpp
   tile_current_model.cpp

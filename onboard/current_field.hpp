@@ -39,6 +39,10 @@ public:
     // there is no water (land or outside); +infinity where the forecast
     // shows no seabed (every level valid).
     virtual double seabed_depth_m(double x_m, double y_m) const = 0;
+    // An upper bound on the speed of every sample this field gives (m/s), as
+    // its interpolation makes them (A*'s admissible bound); +infinity when
+    // unknown, which makes A* search as Dijkstra does.
+    virtual double speed_bound_m_s() const { return std::numeric_limits<double>::infinity(); }
     // The forecast's time span (UTC seconds); a steady field spans all time.
     virtual double first_time_utc_s() const { return -std::numeric_limits<double>::infinity(); }
     virtual double last_time_utc_s() const { return std::numeric_limits<double>::infinity(); }

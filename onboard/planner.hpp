@@ -25,6 +25,7 @@
 #include "dive_profiles.hpp"
 #include "indexed_heap.hpp"
 #include "mission_defaults.hpp"
+#include "planning_space.hpp"
 #include "transverse_mercator.hpp"
 #include "travel_time.hpp"
 
@@ -62,7 +63,6 @@ struct RestrictedArea {
 
 struct PlannerCapacity {
     std::uint32_t max_vertices = 40000;        // lattice vertices (nx * ny)
-    std::uint32_t max_mask_cells = 4 * 40000;  // navigability cells (about 4 per vertex)
     std::uint32_t max_waypoints = 4096;        // longest path kept and smoothed
 };
 
@@ -78,7 +78,6 @@ struct PlanRequest {
     const DiveProfileSet* profiles = nullptr;
     TravelSettings travel;
     SearchAlgorithm algorithm = SearchAlgorithm::astar;
-    double max_current_m_s = 0.0;       // A*: the region's largest current (admissible bound)
     std::uint64_t max_expansions = 0;   // 0: unlimited
     double max_compute_s = 0.0;         // wall-clock budget, 0: unlimited
 };
@@ -102,42 +101,36 @@ struct PlanResult {
 
 class Planner {
 public:
+    Planner() = default;
+    Planner(const Planner&) = delete;  // owns views into its memory block
+    Planner& operator=(const Planner&) = delete;
+
     // Bytes setup() needs for `capacity`.
     static std::size_t required_bytes(const PlannerCapacity& capacity);
     // Hands over the planner's memory, once. invalid_parameters if too small.
     [[nodiscard]] Status setup(void* memory, std::size_t bytes, const PlannerCapacity& capacity);
 
-    // Plans from request.start at request.depart_utc_s to request.goal; writes
-    // the lattice path (start and goal included) to waypoints[0..capacity).
-    PlanResult plan(const CurrentField& field, const PlanRequest& request, PlanWaypoint* waypoints,
-                    std::size_t waypoint_capacity);
+    // Plans in `space` (built for the request) from its start at its
+    // departure to its goal; writes the lattice path (start and goal
+    // included) to waypoints[0..capacity).
+    [[nodiscard]] PlanResult plan(const PlanningSpace& space, PlanWaypoint* waypoints, std::size_t waypoint_capacity);
 
-    // Table II smoothing of a path from plan() (same field and request),
-    // in place; returns the new waypoint count. Arrival times and profiles
-    // are those of flying the smoothed path.
-    std::size_t smooth(const CurrentField& field, const PlanRequest& request, PlanWaypoint* waypoints,
-                       std::size_t count);
+    // Table II smoothing of a path from plan() in the same space, in place;
+    // returns the new waypoint count. Arrival times and profiles are those of
+    // flying the smoothed path.
+    [[nodiscard]] std::size_t smooth(const PlanningSpace& space, PlanWaypoint* waypoints, std::size_t count);
 
     // The optional second pass (Table II marker V): removes waypoints while
     // the arrival at the goal gets later by no more than extra_time_s in
     // total, until at most max_waypoints remain (start and goal count).
-    std::size_t reduce(const CurrentField& field, const PlanRequest& request, PlanWaypoint* waypoints,
-                       std::size_t count, std::size_t max_waypoints, double extra_time_s);
-
-    // The cost of a straight leg as the planner sees it: the mask (land,
-    // shallows, areas, region) first, then the glider cost over the profiles.
-    LegTime leg(const CurrentField& field, const PlanRequest& request, PlanePoint from, PlanePoint to,
-                double t_start_utc_s) const;
-
-    // Flies a waypoint list from its first waypoint's time, rewriting every
-    // arrival and profile; returns false if a leg is impassable.
-    bool simulate(const CurrentField& field, const PlanRequest& request, PlanWaypoint* waypoints,
-                  std::size_t count) const;
+    [[nodiscard]] std::size_t reduce(const PlanningSpace& space, PlanWaypoint* waypoints, std::size_t count,
+                                     std::size_t max_waypoints, double extra_time_s);
 
 private:
-    bool build_mask(const CurrentField& field, const PlanRequest& request);
-    bool mask_navigable(PlanePoint p) const;
-    bool segment_navigable(PlanePoint a, PlanePoint b) const;
+    // The path ending at vertex `last`, written into waypoints; `result` with
+    // the count, arrival and length filled in (or capacity_exceeded).
+    PlanResult write_path(const PlanningSpace& space, std::uint32_t last, PlanWaypoint* waypoints,
+                          std::size_t waypoint_capacity, PlanResult result) const;
 
     PlannerCapacity capacity_;
     bool ready_ = false;
@@ -148,10 +141,6 @@ private:
     std::int16_t* profile_ = nullptr;
     std::uint8_t* settled_ = nullptr;
     IndexedHeap heap_;
-    // Navigability mask over the region.
-    std::uint8_t* mask_ = nullptr;
-    std::uint32_t mask_nx_ = 0, mask_ny_ = 0;
-    double mask_x0_ = 0, mask_y0_ = 0, mask_spacing_ = 1;
     // Smoothing scratch.
     PlanWaypoint* scratch_ = nullptr;
     double* scratch_times_ = nullptr;

@@ -12,7 +12,9 @@ namespace {
 
 double distance(PlanePoint a, PlanePoint b) { return std::hypot(b.x_m - a.x_m, b.y_m - a.y_m); }
 
-std::size_t mask_cells_for(std::uint32_t vertices) { return 6u * vertices + 4096u; }
+// Mask cells for a lattice of `vertices`: a square region needs about four
+// per vertex (lattice_size().mask_cells()); room for an elongated one too.
+std::uint32_t mask_cells_for(std::uint32_t vertices) { return 6u * vertices + 4096u; }
 
 }  // namespace
 
@@ -31,18 +33,19 @@ CorrectedField::CorrectedField(const CurrentField& forecast, PlanePoint fix, dou
                                double delta_v_m_s, double length_scale_m, double time_scale_s)
     : forecast_(forecast),
       fix_(fix),
-      t_fix_(t_fix_utc_s),
-      du_(delta_u_m_s),
-      dv_(delta_v_m_s),
-      length_(length_scale_m > 0 ? length_scale_m : 1.0),
-      time_(time_scale_s > 0 ? time_scale_s : 1.0) {}
+      t_fix_utc_s_(t_fix_utc_s),
+      delta_u_m_s_(delta_u_m_s),
+      delta_v_m_s_(delta_v_m_s),
+      length_scale_m_(length_scale_m > 0 ? length_scale_m : 1.0),
+      time_scale_s_(time_scale_s > 0 ? time_scale_s : 1.0) {}
 
 CurrentSample CorrectedField::sample(double x_m, double y_m, double depth_m, double t_utc_s) const {
     CurrentSample c = forecast_.sample(x_m, y_m, depth_m, t_utc_s);
     if (!has_current(c.status)) return c;
-    const double weight = std::exp(-distance(PlanePoint{x_m, y_m}, fix_) / length_ - std::fabs(t_utc_s - t_fix_) / time_);
-    c.u_m_s += du_ * weight;
-    c.v_m_s += dv_ * weight;
+    const double weight = std::exp(-distance(PlanePoint{x_m, y_m}, fix_) / length_scale_m_ -
+                                   std::fabs(t_utc_s - t_fix_utc_s_) / time_scale_s_);
+    c.u_m_s += delta_u_m_s_ * weight;
+    c.v_m_s += delta_v_m_s_ * weight;
     return c;
 }
 
@@ -67,26 +70,34 @@ bool depth_averaged_current(const CurrentField& field, PlanePoint p, double t_ut
     return true;
 }
 
-std::size_t Replanner::required_bytes(const MissionPlanFile& plan) {
+PlannerCapacity Replanner::capacity_for(const MissionPlanFile& plan) {
     PlannerCapacity capacity;
     capacity.max_vertices = plan.max_vertices;
-    capacity.max_mask_cells = static_cast<std::uint32_t>(mask_cells_for(plan.max_vertices));
     capacity.max_waypoints = plan.max_vertices + 2;
-    return Planner::required_bytes(capacity) + (static_cast<std::size_t>(plan.max_vertices) + 2) * sizeof(PlanWaypoint) + 64;
+    return capacity;
+}
+
+std::size_t Replanner::required_bytes(const MissionPlanFile& plan) {
+    return Planner::required_bytes(capacity_for(plan)) + PlanningSpace::required_bytes(mask_cells_for(plan.max_vertices)) +
+           (static_cast<std::size_t>(plan.max_vertices) + 2) * sizeof(PlanWaypoint) + 64;
 }
 
 Status Replanner::setup(void* memory, std::size_t bytes, const MissionPlanFile& plan) {
     if (memory == nullptr || bytes < required_bytes(plan)) return Status::invalid_parameters;
-    PlannerCapacity capacity;
-    capacity.max_vertices = plan.max_vertices;
-    capacity.max_mask_cells = static_cast<std::uint32_t>(mask_cells_for(plan.max_vertices));
-    capacity.max_waypoints = plan.max_vertices + 2;
+    const PlannerCapacity capacity = capacity_for(plan);
+    std::uint8_t* cursor = static_cast<std::uint8_t*>(memory);
+    std::uint8_t* const end = cursor + bytes;
     const std::size_t planner_bytes = Planner::required_bytes(capacity);
-    const Status status = planner_.setup(memory, planner_bytes, capacity);
+    Status status = planner_.setup(cursor, planner_bytes, capacity);
     if (status != Status::ok) return status;
-    std::uint8_t* rest = static_cast<std::uint8_t*>(memory) + planner_bytes;
+    cursor += planner_bytes;
+    const std::uint32_t mask_cells = mask_cells_for(plan.max_vertices);
+    const std::size_t space_bytes = PlanningSpace::required_bytes(mask_cells);
+    status = space_.setup(cursor, space_bytes, mask_cells);
+    if (status != Status::ok) return status;
+    cursor += space_bytes;
     path_capacity_ = static_cast<std::size_t>(plan.max_vertices) + 2;
-    path_ = carve<PlanWaypoint>(rest, static_cast<std::uint8_t*>(memory) + bytes, path_capacity_);
+    path_ = carve<PlanWaypoint>(cursor, end, path_capacity_);
     if (path_ == nullptr) return Status::invalid_parameters;
     return profiles_.build(plan.dive);
 }
@@ -104,7 +115,7 @@ ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& pl
     ReplanResult result;
     const tile::TileHeader& h = tile.header;
     const TransverseMercator frame = tile_frame(h);
-    const TileCurrentModel forecast(tile, InterpolationMethods{});
+    const TileCurrentModel forecast(tile, InterpolationMethods{}, max_current_m_s(tile));
     const PlanePoint fix = frame.forward(GeoPoint{state.lat_deg, state.lon_deg});
     const double now = state.time_utc_s;
 
@@ -126,8 +137,7 @@ ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& pl
     }
     const CorrectedField corrected(forecast, fix, now, result.dac_delta_u_m_s, result.dac_delta_v_m_s,
                                    plan.dac_length_scale_m, plan.dac_time_scale_s);
-    const double bound_speed = plan.speed_m_s + max_current_m_s(tile) +
-                               std::hypot(result.dac_delta_u_m_s, result.dac_delta_v_m_s);
+    const double bound_speed = plan.speed_m_s + corrected.speed_bound_m_s();
 
     PlanePoint targets[kMaxTargets];
     for (std::size_t k = 0; k < plan.target_count; ++k) {
@@ -165,9 +175,8 @@ ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& pl
         request.lattice_spacing_m = plan.lattice_spacing_m;
         // Coarsen the lattice until it fits the configured capacity.
         for (int attempt = 0; attempt < 20; ++attempt) {
-            const double nx = std::floor((request.region_max.x_m - request.region_min.x_m) / request.lattice_spacing_m) + 1;
-            const double ny = std::floor((request.region_max.y_m - request.region_min.y_m) / request.lattice_spacing_m) + 1;
-            if (nx * ny <= plan.max_vertices && (2 * nx + 2) * (2 * ny + 2) <= mask_cells_for(plan.max_vertices)) break;
+            const LatticeSize size = lattice_size(request.region_min, request.region_max, request.lattice_spacing_m);
+            if (size.vertices() <= plan.max_vertices && size.mask_cells() <= mask_cells_for(plan.max_vertices)) break;
             request.lattice_spacing_m *= 1.25;
         }
         request.stencil_radius = static_cast<std::uint8_t>(plan.replan_stencil_radius());
@@ -176,9 +185,13 @@ ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& pl
         request.travel.speed_m_s = plan.speed_m_s;
         request.travel.altitude_margin_m = plan.altitude_margin_m;
         request.algorithm = SearchAlgorithm::astar;
-        request.max_current_m_s = bound_speed - plan.speed_m_s;
         request.max_compute_s = plan.max_compute_s;
-        const PlanResult found = planner_.plan(corrected, request, path_, path_capacity_);
+        const SpaceStatus space_status = space_.build(corrected, request);
+        if (space_status == SpaceStatus::capacity_exceeded) {
+            result.status = ReplanStatus::capacity_exceeded;
+            return result;
+        }
+        const PlanResult found = planner_.plan(space_, path_, path_capacity_);
         result.expansions += found.expansions;
         result.plan_status = found.status;
         if (found.status == PlanStatus::invalid_request) {
@@ -190,10 +203,10 @@ ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& pl
             return result;
         }
         if (found.status == PlanStatus::impassable || found.waypoint_count < 2) continue;  // try the next target
-        std::size_t count = planner_.smooth(corrected, request, path_, found.waypoint_count);
+        std::size_t count = planner_.smooth(space_, path_, found.waypoint_count);
         const std::size_t wanted = static_cast<std::size_t>(plan.max_waypoints) + 1;  // plus the fix
         if (count > wanted && plan.extra_time_s > 0) {
-            count = planner_.reduce(corrected, request, path_, count, wanted, plan.extra_time_s);
+            count = planner_.reduce(space_, path_, count, wanted, plan.extra_time_s);
         }
         // A list longer than the glider takes is flown in part: the next
         // surfacing replans the rest.

@@ -17,6 +17,7 @@
 // exp(-|t - t_fix| / dac_time_scale_s).
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -45,13 +46,17 @@ public:
                    double delta_v_m_s, double length_scale_m, double time_scale_s);
     CurrentSample sample(double x_m, double y_m, double depth_m, double t_utc_s) const override;
     double seabed_depth_m(double x_m, double y_m) const override { return forecast_.seabed_depth_m(x_m, y_m); }
+    // The correction adds at most |delta| anywhere.
+    double speed_bound_m_s() const override {
+        return forecast_.speed_bound_m_s() + std::hypot(delta_u_m_s_, delta_v_m_s_);
+    }
     double first_time_utc_s() const override { return forecast_.first_time_utc_s(); }
     double last_time_utc_s() const override { return forecast_.last_time_utc_s(); }
 
 private:
     const CurrentField& forecast_;
     PlanePoint fix_;
-    double t_fix_, du_, dv_, length_, time_;
+    double t_fix_utc_s_, delta_u_m_s_, delta_v_m_s_, length_scale_m_, time_scale_s_;
 };
 
 // The forecast's depth-averaged current at a place and time over
@@ -74,18 +79,25 @@ struct ReplanResult {
 
 class Replanner {
 public:
+    Replanner() = default;
+    Replanner(const Replanner&) = delete;  // owns views into its memory block
+    Replanner& operator=(const Replanner&) = delete;
+
     // Bytes setup() needs for a plan's capacities.
     static std::size_t required_bytes(const MissionPlanFile& plan);
     [[nodiscard]] Status setup(void* memory, std::size_t bytes, const MissionPlanFile& plan);
 
     // Replans from `state` through `tile` (the planner never allocates).
-    ReplanResult replan(const tile::Tile& tile, const MissionPlanFile& plan, const SurfacingState& state);
+    [[nodiscard]] ReplanResult replan(const tile::Tile& tile, const MissionPlanFile& plan, const SurfacingState& state);
 
 private:
     // The tile's largest current, scanned once per tile (it bounds A*).
     double max_current_m_s(const tile::Tile& tile);
 
+    static PlannerCapacity capacity_for(const MissionPlanFile& plan);
+
     Planner planner_;
+    PlanningSpace space_;
     const std::int16_t* max_current_samples_ = nullptr;
     std::int64_t max_current_created_utc_s_ = 0;
     double max_current_m_s_ = 0.0;

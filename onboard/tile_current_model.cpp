@@ -11,7 +11,7 @@ namespace {
 
 }  // namespace
 
-TileCurrentModel::TileCurrentModel(const tile::Tile& tile, InterpolationMethods methods)
+TileCurrentModel::TileCurrentModel(const tile::Tile& tile, InterpolationMethods methods, double max_speed_m_s)
     : tile_(tile),
       methods_(methods),
       nx_(tile.header.nx),
@@ -19,7 +19,8 @@ TileCurrentModel::TileCurrentModel(const tile::Tile& tile, InterpolationMethods 
       nz_(tile.header.nz),
       nt_(tile.header.nt),
       level_stride_(2 * nx_ * ny_),
-      time_stride_(2 * nx_ * ny_ * nz_) {}
+      time_stride_(2 * nx_ * ny_ * nz_),
+      max_speed_cache_m_s_(max_speed_m_s) {}
 
 bool TileCurrentModel::nearest_cell(double fx, double fy, std::size_t& ix, std::size_t& iy) const {
     if (!(fx >= -0.5 && fx <= static_cast<double>(nx_) - 0.5 && fy >= -0.5 && fy <= static_cast<double>(ny_) - 0.5)) {
@@ -216,6 +217,11 @@ double TileCurrentModel::seabed_depth_m(double x_m, double y_m) const {
     if (levels == 0) return -1.0;
     if (levels == nz_) return std::numeric_limits<double>::infinity();
     return tile_.depths_m[levels - 1];
+}
+
+double TileCurrentModel::speed_bound_m_s() const {
+    if (max_speed_cache_m_s_ < 0.0) max_speed_cache_m_s_ = max_speed_m_s();
+    return max_speed_cache_m_s_;
 }
 
 double TileCurrentModel::max_speed_m_s() const {

@@ -34,12 +34,18 @@ struct InterpolationMethods {
 
 class TileCurrentModel final : public CurrentField {
 public:
-    TileCurrentModel(const tile::Tile& tile, InterpolationMethods methods);
+    // `max_speed_m_s`: the tile's largest current when the caller has it
+    // (max_speed_m_s() of the same tile); negative: scanned when first asked.
+    TileCurrentModel(const tile::Tile& tile, InterpolationMethods methods, double max_speed_m_s = -1.0);
 
     CurrentSample sample(double x_m, double y_m, double depth_m, double t_utc_s) const override;
     double seabed_depth_m(double x_m, double y_m) const override;
     double first_time_utc_s() const override { return static_cast<double>(tile_.times_utc_s[0]); }
     double last_time_utc_s() const override { return static_cast<double>(tile_.times_utc_s[nt_ - 1]); }
+
+    // Nearest, bilinear and linear weights are non-negative and sum to one,
+    // so no sample is faster than the tile's largest current.
+    double speed_bound_m_s() const override;
 
     // The largest current speed anywhere in the tile (scans it; for setup).
     double max_speed_m_s() const;
@@ -68,6 +74,7 @@ private:
     std::size_t nx_, ny_, nz_, nt_;
     std::size_t level_stride_;  // samples between consecutive levels
     std::size_t time_stride_;   // samples between consecutive time steps
+    mutable double max_speed_cache_m_s_;  // negative until scanned
 };
 
 }  // namespace glidepath

@@ -57,6 +57,17 @@ bool held(SampleStatus status) {
 
 }  // namespace
 
+const char* navigability_block_name(NavigabilityBlock block) {
+    switch (block) {
+        case NavigabilityBlock::none: return "none";
+        case NavigabilityBlock::outside_region: return "outside_region";
+        case NavigabilityBlock::land: return "land";
+        case NavigabilityBlock::shallow_water: return "shallow_water";
+        case NavigabilityBlock::restricted_area: return "restricted_area";
+    }
+    return "unknown";
+}
+
 const char* leg_outcome_name(LegOutcome outcome) {
     switch (outcome) {
         case LegOutcome::passable: return "passable";

@@ -34,6 +34,16 @@ enum class LegOutcome : std::uint8_t {
     over_time_limit,           // abandoned: it would take longer than the caller's limit_s
 };
 
+// Why a point or a leg is not navigable.
+enum class NavigabilityBlock : std::uint8_t {
+    none = 0,
+    outside_region,   // beyond the request's region or the tile
+    land,             // no water
+    shallow_water,    // water shallower than min_dive_depth_m
+    restricted_area,  // inside or on the boundary of a restricted area
+};
+const char* navigability_block_name(NavigabilityBlock block);
+
 // No limit on a leg's travel time.
 constexpr double kNoTimeLimit = 1e300;
 
@@ -59,7 +69,8 @@ struct LegTime {
     double end_speed_m_s = 0.0;        // ground speed over the last step (times the next segment)
     int profile_index = -1;            // chosen profile (leg_travel_time), else -1
     LegOutcome outcome = LegOutcome::passable;
-    SampleStatus blocking_status = SampleStatus::ok;  // why not navigable
+    SampleStatus blocking_status = SampleStatus::ok;  // why not navigable, as the current field says
+    NavigabilityBlock blocked_by = NavigabilityBlock::none;  // why not navigable, as the planner's mask says
     bool used_held_forecast = false;   // sampled beyond the forecast's time span
     bool passable() const { return outcome == LegOutcome::passable; }
 };

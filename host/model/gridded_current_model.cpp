@@ -11,8 +11,77 @@
 
 namespace glidepath {
 
+namespace {
+
+// The largest sum of absolute weights the Keys kernel gives one axis (1.25,
+// at t = 0.5), found by sampling; the weights are cubics in t, so 1/512
+// steps and a 0.1% margin bound it safely.
+double keys_weight_bound() {
+    double bound = 1.0;
+    for (int k = 0; k <= 512; ++k) {
+        double w[4];
+        cubic_convolution_weights(k / 512.0, w);
+        bound = std::fmax(bound, std::fabs(w[0]) + std::fabs(w[1]) + std::fabs(w[2]) + std::fabs(w[3]));
+    }
+    return bound * 1.001;
+}
+
+// How much 1-D interpolation along `nodes` can exceed the largest value it
+// interpolates. Nearest and linear: not at all. Cubic (Lagrange through up to
+// four nodes, linear in the values): the largest sum of absolute weights,
+// sampled in every interval (each weight keeps its sign between nodes, so the
+// sum is a cubic there) with a 0.1% margin. Akima (not linear in the values):
+// its Hermite form is bounded by 1 + (16/9) * (interval / shortest interval
+// nearby), from slopes at most three secants' worth (the end extension).
+double axis_overshoot_bound(const std::vector<double>& nodes, AxisMethod method) {
+    const std::size_t n = nodes.size();
+    if (n < 3 || method == AxisMethod::nearest || method == AxisMethod::linear) return 1.0;
+    double bound = 1.0;
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+        const double width = nodes[i + 1] - nodes[i];
+        if (method == AxisMethod::akima) {
+            double shortest = width;
+            for (std::size_t k = i >= 2 ? i - 2 : 0; k + 1 < n && k <= i + 2; ++k) {
+                shortest = std::fmin(shortest, nodes[k + 1] - nodes[k]);
+            }
+            bound = std::fmax(bound, 1.0 + 16.0 / 9.0 * width / shortest);
+            continue;
+        }
+        for (int s = 0; s <= 64; ++s) {
+            const double position = nodes[i] + width * s / 64.0;
+            const AxisWindow window = axis_window(nodes.data(), n, position, method);
+            double sum = 0.0;
+            for (std::size_t k = 0; k < window.count; ++k) {
+                double unit[4] = {0, 0, 0, 0};
+                unit[k] = 1.0;
+                sum += std::fabs(interpolate_on_axis(nodes.data(), window, unit, position, method));
+            }
+            bound = std::fmax(bound, sum * 1.001);
+        }
+    }
+    return bound;
+}
+
+}  // namespace
+
 GriddedCurrentModel::GriddedCurrentModel(const GriddedCurrents& grid, HostInterpolation methods)
-    : grid_(grid), methods_(methods) {}
+    : grid_(grid), methods_(methods) {
+    double max_speed_m_s = 0.0;
+    const std::size_t nz = grid_.depths_m.size();
+    for (std::size_t t = 0; t < grid_.times_utc_s.size(); ++t) {
+        for (std::size_t z = 0; z < nz; ++z) {
+            for (std::size_t y = 0; y < grid_.ny; ++y) {
+                for (std::size_t x = 0; x < grid_.nx; ++x) {
+                    const double speed = std::hypot(value(t, z, y, x, 0), value(t, z, y, x, 1));
+                    if (speed > max_speed_m_s) max_speed_m_s = speed;  // NaN (no data) never compares greater
+                }
+            }
+        }
+    }
+    const double horizontal = methods_.horizontal == ResampleMethod::bicubic ? keys_weight_bound() * keys_weight_bound() : 1.0;
+    speed_bound_m_s_ = max_speed_m_s * horizontal * axis_overshoot_bound(grid_.depths_m, methods_.depth) *
+                       axis_overshoot_bound(grid_.times_utc_s, methods_.time);
+}
 
 double GriddedCurrentModel::value(std::size_t t, std::size_t z, std::size_t y, std::size_t x, std::size_t c) const {
     return grid_.values_m_s[tile::sample_index(t, z, y, x, c, grid_.nx, grid_.ny, grid_.depths_m.size())];

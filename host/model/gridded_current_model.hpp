@@ -29,6 +29,9 @@ public:
     double seabed_depth_m(double x_m, double y_m) const override;
     double first_time_utc_s() const override { return grid_.times_utc_s.front(); }
     double last_time_utc_s() const override { return grid_.times_utc_s.back(); }
+    // The grid's largest speed times what each axis's interpolation can
+    // overshoot by (Keys: 1.25 per axis; cubic and Akima: see the .cpp).
+    double speed_bound_m_s() const override { return speed_bound_m_s_; }
 
 private:
     // x/y interpolation of component `c` on level z at step t.
@@ -38,6 +41,7 @@ private:
 
     const GriddedCurrents& grid_;
     HostInterpolation methods_;
+    double speed_bound_m_s_ = 0.0;
 };
 
 }  // namespace glidepath

@@ -18,19 +18,33 @@ TransverseMercator frame_of(const LoadedTile& tile) {
     return tile_frame(tile.tile.header);
 }
 
-// The planner memory a request's lattice and navigability mask need.
-PlannerCapacity capacity_for(const PlanRequest& r) {
-    const double nx = std::floor((r.region_max.x_m - r.region_min.x_m) / r.lattice_spacing_m) + 1;
-    const double ny = std::floor((r.region_max.y_m - r.region_min.y_m) / r.lattice_spacing_m) + 1;
-    if (nx * ny > 4.0e6) {
-        throw InputError("the lattice would have " + std::to_string(static_cast<long>(nx * ny)) +
-                         " vertices; use a coarser [graph] spacing_m or a smaller region");
+// A planner and its planning space with their memory, sized for a
+// request's lattice and navigability mask; paths of up to `max_waypoints`
+// (0: as many as the lattice has vertices, plus start and goal).
+struct SizedPlanner {
+    SizedPlanner(const PlanRequest& r, std::uint32_t max_waypoints) {
+        const LatticeSize size = lattice_size(r.region_min, r.region_max, r.lattice_spacing_m);
+        if (size.vertices() > 4.0e6) {
+            throw InputError("the lattice would have " + std::to_string(static_cast<long>(size.vertices())) +
+                             " vertices; use a coarser [graph] spacing_m or a smaller region");
+        }
+        PlannerCapacity capacity;
+        capacity.max_vertices = static_cast<std::uint32_t>(size.vertices()) + 1;
+        capacity.max_waypoints = max_waypoints > 0 ? max_waypoints : capacity.max_vertices + 2;
+        planner_memory.resize(Planner::required_bytes(capacity));
+        const auto mask_cells = static_cast<std::uint32_t>(size.mask_cells());
+        space_memory.resize(PlanningSpace::required_bytes(mask_cells));
+        if (planner.setup(planner_memory.data(), planner_memory.size(), capacity) != Status::ok ||
+            space.setup(space_memory.data(), space_memory.size(), mask_cells) != Status::ok) {
+            throw InputError("internal: planner set-up failed");
+        }
+        path.resize(capacity.max_waypoints);
     }
-    PlannerCapacity capacity;
-    capacity.max_vertices = static_cast<std::uint32_t>(nx * ny) + 1;
-    capacity.max_mask_cells = static_cast<std::uint32_t>((2 * nx + 2) * (2 * ny + 2));
-    return capacity;
-}
+    std::vector<std::uint8_t> planner_memory, space_memory;
+    Planner planner;
+    PlanningSpace space;
+    std::vector<PlanWaypoint> path;
+};
 
 std::string describe_position(GeoPosition p) {
     char text[64];
@@ -140,11 +154,6 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
     r.travel.altitude_margin_m = m.altitude_margin_m;
     r.travel.choice = m.profile_choice;
     r.travel.deep_margin_fraction = m.deep_margin_fraction;
-    // The largest current in the tile bounds the A* heuristic. Interpolated
-    // values never exceed the samples for the onboard methods; the margin
-    // covers the host's cubic overshoot.
-    const double max_current = TileCurrentModel(tile.tile, InterpolationMethods{}).max_speed_m_s();
-    r.max_current_m_s = max_current * 1.2 + 0.002;
 
     // Restricted areas into the plane.
     for (const NamedPolygon& polygon : m.restricted_areas) {
@@ -158,21 +167,31 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
     r.areas = plan.areas.data();
     r.area_count = plan.areas.size();
 
-    PlannerCapacity capacity = capacity_for(r);
-    capacity.max_waypoints = capacity.max_vertices + 2;
-    std::vector<std::uint8_t> memory(Planner::required_bytes(capacity));
-    Planner planner;
-    if (planner.setup(memory.data(), memory.size(), capacity) != Status::ok) throw InputError("planner set-up failed");
-    std::vector<PlanWaypoint> path(capacity.max_waypoints);
-    plan.search = planner.plan(field, r, path.data(), path.size());
+    SizedPlanner sized(r, 0);
+    Planner& planner = sized.planner;
+    const PlanningSpace& space = sized.space;
+    std::vector<PlanWaypoint>& path = sized.path;
+    if (sized.space.build(field, r) == SpaceStatus::bad_parameters) {
+        throw InputError("internal: the planning region or lattice spacing is invalid");
+    }
+    plan.search = planner.plan(space, path.data(), path.size());
     switch (plan.search.status) {
         case PlanStatus::reached: break;
         case PlanStatus::invalid_request: {
             const PlanProblem p = plan.search.problem;
             if (p == PlanProblem::start_outside_region) throw InputError("--start " + describe_position(*m.start) + " lies outside the mission region and forecast tile");
             if (p == PlanProblem::goal_outside_region) throw InputError("--goal " + describe_position(*m.goal) + " lies outside the mission region and forecast tile");
-            if (p == PlanProblem::start_not_navigable) throw InputError("--start " + describe_position(*m.start) + " is on land, in a restricted area or shallower than " + std::to_string(m.min_dive_depth_m) + " m");
-            if (p == PlanProblem::goal_not_navigable) throw InputError("--goal " + describe_position(*m.goal) + " is on land, in a restricted area or shallower than " + std::to_string(m.min_dive_depth_m) + " m");
+            if (p == PlanProblem::start_not_navigable || p == PlanProblem::goal_not_navigable) {
+                const bool start = p == PlanProblem::start_not_navigable;
+                const NavigabilityBlock block = space.block_at(start ? r.start : r.goal);
+                const std::string why = block == NavigabilityBlock::shallow_water
+                                            ? "in water shallower than " + std::to_string(m.min_dive_depth_m) + " m"
+                                        : block == NavigabilityBlock::restricted_area ? "in a restricted area"
+                                        : block == NavigabilityBlock::land            ? "on land"
+                                                                                      : "outside the forecast";
+                throw InputError(std::string(start ? "--start " : "--goal ") + describe_position(start ? *m.start : *m.goal) +
+                                 " is " + why);
+            }
             if (p == PlanProblem::departure_outside_forecast) {
                 throw InputError("--depart " + format_iso8601_utc(*m.depart_utc_s) + " is outside the forecast, which runs from " +
                                  format_iso8601_utc(static_cast<std::int64_t>(field.first_time_utc_s())) + " to " +
@@ -189,9 +208,9 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
     }
     const std::size_t unsmoothed = plan.search.waypoint_count;
     std::vector<PlanWaypoint> lattice_path(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(unsmoothed));
-    std::size_t count = planner.smooth(field, r, path.data(), unsmoothed);
+    std::size_t count = planner.smooth(space, path.data(), unsmoothed);
     if (m.extra_time_for_fewer_waypoints_s > 0.0) {
-        count = planner.reduce(field, r, path.data(), count, static_cast<std::size_t>(m.max_waypoints_per_list) + 1,
+        count = planner.reduce(space, path.data(), count, static_cast<std::size_t>(m.max_waypoints_per_list) + 1,
                                m.extra_time_for_fewer_waypoints_s);
     }
     plan.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -220,7 +239,7 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
     // Straight line, with and without current.
     plan.straight_line_length_m = std::hypot(r.goal.x_m - r.start.x_m, r.goal.y_m - r.start.y_m);
     plan.straight_line_no_current_s = plan.straight_line_length_m / m.speed_m_s;
-    const LegTime straight = planner.leg(field, r, r.start, r.goal, r.depart_utc_s);
+    const LegTime straight = space.leg(r.start, r.goal, r.depart_utc_s);
     if (straight.passable()) plan.straight_line_time_s = straight.time_s;
 
     // Subordinate targets: a route waypoint at least every spacing along the
@@ -274,16 +293,8 @@ std::optional<double> simulate_route(const LoadedTile& tile, const MissionField&
     PlanRequest r = plan.request;
     r.profiles = &plan.profiles;
     r.areas = plan.areas.data();
-    PlannerCapacity capacity = capacity_for(r);
-    capacity.max_waypoints = static_cast<std::uint32_t>(route.size()) + 2;
-    std::vector<std::uint8_t> memory(Planner::required_bytes(capacity));
-    Planner planner;
-    if (planner.setup(memory.data(), memory.size(), capacity) != Status::ok) return std::nullopt;
-    // A zero-expansion plan builds the planner's navigability mask.
-    PlanRequest probe = r;
-    probe.max_expansions = 1;
-    std::vector<PlanWaypoint> scratch(capacity.max_waypoints);
-    (void)planner.plan(field.field(), probe, scratch.data(), scratch.size());
+    SizedPlanner sized(r, static_cast<std::uint32_t>(route.size()) + 2);
+    if (sized.space.build(field.field(), r) != SpaceStatus::ready) return std::nullopt;
     std::vector<PlanWaypoint> waypoints;
     for (const GeoPosition& g : route) {
         PlanWaypoint w;
@@ -291,7 +302,7 @@ std::optional<double> simulate_route(const LoadedTile& tile, const MissionField&
         waypoints.push_back(w);
     }
     waypoints.front().arrival_utc_s = r.depart_utc_s;
-    if (!planner.simulate(field.field(), r, waypoints.data(), waypoints.size())) return std::nullopt;
+    if (!sized.space.simulate(waypoints.data(), waypoints.size())) return std::nullopt;
     return waypoints.back().arrival_utc_s;
 }
 

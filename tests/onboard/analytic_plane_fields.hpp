@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 
 #include "current_field.hpp"
 #include "glidepath/units.hpp"
@@ -14,7 +15,10 @@ class PlaneFunctionField final : public CurrentField {
 public:
     using Function = std::function<void(double x, double y, double t, double& u, double& v)>;
     using Water = std::function<bool(double x, double y)>;
-    explicit PlaneFunctionField(Function f, Water water = nullptr) : f_(std::move(f)), water_(std::move(water)) {}
+    // `speed_bound_m_s`: the flow's largest speed, if known (A*'s bound).
+    explicit PlaneFunctionField(Function f, Water water = nullptr,
+                                double speed_bound_m_s = std::numeric_limits<double>::infinity())
+        : f_(std::move(f)), water_(std::move(water)), speed_bound_m_s_(speed_bound_m_s) {}
     CurrentSample sample(double x, double y, double, double t) const override {
         CurrentSample s;
         if (water_ && !water_(x, y)) {
@@ -25,11 +29,13 @@ public:
         return s;
     }
     double seabed_depth_m(double x, double y) const override { return water_ && !water_(x, y) ? -1.0 : 1e9; }
+    double speed_bound_m_s() const override { return speed_bound_m_s_; }
     void velocity(double x, double y, double t, double& u, double& v) const { f_(x, y, t, u, v); }
 
 private:
     Function f_;
     Water water_;
+    double speed_bound_m_s_;
 };
 
 inline PlaneFunctionField::Function uniform_flow(double u0, double v0) {

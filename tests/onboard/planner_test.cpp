@@ -19,13 +19,26 @@ namespace {
 
 constexpr double kSpeed = 0.3;
 
-// A planner with its memory, for tests.
+// A planner and its planning space with their memory, for tests. plan()
+// builds the space for the request, then searches it; smooth() and reduce()
+// work in the space the last plan() built, as the planner's callers do.
 struct TestPlanner {
-    explicit TestPlanner(PlannerCapacity capacity = PlannerCapacity{}) : memory(Planner::required_bytes(capacity)) {
+    explicit TestPlanner(PlannerCapacity capacity = PlannerCapacity{}, std::uint32_t mask_cells = 4 * 40000)
+        : memory(Planner::required_bytes(capacity)), space_memory(PlanningSpace::required_bytes(mask_cells)) {
         REQUIRE(planner.setup(memory.data(), memory.size(), capacity) == Status::ok);
+        REQUIRE(space.setup(space_memory.data(), space_memory.size(), mask_cells) == Status::ok);
     }
-    std::vector<std::uint8_t> memory;
+    PlanResult plan(const CurrentField& field, const PlanRequest& request, PlanWaypoint* path, std::size_t capacity) {
+        (void)space.build(field, request);  // a failed build is reported by plan()
+        return planner.plan(space, path, capacity);
+    }
+    std::size_t smooth(PlanWaypoint* path, std::size_t count) { return planner.smooth(space, path, count); }
+    std::size_t reduce(PlanWaypoint* path, std::size_t count, std::size_t max_waypoints, double extra_time_s) {
+        return planner.reduce(space, path, count, max_waypoints, extra_time_s);
+    }
+    std::vector<std::uint8_t> memory, space_memory;
     Planner planner;
+    PlanningSpace space;
 };
 
 DiveProfileSet single_profile() {
@@ -69,7 +82,7 @@ bool segment_enters(PlanePoint a, PlanePoint b, const std::vector<PlanePoint>& p
 
 // The naive oracle: Dijkstra by linear scan for the minimum, O(V^2), on the
 // same graph (stencil, start/goal connections) with the planner's leg cost.
-double naive_arrival(Planner& planner, const CurrentField& field, const PlanRequest& r) {
+double naive_arrival(const PlanningSpace& space, const PlanRequest& r) {
     const double s = r.lattice_spacing_m;
     const int nx = static_cast<int>(std::floor((r.region_max.x_m - r.region_min.x_m) / s)) + 1;
     const int ny = static_cast<int>(std::floor((r.region_max.y_m - r.region_min.y_m) / s)) + 1;
@@ -114,7 +127,7 @@ double naive_arrival(Planner& planner, const CurrentField& field, const PlanRequ
         if (std::fabs(ui - gi) <= reach && std::fabs(uj - gj) <= reach) next.push_back(goal);
         for (int v : next) {
             if (done[v]) continue;
-            const LegTime leg = planner.leg(field, r, position(u), position(v), arrival[u]);
+            const LegTime leg = space.leg(position(u), position(v), arrival[u]);
             if (leg.passable() && arrival[u] + leg.time_s < arrival[v]) arrival[v] = arrival[u] + leg.time_s;
         }
     }
@@ -136,8 +149,8 @@ TEST_CASE("the heap search and a naive O(V^2) search return the same arrival on 
         r.algorithm = SearchAlgorithm::dijkstra;
         TestPlanner t;
         std::vector<PlanWaypoint> path(4096);
-        const PlanResult result = t.planner.plan(field, r, path.data(), path.size());
-        const double expected = naive_arrival(t.planner, field, r);
+        const PlanResult result = t.plan(field, r, path.data(), path.size());
+        const double expected = naive_arrival(t.space, r);
         CAPTURE(trial);
         if (std::isinf(expected)) {
             CHECK(result.status == PlanStatus::impassable);
@@ -149,16 +162,15 @@ TEST_CASE("the heap search and a naive O(V^2) search return the same arrival on 
 }
 
 TEST_CASE("A* gives the same arrival as Dijkstra with fewer expansions") {
-    const PlaneFunctionField field(jet_flow(0.25, 8000, 6000));
+    const PlaneFunctionField field(jet_flow(0.25, 8000, 6000), nullptr, 0.25);
     const DiveProfileSet profiles = single_profile();
     PlanRequest r = request_for(profiles, PlanePoint{-40000, -5000}, PlanePoint{40000, 0}, 50000, 30000, 2000, 2);
-    r.max_current_m_s = 0.25;
     TestPlanner t;
     std::vector<PlanWaypoint> path(4096);
     r.algorithm = SearchAlgorithm::dijkstra;
-    const PlanResult dijkstra = t.planner.plan(field, r, path.data(), path.size());
+    const PlanResult dijkstra = t.plan(field, r, path.data(), path.size());
     r.algorithm = SearchAlgorithm::astar;
-    const PlanResult astar = t.planner.plan(field, r, path.data(), path.size());
+    const PlanResult astar = t.plan(field, r, path.data(), path.size());
     REQUIRE(dijkstra.status == PlanStatus::reached);
     REQUIRE(astar.status == PlanStatus::reached);
     CHECK(astar.arrival_utc_s == doctest::Approx(dijkstra.arrival_utc_s).epsilon(1e-12));
@@ -182,7 +194,7 @@ TEST_CASE("smoothed paths come within 2% of Zermelo's continuous optimum, never 
         {"double gyre", double_gyre_flow(0.2, -50000, -30000, 50000, 0.2, 24 * 3600.0), {-40000, -10000}, {40000, 5000}, 0.3},
     };
     for (const Case& c : cases) {
-        const PlaneFunctionField field(c.flow);
+        const PlaneFunctionField field(c.flow, nullptr, c.max_current);
         const ZermeloResult optimum = zermelo_optimum(field, kSpeed, c.start.x_m, c.start.y_m, 0.0, c.goal.x_m, c.goal.y_m,
                                                       5 * 86400.0);
         const std::string name = c.name;
@@ -190,13 +202,12 @@ TEST_CASE("smoothed paths come within 2% of Zermelo's continuous optimum, never 
         REQUIRE(optimum.reached);
         const DiveProfileSet profiles = single_profile();
         PlanRequest r = request_for(profiles, c.start, c.goal, 50000, 30000, 2000, 3);
-        r.max_current_m_s = c.max_current;
         r.travel.step_m = 100.0;  // fine integration: compare the paths, not the quadrature
         TestPlanner t;
         std::vector<PlanWaypoint> path(4096);
-        const PlanResult result = t.planner.plan(field, r, path.data(), path.size());
+        const PlanResult result = t.plan(field, r, path.data(), path.size());
         REQUIRE(result.status == PlanStatus::reached);
-        const std::size_t smoothed = t.planner.smooth(field, r, path.data(), result.waypoint_count);
+        const std::size_t smoothed = t.smooth(path.data(), result.waypoint_count);
         const double unsmoothed_s = result.arrival_utc_s, smoothed_s = path[smoothed - 1].arrival_utc_s;
         MESSAGE(name << ": Zermelo " << optimum.time_s << " s, lattice path " << unsmoothed_s << " s ("
                        << result.waypoint_count << " waypoints), smoothed " << smoothed_s << " s (" << smoothed
@@ -210,15 +221,14 @@ TEST_CASE("smoothed paths come within 2% of Zermelo's continuous optimum, never 
 TEST_CASE("smoothing removes most waypoints, never slows the path and never crosses land") {
     // An island in a jet: the path must go around it.
     const auto island = [](double x, double y) { return std::hypot(x - 0.0, y - 2000.0) > 9000.0; };
-    const PlaneFunctionField field(jet_flow(0.2, 0, 10000), island);
+    const PlaneFunctionField field(jet_flow(0.2, 0, 10000), island, 0.2);
     const DiveProfileSet profiles = single_profile();
     PlanRequest r = request_for(profiles, PlanePoint{-40000, 0}, PlanePoint{40000, 0}, 50000, 30000, 1000, 2);
-    r.max_current_m_s = 0.2;
     TestPlanner t;
     std::vector<PlanWaypoint> path(4096);
-    const PlanResult result = t.planner.plan(field, r, path.data(), path.size());
+    const PlanResult result = t.plan(field, r, path.data(), path.size());
     REQUIRE(result.status == PlanStatus::reached);
-    const std::size_t smoothed = t.planner.smooth(field, r, path.data(), result.waypoint_count);
+    const std::size_t smoothed = t.smooth(path.data(), result.waypoint_count);
     MESSAGE("waypoints " << result.waypoint_count << " -> " << smoothed << ", time " << result.arrival_utc_s << " -> "
                          << path[smoothed - 1].arrival_utc_s);
     CHECK(smoothed * 2 < result.waypoint_count);
@@ -233,7 +243,7 @@ TEST_CASE("smoothing removes most waypoints, never slows the path and never cros
     }
     SUBCASE("the second pass trades a stated extra time for at most 8 waypoints") {
         const double before = path[smoothed - 1].arrival_utc_s;
-        const std::size_t reduced = t.planner.reduce(field, r, path.data(), smoothed, 3, 3600.0);
+        const std::size_t reduced = t.reduce(path.data(), smoothed, 3, 3600.0);
         CHECK(reduced <= smoothed);
         CHECK(reduced >= 2);
         CHECK(path[reduced - 1].arrival_utc_s <= before + 3600.0);
@@ -253,18 +263,16 @@ TEST_CASE("a wall of current stronger than the glider is gone around, or reporte
     TestPlanner t;
     std::vector<PlanWaypoint> path(4096);
     {
-        const PlaneFunctionField closed(wall(1e9));  // no gap anywhere
+        const PlaneFunctionField closed(wall(1e9), nullptr, 0.5);  // no gap anywhere
         PlanRequest r = request_for(profiles, PlanePoint{-30000, 0}, PlanePoint{30000, 0}, 40000, 20000, 2000, 2);
-        r.max_current_m_s = 0.5;
-        CHECK(t.planner.plan(closed, r, path.data(), path.size()).status == PlanStatus::impassable);
+        CHECK(t.plan(closed, r, path.data(), path.size()).status == PlanStatus::impassable);
     }
     {
-        const PlaneFunctionField gap(wall(12000));  // ...except a gap around y = 12 km
+        const PlaneFunctionField gap(wall(12000), nullptr, 0.5);  // ...except a gap around y = 12 km
         PlanRequest r = request_for(profiles, PlanePoint{-30000, 0}, PlanePoint{30000, 0}, 40000, 20000, 2000, 2);
-        r.max_current_m_s = 0.5;
-        const PlanResult result = t.planner.plan(gap, r, path.data(), path.size());
+        const PlanResult result = t.plan(gap, r, path.data(), path.size());
         REQUIRE(result.status == PlanStatus::reached);
-        const std::size_t smoothed = t.planner.smooth(gap, r, path.data(), result.waypoint_count);
+        const std::size_t smoothed = t.smooth(path.data(), result.waypoint_count);
         // Every leg crosses the wall only inside the gap.
         for (std::size_t k = 1; k < smoothed; ++k) {
             for (int s = 0; s <= 200; ++s) {
@@ -287,9 +295,9 @@ TEST_CASE("a restricted area on the straight line is avoided") {
     r.area_count = 1;
     TestPlanner t;
     std::vector<PlanWaypoint> path(4096);
-    const PlanResult result = t.planner.plan(field, r, path.data(), path.size());
+    const PlanResult result = t.plan(field, r, path.data(), path.size());
     REQUIRE(result.status == PlanStatus::reached);
-    const std::size_t smoothed = t.planner.smooth(field, r, path.data(), result.waypoint_count);
+    const std::size_t smoothed = t.smooth(path.data(), result.waypoint_count);
     for (std::size_t k = 1; k < smoothed; ++k) CHECK_FALSE(segment_enters(path[k - 1].position, path[k].position, polygon));
     CHECK(result.path_length_m > 60000.0);
 }
@@ -302,14 +310,13 @@ TEST_CASE("planning and smoothing make no heap allocation") {
     DiveProfileSet profiles;
     REQUIRE(profiles.build(DiveProfileParameters{}) == Status::ok);
     PlanRequest r = request_for(profiles, PlanePoint{-50000, -10000}, PlanePoint{50000, 10000}, 58000, 38000, 2000, 2);
-    r.max_current_m_s = model.max_speed_m_s();
     TestPlanner t;
     std::vector<PlanWaypoint> path(4096);
     const AllocationScope scope;
-    const PlanResult result = t.planner.plan(model, r, path.data(), path.size());
+    const PlanResult result = t.plan(model, r, path.data(), path.size());
     const std::size_t smoothed =
-        result.status == PlanStatus::reached ? t.planner.smooth(model, r, path.data(), result.waypoint_count) : 0;
-    const std::size_t reduced = smoothed ? t.planner.reduce(model, r, path.data(), smoothed, 4, 7200.0) : 0;
+        result.status == PlanStatus::reached ? t.smooth(path.data(), result.waypoint_count) : 0;
+    const std::size_t reduced = smoothed ? t.reduce(path.data(), smoothed, 4, 7200.0) : 0;
     const long allocations = scope.allocations();
     CHECK(result.status == PlanStatus::reached);
     CHECK(reduced >= 2);
@@ -325,13 +332,13 @@ TEST_CASE("capacity exceeded, budget exhausted and bad requests give their statu
         PlannerCapacity small;
         small.max_vertices = 1000;  // the lattice is 81 x 41
         TestPlanner t(small);
-        CHECK(t.planner.plan(field, r, path.data(), path.size()).status == PlanStatus::capacity_exceeded);
+        CHECK(t.plan(field, r, path.data(), path.size()).status == PlanStatus::capacity_exceeded);
     }
     TestPlanner t;
     {
         PlanRequest limited = r;
         limited.max_expansions = 50;
-        const PlanResult result = t.planner.plan(field, limited, path.data(), path.size());
+        const PlanResult result = t.plan(field, limited, path.data(), path.size());
         CHECK(result.status == PlanStatus::budget_exhausted);
         REQUIRE(result.waypoint_count >= 2);  // the best partial path, from the start
         CHECK(path[0].position.x_m == -30000.0);
@@ -340,12 +347,12 @@ TEST_CASE("capacity exceeded, budget exhausted and bad requests give their statu
     {
         PlanRequest bad = r;
         bad.start = PlanePoint{-50000, 0};
-        const PlanResult result = t.planner.plan(field, bad, path.data(), path.size());
+        const PlanResult result = t.plan(field, bad, path.data(), path.size());
         CHECK(result.status == PlanStatus::invalid_request);
         CHECK(result.problem == PlanProblem::start_outside_region);
         bad = r;
         bad.goal = PlanePoint{20000, 0};  // on the island
-        CHECK(t.planner.plan(field, bad, path.data(), path.size()).problem == PlanProblem::goal_not_navigable);
+        CHECK(t.plan(field, bad, path.data(), path.size()).problem == PlanProblem::goal_not_navigable);
     }
     {
         const SyntheticTile s = make_synthetic_tile(90, 50, 1000.0, {0, 100}, 1000000, 3600, 3, [](double, double, double, double) {
@@ -354,7 +361,7 @@ TEST_CASE("capacity exceeded, budget exhausted and bad requests give their statu
         const TileCurrentModel model(s.tile, InterpolationMethods{});
         PlanRequest late = r;
         late.depart_utc_s = 1000000 + 3 * 3600;
-        CHECK(t.planner.plan(model, late, path.data(), path.size()).problem == PlanProblem::departure_outside_forecast);
-        CHECK(t.planner.plan(model, late, path.data(), 1).problem == PlanProblem::bad_parameters);
+        CHECK(t.plan(model, late, path.data(), path.size()).problem == PlanProblem::departure_outside_forecast);
+        CHECK(t.plan(model, late, path.data(), 1).problem == PlanProblem::bad_parameters);
     }
 }
