@@ -22,7 +22,11 @@ GroundSpeed ground_speed(const CurrentField& field, double x, double y, double n
     const double allowed_m = seabed_m - settings.altitude_margin_m;
     if (seabed_m < 0.0 || allowed_m < 0.0) {
         result.outcome = LegOutcome::not_navigable;
-        result.status = seabed_m < 0.0 ? SampleStatus::land : SampleStatus::below_seabed;
+        // No water here: the field says whether that is land or beyond it.
+        const SampleStatus why = seabed_m < 0.0 ? field.sample(x, y, 0.0, t).status : SampleStatus::below_seabed;
+        result.status = why == SampleStatus::outside_region ? SampleStatus::outside_region
+                        : seabed_m < 0.0                    ? SampleStatus::land
+                                                            : SampleStatus::below_seabed;
         return result;
     }
     const double depth_m = nominal_depth_m < allowed_m ? nominal_depth_m : allowed_m;

@@ -160,7 +160,7 @@ std::string goto_file(const GotoList& list, std::size_t index, std::size_t count
     std::vector<char> text(4096 + 256 * lines.size());
     const std::size_t size = format_goto_list(lines.data(), lines.size(), plan.mission.waypoint_radius_m, header.c_str(),
                                               text.data(), text.size());
-    if (size == 0) throw InputError("internal: the goto file text does not fit its buffer");
+    if (size == 0) throw InternalError("the goto file text does not fit its buffer");
     return std::string(text.data(), size);
 }
 
@@ -169,7 +169,7 @@ std::string yo_file(const GotoList& list, std::size_t index, const PlannedMissio
     char text[2048];
     const std::size_t size =
         format_yo(list.climb_to_m, list.dive_to_m, plan.mission.altitude_margin_m, comment.c_str(), text, sizeof text);
-    if (size == 0) throw InputError("internal: the yo file text does not fit its buffer");
+    if (size == 0) throw InternalError("the yo file text does not fit its buffer");
     return std::string(text, size);
 }
 

@@ -36,7 +36,7 @@ struct SizedPlanner {
         space_memory.resize(PlanningSpace::required_bytes(mask_cells));
         if (planner.setup(planner_memory.data(), planner_memory.size(), capacity) != Status::ok ||
             space.setup(space_memory.data(), space_memory.size(), mask_cells) != Status::ok) {
-            throw InputError("internal: planner set-up failed");
+            throw InternalError("planner set-up failed");
         }
         path.resize(capacity.max_waypoints);
     }
@@ -172,7 +172,7 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
     const PlanningSpace& space = sized.space;
     std::vector<PlanWaypoint>& path = sized.path;
     if (sized.space.build(field, r) == SpaceStatus::bad_parameters) {
-        throw InputError("internal: the planning region or lattice spacing is invalid");
+        throw InternalError("the planning region or lattice spacing is invalid");
     }
     plan.search = planner.plan(space, path.data(), path.size());
     switch (plan.search.status) {

@@ -31,7 +31,7 @@ MissionPlanFile onboard_mission_plan(const PlannedMission& plan) {
 std::string onboard_mission_plan_text(const PlannedMission& plan) {
     std::vector<char> text(4096 + 64 * kMaxTargets);
     const std::size_t size = format_mission_plan(onboard_mission_plan(plan), text.data(), text.size());
-    if (size == 0) throw InputError("internal: the mission plan text does not fit its buffer");
+    if (size == 0) throw InternalError("the mission plan text does not fit its buffer");
     return std::string(text.data(), size);
 }
 

@@ -63,10 +63,10 @@ MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile&
     const std::string plan_text = onboard_mission_plan_text(forecast_plan);
     MissionPlanFile plan_file;
     const ParseError parsed = parse_mission_plan(plan_text.data(), plan_text.size(), plan_file);
-    if (!parsed.ok()) throw InputError(std::string("internal: mission plan text does not parse: ") + parsed.what);
+    if (!parsed.ok()) throw InternalError(std::string("the mission plan text does not parse: ") + parsed.what);
     std::vector<std::uint8_t> memory(Replanner::required_bytes(plan_file));
     Replanner replanner;
-    if (replanner.setup(memory.data(), memory.size(), plan_file) != Status::ok) throw InputError("replanner set-up failed");
+    if (replanner.setup(memory.data(), memory.size(), plan_file) != Status::ok) throw InternalError("replanner set-up failed");
     const TransverseMercator frame = tile_frame(fh);
     std::size_t replans_so_far = 0;
     const ReplanCallback replan = [&](double t, PlanePoint fix, double dac_u, double dac_v) -> std::optional<GotoPlan> {

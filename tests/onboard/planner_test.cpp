@@ -241,12 +241,16 @@ TEST_CASE("smoothing removes most waypoints, never slows the path and never cros
             REQUIRE(island(x, y));
         }
     }
-    SUBCASE("the second pass trades a stated extra time for at most 8 waypoints") {
+    SUBCASE("the second pass trades a stated extra time for at most 3 waypoints") {
+        REQUIRE(smoothed > 3);  // something to remove
         const double before = path[smoothed - 1].arrival_utc_s;
         const std::size_t reduced = t.reduce(path.data(), smoothed, 3, 3600.0);
-        CHECK(reduced <= smoothed);
+        CHECK(reduced < smoothed);  // it did remove waypoints
         CHECK(reduced >= 2);
         CHECK(path[reduced - 1].arrival_utc_s <= before + 3600.0);
+        // It stopped at 3 waypoints, or because the next removal would cost
+        // more than the budget left: a second pass then removes nothing more.
+        if (reduced > 3) CHECK(t.reduce(path.data(), reduced, 3, 3600.0 - (path[reduced - 1].arrival_utc_s - before)) == reduced);
     }
 }
 

@@ -111,7 +111,7 @@ TEST_CASE("depth-varying current: the profile that stays in the favourable layer
     CHECK(shallow.time_s < deep.time_s);
     CHECK(eastward.time_s == shallow.time_s);
 
-    SUBCASE("asked for the deepest profile within 5%, the planner trades a little time for amplitude") {
+    SUBCASE("asked for the deepest profile within 25%, the planner trades a little time for amplitude") {
         TravelSettings deep_settings = settings;
         deep_settings.choice = ProfileChoice::deepest_within_margin;
         deep_settings.deep_margin_fraction = 0.25;
@@ -216,7 +216,7 @@ TEST_CASE("a leg on land or beyond the tile is not navigable") {
     CHECK(land.blocking_status == SampleStatus::land);
     const LegTime outside = travel_time_glider(model, PlanePoint{0, 0}, PlanePoint{300000, 0}, DiveProfile{0, 100}, 0, settings);
     CHECK(outside.outcome == LegOutcome::not_navigable);
-    CHECK(outside.blocking_status == SampleStatus::land);  // seabed lookup says no water beyond the tile
+    CHECK(outside.blocking_status == SampleStatus::outside_region);
 }
 
 TEST_CASE("costing a leg over ten profiles makes no heap allocation") {

@@ -8,6 +8,7 @@
 #include "model/gridded_current_model.hpp"
 #include "host/netcdf_builder.hpp"
 #include "onboard/synthetic_tile.hpp"
+#include "planner.hpp"
 #include "tile_current_model.hpp"
 
 using namespace glidepath;
@@ -98,4 +99,53 @@ TEST_CASE("straight from netCDF the host model is not quantised") {
     const CurrentSample c = model.sample(0, 0, 10, grid.times_utc_s[0] + 100);
     REQUIRE(c.status == SampleStatus::ok);
     CHECK(std::hypot(c.u_m_s, c.v_m_s) == doctest::Approx(0.2345678).epsilon(1e-6));  // float32 storage, no 1/512 steps
+}
+
+TEST_CASE("A* equals Dijkstra on a bicubic field that overshoots its grid's largest current") {
+    // A jet with a sharp edge: bicubic sampling rings past 0.4 m/s beside it,
+    // so a bound taken from the grid alone would not be admissible.
+    const SyntheticTile s = make_synthetic_tile(41, 31, 2000.0, {0, 200}, 0, 3600, 6, [](double, double y, double, double t) {
+        return PlaneCurrent{std::fabs(y) < 5000 ? 0.4 : -0.1, t > 7200 ? 0.1 : -0.1, true};
+    });
+    const GriddedCurrents grid = gridded_currents_from_tile(s.tile);
+    const GriddedCurrentModel model(grid, HostInterpolation{ResampleMethod::bicubic, AxisMethod::linear, AxisMethod::cubic});
+    const double grid_max_m_s = std::hypot(0.4, 0.1);
+    double sampled_max_m_s = 0.0;
+    std::mt19937 random(17);
+    std::uniform_real_distribution<double> x(-38000, 38000), y(-28000, 28000), t(0, 5 * 3600);
+    for (int k = 0; k < 20000; ++k) {
+        const CurrentSample c = model.sample(x(random), y(random), 10, t(random));
+        if (c.status == SampleStatus::ok) sampled_max_m_s = std::fmax(sampled_max_m_s, std::hypot(c.u_m_s, c.v_m_s));
+    }
+    MESSAGE("grid max " << grid_max_m_s << " m/s, sampled max " << sampled_max_m_s << ", bound " << model.speed_bound_m_s());
+    CHECK(sampled_max_m_s > grid_max_m_s * 1.01);  // the overshoot this test is about is there
+    CHECK(model.speed_bound_m_s() >= sampled_max_m_s);
+
+    DiveProfileSet profiles;
+    profiles.set_single(DiveProfile{0, 100});
+    PlanRequest r;
+    r.start = PlanePoint{-30000, -20000};
+    r.goal = PlanePoint{30000, 20000};
+    r.region_min = PlanePoint{-36000, -26000};
+    r.region_max = PlanePoint{36000, 26000};
+    r.lattice_spacing_m = 1500;
+    r.profiles = &profiles;
+    PlannerCapacity capacity;
+    const std::uint32_t mask_cells = 4 * 40000;
+    std::vector<std::uint8_t> memory(Planner::required_bytes(capacity)), space_memory(PlanningSpace::required_bytes(mask_cells));
+    Planner planner;
+    PlanningSpace space;
+    REQUIRE(planner.setup(memory.data(), memory.size(), capacity) == Status::ok);
+    REQUIRE(space.setup(space_memory.data(), space_memory.size(), mask_cells) == Status::ok);
+    std::vector<PlanWaypoint> path(4096);
+    r.algorithm = SearchAlgorithm::dijkstra;
+    REQUIRE(space.build(model, r) == SpaceStatus::ready);
+    const PlanResult dijkstra = planner.plan(space, path.data(), path.size());
+    r.algorithm = SearchAlgorithm::astar;
+    REQUIRE(space.build(model, r) == SpaceStatus::ready);
+    const PlanResult astar = planner.plan(space, path.data(), path.size());
+    REQUIRE(dijkstra.status == PlanStatus::reached);
+    REQUIRE(astar.status == PlanStatus::reached);
+    CHECK(astar.arrival_utc_s == doctest::Approx(dijkstra.arrival_utc_s).epsilon(1e-12));
+    CHECK(astar.expansions < dijkstra.expansions);
 }

@@ -69,7 +69,17 @@ TEST_CASE("the demo mission plans end to end and every output reads back") {
     CHECK(json["waypoints_unsmoothed"].get<std::size_t>() > json["waypoints"].size());
     CHECK(json["waypoints"][0]["lat"].get<double>() == doctest::Approx(47.90));
     CHECK(json["straight_line"]["length_m"].get<double>() > 150000);
-    CHECK(json["straight_line"].contains("travel_time_s"));
+    // The straight line's time is a number exactly when the plan could cost
+    // it as one leg (null when impassable, as the demo's is), and then it is
+    // the plan's own costing and slower than the plan.
+    REQUIRE(json["straight_line"].contains("travel_time_s"));
+    CHECK(json["straight_line"]["travel_time_s"].is_null() == !plan.straight_line_time_s.has_value());
+    if (plan.straight_line_time_s) {
+        CHECK(json["straight_line"]["travel_time_s"].get<double>() == doctest::Approx(*plan.straight_line_time_s));
+        CHECK(json["travel_time_s"].get<double>() < *plan.straight_line_time_s);
+    }
+    CHECK(json["straight_line"]["travel_time_no_current_s"].get<double>() ==
+          doctest::Approx(json["straight_line"]["length_m"].get<double>() / plan.mission.speed_m_s));
     CHECK(json["settings"]["graph"]["directions"] == 32);
     CHECK(json["projection"]["proj"].get<std::string>().find("+proj=tmerc") == 0);
     CHECK_FALSE(json["subordinate_targets"].empty());
