@@ -41,7 +41,7 @@ std::string tracks_csv(const MissionSimulation& sim, const TransverseMercator& f
             const GeoPoint g = frame.inverse(PlanePoint{p.x_m, p.y_m});
             std::snprintf(line, sizeof line, "%s,%s,%.6f,%.6f,%.1f,%.1f,%.1f,%.1f,%.4f,%.4f,%.4f,%.4f\n", tag.c_str(),
                           format_iso8601_utc(static_cast<std::int64_t>(p.t_utc_s)).c_str(), g.lat_deg, g.lon_deg, p.x_m,
-                          p.y_m, p.depth_m, p.heading_deg, p.estimated_u, p.estimated_v, p.true_u, p.true_v);
+                          p.y_m, p.depth_m, p.heading_deg, p.estimated_u_m_s, p.estimated_v_m_s, p.true_u_m_s, p.true_v_m_s);
             out << line;
         }
     }

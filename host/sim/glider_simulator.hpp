@@ -36,7 +36,9 @@ struct GotoPlan {
 };
 
 struct TrackPoint {
-    double t_utc_s, x_m, y_m, depth_m, heading_deg, estimated_u, estimated_v, true_u, true_v;
+    double t_utc_s, x_m, y_m, depth_m, heading_deg;
+    double estimated_u_m_s, estimated_v_m_s;  // the current the glider steers by (its last DAC), plane x/y
+    double true_u_m_s, true_v_m_s;            // the true current where it is, plane x/y
 };
 
 struct SurfacingRecord {
