@@ -6,6 +6,20 @@
 
 namespace glidepath {
 
+PlanePoint steering_heading(PlanePoint to_target_m, double speed_m_s, PlanePoint current_m_s) {
+    const double distance_m = std::hypot(to_target_m.x_m, to_target_m.y_m);
+    if (!(distance_m > 0.0) || !(speed_m_s > 0.0)) return PlanePoint{1.0, 0.0};
+    // Unit bearing b to the target and its left normal n.
+    const double bx = to_target_m.x_m / distance_m, by = to_target_m.y_m / distance_m;
+    const double nx = -by, ny = bx;
+    const double cross = current_m_s.x_m * nx + current_m_s.y_m * ny;  // cross-track current, + to the left
+    const double s = -cross / speed_m_s;  // sine of the crab angle that cancels it
+    if (s >= 1.0) return PlanePoint{nx, ny};     // cannot hold the bearing: steer across, upstream, fully
+    if (s <= -1.0) return PlanePoint{-nx, -ny};
+    const double c = std::sqrt(1.0 - s * s);
+    return PlanePoint{c * bx + s * nx, c * by + s * ny};
+}
+
 SimulationOutcome simulate_glider(const CurrentField& truth, const GliderModel& model, PlanePoint start,
                                   double depart_utc_s, PlanePoint goal, const std::vector<GotoPlan>& lists,
                                   const ReplanCallback& replan, double max_duration_s) {
@@ -81,13 +95,13 @@ SimulationOutcome simulate_glider(const CurrentField& truth, const GliderModel& 
             surface(false);
             continue;
         }
-        // Steering: toward the waypoint, aimed off by the estimated current.
-        const double to_go = std::hypot(target.x_m - x, target.y_m - y);
-        const double time_to_go = to_go / model.speed_m_s;
-        const double aim_x = target.x_m - (model.current_correction ? time_to_go * dac_u : 0.0);
-        const double aim_y = target.y_m - (model.current_correction ? time_to_go * dac_v : 0.0);
-        const double heading = std::atan2(aim_y - y, aim_x - x);
-        const double hx = std::cos(heading), hy = std::sin(heading);
+        // Steering: toward the waypoint, by the current triangle with the
+        // estimated current (or straight at it with correction off).
+        const PlanePoint to_target{target.x_m - x, target.y_m - y};
+        const PlanePoint h = model.current_correction ? steering_heading(to_target, model.speed_m_s, PlanePoint{dac_u, dac_v})
+                                                      : steering_heading(to_target, model.speed_m_s, PlanePoint{});
+        const double hx = h.x_m, hy = h.y_m;
+        const double heading = std::atan2(hy, hx);
         // The saw-tooth.
         depth += (descending ? 1.0 : -1.0) * model.vertical_speed_m_s * model.dt_s;
         const double seabed = truth.seabed_depth_m(x, y);

@@ -1,10 +1,10 @@
 // A modelled Slocum flying goto lists through a "true" ocean it never sees:
 // saw-tooth yos between climb-to and dive-to depths at a vertical speed,
 // horizontal speed V through the water, the true current at each moment and
-// depth (explicit steps of dt_s), steering toward the waypoint aimed off by
-// the depth-averaged current it estimated at its last surfacing (aim point =
-// waypoint - T * DAC, T the time to go), switching waypoints inside the
-// radius. It surfaces on a timer and at the end of each list, drifts with the
+// depth (explicit steps of dt_s), steering toward the waypoint by the current
+// triangle with the depth-averaged current it estimated at its last surfacing
+// (steering_heading; ../shared/glider-facts.md), switching waypoints inside
+// the radius. It surfaces on a timer and at the end of each list, drifts with the
 // surface current, takes a GPS fix, estimates the DAC from its dead-reckoning
 // error, and may be handed a new goto list (the onboard replanner).
 #pragma once
@@ -57,6 +57,19 @@ struct SimulationOutcome {
     std::vector<TrackPoint> track;  // one point per minute
     std::vector<SurfacingRecord> surfacing_log;
 };
+
+// The heading (a unit vector) a glider with current correction steers to
+// make good the bearing of `to_target_m` at `speed_m_s` through the water,
+// given its current estimate: the current triangle V*h + c = g*b, the
+// cross-track part of c cancelled (V sin(crab) = -c_cross), so the
+// estimated ground velocity points at the target. An along-track current,
+// however strong, only changes the ground speed g (with it, V + c; against
+// a current stronger than V, g < 0 and the glider loses ground while still
+// heading for the target). Where the cross-track current exceeds V no
+// heading holds the bearing: the glider steers straight across it, upstream
+// (h = the normal against the cross current) and is carried off the line.
+// A zero estimate (correction off) heads straight at the target.
+PlanePoint steering_heading(PlanePoint to_target_m, double speed_m_s, PlanePoint current_m_s);
 
 // Called at each surfacing with (time, position, DAC estimate in x/y); may
 // return a new goto list to fly instead of the rest of the current one.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "glidepath/units.hpp"
 #include "sim/glider_simulator.hpp"
 #include "onboard/analytic_plane_fields.hpp"
 
@@ -50,4 +51,47 @@ TEST_CASE("with current correction the track converges on the waypoint") {
     CHECK(std::hypot(out.track.back().x_m - goal.x_m, out.track.back().y_m - goal.y_m) <= model.goal_radius_m + 10);
     // Crabbing at V = 0.3 against 0.12 across: ground speed sqrt(0.09 - 0.0144) = 0.275 m/s.
     CHECK(out.arrival_utc_s < 60000 / 0.25);
+}
+
+TEST_CASE("an along-track current stronger than the glider carries it to the waypoint at V + c") {
+    // 0.5 m/s east, a 0.3 m/s glider bound 100 km east: the old aim point
+    // (waypoint - DAC * distance / V) lay behind it and it steered west.
+    const PlaneFunctionField field(uniform_flow(0.5, 0.0));
+    GliderModel model;
+    const PlanePoint goal{100000, 0};
+    const std::vector<GotoPlan> lists = {GotoPlan{{goal}, 0, 100}};
+    const SimulationOutcome out = simulate_glider(field, model, PlanePoint{0, 0}, 0.0, goal, lists, nullptr, 5 * 86400.0);
+    REQUIRE(out.arrived);
+    std::size_t heading_east = 0;
+    for (const TrackPoint& p : out.track) heading_east += (std::fabs(p.heading_deg - 90.0) < 1.0) ? 1 : 0;
+    CHECK(heading_east == out.track.size());  // compass 90: due east, the whole way
+    // Time under way (the surfacings drift at the same 0.5 m/s but add no V).
+    const double surface_s = static_cast<double>(out.surfacings) * model.surface_drift_s;
+    const double under_way_s = out.arrival_utc_s - surface_s;
+    const double made_good_under_way_m = (100000.0 - model.goal_radius_m) - 0.5 * surface_s;
+    CHECK(made_good_under_way_m / under_way_s == doctest::Approx(0.8).epsilon(0.01));
+}
+
+TEST_CASE("the current triangle holds the bearing against a cross current weaker than the glider") {
+    const double speed = 0.3;
+    for (double cross : {-0.25, -0.1, 0.0, 0.15, 0.29}) {
+        for (double along : {-0.2, 0.0, 0.4}) {
+            // Bearing 30 degrees left of x; the current split along/across it.
+            const double b = 30.0 * kDegToRad;
+            const PlanePoint bearing{std::cos(b), std::sin(b)}, normal{-std::sin(b), std::cos(b)};
+            const PlanePoint current{along * bearing.x_m + cross * normal.x_m, along * bearing.y_m + cross * normal.y_m};
+            const PlanePoint h = steering_heading(PlanePoint{50000 * bearing.x_m, 50000 * bearing.y_m}, speed, current);
+            CAPTURE(cross);
+            CAPTURE(along);
+            CHECK(std::hypot(h.x_m, h.y_m) == doctest::Approx(1.0));
+            const double gx = speed * h.x_m + current.x_m, gy = speed * h.y_m + current.y_m;
+            CHECK(std::fabs(gx * normal.x_m + gy * normal.y_m) < 1e-12);  // no cross-track ground velocity
+            CHECK(gx * bearing.x_m + gy * bearing.y_m ==
+                  doctest::Approx(along + std::sqrt(speed * speed - cross * cross)));
+        }
+    }
+    // Stronger than the glider across the track: it steers straight across, upstream.
+    const PlanePoint h = steering_heading(PlanePoint{10000, 0}, speed, PlanePoint{0.0, 0.6});
+    CHECK(h.x_m == doctest::Approx(0.0));
+    CHECK(h.y_m == doctest::Approx(-1.0));
 }
