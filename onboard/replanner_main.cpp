@@ -35,6 +35,7 @@
 #include "tile_reader.hpp"
 #include "gliderdos_files.hpp"
 #include "tile_frame.hpp"
+#include "tile_storage.hpp"
 
 using namespace glidepath;
 
@@ -249,8 +250,7 @@ int main(int argc, char** argv) {
         }
         header = probe;
     }
-    const std::size_t storage_bytes = header.nt * sizeof(std::int64_t) + header.nz * sizeof(float) + header.cell_count() +
-                                      header.sample_count() * sizeof(std::int16_t) + 64;
+    const std::size_t storage_bytes = tile_storage_bytes(header);
     const std::size_t planner_bytes = Replanner::required_bytes(g_plan);
     const std::size_t arena_bytes = tile_bytes + storage_bytes + planner_bytes + 64;
     Arena block;
@@ -265,16 +265,7 @@ int main(int argc, char** argv) {
     }
     std::uint8_t* const arena_end = arena + arena_bytes;
     tile::TileStorage storage;
-    storage.times_utc_s = carve<std::int64_t>(cursor, arena_end, header.nt);
-    storage.time_capacity = header.nt;
-    storage.depths_m = carve<float>(cursor, arena_end, header.nz);
-    storage.depth_capacity = header.nz;
-    storage.samples = carve<std::int16_t>(cursor, arena_end, header.sample_count());
-    storage.sample_capacity = header.sample_count();
-    storage.valid_levels = carve<std::uint8_t>(cursor, arena_end, header.cell_count());
-    storage.cell_capacity = header.cell_count();
-    if (storage.times_utc_s == nullptr || storage.depths_m == nullptr || storage.samples == nullptr ||
-        storage.valid_levels == nullptr) {
+    if (!carve_tile_storage(header, cursor, arena_end, storage)) {
         return fail(o, kBadRequest, "internal: the start-up block is too small for the tile");
     }
     tile::Tile tile;

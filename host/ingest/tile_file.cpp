@@ -2,6 +2,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/input_error.hpp"
+#include "tile_storage.hpp"
 
 namespace glidepath {
 
@@ -17,19 +18,12 @@ LoadedTile load_tile_bytes(std::vector<std::uint8_t> bytes, const std::string& n
     tile::TileHeader header;
     tile::TileError error = tile::parse_tile_header(loaded.bytes.data(), loaded.bytes.size(), header);
     if (!error.ok()) throw InputError(name + ": not a valid tile file: " + describe_tile_error(error));
-    loaded.times_utc_s.resize(header.nt);
-    loaded.depths_m.resize(header.nz);
-    loaded.valid_levels.resize(header.cell_count());
-    loaded.samples.resize(header.sample_count());
+    loaded.storage.resize(tile_storage_bytes(header));
     tile::TileStorage storage;
-    storage.times_utc_s = loaded.times_utc_s.data();
-    storage.time_capacity = loaded.times_utc_s.size();
-    storage.depths_m = loaded.depths_m.data();
-    storage.depth_capacity = loaded.depths_m.size();
-    storage.valid_levels = loaded.valid_levels.data();
-    storage.cell_capacity = loaded.valid_levels.size();
-    storage.samples = loaded.samples.data();
-    storage.sample_capacity = loaded.samples.size();
+    std::uint8_t* cursor = loaded.storage.data();
+    if (!carve_tile_storage(header, cursor, loaded.storage.data() + loaded.storage.size(), storage)) {
+        throw InternalError("tile storage sizing and carving disagree");
+    }
     error = tile::load_tile(loaded.bytes.data(), loaded.bytes.size(), storage, loaded.tile);
     if (!error.ok()) throw InputError(name + ": not a valid tile file: " + describe_tile_error(error));
     return loaded;

@@ -11,11 +11,8 @@
 namespace glidepath {
 
 struct LoadedTile {
-    std::vector<std::uint8_t> bytes;
-    std::vector<std::int64_t> times_utc_s;
-    std::vector<float> depths_m;
-    std::vector<std::uint8_t> valid_levels;
-    std::vector<std::int16_t> samples;
+    std::vector<std::uint8_t> bytes;    // the file
+    std::vector<std::uint8_t> storage;  // the decoded tile (tile_storage.hpp), viewed by `tile`
     tile::Tile tile;
 };
 

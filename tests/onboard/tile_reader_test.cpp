@@ -66,10 +66,10 @@ TEST_CASE("committed fixture tiles load and describe their grid") {
     CHECK(h.spacing_m == 4000.0);
     CHECK(h.nz == 7);  // 0..200 m of 0,10,20,50,100,150,200,300
     CHECK(h.nt == 3);  // 6 h at 3-hourly steps
-    CHECK(owned.depths[0] == 0.0f);
-    CHECK(owned.depths[6] == 200.0f);
-    CHECK(owned.times[0] == 1704067200);  // 2024-01-01T00:00:00Z
-    CHECK(owned.times[2] - owned.times[0] == 6 * 3600);
+    CHECK(owned.tile.depths_m[0] == 0.0f);
+    CHECK(owned.tile.depths_m[6] == 200.0f);
+    CHECK(owned.tile.times_utc_s[0] == 1704067200);  // 2024-01-01T00:00:00Z
+    CHECK(owned.tile.times_utc_s[2] - owned.tile.times_utc_s[0] == 6 * 3600);
     CHECK(h.max_quantisation_error_m_s <= 0.5 * h.velocity_step_m_s + 1e-9);
     CHECK(h.max_quantisation_error_m_s <= 0.001);
 }
@@ -138,7 +138,7 @@ TEST_CASE("a replaced block decodes to the same samples") {
     const OwnedTile owned = load_owned(bytes);
     REQUIRE(owned.error.ok());
     const tile::TileHeader& h = owned.tile.header;
-    std::vector<std::int16_t> copy(owned.samples.size(), 0);
+    std::vector<std::int16_t> copy(h.sample_count(), 0);
     for (std::uint32_t block = 0; block < h.block_count(); ++block) {
         const std::uint8_t* entry = bytes.data() + h.directory_offset + tile::kDirectoryEntryBytes * block;
         const tile::TileError error = tile::decode_tile_block(h, owned.tile.valid_levels, block,
@@ -146,7 +146,7 @@ TEST_CASE("a replaced block decodes to the same samples") {
                                                               copy.data());
         REQUIRE(error.ok());
     }
-    CHECK(copy == owned.samples);
+    CHECK(std::equal(copy.begin(), copy.end(), owned.tile.samples));
 }
 
 TEST_CASE("corrupt tile files give their specific errors") {

@@ -12,6 +12,7 @@
 #include "tile_reader.hpp"
 #include "transverse_mercator.hpp"
 #include "tile_frame.hpp"
+#include "tile_storage.hpp"
 
 namespace glidepath::test {
 
@@ -22,10 +23,7 @@ inline std::vector<std::uint8_t> read_bytes(const std::string& path) {
 
 // A decoded tile with its storage.
 struct OwnedTile {
-    std::vector<std::int64_t> times;
-    std::vector<float> depths;
-    std::vector<std::uint8_t> levels;
-    std::vector<std::int16_t> samples;
+    std::vector<std::uint8_t> storage;  // tile_storage.hpp
     tile::Tile tile;
     tile::TileError error;
 };
@@ -35,12 +33,13 @@ inline OwnedTile load_owned(const std::vector<std::uint8_t>& bytes) {
     tile::TileHeader header;
     owned.error = tile::parse_tile_header(bytes.data(), bytes.size(), header);
     if (!owned.error.ok()) return owned;
-    owned.times.resize(header.nt);
-    owned.depths.resize(header.nz);
-    owned.levels.resize(header.cell_count());
-    owned.samples.resize(header.sample_count());
-    tile::TileStorage storage{owned.times.data(), owned.times.size(), owned.depths.data(), owned.depths.size(),
-                              owned.levels.data(), owned.levels.size(), owned.samples.data(), owned.samples.size()};
+    owned.storage.resize(tile_storage_bytes(header));
+    std::uint8_t* cursor = owned.storage.data();
+    tile::TileStorage storage;
+    if (!carve_tile_storage(header, cursor, owned.storage.data() + owned.storage.size(), storage)) {
+        owned.error.status = Status::capacity_too_small;
+        return owned;
+    }
     owned.error = tile::load_tile(bytes.data(), bytes.size(), storage, owned.tile);
     return owned;
 }

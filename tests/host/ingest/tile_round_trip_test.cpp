@@ -2,6 +2,8 @@
 // and the codec on its own, against random content.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+
 #include <random>
 
 #include "analytic_flow.hpp"
@@ -176,7 +178,9 @@ TEST_CASE("the codec reproduces arbitrary content exactly") {
         }
         const LoadedTile loaded = load_tile_bytes(encode_tile(c), "random content");
         CAPTURE(trial);
-        CHECK(loaded.valid_levels == c.valid_levels);
-        CHECK(loaded.samples == c.samples);
+        REQUIRE(loaded.tile.header.cell_count() == c.valid_levels.size());
+        REQUIRE(loaded.tile.header.sample_count() == c.samples.size());
+        CHECK(std::equal(c.valid_levels.begin(), c.valid_levels.end(), loaded.tile.valid_levels));
+        CHECK(std::equal(c.samples.begin(), c.samples.end(), loaded.tile.samples));
     }
 }
