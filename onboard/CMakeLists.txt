@@ -1,6 +1,7 @@
 # The onboard library: standard library only, no heap after setup,
 # no exceptions, no RTTI. Never includes host headers.
 add_library(glidepath_onboard STATIC
+  file_replacement.cpp
   dive_profiles.cpp
   gliderdos_files.cpp
   planner.cpp

@@ -33,6 +33,7 @@
 #include "replanner.hpp"
 #include "text_buffer.hpp"
 #include "tile_reader.hpp"
+#include "file_replacement.hpp"
 #include "gliderdos_files.hpp"
 #include "tile_frame.hpp"
 #include "tile_storage.hpp"
@@ -101,31 +102,11 @@ long read_file(const char* path, char* buf, std::size_t capacity) {
     return static_cast<long>(used);
 }
 
-// Writes dir/name atomically (temporary file, fsync, rename).
+// Writes dir/name atomically (onboard/file_replacement.hpp).
 bool write_atomically(const char* dir, const char* name, const char* data, std::size_t size) {
-    char path[1024], temporary[1024];
+    char path[1024];
     if (!TextBuffer(path, sizeof path).append("%s/%s", dir, name)) return false;
-    if (!TextBuffer(temporary, sizeof temporary).append("%s/.%s.tmp-%ld", dir, name, static_cast<long>(::getpid()))) {
-        return false;
-    }
-    const int fd = ::open(temporary, O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd < 0) return false;
-    std::size_t written = 0;
-    while (written < size) {
-        const ssize_t n = ::write(fd, data + written, size - written);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) {
-            ::close(fd);
-            ::unlink(temporary);
-            return false;
-        }
-        written += static_cast<std::size_t>(n);
-    }
-    if (::fsync(fd) != 0 || ::close(fd) != 0 || std::rename(temporary, path) != 0) {
-        ::unlink(temporary);
-        return false;
-    }
-    return true;
+    return replace_file_atomically(path, reinterpret_cast<const std::uint8_t*>(data), size).ok();
 }
 
 // A copy of the state of the last successful replan, kept as

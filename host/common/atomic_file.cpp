@@ -1,46 +1,27 @@
 #include "common/atomic_file.hpp"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <cerrno>
-#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iterator>
 
+#include "file_replacement.hpp"
 #include "common/input_error.hpp"
 
 namespace glidepath {
 
 void write_file_atomically(const std::string& path, const std::uint8_t* bytes, std::size_t size_bytes) {
-    std::string temporary = path + ".tmp-XXXXXX";
-    const int fd = mkstemp(temporary.data());
-    if (fd < 0) throw InputError(path + ": cannot create a file there: " + std::strerror(errno));
-    std::size_t written = 0;
-    while (written < size_bytes) {
-        const ssize_t n = ::write(fd, bytes + written, size_bytes - written);
-        if (n < 0) {
-            if (errno == EINTR) continue;
-            const std::string reason = std::strerror(errno);
-            ::close(fd);
-            ::unlink(temporary.c_str());
+    const AtomicWriteResult result = replace_file_atomically(path.c_str(), bytes, size_bytes);
+    const std::string reason = std::strerror(result.error_number);
+    switch (result.failed) {
+        case AtomicWriteStep::none: return;
+        case AtomicWriteStep::path_too_long:
+        case AtomicWriteStep::create: throw InputError(path + ": cannot create a file there: " + reason);
+        case AtomicWriteStep::write:
             throw InputError(path + ": write failed (" + reason + "); the earlier file, if any, is untouched");
-        }
-        written += static_cast<std::size_t>(n);
-    }
-    const bool synced = ::fsync(fd) == 0;
-    const std::string sync_reason = synced ? "" : std::strerror(errno);
-    ::fchmod(fd, 0644);
-    if (::close(fd) != 0 || !synced) {
-        ::unlink(temporary.c_str());
-        throw InputError(path + ": flushing to disk failed (" + sync_reason + "); the earlier file, if any, is untouched");
-    }
-    if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-        const std::string reason = std::strerror(errno);
-        ::unlink(temporary.c_str());
-        throw InputError(path + ": cannot replace the file (" + reason + ")");
+        case AtomicWriteStep::flush:
+            throw InputError(path + ": flushing to disk failed (" + reason + "); the earlier file, if any, is untouched");
+        case AtomicWriteStep::rename: throw InputError(path + ": cannot replace the file (" + reason + ")");
     }
 }
 

@@ -1,6 +1,5 @@
-// Writes a whole file or nothing: data goes to a temporary file in the same
-// folder, is flushed to disk, then renamed over the destination. An earlier
-// file of that name survives any failure.
+// Writes a whole file or nothing (onboard/file_replacement.hpp does it, for host
+// and glider alike); here failures become InputError messages.
 #pragma once
 
 #include <cstdint>
