@@ -6,6 +6,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "glidepath/assert.hpp"
+
 namespace glidepath {
 
 class IndexedHeap {
@@ -20,19 +22,25 @@ public:
         capacity_ = capacity;
         size_ = 0;
     }
-    // Empties the heap for vertices [0, vertex_count) keyed by keys[].
-    void reset(const double* keys, std::size_t vertex_count) {
+    // Empties the heap for vertices [0, vertex_count) keyed by keys[];
+    // false (an assert) if vertex_count exceeds the capacity.
+    [[nodiscard]] bool reset(const double* keys, std::size_t vertex_count) {
+        GLIDEPATH_ASSERT(vertex_count <= capacity_, return false);
+        vertex_count_ = vertex_count;
         keys_ = keys;
         size_ = 0;
         for (std::size_t v = 0; v < vertex_count; ++v) positions_[v] = kNotInHeap;
+        return true;
     }
     bool empty() const { return size_ == 0; }
     std::size_t size() const { return size_; }
     bool contains(std::uint32_t vertex) const { return positions_[vertex] != kNotInHeap; }
     std::uint32_t top() const { return heap_[0]; }
 
-    // Inserts a vertex, or restores heap order after its key decreased.
-    void push_or_decrease(std::uint32_t vertex) {
+    // Inserts a vertex, or restores heap order after its key decreased;
+    // false (an assert) for a vertex outside the reset() range.
+    [[nodiscard]] bool push_or_decrease(std::uint32_t vertex) {
+        GLIDEPATH_ASSERT(vertex < vertex_count_, return false);
         std::size_t position = positions_[vertex];
         if (position == kNotInHeap) {
             position = size_++;
@@ -40,6 +48,7 @@ public:
             positions_[vertex] = static_cast<std::uint32_t>(position);
         }
         sift_up(position);
+        return true;
     }
     // Removes and returns the vertex with the smallest key.
     std::uint32_t pop() {
@@ -84,6 +93,7 @@ private:
         place(position, vertex);
     }
 
+    std::size_t vertex_count_ = 0;
     std::uint32_t* heap_ = nullptr;
     std::uint32_t* positions_ = nullptr;
     const double* keys_ = nullptr;

@@ -51,6 +51,7 @@ const char* plan_status_name(PlanStatus status) {
         case PlanStatus::budget_exhausted: return "budget_exhausted";
         case PlanStatus::capacity_exceeded: return "capacity_exceeded";
         case PlanStatus::invalid_request: return "invalid_request";
+        case PlanStatus::internal_error: return "internal_error";
     }
     return "unknown";
 }
@@ -204,10 +205,13 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
         profile_[v] = -1;
         settled_[v] = 0;
     }
-    heap_.reset(key_, lattice + 2);
     arrival_[start] = request.depart_utc_s;
     key_[start] = request.depart_utc_s + (astar ? time_to_go(request.start) : 0.0);
-    heap_.push_or_decrease(start);
+    if (!heap_.reset(key_, lattice + 2) || !heap_.push_or_decrease(start)) {
+        result.status = PlanStatus::internal_error;
+        return result;
+    }
+    bool heap_failed = false;
 
     const auto started = std::chrono::steady_clock::now();
     // The best partial path (for an exhausted budget) ends nearest the goal.
@@ -231,7 +235,7 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
             key_[v] = arrival + (astar ? time_to_go(to) : 0.0);
             predecessor_[v] = u;
             profile_[v] = static_cast<std::int16_t>(step.profile_index);
-            heap_.push_or_decrease(v);
+            if (!heap_.push_or_decrease(v)) heap_failed = true;
         }
     };
     // The start's edges: every lattice vertex within `reach` steps.
@@ -246,7 +250,7 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
         if (std::fabs(si - goal_i) <= reach && std::fabs(sj - goal_j) <= reach) relax(start, goal);
     };
 
-    while (!heap_.empty()) {
+    while (!heap_.empty() && !heap_failed) {
         const std::uint32_t u = heap_.pop();
         settled_[u] = 1;
         ++result.expansions;
@@ -275,6 +279,10 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
         if (std::fabs(ui - goal_i) <= reach && std::fabs(uj - goal_j) <= reach) relax(u, goal);
     }
 
+    if (heap_failed) {
+        result.status = PlanStatus::internal_error;
+        return result;
+    }
     if (settled_[goal]) {
         result.status = PlanStatus::reached;
         return write_path(space, goal, waypoints, waypoint_capacity, result);

@@ -37,6 +37,7 @@ enum class PlanStatus : std::uint8_t {
     budget_exhausted,      // expansions or time ran out: the best partial path
     capacity_exceeded,     // the graph or path is larger than setup() allowed
     invalid_request,       // see PlanProblem
+    internal_error,        // a broken invariant (GLIDEPATH_ASSERT): a bug, reported, never a wrong plan
 };
 
 enum class PlanProblem : std::uint8_t {

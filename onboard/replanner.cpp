@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "glidepath/assert.hpp"
 #include "memory_carving.hpp"
 #include "tile_frame.hpp"
 
@@ -25,6 +26,7 @@ const char* replan_status_name(ReplanStatus status) {
         case ReplanStatus::no_target_left: return "no_target_left";
         case ReplanStatus::bad_request: return "bad_request";
         case ReplanStatus::capacity_exceeded: return "capacity_exceeded";
+        case ReplanStatus::internal_error: return "internal_error";
     }
     return "unknown";
 }
@@ -114,6 +116,15 @@ double Replanner::max_current_m_s(const tile::Tile& tile) {
 ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& plan, const SurfacingState& state) {
     ReplanResult result;
     const tile::TileHeader& h = tile.header;
+    // The parser guarantees these; a plan built another way must too.
+    const auto internal_error = [&result]() {
+        result.status = ReplanStatus::internal_error;
+        return result;
+    };
+    GLIDEPATH_ASSERT(plan.target_count > 0 && plan.target_count <= kMaxTargets, return internal_error());
+    GLIDEPATH_ASSERT(plan.max_waypoints >= 1 && static_cast<std::size_t>(plan.max_waypoints) <= kMaxReplanWaypoints,
+                     return internal_error());
+    GLIDEPATH_ASSERT(path_ != nullptr, return internal_error());  // setup() succeeded
     const TransverseMercator frame = tile_frame(h);
     const TileCurrentModel forecast(tile, InterpolationMethods{}, max_current_m_s(tile));
     const PlanePoint fix = frame.forward(GeoPoint{state.lat_deg, state.lon_deg});
@@ -198,6 +209,7 @@ ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& pl
             result.status = ReplanStatus::bad_request;
             return result;
         }
+        if (found.status == PlanStatus::internal_error) return internal_error();
         if (found.status == PlanStatus::capacity_exceeded) {
             result.status = ReplanStatus::capacity_exceeded;
             return result;

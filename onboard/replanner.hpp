@@ -34,7 +34,11 @@ enum class ReplanStatus : std::uint8_t {
     no_target_left,    // every target passed, unmet or impassable
     bad_request,       // the fix is outside the tile or not navigable, bad plan values
     capacity_exceeded, // the replanning area needs more than the configured capacity
+    internal_error,    // a broken invariant (GLIDEPATH_ASSERT): reported, nothing written
 };
+
+// The longest goto list a replan writes.
+inline constexpr std::size_t kMaxReplanWaypoints = 64;
 
 const char* replan_status_name(ReplanStatus status);
 
@@ -71,7 +75,7 @@ struct ReplanResult {
     double eta_utc_s = 0.0;          // at the target (or the partial route's end)
     double lateness_s = 0.0;         // eta minus the target's planned time
     std::size_t waypoint_count = 0;  // goto waypoints (the fix excluded)
-    PlanWaypoint waypoints[64];
+    PlanWaypoint waypoints[kMaxReplanWaypoints];
     double climb_to_m = 0.0, dive_to_m = 0.0;  // profile of the first leg
     double dac_delta_u_m_s = 0.0, dac_delta_v_m_s = 0.0;
     std::uint64_t expansions = 0;

@@ -18,6 +18,7 @@
 //   11 bad mission plan
 //   12 bad state (garbled, or older than the last replan's)   13 no reachable target left   14 cannot write outputs
 //   15 bad request or capacity (fix outside the tile or on land, area too large)
+//   16 internal error (a broken invariant, GLIDEPATH_ASSERT; the log names where)
 #include <fcntl.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
@@ -51,6 +52,7 @@ enum ExitCode {
     kNoTarget = 13,
     kCannotWrite = 14,
     kBadRequest = 15,
+    kInternal = 16,
 };
 
 char g_plan_text[64 * 1024];
@@ -277,6 +279,7 @@ int main(int argc, char** argv) {
     if (result.status == ReplanStatus::no_target_left) return fail(o, kNoTarget, "no reachable subordinate target left");
     if (result.status == ReplanStatus::bad_request) return fail(o, kBadRequest, "the fix is outside the tile, on land or in too shallow water");
     if (result.status == ReplanStatus::capacity_exceeded) return fail(o, kBadRequest, "the replanning area exceeds the configured capacity");
+    if (result.status == ReplanStatus::internal_error) return fail(o, kInternal, "internal error: a broken invariant (see stderr)");
 
     const TransverseMercator frame = tile_frame(tile.header);
     GotoWaypoint waypoints[kMaxTargets];

@@ -205,6 +205,7 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
         case PlanStatus::budget_exhausted:
             throw InputError("the compute budget ([graph] max_compute_s) ran out before the goal was reached");
         case PlanStatus::capacity_exceeded: throw InputError("the route needs more memory than the planner was given");
+        case PlanStatus::internal_error: throw InternalError("the planner reported a broken invariant (see the line above)");
     }
     const std::size_t unsmoothed = plan.search.waypoint_count;
     std::vector<PlanWaypoint> lattice_path(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(unsmoothed));

@@ -7,6 +7,8 @@
 
 #include "allocation_counter.hpp"
 #include "gliderdos_files.hpp"
+#include "glidepath/assert.hpp"
+#include "indexed_heap.hpp"
 #include "replanner.hpp"
 #include "synthetic_tile.hpp"
 
@@ -166,4 +168,53 @@ TEST_CASE("garbled state lines and mission plans are refused with the line") {
     const std::string good = plan_text();
     CHECK(parse_mission_plan(good.data(), good.size(), p).ok());
     CHECK(p.target_count == 3);
+}
+
+namespace {
+
+int g_recorded_asserts = 0;
+void record_assert(const char*, int, const char*) { ++g_recorded_asserts; }
+
+}  // namespace
+
+TEST_CASE("a broken invariant is reported through the assert hook and ends the replan cleanly") {
+    const SyntheticTile s = still_water(0.05);
+    Setup setup(plan_text());
+    const AssertHandler previous = set_assert_handler(record_assert);
+    g_recorded_asserts = 0;
+    const std::uint32_t failures_before = assert_failure_count();
+    // A plan with no targets cannot come from the parser; built by hand it
+    // is a bug in the caller, not bad input.
+    setup.plan.target_count = 0;
+    const ReplanResult r = setup.replan(s.tile, state_text(kT0 + 20000, -45000, 5000));
+    CHECK(r.status == ReplanStatus::internal_error);
+    CHECK(r.waypoint_count == 0);
+    CHECK(g_recorded_asserts == 1);
+    CHECK(assert_failure_count() == failures_before + 1);
+    // Too many waypoints for the result's list, likewise.
+    setup.plan.target_count = 3;
+    setup.plan.max_waypoints = 65;
+    CHECK(setup.replan(s.tile, state_text(kT0 + 20000, -45000, 5000)).status == ReplanStatus::internal_error);
+    CHECK(g_recorded_asserts == 2);
+    set_assert_handler(previous);
+    // And with a valid plan again, the same replanner plans.
+    setup.plan.max_waypoints = 8;
+    CHECK(setup.replan(s.tile, state_text(kT0 + 20000, -45000, 5000)).status == ReplanStatus::planned);
+}
+
+TEST_CASE("the heap refuses a vertex beyond its range through the assert hook") {
+    std::uint32_t heap_storage[4] = {}, positions[4] = {};
+    const double keys[4] = {3, 1, 2, 0};
+    IndexedHeap heap;
+    heap.setup(heap_storage, positions, 4);
+    const AssertHandler previous = set_assert_handler(record_assert);
+    g_recorded_asserts = 0;
+    CHECK_FALSE(heap.reset(keys, 5));  // more vertices than storage
+    REQUIRE(heap.reset(keys, 3));
+    CHECK(heap.push_or_decrease(2));
+    CHECK_FALSE(heap.push_or_decrease(3));  // outside the reset range
+    CHECK(g_recorded_asserts == 2);
+    set_assert_handler(previous);
+    CHECK(heap.pop() == 2);
+    CHECK(heap.empty());
 }
