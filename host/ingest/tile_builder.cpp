@@ -103,56 +103,43 @@ void check_plausible(const std::vector<double>& slab, const GriddedVariable& var
     }
 }
 
-}  // namespace
-
-
-
-TileContent build_tile(const ForecastSource& source, const TileRequest& request, TileBuildReport& report) {
-    if (!(request.spacing_m > 0.0) || !std::isfinite(request.spacing_m)) {
-        throw InputError("--spacing: must be a positive number of metres");
-    }
-    if (!(request.velocity_step_m_s > 0.0)) throw InputError("velocity step must be positive");
-    if (request.depth_max_m < request.depth_min_m) throw InputError("--depth: minimum is deeper than maximum");
-    report.notes = source.notes;
-    report.source_time_steps = source.times_utc_s.size();
-    report.source_depth_levels = source.depths_m.size();
-
-    // Region.
+// The region asked for (or the forecast's coverage), checked to fit one
+// local frame.
+GeoBox checked_region(const ForecastSource& source, const TileRequest& request, TileBuildReport& report) {
     GeoBox region = request.region.value_or(grid_coverage(source.u.grid));
     if (!request.region) report.notes.push_back("no --region given: using the forecast's coverage");
     if (!(region.north_deg >= region.south_deg) || std::fabs(region.north_deg) > 89.0 || std::fabs(region.south_deg) > 89.0) {
         throw InputError("--region: south must not exceed north, and both must lie within 89 degrees of the equator");
     }
-    const double lat0 = region.centre_lat_deg();
-    const double lon0 = region.centre_lon_deg();
     const double width_m = (region.east_unwrapped_deg() - region.west_deg) * kMetresPerDegreeLat *
-                           std::cos(lat0 * kDegToRad);
+                           std::cos(region.centre_lat_deg() * kDegToRad);
     const double height_m = (region.north_deg - region.south_deg) * kMetresPerDegreeLat;
     if (width_m > 2.0e6 || height_m > 2.0e6) {
         throw InputError("region of about " + std::to_string(static_cast<long>(width_m / 1000)) + " x " +
                          std::to_string(static_cast<long>(height_m / 1000)) +
                          " km is too large for one local frame (at most 2000 km a side); give a smaller --region");
     }
-    report.region = region;
+    return region;
+}
 
-    // Local frame and the regular grid covering the projected region.
-    const ProjTransverseMercator projection(lat0, lon0);
+// The tile's frame (centred on the region) and the regular grid covering
+// the region's projected outline.
+TileContent framed_grid(const GeoBox& region, const ProjTransverseMercator& projection, const TileRequest& request) {
     double x_min = std::numeric_limits<double>::max(), x_max = -x_min, y_min = x_min, y_max = -x_min;
+    const auto include = [&](double lat, double lon) {
+        double x, y;
+        projection.forward(lat, lon, x, y);
+        x_min = std::min(x_min, x), x_max = std::max(x_max, x), y_min = std::min(y_min, y), y_max = std::max(y_max, y);
+    };
     const double east = region.east_unwrapped_deg();
     for (int k = 0; k <= 64; ++k) {
         const double f = k / 64.0;
-        const double lons[2] = {region.west_deg + f * (east - region.west_deg), region.west_deg + f * (east - region.west_deg)};
-        const double lats[2] = {region.south_deg, region.north_deg};
-        const double side_lats[2] = {region.south_deg + f * (region.north_deg - region.south_deg),
-                                     region.south_deg + f * (region.north_deg - region.south_deg)};
-        const double side_lons[2] = {region.west_deg, east};
-        for (int s = 0; s < 2; ++s) {
-            double x, y;
-            projection.forward(lats[s], lons[s], x, y);
-            x_min = std::min(x_min, x), x_max = std::max(x_max, x), y_min = std::min(y_min, y), y_max = std::max(y_max, y);
-            projection.forward(side_lats[s], side_lons[s], x, y);
-            x_min = std::min(x_min, x), x_max = std::max(x_max, x), y_min = std::min(y_min, y), y_max = std::max(y_max, y);
-        }
+        const double lon = region.west_deg + f * (east - region.west_deg);
+        const double lat = region.south_deg + f * (region.north_deg - region.south_deg);
+        include(region.south_deg, lon);
+        include(region.north_deg, lon);
+        include(lat, region.west_deg);
+        include(lat, east);
     }
     TileContent content;
     const double cells_x = std::ceil((x_max - x_min) / request.spacing_m);
@@ -167,8 +154,8 @@ TileContent build_tile(const ForecastSource& source, const TileRequest& request,
     content.spacing_m = request.spacing_m;
     content.origin_x_m = 0.5 * (x_min + x_max) - 0.5 * (content.nx - 1) * request.spacing_m;
     content.origin_y_m = 0.5 * (y_min + y_max) - 0.5 * (content.ny - 1) * request.spacing_m;
-    content.projection_lat0_deg = lat0;
-    content.projection_lon0_deg = lon0;
+    content.projection_lat0_deg = region.centre_lat_deg();
+    content.projection_lon0_deg = region.centre_lon_deg();
     content.ellipsoid_a_m = kWgs84SemiMajorAxisM;
     content.ellipsoid_inv_f = kWgs84InverseFlattening;
     content.projection_k0 = 1.0;
@@ -176,40 +163,51 @@ TileContent build_tile(const ForecastSource& source, const TileRequest& request,
     content.block_cells = request.block_cells;
     content.created_utc_s = request.created_utc_s;
     content.source_label = request.source_label;
+    return content;
+}
 
-    // Levels and times to keep.
-    const std::vector<std::size_t> levels = select_bracketing(source.depths_m, request.depth_min_m, request.depth_max_m);
-    if (levels.empty()) {
+// The source's depth levels and time steps to keep (each bound plus one
+// beyond); fills content's depth and time axes.
+struct SelectedAxes {
+    std::vector<std::size_t> levels, steps;
+};
+SelectedAxes select_axes(const ForecastSource& source, const TileRequest& request, TileContent& content) {
+    SelectedAxes selected;
+    selected.levels = select_bracketing(source.depths_m, request.depth_min_m, request.depth_max_m);
+    if (selected.levels.empty()) {
         throw InputError("--depth: no depth level of the forecast lies in or next to " + std::to_string(request.depth_min_m) +
                          "-" + std::to_string(request.depth_max_m) + " m (levels span " + std::to_string(source.depths_m.front()) +
                          "-" + std::to_string(source.depths_m.back()) + " m)");
     }
-    if (levels.size() > tile::kMaxDepthLevels) throw InputError("--depth: more than 255 depth levels selected");
+    if (selected.levels.size() > tile::kMaxDepthLevels) throw InputError("--depth: more than 255 depth levels selected");
     const double t_lo = request.time_start_utc_s ? static_cast<double>(*request.time_start_utc_s) : -1e300;
     const double t_hi = request.time_end_utc_s ? static_cast<double>(*request.time_end_utc_s) : 1e300;
     if (t_hi < t_lo) throw InputError("--time: start is after end");
-    const std::vector<std::size_t> steps = select_bracketing(source.times_utc_s, t_lo, t_hi);
-    if (steps.empty()) {
+    selected.steps = select_bracketing(source.times_utc_s, t_lo, t_hi);
+    if (selected.steps.empty()) {
         throw InputError("--time: the window misses the forecast, which runs from " +
                          format_iso8601_utc(static_cast<std::int64_t>(source.times_utc_s.front())) + " to " +
                          format_iso8601_utc(static_cast<std::int64_t>(source.times_utc_s.back())));
     }
-    if (steps.size() > 65535) throw InputError("--time: more than 65535 time steps selected");
-    for (std::size_t z : levels) content.depths_m.push_back(static_cast<float>(source.depths_m[z]));
-    for (std::size_t t : steps) content.times_utc_s.push_back(std::llround(source.times_utc_s[t]));
+    if (selected.steps.size() > 65535) throw InputError("--time: more than 65535 time steps selected");
+    for (std::size_t z : selected.levels) content.depths_m.push_back(static_cast<float>(source.depths_m[z]));
+    for (std::size_t t : selected.steps) content.times_utc_s.push_back(std::llround(source.times_utc_s[t]));
     for (std::size_t t = 1; t < content.times_utc_s.size(); ++t) {
         if (content.times_utc_s[t] <= content.times_utc_s[t - 1]) {
             throw InputError(source.u.where() + ": two time steps fall within the same UTC second");
         }
     }
+    return selected;
+}
 
-    // Where every cell lies, and where that is in each source grid.
-    const std::size_t cells = static_cast<std::size_t>(content.nx) * content.ny;
-    std::vector<CellGeometry> geometry(cells);
+// Where every cell lies, with its east/north directions in the plane (by
+// PROJ, the host's reference projection).
+std::vector<CellGeometry> cell_geometry(const TileContent& content, const ProjTransverseMercator& projection) {
+    std::vector<CellGeometry> geometry(static_cast<std::size_t>(content.nx) * content.ny);
     for (std::size_t y = 0; y < content.ny; ++y) {
         for (std::size_t x = 0; x < content.nx; ++x) {
             CellGeometry& g = geometry[y * content.nx + x];
-            projection.inverse(content.origin_x_m + x * request.spacing_m, content.origin_y_m + y * request.spacing_m,
+            projection.inverse(content.origin_x_m + x * content.spacing_m, content.origin_y_m + y * content.spacing_m,
                                g.lat_deg, g.lon_deg);
             constexpr double kStepDeg = 1e-5;
             double x0, y0, xe, ye, xn, yn;
@@ -221,73 +219,29 @@ TileContent build_tile(const ForecastSource& source, const TileRequest& request,
             g.north_x = (xn - x0) / north_length, g.north_y = (yn - y0) / north_length;
         }
     }
-    const double tolerance_deg = 0.5 * request.spacing_m / (kMetresPerDegreeLat * std::cos(lat0 * kDegToRad));
-    const auto locate_all = [&](const GriddedVariable& var, GridWindow& window) {
-        window = window_for_box(var.grid, region, kWindowMarginCells, var.where());
-        const HorizontalLocator locator(var.grid, window, lon0, tolerance_deg);
-        std::vector<std::optional<FractionalIndex>> where(cells);
-        for (std::size_t c = 0; c < cells; ++c) where[c] = locator.locate(geometry[c].lat_deg, geometry[c].lon_deg);
-        return where;
-    };
-    GridWindow u_window, v_window, angle_window;
-    const auto u_where = locate_all(source.u, u_window);
-    const auto v_where = locate_all(source.v, v_window);
-    std::vector<double> cos_angle, sin_angle;
-    if (source.grid_relative) {
-        const auto angle_where = locate_all(*source.angle, angle_window);
-        const std::vector<double> angle_slab = source.angle->read_slab(0, 0, angle_window);
-        cos_angle.assign(cells, std::nan(""));
-        sin_angle.assign(cells, std::nan(""));
-        for (std::size_t c = 0; c < cells; ++c) {
-            if (!angle_where[c]) continue;
-            const double angle = bilinear(angle_slab, angle_window.ny(), angle_window.nx(), *angle_where[c]);
-            cos_angle[c] = std::cos(angle);
-            sin_angle[c] = std::sin(angle);
-        }
-    }
+    return geometry;
+}
 
-    // Stream time steps and levels: read, resample, rotate, quantise.
-    const std::size_t nz = content.nz(), nt = content.nt();
-    content.samples.assign(cells * nz * nt * 2, tile::kNoDataSample);
-    std::vector<float> errors(content.samples.size(), 0.0f);
-    std::vector<std::uint8_t> valid_everywhen(cells * nz, 1);
-    for (std::size_t t = 0; t < nt; ++t) {
-        for (std::size_t z = 0; z < nz; ++z) {
-            const std::vector<double> u_slab = source.u.read_slab(steps[t], levels[z], u_window);
-            const std::vector<double> v_slab = source.v.read_slab(steps[t], levels[z], v_window);
-            check_plausible(u_slab, source.u);
-            check_plausible(v_slab, source.v);
-            for (std::size_t y = 0; y < content.ny; ++y) {
-                for (std::size_t x = 0; x < content.nx; ++x) {
-                    const std::size_t c = y * content.nx + x;
-                    double u = u_where[c] ? interpolate(u_slab, u_window, *u_where[c], request.method) : std::nan("");
-                    double v = v_where[c] ? interpolate(v_slab, v_window, *v_where[c], request.method) : std::nan("");
-                    if (source.grid_relative) {
-                        const double east_m_s = u * cos_angle[c] - v * sin_angle[c];
-                        const double north_m_s = u * sin_angle[c] + v * cos_angle[c];
-                        u = east_m_s;
-                        v = north_m_s;
-                    }
-                    if (!valid(u) || !valid(v)) {
-                        valid_everywhen[c * nz + z] = 0;
-                        continue;
-                    }
-                    const CellGeometry& g = geometry[c];
-                    const double plane[2] = {u * g.east_x + v * g.north_x, u * g.east_y + v * g.north_y};
-                    report.max_speed_m_s = std::max(report.max_speed_m_s, std::hypot(u, v));
-                    for (std::size_t comp = 0; comp < 2; ++comp) {
-                        const double q = std::nearbyint(plane[comp] / request.velocity_step_m_s);
-                        const std::size_t index = tile::sample_index(t, z, y, x, comp, content.nx, content.ny, nz);
-                        content.samples[index] = static_cast<std::int16_t>(std::clamp(q, -32767.0, 32767.0));
-                        errors[index] = static_cast<float>(content.samples[index] * request.velocity_step_m_s - plane[comp]);
-                    }
-                }
-            }
-        }
-    }
+// Where each cell falls in one source variable's grid, and the window read.
+struct Located {
+    GridWindow window;
+    std::vector<std::optional<FractionalIndex>> where;
+};
+Located locate_cells(const GriddedVariable& var, const GeoBox& region, const std::vector<CellGeometry>& geometry,
+                     double lon0, double tolerance_deg) {
+    Located located;
+    located.window = window_for_box(var.grid, region, kWindowMarginCells, var.where());
+    const HorizontalLocator locator(var.grid, located.window, lon0, tolerance_deg);
+    located.where.resize(geometry.size());
+    for (std::size_t c = 0; c < geometry.size(); ++c) located.where[c] = locator.locate(geometry[c].lat_deg, geometry[c].lon_deg);
+    return located;
+}
 
-    // Each cell keeps the levels that are wet from the surface down at every
-    // time step; deeper ones are seabed.
+// Each cell keeps the levels that are wet from the surface down at every
+// time step; deeper ones become seabed. Records the quantisation errors.
+void settle_levels_and_errors(TileContent& content, const std::vector<std::uint8_t>& valid_everywhen,
+                              const std::vector<float>& errors, const TileRequest& request, TileBuildReport& report) {
+    const std::size_t cells = static_cast<std::size_t>(content.nx) * content.ny, nz = content.nz(), nt = content.nt();
     content.valid_levels.assign(cells, 0);
     if (request.keep_plane_values) report.plane_values_m_s.assign(content.samples.size(), std::nanf(""));
     double max_error = 0.0, sum_squares = 0.0;
@@ -319,6 +273,83 @@ TileContent build_tile(const ForecastSource& source, const TileRequest& request,
     }
     content.max_quantisation_error_m_s = max_error;
     content.rms_quantisation_error_m_s = counted ? std::sqrt(sum_squares / static_cast<double>(counted)) : 0.0;
+}
+
+}  // namespace
+
+TileContent build_tile(const ForecastSource& source, const TileRequest& request, TileBuildReport& report) {
+    if (!(request.spacing_m > 0.0) || !std::isfinite(request.spacing_m)) {
+        throw InputError("--spacing: must be a positive number of metres");
+    }
+    if (!(request.velocity_step_m_s > 0.0)) throw InputError("velocity step must be positive");
+    if (request.depth_max_m < request.depth_min_m) throw InputError("--depth: minimum is deeper than maximum");
+    report.notes = source.notes;
+    report.source_time_steps = source.times_utc_s.size();
+    report.source_depth_levels = source.depths_m.size();
+    const GeoBox region = checked_region(source, request, report);
+    report.region = region;
+    const double lat0 = region.centre_lat_deg(), lon0 = region.centre_lon_deg();
+    const ProjTransverseMercator projection(lat0, lon0);
+    TileContent content = framed_grid(region, projection, request);
+    const SelectedAxes axes = select_axes(source, request, content);
+
+    const std::vector<CellGeometry> geometry = cell_geometry(content, projection);
+    const std::size_t cells = geometry.size();
+    const double tolerance_deg = 0.5 * request.spacing_m / (kMetresPerDegreeLat * std::cos(lat0 * kDegToRad));
+    const Located u_at = locate_cells(source.u, region, geometry, lon0, tolerance_deg);
+    const Located v_at = locate_cells(source.v, region, geometry, lon0, tolerance_deg);
+    std::vector<double> cos_angle, sin_angle;
+    if (source.grid_relative) {
+        const Located angle_at = locate_cells(*source.angle, region, geometry, lon0, tolerance_deg);
+        const std::vector<double> angle_slab = source.angle->read_slab(0, 0, angle_at.window);
+        cos_angle.assign(cells, std::nan(""));
+        sin_angle.assign(cells, std::nan(""));
+        for (std::size_t c = 0; c < cells; ++c) {
+            if (!angle_at.where[c]) continue;
+            const double angle = bilinear(angle_slab, angle_at.window.ny(), angle_at.window.nx(), *angle_at.where[c]);
+            cos_angle[c] = std::cos(angle);
+            sin_angle[c] = std::sin(angle);
+        }
+    }
+
+    // Stream time steps and levels: read, resample, rotate, quantise.
+    const std::size_t nz = content.nz(), nt = content.nt();
+    content.samples.assign(cells * nz * nt * 2, tile::kNoDataSample);
+    std::vector<float> errors(content.samples.size(), 0.0f);
+    std::vector<std::uint8_t> valid_everywhen(cells * nz, 1);
+    for (std::size_t t = 0; t < nt; ++t) {
+        for (std::size_t z = 0; z < nz; ++z) {
+            const std::vector<double> u_slab = source.u.read_slab(axes.steps[t], axes.levels[z], u_at.window);
+            const std::vector<double> v_slab = source.v.read_slab(axes.steps[t], axes.levels[z], v_at.window);
+            check_plausible(u_slab, source.u);
+            check_plausible(v_slab, source.v);
+            for (std::size_t c = 0; c < cells; ++c) {
+                double u = u_at.where[c] ? interpolate(u_slab, u_at.window, *u_at.where[c], request.method) : std::nan("");
+                double v = v_at.where[c] ? interpolate(v_slab, v_at.window, *v_at.where[c], request.method) : std::nan("");
+                if (source.grid_relative) {
+                    const double east_m_s = u * cos_angle[c] - v * sin_angle[c];
+                    const double north_m_s = u * sin_angle[c] + v * cos_angle[c];
+                    u = east_m_s;
+                    v = north_m_s;
+                }
+                if (!valid(u) || !valid(v)) {
+                    valid_everywhen[c * nz + z] = 0;
+                    continue;
+                }
+                const CellGeometry& g = geometry[c];
+                const double plane[2] = {u * g.east_x + v * g.north_x, u * g.east_y + v * g.north_y};
+                report.max_speed_m_s = std::max(report.max_speed_m_s, std::hypot(u, v));
+                for (std::size_t comp = 0; comp < 2; ++comp) {
+                    const double q = std::nearbyint(plane[comp] / request.velocity_step_m_s);
+                    const std::size_t index = tile::sample_index(t, z, c / content.nx, c % content.nx, comp, content.nx,
+                                                                 content.ny, nz);
+                    content.samples[index] = static_cast<std::int16_t>(std::clamp(q, -32767.0, 32767.0));
+                    errors[index] = static_cast<float>(content.samples[index] * request.velocity_step_m_s - plane[comp]);
+                }
+            }
+        }
+    }
+    settle_levels_and_errors(content, valid_everywhen, errors, request, report);
     if (report.water_cells == 0) {
         throw InputError(source.u.where() + ": no water in the region (every cell is land, fill or outside the forecast)");
     }
