@@ -14,6 +14,7 @@
 //
 // Exit codes (the old goto file is untouched on every failure):
 //   0 planned (or partial: compute deadline, best route so far)
+//   0 also for --help (usage on stdout)
 //   2 usage        10 bad, unreadable or stale tile (forecast ended before the fix)
 //   11 bad mission plan
 //   12 bad state (garbled, or older than the last replan's)   13 no reachable target left   14 cannot write outputs
@@ -53,6 +54,7 @@ enum ExitCode {
     kCannotWrite = 14,
     kBadRequest = 15,
     kInternal = 16,
+    kHelp = -1,  // --help printed: exit 0
 };
 
 char g_plan_text[64 * 1024];
@@ -158,10 +160,15 @@ int fail(const Options& o, int code, const char* reason, const char* goto_file =
     return code;
 }
 
-}  // namespace
+constexpr const char* kUsageText =
+    "usage: glidepath-onboard --tile FILE --plan FILE --state FILE --out DIR [--goto NAME] [--yo NAME]\n";
 
-int main(int argc, char** argv) {
-    Options o;
+// The command line into `o`; kOk, or the exit code (usage, help, bad folder).
+int parse_options(int argc, char** argv, Options& o) {
+    if (argc == 2 && (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h"))) {
+        (void)std::fputs(kUsageText, stdout);
+        return kHelp;
+    }
     for (int i = 1; i + 1 < argc; i += 2) {
         if (!std::strcmp(argv[i], "--tile")) o.tile = argv[i + 1];
         else if (!std::strcmp(argv[i], "--plan")) o.plan = argv[i + 1];
@@ -175,7 +182,7 @@ int main(int argc, char** argv) {
         }
     }
     if (!o.tile || !o.plan || !o.state || !o.out || argc % 2 == 0) {
-        (void)std::fprintf(stderr, "usage: glidepath-onboard --tile FILE --plan FILE --state FILE --out DIR [--goto NAME] [--yo NAME]\n");
+        (void)std::fputs(kUsageText, stderr);
         return kUsage;
     }
     struct stat out_info {};
@@ -183,8 +190,12 @@ int main(int argc, char** argv) {
         (void)std::fprintf(stderr, "glidepath-onboard: output folder %s is missing or not writable\n", o.out);
         return kCannotWrite;
     }
+    return kOk;
+}
 
-    // Start-up: inputs, then one memory block for the tile and the planner.
+// The mission plan and the surfacing state into g_plan and g_state (its
+// text kept in g_state_text, `state_size` bytes); kOk or the exit code.
+int read_plan_and_state(const Options& o, long& state_size) {
     const long plan_size = read_file(o.plan, g_plan_text, sizeof g_plan_text);
     if (plan_size < 0) return fail(o, kBadPlan, "cannot read the mission plan file");
     const ParseError plan_error = parse_mission_plan(g_plan_text, static_cast<std::size_t>(plan_size), g_plan);
@@ -193,7 +204,7 @@ int main(int argc, char** argv) {
         TextBuffer(reason, sizeof reason).append("mission plan line %zu: %s", plan_error.line, plan_error.what);
         return fail(o, kBadPlan, reason);
     }
-    const long state_size = read_file(o.state, g_state_text, sizeof g_state_text);
+    state_size = read_file(o.state, g_state_text, sizeof g_state_text);
     if (state_size < 0) return fail(o, kBadState, "cannot read the surfacing state file");
     const ParseError state_error = parse_surfacing_state(g_state_text, static_cast<std::size_t>(state_size), g_state);
     if (!state_error.ok()) {
@@ -210,48 +221,47 @@ int main(int argc, char** argv) {
             .append("state time_utc_s %s is earlier than the last replan's fix %s: time going backwards", now, last);
         return fail(o, kBadState, reason);
     }
+    return kOk;
+}
+
+// The tile file's size and header (section bounds are checked against the
+// whole file when it is loaded); kOk or the exit code.
+int read_tile_header(const Options& o, std::size_t& tile_bytes, tile::TileHeader& header) {
     struct stat tile_info {};
     if (::stat(o.tile, &tile_info) != 0 || tile_info.st_size < static_cast<off_t>(tile::kHeaderSizeBytes) ||
         tile_info.st_size > (static_cast<off_t>(1) << 30)) {
         return fail(o, kBadTile, "tile file missing, too small or too large");
     }
-    const std::size_t tile_bytes = static_cast<std::size_t>(tile_info.st_size);
+    tile_bytes = static_cast<std::size_t>(tile_info.st_size);
     std::uint8_t header_bytes[tile::kHeaderSizeBytes];
-    tile::TileHeader header;
-    {
-        const int fd = ::open(o.tile, O_RDONLY);
-        const bool read_ok = fd >= 0 && ::read(fd, header_bytes, sizeof header_bytes) == static_cast<ssize_t>(sizeof header_bytes);
-        if (fd >= 0) ::close(fd);
-        if (!read_ok) return fail(o, kBadTile, "cannot read the tile header");
-        // Header only: section bounds are checked against the whole file below.
-        tile::TileHeader probe;
-        const tile::TileError e = tile::parse_tile_header(header_bytes, sizeof header_bytes, probe);
-        if (!e.ok() && e.status != Status::tile_truncated) {
-            char reason[160];
-            TextBuffer(reason, sizeof reason).append("tile: %s in %s", status_name(e.status), tile_section_name(e.section));
-            return fail(o, kBadTile, reason);
-        }
-        header = probe;
+    const int fd = ::open(o.tile, O_RDONLY);
+    const bool read_ok = fd >= 0 && ::read(fd, header_bytes, sizeof header_bytes) == static_cast<ssize_t>(sizeof header_bytes);
+    if (fd >= 0) ::close(fd);
+    if (!read_ok) return fail(o, kBadTile, "cannot read the tile header");
+    const tile::TileError e = tile::parse_tile_header(header_bytes, sizeof header_bytes, header);
+    if (!e.ok() && e.status != Status::tile_truncated) {
+        char reason[160];
+        TextBuffer(reason, sizeof reason).append("tile: %s in %s", status_name(e.status), tile_section_name(e.section));
+        return fail(o, kBadTile, reason);
     }
-    const std::size_t storage_bytes = tile_storage_bytes(header);
-    const std::size_t planner_bytes = Replanner::required_bytes(g_plan);
-    const std::size_t arena_bytes = tile_bytes + storage_bytes + planner_bytes + 64;
-    Arena block;
-    block.bytes = static_cast<std::uint8_t*>(std::malloc(arena_bytes));  // the only allocation
+    return kOk;
+}
+
+// Reads and decodes the tile into the start of `block` and sets up the
+// replanner in the rest; kOk or the exit code.
+int load_tile_and_replanner(const Options& o, const Arena& block, std::size_t arena_bytes, std::size_t tile_bytes,
+                            const tile::TileHeader& header, tile::Tile& tile) {
     std::uint8_t* const arena = block.bytes;
-    if (arena == nullptr) return fail(o, kBadRequest, "cannot reserve memory for the configured capacities");
     std::uint8_t* cursor = arena;
     std::uint8_t* file = cursor;
     cursor += tile_bytes;
     if (read_file(o.tile, reinterpret_cast<char*>(file), tile_bytes) != static_cast<long>(tile_bytes)) {
         return fail(o, kBadTile, "cannot read the tile file");
     }
-    std::uint8_t* const arena_end = arena + arena_bytes;
     tile::TileStorage storage;
-    if (!carve_tile_storage(header, cursor, arena_end, storage)) {
-        return fail(o, kBadRequest, "internal: the start-up block is too small for the tile");
+    if (!carve_tile_storage(header, cursor, arena + arena_bytes, storage)) {
+        return fail(o, kInternal, "internal: the start-up block is too small for the tile");
     }
-    tile::Tile tile;
     const tile::TileError tile_error = tile::load_tile(file, tile_bytes, storage, tile);
     if (!tile_error.ok()) {
         char reason[160];
@@ -269,20 +279,15 @@ int main(int argc, char** argv) {
     if (g_replanner.setup(cursor, static_cast<std::size_t>(arena + arena_bytes - cursor), g_plan) != Status::ok) {
         return fail(o, kBadPlan, "the dive profile parameters give no valid profile, or too little memory");
     }
+    return kOk;
+}
 
-    // Planning: no allocation from here on.
-    struct timespec started {}, ended {};
-    (void)clock_gettime(CLOCK_MONOTONIC, &started);
-    const ReplanResult result = g_replanner.replan(tile, g_plan, g_state);
-    (void)clock_gettime(CLOCK_MONOTONIC, &ended);
-    const double compute_s = static_cast<double>(ended.tv_sec - started.tv_sec) + 1e-9 * (ended.tv_nsec - started.tv_nsec);
-    if (result.status == ReplanStatus::no_target_left) return fail(o, kNoTarget, "no reachable subordinate target left");
-    if (result.status == ReplanStatus::bad_request) return fail(o, kBadRequest, "the fix is outside the tile, on land or in too shallow water");
-    if (result.status == ReplanStatus::capacity_exceeded) return fail(o, kBadRequest, "the replanning area exceeds the configured capacity");
-    if (result.status == ReplanStatus::internal_error) return fail(o, kInternal, "internal error: a broken invariant (see stderr)");
-
+// Writes the fix record, the goto file and (if changed) the yo file, then
+// the status line; kOk or the exit code.
+int write_outputs(const Options& o, const ReplanResult& result, const tile::Tile& tile, long state_size,
+                  double compute_s, std::size_t arena_bytes) {
     const TransverseMercator frame = tile_frame(tile.header);
-    GotoWaypoint waypoints[kMaxTargets];
+    GotoWaypoint waypoints[kMaxReplanWaypoints];
     for (std::size_t k = 0; k < result.waypoint_count; ++k) waypoints[k].position = frame.inverse(result.waypoints[k].position);
     char eta[32], fix_time[32], comment[200];
     iso_time(result.eta_utc_s, eta, sizeof eta);
@@ -322,4 +327,37 @@ int main(int argc, char** argv) {
                 compute_s, arena_bytes, static_cast<long>(usage.ru_maxrss));
     log_line(o.out, line);
     return kOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    Options o;
+    int code = parse_options(argc, argv, o);
+    if (code == kHelp) return kOk;
+    if (code != kOk) return code;
+    // Start-up: inputs, then one memory block for the tile and the planner.
+    long state_size = 0;
+    if ((code = read_plan_and_state(o, state_size)) != kOk) return code;
+    std::size_t tile_bytes = 0;
+    tile::TileHeader header;
+    if ((code = read_tile_header(o, tile_bytes, header)) != kOk) return code;
+    const std::size_t arena_bytes = tile_bytes + tile_storage_bytes(header) + Replanner::required_bytes(g_plan) + 64;
+    Arena block;
+    block.bytes = static_cast<std::uint8_t*>(std::malloc(arena_bytes));  // the only allocation
+    if (block.bytes == nullptr) return fail(o, kBadRequest, "cannot reserve memory for the configured capacities");
+    tile::Tile tile;
+    if ((code = load_tile_and_replanner(o, block, arena_bytes, tile_bytes, header, tile)) != kOk) return code;
+
+    // Planning: no allocation from here on.
+    struct timespec started {}, ended {};
+    (void)clock_gettime(CLOCK_MONOTONIC, &started);
+    const ReplanResult result = g_replanner.replan(tile, g_plan, g_state);
+    (void)clock_gettime(CLOCK_MONOTONIC, &ended);
+    const double compute_s = static_cast<double>(ended.tv_sec - started.tv_sec) + 1e-9 * (ended.tv_nsec - started.tv_nsec);
+    if (result.status == ReplanStatus::no_target_left) return fail(o, kNoTarget, "no reachable subordinate target left");
+    if (result.status == ReplanStatus::bad_request) return fail(o, kBadRequest, "the fix is outside the tile, on land or in too shallow water");
+    if (result.status == ReplanStatus::capacity_exceeded) return fail(o, kBadRequest, "the replanning area exceeds the configured capacity");
+    if (result.status == ReplanStatus::internal_error) return fail(o, kInternal, "internal error: a broken invariant (see stderr)");
+    return write_outputs(o, result, tile, state_size, compute_s, arena_bytes);
 }

@@ -53,6 +53,9 @@ printf 'time_utc_s 1704070800\nlat_deg 48.55\nlon_deg -51.6\nm_water_vx 0\nm_wat
 expect_exit 15 "fix on land" -- --tile "$tile" --plan "$plan" --state "$work/on_land.txt" --out "$work/out"
 expect_exit 14 "missing output folder" -- --tile "$tile" --plan "$plan" --state "$state" --out "$work/nowhere"
 expect_exit 2 "usage" -- --tile "$tile"
+expect_exit 0 "--help" -- --help
+grep -q '^usage: glidepath-onboard' "$work/stdout" || fail "--help: the usage is not on stdout"
+[ -s "$work/stderr" ] && fail "--help: printed on stderr: $(cat "$work/stderr")"
 # An output folder on a read-only file system (needs a tmpfs mount: root).
 if mkdir -p "$work/ro" && mount -t tmpfs -o size=1m glidepath-test "$work/ro" 2>/dev/null; then
   expect_exit 0 "replan into the tmpfs" -- --tile "$tile" --plan "$plan" --state "$state" --out "$work/ro"
