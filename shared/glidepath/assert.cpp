@@ -8,7 +8,7 @@ namespace glidepath {
 namespace {
 
 void write_to_stderr(const char* file, int line, const char* expression) {
-    std::fprintf(stderr, "glidepath: internal error: assertion '%s' failed at %s:%d\n", expression, file, line);
+    (void)std::fprintf(stderr, "glidepath: internal error: assertion '%s' failed at %s:%d\n", expression, file, line);
 }
 
 std::atomic<AssertHandler> g_handler{write_to_stderr};
