@@ -28,6 +28,7 @@ add_library(glidepath_host STATIC
   outputs/output_folder.cpp
   outputs/plan_map.cpp
   outputs/plan_outputs.cpp
+  outputs/sim_report.cpp
 )
 target_include_directories(glidepath_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)  # sim flies its scenarios side by side (std::async)

@@ -3,6 +3,7 @@
 add_library(glidepath_onboard STATIC
   file_replacement.cpp
   dive_profiles.cpp
+  glider_flight.cpp
   gliderdos_files.cpp
   planner.cpp
   planner_smoothing.cpp

@@ -15,6 +15,9 @@ inline constexpr int kStencilRadius = 3;             // 32 directions (docs/plan
 // Onboard replans use at most 16 directions: a glider's processor is slow,
 // and a replan covers one subordinate leg, not the whole mission.
 inline constexpr int kOnboardMaxStencilRadius = 2;
+inline constexpr double kVerticalSpeedMS = 0.15;     // dive and climb rate (unverified; 0.1-0.2 seen)
+inline constexpr double kSurfaceIntervalS = 4 * 3600.0;  // surfacing timer (coastal missions: 2-6 h)
+inline constexpr double kSurfaceTimeS = 15 * 60.0;   // GPS fix and Iridium call (10-20 min seen)
 inline constexpr int kMaxWaypointsPerList = 8;       // stock GliderDOS goto list limit
 inline constexpr double kWaypointRadiusM = 500.0;    // list_when_wpt_dist
 inline constexpr double kRegionMarginKm = 50.0;      // host: start-goal box grown by this

@@ -15,6 +15,7 @@
 #include "ingest/forecast_loading.hpp"
 #include "common/input_error.hpp"
 #include "plan/mission.hpp"
+#include "outputs/sim_report.hpp"
 #include "sim/mission_simulation.hpp"
 #include "outputs/output_folder.hpp"
 #include "outputs/plan_outputs.hpp"
@@ -28,7 +29,8 @@ namespace {
 struct SimOptions {
     std::vector<std::string> truth, forecast;
     std::string mission_file, out;
-    double surface_hours = 4.0, drift_minutes = 15.0, vertical_speed_m_s = 0.15, dt_s = 10.0, max_days = 30.0;
+    std::optional<double> surface_hours, drift_minutes, vertical_speed_m_s;  // default: the mission file's
+    double dt_s = 10.0, max_days = 30.0;
 };
 
 std::string tracks_csv(const MissionSimulation& sim, const TransverseMercator& frame) {
@@ -134,19 +136,23 @@ std::string sim_svg(const MissionSimulation& sim, const LoadedTile& truth, const
 }
 
 void run_sim(const SimOptions& o) {
-    const Mission mission = read_mission_file(o.mission_file);
+    Mission mission = read_mission_file(o.mission_file);
+    // Flags override the mission file, for the plans and the glider alike.
+    if (o.surface_hours) mission.surface_interval_h = *o.surface_hours;
+    if (o.drift_minutes) mission.surface_time_min = *o.drift_minutes;
+    if (o.vertical_speed_m_s) mission.vertical_speed_m_s = *o.vertical_speed_m_s;
+    if (!(mission.surface_interval_h > 0 && o.dt_s > 0 && mission.vertical_speed_m_s > 0 && mission.surface_time_min >= 0)) {
+        throw InputError("--surface-hours, --dt and --vertical-speed must be positive, --drift-minutes not negative");
+    }
     const bool terminal = isatty(STDERR_FILENO) != 0;
     if (terminal) std::fprintf(stderr, "glidepath sim: reading the truth and the forecast...\r");
     const LoadedTile truth = load_forecast(o.truth, "", "", forecast_area(mission));
     const LoadedTile forecast = load_forecast(o.forecast, "", "", forecast_area(mission));
     GliderModel model;
-    model.surface_interval_s = o.surface_hours * 3600.0;
-    model.surface_drift_s = o.drift_minutes * 60.0;
-    model.vertical_speed_m_s = o.vertical_speed_m_s;
+    model.surface_interval_s = mission.surface_interval_h * 3600.0;
+    model.surface_drift_s = mission.surface_time_min * 60.0;
+    model.vertical_speed_m_s = mission.vertical_speed_m_s;
     model.dt_s = o.dt_s;
-    if (!(model.surface_interval_s > 0 && model.dt_s > 0 && model.vertical_speed_m_s > 0)) {
-        throw InputError("--surface-hours, --dt and --vertical-speed must be positive");
-    }
     if (terminal) std::fprintf(stderr, "glidepath sim: planning with the forecast and with the truth...\r");
     const SimulationProgress progress = [&](double flown_s, std::size_t replans) {
         if (!terminal) return;
@@ -161,6 +167,7 @@ void run_sim(const SimOptions& o) {
     write_file_atomically(folder.path() + "/sim.svg", sim_svg(sim, truth, mission));
     const std::string table = simulation_table(sim);
     write_file_atomically(folder.path() + "/summary.txt", table);
+    write_file_atomically(folder.path() + "/sim.json", simulation_json(sim, o.truth.front(), o.forecast.front()));
     folder.commit();
     if (terminal) std::fprintf(stderr, "%90s\r", "");
     std::fputs(table.c_str(), stdout);
@@ -170,7 +177,7 @@ void run_sim(const SimOptions& o) {
         replanning += s.outcome.replan_compute_s;
     }
     std::printf("glider integration %.3f s, onboard replanning %.3f s; outputs in %s/: track.csv, surfacings.csv, "
-                "sim.svg, summary.txt\n",
+                "sim.svg, summary.txt, sim.json\n",
                 integration, replanning, o.out.c_str());
 }
 
@@ -188,9 +195,9 @@ void add_sim_command(CLI::App& app) {
     c->add_option("--forecast", o->forecast, "the forecast the plans are made with")->required()->check(CLI::ExistingFile);
     c->add_option("--mission,-m", o->mission_file, "mission file (TOML; start, goal, departure needed)")->required()->check(CLI::ExistingFile);
     c->add_option("--out,-o", o->out, "output folder (replaced whole on success)")->required();
-    c->add_option("--surface-hours", o->surface_hours, "surfacing timer")->capture_default_str();
-    c->add_option("--drift-minutes", o->drift_minutes, "time at the surface each surfacing")->capture_default_str();
-    c->add_option("--vertical-speed", o->vertical_speed_m_s, "dive and climb rate, m/s")->capture_default_str();
+    c->add_option("--surface-hours", o->surface_hours, "surfacing timer (default: [glider] surface_interval_h, 4)");
+    c->add_option("--drift-minutes", o->drift_minutes, "time at the surface each surfacing (default: [glider] surface_time_min, 15)");
+    c->add_option("--vertical-speed", o->vertical_speed_m_s, "dive and climb rate, m/s (default: [glider] vertical_speed_m_s, 0.15)");
     c->add_option("--dt", o->dt_s, "integration step, s")->capture_default_str();
     c->add_option("--max-days", o->max_days, "give up after this long")->capture_default_str();
     c->callback([o] { run_sim(*o); });

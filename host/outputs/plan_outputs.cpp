@@ -39,6 +39,7 @@ nlohmann::json waypoint_json(const RouteWaypoint& w, double depart_utc_s) {
             {"y_m", w.plan.position.y_m},
             {"time", iso(w.plan.arrival_utc_s)},
             {"elapsed_s", w.plan.arrival_utc_s - depart_utc_s},
+            {"ideal_elapsed_s", w.ideal_arrival_utc_s - depart_utc_s},
             {"climb_to_m", w.climb_to_m},
             {"dive_to_m", w.dive_to_m}};
 }
@@ -73,6 +74,23 @@ std::string plan_json(const PlannedMission& plan, const PlanContext& context) {
                                {"travel_time_no_current_s", plan.straight_line_no_current_s},
                                {"length_m", plan.straight_line_length_m}};
     if (plan.straight_line_time_s) straight["travel_time_s"] = *plan.straight_line_time_s;
+    straight["flown_travel_time_s"] = plan.straight_line_flown_s ? nlohmann::json(*plan.straight_line_flown_s) : nlohmann::json();
+    const double ideal_arrival = plan.route.back().ideal_arrival_utc_s;
+    nlohmann::json flight = {
+        {"model", "the glider's own rule (onboard/glider_flight.hpp): surfacing every surface_interval_h and at each "
+                  "list end for surface_time_min, drifting; steering by the last dive's depth-averaged current"},
+        {"arrived", plan.flight.arrived()},
+        {"end", flight_end_name(plan.flight.end)},
+        {"surfacings", plan.flight.surfacings},
+        {"time_under_way_s", plan.flight.under_way_s},
+        {"track_over_ground_m", plan.flight.track_length_m},
+        {"current_correction", plan.current_correction},
+        {"u_use_current_correction", plan.current_correction ? 1 : 0},
+        {"surface_interval_h", m.surface_interval_h},
+        {"surface_time_min", m.surface_time_min},
+        {"vertical_speed_m_s", m.vertical_speed_m_s},
+        {"ideal_travel_time_s", ideal_arrival - depart},
+        {"ideal_travel_time", format_duration(ideal_arrival - depart)}};
     nlohmann::json json = {
         {"status", plan_status_name(plan.search.status)},
         {"departure", iso(depart)},
@@ -80,6 +98,8 @@ std::string plan_json(const PlannedMission& plan, const PlanContext& context) {
         {"travel_time_s", arrival - depart},
         {"travel_time", format_duration(arrival - depart)},
         {"path_length_m", plan.route_length_m},
+        {"flight", flight},
+        {"notes", plan.notes},
         {"compute_time_s", plan.compute_s},
         {"waypoints_unsmoothed", plan.unsmoothed.size()},
         {"unsmoothed_travel_time_s", plan.search.arrival_utc_s - depart},
@@ -149,7 +169,13 @@ std::string goto_file(const GotoList& list, std::size_t index, std::size_t count
     const std::string header = "glidepath goto list " + std::to_string(index + 1) + " of " + std::to_string(count) +
                                ", from " + context.forecast_name + ", written " +
                                iso(static_cast<double>(context.created_utc_s)) + "\nends at subordinate target planned for " +
-                               iso(list.waypoints.back().plan.arrival_utc_s);
+                               iso(list.waypoints.back().plan.arrival_utc_s) +
+                               "\nassumes: u_use_current_correction " + (plan.current_correction ? "1 (on)" : "0 (off)") +
+                               ", surfacing every " + fixed(plan.mission.surface_interval_h, 1) + " h (surfacNN.ma) and at the list end, " +
+                               fixed(plan.mission.surface_time_min, 0) + " min at the surface" +
+                               (index + 1 < count ? "\nat the list end the glider surfaces; load goto_l" + std::to_string(11 + index) +
+                                                        ".ma then (or let glidepath-onboard replan)"
+                                                  : "\nthe last list: it ends at the goal");
     std::vector<std::string> comments;
     for (const RouteWaypoint& w : list.waypoints) comments.push_back("planned " + iso(w.plan.arrival_utc_s));
     std::vector<GotoWaypoint> lines(list.waypoints.size());
@@ -311,15 +337,23 @@ std::string plan_summary(const PlannedMission& plan) {
         << iso(plan.route.back().plan.arrival_utc_s) << "\n";
     out << "                          travel time   path length   waypoints\n";
     char line[160];
-    std::snprintf(line, sizeof line, "smoothed path             %-13s %8.2f km   %zu\n",
+    std::snprintf(line, sizeof line, "planned, as flown         %-13s %8.2f km   %zu   (%zu surfacings, current correction %s)\n",
                   format_duration(plan.route.back().plan.arrival_utc_s - depart).c_str(), plan.route_length_m / 1000.0,
+                  plan.route.size(), plan.flight.surfacings, plan.current_correction ? "on" : "off");
+    out << line;
+    std::snprintf(line, sizeof line, "smoothed, ideal steering  %-13s %8.2f km   %zu\n",
+                  format_duration(plan.route.back().ideal_arrival_utc_s - depart).c_str(), plan.route_length_m / 1000.0,
                   plan.route.size());
     out << line;
     std::snprintf(line, sizeof line, "unsmoothed path           %-13s %8.2f km   %zu\n",
                   format_duration(plan.search.arrival_utc_s - depart).c_str(), plan.search.path_length_m / 1000.0,
                   plan.unsmoothed.size());
     out << line;
-    std::snprintf(line, sizeof line, "straight line             %-13s %8.2f km\n",
+    std::snprintf(line, sizeof line, "straight line, as flown   %-13s %8.2f km\n",
+                  plan.straight_line_flown_s ? format_duration(*plan.straight_line_flown_s).c_str() : "-",
+                  plan.straight_line_length_m / 1000.0);
+    out << line;
+    std::snprintf(line, sizeof line, "straight line, ideal      %-13s %8.2f km\n",
                   plan.straight_line_time_s ? format_duration(*plan.straight_line_time_s).c_str() : "NaN (impassable)",
                   plan.straight_line_length_m / 1000.0);
     out << line;
@@ -331,6 +365,7 @@ std::string plan_summary(const PlannedMission& plan) {
                   static_cast<unsigned long long>(plan.search.edges_evaluated), plan.goto_lists.size(),
                   plan.field_description.c_str());
     out << line;
+    for (const std::string& note : plan.notes) out << "note: " << note << "\n";
     return out.str();
 }
 

@@ -174,8 +174,26 @@ Mission parse_mission_text(const std::string& text, const std::string& path) {
     if (auto depart = mission.text("depart")) m.depart_utc_s = parse_iso8601_utc(*depart, mission.name("depart"));
 
     const TableReader glider(subtable(root, "glider", path), path, "glider.");
-    glider.only({"speed_m_s"});
+    glider.only({"speed_m_s", "vertical_speed_m_s", "surface_interval_h", "surface_time_min", "current_correction"});
     glider.number("speed_m_s", m.speed_m_s);
+    glider.number("vertical_speed_m_s", m.vertical_speed_m_s);
+    glider.number("surface_interval_h", m.surface_interval_h);
+    glider.number("surface_time_min", m.surface_time_min);
+    if (!(m.vertical_speed_m_s > 0.0 && m.vertical_speed_m_s <= 1.0)) {
+        throw InputError(glider.name("vertical_speed_m_s") + " must be above 0 and at most 1 m/s");
+    }
+    if (!(m.surface_interval_h > 0.0 && m.surface_interval_h <= 48.0)) {
+        throw InputError(glider.name("surface_interval_h") + " must be above 0 and at most 48 hours");
+    }
+    if (!(m.surface_time_min >= 0.0 && m.surface_time_min <= 240.0)) {
+        throw InputError(glider.name("surface_time_min") + " must be between 0 and 240 minutes");
+    }
+    if (auto correction = glider.text("current_correction")) {
+        if (*correction == "auto") m.current_correction = CurrentCorrection::automatic;
+        else if (*correction == "on") m.current_correction = CurrentCorrection::on;
+        else if (*correction == "off") m.current_correction = CurrentCorrection::off;
+        else throw InputError(glider.name("current_correction") + " must be \"auto\", \"on\" or \"off\"");
+    }
 
     const TableReader dive(subtable(root, "dive", path), path, "dive.");
     dive.only({"min_depth_m", "max_depth_m", "max_climb_to_m", "min_amplitude_m", "climb_to_levels", "dive_to_levels",

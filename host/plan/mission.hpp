@@ -17,6 +17,10 @@
 
 namespace glidepath {
 
+// u_use_current_correction for the plan: chosen by the planner (whichever
+// the glider flies faster through the forecast), or fixed by the pilot.
+enum class CurrentCorrection { automatic, on, off };
+
 struct NamedPolygon {
     std::string name;
     std::vector<GeoPosition> vertices;
@@ -28,6 +32,10 @@ struct Mission {
     std::optional<std::int64_t> depart_utc_s;
     // [glider]
     double speed_m_s = defaults::kSpeedMS;
+    double vertical_speed_m_s = defaults::kVerticalSpeedMS;
+    double surface_interval_h = defaults::kSurfaceIntervalS / 3600.0;  // the surfacing timer
+    double surface_time_min = defaults::kSurfaceTimeS / 60.0;          // at the surface each time, drifting
+    CurrentCorrection current_correction = CurrentCorrection::automatic;
     // [dive]
     DiveProfileParameters dive;
     double altitude_margin_m = defaults::kAltitudeMarginM;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "current_field.hpp"
+#include "glider_flight.hpp"
 #include "model/gridded_current_model.hpp"
 #include "plan/mission.hpp"
 #include "planner.hpp"
@@ -37,7 +38,8 @@ private:
 
 struct RouteWaypoint {
     GeoPosition geo;
-    PlanWaypoint plan;
+    PlanWaypoint plan;  // arrival: when the glider will pass it (the vehicle model's prediction)
+    double ideal_arrival_utc_s = 0.0;  // the search's time, with ideal steering and no surfacings
     double climb_to_m = 0.0, dive_to_m = 0.0;  // profile of the leg into this waypoint
 };
 
@@ -56,7 +58,11 @@ struct PlannedMission {
     std::vector<RouteWaypoint> unsmoothed, route;
     std::vector<RouteWaypoint> subordinate_targets;
     std::vector<GotoList> goto_lists;
-    std::optional<double> straight_line_time_s;  // nullopt: impassable
+    std::optional<double> straight_line_time_s;  // ideal steering, one leg; nullopt: impassable
+    std::optional<double> straight_line_flown_s;  // the straight line flown by the vehicle model; nullopt: not arriving
+    FlightPrediction flight;                      // the plan flown by the vehicle model through the forecast
+    bool current_correction = true;               // the u_use_current_correction the plan is flown with
+    std::vector<std::string> notes;               // decisions the pilot should know of
     double straight_line_no_current_s = 0.0, straight_line_length_m = 0.0;
     double route_length_m = 0.0;
     double compute_s = 0.0;

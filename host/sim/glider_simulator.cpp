@@ -27,6 +27,8 @@ SimulationOutcome simulate_glider(const CurrentField& truth, const GliderModel& 
     const auto started = std::chrono::steady_clock::now();
     double t = depart_utc_s, x = start.x_m, y = start.y_m;
     std::vector<GotoPlan> queue = lists;
+    const double compass_bias_rad = model.compass_bias_deg * kDegToRad;
+    const double believed_speed_m_s = model.speed_m_s * (1.0 + model.dr_speed_error_fraction);
     std::size_t list = 0, waypoint = 0;
     double dac_u = 0.0, dac_v = 0.0;           // estimate applied during the dive
     double dr_x = x, dr_y = y, dive_start = t; // dead reckoning since the dive began
@@ -35,24 +37,30 @@ SimulationOutcome simulate_glider(const CurrentField& truth, const GliderModel& 
     double last_track_t = -1e300;
 
     const auto surface = [&](bool end_of_list) {
-        // The fix, and the depth-averaged current from the dead-reckoning error.
         const double under_s = t - dive_start;
+        const auto drift = [&](double from_s, double to_s) {
+            for (double s = from_s; s < to_s; s += model.dt_s) {
+                const CurrentSample c = truth.sample(x, y, 0.0, t);
+                if (has_current(c.status)) {
+                    x += c.u_m_s * model.dt_s;
+                    y += c.v_m_s * model.dt_s;
+                    out.ground_track_m += std::hypot(c.u_m_s, c.v_m_s) * model.dt_s;
+                }
+                t += model.dt_s;
+            }
+        };
+        // Drift before the first fix, then the depth-averaged current from
+        // the dead-reckoning error (that drift counted in it), then the rest
+        // of the time at the surface.
+        const double before_fix_s = model.surface_drift_in_dac_fraction * model.surface_drift_s;
+        drift(0.0, before_fix_s);
         if (under_s > 60.0) {
             dac_u = (x - dr_x) / under_s;
             dac_v = (y - dr_y) / under_s;
         }
         ++out.surfacings;
         SurfacingRecord record{t, x, y, dac_u, dac_v, false, 0.0};
-        // Drift at the surface.
-        for (double s = 0; s < model.surface_drift_s; s += model.dt_s) {
-            const CurrentSample c = truth.sample(x, y, 0.0, t);
-            if (has_current(c.status)) {
-                x += c.u_m_s * model.dt_s;
-                y += c.v_m_s * model.dt_s;
-                out.ground_track_m += std::hypot(c.u_m_s, c.v_m_s) * model.dt_s;
-            }
-            t += model.dt_s;
-        }
+        drift(before_fix_s, model.surface_drift_s);
         if (end_of_list && list < queue.size()) {
             ++list;
             waypoint = 0;
@@ -114,11 +122,14 @@ SimulationOutcome simulate_glider(const CurrentField& truth, const GliderModel& 
             out.stop_reason = c.status == SampleStatus::outside_region ? "left the forecast region" : "ran aground";
             break;
         }
-        const double vx = model.speed_m_s * hx + c.u_m_s, vy = model.speed_m_s * hy + c.v_m_s;
+        // It flies its compass heading (off by the bias) at V; it dead-reckons
+        // the heading it intended at the speed it believes.
+        const double fx = std::cos(heading + compass_bias_rad), fy = std::sin(heading + compass_bias_rad);
+        const double vx = model.speed_m_s * fx + c.u_m_s, vy = model.speed_m_s * fy + c.v_m_s;
         x += vx * model.dt_s;
         y += vy * model.dt_s;
-        dr_x += model.speed_m_s * hx * model.dt_s;
-        dr_y += model.speed_m_s * hy * model.dt_s;
+        dr_x += believed_speed_m_s * hx * model.dt_s;
+        dr_y += believed_speed_m_s * hy * model.dt_s;
         out.ground_track_m += std::hypot(vx, vy) * model.dt_s;
         t += model.dt_s;
         if (t - last_track_t >= 60.0) {

@@ -28,6 +28,22 @@ struct GliderModel {
     double goal_radius_m = 500.0;
     double dt_s = 10.0;                // integration step
     bool current_correction = true;    // u_use_current_correction
+    // How the glider's own depth-averaged current estimate (its DAC, what it
+    // steers by) errs from the true dive average; magnitudes are typical
+    // figures, not measurements of one glider (unverified):
+    //  - its dead reckoning assumes a speed through the water this fraction
+    //    too high (flight-model speed errors of a few per cent), so the DAC
+    //    absorbs -fraction * V along the heading (1.5 cm/s at 0.3 m/s);
+    //  - its compass reads this many degrees off (a calibrated Slocum
+    //    compass: 1-3 degrees), so it flies off its intended heading and the
+    //    DAC absorbs V * sin(bias) across it (1 cm/s);
+    //  - this fraction of each surfacing's drift falls inside the DAC's
+    //    dead-reckoning interval (the first fix comes minutes after reaching
+    //    the surface), counted as dive current.
+    // Set all three to 0 for the exact dive average.
+    double dr_speed_error_fraction = 0.05;
+    double compass_bias_deg = 2.0;
+    double surface_drift_in_dac_fraction = 0.2;
 };
 
 struct GotoPlan {

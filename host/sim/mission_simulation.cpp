@@ -16,6 +16,8 @@ namespace glidepath {
 
 namespace {
 
+double plan_or_zero(const std::optional<double>& seconds) { return seconds ? *seconds : 0.0; }
+
 std::vector<GotoPlan> goto_plans(const PlannedMission& plan) {
     std::vector<GotoPlan> lists;
     for (const GotoList& list : plan.goto_lists) {
@@ -52,8 +54,13 @@ MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile&
     const CurrentField& ocean = truth_field.field();
 
     GliderModel glider = model;
+    // The glider the mission describes (the plans assume the same).
     glider.speed_m_s = mission.speed_m_s;
     glider.waypoint_radius_m = mission.waypoint_radius_m;
+    glider.goal_radius_m = mission.waypoint_radius_m;
+    glider.surface_interval_s = mission.surface_interval_h * 3600.0;
+    glider.surface_drift_s = mission.surface_time_min * 60.0;
+    glider.vertical_speed_m_s = mission.vertical_speed_m_s;
     const std::vector<GotoPlan> planned = goto_plans(forecast_plan);
     const GotoPlan straight{{goal}, planned.front().climb_to_m, planned.front().dive_to_m};
     const double planned_s = forecast_plan.route.back().plan.arrival_utc_s - sim.depart_utc_s;
@@ -91,16 +98,25 @@ MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile&
         if (r.target_index + 1 < static_cast<int>(plan_file.target_count)) fresh.waypoints.push_back(goal);
         return fresh;
     };
+    // Each plan is flown with the current correction it says to set; the
+    // straight line with correction on, as a pilot would fly it.
+    GliderModel straight_glider = glider, forecast_glider = glider, truth_glider = glider;
+    straight_glider.current_correction = true;
+    forecast_glider.current_correction = forecast_plan.current_correction;
+    truth_glider.current_correction = truth_plan.current_correction;
     // (c), the long one, flies on its own thread beside (a), (b) and (d).
     std::future<SimulationOutcome> replanned = std::async(std::launch::async, [&] {
-        return simulate_glider(ocean, glider, start, sim.depart_utc_s, goal, planned, replan, max_duration_s);
+        return simulate_glider(ocean, forecast_glider, start, sim.depart_utc_s, goal, planned, replan, max_duration_s);
     });
     sim.scenarios.push_back({"(a) straight line, current correction",
-                             simulate_glider(ocean, glider, start, sim.depart_utc_s, goal, {straight}, nullptr, max_duration_s), 0.0});
+                             simulate_glider(ocean, straight_glider, start, sim.depart_utc_s, goal, {straight}, nullptr,
+                                             max_duration_s),
+                             plan_or_zero(forecast_plan.straight_line_flown_s)});
     sim.scenarios.push_back({"(b) host plan, no replanning",
-                             simulate_glider(ocean, glider, start, sim.depart_utc_s, goal, planned, nullptr, max_duration_s),
+                             simulate_glider(ocean, forecast_glider, start, sim.depart_utc_s, goal, planned, nullptr,
+                                             max_duration_s),
                              planned_s});
-    const SimulationOutcome truth_flown = simulate_glider(ocean, glider, start, sim.depart_utc_s, goal,
+    const SimulationOutcome truth_flown = simulate_glider(ocean, truth_glider, start, sim.depart_utc_s, goal,
                                                           goto_plans(truth_plan), nullptr, max_duration_s);
     sim.scenarios.push_back({"(c) host plan, onboard replanning", replanned.get(), planned_s});
     sim.scenarios.push_back({"(d) plan made with the truth", truth_flown,

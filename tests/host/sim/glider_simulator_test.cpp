@@ -9,9 +9,22 @@
 using namespace glidepath;
 using namespace glidepath::test;
 
+namespace {
+
+// A glider whose DAC is the exact dive average (no estimate errors).
+GliderModel exact_glider() {
+    GliderModel model;
+    model.dr_speed_error_fraction = 0.0;
+    model.compass_bias_deg = 0.0;
+    model.surface_drift_in_dac_fraction = 0.0;
+    return model;
+}
+
+}  // namespace
+
 TEST_CASE("without current correction the glider drifts as the current says") {
     const PlaneFunctionField field(uniform_flow(0.0, 0.1));  // 0.1 m/s north
-    GliderModel model;
+    GliderModel model = exact_glider();
     model.current_correction = false;
     const std::vector<GotoPlan> lists = {GotoPlan{{PlanePoint{500000, 0}}, 0, 100}};  // far east
     const SimulationOutcome out = simulate_glider(field, model, PlanePoint{0, 0}, 0.0, PlanePoint{500000, 0}, lists,
@@ -25,7 +38,7 @@ TEST_CASE("without current correction the glider drifts as the current says") {
 
 TEST_CASE("with current correction the track converges on the waypoint") {
     const PlaneFunctionField field(uniform_flow(0.0, 0.12));
-    GliderModel model;
+    GliderModel model = exact_glider();
     const PlanePoint goal{60000, 0};
     const std::vector<GotoPlan> lists = {GotoPlan{{goal}, 0, 100}};
     const SimulationOutcome out = simulate_glider(field, model, PlanePoint{0, 0}, 0.0, goal, lists, nullptr, 5 * 86400.0);
@@ -57,7 +70,7 @@ TEST_CASE("an along-track current stronger than the glider carries it to the way
     // 0.5 m/s east, a 0.3 m/s glider bound 100 km east: the old aim point
     // (waypoint - DAC * distance / V) lay behind it and it steered west.
     const PlaneFunctionField field(uniform_flow(0.5, 0.0));
-    GliderModel model;
+    GliderModel model = exact_glider();
     const PlanePoint goal{100000, 0};
     const std::vector<GotoPlan> lists = {GotoPlan{{goal}, 0, 100}};
     const SimulationOutcome out = simulate_glider(field, model, PlanePoint{0, 0}, 0.0, goal, lists, nullptr, 5 * 86400.0);
@@ -94,4 +107,29 @@ TEST_CASE("the current triangle holds the bearing against a cross current weaker
     const PlanePoint h = steering_heading(PlanePoint{10000, 0}, speed, PlanePoint{0.0, 0.6});
     CHECK(h.x_m == doctest::Approx(0.0));
     CHECK(h.y_m == doctest::Approx(-1.0));
+}
+
+TEST_CASE("the DAC estimate carries the stated speed, compass and surface-drift errors") {
+    // Still water: every bit of the DAC is error.
+    const PlaneFunctionField still(uniform_flow(0.0, 0.0));
+    GliderModel model;  // the default errors: 5% speed, 2 degrees, 20% of the drift
+    model.surface_drift_s = 0.0;
+    const std::vector<GotoPlan> lists = {GotoPlan{{PlanePoint{500000, 0}}, 0, 100}};  // far east
+    const SimulationOutcome out = simulate_glider(still, model, PlanePoint{0, 0}, 0.0, PlanePoint{500000, 0}, lists,
+                                                  nullptr, model.surface_interval_s + 600);
+    REQUIRE_FALSE(out.surfacing_log.empty());
+    // Dead reckoning at 1.05 V east, truly V at 2 degrees left of it.
+    const double v = model.speed_m_s, bias = model.compass_bias_deg * kDegToRad;
+    CHECK(out.surfacing_log[0].dac_u_m_s == doctest::Approx(v * std::cos(bias) - 1.05 * v).epsilon(0.02));
+    CHECK(out.surfacing_log[0].dac_v_m_s == doctest::Approx(v * std::sin(bias)).epsilon(0.05));
+    // Drift at the surface: a fifth of 900 s at 0.1 m/s north counted over
+    // the four-hour dive adds 18 m / 14400 s to the northward DAC.
+    const PlaneFunctionField north(uniform_flow(0.0, 0.1));
+    GliderModel drifting = exact_glider();
+    drifting.surface_drift_in_dac_fraction = 0.2;
+    const SimulationOutcome drifted = simulate_glider(north, drifting, PlanePoint{0, 0}, 0.0, PlanePoint{500000, 0}, lists,
+                                                      nullptr, drifting.surface_interval_s + 600);
+    REQUIRE_FALSE(drifted.surfacing_log.empty());
+    CHECK(drifted.surfacing_log[0].dac_v_m_s ==
+          doctest::Approx(0.1 + 0.1 * 0.2 * drifting.surface_drift_s / drifting.surface_interval_s).epsilon(0.002));
 }

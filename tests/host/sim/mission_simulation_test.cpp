@@ -54,16 +54,18 @@ TEST_CASE("with the truth equal to the forecast, the planned routes arrive as pr
     const MissionSimulation sim = simulate_mission(ocean, ocean, jet_mission(48.15), GliderModel{}, 20 * 86400.0);
     for (const ScenarioResult& s : sim.scenarios) REQUIRE_MESSAGE(s.outcome.arrived, s.name << ": " << s.outcome.stop_reason);
     MESSAGE(simulation_table(sim));
-    // The plan does not count the time at the surface (900 s a surfacing,
-    // drifting), and the modelled glider steers by a lagging DAC estimate,
-    // not by the planner's perfect crab: the time under way is within 3% of
-    // the plan's own prediction.
-    for (std::size_t k : {1u, 2u}) {
+    // The plan predicts the glider as it flies (surfacings, drift at the
+    // surface, steering by the last dive's current), so the harness, with
+    // its own integration of that rule, arrives within 2% of the plan's
+    // prediction for the plan (b) and the truth's plan (d).
+    for (std::size_t k : {1u, 3u}) {
         const SimulationOutcome& o = sim.scenarios[k].outcome;
-        const double under_way = o.arrival_utc_s - sim.depart_utc_s - o.surfacings * GliderModel{}.surface_drift_s;
         CAPTURE(sim.scenarios[k].name);
-        CHECK(under_way == doctest::Approx(sim.scenarios[k].planned_travel_s).epsilon(0.03));
+        CHECK(o.arrival_utc_s - sim.depart_utc_s == doctest::Approx(sim.scenarios[k].planned_travel_s).epsilon(0.02));
     }
+    // The plan flown is never more than 1% slower than the straight line flown.
+    CHECK(sim.scenarios[3].outcome.arrival_utc_s - sim.depart_utc_s <=
+          1.01 * (sim.scenarios[0].outcome.arrival_utc_s - sim.depart_utc_s));
 }
 
 TEST_CASE("when the forecast misplaces the jet, replanning beats the plan and the truth's plan beats both") {
