@@ -22,8 +22,14 @@ PlanePoint triangle_heading(PlanePoint to_target_m, double speed_m_s, PlanePoint
     const PlanePoint left{-along.y_m, along.x_m};
     // Crab so that V * sin(crab) cancels the estimated cross-track current.
     const double sine = -(estimate_m_s.x_m * left.x_m + estimate_m_s.y_m * left.y_m) / speed_m_s;
-    if (sine >= 1.0) return left;
-    if (sine <= -1.0) return PlanePoint{-left.x_m, -left.y_m};
+    if (sine >= 1.0 || sine <= -1.0) {
+        // No heading holds the bearing: steer straight across the estimated
+        // current, on the target's side, and accept being carried.
+        const double speed = std::hypot(estimate_m_s.x_m, estimate_m_s.y_m);
+        PlanePoint across{-estimate_m_s.y_m / speed, estimate_m_s.x_m / speed};
+        if (across.x_m * along.x_m + across.y_m * along.y_m < 0.0) across = PlanePoint{-across.x_m, -across.y_m};
+        return across;
+    }
     const double cosine = std::sqrt(1.0 - sine * sine);
     return PlanePoint{cosine * along.x_m + sine * left.x_m, cosine * along.y_m + sine * left.y_m};
 }

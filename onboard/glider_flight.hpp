@@ -54,7 +54,8 @@ struct FlightPrediction {
 
 // The heading (a unit vector) that makes good the bearing of `to_target_m`
 // with `estimate_m_s` as the current: the cross-track part cancelled, or,
-// where it exceeds the speed, straight across it upstream. A zero estimate
+// where it exceeds the speed, straight across the current on the target's
+// side (as a glider crosses a jet faster than itself). A zero estimate
 // heads straight at the target.
 PlanePoint triangle_heading(PlanePoint to_target_m, double speed_m_s, PlanePoint estimate_m_s);
 

@@ -48,6 +48,12 @@ struct SizedPlanner {
     std::vector<PlanWaypoint> path;
 };
 
+std::string fixed_text(double value, int decimals) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.*f", decimals, value);
+    return text;
+}
+
 std::string describe_position(GeoPosition p) {
     char text[64];
     std::snprintf(text, sizeof text, "%.4f,%.4f", p.lat_deg, p.lon_deg);
@@ -175,18 +181,6 @@ void split_route(PlannedMission& plan) {
 }
 
 
-// The vehicle the mission describes, with or without current correction.
-VehicleModel vehicle_of(const Mission& m, bool current_correction) {
-    VehicleModel v;
-    v.speed_m_s = m.speed_m_s;
-    v.vertical_speed_m_s = m.vertical_speed_m_s;
-    v.surface_interval_s = m.surface_interval_h * 3600.0;
-    v.surface_time_s = m.surface_time_min * 60.0;
-    v.waypoint_radius_m = m.waypoint_radius_m;
-    v.altitude_margin_m = m.altitude_margin_m;
-    v.current_correction = current_correction;
-    return v;
-}
 
 // The goto lists as the vehicle model flies them (views into `points`).
 std::vector<FlightList> flight_lists(const PlannedMission& plan, std::vector<std::vector<PlanePoint>>& points) {
@@ -212,7 +206,7 @@ FlightPrediction fly(const PlannedMission& plan, const CurrentField& field, bool
     passed.assign(plan.route.size() > 0 ? plan.route.size() - 1 : 0, 0.0);
     const double ideal_s = plan.route.back().ideal_arrival_utc_s - plan.request.depart_utc_s;
     const double max_s = std::max(30.0 * 86400.0, 4.0 * ideal_s);
-    return predict_flight(field, vehicle_of(plan.mission, current_correction), plan.request.start,
+    return predict_flight(field, vehicle_model(plan.mission, current_correction), plan.request.start,
                           plan.request.depart_utc_s, plan.request.goal, lists.data(), lists.size(), max_s, passed.data());
 }
 
@@ -290,6 +284,45 @@ void fly_plan(PlannedMission& plan, const PlanningSpace& space, const Transverse
     }
     plan.route.back().plan.arrival_utc_s = plan.flight.arrival_utc_s;
     split_route(plan);
+}
+
+// Turns a search that did not reach the goal into the message a user needs.
+void throw_unless_reached(const PlannedMission& plan, const PlanningSpace& space) {
+    const Mission& m = plan.mission;
+    const PlanRequest& r = plan.request;
+    const CurrentField& field = space.field();
+    switch (plan.search.status) {
+        case PlanStatus::reached: break;
+        case PlanStatus::invalid_request: {
+            const PlanProblem p = plan.search.problem;
+            if (p == PlanProblem::start_outside_region) throw InputError("--start " + describe_position(*m.start) + " lies outside the mission region and forecast tile");
+            if (p == PlanProblem::goal_outside_region) throw InputError("--goal " + describe_position(*m.goal) + " lies outside the mission region and forecast tile");
+            if (p == PlanProblem::start_not_navigable || p == PlanProblem::goal_not_navigable) {
+                const bool start = p == PlanProblem::start_not_navigable;
+                const NavigabilityBlock block = space.block_at(start ? r.start : r.goal);
+                const std::string why = block == NavigabilityBlock::shallow_water
+                                            ? "in water shallower than " + std::to_string(m.min_dive_depth_m) + " m"
+                                        : block == NavigabilityBlock::restricted_area ? "in a restricted area"
+                                        : block == NavigabilityBlock::land            ? "on land"
+                                                                                      : "outside the forecast";
+                throw InputError(std::string(start ? "--start " : "--goal ") + describe_position(start ? *m.start : *m.goal) +
+                                 " is " + why);
+            }
+            if (p == PlanProblem::departure_outside_forecast) {
+                throw InputError("--depart " + format_iso8601_utc(*m.depart_utc_s) + " is outside the forecast, which runs from " +
+                                 format_iso8601_utc(static_cast<std::int64_t>(field.first_time_utc_s())) + " to " +
+                                 format_iso8601_utc(static_cast<std::int64_t>(field.last_time_utc_s())));
+            }
+            throw InputError(std::string("the planning request is invalid: ") + plan_problem_name(p));
+        }
+        case PlanStatus::impassable:
+            throw InputError("no route from " + describe_position(*m.start) + " to " + describe_position(*m.goal) +
+                             ": every path is blocked by land, restricted areas or currents stronger than the glider");
+        case PlanStatus::budget_exhausted:
+            throw InputError("the compute budget ([graph] max_compute_s) ran out before the goal was reached");
+        case PlanStatus::capacity_exceeded: throw InputError("the route needs more memory than the planner was given");
+        case PlanStatus::internal_error: throw InternalError("the planner reported a broken invariant (see the line above)");
+    }
 }
 
 }  // namespace
@@ -384,38 +417,7 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
         throw InternalError("the planning region or lattice spacing is invalid");
     }
     plan.search = planner.plan(space, path.data(), path.size());
-    switch (plan.search.status) {
-        case PlanStatus::reached: break;
-        case PlanStatus::invalid_request: {
-            const PlanProblem p = plan.search.problem;
-            if (p == PlanProblem::start_outside_region) throw InputError("--start " + describe_position(*m.start) + " lies outside the mission region and forecast tile");
-            if (p == PlanProblem::goal_outside_region) throw InputError("--goal " + describe_position(*m.goal) + " lies outside the mission region and forecast tile");
-            if (p == PlanProblem::start_not_navigable || p == PlanProblem::goal_not_navigable) {
-                const bool start = p == PlanProblem::start_not_navigable;
-                const NavigabilityBlock block = space.block_at(start ? r.start : r.goal);
-                const std::string why = block == NavigabilityBlock::shallow_water
-                                            ? "in water shallower than " + std::to_string(m.min_dive_depth_m) + " m"
-                                        : block == NavigabilityBlock::restricted_area ? "in a restricted area"
-                                        : block == NavigabilityBlock::land            ? "on land"
-                                                                                      : "outside the forecast";
-                throw InputError(std::string(start ? "--start " : "--goal ") + describe_position(start ? *m.start : *m.goal) +
-                                 " is " + why);
-            }
-            if (p == PlanProblem::departure_outside_forecast) {
-                throw InputError("--depart " + format_iso8601_utc(*m.depart_utc_s) + " is outside the forecast, which runs from " +
-                                 format_iso8601_utc(static_cast<std::int64_t>(field.first_time_utc_s())) + " to " +
-                                 format_iso8601_utc(static_cast<std::int64_t>(field.last_time_utc_s())));
-            }
-            throw InputError(std::string("the planning request is invalid: ") + plan_problem_name(p));
-        }
-        case PlanStatus::impassable:
-            throw InputError("no route from " + describe_position(*m.start) + " to " + describe_position(*m.goal) +
-                             ": every path is blocked by land, restricted areas or currents stronger than the glider");
-        case PlanStatus::budget_exhausted:
-            throw InputError("the compute budget ([graph] max_compute_s) ran out before the goal was reached");
-        case PlanStatus::capacity_exceeded: throw InputError("the route needs more memory than the planner was given");
-        case PlanStatus::internal_error: throw InternalError("the planner reported a broken invariant (see the line above)");
-    }
+    throw_unless_reached(plan, space);
     const std::size_t unsmoothed = plan.search.waypoint_count;
     std::vector<PlanWaypoint> lattice_path(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(unsmoothed));
     std::size_t count = planner.smooth(space, path.data(), unsmoothed);
@@ -435,26 +437,46 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
     if (straight.passable()) plan.straight_line_time_s = straight.time_s;
 
     fly_plan(plan, space, frame);
+    // A track the glider cannot fly by its own steering (a strong current
+    // and an estimate that lags it): plan again as for a slower glider,
+    // which keeps clear of currents close to its speed, and fly that.
+    for (const double factor : {0.8, 0.65, 0.5}) {
+        if (plan.flight.arrived()) break;
+        PlanRequest slower = r;
+        slower.travel.speed_m_s = m.speed_m_s * factor;
+        if (sized.space.build(field, slower) != SpaceStatus::ready) break;
+        const PlanResult found = planner.plan(space, path.data(), path.size());
+        if (found.status != PlanStatus::reached) continue;
+        const std::size_t found_count = planner.smooth(space, path.data(), found.waypoint_count);
+        PlannedMission candidate = plan;
+        candidate.notes.clear();
+        set_route(candidate, frame, std::vector<PlanWaypoint>(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(found_count)),
+                  std::vector<PlanWaypoint>(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(found_count)));
+        split_route(candidate);
+        fly_plan(candidate, space, frame);
+        if (!candidate.flight.arrived()) continue;
+        candidate.unsmoothed = plan.unsmoothed;
+        candidate.notes.push_back("the track planned for " + fixed_text(m.speed_m_s, 2) +
+                                  " m/s cannot be flown by the glider's own steering; planned as for " +
+                                  fixed_text(slower.travel.speed_m_s, 2) + " m/s (ideal times are for that speed)");
+        plan = std::move(candidate);
+    }
+    plan.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return plan;
 }
 
-std::optional<double> simulate_route(const LoadedTile& tile, const MissionField& field, const PlannedMission& plan,
-                                     const std::vector<GeoPosition>& route) {
-    const TransverseMercator frame = frame_of(tile);
-    PlanRequest r = plan.request;
-    r.profiles = &plan.profiles;
-    r.areas = plan.areas.data();
-    SizedPlanner sized(r, static_cast<std::uint32_t>(route.size()) + 2);
-    if (sized.space.build(field.field(), r) != SpaceStatus::ready) return std::nullopt;
-    std::vector<PlanWaypoint> waypoints;
-    for (const GeoPosition& g : route) {
-        PlanWaypoint w;
-        w.position = frame.forward(GeoPoint{g.lat_deg, g.lon_deg});
-        waypoints.push_back(w);
-    }
-    waypoints.front().arrival_utc_s = r.depart_utc_s;
-    if (!sized.space.simulate(waypoints.data(), waypoints.size())) return std::nullopt;
-    return waypoints.back().arrival_utc_s;
+// The vehicle the mission describes, with or without current correction.
+VehicleModel vehicle_model(const Mission& m, bool current_correction) {
+    VehicleModel v;
+    v.speed_m_s = m.speed_m_s;
+    v.vertical_speed_m_s = m.vertical_speed_m_s;
+    v.surface_interval_s = m.surface_interval_h * 3600.0;
+    v.surface_time_s = m.surface_time_min * 60.0;
+    v.waypoint_radius_m = m.waypoint_radius_m;
+    v.altitude_margin_m = m.altitude_margin_m;
+    v.current_correction = current_correction;
+    return v;
 }
+
 
 }  // namespace glidepath

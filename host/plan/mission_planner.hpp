@@ -76,9 +76,9 @@ struct PlannedMission {
 // route exists.
 PlannedMission plan_mission(const LoadedTile& tile, const MissionField& field, const Mission& mission);
 
-// Re-flies a route (e.g. read back from goto files) through the field with the
-// planner's cost; returns the arrival, or nullopt if a leg is impassable.
-std::optional<double> simulate_route(const LoadedTile& tile, const MissionField& field, const PlannedMission& plan,
-                                     const std::vector<GeoPosition>& route);
+// The vehicle a mission describes (speed, surfacing, radius), flown with or
+// without current correction: what the plan predicts the glider with.
+VehicleModel vehicle_model(const Mission& mission, bool current_correction);
+
 
 }  // namespace glidepath

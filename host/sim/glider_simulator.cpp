@@ -14,8 +14,13 @@ PlanePoint steering_heading(PlanePoint to_target_m, double speed_m_s, PlanePoint
     const double nx = -by, ny = bx;
     const double cross = current_m_s.x_m * nx + current_m_s.y_m * ny;  // cross-track current, + to the left
     const double s = -cross / speed_m_s;  // sine of the crab angle that cancels it
-    if (s >= 1.0) return PlanePoint{nx, ny};     // cannot hold the bearing: steer across, upstream, fully
-    if (s <= -1.0) return PlanePoint{-nx, -ny};
+    if (s >= 1.0 || s <= -1.0) {
+        // Cannot hold the bearing: head at right angles to the current, to
+        // the target's side of it, and be carried.
+        const double c_speed = std::hypot(current_m_s.x_m, current_m_s.y_m);
+        const double ax = -current_m_s.y_m / c_speed, ay = current_m_s.x_m / c_speed;
+        return ax * bx + ay * by >= 0.0 ? PlanePoint{ax, ay} : PlanePoint{-ax, -ay};
+    }
     const double c = std::sqrt(1.0 - s * s);
     return PlanePoint{c * bx + s * nx, c * by + s * ny};
 }

@@ -82,8 +82,9 @@ struct SimulationOutcome {
 // however strong, only changes the ground speed g (with it, V + c; against
 // a current stronger than V, g < 0 and the glider loses ground while still
 // heading for the target). Where the cross-track current exceeds V no
-// heading holds the bearing: the glider steers straight across it, upstream
-// (h = the normal against the cross current) and is carried off the line.
+// heading holds the bearing: the glider heads at right angles to the
+// current, on the target's side of it, and is carried downstream (as
+// gliders cross jets faster than themselves).
 // A zero estimate (correction off) heads straight at the target.
 PlanePoint steering_heading(PlanePoint to_target_m, double speed_m_s, PlanePoint current_m_s);
 

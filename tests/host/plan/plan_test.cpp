@@ -16,6 +16,7 @@
 #include "plan/mission.hpp"
 #include "plan/mission_planner.hpp"
 #include "host/netcdf_builder.hpp"
+#include "tile_frame.hpp"
 #include "outputs/plan_outputs.hpp"
 #include "ingest/tile_builder.hpp"
 #include "ingest/tile_encoder.hpp"
@@ -136,7 +137,7 @@ TEST_CASE("GliderDOS coordinates are degrees and decimal minutes, negative west 
     CHECK(format_duration(7 * 86400 + 4 * 3600 + 48 * 60 + 11) == "07:04:48:11");
 }
 
-TEST_CASE("a 210 km Labrador-shelf crossing on the Copernicus forecast plans and re-simulates to 0.5%") {
+TEST_CASE("a 210 km Labrador-shelf crossing on the Copernicus forecast: its goto files fly to the planned arrival within 0.5%") {
     const std::string cmems =
         test::shared_data_dir() + "/cmems/cmems_mod_glo_phy-cur_anfc_0.083deg_P1D-m_2024-01_100W-020E_10N-65N.nc";
     REQUIRE_MESSAGE(std::filesystem::exists(cmems), "missing " << cmems << " (CI always has ../shared/data)");
@@ -156,18 +157,31 @@ TEST_CASE("a 210 km Labrador-shelf crossing on the Copernicus forecast plans and
     CHECK(plan.straight_line_length_m == doctest::Approx(210000).epsilon(0.03));
     const test::TemporaryFolder folder;
     write_plan_outputs(folder.path(), plan, tile, field, PlanContext{"cmems", "test", 0});
-    std::vector<GeoPosition> route = {*mission.start};
+    // The goto files as written, read back and flown by the vehicle model
+    // (surfacings, steering by the last dive's current, the plan's
+    // u_use_current_correction): they arrive when the plan says.
+    const TransverseMercator frame = tile_frame(tile.tile.header);
+    std::vector<std::vector<PlanePoint>> points;
     for (std::size_t k = 0; k < plan.goto_lists.size(); ++k) {
-        const std::vector<GeoPosition> list = read_goto_file(folder.path("goto_l" + std::to_string(10 + k) + ".ma"));
-        route.insert(route.end(), list.begin(), list.end());
+        points.emplace_back();
+        for (const GeoPosition& g : read_goto_file(folder.path("goto_l" + std::to_string(10 + k) + ".ma"))) {
+            points.back().push_back(frame.forward(GeoPoint{g.lat_deg, g.lon_deg}));
+        }
     }
-    const std::optional<double> arrival = simulate_route(tile, field, plan, route);
-    REQUIRE(arrival.has_value());
+    std::vector<FlightList> lists;
+    for (std::size_t k = 0; k < points.size(); ++k) {
+        lists.push_back(FlightList{points[k].data(), points[k].size(), plan.goto_lists[k].climb_to_m,
+                                   plan.goto_lists[k].dive_to_m});
+    }
+    const FlightPrediction flown =
+        predict_flight(field.field(), vehicle_model(plan.mission, plan.current_correction), plan.request.start,
+                       plan.request.depart_utc_s, plan.request.goal, lists.data(), lists.size(), 60 * 86400.0);
+    REQUIRE(flown.arrived());
     const double planned_s = plan.route.back().plan.arrival_utc_s - plan.request.depart_utc_s;
-    const double resimulated_s = *arrival - plan.request.depart_utc_s;
-    MESSAGE("Labrador crossing: planned " << format_duration(planned_s) << ", re-simulated from the goto files "
-                                          << format_duration(resimulated_s) << ", straight line "
-                                          << (plan.straight_line_time_s ? format_duration(*plan.straight_line_time_s) : "impassable"));
+    const double resimulated_s = flown.arrival_utc_s - plan.request.depart_utc_s;
+    MESSAGE("Labrador crossing: planned " << format_duration(planned_s) << ", the goto files flown "
+                                          << format_duration(resimulated_s) << ", ideal steering "
+                                          << format_duration(plan.route.back().ideal_arrival_utc_s - plan.request.depart_utc_s));
     CHECK(resimulated_s == doctest::Approx(planned_s).epsilon(0.005));
 }
 

@@ -103,10 +103,14 @@ TEST_CASE("the current triangle holds the bearing against a cross current weaker
                   doctest::Approx(along + std::sqrt(speed * speed - cross * cross)));
         }
     }
-    // Stronger than the glider across the track: it steers straight across, upstream.
+    // Stronger than the glider across the track: it heads at right angles to
+    // the current, toward the target's side, and is carried.
     const PlanePoint h = steering_heading(PlanePoint{10000, 0}, speed, PlanePoint{0.0, 0.6});
-    CHECK(h.x_m == doctest::Approx(0.0));
-    CHECK(h.y_m == doctest::Approx(-1.0));
+    CHECK(h.x_m == doctest::Approx(1.0));
+    CHECK(h.y_m == doctest::Approx(0.0));
+    const PlanePoint oblique = steering_heading(PlanePoint{10000, 10000}, speed, PlanePoint{0.6, -0.6});
+    CHECK(oblique.x_m == doctest::Approx(std::sqrt(0.5)));
+    CHECK(oblique.y_m == doctest::Approx(std::sqrt(0.5)));
 }
 
 TEST_CASE("the DAC estimate carries the stated speed, compass and surface-drift errors") {
