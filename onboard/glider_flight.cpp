@@ -64,6 +64,7 @@ FlightPrediction predict_flight(const CurrentField& field, const VehicleModel& v
     g.position = start;
     g.t_utc_s = depart_utc_s;
     g.dive_start_utc_s = depart_utc_s;
+    g.estimate_m_s = vehicle.initial_estimate_m_s;
     const double dt = vehicle.step_s > 0.0 ? vehicle.step_s : 10.0;
     std::size_t list = 0, waypoint = 0, passed_index = 0;
 
@@ -73,7 +74,9 @@ FlightPrediction predict_flight(const CurrentField& field, const VehicleModel& v
         const double under_s = g.t_utc_s - g.dive_start_utc_s;
         if (under_s > 60.0) g.estimate_m_s = PlanePoint{g.current_sum_m.x_m / under_s, g.current_sum_m.y_m / under_s};
         ++out.surfacings;
-        for (double s = 0.0; s < vehicle.surface_time_s; s += dt) {
+        // As many steps as the harness takes for the same time (s = 0, dt, ... < surface_time_s).
+        const long surface_steps = static_cast<long>(std::ceil(vehicle.surface_time_s / dt));
+        for (long step = 0; step < surface_steps; ++step) {
             const CurrentSample c = field.sample(g.position.x_m, g.position.y_m, 0.0, g.t_utc_s);
             if (has_current(c.status)) {
                 g.position.x_m += c.u_m_s * dt;

@@ -31,6 +31,7 @@ struct VehicleModel {
     double altitude_margin_m = defaults::kAltitudeMarginM;
     double step_s = 10.0;                                   // integration step
     bool current_correction = true;                         // u_use_current_correction
+    PlanePoint initial_estimate_m_s;                        // the DAC it carries at the start (plane x/y)
 };
 
 // One goto list as flown: its waypoints (plane metres) and yo depths.

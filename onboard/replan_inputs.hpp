@@ -10,6 +10,8 @@
 //   lattice_spacing_m 2000 | stencil_radius 3
 //   onboard_max_stencil_radius 2           onboard replans use min(stencil_radius, this)
 //   max_waypoints 8 | waypoint_radius_m 500
+//   vertical_speed_m_s 0.15 | surface_interval_s 14400 | surface_time_s 900 | current_correction 1
+//                                          the vehicle the ETA is predicted with (glider_flight.hpp)
 //   target_close_m 5000                    aim past a target closer than this
 //   lateness_tolerance_s 21600             skip a target that cannot be met within this
 //   region_margin_m 30000                  replanning area: fix-target box + margin
@@ -47,6 +49,10 @@ struct MissionPlanFile {
     int onboard_max_stencil_radius = defaults::kOnboardMaxStencilRadius;
     int max_waypoints = defaults::kMaxWaypointsPerList;
     double waypoint_radius_m = defaults::kWaypointRadiusM;
+    double vertical_speed_m_s = defaults::kVerticalSpeedMS;
+    double surface_interval_s = defaults::kSurfaceIntervalS;
+    double surface_time_s = defaults::kSurfaceTimeS;
+    bool current_correction = true;  // u_use_current_correction the goto lists are flown with
     double target_close_m = 5000.0;
     double lateness_tolerance_s = 6 * 3600.0;
     double region_margin_m = 30000.0;

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "glidepath/assert.hpp"
+#include "glider_flight.hpp"
 #include "memory_carving.hpp"
 #include "tile_frame.hpp"
 
@@ -226,12 +227,31 @@ ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& pl
                                                                                         : static_cast<std::size_t>(plan.max_waypoints);
         for (std::size_t w = 0; w < result.waypoint_count; ++w) result.waypoints[w] = path_[w + 1];
         result.target_index = static_cast<int>(k);
-        result.eta_utc_s = path_[count - 1].arrival_utc_s;
-        result.lateness_s = result.eta_utc_s - plan.targets[k].planned_utc_s;
+        result.ideal_eta_utc_s = path_[count - 1].arrival_utc_s;
         if (path_[1].profile_index >= 0) {
             result.climb_to_m = profiles_[static_cast<std::size_t>(path_[1].profile_index)].climb_to_m;
             result.dive_to_m = profiles_[static_cast<std::size_t>(path_[1].profile_index)].dive_to_m;
         }
+        // The ETA as the glider flies the list (vehicle model), starting
+        // with the DAC it measured as its estimate.
+        PlanePoint list_points[kMaxReplanWaypoints];
+        for (std::size_t w = 0; w < result.waypoint_count; ++w) list_points[w] = result.waypoints[w].position;
+        const FlightList list{list_points, result.waypoint_count, result.climb_to_m, result.dive_to_m};
+        VehicleModel vehicle;
+        vehicle.speed_m_s = plan.speed_m_s;
+        vehicle.vertical_speed_m_s = plan.vertical_speed_m_s;
+        vehicle.surface_interval_s = plan.surface_interval_s;
+        vehicle.surface_time_s = plan.surface_time_s;
+        vehicle.waypoint_radius_m = plan.waypoint_radius_m;
+        vehicle.altitude_margin_m = plan.altitude_margin_m;
+        vehicle.current_correction = plan.current_correction;
+        vehicle.initial_estimate_m_s = PlanePoint{measured_u, measured_v};
+        const double ideal_s = result.ideal_eta_utc_s - now;
+        const FlightPrediction flight = predict_flight(corrected, vehicle, fix, now, targets[k], &list, 1,
+                                                       4.0 * ideal_s + 86400.0);
+        result.eta_flown = flight.arrived();
+        result.eta_utc_s = flight.arrived() ? flight.arrival_utc_s : result.ideal_eta_utc_s;
+        result.lateness_s = result.eta_utc_s - plan.targets[k].planned_utc_s;
         result.status = found.status == PlanStatus::budget_exhausted ? ReplanStatus::partial : ReplanStatus::planned;
         return result;
     }

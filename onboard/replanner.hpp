@@ -72,7 +72,9 @@ struct ReplanResult {
     ReplanStatus status = ReplanStatus::no_target_left;
     PlanStatus plan_status = PlanStatus::impassable;
     int target_index = -1;           // into the plan's targets
-    double eta_utc_s = 0.0;          // at the target (or the partial route's end)
+    double eta_utc_s = 0.0;          // at the target (or the partial route's end), as the glider flies the list
+    double ideal_eta_utc_s = 0.0;    // the search's, with ideal steering and no surfacings
+    bool eta_flown = false;          // eta from the vehicle model (false: it did not arrive; eta is ideal)
     double lateness_s = 0.0;         // eta minus the target's planned time
     std::size_t waypoint_count = 0;  // goto waypoints (the fix excluded)
     PlanWaypoint waypoints[kMaxReplanWaypoints];

@@ -17,6 +17,10 @@ MissionPlanFile onboard_mission_plan(const PlannedMission& plan) {
     file.stencil_radius = m.stencil_radius;
     file.max_waypoints = m.max_waypoints_per_list;
     file.waypoint_radius_m = m.waypoint_radius_m;
+    file.vertical_speed_m_s = m.vertical_speed_m_s;
+    file.surface_interval_s = m.surface_interval_h * 3600.0;
+    file.surface_time_s = m.surface_time_min * 60.0;
+    file.current_correction = plan.current_correction;
     if (plan.subordinate_targets.size() > kMaxTargets) {
         throw InputError("the mission has " + std::to_string(plan.subordinate_targets.size()) +
                          " subordinate targets; the onboard mission plan holds at most " + std::to_string(kMaxTargets) +

@@ -78,8 +78,14 @@ TEST_CASE("a replan from a fix off the planned track reaches the next target") {
     const PlanWaypoint& end = r.waypoints[r.waypoint_count - 1];
     CHECK(end.position.x_m == doctest::Approx(-30000).epsilon(1e-6));
     CHECK(std::fabs(end.position.y_m) < 1.0);
-    // Straight across still water: ETA is distance / speed.
-    CHECK(r.eta_utc_s - (kT0 + 20000) == doctest::Approx(std::hypot(15000, 8000) / 0.3).epsilon(0.01));
+    // Straight across still water: the ideal ETA is distance / speed; as
+    // flown, the glider is there when within the waypoint radius, after a
+    // surfacing of 900 s every 4 h under way.
+    const double distance_m = std::hypot(15000, 8000);
+    CHECK(r.ideal_eta_utc_s - (kT0 + 20000) == doctest::Approx(distance_m / 0.3).epsilon(0.01));
+    REQUIRE(r.eta_flown);
+    const double under_way_s = (distance_m - 500.0) / 0.3;
+    CHECK(r.eta_utc_s - (kT0 + 20000) == doctest::Approx(under_way_s + std::floor(under_way_s / 14400.0) * 900.0).epsilon(0.005));
 }
 
 TEST_CASE("a fix behind schedule skips a target that can no longer be met") {
