@@ -250,6 +250,7 @@ ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& pl
         const FlightPrediction flight = predict_flight(corrected, vehicle, fix, now, targets[k], &list, 1,
                                                        4.0 * ideal_s + 86400.0);
         result.eta_flown = flight.arrived();
+        result.flight_end = flight.end;
         result.eta_utc_s = flight.arrived() ? flight.arrival_utc_s : result.ideal_eta_utc_s;
         result.lateness_s = result.eta_utc_s - plan.targets[k].planned_utc_s;
         result.status = found.status == PlanStatus::budget_exhausted ? ReplanStatus::partial : ReplanStatus::planned;

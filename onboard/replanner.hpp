@@ -22,6 +22,7 @@
 #include <cstdint>
 
 #include "current_field.hpp"
+#include "glider_flight.hpp"
 #include "planner.hpp"
 #include "replan_inputs.hpp"
 #include "tile_current_model.hpp"
@@ -75,6 +76,7 @@ struct ReplanResult {
     double eta_utc_s = 0.0;          // at the target (or the partial route's end), as the glider flies the list
     double ideal_eta_utc_s = 0.0;    // the search's, with ideal steering and no surfacings
     bool eta_flown = false;          // eta from the vehicle model (false: it did not arrive; eta is ideal)
+    FlightEnd flight_end = FlightEnd::out_of_time;  // how the vehicle model's flight of the list ended
     double lateness_s = 0.0;         // eta minus the target's planned time
     std::size_t waypoint_count = 0;  // goto waypoints (the fix excluded)
     PlanWaypoint waypoints[kMaxReplanWaypoints];

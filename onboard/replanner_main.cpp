@@ -319,10 +319,10 @@ int write_outputs(const Options& o, const ReplanResult& result, const tile::Tile
     (void)getrusage(RUSAGE_SELF, &usage);
     char line[600];
     TextBuffer(line, sizeof line)
-        .append("glidepath-onboard status=%s fix=%s target=%d eta=%s eta_model=%s lateness_s=%.0f waypoints=%zu profile=%.0f-%.0fm "
+        .append("glidepath-onboard status=%s fix=%s target=%d eta=%s eta_from=%s lateness_s=%.0f waypoints=%zu profile=%.0f-%.0fm "
                 "yo=%s dac_delta=%.3f,%.3f expansions=%llu compute_s=%.3f arena_bytes=%zu peak_rss_kib=%ld",
                 replan_status_name(result.status), fix_time, result.target_index + 1, eta,
-                result.eta_flown ? "flown" : "ideal", result.lateness_s,
+                result.eta_flown ? "flown" : flight_end_name(result.flight_end), result.lateness_s,
                 result.waypoint_count, result.climb_to_m, result.dive_to_m, yo_changed ? "written" : "unchanged",
                 result.dac_delta_u_m_s, result.dac_delta_v_m_s, static_cast<unsigned long long>(result.expansions),
                 compute_s, arena_bytes, static_cast<long>(usage.ru_maxrss));
