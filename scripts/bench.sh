@@ -57,3 +57,4 @@ build/native/bench/search_bench
 cmake --build build/native -j "$(nproc)" --target glidepath-onboard glidepath glidepath-fixture
 bench/replan_bench.sh "$work"
 bench/sim_bench.sh "$work"
+bench/flight_bench.sh "$work/flight"
