@@ -114,6 +114,56 @@ double Replanner::max_current_m_s(const tile::Tile& tile) {
     return max_current_m_s_;
 }
 
+PlanRequest Replanner::replan_request(const tile::TileHeader& h, const MissionPlanFile& plan, PlanePoint fix,
+                                      PlanePoint target, double now) const {
+    // The replanning area: fix-target box plus margin, inside the tile.
+    const double tile_x1 = h.origin_x_m + (h.nx - 1) * h.spacing_m, tile_y1 = h.origin_y_m + (h.ny - 1) * h.spacing_m;
+    PlanRequest request;
+    request.start = fix;
+    request.goal = target;
+    request.depart_utc_s = now;
+    const double margin = plan.region_margin_m;
+    request.region_min = PlanePoint{std::fmax(h.origin_x_m, std::fmin(fix.x_m, target.x_m) - margin),
+                                    std::fmax(h.origin_y_m, std::fmin(fix.y_m, target.y_m) - margin)};
+    request.region_max = PlanePoint{std::fmin(tile_x1, std::fmax(fix.x_m, target.x_m) + margin),
+                                    std::fmin(tile_y1, std::fmax(fix.y_m, target.y_m) + margin)};
+    request.lattice_spacing_m = plan.lattice_spacing_m;
+    // Coarsen the lattice until it fits the configured capacity.
+    for (int attempt = 0; attempt < 20; ++attempt) {
+        const LatticeSize size = lattice_size(request.region_min, request.region_max, request.lattice_spacing_m);
+        if (size.vertices() <= plan.max_vertices && size.mask_cells() <= mask_cells_for(plan.max_vertices)) break;
+        request.lattice_spacing_m *= 1.25;
+    }
+    request.stencil_radius = static_cast<std::uint8_t>(plan.replan_stencil_radius());
+    request.min_dive_depth_m = plan.min_dive_depth_m;
+    request.profiles = &profiles_;
+    request.travel.speed_m_s = plan.speed_m_s;
+    request.travel.altitude_margin_m = plan.altitude_margin_m;
+    request.algorithm = SearchAlgorithm::astar;
+    request.max_compute_s = plan.max_compute_s;
+    return request;
+}
+
+FlightPrediction Replanner::flown_eta(const CurrentField& field, const MissionPlanFile& plan, const ReplanResult& result,
+                                      PlanePoint fix, double now, PlanePoint target, PlanePoint estimate_m_s) {
+    // The ETA as the glider flies the list (vehicle model), starting
+    // with the DAC it measured as its estimate.
+    PlanePoint list_points[kMaxReplanWaypoints];
+    for (std::size_t w = 0; w < result.waypoint_count; ++w) list_points[w] = result.waypoints[w].position;
+    const FlightList list{list_points, result.waypoint_count, result.climb_to_m, result.dive_to_m};
+    VehicleModel vehicle;
+    vehicle.speed_m_s = plan.speed_m_s;
+    vehicle.vertical_speed_m_s = plan.vertical_speed_m_s;
+    vehicle.surface_interval_s = plan.surface_interval_s;
+    vehicle.surface_time_s = plan.surface_time_s;
+    vehicle.waypoint_radius_m = plan.waypoint_radius_m;
+    vehicle.altitude_margin_m = plan.altitude_margin_m;
+    vehicle.current_correction = plan.current_correction;
+    vehicle.initial_estimate_m_s = estimate_m_s;
+    const double ideal_s = result.ideal_eta_utc_s - now;
+    return predict_flight(field, vehicle, fix, now, target, &list, 1, 4.0 * ideal_s + 86400.0);
+}
+
 ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& plan, const SurfacingState& state) {
     ReplanResult result;
     const tile::TileHeader& h = tile.header;
@@ -164,7 +214,6 @@ ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& pl
         }
     }
     const double forecast_end = forecast.last_time_utc_s();
-    const double tile_x1 = h.origin_x_m + (h.nx - 1) * h.spacing_m, tile_y1 = h.origin_y_m + (h.ny - 1) * h.spacing_m;
 
     for (std::size_t k = first; k <= last; ++k) {
         const double to_go_m = distance(fix, targets[k]);
@@ -174,30 +223,7 @@ ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& pl
             if (earliest > plan.targets[k].planned_utc_s + plan.lateness_tolerance_s) continue;  // cannot be met
             if (earliest > forecast_end) continue;                                           // beyond the forecast
         }
-        // The replanning area: fix-target box plus margin, inside the tile.
-        PlanRequest request;
-        request.start = fix;
-        request.goal = targets[k];
-        request.depart_utc_s = now;
-        const double margin = plan.region_margin_m;
-        request.region_min = PlanePoint{std::fmax(h.origin_x_m, std::fmin(fix.x_m, targets[k].x_m) - margin),
-                                        std::fmax(h.origin_y_m, std::fmin(fix.y_m, targets[k].y_m) - margin)};
-        request.region_max = PlanePoint{std::fmin(tile_x1, std::fmax(fix.x_m, targets[k].x_m) + margin),
-                                        std::fmin(tile_y1, std::fmax(fix.y_m, targets[k].y_m) + margin)};
-        request.lattice_spacing_m = plan.lattice_spacing_m;
-        // Coarsen the lattice until it fits the configured capacity.
-        for (int attempt = 0; attempt < 20; ++attempt) {
-            const LatticeSize size = lattice_size(request.region_min, request.region_max, request.lattice_spacing_m);
-            if (size.vertices() <= plan.max_vertices && size.mask_cells() <= mask_cells_for(plan.max_vertices)) break;
-            request.lattice_spacing_m *= 1.25;
-        }
-        request.stencil_radius = static_cast<std::uint8_t>(plan.replan_stencil_radius());
-        request.min_dive_depth_m = plan.min_dive_depth_m;
-        request.profiles = &profiles_;
-        request.travel.speed_m_s = plan.speed_m_s;
-        request.travel.altitude_margin_m = plan.altitude_margin_m;
-        request.algorithm = SearchAlgorithm::astar;
-        request.max_compute_s = plan.max_compute_s;
+        const PlanRequest request = replan_request(tile.header, plan, fix, targets[k], now);
         const SpaceStatus space_status = space_.build(corrected, request);
         if (space_status == SpaceStatus::capacity_exceeded) {
             result.status = ReplanStatus::capacity_exceeded;
@@ -232,23 +258,8 @@ ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& pl
             result.climb_to_m = profiles_[static_cast<std::size_t>(path_[1].profile_index)].climb_to_m;
             result.dive_to_m = profiles_[static_cast<std::size_t>(path_[1].profile_index)].dive_to_m;
         }
-        // The ETA as the glider flies the list (vehicle model), starting
-        // with the DAC it measured as its estimate.
-        PlanePoint list_points[kMaxReplanWaypoints];
-        for (std::size_t w = 0; w < result.waypoint_count; ++w) list_points[w] = result.waypoints[w].position;
-        const FlightList list{list_points, result.waypoint_count, result.climb_to_m, result.dive_to_m};
-        VehicleModel vehicle;
-        vehicle.speed_m_s = plan.speed_m_s;
-        vehicle.vertical_speed_m_s = plan.vertical_speed_m_s;
-        vehicle.surface_interval_s = plan.surface_interval_s;
-        vehicle.surface_time_s = plan.surface_time_s;
-        vehicle.waypoint_radius_m = plan.waypoint_radius_m;
-        vehicle.altitude_margin_m = plan.altitude_margin_m;
-        vehicle.current_correction = plan.current_correction;
-        vehicle.initial_estimate_m_s = PlanePoint{measured_u, measured_v};
-        const double ideal_s = result.ideal_eta_utc_s - now;
-        const FlightPrediction flight = predict_flight(corrected, vehicle, fix, now, targets[k], &list, 1,
-                                                       4.0 * ideal_s + 86400.0);
+        const FlightPrediction flight =
+            flown_eta(corrected, plan, result, fix, now, targets[k], PlanePoint{measured_u, measured_v});
         result.eta_flown = flight.arrived();
         result.flight_end = flight.end;
         result.eta_utc_s = flight.arrived() ? flight.arrival_utc_s : result.ideal_eta_utc_s;

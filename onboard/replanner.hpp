@@ -103,6 +103,14 @@ private:
     double max_current_m_s(const tile::Tile& tile);
 
     static PlannerCapacity capacity_for(const MissionPlanFile& plan);
+    // The search request from the fix toward one target, its lattice
+    // coarsened until it fits the configured capacity.
+    PlanRequest replan_request(const tile::TileHeader& h, const MissionPlanFile& plan, PlanePoint fix, PlanePoint target,
+                               double now) const;
+    // `result`'s goto list flown from the fix by the vehicle model, with
+    // `estimate_m_s` (the measured DAC) as the glider's first estimate.
+    static FlightPrediction flown_eta(const CurrentField& field, const MissionPlanFile& plan, const ReplanResult& result,
+                                      PlanePoint fix, double now, PlanePoint target, PlanePoint estimate_m_s);
 
     Planner planner_;
     PlanningSpace space_;
