@@ -21,8 +21,10 @@ add_library(glidepath_host STATIC
   model/gridded_current_model.cpp
   ingest/forecast_loading.cpp
   plan/mission.cpp
+  plan/flown_plan.cpp
   plan/mission_planner.cpp
   plan/onboard_mission_plan.cpp
+  plan/route_lists.cpp
   sim/glider_simulator.cpp
   sim/mission_simulation.cpp
   outputs/output_folder.cpp

@@ -5,11 +5,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <map>
 
 #include "common/utc_time.hpp"
 #include "common/input_error.hpp"
-#include "glider_flight.hpp"
+#include "plan/flown_plan.hpp"
+#include "plan/route_lists.hpp"
 #include "tile_frame.hpp"
 
 namespace glidepath {
@@ -96,194 +96,6 @@ void set_region(PlannedMission& plan, const TransverseMercator& frame, const til
         throw InputError("the mission region does not overlap the forecast tile");
     }
 
-}
-
-// The smoothed path as the route (geographic, with profiles, the times of
-// ideal steering) and the lattice path as `unsmoothed`.
-void set_route(PlannedMission& plan, const TransverseMercator& frame, const std::vector<PlanWaypoint>& path,
-               const std::vector<PlanWaypoint>& lattice_path) {
-    const Mission& m = plan.mission;
-    plan.route.clear();
-    plan.unsmoothed.clear();
-    plan.route_length_m = 0.0;
-    const auto to_route = [&](const PlanWaypoint& w) {
-        RouteWaypoint out;
-        out.plan = w;
-        const GeoPoint g = frame.inverse(w.position);
-        out.geo = GeoPosition{g.lat_deg, g.lon_deg};
-        if (w.profile_index >= 0) {
-            out.climb_to_m = plan.profiles[static_cast<std::size_t>(w.profile_index)].climb_to_m;
-            out.dive_to_m = plan.profiles[static_cast<std::size_t>(w.profile_index)].dive_to_m;
-        }
-        return out;
-    };
-    for (const PlanWaypoint& w : lattice_path) plan.unsmoothed.push_back(to_route(w));
-    for (const PlanWaypoint& w : path) plan.route.push_back(to_route(w));
-    // Waypoints report the geographic start and goal exactly as given.
-    plan.route.front().geo = *m.start;
-    plan.route.back().geo = *m.goal;
-    for (std::size_t k = 1; k < plan.route.size(); ++k) {
-        plan.route_length_m += std::hypot(plan.route[k].plan.position.x_m - plan.route[k - 1].plan.position.x_m,
-                                          plan.route[k].plan.position.y_m - plan.route[k - 1].plan.position.y_m);
-    }
-    for (RouteWaypoint& w : plan.route) w.ideal_arrival_utc_s = w.plan.arrival_utc_s;
-    for (RouteWaypoint& w : plan.unsmoothed) w.ideal_arrival_utc_s = w.plan.arrival_utc_s;
-}
-
-// The route's subordinate targets and goto lists (copies of route
-// waypoints, with their times).
-void split_route(PlannedMission& plan) {
-    const Mission& m = plan.mission;
-    plan.subordinate_targets.clear();
-    plan.goto_lists.clear();
-    // Subordinate targets: a route waypoint at least every spacing along the
-    // route (the first waypoint past each multiple), and the goal.
-    const double spacing_m = std::max(1.0, m.subordinate_target_spacing_km * 1000.0);
-    double along = 0.0, next_target = spacing_m;
-    std::vector<std::size_t> target_indices;
-    for (std::size_t k = 1; k < plan.route.size(); ++k) {
-        along += std::hypot(plan.route[k].plan.position.x_m - plan.route[k - 1].plan.position.x_m,
-                            plan.route[k].plan.position.y_m - plan.route[k - 1].plan.position.y_m);
-        if (along >= next_target || k + 1 == plan.route.size()) {
-            target_indices.push_back(k);
-            while (next_target <= along) next_target += spacing_m;
-        }
-    }
-    for (std::size_t index : target_indices) plan.subordinate_targets.push_back(plan.route[index]);
-
-    // Goto lists: the waypoints up to each subordinate target, split so that
-    // none holds more than max_waypoints_per_list; never truncated.
-    std::size_t first = 1;
-    for (std::size_t target : target_indices) {
-        for (std::size_t begin = first; begin <= target;) {
-            const std::size_t end = std::min(target + 1, begin + static_cast<std::size_t>(m.max_waypoints_per_list));
-            GotoList list;
-            std::map<std::pair<double, double>, double> distance_by_profile;
-            for (std::size_t k = begin; k < end; ++k) {
-                list.waypoints.push_back(plan.route[k]);
-                const double leg_m = std::hypot(plan.route[k].plan.position.x_m - plan.route[k - 1].plan.position.x_m,
-                                                plan.route[k].plan.position.y_m - plan.route[k - 1].plan.position.y_m);
-                distance_by_profile[{plan.route[k].climb_to_m, plan.route[k].dive_to_m}] += leg_m;
-            }
-            double longest = -1.0;
-            for (const auto& [profile, metres] : distance_by_profile) {
-                if (metres > longest) {
-                    longest = metres;
-                    list.climb_to_m = profile.first;
-                    list.dive_to_m = profile.second;
-                }
-            }
-            plan.goto_lists.push_back(std::move(list));
-            begin = end;
-        }
-        first = target + 1;
-    }
-}
-
-
-
-// The goto lists as the vehicle model flies them (views into `points`).
-std::vector<FlightList> flight_lists(const PlannedMission& plan, std::vector<std::vector<PlanePoint>>& points) {
-    points.clear();
-    for (const GotoList& list : plan.goto_lists) {
-        points.emplace_back();
-        for (const RouteWaypoint& w : list.waypoints) points.back().push_back(w.plan.position);
-    }
-    std::vector<FlightList> lists;
-    for (std::size_t k = 0; k < plan.goto_lists.size(); ++k) {
-        lists.push_back(FlightList{points[k].data(), points[k].size(), plan.goto_lists[k].climb_to_m,
-                                   plan.goto_lists[k].dive_to_m});
-    }
-    return lists;
-}
-
-// The route's lists flown by the vehicle model; `passed` gets each route
-// waypoint's passing time after the start.
-FlightPrediction fly(const PlannedMission& plan, const CurrentField& field, bool current_correction,
-                     std::vector<double>& passed) {
-    std::vector<std::vector<PlanePoint>> points;
-    const std::vector<FlightList> lists = flight_lists(plan, points);
-    passed.assign(plan.route.size() > 0 ? plan.route.size() - 1 : 0, 0.0);
-    const double ideal_s = plan.route.back().ideal_arrival_utc_s - plan.request.depart_utc_s;
-    const double max_s = std::max(30.0 * 86400.0, 4.0 * ideal_s);
-    return predict_flight(field, vehicle_model(plan.mission, current_correction), plan.request.start,
-                          plan.request.depart_utc_s, plan.request.goal, lists.data(), lists.size(), max_s, passed.data());
-}
-
-// The plan as the glider will fly it: its goto lists flown by the vehicle
-// model through the forecast (surfacings, drift at the surface, steering by
-// the last dive's current), with current correction on and off unless the
-// mission fixes it; the faster is the plan's. When the straight line flown
-// the same way arrives sooner (and crosses no land, shallows or restricted
-// area), it becomes the route. Every route time, the
-// targets' and the lists', is then the predicted passing time.
-void fly_plan(PlannedMission& plan, const PlanningSpace& space, const TransverseMercator& frame) {
-    const CurrentField& field = space.field();
-    const Mission& m = plan.mission;
-    std::vector<bool> modes;
-    if (m.current_correction != CurrentCorrection::off) modes.push_back(true);
-    if (m.current_correction != CurrentCorrection::on) modes.push_back(false);
-    std::vector<double> passed, best_passed;
-    const auto better = [](const FlightPrediction& a, const FlightPrediction& b) {
-        return a.arrived() && (!b.arrived() || a.arrival_utc_s < b.arrival_utc_s);
-    };
-    for (bool mode : modes) {
-        const FlightPrediction flight = fly(plan, field, mode, passed);
-        if (best_passed.empty() || better(flight, plan.flight)) {
-            plan.flight = flight;
-            plan.current_correction = mode;
-            best_passed = passed;
-        }
-    }
-    // The straight line, flown with correction on: what a pilot would do;
-    // waypoints on it at the subordinate target spacing, so that a replan
-    // on board still has targets.
-    PlannedMission straight = plan;
-    straight.route = {plan.route.front()};
-    const PlanePoint a = plan.request.start, b = plan.request.goal;
-    const double spacing_m = std::max(1.0, m.subordinate_target_spacing_km * 1000.0);
-    const int pieces = std::max(1, static_cast<int>(std::ceil(plan.straight_line_length_m / spacing_m)));
-    const double ideal_s = plan.route.back().ideal_arrival_utc_s - plan.request.depart_utc_s;
-    for (int k = 1; k <= pieces; ++k) {
-        const double f = static_cast<double>(k) / pieces;
-        RouteWaypoint w = plan.route.back();
-        w.climb_to_m = plan.goto_lists.front().climb_to_m;
-        w.dive_to_m = plan.goto_lists.front().dive_to_m;
-        if (k < pieces) {
-            w.plan.position = PlanePoint{a.x_m + f * (b.x_m - a.x_m), a.y_m + f * (b.y_m - a.y_m)};
-            const GeoPoint g = frame.inverse(w.plan.position);
-            w.geo = GeoPosition{g.lat_deg, g.lon_deg};
-            w.ideal_arrival_utc_s = plan.request.depart_utc_s + f * ideal_s;
-            w.plan.arrival_utc_s = w.ideal_arrival_utc_s;
-        }
-        straight.route.push_back(w);
-    }
-    split_route(straight);
-    std::vector<double> straight_passed;
-    const FlightPrediction straight_flight = fly(straight, field, true, straight_passed);
-    if (straight_flight.arrived() && space.segment_block(plan.request.start, plan.request.goal) == NavigabilityBlock::none) plan.straight_line_flown_s = straight_flight.arrival_utc_s - plan.request.depart_utc_s;
-    // Only a straight line clear of land, shallows and restricted areas.
-    const bool straight_clear = space.segment_block(plan.request.start, plan.request.goal) == NavigabilityBlock::none;
-    if (straight_clear && better(straight_flight, plan.flight)) {
-        plan.notes.push_back("the straight line, flown with current correction, arrives sooner than the planned track "
-                             "flown by the glider's own steering: the plan is the straight line");
-        plan.route = straight.route;
-        plan.route_length_m = plan.straight_line_length_m;
-        plan.flight = straight_flight;
-        plan.current_correction = true;
-        best_passed = straight_passed;
-    }
-    if (!plan.flight.arrived()) {
-        plan.notes.push_back(std::string("the glider's own steering does not reach the goal through the forecast (") +
-                             flight_end_name(plan.flight.end) + "): the times are those of ideal steering");
-        split_route(plan);
-        return;
-    }
-    for (std::size_t k = 1; k < plan.route.size(); ++k) {
-        if (std::isfinite(best_passed[k - 1])) plan.route[k].plan.arrival_utc_s = best_passed[k - 1];
-    }
-    plan.route.back().plan.arrival_utc_s = plan.flight.arrival_utc_s;
-    split_route(plan);
 }
 
 // Turns a search that did not reach the goal into the message a user needs.
@@ -464,19 +276,5 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
     plan.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return plan;
 }
-
-// The vehicle the mission describes, with or without current correction.
-VehicleModel vehicle_model(const Mission& m, bool current_correction) {
-    VehicleModel v;
-    v.speed_m_s = m.speed_m_s;
-    v.vertical_speed_m_s = m.vertical_speed_m_s;
-    v.surface_interval_s = m.surface_interval_h * 3600.0;
-    v.surface_time_s = m.surface_time_min * 60.0;
-    v.waypoint_radius_m = m.waypoint_radius_m;
-    v.altitude_margin_m = m.altitude_margin_m;
-    v.current_correction = current_correction;
-    return v;
-}
-
 
 }  // namespace glidepath

@@ -76,9 +76,6 @@ struct PlannedMission {
 // route exists.
 PlannedMission plan_mission(const LoadedTile& tile, const MissionField& field, const Mission& mission);
 
-// The vehicle a mission describes (speed, surfacing, radius), flown with or
-// without current correction: what the plan predicts the glider with.
-VehicleModel vehicle_model(const Mission& mission, bool current_correction);
 
 
 }  // namespace glidepath

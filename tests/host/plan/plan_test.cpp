@@ -14,6 +14,7 @@
 #include "ingest/forecast_source.hpp"
 #include "common/input_error.hpp"
 #include "plan/mission.hpp"
+#include "plan/flown_plan.hpp"
 #include "plan/mission_planner.hpp"
 #include "host/netcdf_builder.hpp"
 #include "tile_frame.hpp"

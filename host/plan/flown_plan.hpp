@@ -1,0 +1,22 @@
+// The plan as the glider will fly it: its goto lists flown through the
+// forecast by the vehicle model (onboard/glider_flight.hpp), the current
+// correction (or the straight line) chosen by what arrives sooner, and the
+// route's times set to the predicted passing times (docs/planning.md,
+// "Plans the glider can fly").
+#pragma once
+
+#include "glider_flight.hpp"
+#include "plan/mission_planner.hpp"
+#include "planning_space.hpp"
+
+namespace glidepath {
+
+// The vehicle a mission describes (speed, surfacing, radius), flown with or
+// without current correction: what the plan predicts the glider with.
+VehicleModel vehicle_model(const Mission& mission, bool current_correction);
+
+// Flies `plan` through `space`'s field and rewrites its times, targets and
+// lists as flown; notes what it decided in plan.notes.
+void fly_plan(PlannedMission& plan, const PlanningSpace& space, const TransverseMercator& frame);
+
+}  // namespace glidepath
