@@ -136,43 +136,8 @@ const toml::table& subtable(const toml::table& root, const std::string& key, con
     return *table;
 }
 
-}  // namespace
-
-GeoPosition parse_position(const std::string& text, const std::string& option) {
-    const std::vector<double> v = parse_number_list(text, 2, option + " (LAT,LON)");
-    if (std::fabs(v[0]) > 90.0) throw InputError(option + ": latitude " + std::to_string(v[0]) + " beyond 90 degrees");
-    return GeoPosition{v[0], v[1]};
-}
-
-Mission read_mission_file(const std::string& path) {
-    std::ifstream file(path, std::ios::binary);
-    if (!file) throw InputError(path + ": cannot open the mission file");
-    std::ostringstream text;
-    text << file.rdbuf();
-    if (file.bad()) throw InputError(path + ": cannot read the mission file");
-    return parse_mission_text(text.str(), path);
-}
-
-Mission parse_mission_text(const std::string& text, const std::string& path) {
-    toml::table root;
-    try {
-        root = toml::parse(text, path);
-    } catch (const toml::parse_error& error) {
-        std::ostringstream message;
-        message << path << ":" << error.source().begin.line << ":" << error.source().begin.column << ": "
-                << error.description();
-        throw InputError(message.str());
-    }
-    Mission m;
-    const TableReader top(root, path, "");
-    top.only({"mission", "glider", "dive", "graph", "interpolation", "region", "restricted_areas", "output", "tiles"});
-
-    const TableReader mission(subtable(root, "mission", path), path, "mission.");
-    mission.only({"start", "goal", "depart"});
-    m.start = mission.position("start");
-    m.goal = mission.position("goal");
-    if (auto depart = mission.text("depart")) m.depart_utc_s = parse_iso8601_utc(*depart, mission.name("depart"));
-
+// [glider]: speed, vertical speed, surfacing, current correction.
+void read_glider(const toml::table& root, const std::string& path, Mission& m) {
     const TableReader glider(subtable(root, "glider", path), path, "glider.");
     glider.only({"speed_m_s", "vertical_speed_m_s", "surface_interval_h", "surface_time_min", "current_correction"});
     glider.number("speed_m_s", m.speed_m_s);
@@ -194,7 +159,10 @@ Mission parse_mission_text(const std::string& text, const std::string& path) {
         else if (*correction == "off") m.current_correction = CurrentCorrection::off;
         else throw InputError(glider.name("current_correction") + " must be \"auto\", \"on\" or \"off\"");
     }
+}
 
+// [dive]: the dive profile set and its margins.
+void read_dive(const toml::table& root, const std::string& path, Mission& m) {
     const TableReader dive(subtable(root, "dive", path), path, "dive.");
     dive.only({"min_depth_m", "max_depth_m", "max_climb_to_m", "min_amplitude_m", "climb_to_levels", "dive_to_levels",
                "altitude_margin_m", "choice", "deep_margin", "min_dive_depth_m"});
@@ -215,7 +183,10 @@ Mission parse_mission_text(const std::string& text, const std::string& path) {
         else if (*choice == "deepest") m.profile_choice = ProfileChoice::deepest_within_margin;
         else throw InputError(dive.name("choice") + " must be \"fastest\" or \"deepest\"");
     }
+}
 
+// [graph] and [interpolation]: the search and the current model.
+void read_graph_and_interpolation(const toml::table& root, const std::string& path, Mission& m) {
     const TableReader graph(subtable(root, "graph", path), path, "graph.");
     graph.only({"spacing_m", "stencil_radius", "algorithm", "max_compute_s"});
     graph.optional_number("spacing_m", m.lattice_spacing_m);
@@ -232,7 +203,10 @@ Mission parse_mission_text(const std::string& text, const std::string& path) {
     if (auto h = interpolation.text("horizontal")) m.horizontal = parse_resample_method(*h, interpolation.name("horizontal"));
     if (auto d = interpolation.text("depth")) m.depth_method = parse_axis_method(*d, interpolation.name("depth"));
     if (auto t = interpolation.text("time")) m.time_method = parse_axis_method(*t, interpolation.name("time"));
+}
 
+// [region] and [[restricted_areas]].
+void read_region_and_areas(const toml::table& root, const std::string& path, Mission& m) {
     const TableReader region(subtable(root, "region", path), path, "region.");
     region.only({"south", "west", "north", "east", "margin_km"});
     region.number("margin_km", m.region_margin_km);
@@ -282,7 +256,10 @@ Mission parse_mission_text(const std::string& text, const std::string& path) {
             m.restricted_areas.push_back(std::move(polygon));
         }
     }
+}
 
+// [output] and [tiles]: goto lists and netCDF conversion.
+void read_output_and_tiles(const toml::table& root, const std::string& path, Mission& m) {
     const TableReader output(subtable(root, "output", path), path, "output.");
     output.only({"waypoint_radius_m", "subordinate_target_spacing_km", "max_waypoints_per_list",
                  "extra_time_for_fewer_waypoints_s"});
@@ -295,6 +272,50 @@ Mission parse_mission_text(const std::string& text, const std::string& path) {
     tiles.only({"spacing_m", "depth_max_m"});
     tiles.number("spacing_m", m.tile_spacing_m);
     tiles.number("depth_max_m", m.tile_depth_max_m);
+}
+
+}  // namespace
+
+GeoPosition parse_position(const std::string& text, const std::string& option) {
+    const std::vector<double> v = parse_number_list(text, 2, option + " (LAT,LON)");
+    if (std::fabs(v[0]) > 90.0) throw InputError(option + ": latitude " + std::to_string(v[0]) + " beyond 90 degrees");
+    return GeoPosition{v[0], v[1]};
+}
+
+Mission read_mission_file(const std::string& path) {
+    std::ifstream file(path, std::ios::binary);
+    if (!file) throw InputError(path + ": cannot open the mission file");
+    std::ostringstream text;
+    text << file.rdbuf();
+    if (file.bad()) throw InputError(path + ": cannot read the mission file");
+    return parse_mission_text(text.str(), path);
+}
+
+Mission parse_mission_text(const std::string& text, const std::string& path) {
+    toml::table root;
+    try {
+        root = toml::parse(text, path);
+    } catch (const toml::parse_error& error) {
+        std::ostringstream message;
+        message << path << ":" << error.source().begin.line << ":" << error.source().begin.column << ": "
+                << error.description();
+        throw InputError(message.str());
+    }
+    Mission m;
+    const TableReader top(root, path, "");
+    top.only({"mission", "glider", "dive", "graph", "interpolation", "region", "restricted_areas", "output", "tiles"});
+
+    const TableReader mission(subtable(root, "mission", path), path, "mission.");
+    mission.only({"start", "goal", "depart"});
+    m.start = mission.position("start");
+    m.goal = mission.position("goal");
+    if (auto depart = mission.text("depart")) m.depart_utc_s = parse_iso8601_utc(*depart, mission.name("depart"));
+
+    read_glider(root, path, m);
+    read_dive(root, path, m);
+    read_graph_and_interpolation(root, path, m);
+    read_region_and_areas(root, path, m);
+    read_output_and_tiles(root, path, m);
     return m;
 }
 
