@@ -31,29 +31,22 @@ std::string speed_colour(double fraction) {
     return text;
 }
 
-}  // namespace
+// Plane metres to picture pixels for the map of a request's region.
+struct MapFrame {
+    const PlanRequest& r;
+    double map_w = 900.0, scale = 1.0, map_h = 0.0, left = 20, top = 50, legend_h = 120;
+    explicit MapFrame(const PlanRequest& request) : r(request) {
+        scale = map_w / (r.region_max.x_m - r.region_min.x_m);
+        map_h = (r.region_max.y_m - r.region_min.y_m) * scale;
+    }
+    double sx(double x) const { return left + (x - r.region_min.x_m) * scale; }
+    double sy(double y) const { return top + (r.region_max.y_m - y) * scale; }
+};
 
-std::string plan_map_svg(const PlannedMission& plan, const LoadedTile& tile, const MissionField& mission_field) {
-    const PlanRequest& r = plan.request;
-    const double width_m = r.region_max.x_m - r.region_min.x_m, height_m = r.region_max.y_m - r.region_min.y_m;
-    const double map_w = 900.0, scale = map_w / width_m, map_h = height_m * scale;
-    const double left = 20, top = 50, legend_h = 120;
-    const auto sx = [&](double x) { return left + (x - r.region_min.x_m) * scale; };
-    const auto sy = [&](double y) { return top + (r.region_max.y_m - y) * scale; };
-    std::ostringstream svg;
-    svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-    svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << f1(map_w + 2 * left) << "\" height=\""
-        << f1(map_h + top + legend_h) << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
-    svg << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-    svg << "<text x=\"" << left << "\" y=\"22\" font-size=\"16\">glidepath plan: departure "
-        << format_iso8601_utc(static_cast<std::int64_t>(r.depart_utc_s)) << ", arrival "
-        << format_iso8601_utc(static_cast<std::int64_t>(plan.route.back().plan.arrival_utc_s)) << "</text>\n";
-    svg << "<text x=\"" << left << "\" y=\"40\">currents at departure, near the surface; "
-        << plan.field_description << "</text>\n";
-    svg << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << f1(map_w) << "\" height=\"" << f1(map_h)
-        << "\" fill=\"#eef4fa\" stroke=\"#888\"/>\n";
-
-    // Land and no-data cells of the tile within the region.
+// Land and no-data cells of the tile within the region, a row of cells
+// merged into one rectangle.
+void draw_land(std::ostringstream& svg, const MapFrame& m, const LoadedTile& tile) {
+    const PlanRequest& r = m.r;
     const tile::TileHeader& h = tile.tile.header;
     svg << "<g fill=\"#c9b79c\" stroke=\"none\">\n";
     for (std::uint32_t y = 0; y < h.ny; ++y) {
@@ -71,16 +64,21 @@ std::string plan_map_svg(const PlannedMission& plan, const LoadedTile& tile, con
             const double y0 = std::max(r.region_min.y_m, cy - 0.5 * h.spacing_m);
             const double y1 = std::min(r.region_max.y_m, cy + 0.5 * h.spacing_m);
             if (x1 > x0 && y1 > y0) {
-                svg << "<rect x=\"" << f1(sx(x0)) << "\" y=\"" << f1(sy(y1)) << "\" width=\"" << f1((x1 - x0) * scale)
-                    << "\" height=\"" << f1((y1 - y0) * scale) << "\"/>\n";
+                svg << "<rect x=\"" << f1(m.sx(x0)) << "\" y=\"" << f1(m.sy(y1)) << "\" width=\"" << f1((x1 - x0) * m.scale)
+                    << "\" height=\"" << f1((y1 - y0) * m.scale) << "\"/>\n";
             }
             x += run - 1;
         }
     }
     svg << "</g>\n";
 
-    // Current arrows at departure.
-    const CurrentField& field = mission_field.field();
+}
+
+// Current arrows at departure, near the surface; returns the largest speed
+// shown (the colour scale's top).
+double draw_currents(std::ostringstream& svg, const MapFrame& m, const CurrentField& field) {
+    const PlanRequest& r = m.r;
+    const double width_m = r.region_max.x_m - r.region_min.x_m;
     const double step_m = width_m / 36.0;
     double max_speed = 0.05;
     for (double y = r.region_min.y_m + 0.5 * step_m; y < r.region_max.y_m; y += step_m) {
@@ -89,7 +87,7 @@ std::string plan_map_svg(const PlannedMission& plan, const LoadedTile& tile, con
             if (has_current(c.status)) max_speed = std::max(max_speed, std::hypot(c.u_m_s, c.v_m_s));
         }
     }
-    const double arrow_px_per_m_s = 0.9 * step_m * scale / max_speed;
+    const double arrow_px_per_m_s = 0.9 * step_m * m.scale / max_speed;
     svg << "<g stroke-width=\"1.6\" fill=\"none\">\n";
     for (double y = r.region_min.y_m + 0.5 * step_m; y < r.region_max.y_m; y += step_m) {
         for (double x = r.region_min.x_m + 0.5 * step_m; x < r.region_max.x_m; x += step_m) {
@@ -97,7 +95,7 @@ std::string plan_map_svg(const PlannedMission& plan, const LoadedTile& tile, con
             if (!has_current(c.status)) continue;
             const double speed = std::hypot(c.u_m_s, c.v_m_s);
             if (speed < 1e-4) continue;
-            const double x0 = sx(x), y0 = sy(y);
+            const double x0 = m.sx(x), y0 = m.sy(y);
             const double x1 = x0 + c.u_m_s * arrow_px_per_m_s, y1 = y0 - c.v_m_s * arrow_px_per_m_s;
             const double ux = (x1 - x0) / (speed * arrow_px_per_m_s), uy = (y1 - y0) / (speed * arrow_px_per_m_s);
             const double head = std::min(6.0, 0.35 * speed * arrow_px_per_m_s);
@@ -110,47 +108,59 @@ std::string plan_map_svg(const PlannedMission& plan, const LoadedTile& tile, con
     }
     svg << "</g>\n";
 
+    return max_speed;
+}
+
+// Restricted areas, the straight line, the lattice path, the route, its
+// subordinate targets, the start and the goal.
+void draw_route(std::ostringstream& svg, const MapFrame& m, const PlannedMission& plan) {
+    const PlanRequest& r = m.r;
     // Restricted areas.
     for (const RestrictedArea& area : plan.areas) {
         svg << "<polygon fill=\"#e34a33\" fill-opacity=\"0.25\" stroke=\"#b30000\" stroke-width=\"1.5\" points=\"";
         for (std::size_t k = 0; k < area.vertex_count; ++k) {
-            svg << f1(sx(area.vertices[k].x_m)) << "," << f1(sy(area.vertices[k].y_m)) << " ";
+            svg << f1(m.sx(area.vertices[k].x_m)) << "," << f1(m.sy(area.vertices[k].y_m)) << " ";
         }
         svg << "\"/>\n";
     }
     const auto polyline = [&](const std::vector<RouteWaypoint>& points, const char* style) {
         svg << "<polyline fill=\"none\" " << style << " points=\"";
-        for (const RouteWaypoint& w : points) svg << f1(sx(w.plan.position.x_m)) << "," << f1(sy(w.plan.position.y_m)) << " ";
+        for (const RouteWaypoint& w : points) svg << f1(m.sx(w.plan.position.x_m)) << "," << f1(m.sy(w.plan.position.y_m)) << " ";
         svg << "\"/>\n";
     };
-    svg << "<line x1=\"" << f1(sx(r.start.x_m)) << "\" y1=\"" << f1(sy(r.start.y_m)) << "\" x2=\"" << f1(sx(r.goal.x_m))
-        << "\" y2=\"" << f1(sy(r.goal.y_m)) << "\" stroke=\"black\" stroke-width=\"1.5\" stroke-dasharray=\"2 4\"/>\n";
+    svg << "<line x1=\"" << f1(m.sx(r.start.x_m)) << "\" y1=\"" << f1(m.sy(r.start.y_m)) << "\" x2=\"" << f1(m.sx(r.goal.x_m))
+        << "\" y2=\"" << f1(m.sy(r.goal.y_m)) << "\" stroke=\"black\" stroke-width=\"1.5\" stroke-dasharray=\"2 4\"/>\n";
     polyline(plan.unsmoothed, "stroke=\"#555\" stroke-width=\"1.5\" stroke-dasharray=\"6 3\"");
     polyline(plan.route, "stroke=\"#d7301f\" stroke-width=\"3\"");
     for (const RouteWaypoint& w : plan.route) {
-        svg << "<circle cx=\"" << f1(sx(w.plan.position.x_m)) << "\" cy=\"" << f1(sy(w.plan.position.y_m))
+        svg << "<circle cx=\"" << f1(m.sx(w.plan.position.x_m)) << "\" cy=\"" << f1(m.sy(w.plan.position.y_m))
             << "\" r=\"3\" fill=\"#d7301f\"/>\n";
     }
     for (const RouteWaypoint& t : plan.subordinate_targets) {
-        const double x = sx(t.plan.position.x_m), y = sy(t.plan.position.y_m);
+        const double x = m.sx(t.plan.position.x_m), y = m.sy(t.plan.position.y_m);
         svg << "<path d=\"M" << f1(x) << " " << f1(y - 7) << " L" << f1(x + 7) << " " << f1(y) << " L" << f1(x) << " "
             << f1(y + 7) << " L" << f1(x - 7) << " " << f1(y) << " Z\" fill=\"#fdae61\" stroke=\"black\"/>\n";
     }
-    svg << "<circle cx=\"" << f1(sx(r.start.x_m)) << "\" cy=\"" << f1(sy(r.start.y_m))
+    svg << "<circle cx=\"" << f1(m.sx(r.start.x_m)) << "\" cy=\"" << f1(m.sy(r.start.y_m))
         << "\" r=\"7\" fill=\"#1a9850\" stroke=\"black\"/>\n";
-    svg << "<circle cx=\"" << f1(sx(r.goal.x_m)) << "\" cy=\"" << f1(sy(r.goal.y_m))
+    svg << "<circle cx=\"" << f1(m.sx(r.goal.x_m)) << "\" cy=\"" << f1(m.sy(r.goal.y_m))
         << "\" r=\"7\" fill=\"#d73027\" stroke=\"black\"/>\n";
 
+}
+
+// The scale bar and the legend under the map.
+void draw_legend(std::ostringstream& svg, const MapFrame& m, double max_speed) {
+    const double width_m = m.r.region_max.x_m - m.r.region_min.x_m;
     // Scale bar: a round number of km about a fifth of the width.
     const double target_km = width_m / 5000.0;
     const double magnitude = std::pow(10.0, std::floor(std::log10(target_km)));
     const double bar_km = target_km / magnitude >= 5 ? 5 * magnitude : target_km / magnitude >= 2 ? 2 * magnitude : magnitude;
-    const double bar_y = top + map_h + 25;
-    svg << "<line x1=\"" << left << "\" y1=\"" << f1(bar_y) << "\" x2=\"" << f1(left + bar_km * 1000 * scale) << "\" y2=\""
+    const double bar_y = m.top + m.map_h + 25;
+    svg << "<line x1=\"" << m.left << "\" y1=\"" << f1(bar_y) << "\" x2=\"" << f1(m.left + bar_km * 1000 * m.scale) << "\" y2=\""
         << f1(bar_y) << "\" stroke=\"black\" stroke-width=\"4\"/>\n";
-    svg << "<text x=\"" << left << "\" y=\"" << f1(bar_y + 18) << "\">" << bar_km << " km</text>\n";
+    svg << "<text x=\"" << m.left << "\" y=\"" << f1(bar_y + 18) << "\">" << bar_km << " km</text>\n";
     // Legend.
-    const double lx = left + 200, ly = top + map_h + 18;
+    const double lx = m.left + 200, ly = m.top + m.map_h + 18;
     svg << "<g>\n";
     svg << "<line x1=\"" << lx << "\" y1=\"" << ly << "\" x2=\"" << lx + 30 << "\" y2=\"" << ly
         << "\" stroke=\"#d7301f\" stroke-width=\"3\"/><text x=\"" << lx + 36 << "\" y=\"" << ly + 4
@@ -179,6 +189,29 @@ std::string plan_map_svg(const PlannedMission& plan, const LoadedTile& tile, con
     char label[96];
     std::snprintf(label, sizeof label, "current speed 0 - %.2f m/s", max_speed);
     svg << "<text x=\"" << lx + 500 << "\" y=\"" << ly + 22 << "\">" << label << "</text>\n";
+}
+
+}  // namespace
+
+std::string plan_map_svg(const PlannedMission& plan, const LoadedTile& tile, const MissionField& mission_field) {
+    const PlanRequest& r = plan.request;
+    const MapFrame m(r);
+    std::ostringstream svg;
+    svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+    svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << f1(m.map_w + 2 * m.left) << "\" height=\""
+        << f1(m.map_h + m.top + m.legend_h) << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
+    svg << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+    svg << "<text x=\"" << m.left << "\" y=\"22\" font-size=\"16\">glidepath plan: departure "
+        << format_iso8601_utc(static_cast<std::int64_t>(r.depart_utc_s)) << ", arrival "
+        << format_iso8601_utc(static_cast<std::int64_t>(plan.route.back().plan.arrival_utc_s)) << "</text>\n";
+    svg << "<text x=\"" << m.left << "\" y=\"40\">currents at departure, near the surface; "
+        << plan.field_description << "</text>\n";
+    svg << "<rect x=\"" << m.left << "\" y=\"" << m.top << "\" width=\"" << f1(m.map_w) << "\" height=\"" << f1(m.map_h)
+        << "\" fill=\"#eef4fa\" stroke=\"#888\"/>\n";
+    draw_land(svg, m, tile);
+    const double max_speed = draw_currents(svg, m, mission_field.field());
+    draw_route(svg, m, plan);
+    draw_legend(svg, m, max_speed);
     svg << "</g>\n</svg>\n";
     return svg.str();
 }
