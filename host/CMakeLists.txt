@@ -9,6 +9,7 @@ add_library(glidepath_host STATIC
   common/interpolation_methods.cpp
   common/axis_interpolation.cpp
   ingest/cf_time.cpp
+  ingest/cf_coordinates.cpp
   ingest/forecast_source.cpp
   ingest/gridded_currents.cpp
   ingest/horizontal_locator.cpp

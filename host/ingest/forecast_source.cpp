@@ -10,6 +10,7 @@
 #include "ingest/cf_time.hpp"
 #include "common/input_error.hpp"
 #include "common/text_helpers.hpp"
+#include "ingest/cf_coordinates.hpp"
 #include "glidepath/units.hpp"
 
 namespace glidepath {
@@ -17,18 +18,6 @@ namespace glidepath {
 namespace {
 
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
-std::string attr(const NetcdfFile& file, const std::string& var, const std::string& name) {
-    return file.text_attribute(var, name).value_or("");
-}
-
-std::vector<std::string> split_words(const std::string& text) {
-    std::istringstream stream(text);
-    std::vector<std::string> words;
-    for (std::string word; stream >> word;) words.push_back(word);
-    return words;
-}
 
 // What role a candidate velocity variable plays, best first.
 enum class Component { u, v };
@@ -42,8 +31,8 @@ struct Candidate {
 
 // Classifies a variable as a u or v candidate, returning its rank (99 = no).
 int candidate_rank(const NetcdfFile& file, const std::string& var, Component component, bool& east_north) {
-    const std::string standard = to_lower(attr(file, var, "standard_name"));
-    const std::string long_name = to_lower(attr(file, var, "long_name"));
+    const std::string standard = to_lower(attribute_or_empty(file, var, "standard_name"));
+    const std::string long_name = to_lower(attribute_or_empty(file, var, "long_name"));
     const std::string name = to_lower(var);
     const char* geo = component == Component::u ? "eastward" : "northward";
     const char* axis = component == Component::u ? "x" : "y";
@@ -68,196 +57,6 @@ int candidate_rank(const NetcdfFile& file, const std::string& var, Component com
         }
     }
     return 99;
-}
-
-bool is_longitude(const NetcdfFile& file, const std::string& var) {
-    const std::string units = to_lower(attr(file, var, "units"));
-    const std::string standard = to_lower(attr(file, var, "standard_name"));
-    const std::string name = to_lower(var);
-    if (standard == "longitude" || contains(standard, "grid_longitude")) return true;
-    if (units == "degrees_east" || units == "degree_east" || units == "degrees_e" || units == "degree_e" ||
-        units == "degreee" || units == "degreese") {
-        return true;
-    }
-    if (!units.empty() && units != "degrees" && units != "degree") return false;
-    return name == "lon" || name == "longitude" || name == "nav_lon" || name.rfind("lon_", 0) == 0 ||
-           name == "glamt" || name == "x_lon";
-}
-
-bool is_latitude(const NetcdfFile& file, const std::string& var) {
-    const std::string units = to_lower(attr(file, var, "units"));
-    const std::string standard = to_lower(attr(file, var, "standard_name"));
-    const std::string name = to_lower(var);
-    if (standard == "latitude" || contains(standard, "grid_latitude")) return true;
-    if (units == "degrees_north" || units == "degree_north" || units == "degrees_n" || units == "degree_n" ||
-        units == "degreen" || units == "degreesn") {
-        return true;
-    }
-    if (!units.empty() && units != "degrees" && units != "degree") return false;
-    return name == "lat" || name == "latitude" || name == "nav_lat" || name.rfind("lat_", 0) == 0 ||
-           name == "gphit";
-}
-
-bool same_dims(const std::vector<NetcdfDimension>& a, const std::vector<NetcdfDimension>& b) {
-    if (a.size() != b.size()) return false;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-        if (a[i].name != b[i].name) return false;
-    }
-    return true;
-}
-
-// Reads a coordinate-like variable with scale_factor/add_offset applied.
-std::vector<double> read_scaled(const NetcdfFile& file, const std::string& var) {
-    std::vector<double> values = file.read_all(var);
-    const double scale = file.numeric_attribute(var, "scale_factor").value_or(std::vector<double>{1.0})[0];
-    const double offset = file.numeric_attribute(var, "add_offset").value_or(std::vector<double>{0.0})[0];
-    const auto fill = file.numeric_attribute(var, "_FillValue");
-    const auto missing = file.numeric_attribute(var, "missing_value");
-    for (double& value : values) {
-        const bool is_fill = (fill && value == (*fill)[0]) || (missing && value == (*missing)[0]);
-        value = is_fill ? std::nan("") : value * scale + offset;
-    }
-    return values;
-}
-
-bool is_time_coordinate(const NetcdfFile& file, const std::string& var) {
-    const std::string standard = to_lower(attr(file, var, "standard_name"));
-    const std::string axis = to_lower(attr(file, var, "axis"));
-    const std::string units = to_lower(attr(file, var, "units"));
-    const std::string name = to_lower(var);
-    return standard == "time" || axis == "t" || contains(units, " since ") || name == "time" || name == "ocean_time" ||
-           name == "time_counter" || name == "t";
-}
-
-bool is_vertical_coordinate(const NetcdfFile& file, const std::string& var) {
-    const std::string standard = to_lower(attr(file, var, "standard_name"));
-    const std::string axis = to_lower(attr(file, var, "axis"));
-    const std::string cartesian = to_lower(attr(file, var, "cartesian_axis"));
-    const std::string name = to_lower(var);
-    return axis == "z" || cartesian == "z" || file.text_attribute(var, "positive").has_value() || standard == "depth" ||
-           contains(standard, "ocean_s_coordinate") || contains(standard, "ocean_sigma") ||
-           file.text_attribute(var, "formula_terms").has_value() || name == "depth" || name == "z" || name == "lev" ||
-           name == "level" || name == "st_ocean" || name == "sw_ocean" || name == "depthu" || name == "depthv" ||
-           name == "deptht" || name == "s_rho" || name == "s_w";
-}
-
-// Depths (positive down, metres) of a vertical coordinate variable; refuses
-// parametric coordinates whose formula terms are missing.
-std::vector<double> vertical_depths_m(const NetcdfFile& file, const std::string& var) {
-    const std::string where = file.path() + ": vertical coordinate '" + var + "'";
-    const std::string standard = to_lower(attr(file, var, "standard_name"));
-    const auto formula_terms = file.text_attribute(var, "formula_terms");
-    if (formula_terms || contains(standard, "ocean_s_coordinate") || contains(standard, "ocean_sigma")) {
-        std::vector<std::string> missing;
-        if (formula_terms) {
-            const std::vector<std::string> words = split_words(*formula_terms);
-            for (std::size_t i = 1; i < words.size(); i += 2) {
-                if (!file.has_variable(words[i])) missing.push_back(words[i]);
-            }
-        }
-        std::string message = where + " is a parametric (" + (standard.empty() ? "sigma" : standard) +
-                              ") coordinate: layer depths cannot be established";
-        if (!formula_terms) {
-            message += " (no formula_terms attribute)";
-        } else if (!missing.empty()) {
-            message += ": formula_terms '" + *formula_terms + "' name variables missing from the file:";
-            for (const std::string& name : missing) message += " " + name;
-        } else {
-            message += ": converting parametric levels to depths is not supported yet; subset the model to z levels";
-        }
-        throw InputError(message);
-    }
-    std::vector<double> values = read_scaled(file, var);
-    for (double value : values) {
-        if (!std::isfinite(value)) throw InputError(where + " has a missing or non-finite value");
-    }
-    const bool all_zero = std::all_of(values.begin(), values.end(), [](double d) { return d == 0.0; });
-    const std::string units = to_lower(attr(file, var, "units"));
-    double to_m = 1.0;
-    if (units == "m" || units == "meter" || units == "meters" || units == "metre" || units == "metres") {
-        to_m = 1.0;
-    } else if (units == "cm") {
-        to_m = 0.01;
-    } else if (units == "km") {
-        to_m = 1000.0;
-    } else if (units.empty() && all_zero) {
-        to_m = 1.0;
-    } else if (units.empty()) {
-        throw InputError(where + " has no units; refusing to guess the depths");
-    } else {
-        throw InputError(where + " has units '" + units + "', which are not a length (m expected)");
-    }
-    const std::string positive = to_lower(attr(file, var, "positive"));
-    bool positive_down;
-    if (positive == "down") {
-        positive_down = true;
-    } else if (positive == "up") {
-        positive_down = false;
-    } else if (positive.empty() && (standard == "depth" || contains(to_lower(var), "depth") || to_lower(var) == "st_ocean") &&
-               std::all_of(values.begin(), values.end(), [](double d) { return d >= 0.0; })) {
-        positive_down = true;  // CF: standard_name depth is positive down
-    } else {
-        throw InputError(where + " has no 'positive' attribute; cannot tell whether depths increase up or down");
-    }
-    for (double& value : values) value = (positive_down ? value : -value) * to_m;
-    return values;
-}
-
-double velocity_units_to_m_s(const NetcdfFile& file, const std::string& var) {
-    const std::string units = to_lower(attr(file, var, "units"));
-    static const char* kMetresPerSecond[] = {"m s-1", "m/s", "meter second-1", "meters second-1", "metre second-1",
-                                             "metres second-1", "meter/sec", "meters/sec", "m/sec", "meter/second",
-                                             "meters/second", "metres/second", "metre/second", "m.s-1", "m s**-1",
-                                             "m sec-1", "ms-1", "m*s-1"};
-    for (const char* candidate : kMetresPerSecond) {
-        if (units == candidate) return 1.0;
-    }
-    if (units == "cm s-1" || units == "cm/s" || units == "centimeter/sec" || units == "cm/sec") return 0.01;
-    if (units == "mm s-1" || units == "mm/s") return 0.001;
-    if (units.empty()) {
-        const std::string long_name = to_lower(attr(file, var, "long_name"));
-        if (contains(long_name, "(m/s)") || contains(long_name, "m s-1") || contains(long_name, "[m/s]")) return 1.0;
-        throw InputError(file.path() + ": " + var + " has no 'units' attribute (nor units in its long_name); refusing to guess");
-    }
-    throw InputError(file.path() + ": " + var + " has units '" + units + "', which are not a velocity (m s-1 expected)");
-}
-
-// Finds the horizontal lon/lat for a variable whose last two dims are (y, x).
-HorizontalGrid find_horizontal_grid(const NetcdfFile& file, const std::string& var,
-                                    const std::vector<NetcdfDimension>& dims) {
-    const NetcdfDimension& y_dim = dims[dims.size() - 2];
-    const NetcdfDimension& x_dim = dims[dims.size() - 1];
-    HorizontalGrid grid;
-    grid.ny = y_dim.length;
-    grid.nx = x_dim.length;
-    // 1-D coordinate variables named like the dimensions.
-    if (file.has_variable(x_dim.name) && file.has_variable(y_dim.name) && file.dimensions(x_dim.name).size() == 1 &&
-        file.dimensions(y_dim.name).size() == 1 && is_longitude(file, x_dim.name) && is_latitude(file, y_dim.name)) {
-        grid.curvilinear = false;
-        grid.lon_variable = x_dim.name;
-        grid.lat_variable = y_dim.name;
-        grid.lon_deg = read_scaled(file, x_dim.name);
-        grid.lat_deg = read_scaled(file, y_dim.name);
-        return grid;
-    }
-    // 2-D auxiliary coordinates: first those the variable names, then any.
-    std::vector<std::string> candidates = split_words(attr(file, var, "coordinates"));
-    for (const std::string& name : file.variable_names()) candidates.push_back(name);
-    const std::vector<NetcdfDimension> horizontal = {y_dim, x_dim};
-    for (const std::string& name : candidates) {
-        if (!file.has_variable(name) || !same_dims(file.dimensions(name), horizontal)) continue;
-        if (grid.lon_variable.empty() && is_longitude(file, name)) grid.lon_variable = name;
-        if (grid.lat_variable.empty() && is_latitude(file, name)) grid.lat_variable = name;
-    }
-    if (grid.lon_variable.empty() || grid.lat_variable.empty()) {
-        throw InputError(file.path() + ": " + var + ": cannot find its longitude and latitude (neither 1-D coordinate "
-                         "variables '" + x_dim.name + "', '" + y_dim.name + "' nor 2-D coordinates on (" + y_dim.name +
-                         ", " + x_dim.name + ")); an unstructured or projected grid without lat/lon is not supported");
-    }
-    grid.curvilinear = true;
-    grid.lon_deg = read_scaled(file, grid.lon_variable);
-    grid.lat_deg = read_scaled(file, grid.lat_variable);
-    return grid;
 }
 
 // Fills the dimension roles, grid, packing and validity of a gridded variable.
@@ -377,7 +176,7 @@ std::vector<double> depth_axis_m(const GriddedVariable& var, std::vector<std::st
         return depths;
     }
     // A scalar vertical coordinate named by `coordinates`.
-    for (const std::string& name : split_words(attr(*var.file, var.name, "coordinates"))) {
+    for (const std::string& name : split_words(attribute_or_empty(*var.file, var.name, "coordinates"))) {
         if (var.file->has_variable(name) && var.file->dimensions(name).empty() &&
             is_vertical_coordinate(*var.file, name)) {
             return vertical_depths_m(*var.file, name);
@@ -498,10 +297,10 @@ ForecastSource open_forecast(const std::vector<std::string>& paths, const Foreca
         source.grid_relative = true;
         for (const auto& file : source.files) {
             for (const std::string& name : file->variable_names()) {
-                const std::string standard = to_lower(attr(*file, name, "standard_name"));
+                const std::string standard = to_lower(attribute_or_empty(*file, name, "standard_name"));
                 if ((to_lower(name) == "angle" || contains(standard, "angle_of_rotation")) && file->dimensions(name).size() == 2) {
                     GriddedVariable angle = describe_variable(*file, name, false);
-                    const std::string units = to_lower(attr(*file, name, "units"));
+                    const std::string units = to_lower(attribute_or_empty(*file, name, "units"));
                     if (units == "degrees" || units == "degree") {
                         angle.to_si = kDegToRad;
                     } else if (units != "radians" && units != "radian" && !units.empty()) {
