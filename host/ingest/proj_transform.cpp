@@ -1,5 +1,7 @@
 #include "ingest/proj_transform.hpp"
 
+#include <cmath>
+
 #include <proj.h>
 
 #include <cstdio>
@@ -37,6 +39,21 @@ void ProjTransverseMercator::inverse(double x_m, double y_m, double& lat_deg, do
     const PJ_COORD out = proj_trans(transform_, PJ_INV, proj_coord(x_m, y_m, 0.0, 0.0));
     lon_deg = out.xy.x;
     lat_deg = out.xy.y;
+}
+
+EastNorthBasis ProjTransverseMercator::east_north_basis(double lat_deg, double lon_deg) const {
+    constexpr double kStepDeg = 1e-5;
+    double x0, y0, xe, ye, xn, yn;
+    forward(lat_deg, lon_deg, x0, y0);
+    forward(lat_deg, lon_deg + kStepDeg, xe, ye);
+    forward(lat_deg + kStepDeg, lon_deg, xn, yn);
+    const double east_length = std::hypot(xe - x0, ye - y0), north_length = std::hypot(xn - x0, yn - y0);
+    EastNorthBasis basis;
+    basis.east_x = (xe - x0) / east_length;
+    basis.east_y = (ye - y0) / east_length;
+    basis.north_x = (xn - x0) / north_length;
+    basis.north_y = (yn - y0) / north_length;
+    return basis;
 }
 
 }  // namespace glidepath

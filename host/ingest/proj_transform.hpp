@@ -2,6 +2,8 @@
 // centred on (lat0, lon0). The host's reference for the onboard projection.
 #pragma once
 
+#include "transverse_mercator.hpp"
+
 struct PJconsts;
 struct pj_ctx;
 
@@ -22,6 +24,9 @@ public:
     void forward(double lat_deg, double lon_deg, double& x_m, double& y_m) const;
     // Plane metres to geographic degrees.
     void inverse(double x_m, double y_m, double& lat_deg, double& lon_deg) const;
+    // East and north unit vectors in the plane at a point, by PROJ (the
+    // host's reference for TransverseMercator::east_north_basis).
+    EastNorthBasis east_north_basis(double lat_deg, double lon_deg) const;
     // The PROJ string used (for reports).
     const char* definition() const { return definition_; }
 

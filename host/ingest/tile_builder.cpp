@@ -209,14 +209,9 @@ std::vector<CellGeometry> cell_geometry(const TileContent& content, const ProjTr
             CellGeometry& g = geometry[y * content.nx + x];
             projection.inverse(content.origin_x_m + x * content.spacing_m, content.origin_y_m + y * content.spacing_m,
                                g.lat_deg, g.lon_deg);
-            constexpr double kStepDeg = 1e-5;
-            double x0, y0, xe, ye, xn, yn;
-            projection.forward(g.lat_deg, g.lon_deg, x0, y0);
-            projection.forward(g.lat_deg, g.lon_deg + kStepDeg, xe, ye);
-            projection.forward(g.lat_deg + kStepDeg, g.lon_deg, xn, yn);
-            const double east_length = std::hypot(xe - x0, ye - y0), north_length = std::hypot(xn - x0, yn - y0);
-            g.east_x = (xe - x0) / east_length, g.east_y = (ye - y0) / east_length;
-            g.north_x = (xn - x0) / north_length, g.north_y = (yn - y0) / north_length;
+            const EastNorthBasis basis = projection.east_north_basis(g.lat_deg, g.lon_deg);
+            g.east_x = basis.east_x, g.east_y = basis.east_y;
+            g.north_x = basis.north_x, g.north_y = basis.north_y;
         }
     }
     return geometry;
