@@ -57,7 +57,13 @@ Line next_line(const char* text, std::size_t size, std::size_t& pos) {
     return line;
 }
 
+// Decimal only (digits, sign, point, exponent), as GliderDOS and science-bay
+// scripts write numbers: strtod alone would also take hex, inf and nan.
 bool number(const char* word, double& out) {
+    for (const char* c = word; *c != '\0'; ++c) {
+        const bool decimal = (*c >= '0' && *c <= '9') || *c == '-' || *c == '+' || *c == '.' || *c == 'e' || *c == 'E';
+        if (!decimal) return false;
+    }
     char* end = nullptr;
     const double value = std::strtod(word, &end);
     if (end == word || *end != '\0' || !std::isfinite(value)) return false;

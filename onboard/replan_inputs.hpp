@@ -19,6 +19,9 @@
 //   dac_correction 1 | dac_length_scale_m 20000 | dac_time_scale_s 21600
 //   target LAT LON PLANNED_UTC_S           subordinate targets in order; the last is the goal
 //
+// Numbers are decimal, optionally with an exponent (1.5e3); hexadecimal,
+// inf and nan are refused.
+//
 // The surfacing state, as a science-bay script writes it:
 //   time_utc_s 1704103200                  UTC seconds of the GPS fix
 //   lat_deg 48.1 | lon_deg -51.3           the fix, decimal degrees

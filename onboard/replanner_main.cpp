@@ -270,6 +270,14 @@ int load_tile_and_replanner(const Options& o, const Arena& block, std::size_t ar
                     tile_error.block_index);
         return fail(o, kBadTile, reason);
     }
+    if (g_state.time_utc_s < static_cast<double>(tile.times_utc_s[0])) {
+        char reason[200], start[32], now[32];
+        iso_time(static_cast<double>(tile.times_utc_s[0]), start, sizeof start);
+        iso_time(g_state.time_utc_s, now, sizeof now);
+        TextBuffer(reason, sizeof reason)
+            .append("state time_utc_s %s is before the forecast's first time %s", now, start);
+        return fail(o, kBadState, reason);
+    }
     if (g_state.time_utc_s > static_cast<double>(tile.times_utc_s[tile.header.nt - 1])) {
         char reason[160], end[32];
         iso_time(static_cast<double>(tile.times_utc_s[tile.header.nt - 1]), end, sizeof end);

@@ -171,7 +171,9 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
     if (!m.start) throw InputError("no start: give --start LAT,LON or [mission] start");
     if (!m.goal) throw InputError("no goal: give --goal LAT,LON or [mission] goal");
     if (!m.depart_utc_s) throw InputError("no departure: give --depart ISO8601 or [mission] depart");
-    if (!(m.speed_m_s > 0.05 && m.speed_m_s < 5.0)) throw InputError("glider speed must be between 0.05 and 5 m/s");
+    if (!(m.speed_m_s >= 0.05 && m.speed_m_s <= 5.0)) {
+        throw InputError("glider speed " + fixed_text(m.speed_m_s, 3) + " m/s: must be between 0.05 and 5 m/s");
+    }
     const CurrentField& field = mission_field.field();
     plan.field_description = mission_field.description();
     const tile::TileHeader& h = tile.tile.header;

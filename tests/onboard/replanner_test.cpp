@@ -224,3 +224,21 @@ TEST_CASE("the heap refuses a vertex beyond its range through the assert hook") 
     CHECK(heap.pop() == 2);
     CHECK(heap.empty());
 }
+
+TEST_CASE("state and plan numbers are decimal, with an exponent; hexadecimal, inf and nan are refused") {
+    SurfacingState state;
+    const std::string decimal = "time_utc_s 1.7040672e9\nlat_deg 48.1\nlon_deg -51.3\nm_water_vx 5e-2\nm_water_vy -0.01\n";
+    REQUIRE(parse_surfacing_state(decimal.data(), decimal.size(), state).ok());
+    CHECK(state.time_utc_s == 1704067200.0);
+    CHECK(state.water_vx_m_s == 0.05);
+    for (const char* bad : {"0x6596", "inf", "nan", "1,5"}) {
+        const std::string text = std::string("time_utc_s ") + bad + "\nlat_deg 48.1\nlon_deg -51.3\nm_water_vx 0\nm_water_vy 0\n";
+        const ParseError error = parse_surfacing_state(text.data(), text.size(), state);
+        CAPTURE(bad);
+        CHECK_FALSE(error.ok());
+        CHECK(error.line == 1);
+    }
+    MissionPlanFile plan;
+    const std::string hex_plan = "format glidepath-mission-plan-1\nspeed_m_s 0x1p-2\ntarget 48 -51 1704067200\n";
+    CHECK_FALSE(parse_mission_plan(hex_plan.data(), hex_plan.size(), plan).ok());
+}
