@@ -104,7 +104,9 @@ std::string plan_json(const PlannedMission& plan, const PlanContext& context) {
         {"waypoints_unsmoothed", plan.unsmoothed.size()},
         {"unsmoothed_travel_time_s", plan.search.arrival_utc_s - depart},
         {"unsmoothed_path_length_m", plan.search.path_length_m},
-        {"used_forecast_beyond_its_end", plan.search.used_held_forecast},
+        {"used_forecast_beyond_its_end", plan.forecast_held_from_waypoint.has_value()},
+        {"forecast_held_from_waypoint", plan.forecast_held_from_waypoint ? nlohmann::json(*plan.forecast_held_from_waypoint)
+                                                                         : nlohmann::json()},
         {"waypoints", waypoints},
         {"straight_line", straight},
         {"subordinate_targets", targets},

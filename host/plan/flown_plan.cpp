@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/utc_time.hpp"
 #include "plan/route_lists.hpp"
 
 namespace glidepath {
@@ -57,6 +58,25 @@ FlightPrediction fly(const PlannedMission& plan, const CurrentField& field, bool
 // the same way arrives sooner (and crosses no land, shallows or restricted
 // area), it becomes the route. Every route time, the
 // targets' and the lists', is then the predicted passing time.
+// Where the route's times pass the forecast's last time, the current was
+// held from it: say from which waypoint on.
+void note_held_forecast(PlannedMission& plan, const CurrentField& field) {
+    const double end_utc_s = field.last_time_utc_s();
+    plan.forecast_held_from_waypoint.reset();
+    for (std::size_t k = 0; k < plan.route.size(); ++k) {
+        if (plan.route[k].plan.arrival_utc_s > end_utc_s) {
+            plan.forecast_held_from_waypoint = k;
+            break;
+        }
+    }
+    if (plan.forecast_held_from_waypoint) {
+        plan.notes.push_back("the plan outlasts the forecast, which ends at " +
+                             format_iso8601_utc(static_cast<std::int64_t>(end_utc_s)) +
+                             ": its last currents are held from waypoint " +
+                             std::to_string(*plan.forecast_held_from_waypoint) + " on");
+    }
+}
+
 }  // namespace
 
 void fly_plan(PlannedMission& plan, const PlanningSpace& space, const TransverseMercator& frame) {
@@ -119,6 +139,7 @@ void fly_plan(PlannedMission& plan, const PlanningSpace& space, const Transverse
         plan.notes.push_back(std::string("the glider's own steering does not reach the goal through the forecast (") +
                              flight_end_name(plan.flight.end) + "): the times are those of ideal steering");
         split_route(plan);
+        note_held_forecast(plan, field);
         return;
     }
     for (std::size_t k = 1; k < plan.route.size(); ++k) {
@@ -126,6 +147,7 @@ void fly_plan(PlannedMission& plan, const PlanningSpace& space, const Transverse
     }
     plan.route.back().plan.arrival_utc_s = plan.flight.arrival_utc_s;
     split_route(plan);
+    note_held_forecast(plan, field);
 }
 
 }  // namespace glidepath

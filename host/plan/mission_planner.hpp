@@ -63,6 +63,7 @@ struct PlannedMission {
     FlightPrediction flight;                      // the plan flown by the vehicle model through the forecast
     bool current_correction = true;               // the u_use_current_correction the plan is flown with
     std::vector<std::string> notes;               // decisions the pilot should know of
+    std::optional<std::size_t> forecast_held_from_waypoint;  // route index past the forecast's end, if any
     double straight_line_no_current_s = 0.0, straight_line_length_m = 0.0;
     double route_length_m = 0.0;
     double compute_s = 0.0;

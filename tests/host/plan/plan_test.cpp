@@ -83,6 +83,8 @@ TEST_CASE("the demo mission plans end to end and every output reads back") {
     CHECK(json["straight_line"]["travel_time_no_current_s"].get<double>() ==
           doctest::Approx(json["straight_line"]["length_m"].get<double>() / plan.mission.speed_m_s));
     CHECK(json["settings"]["graph"]["directions"] == 32);
+    CHECK(json["used_forecast_beyond_its_end"] == false);  // 7.8 days on a 10-day forecast
+    CHECK(json["forecast_held_from_waypoint"].is_null());
     CHECK(json["projection"]["proj"].get<std::string>().find("+proj=tmerc") == 0);
     CHECK_FALSE(json["subordinate_targets"].empty());
 
@@ -184,6 +186,13 @@ TEST_CASE("a 210 km Labrador-shelf crossing on the Copernicus forecast: its goto
                                           << format_duration(resimulated_s) << ", ideal steering "
                                           << format_duration(plan.route.back().ideal_arrival_utc_s - plan.request.depart_utc_s));
     CHECK(resimulated_s == doctest::Approx(planned_s).epsilon(0.005));
+    // The file holds one daily step: the plan outlasts it from its first leg
+    // on, and says so (plan.json and the notes); the demo plan does not.
+    REQUIRE(plan.forecast_held_from_waypoint.has_value());
+    CHECK(*plan.forecast_held_from_waypoint == 1);
+    const nlohmann::json json = read_json(folder.path("plan.json"));
+    CHECK(json["used_forecast_beyond_its_end"] == true);
+    CHECK(json["forecast_held_from_waypoint"] == 1);
 }
 
 TEST_CASE("mission files: unknown keys and wrong types are refused, naming the key") {
