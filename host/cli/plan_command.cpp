@@ -32,8 +32,9 @@ struct PlanOptions {
     std::vector<std::string> inputs;
     std::string out, mission_file, start, goal, depart, region, method, depth_method, time_method, u_name, v_name;
     std::string depart_sweep, speed_sweep, algorithm;
-    double speed_m_s = 0.0, spacing_m = 0.0, tile_spacing_m = 0.0, extra_time_s = -1.0, max_compute_s = -1.0;
-    int stencil_radius = 0, max_waypoints = 0;
+    // Unset unless given; a given value is checked like any other.
+    std::optional<double> speed_m_s, spacing_m, tile_spacing_m, extra_time_s, max_compute_s;
+    std::optional<int> stencil_radius, max_waypoints;
     bool compare_interpolation = false;
     std::string command_line;
 };
@@ -43,14 +44,43 @@ Mission mission_from(const PlanOptions& options) {
     if (!options.start.empty()) m.start = parse_position(options.start, "--start");
     if (!options.goal.empty()) m.goal = parse_position(options.goal, "--goal");
     if (!options.depart.empty()) m.depart_utc_s = parse_iso8601_utc(options.depart, "--depart");
-    if (options.speed_m_s > 0) m.speed_m_s = options.speed_m_s;
+    // Numeric flags: a value outside its range is refused, never ignored.
+    const auto in_range = [](const char* flag, double value, double lo, double hi, const char* unit) {
+        if (!(value >= lo && value <= hi)) {
+            char text[200];
+            std::snprintf(text, sizeof text, "%s %g: must be between %g and %g%s", flag, value, lo, hi, unit);
+            throw InputError(text);
+        }
+    };
+    if (options.speed_m_s) {
+        in_range("--speed", *options.speed_m_s, 0.05, 5.0, " m/s");
+        m.speed_m_s = *options.speed_m_s;
+    }
     if (!options.region.empty()) m.region = parse_region(options.region, "--region");
-    if (options.spacing_m > 0) m.lattice_spacing_m = options.spacing_m;
-    if (options.stencil_radius > 0) m.stencil_radius = options.stencil_radius;
-    if (options.tile_spacing_m > 0) m.tile_spacing_m = options.tile_spacing_m;
-    if (options.max_waypoints > 0) m.max_waypoints_per_list = options.max_waypoints;
-    if (options.extra_time_s >= 0) m.extra_time_for_fewer_waypoints_s = options.extra_time_s;
-    if (options.max_compute_s >= 0) m.max_compute_s = options.max_compute_s;
+    if (options.spacing_m) {
+        in_range("--spacing", *options.spacing_m, 100.0, 1.0e5, " m");
+        m.lattice_spacing_m = *options.spacing_m;
+    }
+    if (options.stencil_radius) {
+        in_range("--stencil", *options.stencil_radius, 1, 5, "");
+        m.stencil_radius = *options.stencil_radius;
+    }
+    if (options.tile_spacing_m) {
+        in_range("--tile-spacing", *options.tile_spacing_m, 10.0, 1.0e5, " m");
+        m.tile_spacing_m = *options.tile_spacing_m;
+    }
+    if (options.max_waypoints) {
+        in_range("--max-waypoints", *options.max_waypoints, 1, 64, "");
+        m.max_waypoints_per_list = *options.max_waypoints;
+    }
+    if (options.extra_time_s) {
+        in_range("--extra-time", *options.extra_time_s, 0.0, 30 * 86400.0, " s");
+        m.extra_time_for_fewer_waypoints_s = *options.extra_time_s;
+    }
+    if (options.max_compute_s) {
+        in_range("--max-compute", *options.max_compute_s, 0.0, 86400.0, " s (0: unlimited)");
+        m.max_compute_s = *options.max_compute_s;
+    }
     if (!options.method.empty()) m.horizontal = parse_resample_method(options.method, "--method");
     if (!options.depth_method.empty()) m.depth_method = parse_axis_method(options.depth_method, "--depth-method");
     if (!options.time_method.empty()) m.time_method = parse_axis_method(options.time_method, "--time-method");

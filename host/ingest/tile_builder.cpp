@@ -189,7 +189,14 @@ SelectedAxes select_axes(const ForecastSource& source, const TileRequest& reques
                          format_iso8601_utc(static_cast<std::int64_t>(source.times_utc_s.front())) + " to " +
                          format_iso8601_utc(static_cast<std::int64_t>(source.times_utc_s.back())));
     }
-    if (selected.steps.size() > 65535) throw InputError("--time: more than 65535 time steps selected");
+    if (selected.steps.size() > 65535) {
+        if (!request.time_start_utc_s && !request.time_end_utc_s) {
+            throw InputError(source.u.where() + ": the forecast has " + std::to_string(selected.steps.size()) +
+                             " time steps, more than a tile holds (65535): give a --time START,END window");
+        }
+        throw InputError("--time: the window selects " + std::to_string(selected.steps.size()) +
+                         " time steps, more than a tile holds (65535): give a shorter window");
+    }
     for (std::size_t z : selected.levels) content.depths_m.push_back(static_cast<float>(source.depths_m[z]));
     for (std::size_t t : selected.steps) content.times_utc_s.push_back(std::llround(source.times_utc_s[t]));
     for (std::size_t t = 1; t < content.times_utc_s.size(); ++t) {

@@ -67,6 +67,14 @@ touch "$work/a_file"
 expect 2 "cannot create the output folder" -- "${plan[@]}" --out "$work/a_file/out"
 printf '[[restricted_areas]]\nname = "bow tie"\npolygon = [[48.1, -51.3], [48.2, -51.1], [48.2, -51.3], [48.1, -51.1]]\n' >"$work/tie.toml"
 expect 2 "('bow tie') crosses itself" -- "${plan[@]}" --mission "$work/tie.toml" --out "$work/out"
+# A numeric flag outside its range is refused with the value, never ignored.
+plan_at=("$glidepath" plan "$work/plan.tile" --start 48.0,-51.5 --goal 48.3,-50.9 --depart 2024-01-01T00:00:00Z)
+expect 2 "--speed 0: must be between 0.05 and 5 m/s" -- "${plan_at[@]}" --speed 0 --out "$work/out"
+expect 2 "--speed -0.3: must be between 0.05 and 5 m/s" -- "${plan_at[@]}" --speed -0.3 --out "$work/out"
+expect 2 "--stencil 0: must be between 1 and 5" -- "${plan[@]}" --stencil 0 --out "$work/out"
+expect 2 "--max-waypoints 0: must be between 1 and 64" -- "${plan[@]}" --max-waypoints 0 --out "$work/out"
+printf '[glider]\nsurface_interval_h = 0\n' >"$work/surf.toml"
+expect 2 "'glider.surface_interval_h' must be above 0" -- "${plan[@]}" --mission "$work/surf.toml" --out "$work/out"
 [ "$(snapshot)" = "$before" ] || fail "a failed plan changed the earlier outputs"
 ls "$work" | grep -qE '\.(tmp|old)-' && fail "a temporary output folder was left behind"
 
