@@ -204,3 +204,22 @@ TEST_CASE("a truncated netCDF file and non-monotonic horizontal axes are refused
     CHECK_THROWS_WITH_AS((void)build_tile(zigzag, request, report), doctest::Contains("latitude axis 'lat' is not strictly monotonic"),
                          InputError);
 }
+
+TEST_CASE("a file with more time steps than a tile holds asks for a --time window, not blaming one") {
+    const TemporaryFolder folder;
+    Layout layout;
+    layout.times.resize(65536);
+    for (std::size_t k = 0; k < layout.times.size(); ++k) layout.times[k] = static_cast<double>(k);
+    layout.depths = {0};
+    write_forecast(folder.path("long.nc"), layout);
+    const ForecastSource source = open(folder.path("long.nc"));
+    TileRequest request;
+    request.spacing_m = 5000;
+    TileBuildReport report;
+    CHECK_THROWS_WITH_AS(build_tile(source, request, report),
+                         doctest::Contains("the forecast has 65536 time steps, more than a tile holds (65535): give a --time"),
+                         InputError);
+    request.time_start_utc_s = 1704067200;
+    request.time_end_utc_s = 1704067200 + 65535 * 3600LL;
+    CHECK_THROWS_WITH_AS(build_tile(source, request, report), doctest::Contains("--time: the window selects"), InputError);
+}
