@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "ingest/cf_time.hpp"
@@ -239,6 +240,38 @@ Located locate_cells(const GriddedVariable& var, const GeoBox& region, const std
     return located;
 }
 
+// Refuses, before reading anything large, a region whose source window
+// would not fit the memory budget: each time step and level reads the
+// window of u and of v whole (plus its mask, and for 2-D grids the
+// locator's copy of the coordinates).
+void check_memory_budget(const ForecastSource& source, const GeoBox& region, const TileRequest& request) {
+    double bytes = 0.0;
+    std::string largest;
+    std::size_t largest_ny = 0, largest_nx = 0;
+    for (const GriddedVariable* var : {&source.u, &source.v}) {
+        const GridWindow window = window_for_box(var->grid, region, kWindowMarginCells, var->where());
+        const double points = static_cast<double>(window.ny()) * static_cast<double>(window.nx());
+        const double per_point = 8.0 + (var->mask_variable.empty() ? 0.0 : 8.0) + (var->grid.curvilinear ? 40.0 : 0.0);
+        bytes += points * per_point;
+        if (window.ny() * window.nx() >= largest_ny * largest_nx) {
+            largest = var->where();
+            largest_ny = window.ny();
+            largest_nx = window.nx();
+        }
+    }
+    if (bytes > request.memory_budget_bytes) {
+        char text[512];
+        std::snprintf(text, sizeof text,
+                      "%s: %s covers a window of %zu x %zu source points, about %.1f GiB to read for each time "
+                      "step and level, more than the memory budget of %.1f GiB: give a smaller --region (the source "
+                      "grid is read whole within it, whatever the tile --spacing)",
+                      largest.c_str(), request.region ? "the region" : "the forecast's coverage (no --region given)",
+                      largest_ny, largest_nx, bytes / 1073741824.0,
+                      request.memory_budget_bytes / 1073741824.0);
+        throw InputError(text);
+    }
+}
+
 // Each cell keeps the levels that are wet from the surface down at every
 // time step; deeper ones become seabed. Records the quantisation errors.
 void settle_levels_and_errors(TileContent& content, const std::vector<std::uint8_t>& valid_everywhen,
@@ -298,6 +331,7 @@ TileContent build_tile(const ForecastSource& source, const TileRequest& request,
     const std::vector<CellGeometry> geometry = cell_geometry(content, projection);
     const std::size_t cells = geometry.size();
     const double tolerance_deg = 0.5 * request.spacing_m / (kMetresPerDegreeLat * std::cos(lat0 * kDegToRad));
+    check_memory_budget(source, region, request);
     const Located u_at = locate_cells(source.u, region, geometry, lon0, tolerance_deg);
     const Located v_at = locate_cells(source.v, region, geometry, lon0, tolerance_deg);
     std::vector<double> cos_angle, sin_angle;

@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 
@@ -222,4 +223,48 @@ TEST_CASE("a file with more time steps than a tile holds asks for a --time windo
     request.time_start_utc_s = 1704067200;
     request.time_end_utc_s = 1704067200 + 65535 * 3600LL;
     CHECK_THROWS_WITH_AS(build_tile(source, request, report), doctest::Contains("--time: the window selects"), InputError);
+}
+
+TEST_CASE("a region whose source window exceeds the memory budget is refused before reading, with its size") {
+    const TemporaryFolder folder;
+    write_forecast(folder.path("a.nc"), Layout{});
+    const ForecastSource source = open(folder.path("a.nc"));
+    TileRequest request;
+    request.spacing_m = 5000;
+    request.memory_budget_bytes = 100;  // far below the 3 x 3 window's 144 bytes of u and v
+    TileBuildReport report;
+    CHECK_THROWS_WITH_AS(build_tile(source, request, report),
+                         doctest::Contains("covers a window of 3 x 3 source points"), InputError);
+    CHECK_THROWS_WITH_AS(build_tile(source, request, report), doctest::Contains("give a smaller --region"), InputError);
+    request.memory_budget_bytes = 200;
+    CHECK_NOTHROW(build_tile(source, request, report));
+}
+
+TEST_CASE("a 0.0001-degree source grid (100 000 x 100 000, chunks unwritten) is refused before reading, naming the remedy") {
+    const TemporaryFolder folder;
+    {
+        NetcdfBuilder nc(folder.path("fine.nc"));
+        const std::size_t n = 100000;
+        nc.dim("time", 2).dim("depth", 1).dim("lat", n).dim("lon", n);
+        nc.var("time", NC_DOUBLE, {"time"}, {0, 1}, {{"standard_name", "time"}, {"units", "hours since 2024-01-01 00:00:00"}});
+        nc.var("depth", NC_DOUBLE, {"depth"}, {0}, {{"units", "m"}, {"axis", "Z"}, {"positive", "down"}});
+        std::vector<double> lats(n), lons(n);
+        for (std::size_t k = 0; k < n; ++k) {
+            lats[k] = 45.0 + 1e-4 * static_cast<double>(k);
+            lons[k] = -55.0 + 1e-4 * static_cast<double>(k);
+        }
+        nc.var("lat", NC_DOUBLE, {"lat"}, lats, {{"units", "degrees_north"}});
+        nc.var("lon", NC_DOUBLE, {"lon"}, lons, {{"units", "degrees_east"}});
+        nc.var("uo", NC_FLOAT, {"time", "depth", "lat", "lon"}, {}, {{"units", "m s-1"}, {"standard_name", "eastward_sea_water_velocity"}});
+        nc.var("vo", NC_FLOAT, {"time", "depth", "lat", "lon"}, {}, {{"units", "m s-1"}, {"standard_name", "northward_sea_water_velocity"}});
+    }
+    CHECK(std::filesystem::file_size(folder.path("fine.nc")) < 20u * 1024 * 1024);  // small on disk
+    const ForecastSource source = open(folder.path("fine.nc"));
+    TileRequest request;  // the default budget (4 GiB) and no --region: the whole 10 x 10 degrees
+    request.spacing_m = 20000;
+    TileBuildReport report;
+    CHECK_THROWS_WITH_AS(build_tile(source, request, report), doctest::Contains("the forecast's coverage (no --region given) covers a window of 100000 x 100000 source points"),
+                         InputError);
+    request.region = GeoBox{46.0, -54.0, 50.0, -50.0};  // still 40 000 x 40 000 points
+    CHECK_THROWS_WITH_AS(build_tile(source, request, report), doctest::Contains("give a smaller --region"), InputError);
 }
