@@ -73,6 +73,15 @@ bool depth_averaged_current(const CurrentField& field, PlanePoint p, double t_ut
     return true;
 }
 
+namespace {
+
+// The planning speeds tried, as fractions of the glider's, until the
+// vehicle model flies the route to the target.
+constexpr double kPlanningSpeedFactors[] = {1.0, 0.8, 0.65};
+constexpr std::size_t kPlanningSpeedAttempts = sizeof kPlanningSpeedFactors / sizeof kPlanningSpeedFactors[0];
+
+}  // namespace
+
 PlannerCapacity Replanner::capacity_for(const MissionPlanFile& plan) {
     PlannerCapacity capacity;
     capacity.max_vertices = plan.max_vertices;
@@ -164,6 +173,22 @@ FlightPrediction Replanner::flown_eta(const CurrentField& field, const MissionPl
     return predict_flight(field, vehicle, fix, now, target, &list, 1, 4.0 * ideal_s + 86400.0);
 }
 
+void Replanner::take_route(const MissionPlanFile& plan, std::size_t found_count, ReplanResult& result) {
+    std::size_t count = planner_.smooth(space_, path_, found_count);
+    const std::size_t wanted = static_cast<std::size_t>(plan.max_waypoints) + 1;  // plus the fix
+    if (count > wanted && plan.extra_time_s > 0) count = planner_.reduce(space_, path_, count, wanted, plan.extra_time_s);
+    // A list longer than the glider takes is flown in part: the next
+    // surfacing replans the rest.
+    result.waypoint_count = count - 1 < static_cast<std::size_t>(plan.max_waypoints) ? count - 1
+                                                                                    : static_cast<std::size_t>(plan.max_waypoints);
+    for (std::size_t w = 0; w < result.waypoint_count; ++w) result.waypoints[w] = path_[w + 1];
+    result.ideal_eta_utc_s = path_[count - 1].arrival_utc_s;
+    if (path_[1].profile_index >= 0) {
+        result.climb_to_m = profiles_[static_cast<std::size_t>(path_[1].profile_index)].climb_to_m;
+        result.dive_to_m = profiles_[static_cast<std::size_t>(path_[1].profile_index)].dive_to_m;
+    }
+}
+
 ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& plan, const SurfacingState& state) {
     ReplanResult result;
     const tile::TileHeader& h = tile.header;
@@ -223,48 +248,51 @@ ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& pl
             if (earliest > plan.targets[k].planned_utc_s + plan.lateness_tolerance_s) continue;  // cannot be met
             if (earliest > forecast_end) continue;                                           // beyond the forecast
         }
-        const PlanRequest request = replan_request(tile.header, plan, fix, targets[k], now);
-        const SpaceStatus space_status = space_.build(corrected, request);
-        if (space_status == SpaceStatus::capacity_exceeded) {
-            result.status = ReplanStatus::capacity_exceeded;
-            return result;
+        // The ideal route first; when the glider's own steering cannot fly it
+        // (a current close to its speed and a lagging estimate), the routes
+        // of a slower glider, which keep clear of such currents.
+        bool have_route = false;
+        ReplanResult first_try;
+        for (std::size_t attempt = 0; attempt < kPlanningSpeedAttempts; ++attempt) {
+            PlanRequest request = replan_request(tile.header, plan, fix, targets[k], now);
+            request.travel.speed_m_s = plan.speed_m_s * kPlanningSpeedFactors[attempt];
+            const SpaceStatus space_status = space_.build(corrected, request);
+            if (space_status == SpaceStatus::capacity_exceeded) {
+                result.status = ReplanStatus::capacity_exceeded;
+                return result;
+            }
+            const PlanResult found = planner_.plan(space_, path_, path_capacity_);
+            result.expansions += found.expansions;
+            result.plan_status = found.status;
+            if (found.status == PlanStatus::invalid_request) {
+                result.status = ReplanStatus::bad_request;
+                return result;
+            }
+            if (found.status == PlanStatus::internal_error) return internal_error();
+            if (found.status == PlanStatus::capacity_exceeded) {
+                result.status = ReplanStatus::capacity_exceeded;
+                return result;
+            }
+            if (found.status == PlanStatus::impassable || found.waypoint_count < 2) break;  // try the next target
+            take_route(plan, found.waypoint_count, result);
+            result.target_index = static_cast<int>(k);
+            const FlightPrediction flight =
+                flown_eta(corrected, plan, result, fix, now, targets[k], PlanePoint{measured_u, measured_v});
+            result.eta_flown = flight.arrived();
+            result.flight_end = flight.end;
+            result.eta_utc_s = flight.arrived() ? flight.arrival_utc_s : result.ideal_eta_utc_s;
+            result.lateness_s = result.eta_utc_s - plan.targets[k].planned_utc_s;
+            result.status = found.status == PlanStatus::budget_exhausted ? ReplanStatus::partial : ReplanStatus::planned;
+            if (!have_route) first_try = result;
+            have_route = true;
+            if (result.eta_flown) break;
         }
-        const PlanResult found = planner_.plan(space_, path_, path_capacity_);
-        result.expansions += found.expansions;
-        result.plan_status = found.status;
-        if (found.status == PlanStatus::invalid_request) {
-            result.status = ReplanStatus::bad_request;
-            return result;
+        if (!have_route) continue;  // impassable: try the next target
+        if (!result.eta_flown) {
+            const std::uint64_t expansions = result.expansions;  // all attempts count
+            result = first_try;
+            result.expansions = expansions;
         }
-        if (found.status == PlanStatus::internal_error) return internal_error();
-        if (found.status == PlanStatus::capacity_exceeded) {
-            result.status = ReplanStatus::capacity_exceeded;
-            return result;
-        }
-        if (found.status == PlanStatus::impassable || found.waypoint_count < 2) continue;  // try the next target
-        std::size_t count = planner_.smooth(space_, path_, found.waypoint_count);
-        const std::size_t wanted = static_cast<std::size_t>(plan.max_waypoints) + 1;  // plus the fix
-        if (count > wanted && plan.extra_time_s > 0) {
-            count = planner_.reduce(space_, path_, count, wanted, plan.extra_time_s);
-        }
-        // A list longer than the glider takes is flown in part: the next
-        // surfacing replans the rest.
-        result.waypoint_count = count - 1 < static_cast<std::size_t>(plan.max_waypoints) ? count - 1
-                                                                                        : static_cast<std::size_t>(plan.max_waypoints);
-        for (std::size_t w = 0; w < result.waypoint_count; ++w) result.waypoints[w] = path_[w + 1];
-        result.target_index = static_cast<int>(k);
-        result.ideal_eta_utc_s = path_[count - 1].arrival_utc_s;
-        if (path_[1].profile_index >= 0) {
-            result.climb_to_m = profiles_[static_cast<std::size_t>(path_[1].profile_index)].climb_to_m;
-            result.dive_to_m = profiles_[static_cast<std::size_t>(path_[1].profile_index)].dive_to_m;
-        }
-        const FlightPrediction flight =
-            flown_eta(corrected, plan, result, fix, now, targets[k], PlanePoint{measured_u, measured_v});
-        result.eta_flown = flight.arrived();
-        result.flight_end = flight.end;
-        result.eta_utc_s = flight.arrived() ? flight.arrival_utc_s : result.ideal_eta_utc_s;
-        result.lateness_s = result.eta_utc_s - plan.targets[k].planned_utc_s;
-        result.status = found.status == PlanStatus::budget_exhausted ? ReplanStatus::partial : ReplanStatus::planned;
         return result;
     }
     result.status = ReplanStatus::no_target_left;

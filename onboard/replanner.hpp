@@ -107,6 +107,9 @@ private:
     // coarsened until it fits the configured capacity.
     PlanRequest replan_request(const tile::TileHeader& h, const MissionPlanFile& plan, PlanePoint fix, PlanePoint target,
                                double now) const;
+    // Smooths (and if asked, reduces) the path the planner found, and takes
+    // its first waypoints, ideal ETA and first profile into `result`.
+    void take_route(const MissionPlanFile& plan, std::size_t found_count, ReplanResult& result);
     // `result`'s goto list flown from the fix by the vehicle model, with
     // `estimate_m_s` (the measured DAC) as the glider's first estimate.
     static FlightPrediction flown_eta(const CurrentField& field, const MissionPlanFile& plan, const ReplanResult& result,
