@@ -5,6 +5,7 @@ add_library(glidepath_onboard STATIC
   dive_profiles.cpp
   glider_flight.cpp
   gliderdos_files.cpp
+  lattice_stencil.cpp
   planner.cpp
   planner_smoothing.cpp
   planning_space.cpp

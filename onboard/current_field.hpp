@@ -43,6 +43,9 @@ public:
     // its interpolation makes them (A*'s admissible bound); +infinity when
     // unknown, which makes A* search as Dijkstra does.
     virtual double speed_bound_m_s() const { return std::numeric_limits<double>::infinity(); }
+    // False when every sample is the same at all depths (one level): a leg's
+    // cost is then the same for every dive profile, and is computed once.
+    virtual bool varies_with_depth() const { return true; }
     // The forecast's time span (UTC seconds); a steady field spans all time.
     virtual double first_time_utc_s() const { return -std::numeric_limits<double>::infinity(); }
     virtual double last_time_utc_s() const { return std::numeric_limits<double>::infinity(); }

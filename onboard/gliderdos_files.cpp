@@ -17,6 +17,17 @@ void format_gliderdos_coordinate(double degrees, char* out, std::size_t capacity
     text.append("%s%.0f%07.4f", degrees < 0 ? "-" : "", whole, minutes);
 }
 
+double gliderdos_written_degrees(double degrees) {
+    const double magnitude = std::fabs(degrees);
+    double whole = std::floor(magnitude), minutes = std::round((magnitude - whole) * 60.0 * 10000.0) / 10000.0;
+    if (minutes >= 60.0) {
+        whole += 1.0;
+        minutes = 0.0;
+    }
+    const double written = whole + minutes / 60.0;
+    return degrees < 0 ? -written : written;
+}
+
 std::size_t format_goto_list(const GotoWaypoint* waypoints, std::size_t count, double waypoint_radius_m,
                              const char* header_comment, char* out, std::size_t capacity) {
     TextBuffer text(out, capacity);

@@ -29,6 +29,11 @@ struct GotoWaypoint {
 // (latitude), negative west/south; out holds at least 24 chars.
 void format_gliderdos_coordinate(double degrees, char* out, std::size_t capacity);
 
+// The degrees a goto file carries for `degrees`: rounded as
+// format_gliderdos_coordinate writes them (to 0.0001 minute), so a flight
+// predicted from the plan flies exactly the waypoints uploaded.
+double gliderdos_written_degrees(double degrees);
+
 // Writes a GliderDOS goto list of `count` waypoints into `out`, each line of
 // `header_comment` as a '#' line after the behaviour name; returns the
 // length, or 0 if it does not fit.

@@ -12,34 +12,6 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr std::uint32_t kNoVertex = 0xFFFFFFFFu;
-constexpr std::size_t kMaxStencil = 80;
-
-struct Offset {
-    int dx, dy;
-};
-
-int gcd(int a, int b) {
-    while (b != 0) {
-        const int t = a % b;
-        a = b;
-        b = t;
-    }
-    return a;
-}
-
-// Primitive offsets with max(|dx|, |dy|) <= radius; returns their count.
-std::size_t make_stencil(int radius, Offset* offsets) {
-    std::size_t count = 0;
-    for (int dy = -radius; dy <= radius; ++dy) {
-        for (int dx = -radius; dx <= radius; ++dx) {
-            if ((dx == 0 && dy == 0) || gcd(dx < 0 ? -dx : dx, dy < 0 ? -dy : dy) != 1) continue;
-            if (count < kMaxStencil) offsets[count++] = Offset{dx, dy};
-        }
-    }
-    return count;
-}
-
-
 double distance(PlanePoint a, PlanePoint b) { return std::hypot(b.x_m - a.x_m, b.y_m - a.y_m); }
 
 }  // namespace
@@ -185,8 +157,16 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
     const std::uint32_t lattice = nx * ny, start = lattice, goal = lattice + 1;
     const double spacing = space.lattice_spacing_m();
 
-    Offset stencil[kMaxStencil];
-    const std::size_t stencil_size = make_stencil(request.stencil_radius, stencil);
+    stencil_.build(request.stencil_radius, request.fan_radius);
+    const bool fan = stencil_.fan_count() > 0;
+    // The depths a vertex's fan samples: the profiles' shallowest, middle
+    // and deepest.
+    double fan_depths_m[3] = {1e300, 0.0, -1e300};
+    for (std::size_t k = 0; k < request.profiles->size(); ++k) {
+        fan_depths_m[0] = std::fmin(fan_depths_m[0], (*request.profiles)[k].climb_to_m);
+        fan_depths_m[2] = std::fmax(fan_depths_m[2], (*request.profiles)[k].dive_to_m);
+    }
+    fan_depths_m[1] = 0.5 * (fan_depths_m[0] + fan_depths_m[2]);
     const int reach = request.stencil_radius + 1;  // start/goal connect this many lattice steps around them
     const auto position = [&](std::uint32_t v) { return vertex_position(space, v); };
     // A*'s heuristic: the straight distance at the fastest ground speed any
@@ -271,10 +251,23 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
             continue;
         }
         const long ui = u % nx, uj = u / nx;
-        for (std::size_t k = 0; k < stencil_size; ++k) {
-            const long i = ui + stencil[k].dx, j = uj + stencil[k].dy;
-            if (i < 0 || j < 0 || i >= static_cast<long>(nx) || j >= static_cast<long>(ny)) continue;
+        const auto relax_offset = [&](const LatticeOffset& offset) {
+            const long i = ui + offset.dx, j = uj + offset.dy;
+            if (i < 0 || j < 0 || i >= static_cast<long>(nx) || j >= static_cast<long>(ny)) return;
             relax(u, static_cast<std::uint32_t>(j) * nx + static_cast<std::uint32_t>(i));
+        };
+        for (std::size_t k = 0; k < stencil_.fixed_count(); ++k) relax_offset(stencil_.fixed(k));
+        if (fan) {
+            const PlanePoint p = position(u);
+            CurrentSample samples[3];
+            for (int d = 0; d < 3; ++d) samples[d] = space.field().sample(p.x_m, p.y_m, fan_depths_m[d], arrival_[u]);
+            const FanSelector selector(request.travel.speed_m_s, samples, 3);
+            if (selector.active()) {
+                ++result.fan_vertices;
+                for (std::size_t k = 0; k < stencil_.fan_count(); ++k) {
+                    if (selector.uses(stencil_.fan(k))) relax_offset(stencil_.fan(k));
+                }
+            }
         }
         if (std::fabs(ui - goal_i) <= reach && std::fabs(uj - goal_j) <= reach) relax(u, goal);
     }

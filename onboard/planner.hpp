@@ -7,7 +7,9 @@
 // request's region (independent of the forecast's spacing); each vertex has
 // edges to its neighbours in a stencil of primitive offsets (dx, dy) with
 // max(|dx|, |dy|) <= stencil_radius: 8, 16, 32, 48 or 80 directions for radius
-// 1 to 5. Nothing is stored per edge. An edge is unusable when it leaves the
+// 1 to 5, and where the current nears or exceeds the glider's speed, the
+// longer offsets of the strong-current fan that point where the glider can
+// hold its track (lattice_stencil.hpp). Nothing is stored per edge. An edge is unusable when it leaves the
 // region or crosses a navigability-mask cell (half the lattice spacing) that
 // is land, shallower than min_dive_depth_m, or touched by a restricted area.
 // Start and goal need not be lattice points: they connect to every lattice
@@ -24,6 +26,7 @@
 #include "current_field.hpp"
 #include "dive_profiles.hpp"
 #include "indexed_heap.hpp"
+#include "lattice_stencil.hpp"
 #include "mission_defaults.hpp"
 #include "planning_space.hpp"
 #include "transverse_mercator.hpp"
@@ -73,6 +76,9 @@ struct PlanRequest {
     PlanePoint region_min, region_max;  // lattice bounds, plane metres
     double lattice_spacing_m = defaults::kLatticeSpacingM;
     std::uint8_t stencil_radius = defaults::kStencilRadius;
+    // Strong-current fan (lattice_stencil.hpp): rings up to this radius where
+    // the current nears the glider's speed; stencil_radius or less: none.
+    std::uint8_t fan_radius = kMaxFanRadius;
     double min_dive_depth_m = defaults::kMinDiveDepthM;  // cells shallower than this are unusable
     const RestrictedArea* areas = nullptr;
     std::size_t area_count = 0;
@@ -97,6 +103,7 @@ struct PlanResult {
     double path_length_m = 0.0;
     std::uint64_t expansions = 0;
     std::uint64_t edges_evaluated = 0;
+    std::uint64_t fan_vertices = 0;  // expansions that added the strong-current fan
     bool used_held_forecast = false;
 };
 
@@ -121,6 +128,14 @@ public:
     // flying the smoothed path.
     [[nodiscard]] std::size_t smooth(const PlanningSpace& space, PlanWaypoint* waypoints, std::size_t count);
 
+    // Waypoint refinement, after smooth(): each interior waypoint
+    // moves (8 directions, from half the lattice spacing down to 1/32) while
+    // that brings the next waypoint earlier, so legs leave the lattice's
+    // directions (in a jet faster than the glider, the best track lies
+    // beside the edge of what it can hold, between them). Keeps the path
+    // unless the goal is reached no later.
+    void refine(const PlanningSpace& space, PlanWaypoint* waypoints, std::size_t count);
+
     // The optional second pass (Table II marker V): removes waypoints while
     // the arrival at the goal gets later by no more than extra_time_s in
     // total, until at most max_waypoints remain (start and goal count).
@@ -142,6 +157,7 @@ private:
     std::int16_t* profile_ = nullptr;
     std::uint8_t* settled_ = nullptr;
     IndexedHeap heap_;
+    LatticeStencil stencil_;
     // Smoothing scratch.
     PlanWaypoint* scratch_ = nullptr;
     double* scratch_times_ = nullptr;

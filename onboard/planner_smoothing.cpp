@@ -78,6 +78,55 @@ std::size_t Planner::smooth(const PlanningSpace& space, PlanWaypoint* wp, std::s
     return n;
 }
 
+void Planner::refine(const PlanningSpace& space, PlanWaypoint* wp, std::size_t n) {
+    if (n < 3 || n > capacity_.max_waypoints) return;
+    const double before_s = wp[n - 1].arrival_utc_s;
+    for (std::size_t k = 0; k < n; ++k) scratch_[k] = wp[k];
+    // The arrival at waypoint k + 1 with waypoint k moved to p (infinity if
+    // either leg is impassable); wp[k - 1]'s arrival is current.
+    const auto arrival_via = [&](std::size_t k, PlanePoint p) {
+        const double t0 = wp[k - 1].arrival_utc_s;
+        const LegTime in = space.leg(wp[k - 1].position, p, t0);
+        if (!in.passable()) return kInfinity;
+        const LegTime out = space.leg(p, wp[k + 1].position, t0 + in.time_s);
+        return out.passable() ? t0 + in.time_s + out.time_s : kInfinity;
+    };
+    constexpr double kDirections[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1},
+                                          {0.7071067811865476, 0.7071067811865476}, {-0.7071067811865476, 0.7071067811865476},
+                                          {0.7071067811865476, -0.7071067811865476}, {-0.7071067811865476, -0.7071067811865476}};
+    for (double step_m = 0.5 * space.lattice_spacing_m(); step_m >= space.lattice_spacing_m() / 32.0; step_m *= 0.5) {
+        for (int pass = 0; pass < 8; ++pass) {
+            bool improved = false;
+            for (std::size_t k = 1; k + 1 < n; ++k) {
+                double best = arrival_via(k, wp[k].position);
+                PlanePoint best_position = wp[k].position;
+                for (const auto& d : kDirections) {
+                    const PlanePoint p{wp[k].position.x_m + step_m * d[0], wp[k].position.y_m + step_m * d[1]};
+                    if (!space.inside_region(p)) continue;
+                    const double t = arrival_via(k, p);
+                    if (t < best - 1e-6) {
+                        best = t;
+                        best_position = p;
+                    }
+                }
+                if (best_position.x_m != wp[k].position.x_m || best_position.y_m != wp[k].position.y_m) {
+                    wp[k].position = best_position;
+                    improved = true;
+                }
+                // Waypoint k's arrival as it now is, for the next one.
+                const LegTime in = space.leg(wp[k - 1].position, wp[k].position, wp[k - 1].arrival_utc_s);
+                wp[k].arrival_utc_s = wp[k - 1].arrival_utc_s + (in.passable() ? in.time_s : kInfinity);
+            }
+            if (!space.simulate(wp, n) || !improved) break;
+        }
+    }
+    // Earlier at each next waypoint is earlier at the goal only where leg
+    // times are first-in first-out; where that failed, keep the path as it was.
+    if (!space.simulate(wp, n) || !(wp[n - 1].arrival_utc_s <= before_s)) {
+        for (std::size_t k = 0; k < n; ++k) wp[k] = scratch_[k];
+    }
+}
+
 std::size_t Planner::reduce(const PlanningSpace& space, PlanWaypoint* wp, std::size_t n, std::size_t max_waypoints,
                             double extra_time_s) {
     if (n > capacity_.max_waypoints || n < 3) return n;

@@ -1,6 +1,8 @@
 #include "planning_space.hpp"
 
 #include <cmath>
+#include <cstdlib>
+#include <limits>
 
 #include "memory_carving.hpp"
 #include "planner.hpp"
@@ -136,13 +138,52 @@ NavigabilityBlock PlanningSpace::block_at(PlanePoint p) const {
 }
 
 NavigabilityBlock PlanningSpace::segment_block(PlanePoint a, PlanePoint b) const {
-    const int samples = static_cast<int>(std::ceil(distance(a, b) / (0.5 * mask_spacing_m_))) + 1;
-    for (int s = 0; s <= samples; ++s) {
-        const double f = static_cast<double>(s) / samples;
-        const NavigabilityBlock block = block_at(PlanePoint{a.x_m + f * (b.x_m - a.x_m), a.y_m + f * (b.y_m - a.y_m)});
+    // Every mask cell the segment touches, in order (a grid traversal, as
+    // Amanatides and Woo walk a ray through voxels): no corner is skipped.
+    const double x0 = (a.x_m - mask_x0_m_) / mask_spacing_m_, y0 = (a.y_m - mask_y0_m_) / mask_spacing_m_;
+    const double x1 = (b.x_m - mask_x0_m_) / mask_spacing_m_, y1 = (b.y_m - mask_y0_m_) / mask_spacing_m_;
+    const auto in_mask = [this](double x, double y) { return x >= 0 && y >= 0 && x < mask_nx_ && y < mask_ny_; };
+    if (!in_mask(x0, y0) || !in_mask(x1, y1)) return NavigabilityBlock::outside_region;
+    long i = static_cast<long>(x0), j = static_cast<long>(y0);
+    const long i_end = static_cast<long>(x1), j_end = static_cast<long>(y1);
+    const double dx = x1 - x0, dy = y1 - y0;
+    const long step_i = dx > 0 ? 1 : -1, step_j = dy > 0 ? 1 : -1;
+    const double inf = std::numeric_limits<double>::infinity();
+    // Parameter (0..1 along the segment) of the next vertical and horizontal
+    // cell boundary, and the parameter between successive ones.
+    const double delta_i = dx != 0 ? std::fabs(1.0 / dx) : inf, delta_j = dy != 0 ? std::fabs(1.0 / dy) : inf;
+    double next_i = dx > 0 ? (std::floor(x0) + 1 - x0) * delta_i : dx < 0 ? (x0 - std::floor(x0)) * delta_i : inf;
+    double next_j = dy > 0 ? (std::floor(y0) + 1 - y0) * delta_j : dy < 0 ? (y0 - std::floor(y0)) * delta_j : inf;
+    const long max_steps = std::labs(i_end - i) + std::labs(j_end - j);
+    for (long n = 0;; ++n) {
+        const auto block = static_cast<NavigabilityBlock>(mask_[static_cast<std::size_t>(j) * mask_nx_ + static_cast<std::size_t>(i)]);
         if (block != NavigabilityBlock::none) return block;
+        if ((i == i_end && j == j_end) || n >= max_steps) return NavigabilityBlock::none;
+        if (next_i < next_j) {
+            i += step_i;
+            next_i += delta_i;
+        } else if (next_j < next_i) {
+            j += step_j;
+            next_j += delta_j;
+        } else {
+            // Through a cell corner: both neighbours it touches count.
+            const long ci = i + step_i, cj = j + step_j;
+            if (ci >= 0 && ci < static_cast<long>(mask_nx_)) {
+                const auto side = static_cast<NavigabilityBlock>(mask_[static_cast<std::size_t>(j) * mask_nx_ + static_cast<std::size_t>(ci)]);
+                if (side != NavigabilityBlock::none) return side;
+            }
+            if (cj >= 0 && cj < static_cast<long>(mask_ny_)) {
+                const auto side = static_cast<NavigabilityBlock>(mask_[static_cast<std::size_t>(cj) * mask_nx_ + static_cast<std::size_t>(i)]);
+                if (side != NavigabilityBlock::none) return side;
+            }
+            i = ci;
+            j = cj;
+            next_i += delta_i;
+            next_j += delta_j;
+            ++n;
+        }
+        if (i < 0 || j < 0 || i >= static_cast<long>(mask_nx_) || j >= static_cast<long>(mask_ny_)) return NavigabilityBlock::outside_region;
     }
-    return NavigabilityBlock::none;
 }
 
 LegTime PlanningSpace::leg(PlanePoint from, PlanePoint to, double t_start_utc_s, double limit_s) const {

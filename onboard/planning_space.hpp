@@ -66,8 +66,8 @@ public:
 
     // What blocks the point, or none.
     NavigabilityBlock block_at(PlanePoint p) const;
-    // The first block met along the straight segment a-b (sampled at a
-    // quarter of the lattice spacing), or none.
+    // The first block met along the straight segment a-b (every mask cell it
+    // touches, both sides of a cell corner it passes through), or none.
     NavigabilityBlock segment_block(PlanePoint a, PlanePoint b) const;
 
     // The cost of a straight leg as the planner sees it: the mask first (a

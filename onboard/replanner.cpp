@@ -173,8 +173,11 @@ FlightPrediction Replanner::flown_eta(const CurrentField& field, const MissionPl
     return predict_flight(field, vehicle, fix, now, target, &list, 1, 4.0 * ideal_s + 86400.0);
 }
 
-void Replanner::take_route(const MissionPlanFile& plan, std::size_t found_count, ReplanResult& result) {
+void Replanner::take_route(const MissionPlanFile& plan, std::size_t found_count, bool refine, ReplanResult& result) {
     std::size_t count = planner_.smooth(space_, path_, found_count);
+    // Off-lattice refinement where the fan was needed: across a current
+    // faster than the glider the best track lies between lattice directions.
+    if (refine) planner_.refine(space_, path_, count);
     const std::size_t wanted = static_cast<std::size_t>(plan.max_waypoints) + 1;  // plus the fix
     if (count > wanted && plan.extra_time_s > 0) count = planner_.reduce(space_, path_, count, wanted, plan.extra_time_s);
     // A list longer than the glider takes is flown in part: the next
@@ -274,7 +277,7 @@ ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& pl
                 return result;
             }
             if (found.status == PlanStatus::impassable || found.waypoint_count < 2) break;  // try the next target
-            take_route(plan, found.waypoint_count, result);
+            take_route(plan, found.waypoint_count, found.fan_vertices > 0, result);
             result.target_index = static_cast<int>(k);
             const FlightPrediction flight =
                 flown_eta(corrected, plan, result, fix, now, targets[k], PlanePoint{measured_u, measured_v});

@@ -55,6 +55,7 @@ public:
     double speed_bound_m_s() const override {
         return forecast_.speed_bound_m_s() + std::hypot(delta_u_m_s_, delta_v_m_s_);
     }
+    bool varies_with_depth() const override { return forecast_.varies_with_depth(); }  // the correction is depth-uniform
     double first_time_utc_s() const override { return forecast_.first_time_utc_s(); }
     double last_time_utc_s() const override { return forecast_.last_time_utc_s(); }
 
@@ -109,7 +110,7 @@ private:
                                double now) const;
     // Smooths (and if asked, reduces) the path the planner found, and takes
     // its first waypoints, ideal ETA and first profile into `result`.
-    void take_route(const MissionPlanFile& plan, std::size_t found_count, ReplanResult& result);
+    void take_route(const MissionPlanFile& plan, std::size_t found_count, bool refine, ReplanResult& result);
     // `result`'s goto list flown from the fix by the vehicle model, with
     // `estimate_m_s` (the measured DAC) as the glider's first estimate.
     static FlightPrediction flown_eta(const CurrentField& field, const MissionPlanFile& plan, const ReplanResult& result,

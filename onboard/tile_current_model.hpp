@@ -46,6 +46,7 @@ public:
     // Nearest, bilinear and linear weights are non-negative and sum to one,
     // so no sample is faster than the tile's largest current.
     double speed_bound_m_s() const override;
+    bool varies_with_depth() const override { return nz_ > 1; }
 
     // The largest current speed anywhere in the tile (scans it; for setup).
     double max_speed_m_s() const;

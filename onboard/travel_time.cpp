@@ -196,7 +196,12 @@ LegTime leg_travel_time(const CurrentField& field, PlanePoint from, PlanePoint t
     const bool fastest = settings.choice == ProfileChoice::fastest;
     double bound_s = fastest ? limit_s : kNoTimeLimit;
     LegTime times[kMaxDiveProfiles];
+    const bool same_for_every_profile = !field.varies_with_depth();
     for (std::size_t i = 0; i < profiles.size(); ++i) {
+        if (same_for_every_profile && i > 0) {
+            times[i] = times[0];
+            continue;
+        }
         times[i] = travel_time_glider(field, from, to, profiles[i], t_start_utc_s, settings, bound_s);
         if (!times[i].passable()) continue;
         const double profile_bound_s = fastest ? times[i].time_s : times[i].time_s * (1.0 + settings.deep_margin_fraction);

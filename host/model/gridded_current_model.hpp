@@ -32,6 +32,7 @@ public:
     // The grid's largest speed times what each axis's interpolation can
     // overshoot by (Keys: 1.25 per axis; cubic and Akima: see the .cpp).
     double speed_bound_m_s() const override { return speed_bound_m_s_; }
+    bool varies_with_depth() const override { return grid_.depths_m.size() > 1; }
 
 private:
     // x/y interpolation of component `c` on level z at step t.

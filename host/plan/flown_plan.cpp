@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/utc_time.hpp"
+#include "gliderdos_files.hpp"
 #include "plan/route_lists.hpp"
 
 namespace glidepath {
@@ -24,11 +25,18 @@ VehicleModel vehicle_model(const Mission& m, bool current_correction) {
 namespace {
 
 // The goto lists as the vehicle model flies them (views into `points`).
-std::vector<FlightList> flight_lists(const PlannedMission& plan, std::vector<std::vector<PlanePoint>>& points) {
+// Each waypoint as its goto file carries it (rounded to 0.0001 minute):
+// where the route flies close to the edge of what the glider can do, that
+// rounding can decide whether it arrives.
+std::vector<FlightList> flight_lists(const PlannedMission& plan, const TransverseMercator& frame,
+                                     std::vector<std::vector<PlanePoint>>& points) {
     points.clear();
     for (const GotoList& list : plan.goto_lists) {
         points.emplace_back();
-        for (const RouteWaypoint& w : list.waypoints) points.back().push_back(w.plan.position);
+        for (const RouteWaypoint& w : list.waypoints) {
+            points.back().push_back(frame.forward(
+                GeoPoint{gliderdos_written_degrees(w.geo.lat_deg), gliderdos_written_degrees(w.geo.lon_deg)}));
+        }
     }
     std::vector<FlightList> lists;
     for (std::size_t k = 0; k < plan.goto_lists.size(); ++k) {
@@ -40,10 +48,10 @@ std::vector<FlightList> flight_lists(const PlannedMission& plan, std::vector<std
 
 // The route's lists flown by the vehicle model; `passed` gets each route
 // waypoint's passing time after the start.
-FlightPrediction fly(const PlannedMission& plan, const CurrentField& field, bool current_correction,
+FlightPrediction fly(const PlannedMission& plan, const CurrentField& field, const TransverseMercator& frame, bool current_correction,
                      std::vector<double>& passed) {
     std::vector<std::vector<PlanePoint>> points;
-    const std::vector<FlightList> lists = flight_lists(plan, points);
+    const std::vector<FlightList> lists = flight_lists(plan, frame, points);
     passed.assign(plan.route.size() > 0 ? plan.route.size() - 1 : 0, 0.0);
     const double ideal_s = plan.route.back().ideal_arrival_utc_s - plan.request.depart_utc_s;
     const double max_s = std::max(30.0 * 86400.0, 4.0 * ideal_s);
@@ -90,7 +98,7 @@ void fly_plan(PlannedMission& plan, const PlanningSpace& space, const Transverse
         return a.arrived() && (!b.arrived() || a.arrival_utc_s < b.arrival_utc_s);
     };
     for (bool mode : modes) {
-        const FlightPrediction flight = fly(plan, field, mode, passed);
+        const FlightPrediction flight = fly(plan, field, frame, mode, passed);
         if (best_passed.empty() || better(flight, plan.flight)) {
             plan.flight = flight;
             plan.current_correction = mode;
@@ -122,7 +130,7 @@ void fly_plan(PlannedMission& plan, const PlanningSpace& space, const Transverse
     }
     split_route(straight);
     std::vector<double> straight_passed;
-    const FlightPrediction straight_flight = fly(straight, field, true, straight_passed);
+    const FlightPrediction straight_flight = fly(straight, field, frame, true, straight_passed);
     if (straight_flight.arrived() && space.segment_block(plan.request.start, plan.request.goal) == NavigabilityBlock::none) plan.straight_line_flown_s = straight_flight.arrival_utc_s - plan.request.depart_utc_s;
     // Only a straight line clear of land, shallows and restricted areas.
     const bool straight_clear = space.segment_block(plan.request.start, plan.request.goal) == NavigabilityBlock::none;

@@ -235,6 +235,8 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
     const std::size_t unsmoothed = plan.search.waypoint_count;
     std::vector<PlanWaypoint> lattice_path(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(unsmoothed));
     std::size_t count = planner.smooth(space, path.data(), unsmoothed);
+    const std::vector<PlanWaypoint> unrefined(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(count));
+    planner.refine(space, path.data(), count);
     if (m.extra_time_for_fewer_waypoints_s > 0.0) {
         count = planner.reduce(space, path.data(), count, static_cast<std::size_t>(m.max_waypoints_per_list) + 1,
                                m.extra_time_for_fewer_waypoints_s);
@@ -251,9 +253,30 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
     if (straight.passable()) plan.straight_line_time_s = straight.time_s;
 
     fly_plan(plan, space, frame);
+    // The route as Table II smoothing left it, before refinement moved its
+    // waypoints off the lattice: refined tracks can run closer to what the
+    // glider can just hold, which its lagging estimate may not. The one
+    // the glider's own steering brings in sooner is the plan.
+    const auto route_candidate = [&](const std::vector<PlanWaypoint>& route_path) {
+        PlannedMission candidate = plan;
+        candidate.notes.clear();
+        set_route(candidate, frame, route_path, route_path);
+        split_route(candidate);
+        fly_plan(candidate, space, frame);
+        candidate.unsmoothed = plan.unsmoothed;
+        return candidate;
+    };
+    if (m.extra_time_for_fewer_waypoints_s <= 0.0) {
+        PlannedMission candidate = route_candidate(unrefined);
+        if (candidate.flight.arrived() &&
+            (!plan.flight.arrived() || candidate.flight.arrival_utc_s < plan.flight.arrival_utc_s)) {
+            plan = std::move(candidate);
+        }
+    }
     // A track the glider cannot fly by its own steering (a strong current
     // and an estimate that lags it): plan again as for a slower glider,
-    // which keeps clear of currents close to its speed, and fly that.
+    // which keeps clear of currents close to its speed, and fly that,
+    // refined or, failing that, as smoothed.
     for (const double factor : {0.8, 0.65, 0.5}) {
         if (plan.flight.arrived()) break;
         PlanRequest slower = r;
@@ -262,14 +285,12 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
         const PlanResult found = planner.plan(space, path.data(), path.size());
         if (found.status != PlanStatus::reached) continue;
         const std::size_t found_count = planner.smooth(space, path.data(), found.waypoint_count);
-        PlannedMission candidate = plan;
-        candidate.notes.clear();
-        set_route(candidate, frame, std::vector<PlanWaypoint>(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(found_count)),
-                  std::vector<PlanWaypoint>(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(found_count)));
-        split_route(candidate);
-        fly_plan(candidate, space, frame);
+        const std::vector<PlanWaypoint> smoothed(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(found_count));
+        planner.refine(space, path.data(), found_count);
+        PlannedMission candidate =
+            route_candidate(std::vector<PlanWaypoint>(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(found_count)));
+        if (!candidate.flight.arrived()) candidate = route_candidate(smoothed);
         if (!candidate.flight.arrived()) continue;
-        candidate.unsmoothed = plan.unsmoothed;
         candidate.notes.push_back("the track planned for " + fixed_text(m.speed_m_s, 2) +
                                   " m/s cannot be flown by the glider's own steering; planned as for " +
                                   fixed_text(slower.travel.speed_m_s, 2) + " m/s (ideal times are for that speed)");

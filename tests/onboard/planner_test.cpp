@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -33,6 +34,11 @@ struct TestPlanner {
         return planner.plan(space, path, capacity);
     }
     std::size_t smooth(PlanWaypoint* path, std::size_t count) { return planner.smooth(space, path, count); }
+    std::size_t smooth_and_refine(PlanWaypoint* path, std::size_t count) {
+        const std::size_t smoothed = planner.smooth(space, path, count);
+        planner.refine(space, path, smoothed);
+        return smoothed;
+    }
     std::size_t reduce(PlanWaypoint* path, std::size_t count, std::size_t max_waypoints, double extra_time_s) {
         return planner.reduce(space, path, count, max_waypoints, extra_time_s);
     }
@@ -118,10 +124,29 @@ double naive_arrival(const PlanningSpace& space, const PlanRequest& r) {
                     if (std::fabs(i - ui) <= reach && std::fabs(j - uj) <= reach) next.push_back(j * nx + i);
                     continue;
                 }
-                if ((dx == 0 && dy == 0) || std::abs(dx) > r.stencil_radius || std::abs(dy) > r.stencil_radius) continue;
+                const int ring = std::max(std::abs(dx), std::abs(dy));
+                if (ring == 0 || ring > kMaxFanRadius) continue;
                 int a = std::abs(dx), b = std::abs(dy);
                 while (b) { const int t = a % b; a = b; b = t; }
-                if (a == 1) next.push_back(j * nx + i);
+                if (a != 1) continue;
+                if (ring <= r.stencil_radius) {
+                    next.push_back(j * nx + i);
+                    continue;
+                }
+                // The strong-current fan, as lattice_stencil.hpp defines it.
+                if (ring > r.fan_radius) continue;
+                const PlanePoint p = position(u);
+                CurrentSample samples[3];
+                for (int d = 0; d < 3; ++d) {
+                    const double depth = d == 0 ? (*r.profiles)[0].climb_to_m : d == 2 ? (*r.profiles)[0].dive_to_m
+                                         : 0.5 * ((*r.profiles)[0].climb_to_m + (*r.profiles)[0].dive_to_m);
+                    samples[d] = space.field().sample(p.x_m, p.y_m, depth, arrival[u]);
+                }
+                LatticeOffset offset;
+                offset.ring = static_cast<std::uint8_t>(ring);
+                offset.ux = static_cast<float>(dx / std::hypot(dx, dy));
+                offset.uy = static_cast<float>(dy / std::hypot(dx, dy));
+                if (FanSelector(r.travel.speed_m_s, samples, 3).uses(offset)) next.push_back(j * nx + i);
             }
         }
         if (std::fabs(ui - gi) <= reach && std::fabs(uj - gj) <= reach) next.push_back(goal);
@@ -209,11 +234,15 @@ TEST_CASE("smoothed paths come within 2% of Zermelo's continuous optimum, never 
         REQUIRE(result.status == PlanStatus::reached);
         const std::size_t smoothed = t.smooth(path.data(), result.waypoint_count);
         const double unsmoothed_s = result.arrival_utc_s, smoothed_s = path[smoothed - 1].arrival_utc_s;
+        t.planner.refine(t.space, path.data(), smoothed);
+        const double refined_s = path[smoothed - 1].arrival_utc_s;
         MESSAGE(name << ": Zermelo " << optimum.time_s << " s, lattice path " << unsmoothed_s << " s ("
                        << result.waypoint_count << " waypoints), smoothed " << smoothed_s << " s (" << smoothed
-                       << " waypoints), ratio " << smoothed_s / optimum.time_s);
+                       << " waypoints), ratio " << smoothed_s / optimum.time_s << ", refined " << refined_s / optimum.time_s);
         CHECK(smoothed_s <= 1.02 * optimum.time_s);
-        CHECK(smoothed_s >= 0.998 * optimum.time_s);  // integration error of both sides
+        CHECK(refined_s <= 1.005 * optimum.time_s);
+        CHECK(refined_s >= 0.998 * optimum.time_s);  // integration error of both sides
+        CHECK(refined_s <= smoothed_s);
         CHECK(smoothed_s <= unsmoothed_s + 1e-6);
     }
 }
@@ -239,6 +268,18 @@ TEST_CASE("smoothing removes most waypoints, never slows the path and never cros
             const double x = path[k - 1].position.x_m + f * (path[k].position.x_m - path[k - 1].position.x_m);
             const double y = path[k - 1].position.y_m + f * (path[k].position.y_m - path[k - 1].position.y_m);
             REQUIRE(island(x, y));
+        }
+    }
+    SUBCASE("refinement moves waypoints off the lattice without slowing the path or touching the island") {
+        const double before = path[smoothed - 1].arrival_utc_s;
+        t.planner.refine(t.space, path.data(), smoothed);
+        CHECK(path[smoothed - 1].arrival_utc_s <= before);
+        for (std::size_t k = 1; k < smoothed; ++k) {
+            for (int s = 0; s <= 200; ++s) {
+                const double f = s / 200.0;
+                REQUIRE(island(path[k - 1].position.x_m + f * (path[k].position.x_m - path[k - 1].position.x_m),
+                               path[k - 1].position.y_m + f * (path[k].position.y_m - path[k - 1].position.y_m)));
+            }
         }
     }
     SUBCASE("the second pass trades a stated extra time for at most 3 waypoints") {
@@ -289,6 +330,54 @@ TEST_CASE("a wall of current stronger than the glider is gone around, or reporte
     }
 }
 
+TEST_CASE("a jet four times the glider's speed is crossed within 2.5% of the closed-form optimum, at any angle") {
+    // u = U sech^2(y / w) with U = 1.2 m/s = 4 V. Heading straight across
+    // makes dy/dt = V, the most any heading can, so the goal where that
+    // heading drifts to, x = (U w / V) (tanh(Y / w) + tanh(Y / w)), is reached
+    // in exactly 2 Y / V (Zermelo's free-endpoint optimum): a closed form.
+    const double jet_speed = 1.2, width = 15000, half_crossing = 60000;
+    const double drift = jet_speed * width / kSpeed * 2 * std::tanh(half_crossing / width);
+    const double optimum_s = 2 * half_crossing / kSpeed;
+    const DiveProfileSet profiles = single_profile();
+    for (const double angle_deg : {0.0, 30.0, 45.0, 80.0}) {
+        CAPTURE(angle_deg);
+        // The jet's own frame rotated by angle_deg in the plane.
+        const double c = std::cos(angle_deg * kPi / 180), s = std::sin(angle_deg * kPi / 180);
+        const auto rotate = [c, s](double x, double y) { return PlanePoint{c * x - s * y, s * x + c * y}; };
+        const PlaneFunctionField field(
+            [=](double x, double y, double, double& u, double& v) {
+                const double along = c * x + s * y, across = -s * x + c * y;
+                (void)along;
+                const double ch = std::cosh(across / width), speed = jet_speed / (ch * ch);
+                u = c * speed;
+                v = s * speed;
+            },
+            nullptr, jet_speed);
+        const PlanePoint start = rotate(-drift / 2, -half_crossing), goal = rotate(drift / 2, half_crossing);
+        PlanRequest r = request_for(profiles, start, goal, 0, 0, 2000, 3);
+        r.region_min = PlanePoint{std::min(start.x_m, goal.x_m) - 30000, std::min(start.y_m, goal.y_m) - 30000};
+        r.region_max = PlanePoint{std::max(start.x_m, goal.x_m) + 30000, std::max(start.y_m, goal.y_m) + 30000};
+        TestPlanner t;
+        std::vector<PlanWaypoint> path(4096);
+        const PlanResult found = t.plan(field, r, path.data(), path.size());
+        REQUIRE(found.status == PlanStatus::reached);
+        CHECK(found.fan_vertices > 0);
+        const std::size_t smoothed = t.smooth_and_refine(path.data(), found.waypoint_count);
+        const double smoothed_s = path[smoothed - 1].arrival_utc_s;
+        MESSAGE("jet at " << angle_deg << " deg: optimum " << optimum_s << " s, lattice " << found.arrival_utc_s
+                          << " s, smoothed and refined " << smoothed_s << " s, ratio " << smoothed_s / optimum_s << ", "
+                          << found.fan_vertices << " fan vertices of " << found.expansions);
+        CHECK(smoothed_s <= 1.025 * optimum_s);
+        CHECK(smoothed_s >= 0.995 * optimum_s);
+        // Without the fan, the 32 fixed directions cannot hold any track
+        // across the core where the jet is near an axis.
+        if (angle_deg == 0.0) {
+            r.fan_radius = r.stencil_radius;
+            CHECK(t.plan(field, r, path.data(), path.size()).status == PlanStatus::impassable);
+        }
+    }
+}
+
 TEST_CASE("a restricted area on the straight line is avoided") {
     const PlaneFunctionField field(uniform_flow(0.05, 0));
     const std::vector<PlanePoint> polygon = {{-5000, -8000}, {5000, -8000}, {5000, 8000}, {-5000, 8000}};
@@ -301,7 +390,7 @@ TEST_CASE("a restricted area on the straight line is avoided") {
     std::vector<PlanWaypoint> path(4096);
     const PlanResult result = t.plan(field, r, path.data(), path.size());
     REQUIRE(result.status == PlanStatus::reached);
-    const std::size_t smoothed = t.smooth(path.data(), result.waypoint_count);
+    const std::size_t smoothed = t.smooth_and_refine(path.data(), result.waypoint_count);
     for (std::size_t k = 1; k < smoothed; ++k) CHECK_FALSE(segment_enters(path[k - 1].position, path[k].position, polygon));
     CHECK(result.path_length_m > 60000.0);
 }
@@ -319,7 +408,7 @@ TEST_CASE("planning and smoothing make no heap allocation") {
     const AllocationScope scope;
     const PlanResult result = t.plan(model, r, path.data(), path.size());
     const std::size_t smoothed =
-        result.status == PlanStatus::reached ? t.smooth(path.data(), result.waypoint_count) : 0;
+        result.status == PlanStatus::reached ? t.smooth_and_refine(path.data(), result.waypoint_count) : 0;
     const std::size_t reduced = smoothed ? t.reduce(path.data(), smoothed, 4, 7200.0) : 0;
     const long allocations = scope.allocations();
     CHECK(result.status == PlanStatus::reached);

@@ -1,0 +1,76 @@
+#include "lattice_stencil.hpp"
+
+#include <cmath>
+
+namespace glidepath {
+
+namespace {
+
+int gcd(int a, int b) {
+    while (b != 0) {
+        const int t = a % b;
+        a = b;
+        b = t;
+    }
+    return a;
+}
+
+int clamp_int(int value, int lo, int hi) { return value < lo ? lo : value > hi ? hi : value; }
+
+}  // namespace
+
+void LatticeStencil::build(int radius, int fan_radius) {
+    radius_ = clamp_int(radius, 1, 5);
+    fan_radius_ = clamp_int(fan_radius, radius_, kMaxFanRadius);
+    count_ = 0;
+    // Ring by ring, so the fixed stencil comes first and the fan's rings
+    // follow in order of length.
+    for (int ring = 1; ring <= fan_radius_; ++ring) {
+        if (ring == radius_ + 1) fixed_count_ = count_;
+        for (int dy = -ring; dy <= ring; ++dy) {
+            for (int dx = -ring; dx <= ring; ++dx) {
+                const int ax = dx < 0 ? -dx : dx, ay = dy < 0 ? -dy : dy;
+                if ((ax > ay ? ax : ay) != ring || gcd(ax, ay) != 1 || count_ == kMaxLatticeOffsets) continue;
+                const double length = std::hypot(static_cast<double>(dx), static_cast<double>(dy));
+                LatticeOffset& o = offsets_[count_++];
+                o.dx = static_cast<std::int16_t>(dx);
+                o.dy = static_cast<std::int16_t>(dy);
+                o.ring = static_cast<std::uint8_t>(ring);
+                o.ux = static_cast<float>(dx / length);
+                o.uy = static_cast<float>(dy / length);
+            }
+        }
+    }
+    if (fan_radius_ == radius_) fixed_count_ = count_;
+}
+
+FanSelector::FanSelector(double speed_m_s, const CurrentSample* samples, std::size_t sample_count)
+    : speed_m_s_(speed_m_s) {
+    double strongest = 0.0;
+    for (std::size_t k = 0; k < sample_count && count_ < kMaxSamples; ++k) {
+        if (!has_current(samples[k].status)) continue;
+        u_[count_] = samples[k].u_m_s;
+        v_[count_] = samples[k].v_m_s;
+        const double speed = std::hypot(u_[count_], v_[count_]);
+        if (speed > strongest) strongest = speed;
+        ++count_;
+    }
+    if (!(speed_m_s > 0.0) || strongest < kStrongFraction * speed_m_s) return;
+    // The fastest track across a jet lies close to the cone's edge, where
+    // the cross-stream progress falls steeply with the angle (10 degrees
+    // instead of 14 loses a fifth at c = 4 V), so the fan needs directions
+    // a degree or two apart there: rings up to 3 c / V, at most 12.
+    max_ring_ = clamp_int(static_cast<int>(std::ceil(3.0 * strongest / speed_m_s)), 1, kMaxFanRadius);
+}
+
+bool FanSelector::uses(const LatticeOffset& offset) const {
+    if (offset.ring > max_ring_) return false;
+    for (std::size_t k = 0; k < count_; ++k) {
+        const double along = u_[k] * offset.ux + v_[k] * offset.uy;
+        const double cross = -u_[k] * offset.uy + v_[k] * offset.ux;
+        if (along > 0.0 && std::fabs(cross) < speed_m_s_) return true;
+    }
+    return false;
+}
+
+}  // namespace glidepath

@@ -1,0 +1,77 @@
+// The lattice's edge directions: the fixed stencil every vertex has, and the
+// strong-current fan added where the current is close to or faster than
+// the glider.
+//
+// The fixed stencil is every primitive offset (dx, dy) with max(|dx|, |dy|)
+// <= radius (8, 16, 32, 48 or 80 directions). A leg holds its ground track,
+// so where the current c is faster than the glider's speed V the only tracks
+// it can make good lie within asin(V / c) of downstream; the fixed stencil's
+// gaps (up to 18.4 degrees beside the axes at radius 3) then hold no
+// direction at all and the jet is a wall. The fan adds, at such a vertex,
+// the longer primitive offsets (rings radius+1 .. kMaxFanRadius) whose
+// direction the current there lets the glider hold, so the cone always has
+// directions in it (ring k has one within atan(1/k) of any direction).
+// No heap: the offsets live in the stencil object.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "current_field.hpp"
+
+namespace glidepath {
+
+struct LatticeOffset {
+    std::int16_t dx = 0, dy = 0;
+    std::uint8_t ring = 0;        // max(|dx|, |dy|)
+    float ux = 0.0f, uy = 0.0f;   // unit direction
+};
+
+// Rings up to this radius: directions within 4.8 degrees of any direction,
+// so currents up to about 8 times the glider's speed can be crossed.
+inline constexpr int kMaxFanRadius = 12;
+// Primitive offsets with max(|dx|, |dy|) <= 12: 8 * (phi(1) + ... + phi(12)).
+inline constexpr std::size_t kMaxLatticeOffsets = 368;
+
+class LatticeStencil {
+public:
+    // The fixed stencil of `radius` (1..5) then the fan rings beyond it, up
+    // to fan_radius (radius .. kMaxFanRadius; radius or less: no fan).
+    void build(int radius, int fan_radius);
+
+    std::size_t fixed_count() const { return fixed_count_; }
+    const LatticeOffset& fixed(std::size_t k) const { return offsets_[k]; }
+    std::size_t fan_count() const { return count_ - fixed_count_; }
+    const LatticeOffset& fan(std::size_t k) const { return offsets_[fixed_count_ + k]; }
+    int radius() const { return radius_; }
+    int fan_radius() const { return fan_radius_; }
+
+private:
+    LatticeOffset offsets_[kMaxLatticeOffsets];
+    std::size_t count_ = 0, fixed_count_ = 0;
+    int radius_ = 0, fan_radius_ = 0;
+};
+
+// What a vertex's fan may use: the currents sampled there (one per depth
+// the glider's profiles span) and the glider's speed. A fan offset is used
+// when, for one of the samples, it points downstream with a cross-track
+// current below the glider's speed, and its ring is within the rings the
+// strongest sample needs (rings past about 1.5 c / V add nothing).
+class FanSelector {
+public:
+    // No fan unless the strongest sample reaches `threshold` x V.
+    static constexpr double kStrongFraction = 0.8;
+
+    FanSelector(double speed_m_s, const CurrentSample* samples, std::size_t sample_count);
+    bool active() const { return max_ring_ > 0; }
+    bool uses(const LatticeOffset& offset) const;
+
+private:
+    double speed_m_s_ = 0.0;
+    static constexpr std::size_t kMaxSamples = 4;
+    double u_[kMaxSamples] = {}, v_[kMaxSamples] = {};
+    std::size_t count_ = 0;
+    int max_ring_ = 0;
+};
+
+}  // namespace glidepath
