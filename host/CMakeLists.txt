@@ -24,6 +24,7 @@ add_library(glidepath_host STATIC
   plan/mission.cpp
   plan/flown_plan.cpp
   plan/mission_planner.cpp
+  plan/region_growth.cpp
   plan/onboard_mission_plan.cpp
   plan/route_lists.cpp
   sim/glider_simulator.cpp

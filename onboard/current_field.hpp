@@ -43,6 +43,16 @@ public:
     // its interpolation makes them (A*'s admissible bound); +infinity when
     // unknown, which makes A* search as Dijkstra does.
     virtual double speed_bound_m_s() const { return std::numeric_limits<double>::infinity(); }
+    // An upper bound on e . c over every sample, for the unit vector
+    // e = (ex, ey): the most the current can carry the glider along e. A
+    // path reaching a point d metres further along e takes at least
+    // d / (V + this), a tighter bound for A* than the speed bound where the
+    // strong currents run across the way to the goal.
+    virtual double directional_bound_m_s(double ex, double ey) const {
+        (void)ex;
+        (void)ey;
+        return speed_bound_m_s();
+    }
     // False when every sample is the same at all depths (one level): a leg's
     // cost is then the same for every dive profile, and is computed once.
     virtual bool varies_with_depth() const { return true; }

@@ -172,7 +172,31 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
     // A*'s heuristic: the straight distance at the fastest ground speed any
     // sample of this field can give (admissible by the field's own bound).
     const double bound_speed = request.travel.speed_m_s + space.field().speed_bound_m_s();
-    const auto time_to_go = [&](PlanePoint p) { return distance(p, request.goal) / bound_speed; };
+    // In strong currents, also the directional bounds: progress along e is
+    // at most V + max(e . c), so d_e / (V + max(e . c)) bounds the time to go.
+    constexpr int kHeuristicDirections = 16;
+    double heuristic_ex[kHeuristicDirections], heuristic_ey[kHeuristicDirections], heuristic_speed[kHeuristicDirections];
+    const bool directional = request.algorithm == SearchAlgorithm::astar &&
+                             space.field().speed_bound_m_s() >= FanSelector::kStrongFraction * request.travel.speed_m_s;
+    for (int k = 0; directional && k < kHeuristicDirections; ++k) {
+        const double angle = 2.0 * 3.14159265358979323846 * k / kHeuristicDirections;
+        heuristic_ex[k] = std::cos(angle);
+        heuristic_ey[k] = std::sin(angle);
+        // A larger divisor only weakens the bound: floor it above zero.
+        heuristic_speed[k] = std::fmax(request.travel.speed_m_s + space.field().directional_bound_m_s(heuristic_ex[k], heuristic_ey[k]),
+                                       0.05 * request.travel.speed_m_s);
+    }
+    const auto time_to_go = [&](PlanePoint p) {
+        double best = distance(p, request.goal) / bound_speed;
+        if (directional) {
+            const double gx = request.goal.x_m - p.x_m, gy = request.goal.y_m - p.y_m;
+            for (int k = 0; k < kHeuristicDirections; ++k) {
+                const double along = gx * heuristic_ex[k] + gy * heuristic_ey[k];
+                if (along > 0.0) best = std::fmax(best, along / heuristic_speed[k]);
+            }
+        }
+        return best;
+    };
     const bool astar = request.algorithm == SearchAlgorithm::astar;
     const PlanePoint origin = space.lattice_point(0, 0);
     const double goal_i = (request.goal.x_m - origin.x_m) / spacing;

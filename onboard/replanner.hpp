@@ -55,6 +55,9 @@ public:
     double speed_bound_m_s() const override {
         return forecast_.speed_bound_m_s() + std::hypot(delta_u_m_s_, delta_v_m_s_);
     }
+    double directional_bound_m_s(double ex, double ey) const override {
+        return forecast_.directional_bound_m_s(ex, ey) + std::hypot(delta_u_m_s_, delta_v_m_s_);
+    }
     bool varies_with_depth() const override { return forecast_.varies_with_depth(); }  // the correction is depth-uniform
     double first_time_utc_s() const override { return forecast_.first_time_utc_s(); }
     double last_time_utc_s() const override { return forecast_.last_time_utc_s(); }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "glidepath/units.hpp"
 #include "grid_index.hpp"
 #include <limits>
 
@@ -222,6 +223,50 @@ double TileCurrentModel::seabed_depth_m(double x_m, double y_m) const {
 double TileCurrentModel::speed_bound_m_s() const {
     if (max_speed_cache_m_s_ < 0.0) max_speed_cache_m_s_ = max_speed_m_s();
     return max_speed_cache_m_s_;
+}
+
+double TileCurrentModel::directional_bound_m_s(double ex, double ey) const {
+    const double sector = 2.0 * kPi / kBoundDirections;
+    if (!directional_scanned_) {
+        double cos_k[kBoundDirections], sin_k[kBoundDirections];
+        for (int k = 0; k < kBoundDirections; ++k) {
+            cos_k[k] = std::cos(k * sector);
+            sin_k[k] = std::sin(k * sector);
+            directional_max_m_s_[k] = -std::numeric_limits<double>::infinity();
+        }
+        const std::size_t cells = nx_ * ny_;
+        for (std::size_t t = 0; t < nt_; ++t) {
+            for (std::size_t z = 0; z < nz_; ++z) {
+                const std::int16_t* plane = tile_.samples + t * time_stride_ + z * level_stride_;
+                for (std::size_t c = 0; c < cells; ++c) {
+                    if (tile_.valid_levels[c] <= z) continue;
+                    const double u = plane[2 * c], v = plane[2 * c + 1];
+                    for (int k = 0; k < kBoundDirections; ++k) {
+                        const double along = u * cos_k[k] + v * sin_k[k];
+                        if (along > directional_max_m_s_[k]) directional_max_m_s_[k] = along;
+                    }
+                }
+            }
+        }
+        for (int k = 0; k < kBoundDirections; ++k) {
+            // No valid sample at all: no bound better than zero current.
+            directional_max_m_s_[k] = std::isfinite(directional_max_m_s_[k])
+                                          ? directional_max_m_s_[k] * tile_.header.velocity_step_m_s
+                                          : 0.0;
+        }
+        directional_scanned_ = true;
+    }
+    double angle = std::atan2(ey, ex);
+    if (angle < 0) angle += 2.0 * kPi;
+    int k = static_cast<int>(angle / sector);
+    if (k >= kBoundDirections) k = kBoundDirections - 1;
+    const int next = (k + 1) % kBoundDirections;
+    // e = a e_k + b e_next, a, b >= 0.
+    const double offset = angle - k * sector;
+    const double a = std::sin(sector - offset) / std::sin(sector), b = std::sin(offset) / std::sin(sector);
+    const double bound = a * directional_max_m_s_[k] + b * directional_max_m_s_[next];
+    // Quantisation rounding aside, never above the speed bound.
+    return std::fmin(bound, speed_bound_m_s()) + 1e-9;
 }
 
 double TileCurrentModel::max_speed_m_s() const {

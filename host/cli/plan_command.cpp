@@ -18,6 +18,7 @@
 #include "common/input_error.hpp"
 #include "plan/mission.hpp"
 #include "plan/mission_planner.hpp"
+#include "plan/region_growth.hpp"
 #include "outputs/output_folder.hpp"
 #include "outputs/plan_outputs.hpp"
 #include "ingest/tile_builder.hpp"
@@ -173,10 +174,13 @@ void run_plan(const PlanOptions& options) {
     }
 
     if (terminal) std::fprintf(stderr, "glidepath: planning...                 \r");
-    const MissionField field(tile, mission);
-    const PlannedMission plan = plan_mission(tile, field, mission);
+    const MissionField given_field(tile, mission);
+    const GrownPlan grown = plan_mission_growing_region(tile, given_field, mission, [&](const ForecastArea& area) {
+        return std::make_unique<LoadedTile>(load_forecast(options.inputs, options.u_name, options.v_name, area));
+    });
+    const PlannedMission& plan = grown.plan;
     OutputFolder folder(options.out);
-    write_plan_outputs(folder.path(), plan, tile, field, context);
+    write_plan_outputs(folder.path(), plan, grown.tile_or(tile), grown.field_or(given_field), context);
     folder.commit();
     if (terminal) std::fprintf(stderr, "                                        \r");
     std::fputs(plan_summary(plan).c_str(), stdout);

@@ -101,6 +101,8 @@ std::string plan_json(const PlannedMission& plan, const PlanContext& context) {
         {"flight", flight},
         {"notes", plan.notes},
         {"compute_time_s", plan.compute_s},
+        {"route_compute_time_s", plan.route_compute_s},
+        {"fan_vertices", plan.search.fan_vertices},
         {"waypoints_unsmoothed", plan.unsmoothed.size()},
         {"unsmoothed_travel_time_s", plan.search.arrival_utc_s - depart},
         {"unsmoothed_path_length_m", plan.search.path_length_m},
@@ -362,9 +364,12 @@ std::string plan_summary(const PlannedMission& plan) {
     std::snprintf(line, sizeof line, "straight line, no current %-13s %8.2f km\n",
                   format_duration(plan.straight_line_no_current_s).c_str(), plan.straight_line_length_m / 1000.0);
     out << line;
-    std::snprintf(line, sizeof line, "computing time %.3f s (%llu expansions, %llu edges); %zu goto lists; model %s\n",
-                  plan.compute_s, static_cast<unsigned long long>(plan.search.expansions),
-                  static_cast<unsigned long long>(plan.search.edges_evaluated), plan.goto_lists.size(),
+    std::snprintf(line, sizeof line,
+                  "computing time %.3f s (route %.3f s: %llu expansions, %llu edges, %llu with the strong-current fan); "
+                  "%zu goto lists; model %s\n",
+                  plan.compute_s, plan.route_compute_s, static_cast<unsigned long long>(plan.search.expansions),
+                  static_cast<unsigned long long>(plan.search.edges_evaluated),
+                  static_cast<unsigned long long>(plan.search.fan_vertices), plan.goto_lists.size(),
                   plan.field_description.c_str());
     out << line;
     for (const std::string& note : plan.notes) out << "note: " << note << "\n";

@@ -16,6 +16,9 @@ namespace glidepath {
 
 namespace {
 
+// The default lattice's largest vertex count (see plan_mission).
+constexpr double kMaxDefaultLatticeVertices = 250000.0;
+
 TransverseMercator frame_of(const LoadedTile& tile) {
     return tile_frame(tile.tile.header);
 }
@@ -98,6 +101,11 @@ void set_region(PlannedMission& plan, const TransverseMercator& frame, const til
 
 }
 
+// "1200 x 800 km" for a plane region.
+std::string region_text(PlanePoint lo, PlanePoint hi) {
+    return fixed_text((hi.x_m - lo.x_m) / 1000.0, 0) + " x " + fixed_text((hi.y_m - lo.y_m) / 1000.0, 0) + " km";
+}
+
 // Turns a search that did not reach the goal into the message a user needs.
 void throw_unless_reached(const PlannedMission& plan, const PlanningSpace& space) {
     const Mission& m = plan.mission;
@@ -128,8 +136,9 @@ void throw_unless_reached(const PlannedMission& plan, const PlanningSpace& space
             throw InputError(std::string("the planning request is invalid: ") + plan_problem_name(p));
         }
         case PlanStatus::impassable:
-            throw InputError("no route from " + describe_position(*m.start) + " to " + describe_position(*m.goal) +
-                             ": every path is blocked by land, restricted areas or currents stronger than the glider");
+            throw NoRouteError("no route from " + describe_position(*m.start) + " to " + describe_position(*m.goal) +
+                               " in the region searched (" + region_text(r.region_min, r.region_max) +
+                               "): every path is blocked by land, restricted areas or currents stronger than the glider");
         case PlanStatus::budget_exhausted:
             throw InputError("the compute budget ([graph] max_compute_s) ran out before the goal was reached");
         case PlanStatus::capacity_exceeded: throw InputError("the route needs more memory than the planner was given");
@@ -194,7 +203,22 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
 
     // Lattice: by default the forecast's own spacing (at least 1 km, at most
     // 5 km) and 32 directions; see docs/planning.md for the convergence study.
-    if (!m.lattice_spacing_m) m.lattice_spacing_m = std::clamp(h.spacing_m, 1000.0, 5000.0);
+    if (!m.lattice_spacing_m) {
+        m.lattice_spacing_m = std::clamp(h.spacing_m, 1000.0, 5000.0);
+        // A large region (an ocean crossing, a grown region) on a coarser
+        // lattice: at most kMaxDefaultLatticeVertices, so the search's cost
+        // follows the mission, not the square of its length.
+        const LatticeSize size = lattice_size(r.region_min, r.region_max, *m.lattice_spacing_m);
+        if (size.vertices() > kMaxDefaultLatticeVertices) {
+            const double area_m2 = (r.region_max.x_m - r.region_min.x_m) * (r.region_max.y_m - r.region_min.y_m);
+            m.lattice_spacing_m = std::ceil(std::sqrt(area_m2 / kMaxDefaultLatticeVertices) / 100.0) * 100.0;
+            plan.notes.push_back("the region (" + region_text(r.region_min, r.region_max) + ") is planned on a " +
+                                 fixed_text(*m.lattice_spacing_m / 1000.0, 1) +
+                                 " km lattice, coarser than the forecast's, to keep the search to about " +
+                                 std::to_string(static_cast<long>(kMaxDefaultLatticeVertices)) +
+                                 " vertices ([graph] spacing_m sets it)");
+        }
+    }
     if (!(*m.lattice_spacing_m >= 100.0)) throw InputError("[graph] spacing_m must be at least 100 m");
     r.lattice_spacing_m = *m.lattice_spacing_m;
     r.stencil_radius = static_cast<std::uint8_t>(m.stencil_radius);
@@ -242,6 +266,7 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
                                m.extra_time_for_fewer_waypoints_s);
     }
     plan.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    plan.route_compute_s = plan.compute_s;
 
     set_route(plan, frame, std::vector<PlanWaypoint>(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(count)),
               lattice_path);
@@ -252,6 +277,7 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
     const LegTime straight = space.leg(r.start, r.goal, r.depart_utc_s);
     if (straight.passable()) plan.straight_line_time_s = straight.time_s;
 
+    const std::vector<std::string> planning_notes = plan.notes;  // before any flight's
     fly_plan(plan, space, frame);
     // The route as Table II smoothing left it, before refinement moved its
     // waypoints off the lattice: refined tracks can run closer to what the
@@ -259,7 +285,7 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
     // the glider's own steering brings in sooner is the plan.
     const auto route_candidate = [&](const std::vector<PlanWaypoint>& route_path) {
         PlannedMission candidate = plan;
-        candidate.notes.clear();
+        candidate.notes = planning_notes;
         set_route(candidate, frame, route_path, route_path);
         split_route(candidate);
         fly_plan(candidate, space, frame);

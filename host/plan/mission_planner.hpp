@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "common/input_error.hpp"
 #include "current_field.hpp"
 #include "glider_flight.hpp"
 #include "model/gridded_current_model.hpp"
@@ -66,15 +67,23 @@ struct PlannedMission {
     std::optional<std::size_t> forecast_held_from_waypoint;  // route index past the forecast's end, if any
     double straight_line_no_current_s = 0.0, straight_line_length_m = 0.0;
     double route_length_m = 0.0;
-    double compute_s = 0.0;
+    double compute_s = 0.0;        // everything: search, smoothing, flights, fallbacks
+    double route_compute_s = 0.0;  // the first route: search, smoothing, refinement
     std::string projection;  // PROJ string of the tile's frame
     double frame_lat0_deg = 0.0, frame_lon0_deg = 0.0;
     std::string field_description;
 };
 
+// No route in the region searched: every path is blocked by land,
+// restricted areas or currents stronger than the glider.
+class NoRouteError : public InputError {
+public:
+    using InputError::InputError;
+};
+
 // Plans `mission` through `field` over `tile`; throws InputError for bad
-// requests (start on land, departure outside the forecast, ...) and when no
-// route exists.
+// requests (start on land, departure outside the forecast, ...) and
+// NoRouteError when no route exists in the region.
 PlannedMission plan_mission(const LoadedTile& tile, const MissionField& field, const Mission& mission);
 
 

@@ -186,6 +186,38 @@ TEST_CASE("the heap search and a naive O(V^2) search return the same arrival on 
     }
 }
 
+TEST_CASE("in a tile with a jet faster than the glider, A*'s directional bounds keep Dijkstra's arrival") {
+    // A meandering eastward jet of 1.2 m/s (4 V) in a tile, its northward
+    // currents weak: progress north is bounded by V + max(v), far below
+    // V + max |c|, so A* may skip much of the region and must still find
+    // Dijkstra's arrival exactly.
+    const SyntheticTile s = make_synthetic_tile(
+        70, 90, 2000.0, {0}, 0, 3600, 1, [](double x, double y, double, double) {
+            const double core = 6000.0 * std::sin(x / 20000.0), ch = std::cosh((y - core) / 12000.0);
+            PlaneCurrent c;
+            c.u_m_s = 1.2 / (ch * ch);
+            c.v_m_s = 0.1 * std::cos(x / 20000.0) / (ch * ch);
+            return c;
+        });
+    const TileCurrentModel model(s.tile, InterpolationMethods{});
+    CHECK(model.directional_bound_m_s(0, 1) < 0.2);
+    CHECK(model.directional_bound_m_s(1, 0) == doctest::Approx(model.speed_bound_m_s()).epsilon(0.01));
+    CHECK(model.directional_bound_m_s(0, -1) < 0.2);
+    const DiveProfileSet profiles = single_profile();
+    PlanRequest r = request_for(profiles, PlanePoint{-60000, -70000}, PlanePoint{40000, 70000}, 68000, 88000, 2000, 3);
+    TestPlanner t;
+    std::vector<PlanWaypoint> path(4096);
+    r.algorithm = SearchAlgorithm::dijkstra;
+    const PlanResult dijkstra = t.plan(model, r, path.data(), path.size());
+    r.algorithm = SearchAlgorithm::astar;
+    const PlanResult astar = t.plan(model, r, path.data(), path.size());
+    REQUIRE(dijkstra.status == PlanStatus::reached);
+    REQUIRE(astar.status == PlanStatus::reached);
+    MESSAGE("Dijkstra " << dijkstra.expansions << " expansions, A* " << astar.expansions);
+    CHECK(astar.arrival_utc_s == doctest::Approx(dijkstra.arrival_utc_s).epsilon(1e-9));
+    CHECK(astar.expansions < dijkstra.expansions);
+}
+
 TEST_CASE("A* gives the same arrival as Dijkstra with fewer expansions") {
     const PlaneFunctionField field(jet_flow(0.25, 8000, 6000), nullptr, 0.25);
     const DiveProfileSet profiles = single_profile();
