@@ -45,6 +45,7 @@ if(NOT GLIDEPATH_ONBOARD_ONLY)
     host/ingest/cf_time_test.cpp
     host/model/gridded_current_model_test.cpp
     host/plan/plan_test.cpp
+    host/plan/region_growth_test.cpp
     host/sim/glider_simulator_test.cpp
     host/sim/mission_simulation_test.cpp
     host/ingest/crc32_zlib_test.cpp
