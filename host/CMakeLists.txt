@@ -33,6 +33,9 @@ add_library(glidepath_host STATIC
   outputs/plan_map.cpp
   outputs/plan_outputs.cpp
   outputs/sim_report.cpp
+  study/study_spec.cpp
+  study/study_engine.cpp
+  study/study_results.cpp
 )
 target_include_directories(glidepath_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)  # sim flies its scenarios side by side (std::async)
@@ -42,6 +45,6 @@ target_link_libraries(glidepath_host PUBLIC glidepath_onboard netCDF::netcdf PRO
   tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 target_compile_options(glidepath_host PRIVATE -Wall -Wextra)
 
-add_executable(glidepath cli/main.cpp cli/tiles_command.cpp cli/info_command.cpp cli/plan_command.cpp cli/sim_command.cpp)
+add_executable(glidepath cli/main.cpp cli/tiles_command.cpp cli/info_command.cpp cli/plan_command.cpp cli/sim_command.cpp cli/study_command.cpp)
 target_link_libraries(glidepath PRIVATE glidepath_host CLI11::CLI11)
 target_compile_options(glidepath PRIVATE -Wall -Wextra)

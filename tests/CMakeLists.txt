@@ -64,6 +64,8 @@ if(NOT GLIDEPATH_ONBOARD_ONLY)
   add_test(NAME host_tests COMMAND host_tests)
 
   # The command line as a user meets it.
+  add_test(NAME study_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/host/study/study_test.sh
+    $<TARGET_FILE:glidepath> $<TARGET_FILE:glidepath-fixture> ${CMAKE_SOURCE_DIR}/fixtures/demo/mission.toml)
   add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/host/cli/cli_test.sh
     $<TARGET_FILE:glidepath> $<TARGET_FILE:glidepath-fixture> ${GLIDEPATH_SHARED_DATA_DIR})
 endif()

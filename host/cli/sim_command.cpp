@@ -28,8 +28,8 @@ namespace {
 
 struct SimOptions {
     std::vector<std::string> truth, forecast;
-    std::string mission_file, out;
-    std::optional<double> surface_hours, drift_minutes, vertical_speed_m_s;  // default: the mission file's
+    std::string mission_file, out, depart;
+    std::optional<double> surface_hours, drift_minutes, vertical_speed_m_s, speed_m_s;  // default: the mission file's
     double dt_s = 10.0, max_days = 30.0;
 };
 
@@ -138,6 +138,11 @@ std::string sim_svg(const MissionSimulation& sim, const LoadedTile& truth, const
 void run_sim(const SimOptions& o) {
     Mission mission = read_mission_file(o.mission_file);
     // Flags override the mission file, for the plans and the glider alike.
+    if (!o.depart.empty()) mission.depart_utc_s = parse_iso8601_utc(o.depart, "--depart");
+    if (o.speed_m_s) {
+        if (!(*o.speed_m_s >= 0.05 && *o.speed_m_s <= 5.0)) throw InputError("--speed: must be between 0.05 and 5 m/s");
+        mission.speed_m_s = *o.speed_m_s;
+    }
     if (o.surface_hours) mission.surface_interval_h = *o.surface_hours;
     if (o.drift_minutes) mission.surface_time_min = *o.drift_minutes;
     if (o.vertical_speed_m_s) mission.vertical_speed_m_s = *o.vertical_speed_m_s;
@@ -195,6 +200,8 @@ void add_sim_command(CLI::App& app) {
     c->add_option("--forecast", o->forecast, "the forecast the plans are made with")->required()->check(CLI::ExistingFile);
     c->add_option("--mission,-m", o->mission_file, "mission file (TOML; start, goal, departure needed)")->required()->check(CLI::ExistingFile);
     c->add_option("--out,-o", o->out, "output folder (replaced whole on success)")->required();
+    c->add_option("--depart", o->depart, "departure, ISO 8601 UTC (default: the mission file's)");
+    c->add_option("--speed", o->speed_m_s, "glider speed through the water, m/s (default: the mission file's)");
     c->add_option("--surface-hours", o->surface_hours, "surfacing timer (default: [glider] surface_interval_h, 4)");
     c->add_option("--drift-minutes", o->drift_minutes, "time at the surface each surfacing (default: [glider] surface_time_min, 15)");
     c->add_option("--vertical-speed", o->vertical_speed_m_s, "dive and climb rate, m/s (default: [glider] vertical_speed_m_s, 0.15)");

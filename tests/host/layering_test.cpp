@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::vector<std::string> kStages = {"common", "ingest", "model", "plan", "sim", "outputs", "cli"};
+const std::vector<std::string> kStages = {"common", "ingest", "model", "plan", "sim", "outputs", "study", "cli"};
 
 int stage_rank(const std::string& stage) {
     for (std::size_t k = 0; k < kStages.size(); ++k) {
@@ -67,8 +67,8 @@ std::map<std::string, SourceFile> read_tree(const fs::path& top) {
 const std::map<std::string, std::set<std::string>> kLibraryStages = {
     {"netcdf.h", {"ingest"}},
     {"proj.h", {"ingest", "outputs"}},
-    {"toml++/toml.h", {"plan"}},
-    {"nlohmann/json.hpp", {"outputs"}},
+    {"toml++/toml.h", {"plan", "study"}},
+    {"nlohmann/json.hpp", {"outputs", "study"}},
     {"CLI/CLI.hpp", {"cli"}},
 };
 
