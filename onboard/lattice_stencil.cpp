@@ -44,7 +44,12 @@ void LatticeStencil::build(int radius, int fan_radius) {
     if (fan_radius_ == radius_) fixed_count_ = count_;
 }
 
-FanSelector::FanSelector(double speed_m_s, const CurrentSample* samples, std::size_t sample_count)
+double FanSelector::threshold_m_s(double speed_m_s, int fixed_radius) {
+    const double widest_gap = std::atan(1.0 / clamp_int(fixed_radius, 1, 5));
+    return speed_m_s / std::sin(std::fmin(1.5 * widest_gap, 0.5 * 3.14159265358979323846));
+}
+
+FanSelector::FanSelector(double speed_m_s, const CurrentSample* samples, std::size_t sample_count, int fixed_radius)
     : speed_m_s_(speed_m_s) {
     double strongest = 0.0;
     for (std::size_t k = 0; k < sample_count && count_ < kMaxSamples; ++k) {
@@ -55,7 +60,7 @@ FanSelector::FanSelector(double speed_m_s, const CurrentSample* samples, std::si
         if (speed > strongest) strongest = speed;
         ++count_;
     }
-    if (!(speed_m_s > 0.0) || strongest < kStrongFraction * speed_m_s) return;
+    if (!(speed_m_s > 0.0) || strongest < threshold_m_s(speed_m_s, fixed_radius)) return;
     // The fastest track across a jet lies close to the cone's edge, where
     // the cross-stream progress falls steeply with the angle (10 degrees
     // instead of 14 loses a fifth at c = 4 V), so the fan needs directions

@@ -53,16 +53,19 @@ private:
 };
 
 // What a vertex's fan may use: the currents sampled there (one per depth
-// the glider's profiles span) and the glider's speed. A fan offset is used
-// when, for one of the samples, it points downstream with a cross-track
-// current below the glider's speed, and its ring is within the rings the
-// strongest sample needs (rings past about 1.5 c / V add nothing).
+// the glider's profiles span) and the glider's speed. The fan is active
+// where the cone of holdable tracks, asin(V / c), is narrower than 1.5 times
+// the fixed stencil's widest gap, atan(1 / radius) (c above 2.2 V at radius
+// 3, 1.6 V at radius 2): wider cones hold fixed directions, and refinement
+// straightens the path between them. A fan offset is used when, for one of
+// the samples, it points downstream with a cross-track current below the
+// glider's speed, and its ring is within the rings the strongest sample
+// needs (3 c / V).
 class FanSelector {
 public:
-    // No fan unless the strongest sample reaches `threshold` x V.
-    static constexpr double kStrongFraction = 0.8;
-
-    FanSelector(double speed_m_s, const CurrentSample* samples, std::size_t sample_count);
+    FanSelector(double speed_m_s, const CurrentSample* samples, std::size_t sample_count, int fixed_radius);
+    // The current above which the fan is active, for a glider of speed V.
+    static double threshold_m_s(double speed_m_s, int fixed_radius);
     bool active() const { return max_ring_ > 0; }
     bool uses(const LatticeOffset& offset) const;
 

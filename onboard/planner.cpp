@@ -158,7 +158,9 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
     const double spacing = space.lattice_spacing_m();
 
     stencil_.build(request.stencil_radius, request.fan_radius);
-    const bool fan = stencil_.fan_count() > 0;
+    // No fan (and no sampling for it) where the field never gets that strong.
+    const bool fan = stencil_.fan_count() > 0 && space.field().speed_bound_m_s() >=
+                                                   FanSelector::threshold_m_s(request.travel.speed_m_s, request.stencil_radius);
     // The depths a vertex's fan samples: the profiles' shallowest, middle
     // and deepest.
     double fan_depths_m[3] = {1e300, 0.0, -1e300};
@@ -176,8 +178,11 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
     // at most V + max(e . c), so d_e / (V + max(e . c)) bounds the time to go.
     constexpr int kHeuristicDirections = 16;
     double heuristic_ex[kHeuristicDirections], heuristic_ey[kHeuristicDirections], heuristic_speed[kHeuristicDirections];
-    const bool directional = request.algorithm == SearchAlgorithm::astar &&
-                             space.field().speed_bound_m_s() >= FanSelector::kStrongFraction * request.travel.speed_m_s;
+    // (Only where the field is as strong as where the fan starts: elsewhere
+    // the isotropic bound is nearly as tight and the tile scan not worth it.)
+    const bool directional =
+        request.algorithm == SearchAlgorithm::astar &&
+        space.field().speed_bound_m_s() >= FanSelector::threshold_m_s(request.travel.speed_m_s, request.stencil_radius);
     for (int k = 0; directional && k < kHeuristicDirections; ++k) {
         const double angle = 2.0 * 3.14159265358979323846 * k / kHeuristicDirections;
         heuristic_ex[k] = std::cos(angle);
@@ -285,7 +290,7 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
             const PlanePoint p = position(u);
             CurrentSample samples[3];
             for (int d = 0; d < 3; ++d) samples[d] = space.field().sample(p.x_m, p.y_m, fan_depths_m[d], arrival_[u]);
-            const FanSelector selector(request.travel.speed_m_s, samples, 3);
+            const FanSelector selector(request.travel.speed_m_s, samples, 3, request.stencil_radius);
             if (selector.active()) {
                 ++result.fan_vertices;
                 for (std::size_t k = 0; k < stencil_.fan_count(); ++k) {

@@ -228,11 +228,15 @@ double TileCurrentModel::speed_bound_m_s() const {
 double TileCurrentModel::directional_bound_m_s(double ex, double ey) const {
     const double sector = 2.0 * kPi / kBoundDirections;
     if (!directional_scanned_) {
-        double cos_k[kBoundDirections], sin_k[kBoundDirections];
-        for (int k = 0; k < kBoundDirections; ++k) {
+        // Directions k and k + 8 are opposite: one projection gives the
+        // largest along both (its maximum and minus its minimum).
+        constexpr int kHalf = kBoundDirections / 2;
+        double cos_k[kHalf], sin_k[kHalf], most[kHalf], least[kHalf];
+        for (int k = 0; k < kHalf; ++k) {
             cos_k[k] = std::cos(k * sector);
             sin_k[k] = std::sin(k * sector);
-            directional_max_m_s_[k] = -std::numeric_limits<double>::infinity();
+            most[k] = -std::numeric_limits<double>::infinity();
+            least[k] = std::numeric_limits<double>::infinity();
         }
         const std::size_t cells = nx_ * ny_;
         for (std::size_t t = 0; t < nt_; ++t) {
@@ -241,12 +245,17 @@ double TileCurrentModel::directional_bound_m_s(double ex, double ey) const {
                 for (std::size_t c = 0; c < cells; ++c) {
                     if (tile_.valid_levels[c] <= z) continue;
                     const double u = plane[2 * c], v = plane[2 * c + 1];
-                    for (int k = 0; k < kBoundDirections; ++k) {
+                    for (int k = 0; k < kHalf; ++k) {
                         const double along = u * cos_k[k] + v * sin_k[k];
-                        if (along > directional_max_m_s_[k]) directional_max_m_s_[k] = along;
+                        most[k] = std::fmax(most[k], along);
+                        least[k] = std::fmin(least[k], along);
                     }
                 }
             }
+        }
+        for (int k = 0; k < kHalf; ++k) {
+            directional_max_m_s_[k] = most[k];
+            directional_max_m_s_[k + kHalf] = -least[k];
         }
         for (int k = 0; k < kBoundDirections; ++k) {
             // No valid sample at all: no bound better than zero current.

@@ -146,7 +146,7 @@ double naive_arrival(const PlanningSpace& space, const PlanRequest& r) {
                 offset.ring = static_cast<std::uint8_t>(ring);
                 offset.ux = static_cast<float>(dx / std::hypot(dx, dy));
                 offset.uy = static_cast<float>(dy / std::hypot(dx, dy));
-                if (FanSelector(r.travel.speed_m_s, samples, 3).uses(offset)) next.push_back(j * nx + i);
+                if (FanSelector(r.travel.speed_m_s, samples, 3, r.stencil_radius).uses(offset)) next.push_back(j * nx + i);
             }
         }
         if (std::fabs(ui - gi) <= reach && std::fabs(uj - gj) <= reach) next.push_back(goal);
