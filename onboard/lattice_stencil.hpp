@@ -1,12 +1,12 @@
 // The lattice's edge directions: the fixed stencil every vertex has, and the
-// strong-current fan added where the current is close to or faster than
-// the glider.
+// strong-current fan added where the current is so much faster than the
+// glider that the fixed directions cannot cross it.
 //
 // The fixed stencil is every primitive offset (dx, dy) with max(|dx|, |dy|)
 // <= radius (8, 16, 32, 48 or 80 directions). A leg holds its ground track,
 // so where the current c is faster than the glider's speed V the only tracks
 // it can make good lie within asin(V / c) of downstream; the fixed stencil's
-// gaps (up to 18.4 degrees beside the axes at radius 3) then hold no
+// gaps (up to 18.4 degrees beside the axes at radius 3) then may hold no
 // direction at all and the jet is a wall. The fan adds, at such a vertex,
 // the longer primitive offsets (rings radius+1 .. kMaxFanRadius) whose
 // direction the current there lets the glider hold, so the cone always has

@@ -7,9 +7,9 @@
 // request's region (independent of the forecast's spacing); each vertex has
 // edges to its neighbours in a stencil of primitive offsets (dx, dy) with
 // max(|dx|, |dy|) <= stencil_radius: 8, 16, 32, 48 or 80 directions for radius
-// 1 to 5, and where the current nears or exceeds the glider's speed, the
-// longer offsets of the strong-current fan that point where the glider can
-// hold its track (lattice_stencil.hpp). Nothing is stored per edge. An edge is unusable when it leaves the
+// 1 to 5, and where the current is so much faster than the glider that
+// those cannot cross it, the longer offsets of the strong-current fan that
+// point where the glider can hold its track (lattice_stencil.hpp). Nothing is stored per edge. An edge is unusable when it leaves the
 // region or crosses a navigability-mask cell (half the lattice spacing) that
 // is land, shallower than min_dive_depth_m, or touched by a restricted area.
 // Start and goal need not be lattice points: they connect to every lattice
@@ -77,7 +77,7 @@ struct PlanRequest {
     double lattice_spacing_m = defaults::kLatticeSpacingM;
     std::uint8_t stencil_radius = defaults::kStencilRadius;
     // Strong-current fan (lattice_stencil.hpp): rings up to this radius where
-    // the current nears the glider's speed; stencil_radius or less: none.
+    // the current is too fast for the fixed stencil; stencil_radius or less: none.
     std::uint8_t fan_radius = kMaxFanRadius;
     double min_dive_depth_m = defaults::kMinDiveDepthM;  // cells shallower than this are unusable
     const RestrictedArea* areas = nullptr;

@@ -1,8 +1,9 @@
 // The host's layering, checked on the source tree itself: host/ is split by
-// pipeline stage (common, ingest, model, plan, sim, outputs, cli) and a file
-// includes only its own stage and earlier ones; the host libraries stay in
-// their stages (netCDF-C in ingest, PROJ in ingest and outputs, toml++ in
-// plan, nlohmann-json in outputs, CLI11 in cli); onboard/ and shared/ include
+// pipeline stage (common, ingest, model, plan, sim, outputs, study, cli) and a
+// file includes only its own stage and earlier ones; the host libraries stay
+// in their stages (netCDF-C in ingest, PROJ in ingest and outputs, toml++ in
+// plan and study, nlohmann-json in outputs and study, CLI11 in cli); onboard/
+// and shared/ include
 // nothing of the host. docs/host-layout.md describes the stages.
 #include <doctest/doctest.h>
 
