@@ -28,11 +28,11 @@ void print_summary(const StudyFolder& folder, const StudyResults& r) {
     std::printf("study %s: %zu done, %zu failed, %zu not run\n", folder.dir.c_str(), r.done, r.failed, r.not_run);
     if (r.failed) std::printf("failed cases:\n%s", failed_cases_text(r).c_str());
     for (const std::string& member : r.unreadable_members) std::printf("left out of the cross-evaluation: %s\n", member.c_str());
-    if (r.choice) {
-        std::printf("robust choice: case %s (departure %s, planned with %s): %.0fth percentile arrival across members %s\n",
-                    r.choice->case_id.c_str(), r.choice->departure.c_str(), r.choice->member.c_str(), r.choice->percentile,
-                    format_duration(r.choice->percentile_travel_time_s).c_str());
-        std::printf("its goto and yo files: %s/choice/\n", folder.dir.c_str());
+    for (const RobustChoice& c : r.choices) {
+        std::printf("robust choice for %s: case %s (departure %s, planned with %s): %.0fth percentile arrival across members %s\n",
+                    c.mission.c_str(), c.case_id.c_str(), c.departure.c_str(), c.member.c_str(), c.percentile,
+                    format_duration(c.percentile_travel_time_s).c_str());
+        std::printf("its goto and yo files: %s/\n", c.dir.c_str());
     }
     std::printf("results: %s/results.csv, results.json, results.svg\n", folder.dir.c_str());
 }

@@ -33,6 +33,8 @@ nlohmann::json case_json(const StudyCase& c) {
                         {"command", c.command},
                         {"args", c.args},
                         {"member", c.member},
+                        {"mission", c.mission},
+                        {"mission_index", c.mission_index},
                         {"departure_index", c.departure_index},
                         {"member_index", c.member_index},
                         {"speed_index", c.speed_index}};
@@ -47,6 +49,8 @@ StudyCase case_from(const nlohmann::json& j) {
     c.command = j.at("command").get<std::string>();
     c.args = j.at("args").get<std::vector<std::string>>();
     c.member = j.at("member").get<std::string>();
+    c.mission = j.at("mission").get<std::string>();
+    c.mission_index = j.at("mission_index").get<int>();
     c.departure_index = j.at("departure_index").get<int>();
     c.member_index = j.at("member_index").get<int>();
     c.speed_index = j.at("speed_index").get<int>();
@@ -81,7 +85,7 @@ void write_study_manifest(const StudyFolder& folder, const StudySpec& spec, cons
     nlohmann::json j;
     j["study_file"] = spec.path;
     j["kind"] = study_kind_name(spec.kind);
-    j["mission"] = spec.mission;
+    j["missions"] = spec.missions;
     j["members"] = spec.members;
     nlohmann::json pairs = nlohmann::json::array();
     for (const ClosedLoopPair& p : spec.pairs) pairs.push_back({{"name", p.name}, {"truth", p.truth}, {"forecast", p.forecast}});
@@ -108,7 +112,7 @@ StudyManifest read_study_manifest(const StudyFolder& folder) {
         const nlohmann::json j = nlohmann::json::parse(file);
         m.spec.path = j.at("study_file").get<std::string>();
         m.spec.kind = j.at("kind").get<std::string>() == "ensemble" ? StudyKind::ensemble : StudyKind::closed_loop;
-        m.spec.mission = j.at("mission").get<std::string>();
+        m.spec.missions = j.at("missions").get<std::vector<std::string>>();
         m.spec.members = j.at("members").get<std::vector<std::string>>();
         for (const auto& p : j.at("closed_loop")) {
             m.spec.pairs.push_back({p.at("name").get<std::string>(), p.at("truth").get<std::string>(), p.at("forecast").get<std::string>()});

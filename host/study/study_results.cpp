@@ -109,7 +109,9 @@ std::string results_svg(const StudyManifest& m, const StudyResults& r) {
             if (!row.travel_time_s) continue;
             const double depart = row.departure.empty() ? first : static_cast<double>(parse_iso8601_utc(row.departure, "row"));
             const double y = (row.flown_percentile_s ? *row.flown_percentile_s : *row.travel_time_s) / 86400.0;
-            points.push_back({(depart - first) / 3600.0, y, r.choice && r.choice->case_id == row.id, "#3465a4"});
+            bool chosen = false;
+            for (const RobustChoice& c : r.choices) chosen = chosen || c.case_id == row.id;
+            points.push_back({(depart - first) / 3600.0, y, chosen, "#3465a4"});
         }
     } else {
         title = "closed loop: (c)/(b) (blue) and (c)/(a) (orange) per case";
@@ -171,6 +173,7 @@ StudyResults collect_study(const StudyFolder& folder) {
         row.id = c.id;
         row.command = c.command;
         row.member = c.command == "plan" ? base_name(c.member) : c.member;
+        row.mission = base_name(c.mission);
         row.departure = c.depart_utc_s ? format_iso8601_utc(*c.depart_utc_s) : "";
         row.speed_m_s = c.speed_m_s.value_or(0.0);
         row.log = folder.log(c);
@@ -215,51 +218,60 @@ StudyResults collect_study(const StudyFolder& folder) {
     }
 
     if (m.spec.kind == StudyKind::ensemble && m.spec.cross_evaluation && !plans.empty()) {
-        const Mission base = read_mission_file(m.spec.mission);
-        // Each member once, over the mission's area (as its plans read it).
-        // A member that cannot be read (its plans failed too) is left out
-        // of every plan's cross-evaluation, and named.
-        std::vector<std::unique_ptr<LoadedTile>> tiles;
-        std::vector<std::unique_ptr<MissionField>> fields;
-        for (const std::string& member : m.spec.members) {
-            try {
-                auto tile = std::make_unique<LoadedTile>(load_forecast({member}, "", "", forecast_area(base)));
-                fields.push_back(std::make_unique<MissionField>(*tile, base));
-                tiles.push_back(std::move(tile));
-            } catch (const InputError& error) {
-                r.unreadable_members.push_back(member + ": " + error.what());
+        for (std::size_t q = 0; q < m.spec.missions.size(); ++q) {
+            const Mission base = read_mission_file(m.spec.missions[q]);
+            // Each member once, over the mission's area (as its plans read
+            // it); one that cannot be read (its plans failed too) is left
+            // out of every plan's cross-evaluation, and named.
+            std::vector<std::unique_ptr<LoadedTile>> tiles;
+            std::vector<std::unique_ptr<MissionField>> fields;
+            for (const std::string& member : m.spec.members) {
+                try {
+                    auto tile = std::make_unique<LoadedTile>(load_forecast({member}, "", "", forecast_area(base)));
+                    fields.push_back(std::make_unique<MissionField>(*tile, base));
+                    tiles.push_back(std::move(tile));
+                } catch (const InputError& error) {
+                    if (q == 0) r.unreadable_members.push_back(member + ": " + error.what());
+                }
             }
-        }
-        for (std::size_t k = 0; k < r.rows.size(); ++k) {
-            StudyRow& row = r.rows[k];
-            const auto found = plans.find(row.id);
-            if (found == plans.end()) continue;
-            Mission mission = base;
-            mission.speed_m_s = row.speed_m_s;
-            std::vector<double> times;
-            for (std::size_t member = 0; member < tiles.size(); ++member) {
-                const std::optional<double> t = fly_plan_folder(folder.case_dir(m.cases[k]), found->second, mission,
-                                                                *tiles[member], *fields[member]);
-                row.flown_through_members_s.push_back(t);
-                times.push_back(t ? *t : std::numeric_limits<double>::infinity());
+            std::optional<RobustChoice> choice;
+            for (std::size_t k = 0; k < r.rows.size(); ++k) {
+                StudyRow& row = r.rows[k];
+                const auto found = plans.find(row.id);
+                if (found == plans.end() || m.cases[k].mission_index != static_cast<int>(q)) continue;
+                Mission mission = base;
+                mission.speed_m_s = row.speed_m_s;
+                std::vector<double> times;
+                for (std::size_t member = 0; member < tiles.size(); ++member) {
+                    const std::optional<double> t = fly_plan_folder(folder.case_dir(m.cases[k]), found->second, mission,
+                                                                    *tiles[member], *fields[member]);
+                    row.flown_through_members_s.push_back(t);
+                    times.push_back(t ? *t : std::numeric_limits<double>::infinity());
+                }
+                if (times.empty()) continue;
+                const double p = percentile_of(times, m.spec.percentile);
+                if (std::isfinite(p)) row.flown_percentile_s = p;
+                if (row.flown_percentile_s && (!choice || p < choice->percentile_travel_time_s)) {
+                    choice = RobustChoice{base_name(m.spec.missions[q]), "", row.id, row.departure, row.member,
+                                          m.spec.percentile, p};
+                }
             }
-            const double p = percentile_of(times, m.spec.percentile);
-            if (std::isfinite(p)) row.flown_percentile_s = p;
-            if (row.flown_percentile_s && (!r.choice || p < r.choice->percentile_travel_time_s)) {
-                r.choice = RobustChoice{row.id, row.departure, row.member, m.spec.percentile, p};
-            }
+            if (!choice) continue;
+            choice->dir = folder.dir + "/choice";
+            if (m.spec.missions.size() > 1) choice->dir += "/" + std::filesystem::path(m.spec.missions[q]).stem().string();
+            r.choices.push_back(*choice);
         }
     }
 
     // results.csv and results.json (timing in compute_s only).
     std::ostringstream csv;
-    csv << "case,command,member,departure,speed_m_s,status,travel_time_s,ideal_travel_time_s,path_length_m,flight_arrived,"
+    csv << "case,command,mission,member,departure,speed_m_s,status,travel_time_s,ideal_travel_time_s,path_length_m,flight_arrived,"
            "a_s,b_s,c_s,d_s,c_over_b,c_over_a,flown_percentile_s,compute_s\n";
     nlohmann::json rows = nlohmann::json::array();
     for (const StudyRow& row : r.rows) {
         const std::optional<double> c_over_b = row.c_s && row.b_s ? std::optional<double>(*row.c_s / *row.b_s) : std::nullopt;
         const std::optional<double> c_over_a = row.c_s && row.a_s ? std::optional<double>(*row.c_s / *row.a_s) : std::nullopt;
-        csv << row.id << "," << row.command << "," << row.member << "," << row.departure << "," << csv_number(row.speed_m_s)
+        csv << row.id << "," << row.command << "," << row.mission << "," << row.member << "," << row.departure << "," << csv_number(row.speed_m_s)
             << "," << row.status << "," << csv_number(row.travel_time_s) << "," << csv_number(row.ideal_travel_time_s) << ","
             << csv_number(row.path_length_m) << "," << (row.status == "done" && row.command == "plan" ? (row.flight_arrived ? "1" : "0") : "")
             << "," << csv_number(row.a_s) << "," << csv_number(row.b_s) << "," << csv_number(row.c_s) << ","
@@ -269,6 +281,7 @@ StudyResults collect_study(const StudyFolder& folder) {
         for (const auto& t : row.flown_through_members_s) through.push_back(json_number(t));
         rows.push_back({{"case", row.id},
                         {"command", row.command},
+                        {"mission", row.mission},
                         {"member", row.member},
                         {"departure", row.departure},
                         {"speed_m_s", row.speed_m_s},
@@ -296,26 +309,29 @@ StudyResults collect_study(const StudyFolder& folder) {
                           {"not_run", r.not_run},
                           {"members_left_out_of_cross_evaluation", r.unreadable_members},
                           {"rows", rows}};
-    if (r.choice) {
-        out["robust_choice"] = {{"case", r.choice->case_id},
-                                {"departure", r.choice->departure},
-                                {"member", r.choice->member},
-                                {"percentile", r.choice->percentile},
-                                {"percentile_travel_time_s", r.choice->percentile_travel_time_s}};
-        // The chosen plan's upload files.
-        const std::string choice_dir = folder.dir + "/choice";
-        std::filesystem::remove_all(choice_dir);
-        std::filesystem::create_directories(choice_dir);
+    // Each chosen plan's upload files.
+    nlohmann::json choices = nlohmann::json::array();
+    std::filesystem::remove_all(folder.dir + "/choice");
+    for (const RobustChoice& choice : r.choices) {
+        choices.push_back({{"mission", choice.mission},
+                           {"case", choice.case_id},
+                           {"departure", choice.departure},
+                           {"member", choice.member},
+                           {"percentile", choice.percentile},
+                           {"percentile_travel_time_s", choice.percentile_travel_time_s},
+                           {"files", choice.dir}});
+        std::filesystem::create_directories(choice.dir);
         for (const StudyCase& c : m.cases) {
-            if (c.id != r.choice->case_id) continue;
+            if (c.id != choice.case_id) continue;
             for (const auto& entry : std::filesystem::directory_iterator(folder.case_dir(c))) {
                 const std::string name = entry.path().filename().string();
                 if (name.rfind("goto_l", 0) == 0 || name.rfind("yo", 0) == 0 || name == "plan.json") {
-                    std::filesystem::copy_file(entry.path(), choice_dir + "/" + name);
+                    std::filesystem::copy_file(entry.path(), choice.dir + "/" + name);
                 }
             }
         }
     }
+    out["robust_choices"] = choices;
     write_file_atomically(folder.dir + "/results.csv", csv.str());
     write_file_atomically(folder.dir + "/results.json", out.dump(1) + "\n");
     write_file_atomically(folder.dir + "/results.svg", results_svg(m, r));

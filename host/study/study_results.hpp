@@ -3,8 +3,9 @@
 // results.csv and results.json, a plot (results.svg) a pilot reads at a
 // glance, and for ensemble studies with cross-evaluation the robust choice:
 // every plan (made with one member) flown by the vehicle model through
-// every member, and the departure and plan whose percentile arrival across
-// members is earliest, its goto and yo files copied to choice/.
+// every member, and for each mission the departure and plan whose
+// percentile arrival across members is earliest, its goto and yo files
+// copied to choice/ (choice/MISSION/ when the study has several missions).
 #pragma once
 
 #include <optional>
@@ -17,6 +18,7 @@ namespace glidepath {
 
 struct StudyRow {
     std::string id, command, member, departure;  // departure: ISO 8601, or the mission's
+    std::string mission;                         // the mission file's name
     double speed_m_s = 0.0;
     std::string status;  // done, failed (exit code and log), not run
     std::string log;     // the case's log file
@@ -32,6 +34,8 @@ struct StudyRow {
 };
 
 struct RobustChoice {
+    std::string mission;  // the mission file's name
+    std::string dir;      // where its files were copied: DIR/choice, or DIR/choice/MISSION with several
     std::string case_id, departure, member;
     double percentile = 90.0;
     double percentile_travel_time_s = 0.0;
@@ -39,7 +43,7 @@ struct RobustChoice {
 
 struct StudyResults {
     std::vector<StudyRow> rows;
-    std::optional<RobustChoice> choice;
+    std::vector<RobustChoice> choices;  // one per mission
     std::size_t done = 0, failed = 0, not_run = 0;
     std::vector<std::string> unreadable_members;  // left out of the cross-evaluation, with why
 };

@@ -71,14 +71,21 @@ StudySpec read_study_file(const std::string& path) {
 
     const toml::table& study = subtable(root, "study", path);
     TableReader s(study, path, "study.");
-    s.only({"kind", "mission"});
+    s.only({"kind", "mission", "missions"});
     const std::string kind = s.text("kind").value_or("ensemble");
     if (kind == "ensemble") spec.kind = StudyKind::ensemble;
     else if (kind == "closed_loop") spec.kind = StudyKind::closed_loop;
     else throw InputError(s.name("kind") + " is '" + kind + "': expected \"ensemble\" or \"closed_loop\"");
-    const std::optional<std::string> mission = s.text("mission");
-    if (!mission) throw InputError(path + ": 'study.mission' is missing: name the mission file (start, goal, glider)");
-    spec.mission = existing_file(path, "study.mission", *mission);
+    if (const std::optional<std::string> mission = s.text("mission")) {
+        spec.missions.push_back(existing_file(path, "study.mission", *mission));
+    }
+    for (const std::string& mission : string_list(s, study, "missions")) {
+        spec.missions.push_back(existing_file(path, "study.missions", mission));
+    }
+    if (spec.missions.empty()) {
+        throw InputError(path + ": 'study.mission' is missing: name the mission file (start, goal, glider), or "
+                                "several as missions = [...]");
+    }
 
     const toml::table& forecasts = subtable(root, "forecasts", path);
     TableReader f(forecasts, path, "forecasts.");
@@ -173,22 +180,26 @@ std::vector<StudyCase> expand_study(const StudySpec& spec, const std::string& st
     const std::size_t departures = spec.departures.empty() ? 1 : spec.departures.size();
     const std::size_t speeds = spec.speeds_m_s.empty() ? 1 : spec.speeds_m_s.size();
     const std::size_t sources = spec.kind == StudyKind::ensemble ? spec.members.size() : spec.pairs.size();
+    for (std::size_t q = 0; q < spec.missions.size(); ++q) {
     for (std::size_t d = 0; d < departures; ++d) {
         for (std::size_t m = 0; m < sources; ++m) {
             for (std::size_t v = 0; v < speeds; ++v) {
                 StudyCase c;
                 const bool plan = spec.kind == StudyKind::ensemble;
-                c.id = std::string(plan ? "p-" : "s-") + std::to_string(d) + "-" + std::to_string(m) + "-" + std::to_string(v);
+                c.id = std::string(plan ? "p-" : "s-") + std::to_string(q) + "-" + std::to_string(d) + "-" +
+                       std::to_string(m) + "-" + std::to_string(v);
+                c.mission = spec.missions[q];
+                c.mission_index = static_cast<int>(q);
                 c.command = plan ? "plan" : "sim";
                 c.departure_index = static_cast<int>(d);
                 c.member_index = static_cast<int>(m);
                 c.speed_index = static_cast<int>(v);
                 if (plan) {
                     c.member = spec.members[m];
-                    c.args = {spec.members[m], "--mission", spec.mission};
+                    c.args = {spec.members[m], "--mission", c.mission};
                 } else {
                     c.member = spec.pairs[m].name;
-                    c.args = {"--truth", spec.pairs[m].truth, "--forecast", spec.pairs[m].forecast, "--mission", spec.mission};
+                    c.args = {"--truth", spec.pairs[m].truth, "--forecast", spec.pairs[m].forecast, "--mission", c.mission};
                 }
                 if (!spec.departures.empty()) {
                     c.depart_utc_s = spec.departures[d];
@@ -202,6 +213,7 @@ std::vector<StudyCase> expand_study(const StudySpec& spec, const std::string& st
                 cases.push_back(c);
             }
         }
+    }
     }
     return cases;
 }

@@ -7,6 +7,7 @@
 //   [study]
 //   kind = "ensemble"            # or "closed_loop"
 //   mission = "mission.toml"     # start, goal, glider; paths relative to this file
+//   # or missions = ["a.toml", "b.toml"]: every case for each
 //   [forecasts]                  # ensemble: the members, one file each
 //   members = ["m01.tile", "m02.tile"]
 //   [[closed_loop]]              # closed_loop: truth/forecast pairs
@@ -55,7 +56,7 @@ struct SlurmSettings {
 struct StudySpec {
     std::string path;  // the study file
     StudyKind kind = StudyKind::ensemble;
-    std::string mission;                   // absolute
+    std::vector<std::string> missions;     // absolute, at least one
     std::vector<std::string> members;      // ensemble
     std::vector<ClosedLoopPair> pairs;     // closed_loop
     std::vector<std::int64_t> departures;  // empty: the mission's
@@ -68,11 +69,12 @@ struct StudySpec {
 // One run: a `glidepath plan` or `glidepath sim` command line (without the
 // program name) writing its folder `cases/ID`.
 struct StudyCase {
-    std::string id;                 // "p-D-M-S" (plan) or "s-D-P-S" (sim), indices from 0
+    std::string id;                 // "p-Q-D-M-S" (plan) or "s-Q-D-P-S" (sim): mission, departure, member/pair, speed, from 0
     std::string command;            // "plan" or "sim"
     std::vector<std::string> args;  // after the command, --out last
     std::string member;             // ensemble: the member file; closed_loop: the pair's name
-    int departure_index = 0, member_index = 0, speed_index = 0;
+    std::string mission;            // the mission file
+    int mission_index = 0, departure_index = 0, member_index = 0, speed_index = 0;
     std::optional<std::int64_t> depart_utc_s;
     std::optional<double> speed_m_s;
 };

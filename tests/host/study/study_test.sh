@@ -54,16 +54,24 @@ python3 - "$work/local/results.json" <<'PY' || fail "cross-evaluation of a plan 
 import json, sys
 rows = json.load(open(sys.argv[1]))["rows"]
 for r in rows:
-    own = r["flown_through_members_s"][int(r["case"].split("-")[2])]
+    own = r["flown_through_members_s"][int(r["case"].split("-")[3])]
     assert own == r["travel_time_s"], (r["case"], own, r["travel_time_s"])
     assert r["flown_percentile_s"] >= own
 PY
 # Rerun: nothing to do; one case removed: only it runs again.
 out=$("$glidepath" study "$work/study.toml" --out "$work/local" 2>&1) || fail "rerun: $out"
 grep -q "0 cases run (0 failed), 9 already done" <<<"$out" || fail "rerun did not skip the done cases: $out"
-rm -rf "$work/local/cases/p-1-2-0"
+rm -rf "$work/local/cases/p-0-1-2-0"
 out=$("$glidepath" study "$work/study.toml" --out "$work/local" 2>&1) || fail "resume: $out"
 grep -q "1 cases run (0 failed), 8 already done" <<<"$out" || fail "resume ran more than the missing case: $out"
+# Two missions: every case for each, a robust choice for each.
+sed 's/^goal = .*/goal = [48.45, -50.40]/' "$work/mission.toml" >"$work/mission2.toml"
+sed 's/^mission = "mission.toml"/missions = ["mission.toml", "mission2.toml"]/; s/^to = .*/to = "2024-01-01T00:00:00Z"/' \
+  "$work/study.toml" >"$work/two.toml"
+out=$("$glidepath" study "$work/two.toml" --out "$work/two" 2>&1) || fail "two missions: $out"
+grep -q "6 done, 0 failed" <<<"$out" && [ -f "$work/two/choice/mission/goto_l10.ma" ] &&
+  [ -f "$work/two/choice/mission2/goto_l10.ma" ] && grep -q "robust choice for mission2.toml: case p-1-0-" <<<"$out" ||
+  fail "two missions: $out"
 # Bad input: a study file with an unknown key; a member that is no tile.
 printf '[study]\nkind = "ensemble"\nmisson = "x"\n' >"$work/bad.toml"
 out=$("$glidepath" study "$work/bad.toml" --out "$work/bad" 2>&1)
@@ -71,7 +79,7 @@ out=$("$glidepath" study "$work/bad.toml" --out "$work/bad" 2>&1)
 echo "not a tile" >"$work/broken.tile"
 sed 's/"m2.tile"/"broken.tile"/' "$work/study.toml" >"$work/broken.toml"
 out=$("$glidepath" study "$work/broken.toml" --out "$work/broken" 2>&1)
-[ $? -eq 2 ] && grep -q "3 failed" <<<"$out" && grep -q "p-0-2-0: failed (exit 2), log .*p-0-2-0.log" <<<"$out" ||
+[ $? -eq 2 ] && grep -q "3 failed" <<<"$out" && grep -q "p-0-0-2-0: failed (exit 2), log .*p-0-0-2-0.log" <<<"$out" ||
   fail "failed cases not listed with their logs: $out"
 
 # Slurm: a real one-node cluster.
@@ -82,8 +90,8 @@ else
   grep -q "9 done, 0 failed" <<<"$out" || fail "slurm study summary: $out"
   [ "$(ls "$work/slurm/slurm"/task-*.log | wc -l)" -eq 3 ] || fail "not 3 array tasks"
   # Identical to the local engine in everything but the timing column.
-  diff <(cut -d, -f1-17 "$work/local/results.csv") <(cut -d, -f1-17 "$work/slurm/results.csv") >/dev/null ||
-    fail "slurm results differ from local: $(diff <(cut -d, -f1-17 "$work/local/results.csv") <(cut -d, -f1-17 "$work/slurm/results.csv"))"
+  diff <(cut -d, -f1-18 "$work/local/results.csv") <(cut -d, -f1-18 "$work/slurm/results.csv") >/dev/null ||
+    fail "slurm results differ from local: $(diff <(cut -d, -f1-18 "$work/local/results.csv") <(cut -d, -f1-18 "$work/slurm/results.csv"))"
   # The same goto files but for their provenance line (when written).
   diff <(grep -v "^# glidepath goto list" "$work/local/choice/goto_l10.ma") \
     <(grep -v "^# glidepath goto list" "$work/slurm/choice/goto_l10.ma") >/dev/null || fail "slurm's robust choice differs"
@@ -93,7 +101,7 @@ else
   for _ in $(seq 300); do [ -z "$(squeue -h -j "$job" 2>/dev/null)" ] && break; sleep 0.2; done
   out=$("$glidepath" study collect "$work/detached" 2>&1) || fail "collect: $out"
   grep -q "9 done, 0 failed" <<<"$out" || fail "collect after detach: $out"
-  rm -rf "$work/detached/cases/p-2-1-0"
+  rm -rf "$work/detached/cases/p-0-2-1-0"
   out=$("$glidepath" study resubmit "$work/detached" 2>&1) || fail "resubmit: $out"
   grep -q "1 tasks resubmitted" <<<"$out" && grep -q "9 done, 0 failed" <<<"$out" || fail "resubmit: $out"
   "$here/slurm_cluster.sh" stop "$cluster"
