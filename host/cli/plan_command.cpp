@@ -32,6 +32,7 @@ namespace {
 struct PlanOptions {
     std::vector<std::string> inputs;
     std::string out, mission_file, start, goal, depart, region, method, depth_method, time_method, u_name, v_name;
+    std::optional<std::size_t> realization;
     std::string depart_sweep, speed_sweep, algorithm;
     // Unset unless given; a given value is checked like any other.
     std::optional<double> speed_m_s, spacing_m, tile_spacing_m, extra_time_s, max_compute_s;
@@ -104,7 +105,9 @@ void run_plan(const PlanOptions& options) {
     const bool terminal = isatty(STDERR_FILENO) != 0;
     Mission mission = mission_from(options);
     if (terminal) std::fprintf(stderr, "glidepath: reading the forecast...\r");
-    const LoadedTile tile = load_forecast(options.inputs, options.u_name, options.v_name, forecast_area(mission));
+    ForecastArea area = forecast_area(mission);
+    area.realization = options.realization;
+    const LoadedTile tile = load_forecast(options.inputs, options.u_name, options.v_name, area);
     PlanContext context;
     context.forecast_name = options.inputs.front();
     context.command_line = options.command_line;
@@ -175,8 +178,10 @@ void run_plan(const PlanOptions& options) {
 
     if (terminal) std::fprintf(stderr, "glidepath: planning...                 \r");
     const MissionField given_field(tile, mission);
-    const GrownPlan grown = plan_mission_growing_region(tile, given_field, mission, [&](const ForecastArea& area) {
-        return std::make_unique<LoadedTile>(load_forecast(options.inputs, options.u_name, options.v_name, area));
+    const GrownPlan grown = plan_mission_growing_region(tile, given_field, mission, [&](const ForecastArea& grown_area) {
+        ForecastArea member_area = grown_area;
+        member_area.realization = options.realization;
+        return std::make_unique<LoadedTile>(load_forecast(options.inputs, options.u_name, options.v_name, member_area));
     });
     const PlannedMission& plan = grown.plan;
     OutputFolder folder(options.out);
@@ -205,6 +210,7 @@ void add_plan_command(CLI::App& app) {
     c->add_option("--goal", o->goal, "goal LAT,LON (decimal degrees)");
     c->add_option("--depart", o->depart, "departure, ISO 8601 UTC");
     c->add_option("--speed", o->speed_m_s, "glider speed through the water, m/s (default 0.3)");
+    c->add_option("--realization", o->realization, "ensemble netCDF: the member to plan with (realization dimension, from 0)");
     c->add_option("--region", o->region, "S,W,N,E: the planning area (default: start-goal box + margin)");
     c->add_option("--spacing", o->spacing_m, "lattice spacing, m");
     c->add_option("--stencil", o->stencil_radius, "stencil radius 1-5: 8, 16, 32, 48 or 80 directions (default 3)");

@@ -26,6 +26,7 @@ struct TilesOptions {
     double spacing_m = 2000.0;
     int block_cells = 16;
     bool quiet = false;
+    std::optional<std::size_t> realization;
 };
 
 void run_tiles(const TilesOptions& options) {
@@ -33,6 +34,7 @@ void run_tiles(const TilesOptions& options) {
     ForecastOpenOptions open_options;
     open_options.u_name = options.u_name;
     open_options.v_name = options.v_name;
+    open_options.realization = options.realization;
     const ForecastSource source = open_forecast(options.inputs, open_options);
 
     TileRequest request;
@@ -80,6 +82,8 @@ void add_tiles_command(CLI::App& app) {
         ->required()
         ->check(CLI::ExistingFile);
     command->add_option("--out,-o", options->out, "tile file to write (atomically)")->required();
+    command->add_option("--realization", options->realization,
+                        "ensemble files: the member to convert (its realization dimension, from 0)");
     command->add_option("--region", options->region,
                         "S,W,N,E in degrees (default: the forecast's coverage, at most 2000 km a side)");
     command->add_option("--depth", options->depth, "MIN,MAX depth in metres to keep, plus one level beyond each")

@@ -25,10 +25,14 @@ bool is_tile_file(const std::string& path) {
 
 LoadedTile load_forecast(const std::vector<std::string>& inputs, const std::string& u_name, const std::string& v_name,
                          const ForecastArea& area) {
-    if (inputs.size() == 1 && is_tile_file(inputs[0])) return load_tile_file(inputs[0]);
+    if (inputs.size() == 1 && is_tile_file(inputs[0])) {
+        if (area.realization) throw InputError(inputs[0] + ": a tile file holds one member; --realization is for ensemble netCDF files");
+        return load_tile_file(inputs[0]);
+    }
     ForecastOpenOptions open;
     open.u_name = u_name;
     open.v_name = v_name;
+    open.realization = area.realization;
     const ForecastSource source = open_forecast(inputs, open);
     TileRequest request;
     if (area.region) {

@@ -19,6 +19,7 @@ struct ForecastArea {
     double margin_km = 50.0;
     double tile_spacing_m = 2000.0;
     double depth_max_m = 1000.0;
+    std::optional<std::size_t> realization;  // the member of an ensemble file (its realization dimension)
 };
 
 // True if the file starts with the tile magic.

@@ -59,6 +59,37 @@ int candidate_rank(const NetcdfFile& file, const std::string& var, Component com
     return 99;
 }
 
+// An ensemble's member dimension: its coordinate has CF standard_name
+// "realization", or it is named as ensembles name it.
+bool is_realization_dimension(const NetcdfFile& file, const std::string& dim_name) {
+    if (file.has_variable(dim_name) && file.text_attribute(dim_name, "standard_name").value_or("") == "realization") return true;
+    const std::string name = to_lower(dim_name);
+    return name == "realization" || name == "member" || name == "members" || name == "ensemble" || name == "ens" ||
+           name == "ensemble_member";
+}
+
+// Chooses the member `realization` of `var` (as asked, or the only one).
+void choose_realization(GriddedVariable& var, const std::optional<std::size_t>& realization) {
+    if (var.realization_dim < 0) {
+        if (realization) {
+            throw InputError(var.where() + ": has no realization (ensemble member) dimension, so --realization " +
+                             std::to_string(*realization) + " cannot be chosen");
+        }
+        return;
+    }
+    const NetcdfDimension& dim = var.dims[static_cast<std::size_t>(var.realization_dim)];
+    if (!realization && dim.length > 1) {
+        throw InputError(var.where() + ": has a realization dimension '" + dim.name + "' of " + std::to_string(dim.length) +
+                         " ensemble members: choose one with --realization K (0 to " + std::to_string(dim.length - 1) + ")");
+    }
+    const std::size_t index = realization.value_or(0);
+    if (index >= dim.length) {
+        throw InputError("--realization " + std::to_string(index) + ": " + var.where() + " has " +
+                         std::to_string(dim.length) + " members (0 to " + std::to_string(dim.length - 1) + ")");
+    }
+    var.realization_index = index;
+}
+
 // Fills the dimension roles, grid, packing and validity of a gridded variable.
 GriddedVariable describe_variable(const NetcdfFile& file, const std::string& var, bool is_velocity) {
     GriddedVariable gridded;
@@ -66,11 +97,14 @@ GriddedVariable describe_variable(const NetcdfFile& file, const std::string& var
     gridded.name = var;
     gridded.dims = file.dimensions(var);
     if (gridded.dims.size() < 2) throw InputError(gridded.where() + ": needs at least two horizontal dimensions");
-    if (gridded.dims.size() > 4) throw InputError(gridded.where() + ": more than four dimensions is not supported");
+    if (gridded.dims.size() > 5) throw InputError(gridded.where() + ": more than five dimensions is not supported");
     for (std::size_t d = 0; d + 2 < gridded.dims.size(); ++d) {
         const std::string& dim_name = gridded.dims[d].name;
         const bool has_coordinate = file.has_variable(dim_name) && file.dimensions(dim_name).size() == 1;
-        if (has_coordinate && is_time_coordinate(file, dim_name)) {
+        if (is_realization_dimension(file, dim_name)) {
+            if (gridded.realization_dim >= 0) throw InputError(gridded.where() + ": two realization dimensions");
+            gridded.realization_dim = static_cast<int>(d);
+        } else if (has_coordinate && is_time_coordinate(file, dim_name)) {
             gridded.time_dim = static_cast<int>(d);
         } else if (has_coordinate && is_vertical_coordinate(file, dim_name)) {
             gridded.depth_dim = static_cast<int>(d);
@@ -220,6 +254,7 @@ std::vector<double> GriddedVariable::read_slab(std::size_t time_index, std::size
     std::vector<std::size_t> start(dims.size(), 0), count(dims.size(), 1);
     if (time_dim >= 0) start[static_cast<std::size_t>(time_dim)] = time_index;
     if (depth_dim >= 0) start[static_cast<std::size_t>(depth_dim)] = depth_index;
+    if (realization_dim >= 0) start[static_cast<std::size_t>(realization_dim)] = realization_index;
     start[dims.size() - 2] = window.j0;
     start[dims.size() - 1] = window.i0;
     count[dims.size() - 2] = window.ny();
@@ -270,6 +305,8 @@ ForecastSource open_forecast(const std::vector<std::string>& paths, const Foreca
     }
     source.u = describe_variable(*u.file, u.name, true);
     source.v = describe_variable(*v_match->file, v_match->name, true);
+    choose_realization(source.u, options.realization);
+    choose_realization(source.v, options.realization);
 
     // Axes: taken from u, and v must agree.
     source.times_utc_s = time_axis_utc(source.u);

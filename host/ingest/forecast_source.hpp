@@ -42,6 +42,8 @@ struct GriddedVariable {
     std::vector<NetcdfDimension> dims;
     int time_dim = -1;   // index into dims, or -1
     int depth_dim = -1;  // index into dims, or -1
+    int realization_dim = -1;           // an ensemble's member dimension (CF standard_name realization), or -1
+    std::size_t realization_index = 0;  // the member read
     HorizontalGrid grid;
     double scale_factor = 1.0, add_offset = 0.0;
     double to_si = 1.0;  // multiplies scaled values into m/s (or radians)
@@ -68,6 +70,9 @@ struct ForecastSource {
 
 struct ForecastOpenOptions {
     std::string u_name, v_name;  // explicit variable names (both or neither)
+    // The member of an ensemble file (its realization dimension, counted
+    // from 0); required when that dimension has more than one member.
+    std::optional<std::size_t> realization;
 };
 
 // Opens the files and establishes the velocity pair and its axes.

@@ -109,6 +109,7 @@ void fly_plan(PlannedMission& plan, const PlanningSpace& space, const Transverse
     // waypoints on it at the subordinate target spacing, so that a replan
     // on board still has targets.
     PlannedMission straight = plan;
+    relink(straight);
     straight.route = {plan.route.front()};
     const PlanePoint a = plan.request.start, b = plan.request.goal;
     const double spacing_m = std::max(1.0, m.subordinate_target_spacing_km * 1000.0);

@@ -172,6 +172,17 @@ MissionField::MissionField(const LoadedTile& tile, const Mission& mission) {
     }
 }
 
+void relink(PlannedMission& plan) {
+    std::size_t offset = 0;
+    for (RestrictedArea& area : plan.areas) {
+        area.vertices = plan.area_vertices.data() + offset;
+        offset += area.vertex_count;
+    }
+    plan.request.areas = plan.areas.data();
+    plan.request.area_count = plan.areas.size();
+    plan.request.profiles = &plan.profiles;
+}
+
 PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_field, const Mission& input) {
     const auto started = std::chrono::steady_clock::now();
     PlannedMission plan;
@@ -285,6 +296,7 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
     // the glider's own steering brings in sooner is the plan.
     const auto route_candidate = [&](const std::vector<PlanWaypoint>& route_path) {
         PlannedMission candidate = plan;
+        relink(candidate);
         candidate.notes = planning_notes;
         set_route(candidate, frame, route_path, route_path);
         split_route(candidate);
@@ -297,6 +309,7 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
         if (candidate.flight.arrived() &&
             (!plan.flight.arrived() || candidate.flight.arrival_utc_s < plan.flight.arrival_utc_s)) {
             plan = std::move(candidate);
+            relink(plan);
         }
     }
     // A track the glider cannot fly by its own steering (a strong current
@@ -321,8 +334,10 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
                                   " m/s cannot be flown by the glider's own steering; planned as for " +
                                   fixed_text(slower.travel.speed_m_s, 2) + " m/s (ideal times are for that speed)");
         plan = std::move(candidate);
+            relink(plan);
     }
     plan.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    relink(plan);
     return plan;
 }
 

@@ -81,6 +81,12 @@ public:
     using InputError::InputError;
 };
 
+// Points `plan.request` at the plan's own dive profiles and restricted areas,
+// and each area at the plan's own vertices: a PlannedMission copied or
+// moved must be relinked before its request is used (its vectors' pointers
+// still refer to the original).
+void relink(PlannedMission& plan);
+
 // Plans `mission` through `field` over `tile`; throws InputError for bad
 // requests (start on land, departure outside the forecast, ...) and
 // NoRouteError when no route exists in the region.

@@ -40,6 +40,7 @@ GrownPlan plan_mission_growing_region(const LoadedTile& tile, const MissionField
     GrownPlan result;
     try {
         result.plan = plan_mission(tile, field, mission);
+        relink(result.plan);
         return result;
     } catch (const NoRouteError&) {
         if (mission.region || !mission.start || !mission.goal) throw;
@@ -56,6 +57,7 @@ GrownPlan plan_mission_growing_region(const LoadedTile& tile, const MissionField
             auto grown_field = std::make_unique<MissionField>(*grown_tile, grown);
             try {
                 result.plan = plan_mission(*grown_tile, *grown_field, grown);
+                relink(result.plan);
             } catch (const NoRouteError& error) {
                 last_error = error.what();
                 continue;

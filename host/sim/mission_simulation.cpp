@@ -46,8 +46,10 @@ MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile&
     // The two host plans are independent: made side by side.
     std::future<PlannedMission> truth_planning =
         std::async(std::launch::async, [&] { return plan_mission(truth, truth_field, mission); });
-    const PlannedMission forecast_plan = plan_mission(forecast, forecast_field, mission);
-    const PlannedMission truth_plan = truth_planning.get();
+    PlannedMission forecast_plan = plan_mission(forecast, forecast_field, mission);
+    PlannedMission truth_plan = truth_planning.get();  // moved out of the future: its pointers need relinking
+    relink(forecast_plan);
+    relink(truth_plan);
     sim.planning_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     sim.depart_utc_s = forecast_plan.request.depart_utc_s;
     const PlanePoint start = forecast_plan.request.start, goal = forecast_plan.request.goal;

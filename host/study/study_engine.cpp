@@ -87,6 +87,7 @@ void write_study_manifest(const StudyFolder& folder, const StudySpec& spec, cons
     j["kind"] = study_kind_name(spec.kind);
     j["missions"] = spec.missions;
     j["members"] = spec.members;
+    j["member_realizations"] = spec.member_realizations;
     nlohmann::json pairs = nlohmann::json::array();
     for (const ClosedLoopPair& p : spec.pairs) pairs.push_back({{"name", p.name}, {"truth", p.truth}, {"forecast", p.forecast}});
     j["closed_loop"] = pairs;
@@ -114,6 +115,7 @@ StudyManifest read_study_manifest(const StudyFolder& folder) {
         m.spec.kind = j.at("kind").get<std::string>() == "ensemble" ? StudyKind::ensemble : StudyKind::closed_loop;
         m.spec.missions = j.at("missions").get<std::vector<std::string>>();
         m.spec.members = j.at("members").get<std::vector<std::string>>();
+        m.spec.member_realizations = j.at("member_realizations").get<std::vector<int>>();
         for (const auto& p : j.at("closed_loop")) {
             m.spec.pairs.push_back({p.at("name").get<std::string>(), p.at("truth").get<std::string>(), p.at("forecast").get<std::string>()});
         }

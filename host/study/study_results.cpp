@@ -225,9 +225,14 @@ StudyResults collect_study(const StudyFolder& folder) {
             // out of every plan's cross-evaluation, and named.
             std::vector<std::unique_ptr<LoadedTile>> tiles;
             std::vector<std::unique_ptr<MissionField>> fields;
-            for (const std::string& member : m.spec.members) {
+            for (std::size_t member_index = 0; member_index < m.spec.members.size(); ++member_index) {
+                const std::string& member = m.spec.members[member_index];
                 try {
-                    auto tile = std::make_unique<LoadedTile>(load_forecast({member}, "", "", forecast_area(base)));
+                    ForecastArea area = forecast_area(base);
+                    if (m.spec.member_realizations[member_index] >= 0) {
+                        area.realization = static_cast<std::size_t>(m.spec.member_realizations[member_index]);
+                    }
+                    auto tile = std::make_unique<LoadedTile>(load_forecast({member}, "", "", area));
                     fields.push_back(std::make_unique<MissionField>(*tile, base));
                     tiles.push_back(std::move(tile));
                 } catch (const InputError& error) {

@@ -89,9 +89,26 @@ StudySpec read_study_file(const std::string& path) {
 
     const toml::table& forecasts = subtable(root, "forecasts", path);
     TableReader f(forecasts, path, "forecasts.");
-    f.only({"members"});
+    f.only({"members", "file", "realizations"});
     for (const std::string& member : string_list(f, forecasts, "members")) {
         spec.members.push_back(existing_file(path, "forecasts.members", member));
+        spec.member_realizations.push_back(-1);
+    }
+    if (const std::optional<std::string> file = f.text("file")) {
+        const std::string ensemble = existing_file(path, "forecasts.file", *file);
+        const toml::node* node = forecasts.get("realizations");
+        const toml::array* array = node ? node->as_array() : nullptr;
+        if (!array || array->empty()) {
+            throw InputError(f.name("realizations") + " must list the members of " + *file + " to use, e.g. [0, 1, 2]");
+        }
+        for (const toml::node& item : *array) {
+            const auto k = item.as_integer();
+            if (!k || k->get() < 0 || k->get() > 100000) throw InputError(f.name("realizations") + " must hold member indices from 0");
+            spec.members.push_back(ensemble);
+            spec.member_realizations.push_back(static_cast<int>(k->get()));
+        }
+    } else if (forecasts.get("realizations")) {
+        throw InputError(f.name("realizations") + " needs 'forecasts.file', the ensemble file");
     }
     if (const toml::node* node = root.get("closed_loop")) {
         const toml::array* array = node->as_array();
@@ -195,8 +212,11 @@ std::vector<StudyCase> expand_study(const StudySpec& spec, const std::string& st
                 c.member_index = static_cast<int>(m);
                 c.speed_index = static_cast<int>(v);
                 if (plan) {
-                    c.member = spec.members[m];
-                    c.args = {spec.members[m], "--mission", c.mission};
+                    const int realization = spec.member_realizations[m];
+                    c.member = spec.members[m] + (realization >= 0 ? "#" + std::to_string(realization) : "");
+                    c.args = {spec.members[m]};
+                    if (realization >= 0) c.args.insert(c.args.end(), {"--realization", std::to_string(realization)});
+                    c.args.insert(c.args.end(), {"--mission", c.mission});
                 } else {
                     c.member = spec.pairs[m].name;
                     c.args = {"--truth", spec.pairs[m].truth, "--forecast", spec.pairs[m].forecast, "--mission", c.mission};

@@ -8,8 +8,10 @@
 //   kind = "ensemble"            # or "closed_loop"
 //   mission = "mission.toml"     # start, goal, glider; paths relative to this file
 //   # or missions = ["a.toml", "b.toml"]: every case for each
-//   [forecasts]                  # ensemble: the members, one file each
+//   [forecasts]                  # ensemble: the members, one file each,
 //   members = ["m01.tile", "m02.tile"]
+//   file = "ensemble.nc"         # and/or members along a file's CF realization
+//   realizations = [0, 1, 2]     # dimension
 //   [[closed_loop]]              # closed_loop: truth/forecast pairs
 //   name = "tide 3 h late"
 //   truth = "truth.tile"
@@ -57,7 +59,8 @@ struct StudySpec {
     std::string path;  // the study file
     StudyKind kind = StudyKind::ensemble;
     std::vector<std::string> missions;     // absolute, at least one
-    std::vector<std::string> members;      // ensemble
+    std::vector<std::string> members;      // ensemble: member files
+    std::vector<int> member_realizations;  // per member: its realization in the file, or -1
     std::vector<ClosedLoopPair> pairs;     // closed_loop
     std::vector<std::int64_t> departures;  // empty: the mission's
     std::vector<double> speeds_m_s;        // empty: the mission's

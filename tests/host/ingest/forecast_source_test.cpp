@@ -268,3 +268,47 @@ TEST_CASE("a 0.0001-degree source grid (100 000 x 100 000, chunks unwritten) is 
     request.region = GeoBox{46.0, -54.0, 50.0, -50.0};  // still 40 000 x 40 000 points
     CHECK_THROWS_WITH_AS(build_tile(source, request, report), doctest::Contains("give a smaller --region"), InputError);
 }
+
+TEST_CASE("an ensemble file's realization dimension: one member is read as asked, and a choice is required") {
+    const TemporaryFolder folder;
+    // (realization=3, time=2, lat=3, lon=3): member k has u = 0.1 (k + 1).
+    NetcdfBuilder nc(folder.path("ens.nc"));
+    nc.dim("realization", 3).dim("time", 2).dim("lat", 3).dim("lon", 3);
+    nc.var("realization", NC_INT, {"realization"}, {0, 1, 2}, {{"standard_name", "realization"}});
+    nc.var("time", NC_DOUBLE, {"time"}, {0, 1}, {{"standard_name", "time"}, {"units", "hours since 2024-01-01 00:00:00"}});
+    nc.var("lat", NC_DOUBLE, {"lat"}, {47.0, 47.1, 47.2}, {{"units", "degrees_north"}});
+    nc.var("lon", NC_DOUBLE, {"lon"}, {-52.0, -51.9, -51.8}, {{"units", "degrees_east"}});
+    std::vector<double> u, v;
+    for (int member = 0; member < 3; ++member) {
+        for (int k = 0; k < 2 * 9; ++k) {
+            u.push_back(0.1 * (member + 1));
+            v.push_back(-0.05);
+        }
+    }
+    nc.var("uo", NC_FLOAT, {"realization", "time", "lat", "lon"}, u, {{"units", "m s-1"}, {"standard_name", "eastward_sea_water_velocity"}});
+    nc.var("vo", NC_FLOAT, {"realization", "time", "lat", "lon"}, v, {{"units", "m s-1"}, {"standard_name", "northward_sea_water_velocity"}});
+    nc.close();
+
+    ForecastOpenOptions options;
+    CHECK_THROWS_WITH_AS(open_forecast({folder.path("ens.nc")}, options),
+                         doctest::Contains("has a realization dimension 'realization' of 3 ensemble members: choose one with "
+                                           "--realization K (0 to 2)"),
+                         InputError);
+    options.realization = 3;
+    CHECK_THROWS_WITH_AS(open_forecast({folder.path("ens.nc")}, options), doctest::Contains("--realization 3: "), InputError);
+    for (std::size_t member = 0; member < 3; ++member) {
+        options.realization = member;
+        const ForecastSource source = open_forecast({folder.path("ens.nc")}, options);
+        CHECK(source.u.realization_index == member);
+        CHECK(source.times_utc_s.size() == 2);
+        const std::vector<double> slab = source.u.read_slab(1, 0, GridWindow{0, 3, 0, 3});
+        REQUIRE(slab.size() == 9);
+        for (double value : slab) CHECK(value == doctest::Approx(0.1 * (member + 1)).epsilon(1e-6));
+    }
+    // A file without one refuses the choice.
+    Layout layout;
+    write_forecast(folder.path("single.nc"), layout);
+    options.realization = 0;
+    CHECK_THROWS_WITH_AS(open_forecast({folder.path("single.nc")}, options),
+                         doctest::Contains("has no realization (ensemble member) dimension"), InputError);
+}

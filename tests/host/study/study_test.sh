@@ -72,6 +72,23 @@ out=$("$glidepath" study "$work/two.toml" --out "$work/two" 2>&1) || fail "two m
 grep -q "6 done, 0 failed" <<<"$out" && [ -f "$work/two/choice/mission/goto_l10.ma" ] &&
   [ -f "$work/two/choice/mission2/goto_l10.ma" ] && grep -q "robust choice for mission2.toml: case p-1-0-" <<<"$out" ||
   fail "two missions: $out"
+# Members along an ensemble file's realization dimension (made with ncgen
+# from two members' CDL) plan as the member files do.
+ncdump "$work/m0.nc" >"$work/m0.cdl" && ncdump "$work/m1.nc" >"$work/m1.cdl" &&
+  python3 "$here/ensemble_cdl.py" "$work/m0.cdl" "$work/m1.cdl" >"$work/ens.cdl" && ncgen -o "$work/ens.nc" "$work/ens.cdl" ||
+  fail "making the ensemble file"
+for form in files realizations; do
+  {
+    printf '[study]\nkind = "ensemble"\nmission = "mission.toml"\n[forecasts]\n'
+    if [ $form = files ]; then printf 'members = ["m0.nc", "m1.nc"]\n'; else printf 'file = "ens.nc"\nrealizations = [0, 1]\n'; fi
+  } >"$work/$form.toml"
+  out=$("$glidepath" study "$work/$form.toml" --out "$work/$form" 2>&1) || fail "ensemble as $form: $out"
+done
+diff <(cut -d, -f7-10 "$work/files/results.csv") <(cut -d, -f7-10 "$work/realizations/results.csv") >/dev/null &&
+  grep -q "ens.nc#1" "$work/realizations/results.csv" || fail "realizations differ from the member files:
+$(cat "$work/files/results.csv" "$work/realizations/results.csv")"
+out=$("$glidepath" plan "$work/ens.nc" --mission "$work/mission.toml" --out "$work/p" 2>&1)
+[ $? -eq 2 ] && grep -q "choose one with --realization K (0 to 1)" <<<"$out" || fail "ensemble without --realization: $out"
 # Bad input: a study file with an unknown key; a member that is no tile.
 printf '[study]\nkind = "ensemble"\nmisson = "x"\n' >"$work/bad.toml"
 out=$("$glidepath" study "$work/bad.toml" --out "$work/bad" 2>&1)
