@@ -144,6 +144,10 @@ PlanRequest Replanner::replan_request(const tile::TileHeader& h, const MissionPl
         request.lattice_spacing_m *= 1.25;
     }
     request.stencil_radius = static_cast<std::uint8_t>(plan.replan_stencil_radius());
+    // No strong-current fan on board yet: in the replan benchmark's 0.8 m/s
+    // double gyre it found faster ideal routes that the vehicle model could
+    // not fly at any of the fallback speeds (docs/planning.md).
+    request.fan_radius = request.stencil_radius;
     request.min_dive_depth_m = plan.min_dive_depth_m;
     request.profiles = &profiles_;
     request.travel.speed_m_s = plan.speed_m_s;
