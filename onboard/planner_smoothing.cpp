@@ -94,7 +94,8 @@ void Planner::refine(const PlanningSpace& space, PlanWaypoint* wp, std::size_t n
     constexpr double kDirections[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1},
                                           {0.7071067811865476, 0.7071067811865476}, {-0.7071067811865476, 0.7071067811865476},
                                           {0.7071067811865476, -0.7071067811865476}, {-0.7071067811865476, -0.7071067811865476}};
-    for (double step_m = 0.5 * space.lattice_spacing_m(); step_m >= space.lattice_spacing_m() / 32.0; step_m *= 0.5) {
+    for (int halving = 1; halving <= 5; ++halving) {  // steps of 1/2 down to 1/32 of the lattice spacing
+        const double step_m = space.lattice_spacing_m() / static_cast<double>(1 << halving);
         for (int pass = 0; pass < 8; ++pass) {
             bool improved = false;
             for (std::size_t k = 1; k + 1 < n; ++k) {
