@@ -82,14 +82,20 @@ void Planner::refine(const PlanningSpace& space, PlanWaypoint* wp, std::size_t n
     if (n < 3 || n > capacity_.max_waypoints) return;
     const double before_s = wp[n - 1].arrival_utc_s;
     for (std::size_t k = 0; k < n; ++k) scratch_[k] = wp[k];
-    // The arrival at waypoint k + 1 with waypoint k moved to p (infinity if
-    // either leg is impassable); wp[k - 1]'s arrival is current.
+    // The arrivals at waypoint k moved to p and at waypoint k + 1 after it
+    // (infinity where a leg is impassable); wp[k - 1]'s arrival is current.
+    struct Via {
+        double at_k = kInfinity, at_next = kInfinity;
+    };
     const auto arrival_via = [&](std::size_t k, PlanePoint p) {
+        Via via;
         const double t0 = wp[k - 1].arrival_utc_s;
         const LegTime in = space.leg(wp[k - 1].position, p, t0);
-        if (!in.passable()) return kInfinity;
-        const LegTime out = space.leg(p, wp[k + 1].position, t0 + in.time_s);
-        return out.passable() ? t0 + in.time_s + out.time_s : kInfinity;
+        if (!in.passable()) return via;
+        via.at_k = t0 + in.time_s;
+        const LegTime out = space.leg(p, wp[k + 1].position, via.at_k);
+        if (out.passable()) via.at_next = via.at_k + out.time_s;
+        return via;
     };
     constexpr double kDirections[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1},
                                           {0.7071067811865476, 0.7071067811865476}, {-0.7071067811865476, 0.7071067811865476},
@@ -99,14 +105,14 @@ void Planner::refine(const PlanningSpace& space, PlanWaypoint* wp, std::size_t n
         for (int pass = 0; pass < 8; ++pass) {
             bool improved = false;
             for (std::size_t k = 1; k + 1 < n; ++k) {
-                double best = arrival_via(k, wp[k].position);
+                Via best = arrival_via(k, wp[k].position);
                 PlanePoint best_position = wp[k].position;
                 for (const auto& d : kDirections) {
                     const PlanePoint p{wp[k].position.x_m + step_m * d[0], wp[k].position.y_m + step_m * d[1]};
                     if (!space.inside_region(p)) continue;
-                    const double t = arrival_via(k, p);
-                    if (t < best - 1e-6) {
-                        best = t;
+                    const Via via = arrival_via(k, p);
+                    if (via.at_next < best.at_next - 1e-6) {
+                        best = via;
                         best_position = p;
                     }
                 }
@@ -115,8 +121,7 @@ void Planner::refine(const PlanningSpace& space, PlanWaypoint* wp, std::size_t n
                     improved = true;
                 }
                 // Waypoint k's arrival as it now is, for the next one.
-                const LegTime in = space.leg(wp[k - 1].position, wp[k].position, wp[k - 1].arrival_utc_s);
-                wp[k].arrival_utc_s = wp[k - 1].arrival_utc_s + (in.passable() ? in.time_s : kInfinity);
+                wp[k].arrival_utc_s = best.at_k;
             }
             if (!space.simulate(wp, n) || !improved) break;
         }

@@ -225,46 +225,40 @@ double TileCurrentModel::speed_bound_m_s() const {
     return max_speed_cache_m_s_;
 }
 
-double TileCurrentModel::directional_bound_m_s(double ex, double ey) const {
+void TileCurrentModel::scan_directional_maxima() const {
     const double sector = 2.0 * kPi / kBoundDirections;
-    if (!directional_scanned_) {
-        // Directions k and k + 8 are opposite: one projection gives the
-        // largest along both (its maximum and minus its minimum).
-        constexpr int kHalf = kBoundDirections / 2;
-        double cos_k[kHalf], sin_k[kHalf], most[kHalf], least[kHalf];
-        for (int k = 0; k < kHalf; ++k) {
-            cos_k[k] = std::cos(k * sector);
-            sin_k[k] = std::sin(k * sector);
-            most[k] = -std::numeric_limits<double>::infinity();
-            least[k] = std::numeric_limits<double>::infinity();
-        }
-        const std::size_t cells = nx_ * ny_;
-        for (std::size_t t = 0; t < nt_; ++t) {
-            for (std::size_t z = 0; z < nz_; ++z) {
-                const std::int16_t* plane = tile_.samples + t * time_stride_ + z * level_stride_;
-                for (std::size_t c = 0; c < cells; ++c) {
-                    if (tile_.valid_levels[c] <= z) continue;
-                    const double u = plane[2 * c], v = plane[2 * c + 1];
-                    for (int k = 0; k < kHalf; ++k) {
-                        const double along = u * cos_k[k] + v * sin_k[k];
-                        most[k] = std::fmax(most[k], along);
-                        least[k] = std::fmin(least[k], along);
-                    }
-                }
-            }
-        }
-        for (int k = 0; k < kHalf; ++k) {
-            directional_max_m_s_[k] = most[k];
-            directional_max_m_s_[k + kHalf] = -least[k];
-        }
-        for (int k = 0; k < kBoundDirections; ++k) {
-            // No valid sample at all: no bound better than zero current.
-            directional_max_m_s_[k] = std::isfinite(directional_max_m_s_[k])
-                                          ? directional_max_m_s_[k] * tile_.header.velocity_step_m_s
-                                          : 0.0;
-        }
-        directional_scanned_ = true;
+    // Directions k and k + 8 are opposite: one projection gives the largest
+    // along both (its maximum and minus its minimum).
+    constexpr int kHalf = kBoundDirections / 2;
+    double cos_k[kHalf], sin_k[kHalf], most[kHalf], least[kHalf];
+    for (int k = 0; k < kHalf; ++k) {
+        cos_k[k] = std::cos(k * sector);
+        sin_k[k] = std::sin(k * sector);
+        most[k] = -std::numeric_limits<double>::infinity();
+        least[k] = std::numeric_limits<double>::infinity();
     }
+    for_each_valid_sample([&](double u, double v) {
+        for (int k = 0; k < kHalf; ++k) {
+            const double along = u * cos_k[k] + v * sin_k[k];
+            most[k] = std::fmax(most[k], along);
+            least[k] = std::fmin(least[k], along);
+        }
+    });
+    for (int k = 0; k < kHalf; ++k) {
+        directional_max_m_s_[k] = most[k];
+        directional_max_m_s_[k + kHalf] = -least[k];
+    }
+    for (int k = 0; k < kBoundDirections; ++k) {
+        // No valid sample at all: no bound better than zero current.
+        directional_max_m_s_[k] =
+            std::isfinite(directional_max_m_s_[k]) ? directional_max_m_s_[k] * tile_.header.velocity_step_m_s : 0.0;
+    }
+    directional_scanned_ = true;
+}
+
+double TileCurrentModel::directional_bound_m_s(double ex, double ey) const {
+    if (!directional_scanned_) scan_directional_maxima();
+    const double sector = 2.0 * kPi / kBoundDirections;
     double angle = std::atan2(ey, ex);
     if (angle < 0) angle += 2.0 * kPi;
     int k = static_cast<int>(angle / sector);
@@ -280,17 +274,7 @@ double TileCurrentModel::directional_bound_m_s(double ex, double ey) const {
 
 double TileCurrentModel::max_speed_m_s() const {
     double max_squared = 0.0;
-    const std::size_t cells = nx_ * ny_;
-    for (std::size_t t = 0; t < nt_; ++t) {
-        for (std::size_t z = 0; z < nz_; ++z) {
-            const std::int16_t* plane = tile_.samples + t * time_stride_ + z * level_stride_;
-            for (std::size_t c = 0; c < cells; ++c) {
-                if (tile_.valid_levels[c] <= z) continue;
-                const double u = plane[2 * c], v = plane[2 * c + 1];
-                if (u * u + v * v > max_squared) max_squared = u * u + v * v;
-            }
-        }
-    }
+    for_each_valid_sample([&](double u, double v) { max_squared = std::fmax(max_squared, u * u + v * v); });
     return std::sqrt(max_squared) * tile_.header.velocity_step_m_s;
 }
 

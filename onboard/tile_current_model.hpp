@@ -58,6 +58,22 @@ public:
     InterpolationMethods methods() const { return methods_; }
 
 private:
+    // Calls visit(u, v), in quanta, for every valid sample of the tile
+    // (every time step, level and wet cell): the scans behind the bounds.
+    template <typename Visit>
+    void for_each_valid_sample(Visit visit) const {
+        const std::size_t cells = nx_ * ny_;
+        for (std::size_t t = 0; t < nt_; ++t) {
+            for (std::size_t z = 0; z < nz_; ++z) {
+                const std::int16_t* plane = tile_.samples + t * time_stride_ + z * level_stride_;
+                for (std::size_t c = 0; c < cells; ++c) {
+                    if (tile_.valid_levels[c] > z) visit(static_cast<double>(plane[2 * c]), static_cast<double>(plane[2 * c + 1]));
+                }
+            }
+        }
+    }
+    // Fills directional_max_m_s_ (see directional_bound_m_s).
+    void scan_directional_maxima() const;
     // Nearest cell to fractional position (fx, fy), or false outside.
     bool nearest_cell(double fx, double fy, std::size_t& ix, std::size_t& iy) const;
     // The cells and weights of one x/y interpolation, shared by every level
