@@ -29,6 +29,7 @@ add_library(glidepath_host STATIC
   plan/route_lists.cpp
   sim/glider_simulator.cpp
   sim/mission_simulation.cpp
+  sim/truth_perturbation.cpp
   outputs/output_folder.cpp
   outputs/plan_map.cpp
   outputs/plan_outputs.cpp
@@ -36,6 +37,7 @@ add_library(glidepath_host STATIC
   study/study_spec.cpp
   study/study_engine.cpp
   study/study_results.cpp
+  study/closed_loop_summary.cpp
 )
 target_include_directories(glidepath_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)  # sim flies its scenarios side by side (std::async)

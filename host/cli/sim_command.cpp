@@ -17,6 +17,7 @@
 #include "plan/mission.hpp"
 #include "outputs/sim_report.hpp"
 #include "sim/mission_simulation.hpp"
+#include "sim/truth_perturbation.hpp"
 #include "outputs/output_folder.hpp"
 #include "outputs/plan_outputs.hpp"
 #include "tile_current_model.hpp"
@@ -28,7 +29,7 @@ namespace {
 
 struct SimOptions {
     std::vector<std::string> truth, forecast;
-    std::string mission_file, out, depart;
+    std::string mission_file, out, depart, perturb_truth;
     std::optional<double> surface_hours, drift_minutes, vertical_speed_m_s, speed_m_s;  // default: the mission file's
     double dt_s = 10.0, max_days = 30.0;
 };
@@ -151,8 +152,20 @@ void run_sim(const SimOptions& o) {
     }
     const bool terminal = isatty(STDERR_FILENO) != 0;
     if (terminal) std::fprintf(stderr, "glidepath sim: reading the truth and the forecast...\r");
-    const LoadedTile truth = load_forecast(o.truth, "", "", forecast_area(mission));
+    // Without --truth the truth is the forecast (perturbed, if asked).
+    const std::vector<std::string>& truth_inputs = o.truth.empty() ? o.forecast : o.truth;
     const LoadedTile forecast = load_forecast(o.forecast, "", "", forecast_area(mission));
+    LoadedTile truth = load_forecast(truth_inputs, "", "", forecast_area(mission));
+    std::string truth_name = truth_inputs.front();
+    if (!o.perturb_truth.empty()) {
+        const TruthPerturbation perturbation = parse_truth_perturbation(o.perturb_truth, "--perturb-truth");
+        const TransverseMercator truth_frame = tile_frame(truth.tile.header);
+        if (!mission.start || !mission.goal) throw InputError(o.mission_file + ": the mission needs a start and a goal");
+        const PlanePoint start = truth_frame.forward(GeoPoint{mission.start->lat_deg, mission.start->lon_deg});
+        const PlanePoint goal = truth_frame.forward(GeoPoint{mission.goal->lat_deg, mission.goal->lon_deg});
+        truth = perturb_tile(truth, perturbation, start, goal);
+        truth_name += " perturbed " + perturbation.spec();
+    }
     GliderModel model;
     model.surface_interval_s = mission.surface_interval_h * 3600.0;
     model.surface_drift_s = mission.surface_time_min * 60.0;
@@ -172,7 +185,7 @@ void run_sim(const SimOptions& o) {
     write_file_atomically(folder.path() + "/sim.svg", sim_svg(sim, truth, mission));
     const std::string table = simulation_table(sim);
     write_file_atomically(folder.path() + "/summary.txt", table);
-    write_file_atomically(folder.path() + "/sim.json", simulation_json(sim, o.truth.front(), o.forecast.front()));
+    write_file_atomically(folder.path() + "/sim.json", simulation_json(sim, truth_name, o.forecast.front()));
     folder.commit();
     if (terminal) std::fprintf(stderr, "%90s\r", "");
     std::fputs(table.c_str(), stdout);
@@ -196,7 +209,10 @@ void add_sim_command(CLI::App& app) {
         "(a) straight line with current correction, (b) the plan, (c) the plan with onboard replanning at\n"
         "every surfacing, (d) a plan made with the truth. TRUTH and FORECAST are tile or netCDF files; the\n"
         "fixture generator's --shift-hours, --scale, --jet-offset-km and --eddy make perturbed truths.");
-    c->add_option("--truth", o->truth, "the ocean the glider flies through")->required()->check(CLI::ExistingFile);
+    c->add_option("--truth", o->truth, "the ocean the glider flies through (default: the forecast)")->check(CLI::ExistingFile);
+    c->add_option("--perturb-truth", o->perturb_truth,
+                  "make the truth a perturbed copy: \"shift_h=H;scale=S;bias=U,V;displace_km=DX,DY;eddy=F,RIGHT_KM,SPEED,RADIUS_KM\" "
+                  "(host/sim/truth_perturbation.hpp)");
     c->add_option("--forecast", o->forecast, "the forecast the plans are made with")->required()->check(CLI::ExistingFile);
     c->add_option("--mission,-m", o->mission_file, "mission file (TOML; start, goal, departure needed)")->required()->check(CLI::ExistingFile);
     c->add_option("--out,-o", o->out, "output folder (replaced whole on success)")->required();

@@ -1,5 +1,7 @@
 #include "study/study_results.hpp"
 
+#include "study/closed_loop_summary.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -98,7 +100,8 @@ std::string results_svg(const StudyManifest& m, const StudyResults& r) {
         bool marked;
         std::string colour;
     };
-    std::vector<Point> points;
+    std::vector<Point> points, medians;  // medians: closed loop, one bar per ratio (marked: has values)
+    double x_span = 0.0;                 // closed loop: the x axis is fixed at [0, 3]
     std::string title, x_label, y_label;
     if (m.spec.kind == StudyKind::ensemble) {
         title = "arrival against departure across members (ring: robust choice)";
@@ -114,19 +117,25 @@ std::string results_svg(const StudyManifest& m, const StudyResults& r) {
             points.push_back({(depart - first) / 3600.0, y, chosen, "#3465a4"});
         }
     } else {
-        title = "closed loop: (c)/(b) (blue) and (c)/(a) (orange) per case";
-        x_label = "case";
+        title = "closed loop: distributions of (c)/(b), (c)/(a), (d)/(c) over the cases (bar: median)";
+        x_label = "(c)/(b)                                 (c)/(a)                                 (d)/(c)";
         y_label = "ratio of travel times";
-        double index = 0;
-        for (const StudyRow& row : r.rows) {
-            if (row.c_s && row.b_s) points.push_back({index, *row.c_s / *row.b_s, false, "#3465a4"});
-            if (row.c_s && row.a_s) points.push_back({index, *row.c_s / *row.a_s, false, "#f57900"});
-            index += 1;
+        const ClosedLoopSummary summary = summarise_closed_loop(r.rows);
+        const std::vector<double>* columns[3] = {&summary.c_over_b, &summary.c_over_a, &summary.d_over_c};
+        const char* colours[3] = {"#3465a4", "#f57900", "#4e9a06"};
+        for (int k = 0; k < 3; ++k) {
+            const std::vector<double>& values = *columns[k];
+            for (std::size_t i = 0; i < values.size(); ++i) {
+                const double jitter = values.size() > 1 ? 0.5 * static_cast<double>(i) / (values.size() - 1) - 0.25 : 0.0;
+                points.push_back({0.5 + k + jitter, values[i], false, colours[k]});
+            }
+            medians.push_back({0.5 + k, median_of(values), !values.empty(), colours[k]});
         }
+        x_span = 3.0;
     }
-    double x0 = 0, x1 = 1, y0 = 1e300, y1 = -1e300;
+    double x0 = 0, x1 = x_span > 0 ? x_span : 1, y0 = 1e300, y1 = -1e300;
     for (const Point& p : points) {
-        x1 = std::max(x1, p.x);
+        if (x_span <= 0) x1 = std::max(x1, p.x);
         y0 = std::min(y0, p.y);
         y1 = std::max(y1, p.y);
     }
@@ -157,6 +166,15 @@ std::string results_svg(const StudyManifest& m, const StudyResults& r) {
     for (const Point& p : points) {
         svg << "<circle cx=\"" << sx(p.x) << "\" cy=\"" << sy(p.y) << "\" r=\"3\" fill=\"" << p.colour << "\" opacity=\"0.7\"/>\n";
         if (p.marked) svg << "<circle cx=\"" << sx(p.x) << "\" cy=\"" << sy(p.y) << "\" r=\"8\" fill=\"none\" stroke=\"#cc0000\" stroke-width=\"2\"/>\n";
+    }
+    for (const Point& bar : medians) {
+        if (!bar.marked) continue;
+        svg << "<line x1=\"" << sx(bar.x - 0.35) << "\" y1=\"" << sy(bar.y) << "\" x2=\"" << sx(bar.x + 0.35) << "\" y2=\""
+            << sy(bar.y) << "\" stroke=\"" << bar.colour << "\" stroke-width=\"3\"/>\n";
+    }
+    if (x_span > 0 && y0 < 1.0 && y1 > 1.0) {
+        svg << "<line x1=\"" << sx(0) << "\" y1=\"" << sy(1.0) << "\" x2=\"" << sx(x_span) << "\" y2=\"" << sy(1.0)
+            << "\" stroke=\"#888888\" stroke-dasharray=\"4,3\"/>\n";
     }
     svg << "</svg>\n";
     return svg.str();
@@ -340,6 +358,9 @@ StudyResults collect_study(const StudyFolder& folder) {
     write_file_atomically(folder.dir + "/results.csv", csv.str());
     write_file_atomically(folder.dir + "/results.json", out.dump(1) + "\n");
     write_file_atomically(folder.dir + "/results.svg", results_svg(m, r));
+    if (m.spec.kind == StudyKind::closed_loop) {
+        write_file_atomically(folder.dir + "/closed_loop.md", closed_loop_markdown(summarise_closed_loop(r.rows), r.rows));
+    }
     return r;
 }
 

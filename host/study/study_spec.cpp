@@ -1,5 +1,8 @@
 #include "study/study_spec.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -7,6 +10,7 @@
 #include "common/input_error.hpp"
 #include "common/utc_time.hpp"
 #include "plan/toml_table_reader.hpp"
+#include "sim/truth_perturbation.hpp"
 
 namespace glidepath {
 
@@ -46,7 +50,105 @@ std::string format_number(double value) {
     return text.str();
 }
 
+// SplitMix64: a fixed, portable stream of pseudo-random numbers.
+std::uint64_t split_mix(std::uint64_t& state) {
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+}
+
+// Uniform in [0, 1).
+double uniform(std::uint64_t& state) { return static_cast<double>(split_mix(state) >> 11) * 0x1.0p-53; }
+
+// One [[closed_loop]] table: a truth/forecast pair.
+ClosedLoopPair read_pair(const toml::table& table, const std::string& path, std::size_t index) {
+    TableReader pair(table, path, "closed_loop.");
+    pair.only({"name", "truth", "forecast", "perturb", "mission"});
+    ClosedLoopPair p;
+    p.name = pair.text("name").value_or("pair " + std::to_string(index + 1));
+    const auto truth = pair.text("truth"), forecast = pair.text("forecast");
+    p.perturbation = pair.text("perturb").value_or("");
+    if (!forecast) throw InputError(path + ": closed_loop '" + p.name + "' needs a forecast");
+    if (!truth && p.perturbation.empty()) {
+        throw InputError(path + ": closed_loop '" + p.name + "' needs a truth, or 'perturb' to make one from the forecast");
+    }
+    if (!p.perturbation.empty()) (void)parse_truth_perturbation(p.perturbation, pair.name("perturb"));
+    p.forecast = existing_file(path, "closed_loop.forecast", *forecast);
+    p.truth = truth ? existing_file(path, "closed_loop.truth", *truth) : "";
+    if (const auto mission = pair.text("mission")) p.mission = existing_file(path, "closed_loop.mission", *mission);
+    return p;
+}
+
+// One [[closed_loop_family]] table: its `seeds` pairs.
+std::vector<ClosedLoopPair> read_family(const toml::table& table, const std::string& path) {
+    TableReader f(table, path, "closed_loop_family.");
+    f.only({"name", "family", "magnitude", "seeds", "forecast", "truth", "mission", "eddy_radius_km"});
+    const std::string name = f.text("name").value_or("family");
+    const std::string family = f.text("family").value_or("");
+    const toml::node* node = f.get("magnitude");
+    const toml::array* range = node ? node->as_array() : nullptr;
+    double lo = 0, hi = 0;
+    if (!range || range->size() != 2 || !(*range)[0].is_number() || !(*range)[1].is_number()) {
+        throw InputError(f.name("magnitude") + " must be [LOW, HIGH]");
+    }
+    lo = (*range)[0].value<double>().value_or(0.0);
+    hi = (*range)[1].value<double>().value_or(0.0);
+    if (!(lo <= hi)) throw InputError(f.name("magnitude") + ": LOW must not exceed HIGH");
+    int seeds = 1;
+    f.integer("seeds", seeds, 1, 10000);
+    double radius_km = 20.0;
+    f.number("eddy_radius_km", radius_km);
+    const auto forecast = f.text("forecast");
+    if (!forecast) throw InputError(path + ": closed_loop_family '" + name + "' needs a forecast");
+    ClosedLoopPair base;
+    base.forecast = existing_file(path, "closed_loop_family.forecast", *forecast);
+    if (const auto truth = f.text("truth")) base.truth = existing_file(path, "closed_loop_family.truth", *truth);
+    if (const auto mission = f.text("mission")) base.mission = existing_file(path, "closed_loop_family.mission", *mission);
+    std::vector<ClosedLoopPair> pairs;
+    for (int seed = 0; seed < seeds; ++seed) {
+        ClosedLoopPair p = base;
+        p.perturbation = family_perturbation(name, family, lo, hi, seed, radius_km);
+        if (p.perturbation.empty()) {
+            throw InputError(f.name("family") + " is '" + family + "': expected displaced, scaled, tide_shift, eddy or bias");
+        }
+        (void)parse_truth_perturbation(p.perturbation, f.name("magnitude"));  // a range the perturbation refuses
+        p.name = name + " " + family + " seed " + std::to_string(seed) + " (" + p.perturbation + ")";
+        pairs.push_back(p);
+    }
+    return pairs;
+}
+
 }  // namespace
+
+std::string family_perturbation(const std::string& name, const std::string& family, double magnitude_lo,
+                                double magnitude_hi, int seed, double eddy_radius_km) {
+    std::uint64_t state = 0x676C69646570ull + static_cast<std::uint64_t>(seed) * 0x100000001B3ull;
+    for (const char c : name + "/" + family) state = (state ^ static_cast<unsigned char>(c)) * 0x100000001B3ull;
+    const double magnitude = magnitude_lo + (magnitude_hi - magnitude_lo) * uniform(state);
+    const double angle = 2.0 * 3.14159265358979323846 * uniform(state);
+    const double sign = uniform(state) < 0.5 ? -1.0 : 1.0;
+    TruthPerturbation p;
+    if (family == "displaced") {
+        p.displace_x_m = 1000.0 * magnitude * std::cos(angle);
+        p.displace_y_m = 1000.0 * magnitude * std::sin(angle);
+    } else if (family == "scaled") {
+        p.amplitude_scale = magnitude;
+    } else if (family == "tide_shift") {
+        p.time_shift_s = sign * magnitude * 3600.0;
+    } else if (family == "eddy") {
+        p.eddy_speed_m_s = sign * magnitude;
+        p.eddy_along_fraction = 0.2 + 0.6 * uniform(state);
+        p.eddy_right_m = 1000.0 * eddy_radius_km * (2.0 * uniform(state) - 1.0);
+        p.eddy_radius_m = 1000.0 * eddy_radius_km;
+    } else if (family == "bias") {
+        p.bias_x_m_s = magnitude * std::cos(angle);
+        p.bias_y_m_s = magnitude * std::sin(angle);
+    } else {
+        return "";
+    }
+    return p.spec();
+}
 
 const char* study_kind_name(StudyKind kind) { return kind == StudyKind::ensemble ? "ensemble" : "closed_loop"; }
 
@@ -67,7 +169,7 @@ StudySpec read_study_file(const std::string& path) {
     StudySpec spec;
     spec.path = path;
     TableReader top(root, path, "");
-    top.only({"study", "forecasts", "closed_loop", "departures", "speeds", "cross_evaluation", "slurm"});
+    top.only({"study", "forecasts", "closed_loop", "closed_loop_family", "departures", "speeds", "cross_evaluation", "slurm"});
 
     const toml::table& study = subtable(root, "study", path);
     TableReader s(study, path, "study.");
@@ -82,7 +184,7 @@ StudySpec read_study_file(const std::string& path) {
     for (const std::string& mission : string_list(s, study, "missions")) {
         spec.missions.push_back(existing_file(path, "study.missions", mission));
     }
-    if (spec.missions.empty()) {
+    if (spec.missions.empty() && !root.get("closed_loop") && !root.get("closed_loop_family")) {
         throw InputError(path + ": 'study.mission' is missing: name the mission file (start, goal, glider), or "
                                 "several as missions = [...]");
     }
@@ -110,21 +212,26 @@ StudySpec read_study_file(const std::string& path) {
     } else if (forecasts.get("realizations")) {
         throw InputError(f.name("realizations") + " needs 'forecasts.file', the ensemble file");
     }
-    if (const toml::node* node = root.get("closed_loop")) {
+    for (const char* key : {"closed_loop", "closed_loop_family"}) {
+        const toml::node* node = root.get(key);
+        if (!node) continue;
         const toml::array* array = node->as_array();
-        if (!array) throw InputError(path + ": 'closed_loop' must be an array of tables ([[closed_loop]])");
+        const std::string shape = path + ": '" + key + "' must be an array of tables ([[" + key + "]])";
+        if (!array) throw InputError(shape);
         for (const toml::node& item : *array) {
             const toml::table* table = item.as_table();
-            if (!table) throw InputError(path + ": 'closed_loop' must be an array of tables ([[closed_loop]])");
-            TableReader pair(*table, path, "closed_loop.");
-            pair.only({"name", "truth", "forecast"});
-            ClosedLoopPair p;
-            p.name = pair.text("name").value_or("pair " + std::to_string(spec.pairs.size() + 1));
-            const auto truth = pair.text("truth"), forecast = pair.text("forecast");
-            if (!truth || !forecast) throw InputError(path + ": closed_loop '" + p.name + "' needs both truth and forecast");
-            p.truth = existing_file(path, "closed_loop.truth", *truth);
-            p.forecast = existing_file(path, "closed_loop.forecast", *forecast);
-            spec.pairs.push_back(p);
+            if (!table) throw InputError(shape);
+            if (std::string(key) == "closed_loop") {
+                spec.pairs.push_back(read_pair(*table, path, spec.pairs.size()));
+            } else {
+                for (ClosedLoopPair& p : read_family(*table, path)) spec.pairs.push_back(std::move(p));
+            }
+        }
+    }
+    // A pair's own mission joins the study's missions.
+    for (const ClosedLoopPair& p : spec.pairs) {
+        if (!p.mission.empty() && std::find(spec.missions.begin(), spec.missions.end(), p.mission) == spec.missions.end()) {
+            spec.missions.push_back(p.mission);
         }
     }
     if (spec.kind == StudyKind::ensemble && spec.members.empty()) {
@@ -132,6 +239,10 @@ StudySpec read_study_file(const std::string& path) {
     }
     if (spec.kind == StudyKind::closed_loop && spec.pairs.empty()) {
         throw InputError(path + ": a closed_loop study needs at least one [[closed_loop]] truth/forecast pair");
+    }
+    if (spec.missions.empty()) {
+        throw InputError(path + ": 'study.mission' is missing: name the mission file (start, goal, glider), or "
+                                "several as missions = [...], or one per pair");
     }
 
     const toml::table& departures = subtable(root, "departures", path);
@@ -196,10 +307,12 @@ std::vector<StudyCase> expand_study(const StudySpec& spec, const std::string& st
     std::vector<StudyCase> cases;
     const std::size_t departures = spec.departures.empty() ? 1 : spec.departures.size();
     const std::size_t speeds = spec.speeds_m_s.empty() ? 1 : spec.speeds_m_s.size();
-    const std::size_t sources = spec.kind == StudyKind::ensemble ? spec.members.size() : spec.pairs.size();
+    const bool plan_kind = spec.kind == StudyKind::ensemble;
+    const std::size_t sources = plan_kind ? spec.members.size() : spec.pairs.size();
     for (std::size_t q = 0; q < spec.missions.size(); ++q) {
     for (std::size_t d = 0; d < departures; ++d) {
         for (std::size_t m = 0; m < sources; ++m) {
+            if (!plan_kind && !spec.pairs[m].mission.empty() && spec.pairs[m].mission != spec.missions[q]) continue;
             for (std::size_t v = 0; v < speeds; ++v) {
                 StudyCase c;
                 const bool plan = spec.kind == StudyKind::ensemble;
@@ -219,7 +332,10 @@ std::vector<StudyCase> expand_study(const StudySpec& spec, const std::string& st
                     c.args.insert(c.args.end(), {"--mission", c.mission});
                 } else {
                     c.member = spec.pairs[m].name;
-                    c.args = {"--truth", spec.pairs[m].truth, "--forecast", spec.pairs[m].forecast, "--mission", c.mission};
+                    const ClosedLoopPair& pair = spec.pairs[m];
+                    c.args = {"--forecast", pair.forecast, "--mission", c.mission};
+                    if (!pair.truth.empty()) c.args.insert(c.args.end(), {"--truth", pair.truth});
+                    if (!pair.perturbation.empty()) c.args.insert(c.args.end(), {"--perturb-truth", pair.perturbation});
                 }
                 if (!spec.departures.empty()) {
                     c.depart_utc_s = spec.departures[d];

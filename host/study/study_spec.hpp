@@ -14,8 +14,17 @@
 //   realizations = [0, 1, 2]     # dimension
 //   [[closed_loop]]              # closed_loop: truth/forecast pairs
 //   name = "tide 3 h late"
-//   truth = "truth.tile"
+//   truth = "truth.tile"         # or leave out: the forecast, perturbed by
 //   forecast = "forecast.tile"
+//   perturb = "shift_h=3"        # (optional, sim/truth_perturbation.hpp)
+//   mission = "a.toml"           # optional: fly this pair for this mission only
+//   [[closed_loop_family]]       # closed_loop: `seeds` pairs drawn from a family
+//   name = "jet"
+//   family = "displaced"         # displaced (km), scaled (factor), tide_shift (h),
+//                                # eddy (m/s), bias (m/s)
+//   magnitude = [5.0, 15.0]      # drawn uniformly; direction or sign at random
+//   seeds = 3
+//   forecast = "jet.tile"        # and optional truth, mission as above
 //   [departures]                 # optional: else the mission's departure
 //   from = "2024-01-01T00:00:00Z"
 //   to = "2024-01-02T00:00:00Z"
@@ -45,7 +54,14 @@ const char* study_kind_name(StudyKind kind);
 
 struct ClosedLoopPair {
     std::string name, truth, forecast;  // paths absolute (resolved against the study file)
+    std::string perturbation;           // the truth is perturbed by this spec (empty: as it is)
+    std::string mission;                // fly for this mission only (empty: every mission)
 };
+
+// The perturbation spec drawn for seed `seed` of a family (above):
+// deterministic in (name, family, magnitude range, seed).
+std::string family_perturbation(const std::string& name, const std::string& family, double magnitude_lo,
+                                double magnitude_hi, int seed, double eddy_radius_km);
 
 struct SlurmSettings {
     int cases_per_task = 8;
