@@ -1,8 +1,10 @@
 #include "gliderdos_files.hpp"
 
 #include <cmath>
+#include <cstring>
 
 #include "text_buffer.hpp"
+#include "text_lines.hpp"
 
 namespace glidepath {
 
@@ -79,6 +81,43 @@ std::size_t format_yo(double climb_to_m, double dive_to_m, double altitude_margi
                 "\tb_arg: end_action(enum) 2 # resume\n<end:b_arg>\n",
                 comment, climb_to_m, dive_to_m, clamp(dive_to_m), altitude_margin_m, clamp(climb_to_m));
     return text.overflowed() ? 0 : text.size();
+}
+
+namespace {
+
+// GliderDOS [-]DDDMM.MMMM to decimal degrees.
+double from_gliderdos(double value) {
+    const double magnitude = std::fabs(value);
+    const double whole = std::floor(magnitude / 100.0);
+    const double degrees = whole + (magnitude - 100.0 * whole) / 60.0;
+    return value < 0 ? -degrees : degrees;
+}
+
+}  // namespace
+
+long parse_goto_waypoints(const char* text, std::size_t size, GeoPoint* out, std::size_t capacity) {
+    std::size_t pos = 0, count = 0;
+    bool inside = false, ended = false;
+    while (pos < size && !ended) {
+        const TextLine line = next_text_line(text, size, pos);
+        if (line.count == 0) continue;
+        if (!inside) {
+            inside = std::strcmp(line.words[0], "<start:waypoints>") == 0;
+            continue;
+        }
+        if (std::strcmp(line.words[0], "<end:waypoints>") == 0) {
+            ended = true;
+            continue;
+        }
+        double lon = 0.0, lat = 0.0;
+        if (line.count != 2 || !decimal_number(line.words[0], lon) || !decimal_number(line.words[1], lat)) return -1;
+        const GeoPoint point{from_gliderdos(lat), from_gliderdos(lon)};
+        if (std::fabs(point.lat_deg) > 90.0 || std::fabs(point.lon_deg) > 360.0) return -1;
+        if (count < capacity) out[count] = point;
+        ++count;
+    }
+    if (!ended) return -1;
+    return static_cast<long>(count < capacity ? count : capacity);
 }
 
 }  // namespace glidepath

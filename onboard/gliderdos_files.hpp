@@ -40,6 +40,12 @@ double gliderdos_written_degrees(double degrees);
 std::size_t format_goto_list(const GotoWaypoint* waypoints, std::size_t count, double waypoint_radius_m,
                              const char* header_comment, char* out, std::size_t capacity);
 
+// Reads the waypoints of a goto list as format_goto_list writes it (the
+// lines between <start:waypoints> and <end:waypoints>, "LON LAT" in
+// GliderDOS degrees-minutes); returns how many were read into `out`
+// (at most `capacity`), or -1 if the text is not such a list.
+long parse_goto_waypoints(const char* text, std::size_t size, GeoPoint* out, std::size_t capacity);
+
 // Writes a GliderDOS yo behaviour for a dive profile, `comment` on its
 // second line (the host and the replanner write the same text for the same
 // profile and goto file); returns the length or 0 if it does not fit.

@@ -5,71 +5,11 @@
 #include <cstring>
 
 #include "text_buffer.hpp"
+#include "text_lines.hpp"
 
 namespace glidepath {
 
 namespace {
-
-// One line split into at most four whitespace-separated words, in place.
-struct Line {
-    char words[4][64] = {};
-    int count = 0;
-    bool too_long = false;
-};
-
-// Reads the line starting at text[pos]; advances pos past its newline.
-Line next_line(const char* text, std::size_t size, std::size_t& pos) {
-    Line line;
-    int word = -1;
-    std::size_t length = 0;
-    bool in_word = false, comment = false;
-    for (; pos < size && text[pos] != '\n'; ++pos) {
-        const char c = text[pos];
-        if (comment) continue;
-        if (c == '#') {
-            comment = true;
-            continue;
-        }
-        const bool space = c == ' ' || c == '\t' || c == '\r';
-        if (space) {
-            in_word = false;
-            continue;
-        }
-        if (!in_word) {
-            in_word = true;
-            if (++word >= 4) {
-                line.too_long = true;
-                continue;
-            }
-            length = 0;
-        }
-        if (word < 4) {
-            if (length + 1 >= sizeof line.words[0]) {
-                line.too_long = true;
-                continue;
-            }
-            line.words[word][length++] = c;
-            line.words[word][length] = '\0';
-        }
-    }
-    if (pos < size) ++pos;  // the newline
-    line.count = word + 1 > 4 ? 4 : word + 1;
-    return line;
-}
-
-// Decimal only (digits, sign, point, exponent), as GliderDOS and science-bay
-// scripts write numbers: strtod alone would also take hex, inf and nan.
-bool number(const char* word, double& out) {
-    for (const char* c = word; *c != '\0'; ++c) {
-        const bool decimal = (*c >= '0' && *c <= '9') || *c == '-' || *c == '+' || *c == '.' || *c == 'e' || *c == 'E';
-        if (!decimal) return false;
-    }
-    char* end = nullptr;
-    const double value = std::strtod(word, &end);
-    if (end == word || *end != '\0' || !std::isfinite(value)) return false;
-    out = value;
-    return true;
-}
 
 // One mission plan key: its name, how it reads and writes the struct, and
 // the values it accepts. The parser and the writer both go through this
@@ -112,6 +52,10 @@ const PlanKey kPlanKeys[] = {
     {"dac_correction", [](const MissionPlanFile& p) { return p.dac_correction ? 1.0 : 0.0; }, [](MissionPlanFile& p, double v) { p.dac_correction = v != 0.0; }, -kAny, kAny, false},
     {"dac_length_scale_m", [](const MissionPlanFile& p) { return p.dac_length_scale_m; }, [](MissionPlanFile& p, double v) { p.dac_length_scale_m = v; }, -kAny, kAny, false},
     {"dac_time_scale_s", [](const MissionPlanFile& p) { return p.dac_time_scale_s; }, [](MissionPlanFile& p, double v) { p.dac_time_scale_s = v; }, -kAny, kAny, false},
+    {"dac_history_dives", [](const MissionPlanFile& p) { return static_cast<double>(p.dac_history_dives); }, [](MissionPlanFile& p, double v) { p.dac_history_dives = static_cast<int>(v); }, 1, 64, true},
+    {"dac_memory_s", [](const MissionPlanFile& p) { return p.dac_memory_s; }, [](MissionPlanFile& p, double v) { p.dac_memory_s = v; }, 600.0, 365 * 86400.0, false},
+    {"dac_noise_m_s", [](const MissionPlanFile& p) { return p.dac_noise_m_s; }, [](MissionPlanFile& p, double v) { p.dac_noise_m_s = v; }, 0.001, 1.0, false},
+    {"dac_gate", [](const MissionPlanFile& p) { return p.dac_gate; }, [](MissionPlanFile& p, double v) { p.dac_gate = v; }, 1.0, 1000.0, false},
 };
 
 }  // namespace
@@ -132,7 +76,7 @@ ParseError parse_mission_plan(const char* text, std::size_t size, MissionPlanFil
     std::size_t pos = 0, line_number = 0;
     bool have_format = false;
     while (pos < size) {
-        const Line line = next_line(text, size, pos);
+        const TextLine line = next_text_line(text, size, pos);
         ++line_number;
         if (line.count == 0) continue;
         if (line.too_long) return ParseError{line_number, "line has too many or too long words"};
@@ -147,8 +91,8 @@ ParseError parse_mission_plan(const char* text, std::size_t size, MissionPlanFil
         }
         if (std::strcmp(key, "target") == 0) {
             MissionTarget target;
-            if (line.count != 4 || !number(line.words[1], target.lat_deg) || !number(line.words[2], target.lon_deg) ||
-                !number(line.words[3], target.planned_utc_s) || std::fabs(target.lat_deg) > 90.0) {
+            if (line.count != 4 || !decimal_number(line.words[1], target.lat_deg) || !decimal_number(line.words[2], target.lon_deg) ||
+                !decimal_number(line.words[3], target.planned_utc_s) || std::fabs(target.lat_deg) > 90.0) {
                 return ParseError{line_number, "target needs LAT LON PLANNED_UTC_S (numbers, |LAT| <= 90)"};
             }
             if (plan.target_count == kMaxTargets) return ParseError{line_number, "more than 64 targets"};
@@ -156,7 +100,7 @@ ParseError parse_mission_plan(const char* text, std::size_t size, MissionPlanFil
             continue;
         }
         double value = 0.0;
-        if (line.count != 2 || !number(line.words[1], value)) return ParseError{line_number, "expected 'key number'"};
+        if (line.count != 2 || !decimal_number(line.words[1], value)) return ParseError{line_number, "expected 'key number'"};
         const PlanKey* found = nullptr;
         for (const PlanKey& k : kPlanKeys) {
             if (std::strcmp(key, k.name) == 0) found = &k;
@@ -175,20 +119,24 @@ ParseError parse_mission_plan(const char* text, std::size_t size, MissionPlanFil
 
 ParseError parse_surfacing_state(const char* text, std::size_t size, SurfacingState& state) {
     state = SurfacingState{};
-    bool seen[5] = {false, false, false, false, false};
-    const char* keys[5] = {"time_utc_s", "lat_deg", "lon_deg", "m_water_vx", "m_water_vy"};
-    double* values[5] = {&state.time_utc_s, &state.lat_deg, &state.lon_deg, &state.water_vx_m_s, &state.water_vy_m_s};
+    constexpr int kKeys = 11, kRequired = 5;
+    bool seen[kKeys] = {};
+    const char* keys[kKeys] = {"time_utc_s", "lat_deg", "lon_deg", "m_water_vx", "m_water_vy", "prev_time_utc_s",
+                               "prev_lat_deg", "prev_lon_deg", "m_dr_time", "climb_to_m", "dive_to_m"};
+    double* values[kKeys] = {&state.time_utc_s, &state.lat_deg, &state.lon_deg, &state.water_vx_m_s,
+                             &state.water_vy_m_s, &state.previous_time_utc_s, &state.previous_lat_deg,
+                             &state.previous_lon_deg, &state.dr_time_s, &state.climb_to_m, &state.dive_to_m};
     std::size_t pos = 0, line_number = 0;
     while (pos < size) {
-        const Line line = next_line(text, size, pos);
+        const TextLine line = next_text_line(text, size, pos);
         ++line_number;
         if (line.count == 0) continue;
         double value = 0.0;
-        if (line.too_long || line.count != 2 || !number(line.words[1], value)) {
+        if (line.too_long || line.count != 2 || !decimal_number(line.words[1], value)) {
             return ParseError{line_number, "expected 'key number'"};
         }
         bool known = false;
-        for (int k = 0; k < 5; ++k) {
+        for (int k = 0; k < kKeys; ++k) {
             if (std::strcmp(line.words[0], keys[k]) == 0) {
                 if (seen[k]) return ParseError{line_number, "key given twice"};
                 *values[k] = value;
@@ -197,11 +145,26 @@ ParseError parse_surfacing_state(const char* text, std::size_t size, SurfacingSt
         }
         if (!known) return ParseError{line_number, "unknown key"};
     }
-    for (int k = 0; k < 5; ++k) {
+    for (int k = 0; k < kRequired; ++k) {
         if (!seen[k]) return ParseError{line_number, "missing one of time_utc_s, lat_deg, lon_deg, m_water_vx, m_water_vy"};
     }
     if (std::fabs(state.lat_deg) > 90.0 || std::fabs(state.water_vx_m_s) > 5.0 || std::fabs(state.water_vy_m_s) > 5.0) {
         return ParseError{line_number, "latitude or depth-averaged current out of range"};
+    }
+    const int previous = static_cast<int>(seen[5]) + static_cast<int>(seen[6]) + static_cast<int>(seen[7]);
+    if (previous != 0 && previous != 3) return ParseError{line_number, "prev_time_utc_s, prev_lat_deg, prev_lon_deg: give all three or none"};
+    state.has_previous_fix = previous == 3;
+    if (state.has_previous_fix && (std::fabs(state.previous_lat_deg) > 90.0 || !(state.previous_time_utc_s < state.time_utc_s))) {
+        return ParseError{line_number, "prev_lat_deg out of range, or prev_time_utc_s not before time_utc_s"};
+    }
+    state.has_dr_time = seen[8];
+    if (state.has_dr_time && !(state.dr_time_s > 0.0 && state.dr_time_s < 30 * 86400.0)) {
+        return ParseError{line_number, "m_dr_time must be positive seconds (under 30 days)"};
+    }
+    if (seen[9] != seen[10]) return ParseError{line_number, "climb_to_m and dive_to_m: give both or neither"};
+    state.has_profile = seen[9];
+    if (state.has_profile && !(state.climb_to_m >= 0.0 && state.dive_to_m > state.climb_to_m && state.dive_to_m < 12000.0)) {
+        return ParseError{line_number, "climb_to_m must be at least 0 and shallower than dive_to_m"};
     }
     return ParseError{};
 }

@@ -17,6 +17,8 @@
 //   region_margin_m 30000                  replanning area: fix-target box + margin
 //   max_compute_s 30 | max_vertices 40000 | extra_time_s 1800
 //   dac_correction 1 | dac_length_scale_m 20000 | dac_time_scale_s 21600
+//   dac_history_dives 24 | dac_memory_s 172800 | dac_noise_m_s 0.04 | dac_gate 5
+//                                          the forecast-error estimate (forecast_error_estimate.hpp)
 //   target LAT LON PLANNED_UTC_S           subordinate targets in order; the last is the goal
 //
 // Numbers are decimal, optionally with an exponent (1.5e3); hexadecimal,
@@ -26,6 +28,12 @@
 //   time_utc_s 1704103200                  UTC seconds of the GPS fix
 //   lat_deg 48.1 | lon_deg -51.3           the fix, decimal degrees
 //   m_water_vx 0.05 | m_water_vy -0.01     depth-averaged current of the last dive, m/s east/north
+// and, optional (older state files lack them; the replan says what it
+// assumed instead):
+//   prev_time_utc_s 1704088800             the previous fix, where and when the dive began
+//   prev_lat_deg 48.0 | prev_lon_deg -51.4 (all three or none)
+//   m_dr_time 13500                        seconds underwater the DAC averaged (Slocum m_dr_time)
+//   climb_to_m 0 | dive_to_m 180           the yo flown (both or none)
 #pragma once
 
 #include <cstddef>
@@ -63,7 +71,11 @@ struct MissionPlanFile {
     std::uint32_t max_vertices = 40000;
     double extra_time_s = 1800.0;
     bool dac_correction = true;
-    double dac_length_scale_m = 20000.0, dac_time_scale_s = 6 * 3600.0;
+    double dac_length_scale_m = 20000.0, dac_time_scale_s = 6 * 3600.0;  // the newest dive's residual, spread
+    int dac_history_dives = 24;        // dives the forecast-error estimate remembers
+    double dac_memory_s = 2 * 86400.0; // a dive's weight in the estimate falls by e over this age
+    double dac_noise_m_s = 0.04;       // one DAC's error (per component) against the dive-averaged truth
+    double dac_gate = 5.0;             // innovations beyond this many standard deviations are rejected
     MissionTarget targets[kMaxTargets];
     std::size_t target_count = 0;
 
@@ -77,6 +89,13 @@ struct SurfacingState {
     double time_utc_s = 0.0;
     double lat_deg = 0.0, lon_deg = 0.0;
     double water_vx_m_s = 0.0, water_vy_m_s = 0.0;
+    // Optional: the dive the DAC was measured over.
+    bool has_previous_fix = false;
+    double previous_time_utc_s = 0.0, previous_lat_deg = 0.0, previous_lon_deg = 0.0;
+    bool has_dr_time = false;
+    double dr_time_s = 0.0;
+    bool has_profile = false;
+    double climb_to_m = 0.0, dive_to_m = 0.0;
 };
 
 // Where parsing failed: the 1-based line, and a static description.
@@ -91,7 +110,8 @@ struct ParseError {
 // Writes `plan` as mission plan text, every key of the table the parser
 // reads and then the targets; returns the length, or 0 if it does not fit.
 std::size_t format_mission_plan(const MissionPlanFile& plan, char* out, std::size_t capacity);
-// Parses surfacing state lines; every key is required.
+// Parses surfacing state lines: the first five keys required, the dive's
+// optional (a group all or none), none twice.
 [[nodiscard]] ParseError parse_surfacing_state(const char* text, std::size_t size, SurfacingState& state);
 
 }  // namespace glidepath

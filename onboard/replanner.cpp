@@ -24,53 +24,13 @@ const char* replan_status_name(ReplanStatus status) {
     switch (status) {
         case ReplanStatus::planned: return "planned";
         case ReplanStatus::partial: return "partial";
+        case ReplanStatus::kept: return "kept";
         case ReplanStatus::no_target_left: return "no_target_left";
         case ReplanStatus::bad_request: return "bad_request";
         case ReplanStatus::capacity_exceeded: return "capacity_exceeded";
         case ReplanStatus::internal_error: return "internal_error";
     }
     return "unknown";
-}
-
-CorrectedField::CorrectedField(const CurrentField& forecast, PlanePoint fix, double t_fix_utc_s, double delta_u_m_s,
-                               double delta_v_m_s, double length_scale_m, double time_scale_s)
-    : forecast_(forecast),
-      fix_(fix),
-      t_fix_utc_s_(t_fix_utc_s),
-      delta_u_m_s_(delta_u_m_s),
-      delta_v_m_s_(delta_v_m_s),
-      length_scale_m_(length_scale_m > 0 ? length_scale_m : 1.0),
-      time_scale_s_(time_scale_s > 0 ? time_scale_s : 1.0) {}
-
-CurrentSample CorrectedField::sample(double x_m, double y_m, double depth_m, double t_utc_s) const {
-    CurrentSample c = forecast_.sample(x_m, y_m, depth_m, t_utc_s);
-    if (!has_current(c.status)) return c;
-    const double weight = std::exp(-distance(PlanePoint{x_m, y_m}, fix_) / length_scale_m_ -
-                                   std::fabs(t_utc_s - t_fix_utc_s_) / time_scale_s_);
-    c.u_m_s += delta_u_m_s_ * weight;
-    c.v_m_s += delta_v_m_s_ * weight;
-    return c;
-}
-
-bool depth_averaged_current(const CurrentField& field, PlanePoint p, double t_utc_s, double top_m, double bottom_m,
-                            double& u_m_s, double& v_m_s) {
-    const double seabed = field.seabed_depth_m(p.x_m, p.y_m);
-    if (seabed < 0.0) return false;
-    if (bottom_m > seabed) bottom_m = seabed;
-    if (bottom_m < top_m) bottom_m = top_m;
-    double su = 0.0, sv = 0.0;
-    int n = 0;
-    for (int k = 0; k <= 10; ++k) {
-        const CurrentSample c = field.sample(p.x_m, p.y_m, top_m + (bottom_m - top_m) * k / 10.0, t_utc_s);
-        if (!has_current(c.status)) continue;
-        su += c.u_m_s;
-        sv += c.v_m_s;
-        ++n;
-    }
-    if (n == 0) return false;
-    u_m_s = su / n;
-    v_m_s = sv / n;
-    return true;
 }
 
 namespace {
@@ -157,13 +117,10 @@ PlanRequest Replanner::replan_request(const tile::TileHeader& h, const MissionPl
     return request;
 }
 
-FlightPrediction Replanner::flown_eta(const CurrentField& field, const MissionPlanFile& plan, const ReplanResult& result,
-                                      PlanePoint fix, double now, PlanePoint target, PlanePoint estimate_m_s) {
-    // The ETA as the glider flies the list (vehicle model), starting
-    // with the DAC it measured as its estimate.
-    PlanePoint list_points[kMaxReplanWaypoints];
-    for (std::size_t w = 0; w < result.waypoint_count; ++w) list_points[w] = result.waypoints[w].position;
-    const FlightList list{list_points, result.waypoint_count, result.climb_to_m, result.dive_to_m};
+namespace {
+
+// The vehicle the plan's ETAs are predicted with, carrying `estimate_m_s`.
+VehicleModel plan_vehicle(const MissionPlanFile& plan, PlanePoint estimate_m_s) {
     VehicleModel vehicle;
     vehicle.speed_m_s = plan.speed_m_s;
     vehicle.vertical_speed_m_s = plan.vertical_speed_m_s;
@@ -173,8 +130,34 @@ FlightPrediction Replanner::flown_eta(const CurrentField& field, const MissionPl
     vehicle.altitude_margin_m = plan.altitude_margin_m;
     vehicle.current_correction = plan.current_correction;
     vehicle.initial_estimate_m_s = estimate_m_s;
+    return vehicle;
+}
+
+}  // namespace
+
+FlightPrediction Replanner::kept_flight(const CurrentField& field, const MissionPlanFile& plan, const CurrentGotoList& current,
+                                        PlanePoint fix, double now, PlanePoint target, PlanePoint estimate_m_s,
+                                        double max_duration_s) {
+    // Waypoints passed: a later one is nearer the fix than it is to that one.
+    std::size_t first = 0;
+    for (std::size_t k = 0; k + 1 < current.count; ++k) {
+        for (std::size_t j = k + 1; j < current.count; ++j) {
+            if (distance(fix, current.waypoints[j]) < distance(current.waypoints[k], current.waypoints[j])) first = k + 1;
+        }
+    }
+    const FlightList list{current.waypoints + first, current.count - first, current.climb_to_m, current.dive_to_m};
+    return predict_flight(field, plan_vehicle(plan, estimate_m_s), fix, now, target, &list, 1, max_duration_s);
+}
+
+FlightPrediction Replanner::flown_eta(const CurrentField& field, const MissionPlanFile& plan, const ReplanResult& result,
+                                      PlanePoint fix, double now, PlanePoint target, PlanePoint estimate_m_s) {
+    // The ETA as the glider flies the list (vehicle model), starting
+    // with the DAC it measured as its estimate.
+    PlanePoint list_points[kMaxReplanWaypoints];
+    for (std::size_t w = 0; w < result.waypoint_count; ++w) list_points[w] = result.waypoints[w].position;
+    const FlightList list{list_points, result.waypoint_count, result.climb_to_m, result.dive_to_m};
     const double ideal_s = result.ideal_eta_utc_s - now;
-    return predict_flight(field, vehicle, fix, now, target, &list, 1, 4.0 * ideal_s + 86400.0);
+    return predict_flight(field, plan_vehicle(plan, estimate_m_s), fix, now, target, &list, 1, 4.0 * ideal_s + 86400.0);
 }
 
 void Replanner::take_route(const MissionPlanFile& plan, std::size_t found_count, bool refine, ReplanResult& result) {
@@ -197,6 +180,12 @@ void Replanner::take_route(const MissionPlanFile& plan, std::size_t found_count,
 }
 
 ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& plan, const SurfacingState& state) {
+    DacHistory history;
+    return replan(tile, plan, state, history);
+}
+
+ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& plan, const SurfacingState& state,
+                               DacHistory& history, const CurrentGotoList* current) {
     ReplanResult result;
     const tile::TileHeader& h = tile.header;
     // The parser guarantees these; a plan built another way must too.
@@ -213,24 +202,18 @@ ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& pl
     const PlanePoint fix = frame.forward(GeoPoint{state.lat_deg, state.lon_deg});
     const double now = state.time_utc_s;
 
-    // The measured depth-averaged current against the forecast's.
-    double forecast_u = 0.0, forecast_v = 0.0;
-    const bool have_forecast_dac = depth_averaged_current(forecast, fix, now, plan.dive.min_depth_m, plan.dive.max_depth_m,
-                                                          forecast_u, forecast_v);
-    if (!have_forecast_dac) {
+    if (forecast.seabed_depth_m(fix.x_m, fix.y_m) < 0.0) {  // outside the tile, or land
         result.status = ReplanStatus::bad_request;
         return result;
     }
     // The measured DAC is east/north; the tile's components are along x/y.
     const PlanePoint measured =
         frame.east_north_basis(GeoPoint{state.lat_deg, state.lon_deg}).to_plane(state.water_vx_m_s, state.water_vy_m_s);
-    const double measured_u = measured.x_m, measured_v = measured.y_m;
-    if (plan.dac_correction) {
-        result.dac_delta_u_m_s = measured_u - forecast_u;
-        result.dac_delta_v_m_s = measured_v - forecast_v;
-    }
-    const CorrectedField corrected(forecast, fix, now, result.dac_delta_u_m_s, result.dac_delta_v_m_s,
-                                   plan.dac_length_scale_m, plan.dac_time_scale_s);
+    history.add(dive_from_state(state, plan), static_cast<std::size_t>(plan.dac_history_dives));
+    result.estimate = estimate_forecast_error(forecast, frame, history, plan, now);
+    result.dac_delta_u_m_s = result.estimate.innovation_x_m_s;
+    result.dac_delta_v_m_s = result.estimate.innovation_y_m_s;
+    const EstimatedField corrected(forecast, result.estimate, plan.dac_length_scale_m, plan.dac_time_scale_s);
     const double bound_speed = plan.speed_m_s + corrected.speed_bound_m_s();
 
     PlanePoint targets[kMaxTargets];
@@ -284,7 +267,7 @@ ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& pl
             take_route(plan, found.waypoint_count, found.fan_vertices > 0, result);
             result.target_index = static_cast<int>(k);
             const FlightPrediction flight =
-                flown_eta(corrected, plan, result, fix, now, targets[k], PlanePoint{measured_u, measured_v});
+                flown_eta(corrected, plan, result, fix, now, targets[k], measured);
             result.eta_flown = flight.arrived();
             result.flight_end = flight.end;
             result.eta_utc_s = flight.arrived() ? flight.arrival_utc_s : result.ideal_eta_utc_s;
@@ -299,6 +282,22 @@ ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& pl
             const std::uint64_t expansions = result.expansions;  // all attempts count
             result = first_try;
             result.expansions = expansions;
+        }
+        // Keep the list being flown unless the new route is clearly earlier.
+        if (current != nullptr && current->count > 0) {
+            const double horizon_s = result.eta_flown ? 2.0 * (result.eta_utc_s - now) + 86400.0 : 4.0 * (result.ideal_eta_utc_s - now) + 86400.0;
+            const FlightPrediction kept = kept_flight(corrected, plan, *current, fix, now, targets[k], measured, horizon_s);
+            if (kept.arrived()) {
+                result.kept_eta_utc_s = kept.arrival_utc_s;
+                const double margin_s = std::fmax(kReplaceMarginS, kReplaceMarginFraction * (kept.arrival_utc_s - now));
+                if (!result.eta_flown || result.eta_utc_s > kept.arrival_utc_s - margin_s) {
+                    result.status = ReplanStatus::kept;
+                    result.eta_utc_s = kept.arrival_utc_s;
+                    result.eta_flown = true;
+                    result.flight_end = kept.end;
+                    result.lateness_s = result.eta_utc_s - plan.targets[k].planned_utc_s;
+                }
+            }
         }
         return result;
     }

@@ -11,10 +11,12 @@
 // later than the forecast's end, can no longer be met and is skipped. The goal
 // is never skipped. If the chosen target is impassable the next is tried.
 //
-// Correction: delta = measured DAC - the forecast's depth-averaged current at
-// the fix and time (mean over the mission's dive depths); the corrected
-// current is forecast + delta * exp(-distance / dac_length_scale_m) *
-// exp(-|t - t_fix| / dac_time_scale_s).
+// Correction: the forecast-error estimate of the mission's recent dives
+// (forecast_error_estimate.hpp): each DAC against the forecast averaged
+// along its dive, a fit of bias, amplitude, phase and displacement, a gate
+// on wild DACs, and the newest dive's unexplained residual spread around
+// the fix. The corrected field is what the replan searches and predicts its
+// ETA with.
 #pragma once
 
 #include <cmath>
@@ -22,6 +24,8 @@
 #include <cstdint>
 
 #include "current_field.hpp"
+#include "dac_history.hpp"
+#include "forecast_error_estimate.hpp"
 #include "glider_flight.hpp"
 #include "planner.hpp"
 #include "replan_inputs.hpp"
@@ -31,6 +35,7 @@ namespace glidepath {
 
 enum class ReplanStatus : std::uint8_t {
     planned = 0,       // a route to the chosen target
+    kept,              // the list being flown is predicted no later than a new route: keep it
     partial,           // compute deadline: the best partial route toward it
     no_target_left,    // every target passed, unmet or impassable
     bad_request,       // the fix is outside the tile or not navigable, bad plan values
@@ -38,46 +43,30 @@ enum class ReplanStatus : std::uint8_t {
     internal_error,    // a broken invariant (GLIDEPATH_ASSERT): reported, nothing written
 };
 
+// The goto list the glider is flying (its waypoints in order, plane
+// metres), for the replan to compare a new route with.
+struct CurrentGotoList {
+    const PlanePoint* waypoints = nullptr;
+    std::size_t count = 0;
+    double climb_to_m = 0.0, dive_to_m = 100.0;
+};
+
+// A new route replaces the list being flown only when it is predicted
+// earlier by more than this, or by this fraction of the time to go.
+inline constexpr double kReplaceMarginS = 900.0;
+inline constexpr double kReplaceMarginFraction = 0.01;
+
 // The longest goto list a replan writes.
 inline constexpr std::size_t kMaxReplanWaypoints = 64;
 
 const char* replan_status_name(ReplanStatus status);
-
-// The forecast plus a measured depth-averaged current difference that decays
-// with distance from the fix and with time.
-class CorrectedField final : public CurrentField {
-public:
-    CorrectedField(const CurrentField& forecast, PlanePoint fix, double t_fix_utc_s, double delta_u_m_s,
-                   double delta_v_m_s, double length_scale_m, double time_scale_s);
-    CurrentSample sample(double x_m, double y_m, double depth_m, double t_utc_s) const override;
-    double seabed_depth_m(double x_m, double y_m) const override { return forecast_.seabed_depth_m(x_m, y_m); }
-    // The correction adds at most |delta| anywhere.
-    double speed_bound_m_s() const override {
-        return forecast_.speed_bound_m_s() + std::hypot(delta_u_m_s_, delta_v_m_s_);
-    }
-    double directional_bound_m_s(double ex, double ey) const override {
-        return forecast_.directional_bound_m_s(ex, ey) + std::hypot(delta_u_m_s_, delta_v_m_s_);
-    }
-    bool varies_with_depth() const override { return forecast_.varies_with_depth(); }  // the correction is depth-uniform
-    double first_time_utc_s() const override { return forecast_.first_time_utc_s(); }
-    double last_time_utc_s() const override { return forecast_.last_time_utc_s(); }
-
-private:
-    const CurrentField& forecast_;
-    PlanePoint fix_;
-    double t_fix_utc_s_, delta_u_m_s_, delta_v_m_s_, length_scale_m_, time_scale_s_;
-};
-
-// The forecast's depth-averaged current at a place and time over
-// [top_m, bottom_m] (clipped to the seabed): the mean of 11 samples.
-bool depth_averaged_current(const CurrentField& field, PlanePoint p, double t_utc_s, double top_m, double bottom_m,
-                            double& u_m_s, double& v_m_s);
 
 struct ReplanResult {
     ReplanStatus status = ReplanStatus::no_target_left;
     PlanStatus plan_status = PlanStatus::impassable;
     int target_index = -1;           // into the plan's targets
     double eta_utc_s = 0.0;          // at the target (or the partial route's end), as the glider flies the list
+    double kept_eta_utc_s = 0.0;     // the list being flown, flown on to the target (0: no list given, or it does not arrive)
     double ideal_eta_utc_s = 0.0;    // the search's, with ideal steering and no surfacings
     bool eta_flown = false;          // eta from the vehicle model (false: it did not arrive; eta is ideal)
     FlightEnd flight_end = FlightEnd::out_of_time;  // how the vehicle model's flight of the list ended
@@ -85,7 +74,8 @@ struct ReplanResult {
     std::size_t waypoint_count = 0;  // goto waypoints (the fix excluded)
     PlanWaypoint waypoints[kMaxReplanWaypoints];
     double climb_to_m = 0.0, dive_to_m = 0.0;  // profile of the first leg
-    double dac_delta_u_m_s = 0.0, dac_delta_v_m_s = 0.0;
+    double dac_delta_u_m_s = 0.0, dac_delta_v_m_s = 0.0;  // the newest DAC minus the forecast's dive average (plane x/y)
+    ForecastErrorEstimate estimate;                        // what the replan corrected the forecast with
     std::uint64_t expansions = 0;
 };
 
@@ -99,7 +89,15 @@ public:
     static std::size_t required_bytes(const MissionPlanFile& plan);
     [[nodiscard]] Status setup(void* memory, std::size_t bytes, const MissionPlanFile& plan);
 
-    // Replans from `state` through `tile` (the planner never allocates).
+    // Replans from `state` through `tile` (the planner never allocates),
+    // adding the state's dive to `history` (the mission's recent dives, kept
+    // by the caller between surfacings) and estimating the forecast's error
+    // from it.
+    // With `current` (may be null), a route predicted no earlier than
+    // flying on with that list is not taken: status kept.
+    [[nodiscard]] ReplanResult replan(const tile::Tile& tile, const MissionPlanFile& plan, const SurfacingState& state,
+                                      DacHistory& history, const CurrentGotoList* current = nullptr);
+    // The same with no history: the state's dive alone.
     [[nodiscard]] ReplanResult replan(const tile::Tile& tile, const MissionPlanFile& plan, const SurfacingState& state);
 
 private:
@@ -118,6 +116,11 @@ private:
     // `estimate_m_s` (the measured DAC) as the glider's first estimate.
     static FlightPrediction flown_eta(const CurrentField& field, const MissionPlanFile& plan, const ReplanResult& result,
                                       PlanePoint fix, double now, PlanePoint target, PlanePoint estimate_m_s);
+    // `current`, from its first waypoint not yet passed, flown on from the
+    // fix to `target` by the vehicle model.
+    static FlightPrediction kept_flight(const CurrentField& field, const MissionPlanFile& plan, const CurrentGotoList& current,
+                                        PlanePoint fix, double now, PlanePoint target, PlanePoint estimate_m_s,
+                                        double max_duration_s);
 
     Planner planner_;
     PlanningSpace space_;

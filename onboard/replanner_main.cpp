@@ -8,7 +8,13 @@
 // and, when the first leg's dive profile differs from DIR/YO, DIR/YO, each
 // atomically; appends one status line to DIR/replan.log; keeps the accepted
 // state as DIR/replan.last_state and refuses (exit 12) a later state whose
-// fix time is earlier than it (time going backwards). All memory is
+// fix time is earlier than it (time going backwards). The mission's recent
+// dives are kept in DIR/replan.dac_history (dac_history.hpp) for the
+// forecast-error estimate; a history that cannot be read is reported in the
+// status line and started afresh, never fatal. When DIR/GOTO exists it is
+// the list the glider is flying: a new route replaces it only when predicted
+// clearly earlier (status=kept otherwise; the goto and yo files are left as
+// they are). All memory is
 // reserved once at start-up (one block, its size in the log); planning
 // allocates nothing.
 //
@@ -32,6 +38,7 @@
 #include <cstring>
 
 #include "memory_carving.hpp"
+#include "dac_history.hpp"
 #include "replanner.hpp"
 #include "text_buffer.hpp"
 #include "tile_reader.hpp"
@@ -62,9 +69,15 @@ char g_state_text[4 * 1024];
 char g_goto_text[8 * 1024];
 char g_yo_text[2 * 1024];
 char g_existing_yo[4 * 1024];
+char g_history_text[16 * 1024];
+char g_existing_goto[8 * 1024];
 MissionPlanFile g_plan;
 SurfacingState g_state;
+DacHistory g_history;
 Replanner g_replanner;
+GeoPoint g_current_geo[kMaxReplanWaypoints];
+PlanePoint g_current_plane[kMaxReplanWaypoints];
+constexpr const char* kHistoryName = "replan.dac_history";
 
 // The start-up memory block, released on every way out of main.
 struct Arena {
@@ -127,6 +140,37 @@ bool read_last_fix(const char* dir, double& utc_s) {
     if (size <= 0 || !parse_surfacing_state(g_last_state_text, static_cast<std::size_t>(size), last).ok()) return false;
     utc_s = last.time_utc_s;
     return true;
+}
+
+// DIR/replan.dac_history into g_history; `note` says what was wrong with it
+// (empty when it was read or did not exist yet).
+void read_history(const char* dir, char* note, std::size_t capacity) {
+    note[0] = '\0';
+    g_history.count = 0;
+    char path[1024];
+    if (!TextBuffer(path, sizeof path).append("%s/%s", dir, kHistoryName)) return;
+    if (::access(path, F_OK) != 0) return;
+    const long size = read_file(path, g_history_text, sizeof g_history_text);
+    if (size < 0) {
+        TextBuffer(note, capacity).append("unreadable or too large, started afresh");
+        return;
+    }
+    const ParseError e = parse_dac_history(g_history_text, static_cast<std::size_t>(size), g_history);
+    if (!e.ok()) {
+        g_history.count = 0;
+        TextBuffer(note, capacity).append("corrupt (line %zu: %s), started afresh", e.line, e.what);
+    }
+}
+
+// The list the glider is flying, DIR/GOTO, into g_current_geo; its count,
+// or 0 when there is none or it cannot be read.
+std::size_t read_current_goto(const Options& o) {
+    char path[1024];
+    if (!TextBuffer(path, sizeof path).append("%s/%s", o.out, o.goto_name)) return 0;
+    const long size = read_file(path, g_existing_goto, sizeof g_existing_goto);
+    if (size <= 0) return 0;
+    const long count = parse_goto_waypoints(g_existing_goto, static_cast<std::size_t>(size), g_current_geo, kMaxReplanWaypoints);
+    return count > 0 ? static_cast<std::size_t>(count) : 0;
 }
 
 void iso_time(double utc_s, char* out, std::size_t capacity) {
@@ -293,7 +337,8 @@ int load_tile_and_replanner(const Options& o, const Arena& block, std::size_t ar
 // Writes the fix record, the goto file and (if changed) the yo file, then
 // the status line; kOk or the exit code.
 int write_outputs(const Options& o, const ReplanResult& result, const tile::Tile& tile, long state_size,
-                  double compute_s, std::size_t arena_bytes) {
+                  double compute_s, std::size_t arena_bytes, const char* history_note) {
+    const bool kept = result.status == ReplanStatus::kept;
     const TransverseMercator frame = tile_frame(tile.header);
     GotoWaypoint waypoints[kMaxReplanWaypoints];
     for (std::size_t k = 0; k < result.waypoint_count; ++k) waypoints[k].position = frame.inverse(result.waypoints[k].position);
@@ -309,31 +354,55 @@ int write_outputs(const Options& o, const ReplanResult& result, const tile::Tile
     const std::size_t yo_size =
         format_yo(result.climb_to_m, result.dive_to_m, g_plan.altitude_margin_m, yo_comment, g_yo_text, sizeof g_yo_text);
     if (goto_size == 0 || yo_size == 0) return fail(o, kCannotWrite, "output text too long");
+    const std::size_t history_size = format_dac_history(g_history, g_history_text, sizeof g_history_text);
+    if (history_size == 0) return fail(o, kInternal, "internal: the DAC history does not fit its buffer");
     // The fix is recorded first: a replan whose goto file was written is
     // never left unrecorded (a retry of the same surfacing is still accepted).
     if (!write_atomically(o.out, kLastStateName, g_state_text, static_cast<std::size_t>(state_size))) {
         return fail(o, kCannotWrite, "cannot record the fix in replan.last_state");
     }
-    if (!write_atomically(o.out, o.goto_name, g_goto_text, goto_size)) return fail(o, kCannotWrite, "cannot write the goto file");
+    if (!write_atomically(o.out, kHistoryName, g_history_text, history_size)) {
+        return fail(o, kCannotWrite, "cannot write replan.dac_history");
+    }
+    if (!kept && !write_atomically(o.out, o.goto_name, g_goto_text, goto_size)) {
+        return fail(o, kCannotWrite, "cannot write the goto file");
+    }
     char yo_path[1024];
     const long existing = TextBuffer(yo_path, sizeof yo_path).append("%s/%s", o.out, o.yo_name)
                               ? read_file(yo_path, g_existing_yo, sizeof g_existing_yo)
                               : -1;
-    const bool yo_changed = existing != static_cast<long>(yo_size) || std::memcmp(g_existing_yo, g_yo_text, yo_size) != 0;
+    const bool yo_changed =
+        !kept && (existing != static_cast<long>(yo_size) || std::memcmp(g_existing_yo, g_yo_text, yo_size) != 0);
     if (yo_changed && !write_atomically(o.out, o.yo_name, g_yo_text, yo_size)) {
         return fail(o, kCannotWrite, "cannot write the yo file", "written");
     }
     struct rusage usage {};
     (void)getrusage(RUSAGE_SELF, &usage);
-    char line[600];
-    TextBuffer(line, sizeof line)
-        .append("glidepath-onboard status=%s fix=%s target=%d eta=%s eta_from=%s lateness_s=%.0f waypoints=%zu profile=%.0f-%.0fm "
-                "yo=%s dac_delta=%.3f,%.3f expansions=%llu compute_s=%.3f arena_bytes=%zu peak_rss_kib=%ld",
+    const ForecastErrorEstimate& e = result.estimate;
+    char line[1200];
+    TextBuffer text(line, sizeof line);
+    text.append("glidepath-onboard status=%s fix=%s target=%d eta=%s eta_from=%s lateness_s=%.0f waypoints=%zu profile=%.0f-%.0fm "
+                "goto=%s yo=%s dac_delta=%.3f,%.3f",
                 replan_status_name(result.status), fix_time, result.target_index + 1, eta,
                 result.eta_flown ? "flown" : flight_end_name(result.flight_end), result.lateness_s,
-                result.waypoint_count, result.climb_to_m, result.dive_to_m, yo_changed ? "written" : "unchanged",
-                result.dac_delta_u_m_s, result.dac_delta_v_m_s, static_cast<unsigned long long>(result.expansions),
-                compute_s, arena_bytes, static_cast<long>(usage.ru_maxrss));
+                result.waypoint_count, result.climb_to_m, result.dive_to_m, kept ? "kept" : "written",
+                yo_changed ? "written" : "unchanged", result.dac_delta_u_m_s, result.dac_delta_v_m_s);
+    // The forecast-error estimate and its standard deviations.
+    text.append(" estimate=bias:%.3f,%.3f+-%.3f,amplitude:%.2f+-%.2f,lag_h:%.2f,shift_km:%.1f,%.1f+-%.1f,residual:%.3f,%.3f"
+                " dives=%zu rejected=%zu%s dive_track=%s dive_profile=%s",
+                e.bias_x_m_s, e.bias_y_m_s, e.sigma[0], e.amplitude, e.sigma[2], e.lag_s / 3600.0, e.shift_x_m / 1000.0,
+                e.shift_y_m / 1000.0, e.sigma[4] / 1000.0, e.residual_x_m_s, e.residual_y_m_s, e.dives_used, e.dives_rejected,
+                e.newest_rejected ? " newest_dac=rejected" : "",
+                e.newest_track_known ? "previous_fix" : "fix_only(state lacks prev_time_utc_s/prev_lat_deg/prev_lon_deg)",
+                e.newest_profile_known ? "flown" : "mission_range(state lacks climb_to_m/dive_to_m)");
+    if (history_note[0] != '\0') text.append(" dac_history=\"%s\"", history_note);
+    if (result.kept_eta_utc_s > 0) {
+        char kept_eta[32];
+        iso_time(result.kept_eta_utc_s, kept_eta, sizeof kept_eta);
+        text.append(" kept_list_eta=%s", kept_eta);
+    }
+    text.append(" expansions=%llu compute_s=%.3f arena_bytes=%zu peak_rss_kib=%ld",
+                static_cast<unsigned long long>(result.expansions), compute_s, arena_bytes, static_cast<long>(usage.ru_maxrss));
     log_line(o.out, line);
     return kOk;
 }
@@ -358,15 +427,24 @@ int main(int argc, char** argv) {
     tile::Tile tile;
     if ((code = load_tile_and_replanner(o, block, arena_bytes, tile_bytes, header, tile)) != kOk) return code;
 
+    char history_note[160];
+    read_history(o.out, history_note, sizeof history_note);
+    const TransverseMercator frame = tile_frame(tile.header);
+    const std::size_t current_count = read_current_goto(o);
+    for (std::size_t k = 0; k < current_count; ++k) g_current_plane[k] = frame.forward(g_current_geo[k]);
+    // The yo being flown: the state's climb-to/dive-to, else the mission's range.
+    const CurrentGotoList current{g_current_plane, current_count, g_state.has_profile ? g_state.climb_to_m : g_plan.dive.min_depth_m,
+                                  g_state.has_profile ? g_state.dive_to_m : g_plan.dive.max_depth_m};
+
     // Planning: no allocation from here on.
     struct timespec started {}, ended {};
     (void)clock_gettime(CLOCK_MONOTONIC, &started);
-    const ReplanResult result = g_replanner.replan(tile, g_plan, g_state);
+    const ReplanResult result = g_replanner.replan(tile, g_plan, g_state, g_history, current_count > 0 ? &current : nullptr);
     (void)clock_gettime(CLOCK_MONOTONIC, &ended);
     const double compute_s = static_cast<double>(ended.tv_sec - started.tv_sec) + 1e-9 * (ended.tv_nsec - started.tv_nsec);
     if (result.status == ReplanStatus::no_target_left) return fail(o, kNoTarget, "no reachable subordinate target left");
     if (result.status == ReplanStatus::bad_request) return fail(o, kBadRequest, "the fix is outside the tile, on land or in too shallow water");
     if (result.status == ReplanStatus::capacity_exceeded) return fail(o, kBadRequest, "the replanning area exceeds the configured capacity");
     if (result.status == ReplanStatus::internal_error) return fail(o, kInternal, "internal error: a broken invariant (see stderr)");
-    return write_outputs(o, result, tile, state_size, compute_s, arena_bytes);
+    return write_outputs(o, result, tile, state_size, compute_s, arena_bytes, history_note);
 }

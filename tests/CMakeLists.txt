@@ -10,6 +10,8 @@ add_executable(onboard_tests
   allocation_counter.cpp
   onboard/bit_reader_test.cpp
   onboard/dive_profiles_test.cpp
+  onboard/dac_history_test.cpp
+  onboard/forecast_error_estimate_test.cpp
   onboard/planner_test.cpp
   onboard/replanner_test.cpp
   onboard/tile_current_model_test.cpp

@@ -40,6 +40,7 @@ SimulationOutcome simulate_glider(const CurrentField& truth, const GliderModel& 
     double depth = 0.0;
     bool descending = true;
     double last_track_t = -1e300;
+    PlanePoint dive_start_fix{x, y};  // the last fix before this dive (the start for the first)
 
     const auto surface = [&](bool end_of_list) {
         const double under_s = t - dive_start;
@@ -65,6 +66,14 @@ SimulationOutcome simulate_glider(const CurrentField& truth, const GliderModel& 
         }
         ++out.surfacings;
         SurfacingRecord record{t, x, y, dac_u, dac_v, false, 0.0};
+        SurfacingReport report;
+        report.t_utc_s = t;
+        report.fix = PlanePoint{x, y};
+        report.dac_u_m_s = dac_u, report.dac_v_m_s = dac_v;
+        report.underwater_s = under_s;
+        if (list < queue.size()) report.climb_to_m = queue[list].climb_to_m, report.dive_to_m = queue[list].dive_to_m;
+        report.previous_fix_utc_s = dive_start;
+        report.previous_fix = dive_start_fix;
         drift(before_fix_s, model.surface_drift_s);
         if (end_of_list && list < queue.size()) {
             ++list;
@@ -72,7 +81,15 @@ SimulationOutcome simulate_glider(const CurrentField& truth, const GliderModel& 
         }
         if (replan) {
             const auto replan_started = std::chrono::steady_clock::now();
-            const std::optional<GotoPlan> fresh = replan(t, PlanePoint{x, y}, dac_u, dac_v);
+            report.t_utc_s = t;  // the replan runs at the end of the time at the surface
+            report.fix = PlanePoint{x, y};
+            for (std::size_t l = list; l < queue.size(); ++l) {
+                for (std::size_t w = l == list ? waypoint : 0; w < queue[l].waypoints.size(); ++w) {
+                    report.remaining_waypoints.push_back(queue[l].waypoints[w]);
+                }
+            }
+            if (report.remaining_waypoints.empty()) report.remaining_waypoints.push_back(goal);
+            const std::optional<GotoPlan> fresh = replan(report);
             record.replan_compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - replan_started).count();
             out.replan_compute_s += record.replan_compute_s;
             if (fresh && !fresh->waypoints.empty()) {
@@ -87,6 +104,7 @@ SimulationOutcome simulate_glider(const CurrentField& truth, const GliderModel& 
         dr_x = x;
         dr_y = y;
         dive_start = t;
+        dive_start_fix = PlanePoint{x, y};
         depth = 0.0;
         descending = true;
     };

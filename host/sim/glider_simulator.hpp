@@ -88,9 +88,23 @@ struct SimulationOutcome {
 // A zero estimate (correction off) heads straight at the target.
 PlanePoint steering_heading(PlanePoint to_target_m, double speed_m_s, PlanePoint current_m_s);
 
-// Called at each surfacing with (time, position, DAC estimate in x/y); may
-// return a new goto list to fly instead of the rest of the current one.
-using ReplanCallback = std::function<std::optional<GotoPlan>(double t_utc_s, PlanePoint fix, double dac_u, double dac_v)>;
+// What the glider knows at a surfacing, as its science computer would hand
+// it to the replanner: the fix, the DAC it estimated (plane x/y), the dive
+// that DAC averaged (underwater time, the yo flown) and the fix before it.
+struct SurfacingReport {
+    double t_utc_s = 0.0;
+    PlanePoint fix;
+    double dac_u_m_s = 0.0, dac_v_m_s = 0.0;
+    double underwater_s = 0.0;              // m_dr_time
+    double climb_to_m = 0.0, dive_to_m = 0.0;
+    double previous_fix_utc_s = 0.0;        // the departure for the first dive
+    PlanePoint previous_fix;
+    std::vector<PlanePoint> remaining_waypoints;  // what it flies next if not handed a new list
+};
+
+// Called at each surfacing; may return a new goto list to fly instead of the
+// rest of the current one.
+using ReplanCallback = std::function<std::optional<GotoPlan>(const SurfacingReport& report)>;
 
 // Flies `lists` (in order) from `start` at `depart_utc_s` until within the
 // goal radius of `goal`, or `max_duration_s`.

@@ -78,20 +78,38 @@ MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile&
     if (replanner.setup(memory.data(), memory.size(), plan_file) != Status::ok) throw InternalError("replanner set-up failed");
     const TransverseMercator frame = tile_frame(fh);
     std::size_t replans_so_far = 0;
-    const ReplanCallback replan = [&](double t, PlanePoint fix, double dac_u, double dac_v) -> std::optional<GotoPlan> {
+    DacHistory history;  // what glidepath-onboard keeps in replan.dac_history between surfacings
+    const ReplanCallback replan = [&](const SurfacingReport& report) -> std::optional<GotoPlan> {
+        const double t = report.t_utc_s;
         if (progress) progress(t - sim.depart_utc_s, replans_so_far++);
         SurfacingState state;
         state.time_utc_s = t;
-        const GeoPoint g = frame.inverse(fix);
+        const GeoPoint g = frame.inverse(report.fix);
         state.lat_deg = g.lat_deg;
         state.lon_deg = g.lon_deg;
         // Plane components back to east/north (the replanner rotates them again).
-        const EastNorth dac = frame.east_north_basis(g).to_east_north(dac_u, dac_v);
+        const EastNorth dac = frame.east_north_basis(g).to_east_north(report.dac_u_m_s, report.dac_v_m_s);
         state.water_vx_m_s = dac.east;
         state.water_vy_m_s = dac.north;
+        // The dive, as a science computer reports it.
+        const GeoPoint previous = frame.inverse(report.previous_fix);
+        state.has_previous_fix = report.previous_fix_utc_s < t;
+        state.previous_time_utc_s = report.previous_fix_utc_s;
+        state.previous_lat_deg = previous.lat_deg;
+        state.previous_lon_deg = previous.lon_deg;
+        state.has_dr_time = report.underwater_s > 0.0;
+        state.dr_time_s = report.underwater_s;
+        state.has_profile = report.dive_to_m > report.climb_to_m;
+        state.climb_to_m = report.climb_to_m;
+        state.dive_to_m = report.dive_to_m;
         if (t > forecast.tile.times_utc_s[fh.nt - 1]) return std::nullopt;  // stale tile: keep flying the old list
-        const ReplanResult r = replanner.replan(forecast.tile, plan_file, state);
-        if (r.status != ReplanStatus::planned && r.status != ReplanStatus::partial) return std::nullopt;
+        std::vector<PlanePoint> flying;  // the rest of what the glider would fly without a new list
+        for (const PlanePoint& w : report.remaining_waypoints) {
+            if (flying.size() < kMaxReplanWaypoints) flying.push_back(w);
+        }
+        const CurrentGotoList current{flying.data(), flying.size(), report.climb_to_m, report.dive_to_m};
+        const ReplanResult r = replanner.replan(forecast.tile, plan_file, state, history, flying.empty() ? nullptr : &current);
+        if (r.status != ReplanStatus::planned && r.status != ReplanStatus::partial) return std::nullopt;  // kept, or none
         GotoPlan fresh;
         for (std::size_t k = 0; k < r.waypoint_count; ++k) fresh.waypoints.push_back(r.waypoints[k].position);
         fresh.climb_to_m = r.climb_to_m;

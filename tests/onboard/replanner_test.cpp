@@ -104,10 +104,11 @@ TEST_CASE("a fix behind schedule skips a target that can no longer be met") {
 }
 
 TEST_CASE("with no reachable target the replanner fails safe") {
-    // A head current stronger than the glider over the whole area.
+    // A head current stronger than the glider over the whole area (and the
+    // glider measured it: a DAC of still water would correct it away).
     const SyntheticTile s = still_water(-0.5);
     Setup setup(plan_text());
-    const ReplanResult r = setup.replan(s.tile, state_text(kT0 + 1000, -55000, 0));
+    const ReplanResult r = setup.replan(s.tile, state_text(kT0 + 1000, -55000, 0, -0.5));
     CHECK(r.status == ReplanStatus::no_target_left);
     CHECK(r.waypoint_count == 0);
     // A fix outside the tile is a bad request.
