@@ -32,9 +32,9 @@ Parameters prior_mean() {
 // One dive in the forecast's plane, with its measured DAC (plane x/y).
 struct Dive {
     PlanePoint start, end;
-    double t0, t1, top_m, bottom_m;
+    double t0 = 0.0, t1 = 0.0, top_m = 0.0, bottom_m = 0.0;
     Eigen::Vector2d dac;
-    double weight;  // 1 / noise^2, fading with age
+    double weight = 0.0;  // 1 / noise^2, fading with age
 };
 
 Dive plane_dive(const DiveRecord& d, const TransverseMercator& frame, const MissionPlanFile& plan, double now_utc_s) {

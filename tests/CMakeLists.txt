@@ -50,6 +50,7 @@ if(NOT GLIDEPATH_ONBOARD_ONLY)
     host/plan/region_growth_test.cpp
     host/sim/glider_simulator_test.cpp
     host/sim/mission_simulation_test.cpp
+    host/sim/truth_perturbation_test.cpp
     host/ingest/crc32_zlib_test.cpp
     host/ingest/forecast_source_test.cpp
     host/ingest/projection_test.cpp

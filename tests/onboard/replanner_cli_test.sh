@@ -26,8 +26,28 @@ grep -q "status=planned" "$work/out/replan.log" || fail "no status line"
 grep -q "arena_bytes=" "$work/out/replan.log" || fail "no arena size in the log"
 cp "$work/out/goto_l10.ma" "$work/goto.before"
 cmp -s "$state" "$work/out/replan.last_state" || fail "the accepted state was not kept as replan.last_state"
+[ "$(grep -c '^dive ' "$work/out/replan.dac_history")" -eq 1 ] || fail "the dive was not kept in replan.dac_history"
+grep -q "dive_track=fix_only" "$work/out/replan.log" || fail "an old state's missing dive start was not reported"
 expect_exit 0 "the same surfacing again" -- --tile "$tile" --plan "$plan" --state "$state" --out "$work/out"
 cmp -s "$work/goto.before" "$work/out/goto_l10.ma" || fail "the same surfacing gave another goto file"
+[ "$(grep -c '^dive ' "$work/out/replan.dac_history")" -eq 1 ] || fail "a retried surfacing added a second dive"
+# A state with its dive, and a corrupt history: reported, started afresh, never fatal.
+mkdir -p "$work/dive_out"
+t=$(sed -n 's/^time_utc_s //p' "$state")
+{ cat "$state"; printf 'prev_time_utc_s %s\nprev_lat_deg 47.95\nprev_lon_deg -52.15\nm_dr_time 13500\nclimb_to_m 0\ndive_to_m 150\n' $((t - 14400)); } >"$work/dive.txt"
+printf 'format glidepath-dac-history-1\ndive 1 2 garbage\n' >"$work/dive_out/replan.dac_history"
+expect_exit 0 "a corrupt DAC history" -- --tile "$tile" --plan "$plan" --state "$work/dive.txt" --out "$work/dive_out"
+grep -q 'dac_history="corrupt (line 2' "$work/dive_out/replan.log" || fail "a corrupt DAC history was not reported"
+grep -q "dive_track=previous_fix dive_profile=flown" "$work/dive_out/replan.log" || fail "the state's dive was not used"
+[ "$(grep -c '^dive .* 3$' "$work/dive_out/replan.dac_history")" -eq 1 ] || fail "the history was not started afresh with the dive"
+# Ten minutes later from the same place: the list just written is kept.
+cp "$work/dive_out/goto_l10.ma" "$work/dive_goto.before"
+sed "s/^time_utc_s .*/time_utc_s $((t + 600))/; s/^prev_time_utc_s .*/prev_time_utc_s $((t - 300))/; s/^m_dr_time .*/m_dr_time 600/" \
+  "$work/dive.txt" >"$work/dive2.txt"
+expect_exit 0 "a surfacing on the route" -- --tile "$tile" --plan "$plan" --state "$work/dive2.txt" --out "$work/dive_out"
+tail -1 "$work/dive_out/replan.log" | grep -q "status=kept .*goto=kept" || fail "the list being flown was not kept: $(tail -1 "$work/dive_out/replan.log")"
+cmp -s "$work/dive_goto.before" "$work/dive_out/goto_l10.ma" || fail "a kept list was rewritten"
+[ "$(grep -c '^dive ' "$work/dive_out/replan.dac_history")" -eq 2 ] || fail "the second dive was not added"
 
 sed 's/^time_utc_s .*/time_utc_s 1704063600/' "$state" >"$work/earlier.txt"
 expect_exit 12 "time going backwards" -- --tile "$tile" --plan "$plan" --state "$work/earlier.txt" --out "$work/out"
