@@ -19,7 +19,7 @@
 // allocates nothing.
 //
 // Exit codes (the old goto file is untouched on every failure):
-//   0 planned (or partial: compute deadline, best route so far)
+//   0 planned (or partial: compute deadline, best route so far; or kept: the list being flown is no later)
 //   0 also for --help (usage on stdout)
 //   2 usage        10 bad, unreadable or stale tile (forecast ended before the fix)
 //   11 bad mission plan
