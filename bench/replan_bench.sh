@@ -42,3 +42,52 @@ for arch in aarch64 armhf; do
     echo "bench replan binary_${arch}_bytes=$(stat -c %s "build/$arch/onboard/glidepath-onboard")"
   fi
 done
+# The forecast-error estimate's cost (issue 16): the dives of a glider
+# flown by the harness through this forecast to the replan's start (its
+# DACs carry the harness's DAC errors) become the history; the same 50 km
+# replan from there, with no correction and with the estimate over that
+# history; callgrind instruction counts and their ratio.
+cat >"$work/replan_mission.toml" <<TOML
+[mission]
+start = [48.05, -51.55]
+goal = [48.25, -51.337]
+depart = "2024-01-01T00:00:00Z"
+[glider]
+speed_m_s = 0.3
+surface_interval_h = 2.0
+[dive]
+max_depth_m = 150.0
+TOML
+build/native/host/glidepath sim --forecast "$work/replan.tile" --mission "$work/replan_mission.toml" --out "$work/replan_sim" >/dev/null
+/usr/bin/python3 - "$work/replan_sim/surfacings.csv" "$work/replan_history" "$work/replan_state_day.txt" <<'PY'
+import csv, sys, datetime
+rows = [r for r in csv.DictReader(open(sys.argv[1])) if r["scenario"] == "b"][:24]
+def t(r): return int(datetime.datetime.strptime(r["time"], "%Y-%m-%dT%H:%M:%SZ").replace(tzinfo=datetime.timezone.utc).timestamp())
+lines = ["format glidepath-dac-history-1"]
+prev_t, prev_lat, prev_lon = 1704067200, 48.05, -51.55
+for r in rows[:-1]:
+    lines.append(f"dive {prev_t} {t(r)} {prev_lat} {prev_lon} {r['lat']} {r['lon']} {r['dac_u_m_s']} {r['dac_v_m_s']} 0 150 3")
+    prev_t, prev_lat, prev_lon = t(r), r["lat"], r["lon"]
+open(sys.argv[2], "w").write("\n".join(lines) + "\n")
+last = rows[-1]
+open(sys.argv[3], "w").write(
+    f"time_utc_s {t(last)}\nlat_deg {last['lat']}\nlon_deg {last['lon']}\nm_water_vx {last['dac_u_m_s']}\nm_water_vy {last['dac_v_m_s']}\n"
+    f"prev_time_utc_s {prev_t}\nprev_lat_deg {prev_lat}\nprev_lon_deg {prev_lon}\nclimb_to_m 0\ndive_to_m 150\n")
+print(f"bench replan_estimate history_dives={len(rows) - 1}")
+PY
+for variant in none estimate; do
+  rm -rf "$work/replan_$variant" && mkdir -p "$work/replan_$variant"
+  if [ "$variant" = none ]; then
+    { grep -v '^target' "$work/replan.gpm"; echo "dac_correction 0"; grep '^target' "$work/replan.gpm"; } >"$work/replan_$variant.gpm"
+  else
+    cp "$work/replan.gpm" "$work/replan_$variant.gpm"
+    cp "$work/replan_history" "$work/replan_$variant/replan.dac_history"
+  fi
+  valgrind --tool=callgrind --callgrind-out-file="$work/replan_$variant.cg" build/native/onboard/glidepath-onboard \
+    --tile "$work/replan.tile" --plan "$work/replan_$variant.gpm" --state "$work/replan_state_day.txt" \
+    --out "$work/replan_$variant" 2>&1 | grep -E "refs" | sed "s/.*refs: */bench replan_estimate variant=$variant callgrind_instructions=/" |
+    tee "$work/replan_$variant.count"
+done
+none=$(sed 's/.*=//; s/,//g' "$work/replan_none.count")
+estimate=$(sed 's/.*=//; s/,//g' "$work/replan_estimate.count")
+echo "bench replan_estimate ratio=$(echo "scale=4; $estimate / $none" | bc) $(tail -1 "$work/replan_estimate/replan.log" | grep -o 'estimate=[^ ]* dives=[0-9]* rejected=[0-9]*')"

@@ -108,7 +108,21 @@ void check_plausible(const std::vector<double>& slab, const GriddedVariable& var
 // local frame.
 GeoBox checked_region(const ForecastSource& source, const TileRequest& request, TileBuildReport& report) {
     GeoBox region = request.region.value_or(grid_coverage(source.u.grid));
-    if (!request.region) report.notes.push_back("no --region given: using the forecast's coverage");
+    if (!request.region) {
+        report.notes.push_back("no --region given: using the forecast's coverage");
+        // Say what is wrong with the file's coverage, not with an option not given.
+        const double width_deg = region.east_unwrapped_deg() - region.west_deg;
+        const bool global = width_deg >= 350.0, polar = std::fabs(region.north_deg) > 89.0 || std::fabs(region.south_deg) > 89.0;
+        const double wide_m = width_deg * kMetresPerDegreeLat * std::cos(region.centre_lat_deg() * kDegToRad);
+        const double high_m = (region.north_deg - region.south_deg) * kMetresPerDegreeLat;
+        if (global || polar || wide_m > 2.0e6 || high_m > 2.0e6) {
+            std::string what = global ? "is global (all longitudes)" : polar ? "reaches a pole" : "is about " +
+                               std::to_string(static_cast<long>(wide_m / 1000)) + " x " + std::to_string(static_cast<long>(high_m / 1000)) + " km";
+            if (global && polar) what += " and reaches a pole";
+            throw InputError(source.u.where() + ": the file's coverage " + what +
+                             ", too large for one local frame (at most 2000 km a side): give the mission's --region S,W,N,E");
+        }
+    }
     if (!(region.north_deg >= region.south_deg) || std::fabs(region.north_deg) > 89.0 || std::fabs(region.south_deg) > 89.0) {
         throw InputError("--region: south must not exceed north, and both must lie within 89 degrees of the equator");
     }

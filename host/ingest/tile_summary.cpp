@@ -39,19 +39,33 @@ std::string summarise_tile(const LoadedTile& loaded, const std::string& name) {
            h.block_count(), h.block_cells);
 
     const TransverseMercator projection = tile_frame(h);
+    // The bounds come from the whole boundary: in the transverse Mercator
+    // plane a box's top edge reaches its highest latitude at the central
+    // meridian, not at a corner. Longitudes unwrapped about lon0, then
+    // printed in [-180, 180).
     double lat_min = 90, lat_max = -90, lon_min = 1e9, lon_max = -1e9;
     const double half = 0.5 * h.spacing_m;
-    for (int corner = 0; corner < 4; ++corner) {
-        const double x = h.origin_x_m - half + ((corner & 1) ? h.nx * h.spacing_m : 0.0);
-        const double y = h.origin_y_m - half + ((corner & 2) ? h.ny * h.spacing_m : 0.0);
-        const GeoPoint p = projection.inverse(PlanePoint{x, y});
-        double lon = p.lon_deg;
-        if (lon - h.projection_lon0_deg > 180.0) lon -= 360.0;
-        if (lon - h.projection_lon0_deg < -180.0) lon += 360.0;
-        lat_min = std::min(lat_min, p.lat_deg), lat_max = std::max(lat_max, p.lat_deg);
-        lon_min = std::min(lon_min, lon), lon_max = std::max(lon_max, lon);
+    const double x0 = h.origin_x_m - half, y0 = h.origin_y_m - half, width = h.nx * h.spacing_m, height = h.ny * h.spacing_m;
+    constexpr int kEdgeSteps = 256;
+    for (int edge = 0; edge < 4; ++edge) {
+        for (int k = 0; k <= kEdgeSteps; ++k) {
+            const double f = static_cast<double>(k) / kEdgeSteps;
+            const double x = edge < 2 ? x0 + f * width : x0 + (edge == 2 ? 0.0 : width);
+            const double y = edge < 2 ? y0 + (edge == 0 ? 0.0 : height) : y0 + f * height;
+            const GeoPoint p = projection.inverse(PlanePoint{x, y});
+            const double lon = h.projection_lon0_deg + std::remainder(p.lon_deg - h.projection_lon0_deg, 360.0);
+            lat_min = std::min(lat_min, p.lat_deg), lat_max = std::max(lat_max, p.lat_deg);
+            lon_min = std::min(lon_min, lon), lon_max = std::max(lon_max, lon);
+        }
     }
-    append(text, "coverage:     lat %.4f to %.4f, lon %.4f to %.4f (outer cell edges)\n", lat_min, lat_max, lon_min, lon_max);
+    const auto normalised = [](double lon) {
+        const double r = std::remainder(lon, 360.0);  // [-180, 180]
+        return r >= 180.0 ? r - 360.0 : r;
+    };
+    const bool across_180 = normalised(lon_min) > normalised(lon_max);
+    lon_min = normalised(lon_min), lon_max = normalised(lon_max);
+    append(text, "coverage:     lat %.4f to %.4f, lon %.4f to %.4f (outer cell edges%s)\n", lat_min, lat_max, lon_min, lon_max,
+           across_180 ? "; across 180" : "");
 
     append(text, "depths (%u):  ", h.nz);
     for (std::size_t z = 0; z < h.nz; ++z) append(text, "%s%.2f", z ? ", " : "", t.depths_m[z]);

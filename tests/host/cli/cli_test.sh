@@ -22,6 +22,18 @@ expect() {  # expect CODE PATTERN -- command...
 expect 0 "all CRCs verified" -- "$glidepath" tiles "$work/tj.nc" --spacing 5000 --depth 0,100 --out "$work/a.tile"
 expect 0 "times (13)" -- "$glidepath" info "$work/a.tile"
 expect 0 "--region" -- "$glidepath" tiles --help
+# info's coverage from the whole boundary (a box's top edge is highest at the
+# central meridian) and in [-180, 180) across the seam.
+"$fixture" --flow uniform --box 86,-30,88,30 --resolution 0.5 --hours 6 --step-hours 3 --no-island --no-bank --out "$work/polar.nc" >/dev/null
+"$glidepath" tiles "$work/polar.nc" --region 86,-30,88,30 --spacing 5000 --quiet --out "$work/polar.tile"
+top=$("$glidepath" info "$work/polar.tile" | sed -n 's/^coverage: *lat [-0-9.]* to \([-0-9.]*\),.*/\1/p')
+awk -v t="$top" 'BEGIN { exit !(t >= 88.0) }' || fail "info: a tile reaching 88N printed a top of $top"
+"$fixture" --flow uniform --box -5,175,5,185 --lon360 --resolution 0.25 --hours 6 --step-hours 3 --no-island --no-bank --out "$work/seam.nc" >/dev/null
+"$glidepath" tiles "$work/seam.nc" --spacing 5000 --quiet --out "$work/seam.tile"
+expect 0 "lon 174.9791 to -174.9791 (outer cell edges; across 180)" -- "$glidepath" info "$work/seam.tile"
+# A global file without --region: the file's coverage is named, not an option not given.
+"$fixture" --flow uniform --box -80,-180,80,180 --resolution 2 --hours 6 --step-hours 3 --no-island --no-bank --out "$work/global.nc" >/dev/null
+expect 2 "coverage is global (all longitudes)" -- "$glidepath" tiles "$work/global.nc" --out "$work/global.tile"
 expect 0 "Validate a tile file" -- "$glidepath" --help
 
 # Bad input: clear message, non-zero exit, earlier output untouched.
