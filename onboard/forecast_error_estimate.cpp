@@ -217,11 +217,20 @@ ForecastErrorEstimate estimate_forecast_error(const CurrentField& forecast, cons
     for (int k = 0; k < kErrorParameters; ++k) estimate.sigma[k] = std::sqrt(covariance(k, k) > 0 ? covariance(k, k) : 0.0);
     estimate.dives_used = used;
     for (std::size_t i = 0; i < n; ++i) estimate.dives_rejected += history.dives[i].rejected ? 1u : 0u;
+    // A displacement component within twice its own uncertainty (or under 500 m, below
+    // a tile's resolution) is not applied; nor is a residual within one
+    // DAC's noise: neither is information, and both cost a sample each.
+    if (std::fabs(estimate.shift_x_m) < 2.0 * estimate.sigma[4]) estimate.shift_x_m = 0.0;
+    if (std::fabs(estimate.shift_y_m) < 2.0 * estimate.sigma[5]) estimate.shift_y_m = 0.0;
+    if (std::hypot(estimate.shift_x_m, estimate.shift_y_m) < 500.0) estimate.shift_x_m = estimate.shift_y_m = 0.0;
     if (!newest.rejected && dive_model(forecast, last, theta, plan.altitude_margin_m, h, jacobian)) {
-        estimate.residual_x_m_s = last.dac(0) - h(0);
-        estimate.residual_y_m_s = last.dac(1) - h(1);
-        estimate.residual_at = last.end;
-        estimate.residual_utc_s = now_utc_s;
+        const Eigen::Vector2d residual = last.dac - h;
+        if (residual.norm() > plan.dac_noise_m_s) {
+            estimate.residual_x_m_s = residual(0);
+            estimate.residual_y_m_s = residual(1);
+            estimate.residual_at = last.end;
+            estimate.residual_utc_s = now_utc_s;
+        }
     }
     return estimate;
 }

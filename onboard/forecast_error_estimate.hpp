@@ -17,7 +17,9 @@
 // before was rejected too (then the ocean changed, and both count). What
 // the model cannot explain (an eddy the forecast lacks) is left in the
 // newest dive's residual, spread around the fix as before
-// (dac_length_scale_m, dac_time_scale_s).
+// (dac_length_scale_m, dac_time_scale_s). A displacement within twice its
+// standard deviation (or under 500 m) and a residual within one DAC's noise
+// are not applied: neither is information.
 #pragma once
 
 #include <cmath>

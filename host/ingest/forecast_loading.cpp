@@ -41,8 +41,10 @@ LoadedTile load_forecast(const std::vector<std::string>& inputs, const std::stri
         const double lat_margin = area.margin_km / 111.0;
         const double mid_lat = 0.5 * (area.start->lat_deg + area.goal->lat_deg);
         const double lon_margin = area.margin_km / (111.0 * std::max(0.1, std::cos(mid_lat * kDegToRad)));
-        double west = std::min(area.start->lon_deg, area.goal->lon_deg) - lon_margin;
-        double east = std::max(area.start->lon_deg, area.goal->lon_deg) + lon_margin;
+        // The shorter way round: across 180 (or a file's 0/360 seam) when that is nearer.
+        const double goal_lon = unwrap_longitude(area.goal->lon_deg, area.start->lon_deg);
+        double west = std::min(area.start->lon_deg, goal_lon) - lon_margin;
+        double east = std::max(area.start->lon_deg, goal_lon) + lon_margin;
         GeoBox box{std::min(area.start->lat_deg, area.goal->lat_deg) - lat_margin, west,
                    std::max(area.start->lat_deg, area.goal->lat_deg) + lat_margin, east};
         // Clip to the forecast's coverage (a basin-wide file needs no more).

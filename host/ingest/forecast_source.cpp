@@ -256,12 +256,34 @@ std::vector<double> GriddedVariable::read_slab(std::size_t time_index, std::size
     if (depth_dim >= 0) start[static_cast<std::size_t>(depth_dim)] = depth_index;
     if (realization_dim >= 0) start[static_cast<std::size_t>(realization_dim)] = realization_index;
     start[dims.size() - 2] = window.j0;
-    start[dims.size() - 1] = window.i0;
     count[dims.size() - 2] = window.ny();
-    count[dims.size() - 1] = window.nx();
-    std::vector<double> values = file->read(name, start, count);
+    // A window across the axis' seam is read as its two parts, side by side.
+    const auto read_columns = [&](const std::string& variable, std::vector<std::size_t> first, std::vector<std::size_t> size) {
+        const std::size_t x = first.size() - 1;
+        if (!window.wraps) {
+            first[x] = window.i0;
+            size[x] = window.nx();
+            return file->read(variable, first, size);
+        }
+        first[x] = window.i0;
+        size[x] = window.grid_nx - window.i0;
+        const std::vector<double> east_part = file->read(variable, first, size);
+        first[x] = 0;
+        size[x] = window.i1;
+        const std::vector<double> west_part = file->read(variable, first, size);
+        const std::size_t a = window.grid_nx - window.i0, b = window.i1, rows = window.ny();
+        std::vector<double> joined(rows * (a + b));
+        for (std::size_t j = 0; j < rows; ++j) {
+            std::copy(east_part.begin() + static_cast<std::ptrdiff_t>(j * a), east_part.begin() + static_cast<std::ptrdiff_t>((j + 1) * a),
+                      joined.begin() + static_cast<std::ptrdiff_t>(j * (a + b)));
+            std::copy(west_part.begin() + static_cast<std::ptrdiff_t>(j * b), west_part.begin() + static_cast<std::ptrdiff_t>((j + 1) * b),
+                      joined.begin() + static_cast<std::ptrdiff_t>(j * (a + b) + a));
+        }
+        return joined;
+    };
+    std::vector<double> values = read_columns(name, start, count);
     std::vector<double> mask;
-    if (!mask_variable.empty()) mask = file->read(mask_variable, {window.j0, window.i0}, {window.ny(), window.nx()});
+    if (!mask_variable.empty()) mask = read_columns(mask_variable, {window.j0, 0}, {window.ny(), 0});
     for (std::size_t k = 0; k < values.size(); ++k) {
         double& value = values[k];
         bool invalid = !std::isfinite(value);

@@ -28,10 +28,17 @@ struct HorizontalGrid {
 };
 
 // Index window [j0, j1) x [i0, i1) of a horizontal grid.
+// Rows j0..j1-1 and columns i0..i1-1 of a grid; or, where a region
+// straddles the seam of a global longitude axis (wraps), columns i0..grid_nx-1
+// then 0..i1-1, read as one window.
 struct GridWindow {
     std::size_t j0 = 0, j1 = 0, i0 = 0, i1 = 0;
+    bool wraps = false;
+    std::size_t grid_nx = 0;  // the grid's columns (when wraps)
     std::size_t ny() const { return j1 - j0; }
-    std::size_t nx() const { return i1 - i0; }
+    std::size_t nx() const { return wraps ? grid_nx - i0 + i1 : i1 - i0; }
+    // The grid column of the window's column k.
+    std::size_t column(std::size_t k) const { return wraps && k >= grid_nx - i0 ? k - (grid_nx - i0) : i0 + k; }
 };
 
 // One gridded 2-D-per-level field variable (a velocity component or the grid

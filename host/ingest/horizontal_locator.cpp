@@ -118,9 +118,40 @@ GridWindow window_for_box(const HorizontalGrid& grid, const GeoBox& box, std::si
     window.i0 = i_min > margin_cells ? i_min - margin_cells : 0;
     window.j1 = std::min(grid.ny, j_max + margin_cells + 1);
     window.i1 = std::min(grid.nx, i_max + margin_cells + 1);
+    if (!grid.curvilinear && grid.nx > 2) {
+        // A global longitude axis whose selected columns sit at both of its
+        // ends: the region straddles the file's seam; read it as one window
+        // wrapping round (the columns outside the region are the gap).
+        const double step = std::fabs(grid.lon_deg[1] - grid.lon_deg[0]);
+        const double span = std::fabs(grid.lon_deg[grid.nx - 1] - grid.lon_deg[0]);
+        // An axis holding the seam meridian twice (-180 and 180) wraps over its
+        // first nx - 1 columns.
+        const std::size_t columns = std::fabs(span - 360.0) < 0.01 * step ? grid.nx - 1 : grid.nx;
+        std::vector<bool> selected(columns, false);
+        for (std::size_t i = 0; i < columns; ++i) {
+            const double lon = unwrap_longitude(grid.lon_deg[i], centre);
+            selected[i] = lon >= west - tolerance_deg && lon <= east + tolerance_deg;
+        }
+        if (span + 1.5 * step >= 360.0 && selected.front() && selected.back()) {
+            std::size_t gap_start = columns, gap_end = columns;  // first unselected column, first selected after it
+            for (std::size_t i = 0; i < columns && gap_start == columns; ++i) {
+                if (!selected[i]) gap_start = i;
+            }
+            for (std::size_t i = gap_start; i < columns && gap_end == columns; ++i) {
+                if (selected[i]) gap_end = i;
+            }
+            if (gap_start < columns && gap_end < columns) {
+                const std::size_t gap = gap_end - gap_start, margin = std::min(margin_cells, gap / 2);
+                window.wraps = true;
+                window.grid_nx = columns;
+                window.i0 = gap_end - margin;
+                window.i1 = gap_start + margin;
+            }
+        }
+    }
     if (!grid.curvilinear) {
         std::vector<double> lons;
-        for (std::size_t i = window.i0; i < window.i1; ++i) lons.push_back(unwrap_longitude(grid.lon_deg[i], centre));
+        for (std::size_t k = 0; k < window.nx(); ++k) lons.push_back(unwrap_longitude(grid.lon_deg[window.column(k)], centre));
         if (!strictly_monotonic(lons)) {
             throw InputError(where + ": longitude axis '" + grid.lon_variable +
                              "' is not monotonic over the region (the region straddles the file's longitude seam, or "
@@ -144,7 +175,7 @@ HorizontalLocator::HorizontalLocator(const HorizontalGrid& grid, const GridWindo
       tolerance_deg_(single_point_tolerance_deg),
       cos_lat_(1.0) {
     if (!curvilinear_) {
-        for (std::size_t i = window.i0; i < window.i1; ++i) axis_lon_.push_back(unwrap_longitude(grid.lon_deg[i], centre_lon_deg));
+        for (std::size_t k = 0; k < window.nx(); ++k) axis_lon_.push_back(unwrap_longitude(grid.lon_deg[window.column(k)], centre_lon_deg));
         for (std::size_t j = window.j0; j < window.j1; ++j) axis_lat_.push_back(grid.lat_deg[j]);
         return;
     }

@@ -31,6 +31,22 @@ awk -v t="$top" 'BEGIN { exit !(t >= 88.0) }' || fail "info: a tile reaching 88N
 "$fixture" --flow uniform --box -5,175,5,185 --lon360 --resolution 0.25 --hours 6 --step-hours 3 --no-island --no-bank --out "$work/seam.nc" >/dev/null
 "$glidepath" tiles "$work/seam.nc" --spacing 5000 --quiet --out "$work/seam.tile"
 expect 0 "lon 174.9791 to -174.9791 (outer cell edges; across 180)" -- "$glidepath" info "$work/seam.tile"
+# Plans and tiles across a file's longitude seam, in both conventions: the
+# same mission either side of 180 and at 0 plans the same route from a
+# -180..180 file and from a 0..360 one.
+"$fixture" --flow uniform --speed 0.1 --box -3,-180,3,180 --resolution 0.25 --hours 168 --step-hours 12 --no-island --no-bank --out "$work/g180.nc" >/dev/null
+"$fixture" --flow uniform --speed 0.1 --box -3,0,3,360 --lon360 --resolution 0.25 --hours 168 --step-hours 12 --no-island --no-bank --out "$work/g360.nc" >/dev/null
+for side in "179.2 -179.3" "-0.8 0.7"; do
+  set -- $side
+  printf '[mission]\nstart = [0.5, %s]\ngoal = [0.3, %s]\ndepart = "2024-01-01T00:00:00Z"\n[dive]\nmax_depth_m = 200.0\n' "$1" "$2" >"$work/seam_$1.toml"
+  for convention in g180 g360; do
+    expect 0 "reached" -- "$glidepath" plan "$work/$convention.nc" --mission "$work/seam_$1.toml" --out "$work/seam_${convention}_$1"
+  done
+  a=$(grep -m1 '"path_length_m"' "$work/seam_g180_$1/plan.json") b=$(grep -m1 '"path_length_m"' "$work/seam_g360_$1/plan.json")
+  [ -n "$a" ] && [ "${a%.*}" = "${b%.*}" ] || fail "seam at $1: the two conventions planned differently ($a / $b)"
+done
+expect 0 "across 180" -- "$glidepath" tiles "$work/g360.nc" --region -2,179,2,-179 --spacing 4000 --out "$work/seam360.tile"
+expect 0 "lon -1.0" -- "$glidepath" tiles "$work/g360.nc" --region -2,-1,2,1 --spacing 4000 --out "$work/seam0.tile"
 # A global file without --region: the file's coverage is named, not an option not given.
 "$fixture" --flow uniform --box -80,-180,80,180 --resolution 2 --hours 6 --step-hours 3 --no-island --no-bank --out "$work/global.nc" >/dev/null
 expect 2 "coverage is global (all longitudes)" -- "$glidepath" tiles "$work/global.nc" --out "$work/global.tile"
