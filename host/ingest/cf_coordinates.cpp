@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "common/input_error.hpp"
 #include "common/text_helpers.hpp"
 #include "ingest/cf_time.hpp"
+#include "ingest/cf_units.hpp"
 
 namespace glidepath {
 
@@ -111,20 +113,17 @@ std::vector<double> vertical_depths_m(const NetcdfFile& file, const std::string&
         if (!std::isfinite(value)) throw InputError(where + " has a missing or non-finite value");
     }
     const bool all_zero = std::all_of(values.begin(), values.end(), [](double d) { return d == 0.0; });
-    const std::string units = to_lower(attribute_or_empty(file, var, "units"));
+    const std::string units = trim_blanks(attribute_or_empty(file, var, "units"));
     double to_m = 1.0;
-    if (units == "m" || units == "meter" || units == "meters" || units == "metre" || units == "metres") {
-        to_m = 1.0;
-    } else if (units == "cm") {
-        to_m = 0.01;
-    } else if (units == "km") {
-        to_m = 1000.0;
-    } else if (units.empty() && all_zero) {
+    if (units.empty() && all_zero) {
         to_m = 1.0;
     } else if (units.empty()) {
         throw InputError(where + " has no units; refusing to guess the depths");
     } else {
-        throw InputError(where + " has units '" + units + "', which are not a length (m expected)");
+        std::string problem;
+        const std::optional<UnitConversion> c = unit_conversion(units, "m", problem);
+        if (!c || c->offset != 0.0) throw InputError(where + " has units '" + units + "', which are not a length (m expected): " + problem);
+        to_m = c->factor;
     }
     const std::string positive = to_lower(attribute_or_empty(file, var, "positive"));
     bool positive_down;
@@ -143,22 +142,18 @@ std::vector<double> vertical_depths_m(const NetcdfFile& file, const std::string&
 }
 
 double velocity_units_to_m_s(const NetcdfFile& file, const std::string& var) {
-    const std::string units = to_lower(attribute_or_empty(file, var, "units"));
-    static const char* kMetresPerSecond[] = {"m s-1", "m/s", "meter second-1", "meters second-1", "metre second-1",
-                                             "metres second-1", "meter/sec", "meters/sec", "m/sec", "meter/second",
-                                             "meters/second", "metres/second", "metre/second", "m.s-1", "m s**-1",
-                                             "m sec-1", "ms-1", "m*s-1"};
-    for (const char* candidate : kMetresPerSecond) {
-        if (units == candidate) return 1.0;
-    }
-    if (units == "cm s-1" || units == "cm/s" || units == "centimeter/sec" || units == "cm/sec") return 0.01;
-    if (units == "mm s-1" || units == "mm/s") return 0.001;
+    const std::string units = trim_blanks(attribute_or_empty(file, var, "units"));
     if (units.empty()) {
         const std::string long_name = to_lower(attribute_or_empty(file, var, "long_name"));
         if (contains(long_name, "(m/s)") || contains(long_name, "m s-1") || contains(long_name, "[m/s]")) return 1.0;
         throw InputError(file.path() + ": " + var + " has no 'units' attribute (nor units in its long_name); refusing to guess");
     }
-    throw InputError(file.path() + ": " + var + " has units '" + units + "', which are not a velocity (m s-1 expected)");
+    std::string problem;
+    const std::optional<UnitConversion> c = unit_conversion(units, "m/s", problem);
+    if (!c || c->offset != 0.0) {
+        throw InputError(file.path() + ": " + var + " has units '" + units + "', which are not a velocity (m s-1 expected): " + problem);
+    }
+    return c->factor;
 }
 
 // Finds the horizontal lon/lat for a variable whose last two dims are (y, x).

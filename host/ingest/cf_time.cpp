@@ -5,11 +5,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <sstream>
 
 #include "common/input_error.hpp"
 #include "common/text_helpers.hpp"
 #include "glidepath/units.hpp"
+#include "ingest/cf_units.hpp"
 
 namespace glidepath {
 
@@ -66,21 +68,21 @@ CfTimeAxis::CfTimeAxis(const std::string& units, const std::string& calendar, co
                          "' have no epoch (expected 'UNITS since YYYY-MM-DD ...'); refusing to guess the time axis");
     }
     const std::string unit = trim_blanks(units_lower.substr(0, since));
-    if (unit == "seconds" || unit == "second" || unit == "secs" || unit == "sec" || unit == "s") {
-        seconds_per_unit_ = 1.0;
-    } else if (unit == "minutes" || unit == "minute" || unit == "mins" || unit == "min") {
-        seconds_per_unit_ = 60.0;
-    } else if (unit == "hours" || unit == "hour" || unit == "hrs" || unit == "hr" || unit == "h") {
-        seconds_per_unit_ = 3600.0;
-    } else if (unit == "days" || unit == "day" || unit == "d") {
-        seconds_per_unit_ = kSecondsPerDay;
-    } else {
-        throw InputError(context + ": time unit '" + unit +
-                         "' is not supported (seconds, minutes, hours or days; months and years are ambiguous in CF)");
+    // Months and years are refused before UDUNITS-2 sees them: it would take
+    // them as fractions of a mean year, which CF calls ambiguous.
+    for (const char* ambiguous : {"month", "months", "year", "years", "yr", "yrs", "common_year", "common_years", "a"}) {
+        if (unit == ambiguous) {
+            throw InputError(context + ": time unit '" + unit +
+                             "' is not supported (months and years are ambiguous in CF; seconds to days, in any spelling)");
+        }
     }
-    if (!parse_civil_time(units.substr(since + 7), epoch_)) {
-        throw InputError(context + ": cannot parse the epoch in time units '" + units + "'");
+    std::string problem;
+    const std::optional<UnitConversion> per_unit = unit_conversion(trim_blanks(units).substr(0, since), "s", problem);
+    if (!per_unit || per_unit->offset != 0.0 || !(per_unit->factor > 0.0)) {
+        throw InputError(context + ": time unit '" + unit + "' is not a time (" + problem + ")");
     }
+    seconds_per_unit_ = per_unit->factor;
+    const bool epoch_parsed = parse_civil_time(trim_blanks(units).substr(since + 7), epoch_);
 
     const std::string cal = to_lower(trim_blanks(calendar));
     if (cal.empty() || cal == "standard" || cal == "gregorian") {
@@ -97,6 +99,21 @@ CfTimeAxis::CfTimeAxis(const std::string& units, const std::string& calendar, co
         calendar_ = Calendar::day360;
     } else {
         throw InputError(context + ": calendar '" + calendar + "' is not supported");
+    }
+    // On the standard calendar the epoch is UDUNITS-2's reading of the whole
+    // "UNITS since DATE" (its calendar is CF's standard one, and it takes
+    // more date forms); other calendars' dates are read here.
+    if (calendar_ == Calendar::standard) {
+        std::string time_problem;
+        if (const std::optional<UdunitsTimeAxis> axis = udunits_time_axis(trim_blanks(units), time_problem)) {
+            epoch_model_seconds_ = axis->epoch_utc_s;
+            return;
+        }
+        if (!epoch_parsed) {
+            throw InputError(context + ": cannot parse the epoch in time units '" + units + "' (" + time_problem + ")");
+        }
+    } else if (!epoch_parsed) {
+        throw InputError(context + ": cannot parse the epoch in time units '" + units + "'");
     }
 
     const double time_of_day_s = epoch_.hour * 3600.0 + epoch_.minute * 60.0 + epoch_.second -

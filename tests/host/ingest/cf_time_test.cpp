@@ -82,3 +82,19 @@ TEST_CASE("UTC offsets: every written form is read, anything else is refused, ne
         CHECK_THROWS_AS(parse_iso8601_utc(bad, "mission.depart"), InputError);
     }
 }
+
+TEST_CASE("time units and epochs through UDUNITS-2: spellings the old lists lacked") {
+    // Units UDUNITS-2 knows that the hand-written list did not.
+    CHECK(CfTimeAxis("fortnights since 2024-01-01", "standard", "t").seconds_per_unit() == doctest::Approx(14 * 86400.0));
+    CHECK(CfTimeAxis("ms since 2024-01-01", "standard", "t").to_utc_seconds(1500) == doctest::Approx(utc("2024-01-01T00:00:01Z") + 0.5));
+    CHECK(CfTimeAxis("hr since 2024-01-01", "standard", "t").to_utc_seconds(2) == utc("2024-01-01T02:00:00Z"));
+    CHECK(CfTimeAxis("weeks since 2024-01-01", "standard", "t").to_utc_seconds(1) == utc("2024-01-08T00:00:00Z"));
+    // Date forms only UDUNITS-2 reads: unpadded fields with a time without
+    // seconds, and the ISO 8601 basic form.
+    CHECK(CfTimeAxis("days since 2024-1-1 6:00", "standard", "t").to_utc_seconds(1) == utc("2024-01-02T06:00:00Z"));
+    CHECK(CfTimeAxis("hours since 20240101T000000Z", "standard", "t").to_utc_seconds(1) == utc("2024-01-01T01:00:00Z"));
+    // Other calendars keep their own reading of the epoch.
+    CHECK(CfTimeAxis("days since 2024-01-01", "noleap", "t").to_utc_seconds(59) == utc("2024-03-01T00:00:00Z"));
+    CHECK_THROWS_WITH_AS(CfTimeAxis("parsecs since 2024-01-01", "standard", "f.nc: time"), doctest::Contains("not a time"), InputError);
+    CHECK_THROWS_WITH_AS(CfTimeAxis("years since 2024-01-01", "standard", "f.nc: time"), doctest::Contains("ambiguous"), InputError);
+}

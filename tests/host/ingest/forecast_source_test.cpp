@@ -122,15 +122,27 @@ TEST_CASE("depth axes must say which way is down and be monotonic") {
     CHECK_THROWS_WITH_AS(open(folder.path("b.nc")), doctest::Contains("not strictly monotonic"), InputError);
 }
 
-TEST_CASE("velocity units are checked, and cm/s are converted") {
+TEST_CASE("velocity and depth units go through UDUNITS-2: any spelling it knows converts, others are refused") {
     const TemporaryFolder folder;
     Layout layout;
-    layout.velocity_units = "knots";
+    // Spellings the old hand-written lists lacked, and their factors to m/s.
+    const std::pair<const char*, double> spellings[] = {{"cm/s", 0.01}, {"knots", 1852.0 / 3600.0}, {"m sec^-1", 1.0},
+                                                        {"cm.s-1", 0.01}, {"mm s-1", 0.001}, {"km/h", 1.0 / 3.6},
+                                                        {"meters per second", 1.0}, {"m s**-1", 1.0}};
+    int k = 0;
+    for (const auto& [units, factor] : spellings) {
+        CAPTURE(units);
+        layout.velocity_units = units;
+        const std::string path = folder.path("v" + std::to_string(k++) + ".nc");
+        write_forecast(path, layout);
+        CHECK(open(path).u.to_si == doctest::Approx(factor));
+    }
+    layout.velocity_units = "degC";
     write_forecast(folder.path("a.nc"), layout);
-    CHECK_THROWS_WITH_AS(open(folder.path("a.nc")), doctest::Contains("'knots'"), InputError);
-    layout.velocity_units = "cm/s";
+    CHECK_THROWS_WITH_AS(open(folder.path("a.nc")), doctest::Contains("'degC', which are not a velocity"), InputError);
+    layout.velocity_units = "furlongs per sneeze";
     write_forecast(folder.path("b.nc"), layout);
-    CHECK(open(folder.path("b.nc")).u.to_si == 0.01);
+    CHECK_THROWS_WITH_AS(open(folder.path("b.nc")), doctest::Contains("UDUNITS-2 cannot parse"), InputError);
 }
 
 TEST_CASE("NaN coordinates and zero-length dimensions are refused") {
