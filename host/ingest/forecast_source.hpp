@@ -58,6 +58,10 @@ struct GriddedVariable {
     std::optional<double> valid_min_raw, valid_max_raw;
     std::string mask_variable;  // 2-D land/sea mask on the same grid, 0 = land
     double mask_scale = 1.0, mask_offset = 0.0;
+    // A forecast in several files along time: the variable in each file, and
+    // for each time index of the whole its file (part) and index there.
+    std::vector<GriddedVariable> time_parts;
+    std::vector<std::pair<std::size_t, std::size_t>> time_steps;
 
     std::string where() const { return file->path() + ": " + name; }
     // Reads level `depth_index` at `time_index` over `window` as physical
@@ -82,7 +86,12 @@ struct ForecastOpenOptions {
     std::optional<std::size_t> realization;
 };
 
-// Opens the files and establishes the velocity pair and its axes.
+// Opens the files and establishes the velocity pair and its axes. Several
+// files each holding both components are one forecast split in time,
+// aggregated in time order whatever order they are given in (overlaps: the
+// later forecast_reference_time wins, else the later first time, ties the
+// file given later); grids, levels and variables must agree. Otherwise the
+// files are searched together (u and v in files of their own).
 ForecastSource open_forecast(const std::vector<std::string>& paths, const ForecastOpenOptions& options);
 
 }  // namespace glidepath

@@ -47,6 +47,14 @@ for side in "179.2 -179.3" "-0.8 0.7"; do
 done
 expect 0 "across 180" -- "$glidepath" tiles "$work/g360.nc" --region -2,179,2,-179 --spacing 4000 --out "$work/seam360.tile"
 expect 0 "lon -1.0" -- "$glidepath" tiles "$work/g360.nc" --region -2,-1,2,1 --spacing 4000 --out "$work/seam0.tile"
+# A forecast delivered as daily files, given in any order: the same tile as one file.
+"$fixture" --flow jet --hours 45 --step-hours 3 --out "$work/days.nc" >/dev/null
+"$fixture" --flow jet --hours 21 --step-hours 3 --out "$work/day1.nc" >/dev/null
+"$fixture" --flow jet --hours 21 --step-hours 3 --start 2024-01-02T00:00:00Z --out "$work/day2.nc" >/dev/null
+"$glidepath" tiles "$work/days.nc" --spacing 5000 --depth 0,100 --quiet --out "$work/days.tile"
+expect 0 "aggregated 2 files along time: 16 steps" -- "$glidepath" tiles "$work/day2.nc" "$work/day1.nc" --spacing 5000 --depth 0,100 --out "$work/daily.tile"
+[ "$("$glidepath" info "$work/days.tile" | grep -E '^(times|currents)')" = "$("$glidepath" info "$work/daily.tile" | grep -E '^(times|currents)')" ] ||
+  fail "daily files gave another tile than the one file"
 # A global file without --region: the file's coverage is named, not an option not given.
 "$fixture" --flow uniform --box -80,-180,80,180 --resolution 2 --hours 6 --step-hours 3 --no-island --no-bank --out "$work/global.nc" >/dev/null
 expect 2 "coverage is global (all longitudes)" -- "$glidepath" tiles "$work/global.nc" --out "$work/global.tile"

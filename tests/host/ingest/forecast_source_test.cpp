@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <optional>
 
 #include "ingest/forecast_source.hpp"
 #include "common/input_error.hpp"
@@ -27,6 +28,8 @@ struct Layout {
     std::string velocity_units = "m s-1";
     bool with_time_units = true;
     bool depth_positive = true;
+    std::vector<double> u_by_time;          // when given: u at each time step (else 0.1)
+    std::optional<double> reference_hours;  // a forecast_reference_time variable, hours since 2024-01-01
 };
 
 // A 2-time, 2-depth, 3x3 forecast with u = 0.1, v = -0.2 everywhere.
@@ -46,7 +49,13 @@ void write_forecast(const std::string& path, const Layout& layout) {
     std::map<std::string, std::string> v_attributes = {{"units", layout.velocity_units}};
     if (!layout.u_standard.empty()) u_attributes["standard_name"] = layout.u_standard;
     if (!layout.v_standard.empty()) v_attributes["standard_name"] = layout.v_standard;
-    nc.var(layout.u_name, NC_FLOAT, {"time", "depth", "lat", "lon"}, std::vector<double>(n, 0.1), u_attributes);
+    std::vector<double> u(n, 0.1);
+    for (std::size_t k = 0; k < n && !layout.u_by_time.empty(); ++k) u[k] = layout.u_by_time[k / (n / layout.times.size())];
+    nc.var(layout.u_name, NC_FLOAT, {"time", "depth", "lat", "lon"}, u, u_attributes);
+    if (layout.reference_hours) {
+        nc.var("forecast_reference_time", NC_DOUBLE, {}, {*layout.reference_hours},
+               {{"standard_name", "forecast_reference_time"}, {"units", "hours since 2024-01-01 00:00:00"}});
+    }
     nc.var(layout.v_name, NC_FLOAT, {"time", "depth", "lat", "lon"}, std::vector<double>(n, -0.2), v_attributes);
 }
 
@@ -323,4 +332,81 @@ TEST_CASE("an ensemble file's realization dimension: one member is read as asked
     options.realization = 0;
     CHECK_THROWS_WITH_AS(open_forecast({folder.path("single.nc")}, options),
                          doctest::Contains("has no realization (ensemble member) dimension"), InputError);
+}
+
+TEST_CASE("a forecast in several files is aggregated along time, whatever order the files are given in") {
+    const TemporaryFolder folder;
+    Layout a, b;
+    a.times = {0, 1, 2}, a.u_by_time = {0.0, 0.01, 0.02};
+    b.times = {3, 4, 5}, b.u_by_time = {0.03, 0.04, 0.05};
+    write_forecast(folder.path("a.nc"), a);
+    write_forecast(folder.path("b.nc"), b);
+    const ForecastSource source = open_forecast({folder.path("b.nc"), folder.path("a.nc")}, {});
+    REQUIRE(source.times_utc_s.size() == 6);
+    GridWindow window;
+    window.j1 = 3, window.i1 = 3;
+    for (std::size_t t = 0; t < 6; ++t) {
+        CHECK(source.times_utc_s[t] == doctest::Approx(1704067200.0 + 3600.0 * t));
+        CHECK(source.u.read_slab(t, 1, window)[4] == doctest::Approx(0.01 * t).epsilon(1e-5));
+        CHECK(source.v.read_slab(t, 1, window)[4] == doctest::Approx(-0.2));
+    }
+}
+
+TEST_CASE("overlapping files: the later forecast reference time wins, else the later first time, ties the later file") {
+    const TemporaryFolder folder;
+    Layout early, late;
+    early.times = {0, 1, 2, 3, 4}, early.u_by_time = {0.1, 0.1, 0.1, 0.1, 0.1};
+    late.times = {3, 4, 5, 6}, late.u_by_time = {0.2, 0.2, 0.2, 0.2};
+    write_forecast(folder.path("early.nc"), early);
+    write_forecast(folder.path("late.nc"), late);
+    GridWindow window;
+    window.j1 = 3, window.i1 = 3;
+    const auto u_at = [&](const ForecastSource& s, std::size_t t) { return s.u.read_slab(t, 0, window)[0]; };
+    // No reference times: the file starting later is the newer forecast.
+    const ForecastSource by_start = open_forecast({folder.path("late.nc"), folder.path("early.nc")}, {});
+    REQUIRE(by_start.times_utc_s.size() == 7);
+    CHECK(u_at(by_start, 2) == doctest::Approx(0.1));
+    CHECK(u_at(by_start, 3) == doctest::Approx(0.2));
+    CHECK(u_at(by_start, 4) == doctest::Approx(0.2));
+    bool noted = false;
+    for (const std::string& note : by_start.notes) noted = noted || note.find("overlapping steps replaced") != std::string::npos;
+    CHECK(noted);
+    // A later forecast_reference_time makes the early-starting file win.
+    early.reference_hours = 12.0;
+    late.reference_hours = 0.0;
+    write_forecast(folder.path("early_ref.nc"), early);
+    write_forecast(folder.path("late_ref.nc"), late);
+    const ForecastSource by_reference = open_forecast({folder.path("early_ref.nc"), folder.path("late_ref.nc")}, {});
+    CHECK(u_at(by_reference, 3) == doctest::Approx(0.1));
+    // The same reference time: the file given later wins.
+    late.reference_hours = 12.0;
+    write_forecast(folder.path("late_same.nc"), late);
+    CHECK(u_at(open_forecast({folder.path("early_ref.nc"), folder.path("late_same.nc")}, {}), 3) == doctest::Approx(0.2));
+    CHECK(u_at(open_forecast({folder.path("late_same.nc"), folder.path("early_ref.nc")}, {}), 3) == doctest::Approx(0.1));
+}
+
+TEST_CASE("several files of one forecast: a different grid is refused, a gap is reported") {
+    const TemporaryFolder folder;
+    Layout a, b;
+    a.times = {0, 1, 2};
+    b.times = {3, 4};
+    b.lats = {47.0, 47.1, 47.3};
+    write_forecast(folder.path("a.nc"), a);
+    write_forecast(folder.path("b.nc"), b);
+    CHECK_THROWS_WITH_AS(open_forecast({folder.path("a.nc"), folder.path("b.nc")}, {}),
+                         doctest::Contains("b.nc: uo: the horizontal grid (3 x 3 points, or their longitudes and latitudes) differs from that of"),
+                         InputError);
+    Layout c;
+    c.times = {10, 11};
+    write_forecast(folder.path("c.nc"), c);
+    const ForecastSource gapped = open_forecast({folder.path("a.nc"), folder.path("c.nc")}, {});
+    bool warned = false;
+    for (const std::string& note : gapped.notes) warned = warned || note.find("warning: a gap of 8 h") != std::string::npos;
+    CHECK(warned);
+    Layout d;
+    d.times = {3, 4};
+    d.depths = {0, 40};
+    write_forecast(folder.path("d.nc"), d);
+    CHECK_THROWS_WITH_AS(open_forecast({folder.path("a.nc"), folder.path("d.nc")}, {}), doctest::Contains("the depth levels differ"),
+                         InputError);
 }
