@@ -11,6 +11,7 @@ add_library(glidepath_host STATIC
   ingest/cf_time.cpp
   ingest/cf_coordinates.cpp
   ingest/cf_units.cpp
+  ingest/remote_file.cpp
   ingest/forecast_source.cpp
   ingest/gridded_currents.cpp
   ingest/horizontal_locator.cpp
@@ -44,12 +45,14 @@ target_include_directories(glidepath_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # UDUNITS-2 (Debian libudunits2-dev): CF unit strings (ingest/cf_units.hpp).
 find_path(UDUNITS2_INCLUDE_DIR udunits2.h PATH_SUFFIXES udunits2 REQUIRED)
 find_library(UDUNITS2_LIBRARY udunits2 REQUIRED)
+# libcurl (libnetcdf-dev depends on a libcurl dev package): forecasts over HTTP.
+find_package(CURL REQUIRED)
 target_include_directories(glidepath_host SYSTEM PRIVATE ${UDUNITS2_INCLUDE_DIR})
 find_package(Threads REQUIRED)  # sim flies its scenarios side by side (std::async)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(glidepath_host PUBLIC glidepath_onboard netCDF::netcdf PROJ::proj Threads::Threads
-  tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ${UDUNITS2_LIBRARY})
+  tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ${UDUNITS2_LIBRARY} CURL::libcurl)
 target_compile_options(glidepath_host PRIVATE -Wall -Wextra)
 
 add_executable(glidepath cli/main.cpp cli/tiles_command.cpp cli/info_command.cpp cli/plan_command.cpp cli/sim_command.cpp cli/study_command.cpp)

@@ -69,6 +69,9 @@ if(NOT GLIDEPATH_ONBOARD_ONLY)
   # The command line as a user meets it.
   add_test(NAME study_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/host/study/study_test.sh
     $<TARGET_FILE:glidepath> $<TARGET_FILE:glidepath-fixture> ${CMAKE_SOURCE_DIR}/fixtures/demo/mission.toml)
+  # Forecasts over HTTP, from real servers started on 127.0.0.1.
+  add_test(NAME remote_fetch_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/host/ingest/remote_fetch_test.sh
+    $<TARGET_FILE:glidepath> $<TARGET_FILE:glidepath-fixture>)
   add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/host/cli/cli_test.sh
     $<TARGET_FILE:glidepath> $<TARGET_FILE:glidepath-fixture> ${GLIDEPATH_SHARED_DATA_DIR})
 endif()

@@ -12,6 +12,7 @@
 #include "common/utc_time.hpp"
 #include "common/command_line_values.hpp"
 #include "cli/commands.hpp"
+#include "cli/file_or_url.hpp"
 #include "ingest/forecast_loading.hpp"
 #include "ingest/forecast_source.hpp"
 #include "glidepath/tile_format.hpp"
@@ -203,7 +204,7 @@ void add_plan_command(CLI::App& app) {
         "Every mission-file key is documented in fixtures/demo/mission.toml; flags override the file.\n"
         "Defaults: region = start-goal box + 50 km, clipped to the forecast; lattice = the forecast's spacing\n"
         "(1-5 km) with 32 directions (within 1% of finer settings, docs/planning.md); A*; bilinear/linear/linear.");
-    c->add_option("forecast", o->inputs, "a tile file, or netCDF file(s) converted on the fly")->required()->check(CLI::ExistingFile);
+    c->add_option("forecast", o->inputs, "a tile file, or netCDF file(s) or URL(s) converted on the fly")->required()->check(file_or_url());
     c->add_option("--out,-o", o->out, "output folder (replaced whole, only when the plan succeeded)")->required();
     c->add_option("--mission,-m", o->mission_file, "mission file (TOML)")->check(CLI::ExistingFile);
     c->add_option("--start", o->start, "start LAT,LON (decimal degrees)");

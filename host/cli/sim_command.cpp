@@ -12,6 +12,7 @@
 #include "common/atomic_file.hpp"
 #include "common/utc_time.hpp"
 #include "cli/commands.hpp"
+#include "cli/file_or_url.hpp"
 #include "ingest/forecast_loading.hpp"
 #include "common/input_error.hpp"
 #include "plan/mission.hpp"
@@ -209,11 +210,11 @@ void add_sim_command(CLI::App& app) {
         "(a) straight line with current correction, (b) the plan, (c) the plan with onboard replanning at\n"
         "every surfacing, (d) a plan made with the truth. TRUTH and FORECAST are tile or netCDF files; the\n"
         "fixture generator's --shift-hours, --scale, --jet-offset-km and --eddy make perturbed truths.");
-    c->add_option("--truth", o->truth, "the ocean the glider flies through (default: the forecast)")->check(CLI::ExistingFile);
+    c->add_option("--truth", o->truth, "the ocean the glider flies through (default: the forecast)")->check(file_or_url());
     c->add_option("--perturb-truth", o->perturb_truth,
                   "make the truth a perturbed copy: \"shift_h=H;scale=S;bias=U,V;displace_km=DX,DY;eddy=F,RIGHT_KM,SPEED,RADIUS_KM\" "
                   "(host/sim/truth_perturbation.hpp)");
-    c->add_option("--forecast", o->forecast, "the forecast the plans are made with")->required()->check(CLI::ExistingFile);
+    c->add_option("--forecast", o->forecast, "the forecast the plans are made with")->required()->check(file_or_url());
     c->add_option("--mission,-m", o->mission_file, "mission file (TOML; start, goal, departure needed)")->required()->check(CLI::ExistingFile);
     c->add_option("--out,-o", o->out, "output folder (replaced whole on success)")->required();
     c->add_option("--depart", o->depart, "departure, ISO 8601 UTC (default: the mission file's)");

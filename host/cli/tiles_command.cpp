@@ -9,7 +9,9 @@
 #include "common/atomic_file.hpp"
 #include "common/command_line_values.hpp"
 #include "cli/commands.hpp"
+#include "cli/file_or_url.hpp"
 #include "ingest/forecast_source.hpp"
+#include "ingest/remote_file.hpp"
 #include "common/input_error.hpp"
 #include "ingest/tile_builder.hpp"
 #include "ingest/tile_encoder.hpp"
@@ -35,7 +37,7 @@ void run_tiles(const TilesOptions& options) {
     open_options.u_name = options.u_name;
     open_options.v_name = options.v_name;
     open_options.realization = options.realization;
-    const ForecastSource source = open_forecast(options.inputs, open_options);
+    const ForecastSource source = open_forecast(local_inputs(options.inputs), open_options);  // URLs fetched into the cache
 
     TileRequest request;
     if (!options.region.empty()) request.region = parse_region(options.region, "--region");
@@ -78,9 +80,9 @@ void add_tiles_command(CLI::App& app) {
     CLI::App* command = app.add_subcommand(
         "tiles", "Convert CF netCDF ocean forecasts into a compact, verified glidepath tile file");
     command->add_option("forecast", options->inputs,
-                        "netCDF file(s); u and v may be in separate files")
+                        "netCDF file(s) or http(s):// URL(s); u and v may be in separate files, a forecast in several along time")
         ->required()
-        ->check(CLI::ExistingFile);
+        ->check(file_or_url());
     command->add_option("--out,-o", options->out, "tile file to write (atomically)")->required();
     command->add_option("--realization", options->realization,
                         "ensemble files: the member to convert (its realization dimension, from 0)");

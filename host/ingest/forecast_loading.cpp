@@ -8,6 +8,7 @@
 #include "ingest/forecast_source.hpp"
 #include "glidepath/tile_format.hpp"
 #include "common/input_error.hpp"
+#include "ingest/remote_file.hpp"
 #include "ingest/tile_builder.hpp"
 #include "ingest/tile_encoder.hpp"
 #include "glidepath/units.hpp"
@@ -23,8 +24,9 @@ bool is_tile_file(const std::string& path) {
     return read == sizeof magic && std::equal(magic, magic + 8, tile::kMagic);
 }
 
-LoadedTile load_forecast(const std::vector<std::string>& inputs, const std::string& u_name, const std::string& v_name,
+LoadedTile load_forecast(const std::vector<std::string>& named_inputs, const std::string& u_name, const std::string& v_name,
                          const ForecastArea& area) {
+    const std::vector<std::string> inputs = local_inputs(named_inputs);  // URLs fetched into the cache
     if (inputs.size() == 1 && is_tile_file(inputs[0])) {
         if (area.realization) throw InputError(inputs[0] + ": a tile file holds one member; --realization is for ensemble netCDF files");
         return load_tile_file(inputs[0]);
