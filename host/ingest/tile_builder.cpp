@@ -239,11 +239,32 @@ std::vector<CellGeometry> cell_geometry(const TileContent& content, const ProjTr
     return geometry;
 }
 
-// Where each cell falls in one source variable's grid, and the window read.
+// Where each cell falls in one source variable's grid, the window read,
+// and, where the source is much finer than the tile, the footprint of a
+// tile cell in source rows and columns (averaged over, not interpolated).
 struct Located {
     GridWindow window;
     std::vector<std::optional<FractionalIndex>> where;
+    bool averaging = false;
+    double half_rows = 0.0, half_columns = 0.0;  // half a tile cell, in source nodes
 };
+
+// The source's node spacing (m) along rows and columns near the window's
+// centre.
+void source_spacing_m(const GriddedVariable& var, const GridWindow& w, double& dx_m, double& dy_m) {
+    const std::size_t jc = w.j0 + w.ny() / 2, kc = w.nx() / 2;
+    const std::size_t i = w.column(kc), i1 = w.column(kc + 1 < w.nx() ? kc + 1 : kc);
+    const std::size_t j1 = jc + 1 < w.j1 ? jc + 1 : jc;
+    const auto lon = [&](std::size_t j, std::size_t ii) { return var.grid.curvilinear ? var.grid.lon_at(j, ii) : var.grid.lon_deg[ii]; };
+    const auto lat = [&](std::size_t j, std::size_t ii) { return var.grid.curvilinear ? var.grid.lat_at(j, ii) : var.grid.lat_deg[j]; };
+    const double coslat = std::cos(lat(jc, i) * kDegToRad);
+    const auto metres = [&](std::size_t ja, std::size_t ia, std::size_t jb, std::size_t ib) {
+        const double dlon = unwrap_longitude(lon(jb, ib), lon(ja, ia)) - lon(ja, ia), dlat = lat(jb, ib) - lat(ja, ia);
+        return std::hypot(dlon * kMetresPerDegreeLat * coslat, dlat * kMetresPerDegreeLat);
+    };
+    dx_m = i1 != i ? metres(jc, i, jc, i1) : 0.0;
+    dy_m = j1 != jc ? metres(jc, i, j1, i) : 0.0;
+}
 Located locate_cells(const GriddedVariable& var, const GeoBox& region, const std::vector<CellGeometry>& geometry,
                      double lon0, double tolerance_deg) {
     Located located;
@@ -254,35 +275,114 @@ Located locate_cells(const GriddedVariable& var, const GeoBox& region, const std
     return located;
 }
 
-// Refuses, before reading anything large, a region whose source window
-// would not fit the memory budget: each time step and level reads the
-// window of u and of v whole (plus its mask, and for 2-D grids the
-// locator's copy of the coordinates).
+// Marks `located` for averaging when the source is at least twice as fine
+// as the tile along both axes (a stride would alias the flow).
+void choose_averaging(const GriddedVariable& var, double tile_spacing_m, Located& located) {
+    double dx = 0.0, dy = 0.0;
+    source_spacing_m(var, located.window, dx, dy);
+    if (dx > 0.0 && dy > 0.0 && tile_spacing_m >= 2.0 * dx && tile_spacing_m >= 2.0 * dy) {
+        located.averaging = true;
+        located.half_columns = 0.5 * tile_spacing_m / dx;
+        located.half_rows = 0.5 * tile_spacing_m / dy;
+    }
+}
+
+// The mean of the valid source nodes within a tile cell's footprint around
+// `f` (rows and columns of `slab`, whose first row is window row `row0`);
+// NaN when the nearest node is not valid (land stays land, as in bilinear).
+double footprint_mean(const std::vector<double>& slab, std::size_t rows, std::size_t nx, long row0, const FractionalIndex& f,
+                      const Located& at) {
+    const long nearest_j = std::lround(f.j) - row0, nearest_i = std::lround(f.i);
+    if (nearest_j < 0 || nearest_j >= static_cast<long>(rows) || !valid(node(slab, nx, nearest_j, nearest_i))) return std::nan("");
+    const long ja = std::max<long>(0, static_cast<long>(std::ceil(f.j - at.half_rows)) - row0);
+    const long jb = std::min<long>(static_cast<long>(rows) - 1, static_cast<long>(std::floor(f.j + at.half_rows)) - row0);
+    const long ia = std::max<long>(0, static_cast<long>(std::ceil(f.i - at.half_columns)));
+    const long ib = std::min<long>(static_cast<long>(nx) - 1, static_cast<long>(std::floor(f.i + at.half_columns)));
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (long j = ja; j <= jb; ++j) {
+        for (long i = ia; i <= ib; ++i) {
+            const double value = node(slab, nx, j, i);
+            if (valid(value)) sum += value, ++n;
+        }
+    }
+    return n ? sum / static_cast<double>(n) : std::nan("");
+}
+
+// Rows of the window a cell at fractional row f.j needs around it.
+long rows_needed(const Located& at, ResampleMethod method) {
+    if (at.averaging) return static_cast<long>(std::ceil(at.half_rows)) + 1;
+    return method == ResampleMethod::bicubic ? 2 : 1;
+}
+
+// The variable's value at every cell, for one time step and level: the
+// window read in strips of rows that fit the memory budget, each cell
+// interpolated (or averaged over its footprint) from the strip holding it.
+std::vector<double> sample_cells(const GriddedVariable& var, const Located& at, std::size_t step, std::size_t level,
+                                 const TileRequest& request) {
+    const std::size_t cells = at.where.size(), ny = at.window.ny(), nx = at.window.nx();
+    std::vector<double> values(cells, std::nan(""));
+    const long margin = rows_needed(at, request.method);
+    const double row_bytes = static_cast<double>(nx) * (var.mask_variable.empty() ? 8.0 : 16.0);
+    const long budget_rows = static_cast<long>(request.memory_budget_bytes / 2.0 / row_bytes);  // u and v alike
+    const long strip = std::max<long>(1, budget_rows - 2 * margin - 1);
+    // Cells by the strip their row falls in.
+    const long strips = (static_cast<long>(ny) + strip - 1) / strip;
+    std::vector<std::vector<std::size_t>> members(static_cast<std::size_t>(strips));
+    for (std::size_t c = 0; c < cells; ++c) {
+        if (!at.where[c]) continue;
+        const long row = std::clamp<long>(static_cast<long>(std::floor(at.where[c]->j)), 0, static_cast<long>(ny) - 1);
+        members[static_cast<std::size_t>(row / strip)].push_back(c);
+    }
+    for (long s = 0; s < strips; ++s) {
+        if (members[static_cast<std::size_t>(s)].empty()) continue;
+        const long first = std::max<long>(0, s * strip - margin);
+        const long last = std::min<long>(static_cast<long>(ny), (s + 1) * strip + margin + 1);
+        GridWindow part = at.window;
+        part.j0 = at.window.j0 + static_cast<std::size_t>(first);
+        part.j1 = at.window.j0 + static_cast<std::size_t>(last);
+        const std::vector<double> slab = var.read_slab(step, level, part);
+        check_plausible(slab, var);
+        for (const std::size_t c : members[static_cast<std::size_t>(s)]) {
+            FractionalIndex f = *at.where[c];
+            if (at.averaging) {
+                values[c] = footprint_mean(slab, part.ny(), nx, first, f, at);
+            } else {
+                f.j -= static_cast<double>(first);
+                values[c] = interpolate(slab, part, f, request.method);
+            }
+        }
+    }
+    return values;
+}
+
+// Refuses, before reading anything large, a region whose source window is
+// more than `max_source_points` for a time step and level, or whose
+// narrowest strip of rows (or, for 2-D grids, the locator's copy of the
+// coordinates) does not fit the memory budget.
 void check_memory_budget(const ForecastSource& source, const GeoBox& region, const TileRequest& request) {
-    double bytes = 0.0;
-    std::string largest;
-    std::size_t largest_ny = 0, largest_nx = 0;
+    const char* what = request.region ? "the region" : "the forecast's coverage (no --region given)";
     for (const GriddedVariable* var : {&source.u, &source.v}) {
         const GridWindow window = window_for_box(var->grid, region, kWindowMarginCells, var->where());
         const double points = static_cast<double>(window.ny()) * static_cast<double>(window.nx());
-        const double per_point = 8.0 + (var->mask_variable.empty() ? 0.0 : 8.0) + (var->grid.curvilinear ? 40.0 : 0.0);
-        bytes += points * per_point;
-        if (window.ny() * window.nx() >= largest_ny * largest_nx) {
-            largest = var->where();
-            largest_ny = window.ny();
-            largest_nx = window.nx();
+        const double row_bytes = static_cast<double>(window.nx()) * (var->mask_variable.empty() ? 8.0 : 16.0);
+        const double held_bytes = 2.0 * 4.0 * row_bytes + (var->grid.curvilinear ? 40.0 * points : 0.0);
+        char text[640];
+        if (points > request.max_source_points) {
+            std::snprintf(text, sizeof text,
+                          "%s: %s covers a window of %zu x %zu source points, more than the %.0f million read for each "
+                          "time step and level at most: give a smaller --region",
+                          var->where().c_str(), what, window.ny(), window.nx(), request.max_source_points / 1e6);
+            throw InputError(text);
         }
-    }
-    if (bytes > request.memory_budget_bytes) {
-        char text[512];
-        std::snprintf(text, sizeof text,
-                      "%s: %s covers a window of %zu x %zu source points, about %.1f GiB to read for each time "
-                      "step and level, more than the memory budget of %.1f GiB: give a smaller --region (the source "
-                      "grid is read whole within it, whatever the tile --spacing)",
-                      largest.c_str(), request.region ? "the region" : "the forecast's coverage (no --region given)",
-                      largest_ny, largest_nx, bytes / 1073741824.0,
-                      request.memory_budget_bytes / 1073741824.0);
-        throw InputError(text);
+        if (held_bytes > request.memory_budget_bytes) {
+            std::snprintf(text, sizeof text,
+                          "%s: %s covers a window of %zu x %zu source points; even its narrowest strip of rows needs "
+                          "about %.3g MiB, more than the memory budget of %.3g MiB: give a smaller --region",
+                          var->where().c_str(), what, window.ny(), window.nx(), held_bytes / 1048576.0,
+                          request.memory_budget_bytes / 1048576.0);
+            throw InputError(text);
+        }
     }
 }
 
@@ -346,8 +446,18 @@ TileContent build_tile(const ForecastSource& source, const TileRequest& request,
     const std::size_t cells = geometry.size();
     const double tolerance_deg = 0.5 * request.spacing_m / (kMetresPerDegreeLat * std::cos(lat0 * kDegToRad));
     check_memory_budget(source, region, request);
-    const Located u_at = locate_cells(source.u, region, geometry, lon0, tolerance_deg);
-    const Located v_at = locate_cells(source.v, region, geometry, lon0, tolerance_deg);
+    Located u_at = locate_cells(source.u, region, geometry, lon0, tolerance_deg);
+    Located v_at = locate_cells(source.v, region, geometry, lon0, tolerance_deg);
+    choose_averaging(source.u, request.spacing_m, u_at);
+    choose_averaging(source.v, request.spacing_m, v_at);
+    if (u_at.averaging || v_at.averaging) {
+        char note[240];
+        std::snprintf(note, sizeof note,
+                      "the source grid is about %.0f times finer than the tile spacing: each tile cell is the mean of "
+                      "the source points within it (a box average), not interpolated",
+                      2.0 * std::max(u_at.half_columns, u_at.half_rows));
+        report.notes.push_back(note);
+    }
     std::vector<double> cos_angle, sin_angle;
     if (source.grid_relative) {
         const Located angle_at = locate_cells(*source.angle, region, geometry, lon0, tolerance_deg);
@@ -369,13 +479,11 @@ TileContent build_tile(const ForecastSource& source, const TileRequest& request,
     std::vector<std::uint8_t> valid_everywhen(cells * nz, 1);
     for (std::size_t t = 0; t < nt; ++t) {
         for (std::size_t z = 0; z < nz; ++z) {
-            const std::vector<double> u_slab = source.u.read_slab(axes.steps[t], axes.levels[z], u_at.window);
-            const std::vector<double> v_slab = source.v.read_slab(axes.steps[t], axes.levels[z], v_at.window);
-            check_plausible(u_slab, source.u);
-            check_plausible(v_slab, source.v);
+            const std::vector<double> u_cells = sample_cells(source.u, u_at, axes.steps[t], axes.levels[z], request);
+            const std::vector<double> v_cells = sample_cells(source.v, v_at, axes.steps[t], axes.levels[z], request);
             for (std::size_t c = 0; c < cells; ++c) {
-                double u = u_at.where[c] ? interpolate(u_slab, u_at.window, *u_at.where[c], request.method) : std::nan("");
-                double v = v_at.where[c] ? interpolate(v_slab, v_at.window, *v_at.where[c], request.method) : std::nan("");
+                double u = u_cells[c];
+                double v = v_cells[c];
                 if (source.grid_relative) {
                     const double east_m_s = u * cos_angle[c] - v * sin_angle[c];
                     const double north_m_s = u * sin_angle[c] + v * cos_angle[c];

@@ -28,7 +28,8 @@ struct TileRequest {
     std::uint16_t block_cells = 16;
     std::string source_label;
     std::int64_t created_utc_s = 0;
-    double memory_budget_bytes = 4.0 * 1073741824.0;  // the source window read per time step and level, at most
+    double memory_budget_bytes = 4.0 * 1073741824.0;  // source rows held at once (the window is read in strips), at most
+    double max_source_points = 5.0e8;  // source points read per variable, time step and level, at most
     bool keep_plane_values = false;  // fill TileBuildReport::plane_values_m_s (benchmarks)
 };
 

@@ -410,3 +410,57 @@ TEST_CASE("several files of one forecast: a different grid is refused, a gap is 
     CHECK_THROWS_WITH_AS(open_forecast({folder.path("a.nc"), folder.path("d.nc")}, {}), doctest::Contains("the depth levels differ"),
                          InputError);
 }
+
+namespace {
+
+// A 0.001-degree (about 110 x 75 m) forecast whose u alternates between
+// 0.3 and -0.1 m/s from node to node (mean 0.1): what a stride would alias.
+void write_checkerboard(const std::string& path) {
+    NetcdfBuilder nc(path);
+    const std::size_t n = 201;
+    nc.dim("time", 2).dim("depth", 1).dim("lat", n).dim("lon", n);
+    nc.var("time", NC_DOUBLE, {"time"}, {0, 1}, {{"standard_name", "time"}, {"units", "hours since 2024-01-01 00:00:00"}});
+    nc.var("depth", NC_DOUBLE, {"depth"}, {0}, {{"units", "m"}, {"axis", "Z"}, {"positive", "down"}});
+    std::vector<double> lats(n), lons(n), u(2 * n * n), v(2 * n * n, 0.0);
+    for (std::size_t k = 0; k < n; ++k) lats[k] = 47.9 + 1e-3 * static_cast<double>(k), lons[k] = -51.1 + 1e-3 * static_cast<double>(k);
+    for (std::size_t k = 0; k < u.size(); ++k) u[k] = ((k % n) + (k / n) % n) % 2 == 0 ? 0.3 : -0.1;
+    nc.var("lat", NC_DOUBLE, {"lat"}, lats, {{"units", "degrees_north"}});
+    nc.var("lon", NC_DOUBLE, {"lon"}, lons, {{"units", "degrees_east"}});
+    nc.var("uo", NC_FLOAT, {"time", "depth", "lat", "lon"}, u, {{"units", "m s-1"}, {"standard_name", "eastward_sea_water_velocity"}});
+    nc.var("vo", NC_FLOAT, {"time", "depth", "lat", "lon"}, v, {{"units", "m s-1"}, {"standard_name", "northward_sea_water_velocity"}});
+}
+
+}  // namespace
+
+TEST_CASE("a source much finer than the tile is averaged over each tile cell, not strided, and read in strips") {
+    const TemporaryFolder folder;
+    write_checkerboard(folder.path("fine.nc"));
+    const ForecastSource source = open(folder.path("fine.nc"));
+    TileRequest request;
+    request.spacing_m = 2000;
+    request.region = GeoBox{47.95, -51.05, 48.05, -50.95};
+    TileBuildReport report;
+    request.keep_plane_values = true;
+    const TileContent whole = build_tile(source, request, report);
+    bool noted = false;
+    for (const std::string& note : report.notes) noted = noted || note.find("box average") != std::string::npos;
+    CHECK(noted);
+    double worst = 0.0;
+    std::size_t counted = 0;
+    for (std::size_t k = 0; k < report.plane_values_m_s.size(); k += 2) {
+        if (std::isnan(report.plane_values_m_s[k])) continue;
+        const double speed = std::hypot(report.plane_values_m_s[k], report.plane_values_m_s[k + 1]);
+        worst = std::max(worst, std::fabs(speed - 0.1));
+        ++counted;
+    }
+    MESSAGE("cells " << counted << ", worst departure from the mean 0.1 m/s: " << worst);
+    CHECK(counted > 0);
+    CHECK(worst < 0.02);  // a stride would give 0.3 or -0.1 (0.2 off)
+    // A memory budget of a few rows: read in strips, the same tile.
+    request.memory_budget_bytes = 20000;
+    TileBuildReport strips_report;
+    const TileContent in_strips = build_tile(source, request, strips_report);
+    CHECK(in_strips.samples == whole.samples);
+    request.memory_budget_bytes = 5000;  // not even the narrowest strip
+    CHECK_THROWS_WITH_AS(build_tile(source, request, strips_report), doctest::Contains("even its narrowest strip of rows"), InputError);
+}
