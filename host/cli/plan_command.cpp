@@ -48,13 +48,7 @@ Mission mission_from(const PlanOptions& options) {
     if (!options.goal.empty()) m.goal = parse_position(options.goal, "--goal");
     if (!options.depart.empty()) m.depart_utc_s = parse_iso8601_utc(options.depart, "--depart");
     // Numeric flags: a value outside its range is refused, never ignored.
-    const auto in_range = [](const char* flag, double value, double lo, double hi, const char* unit) {
-        if (!(value >= lo && value <= hi)) {
-            char text[200];
-            std::snprintf(text, sizeof text, "%s %g: must be between %g and %g%s", flag, value, lo, hi, unit);
-            throw InputError(text);
-        }
-    };
+    const auto in_range = check_in_range;
     if (options.speed_m_s) {
         in_range("--speed", *options.speed_m_s, 0.05, 5.0, " m/s");
         m.speed_m_s = *options.speed_m_s;

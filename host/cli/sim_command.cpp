@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "common/atomic_file.hpp"
+#include "common/command_line_values.hpp"
 #include "common/utc_time.hpp"
 #include "cli/commands.hpp"
 #include "cli/file_or_url.hpp"
@@ -141,16 +142,19 @@ void run_sim(const SimOptions& o) {
     Mission mission = read_mission_file(o.mission_file);
     // Flags override the mission file, for the plans and the glider alike.
     if (!o.depart.empty()) mission.depart_utc_s = parse_iso8601_utc(o.depart, "--depart");
+    // Numeric flags: a value outside its range is refused, never ignored.
     if (o.speed_m_s) {
-        if (!(*o.speed_m_s >= 0.05 && *o.speed_m_s <= 5.0)) throw InputError("--speed: must be between 0.05 and 5 m/s");
+        check_in_range("--speed", *o.speed_m_s, 0.05, 5.0, " m/s");
         mission.speed_m_s = *o.speed_m_s;
     }
+    if (o.surface_hours) check_in_range("--surface-hours", *o.surface_hours, 0.05, 48.0, " h");
+    if (o.drift_minutes) check_in_range("--drift-minutes", *o.drift_minutes, 0.0, 240.0, " min");
+    if (o.vertical_speed_m_s) check_in_range("--vertical-speed", *o.vertical_speed_m_s, 0.01, 1.0, " m/s");
+    check_in_range("--dt", o.dt_s, 0.1, 600.0, " s");
+    check_in_range("--max-days", o.max_days, 0.01, 365.0, " days");
     if (o.surface_hours) mission.surface_interval_h = *o.surface_hours;
     if (o.drift_minutes) mission.surface_time_min = *o.drift_minutes;
     if (o.vertical_speed_m_s) mission.vertical_speed_m_s = *o.vertical_speed_m_s;
-    if (!(mission.surface_interval_h > 0 && o.dt_s > 0 && mission.vertical_speed_m_s > 0 && mission.surface_time_min >= 0)) {
-        throw InputError("--surface-hours, --dt and --vertical-speed must be positive, --drift-minutes not negative");
-    }
     const bool terminal = isatty(STDERR_FILENO) != 0;
     if (terminal) std::fprintf(stderr, "glidepath sim: reading the truth and the forecast...\r");
     // Without --truth the truth is the forecast (perturbed, if asked).

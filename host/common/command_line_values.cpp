@@ -1,5 +1,7 @@
 #include "common/command_line_values.hpp"
 
+#include <cstdio>
+
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -39,6 +41,14 @@ std::pair<std::int64_t, std::int64_t> parse_time_window(const std::string& text,
     if (comma == std::string::npos) throw InputError(option + ": expected START,END (ISO 8601), got '" + text + "'");
     return {parse_iso8601_utc(text.substr(0, comma), option + " start"),
             parse_iso8601_utc(text.substr(comma + 1), option + " end")};
+}
+
+void check_in_range(const char* flag, double value, double lo, double hi, const char* unit) {
+    if (!(value >= lo && value <= hi)) {
+        char text[200];
+        std::snprintf(text, sizeof text, "%s %g: must be between %g and %g%s", flag, value, lo, hi, unit);
+        throw InputError(text);
+    }
 }
 
 }  // namespace glidepath

@@ -10,6 +10,10 @@
 
 namespace glidepath {
 
+// A numeric flag's value checked against its inclusive range: InputError
+// "FLAG VALUE: must be between LO and HI UNIT" outside it (never ignored).
+void check_in_range(const char* flag, double value, double lo, double hi, const char* unit);
+
 // "a,b,c" to numbers; exactly `count` of them.
 std::vector<double> parse_number_list(const std::string& text, std::size_t count, const std::string& option);
 // "S,W,N,E" in degrees.

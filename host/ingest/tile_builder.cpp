@@ -428,7 +428,7 @@ void settle_levels_and_errors(TileContent& content, const std::vector<std::uint8
 
 TileContent build_tile(const ForecastSource& source, const TileRequest& request, TileBuildReport& report) {
     if (!(request.spacing_m > 0.0) || !std::isfinite(request.spacing_m)) {
-        throw InputError("--spacing: must be a positive number of metres");
+        throw InputError("--spacing " + std::to_string(request.spacing_m) + ": must be a positive number of metres");
     }
     if (!(request.velocity_step_m_s > 0.0)) throw InputError("velocity step must be positive");
     if (request.depth_max_m < request.depth_min_m) throw InputError("--depth: minimum is deeper than maximum");

@@ -109,6 +109,12 @@ expect 2 "--speed 0: must be between 0.05 and 5 m/s" -- "${plan_at[@]}" --speed 
 expect 2 "--speed -0.3: must be between 0.05 and 5 m/s" -- "${plan_at[@]}" --speed -0.3 --out "$work/out"
 expect 2 "--stencil 0: must be between 1 and 5" -- "${plan[@]}" --stencil 0 --out "$work/out"
 expect 2 "--max-waypoints 0: must be between 1 and 64" -- "${plan[@]}" --max-waypoints 0 --out "$work/out"
+printf '[mission]\nstart = [48.0, -51.5]\ngoal = [48.3, -50.9]\ndepart = "2024-01-01T00:00:00Z"\n' >"$work/sim_flags.toml"
+for flag in "--max-days 0:0.01 and 365 days" "--dt 0:0.1 and 600 s" "--surface-hours 0:0.05 and 48 h" "--drift-minutes -1:0 and 240 min" "--speed 0:0.05 and 5 m/s"; do
+  set -- ${flag%%:*}
+  expect 2 "$1 $2: must be between ${flag#*:}" -- "$glidepath" sim --forecast "$work/plan.tile" --mission "$work/sim_flags.toml" "$1" "$2" --out "$work/sim_out"
+done
+[ -e "$work/sim_out" ] && fail "a refused sim left an output folder"
 printf '[glider]\nsurface_interval_h = 0\n' >"$work/surf.toml"
 expect 2 "'glider.surface_interval_h' must be above 0" -- "${plan[@]}" --mission "$work/surf.toml" --out "$work/out"
 [ "$(snapshot)" = "$before" ] || fail "a failed plan changed the earlier outputs"
