@@ -4,7 +4,9 @@
 #include <cmath>
 #include <optional>
 
+#include "common/geo_types.hpp"
 #include "common/input_error.hpp"
+#include "glidepath/units.hpp"
 #include "common/text_helpers.hpp"
 #include "ingest/cf_time.hpp"
 #include "ingest/cf_units.hpp"
@@ -154,6 +156,21 @@ double velocity_units_to_m_s(const NetcdfFile& file, const std::string& var) {
         throw InputError(file.path() + ": " + var + " has units '" + units + "', which are not a velocity (m s-1 expected): " + problem);
     }
     return c->factor;
+}
+
+std::vector<double> grid_x_angle_rad(const HorizontalGrid& grid) {
+    std::vector<double> angle(grid.ny * grid.nx, 0.0);
+    if (grid.nx < 2) return angle;
+    for (std::size_t j = 0; j < grid.ny; ++j) {
+        for (std::size_t i = 0; i < grid.nx; ++i) {
+            const std::size_t a = i > 0 ? i - 1 : i, b = i + 1 < grid.nx ? i + 1 : i;
+            const double lon_a = grid.lon_at(j, a), lat_a = grid.lat_at(j, a);
+            const double dlon = unwrap_longitude(grid.lon_at(j, b), lon_a) - lon_a, dlat = grid.lat_at(j, b) - lat_a;
+            const double coslat = std::cos(0.5 * (lat_a + grid.lat_at(j, b)) * kDegToRad);
+            angle[j * grid.nx + i] = std::atan2(dlat, dlon * coslat);
+        }
+    }
+    return angle;
 }
 
 // Finds the horizontal lon/lat for a variable whose last two dims are (y, x).

@@ -45,6 +45,12 @@ std::vector<double> vertical_depths_m(const NetcdfFile& file, const std::string&
 double velocity_units_to_m_s(const NetcdfFile& file, const std::string& var);
 
 // Finds the horizontal lon/lat for a variable whose last two dims are (y, x).
+// The angle (radians, counter-clockwise) from east to the grid's x
+// direction at every node of a 2-D lon/lat grid, from the local orientation
+// of its grid lines (centred differences along x, one-sided at the edges),
+// row-major: ROMS's `angle` where a file lacks it.
+std::vector<double> grid_x_angle_rad(const HorizontalGrid& grid);
+
 HorizontalGrid find_horizontal_grid(const NetcdfFile& file, const std::string& var,
                                     const std::vector<NetcdfDimension>& dims);
 

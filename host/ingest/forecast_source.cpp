@@ -252,6 +252,14 @@ std::vector<Candidate> find_candidates(const std::vector<const NetcdfFile*>& fil
 
 std::vector<double> GriddedVariable::read_slab(std::size_t time_index, std::size_t depth_index,
                                                const GridWindow& window) const {
+    if (computed) {  // derived in memory: its window
+        std::vector<double> values;
+        values.reserve(window.ny() * window.nx());
+        for (std::size_t j = window.j0; j < window.j1; ++j) {
+            for (std::size_t k = 0; k < window.nx(); ++k) values.push_back((*computed)[j * grid.nx + window.column(k)]);
+        }
+        return values;
+    }
     if (!time_parts.empty()) {  // one of several files along time
         const auto& [part, local_index] = time_steps.at(time_index);
         return time_parts[part].read_slab(local_index, depth_index, window);
@@ -374,9 +382,14 @@ void establish_pair(ForecastSource& source, const std::vector<const NetcdfFile*>
             if (source.angle) break;
         }
         if (!source.angle) {
-            throw InputError(source.u.where() + " and " + source.v.name +
-                             " are relative to a curvilinear grid and no 'angle' variable gives the grid's rotation "
-                             "to east/north; refusing to guess the orientation");
+            // No 'angle' variable: the rotation from the grid lines of the 2-D
+            // lon/lat themselves (the grid is curvilinear here).
+            GriddedVariable derived;
+            derived.file = source.u.file;
+            derived.name = "grid angle derived from " + source.u.grid.lon_variable + "/" + source.u.grid.lat_variable;
+            derived.grid = source.u.grid;
+            derived.computed = std::make_shared<const std::vector<double>>(grid_x_angle_rad(source.u.grid));
+            source.angle = std::move(derived);
         }
         source.notes.push_back(source.u.where() + ", " + source.v.name + ": grid-relative, rotated to east/north by '" +
                                source.angle->name + "'");

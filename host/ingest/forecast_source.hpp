@@ -27,7 +27,6 @@ struct HorizontalGrid {
     double lat_at(std::size_t j, std::size_t i) const { return curvilinear ? lat_deg[j * nx + i] : lat_deg[j]; }
 };
 
-// Index window [j0, j1) x [i0, i1) of a horizontal grid.
 // Rows j0..j1-1 and columns i0..i1-1 of a grid; or, where a region
 // straddles the seam of a global longitude axis (wraps), columns i0..grid_nx-1
 // then 0..i1-1, read as one window.
@@ -62,6 +61,9 @@ struct GriddedVariable {
     // for each time index of the whole its file (part) and index there.
     std::vector<GriddedVariable> time_parts;
     std::vector<std::pair<std::size_t, std::size_t>> time_steps;
+    // A variable computed in memory over the whole grid (the grid angle
+    // derived from 2-D lon/lat), row-major; read_slab returns its window.
+    std::shared_ptr<const std::vector<double>> computed;
 
     std::string where() const { return file->path() + ": " + name; }
     // Reads level `depth_index` at `time_index` over `window` as physical

@@ -464,3 +464,50 @@ TEST_CASE("a source much finer than the tile is averaged over each tile cell, no
     request.memory_budget_bytes = 5000;  // not even the narrowest strip
     CHECK_THROWS_WITH_AS(build_tile(source, request, strips_report), doctest::Contains("even its narrowest strip of rows"), InputError);
 }
+
+TEST_CASE("grid-relative currents on a curvilinear grid without 'angle' are rotated by the grid lines' own orientation") {
+    const TemporaryFolder folder;
+    const std::size_t n = 20;
+    const double rotation = 30.0 * 3.14159265358979 / 180.0;
+    {
+        NetcdfBuilder nc(folder.path("rotated.nc"));
+        nc.dim("time", 2).dim("y", n).dim("x", n);
+        nc.var("time", NC_DOUBLE, {"time"}, {0, 1}, {{"standard_name", "time"}, {"units", "hours since 2024-01-01 00:00:00"}});
+        std::vector<double> lon(n * n), lat(n * n);
+        for (std::size_t j = 0; j < n; ++j) {
+            for (std::size_t i = 0; i < n; ++i) {
+                const double x = 1000.0 * i, y = 1000.0 * j;
+                const double east = x * std::cos(rotation) - y * std::sin(rotation), north = x * std::sin(rotation) + y * std::cos(rotation);
+                lat[j * n + i] = 48.0 + north / 111320.0;
+                lon[j * n + i] = -51.0 + east / (111320.0 * std::cos(48.0 * 3.14159265358979 / 180.0));
+            }
+        }
+        nc.var("lon", NC_DOUBLE, {"y", "x"}, lon, {{"units", "degrees_east"}, {"standard_name", "longitude"}});
+        nc.var("lat", NC_DOUBLE, {"y", "x"}, lat, {{"units", "degrees_north"}, {"standard_name", "latitude"}});
+        nc.var("u", NC_FLOAT, {"time", "y", "x"}, std::vector<double>(2 * n * n, 0.2),
+               {{"units", "m s-1"}, {"standard_name", "sea_water_x_velocity"}, {"coordinates", "lon lat"}});
+        nc.var("v", NC_FLOAT, {"time", "y", "x"}, std::vector<double>(2 * n * n, 0.0),
+               {{"units", "m s-1"}, {"standard_name", "sea_water_y_velocity"}, {"coordinates", "lon lat"}});
+    }
+    const ForecastSource source = open(folder.path("rotated.nc"));
+    REQUIRE(source.grid_relative);
+    REQUIRE(source.angle.has_value());
+    CHECK(source.angle->name == "grid angle derived from lon/lat");
+    TileRequest request;
+    request.spacing_m = 2000;
+    request.keep_plane_values = true;
+    TileBuildReport report;
+    (void)build_tile(source, request, report);
+    std::size_t counted = 0;
+    double worst = 0.0;
+    for (std::size_t k = 0; k + 1 < report.plane_values_m_s.size(); k += 2) {
+        if (std::isnan(report.plane_values_m_s[k])) continue;
+        // The tile frame's x/y are east/north to within its small convergence here.
+        worst = std::max(worst, std::hypot(report.plane_values_m_s[k] - 0.2 * std::cos(rotation),
+                                           report.plane_values_m_s[k + 1] - 0.2 * std::sin(rotation)));
+        ++counted;
+    }
+    MESSAGE(counted << " samples, worst error " << worst * 1000 << " mm/s");
+    CHECK(counted > 0);
+    CHECK(worst < 0.004);
+}

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "onboard/tile_test_support.hpp"
+#include "ingest/cf_coordinates.hpp"
 #include "ingest/cf_time.hpp"
 #include "fixture_paths.hpp"
 #include "ingest/forecast_source.hpp"
@@ -274,4 +275,25 @@ TEST_CASE("WCOFS (ROMS C-grid, 2-D lat/lon, masks) is rotated from grid to east/
     MESSAGE("WCOFS worst error " << worst * 1000 << " mm/s; without the rotation it would be " << worst_unrotated * 1000
                                  << " mm/s");
     CHECK(worst_unrotated > 20 * (worst + 0.001));
+}
+
+TEST_CASE("a grid's rotation derived from its 2-D lon/lat agrees with WCOFS's own angle") {
+    const NetcdfFile file(data("wcofs/WCOFS_subset.nc"));
+    HorizontalGrid rho;
+    rho.curvilinear = true;
+    const std::vector<NetcdfDimension> dims = file.dimensions("lon_rho");
+    rho.ny = dims[0].length, rho.nx = dims[1].length;
+    rho.lon_deg = read_scaled(file, "lon_rho");
+    rho.lat_deg = read_scaled(file, "lat_rho");
+    const std::vector<double> derived = grid_x_angle_rad(rho);
+    const std::vector<double> angle = read_scaled(file, "angle");
+    REQUIRE(derived.size() == angle.size());
+    double worst = 0.0, typical = 0.0;
+    for (std::size_t k = 0; k < angle.size(); ++k) {
+        worst = std::max(worst, std::fabs(std::remainder(derived[k] - angle[k], 2 * 3.14159265358979)));
+        typical = std::max(typical, std::fabs(angle[k]));
+    }
+    MESSAGE("WCOFS angle up to " << typical * 57.2958 << " deg; derived from lon_rho/lat_rho within " << worst * 57.2958 << " deg");
+    CHECK(typical > 0.1);           // a grid that is really rotated (the check means something)
+    CHECK(worst < 0.5 * 0.0174533);  // within half a degree
 }
