@@ -55,8 +55,7 @@ ParseError parse_dac_history(const char* text, std::size_t size, DacHistory& his
         if (line.count == 0) continue;
         if (line.too_long) return ParseError{line_number, "line has too many or too long words"};
         if (!have_format) {
-            if (line.count != 2 || std::strcmp(line.words[0], "format") != 0 ||
-                std::strcmp(line.words[1], "glidepath-dac-history-1") != 0) {
+            if (!is_format_line(line, "glidepath-dac-history-1")) {
                 return ParseError{line_number, "first line must be 'format glidepath-dac-history-1'"};
             }
             have_format = true;

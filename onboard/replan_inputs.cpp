@@ -82,8 +82,7 @@ ParseError parse_mission_plan(const char* text, std::size_t size, MissionPlanFil
         if (line.too_long) return ParseError{line_number, "line has too many or too long words"};
         const char* key = line.words[0];
         if (!have_format) {
-            if (std::strcmp(key, "format") != 0 || line.count != 2 ||
-                std::strcmp(line.words[1], "glidepath-mission-plan-1") != 0) {
+            if (!is_format_line(line, "glidepath-mission-plan-1")) {
                 return ParseError{line_number, "first line must be 'format glidepath-mission-plan-1'"};
             }
             have_format = true;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 
 namespace glidepath {
 
@@ -41,6 +42,10 @@ TextLine next_text_line(const char* text, std::size_t size, std::size_t& pos) {
     if (pos < size) ++pos;  // the newline
     line.count = word + 1 > kMaxLineWords ? kMaxLineWords : word + 1;
     return line;
+}
+
+bool is_format_line(const TextLine& line, const char* name) {
+    return line.count == 2 && std::strcmp(line.words[0], "format") == 0 && std::strcmp(line.words[1], name) == 0;
 }
 
 bool decimal_number(const char* word, double& out) {

@@ -20,6 +20,9 @@ struct TextLine {
 // Reads the line starting at text[pos]; advances pos past its newline.
 TextLine next_text_line(const char* text, std::size_t size, std::size_t& pos);
 
+// True if `line` is "format NAME" (the first line of every onboard text file).
+bool is_format_line(const TextLine& line, const char* name);
+
 // Decimal only (digits, sign, point, exponent), as GliderDOS and science-bay
 // scripts write numbers: strtod alone would also take hex, inf and nan.
 bool decimal_number(const char* word, double& out);
