@@ -55,15 +55,15 @@ std::string tracks_csv(const MissionSimulation& sim, const TransverseMercator& f
 
 std::string surfacings_csv(const MissionSimulation& sim, const TransverseMercator& frame) {
     std::ostringstream out;
-    out << "scenario,time,lat,lon,dac_u_m_s,dac_v_m_s,replanned,replan_compute_s\n";
+    out << "scenario,time,lat,lon,dac_u_m_s,dac_v_m_s,replanned,replan_compute_s,replan\n";
     char line[256];
     for (const ScenarioResult& s : sim.scenarios) {
         for (const SurfacingRecord& r : s.outcome.surfacing_log) {
             const GeoPoint g = frame.inverse(PlanePoint{r.x_m, r.y_m});
-            std::snprintf(line, sizeof line, "%s,%s,%.6f,%.6f,%.4f,%.4f,%d,%.4f\n", s.name.substr(1, 1).c_str(),
+            std::snprintf(line, sizeof line, "%s,%s,%.6f,%.6f,%.4f,%.4f,%d,%.4f,", s.name.substr(1, 1).c_str(),
                           format_iso8601_utc(static_cast<std::int64_t>(r.t_utc_s)).c_str(), g.lat_deg, g.lon_deg,
                           r.dac_u_m_s, r.dac_v_m_s, r.replanned ? 1 : 0, r.replan_compute_s);
-            out << line;
+            out << line << '"' << r.replan_note << "\"\n";  // the replanner's status and estimate ((c) only)
         }
     }
     return out.str();

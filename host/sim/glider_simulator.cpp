@@ -65,7 +65,7 @@ SimulationOutcome simulate_glider(const CurrentField& truth, const GliderModel& 
             dac_v = (y - dr_y) / under_s;
         }
         ++out.surfacings;
-        SurfacingRecord record{t, x, y, dac_u, dac_v, false, 0.0};
+        SurfacingRecord record{t, x, y, dac_u, dac_v, false, 0.0, std::string()};
         SurfacingReport report;
         report.t_utc_s = t;
         report.fix = PlanePoint{x, y};
@@ -89,7 +89,7 @@ SimulationOutcome simulate_glider(const CurrentField& truth, const GliderModel& 
                 }
             }
             if (report.remaining_waypoints.empty()) report.remaining_waypoints.push_back(goal);
-            const std::optional<GotoPlan> fresh = replan(report);
+            const std::optional<GotoPlan> fresh = replan(report, record.replan_note);
             record.replan_compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - replan_started).count();
             out.replan_compute_s += record.replan_compute_s;
             if (fresh && !fresh->waypoints.empty()) {

@@ -61,6 +61,7 @@ struct SurfacingRecord {
     double t_utc_s, x_m, y_m, dac_u_m_s, dac_v_m_s;
     bool replanned;
     double replan_compute_s;
+    std::string replan_note;  // what the replanner said (its status and forecast-error estimate), when asked
 };
 
 struct SimulationOutcome {
@@ -104,7 +105,8 @@ struct SurfacingReport {
 
 // Called at each surfacing; may return a new goto list to fly instead of the
 // rest of the current one.
-using ReplanCallback = std::function<std::optional<GotoPlan>(const SurfacingReport& report)>;
+// `note` receives a line for the surfacing log.
+using ReplanCallback = std::function<std::optional<GotoPlan>(const SurfacingReport& report, std::string& note)>;
 
 // Flies `lists` (in order) from `start` at `depart_utc_s` until within the
 // goal radius of `goal`, or `max_duration_s`.

@@ -79,7 +79,7 @@ MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile&
     const TransverseMercator frame = tile_frame(fh);
     std::size_t replans_so_far = 0;
     DacHistory history;  // what glidepath-onboard keeps in replan.dac_history between surfacings
-    const ReplanCallback replan = [&](const SurfacingReport& report) -> std::optional<GotoPlan> {
+    const ReplanCallback replan = [&](const SurfacingReport& report, std::string& note) -> std::optional<GotoPlan> {
         const double t = report.t_utc_s;
         if (progress) progress(t - sim.depart_utc_s, replans_so_far++);
         SurfacingState state;
@@ -102,13 +102,24 @@ MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile&
         state.has_profile = report.dive_to_m > report.climb_to_m;
         state.climb_to_m = report.climb_to_m;
         state.dive_to_m = report.dive_to_m;
-        if (t > forecast.tile.times_utc_s[fh.nt - 1]) return std::nullopt;  // stale tile: keep flying the old list
+        if (t > forecast.tile.times_utc_s[fh.nt - 1]) {
+            note = "stale tile: not replanned";
+            return std::nullopt;  // as the binary refuses it: keep flying the old list
+        }
         std::vector<PlanePoint> flying;  // the rest of what the glider would fly without a new list
         for (const PlanePoint& w : report.remaining_waypoints) {
             if (flying.size() < kMaxReplanWaypoints) flying.push_back(w);
         }
         const CurrentGotoList current{flying.data(), flying.size(), report.climb_to_m, report.dive_to_m};
         const ReplanResult r = replanner.replan(forecast.tile, plan_file, state, history, flying.empty() ? nullptr : &current);
+        const ForecastErrorEstimate& e = r.estimate;
+        char line[320];
+        std::snprintf(line, sizeof line,
+                      "%s target=%d bias=%.3f,%.3f amplitude=%.2f lag_h=%.2f shift_km=%.1f,%.1f residual=%.3f,%.3f dives=%zu rejected=%zu%s",
+                      replan_status_name(r.status), r.target_index + 1, e.bias_x_m_s, e.bias_y_m_s, e.amplitude,
+                      e.lag_s / 3600.0, e.shift_x_m / 1000.0, e.shift_y_m / 1000.0, e.residual_x_m_s, e.residual_y_m_s,
+                      e.dives_used, e.dives_rejected, e.newest_rejected ? " newest_dac=rejected" : "");
+        note = line;
         if (r.status != ReplanStatus::planned && r.status != ReplanStatus::partial) return std::nullopt;  // kept, or none
         GotoPlan fresh;
         for (std::size_t k = 0; k < r.waypoint_count; ++k) fresh.waypoints.push_back(r.waypoints[k].position);

@@ -79,4 +79,13 @@ TEST_CASE("when the forecast misplaces the jet, replanning beats the plan and th
     const auto travel = [&](std::size_t k) { return sim.scenarios[k].outcome.arrival_utc_s - sim.depart_utc_s; };
     CHECK(travel(2) < travel(1));           // (c) earlier than (b)
     CHECK(travel(3) <= travel(2) * 1.01);   // (d) no later than (c), within 1%
+    // Each of (c)'s surfacings says what the replanner did and estimated.
+    const std::vector<SurfacingRecord>& log = sim.scenarios[2].outcome.surfacing_log;
+    REQUIRE_FALSE(log.empty());
+    for (const SurfacingRecord& r : log) {
+        CHECK((r.replan_note.rfind("planned", 0) == 0 || r.replan_note.rfind("kept", 0) == 0 ||
+               r.replan_note.rfind("partial", 0) == 0 || r.replan_note.rfind("stale", 0) == 0 ||
+               r.replan_note.rfind("no_target_left", 0) == 0));
+    }
+    CHECK(log.back().replan_note.find("dives=") != std::string::npos);
 }
