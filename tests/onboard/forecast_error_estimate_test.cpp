@@ -27,7 +27,8 @@ constexpr double kOmega = kTideOmegaRadS;
 using Flow = std::function<PlaneCurrent(double x, double y, double z, double t_s)>;
 
 SyntheticTile tile_of(const Flow& flow) {
-    return make_synthetic_tile(100, 100, 2000.0, {0, 50, 100, 200}, static_cast<std::int64_t>(kT0), 1800, 300, flow);
+    // 140 x 100 km, 0-100 m, 100 h of half-hourly steps: room for every synthesised track and a day after.
+    return make_synthetic_tile(70, 50, 2000.0, {0, 50, 100}, static_cast<std::int64_t>(kT0), 1800, 200, flow);
 }
 
 // A tide that varies across the box (so amplitude, phase and bias separate).
