@@ -27,6 +27,7 @@
 
 #include "current_field.hpp"
 #include "dac_history.hpp"
+#include "glidepath/units.hpp"
 #include "replan_inputs.hpp"
 #include "transverse_mercator.hpp"
 
@@ -56,7 +57,7 @@ struct ForecastErrorEstimate {
 };
 
 // The M2 angular frequency (rad/s).
-inline constexpr double kTideOmegaRadS = 2.0 * 3.14159265358979323846 / (12.4206 * 3600.0);
+inline constexpr double kTideOmegaRadS = 2.0 * kPi / (12.4206 * 3600.0);
 
 // Estimates the error of `forecast` from `history` (its newest dive just
 // added; its `rejected` flag is set here). `frame` maps the history's

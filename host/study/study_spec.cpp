@@ -9,6 +9,7 @@
 
 #include "common/input_error.hpp"
 #include "common/utc_time.hpp"
+#include "glidepath/units.hpp"
 #include "plan/toml_table_reader.hpp"
 #include "sim/truth_perturbation.hpp"
 
@@ -126,7 +127,7 @@ std::string family_perturbation(const std::string& name, const std::string& fami
     std::uint64_t state = 0x676C69646570ull + static_cast<std::uint64_t>(seed) * 0x100000001B3ull;
     for (const char c : name + "/" + family) state = (state ^ static_cast<unsigned char>(c)) * 0x100000001B3ull;
     const double magnitude = magnitude_lo + (magnitude_hi - magnitude_lo) * uniform(state);
-    const double angle = 2.0 * 3.14159265358979323846 * uniform(state);
+    const double angle = 2.0 * kPi * uniform(state);
     const double sign = uniform(state) < 0.5 ? -1.0 : 1.0;
     TruthPerturbation p;
     if (family == "displaced") {
