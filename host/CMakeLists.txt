@@ -19,6 +19,10 @@ add_library(glidepath_host STATIC
   ingest/proj_transform.cpp
   ingest/tile_builder.cpp
   ingest/tile_encoder.cpp
+  ingest/plane_coder.cpp
+  ingest/budgeted_tile_encoder.cpp
+  ingest/tile_fidelity.cpp
+  ingest/tile_budget.cpp
   ingest/tile_file.cpp
   ingest/tile_summary.cpp
   model/gridded_current_model.cpp
@@ -47,7 +51,7 @@ find_path(UDUNITS2_INCLUDE_DIR udunits2.h PATH_SUFFIXES udunits2 REQUIRED)
 find_library(UDUNITS2_LIBRARY udunits2 REQUIRED)
 # libcurl (libnetcdf-dev depends on a libcurl dev package): forecasts over HTTP.
 find_package(CURL REQUIRED)
-target_include_directories(glidepath_host SYSTEM PRIVATE ${UDUNITS2_INCLUDE_DIR})
+target_include_directories(glidepath_host SYSTEM PRIVATE ${UDUNITS2_INCLUDE_DIR} ${EIGEN3_INCLUDE_DIR})
 find_package(Threads REQUIRED)  # sim flies its scenarios side by side (std::async)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)

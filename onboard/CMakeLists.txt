@@ -17,6 +17,7 @@ add_library(glidepath_onboard STATIC
   text_lines.cpp
   tile_current_model.cpp
   tile_reader.cpp
+  tile_chunk_decoder.cpp
   transverse_mercator.cpp
   travel_time.cpp
 )

@@ -5,17 +5,15 @@
 #include "bit_reader.hpp"
 #include "glidepath/crc32.hpp"
 #include "glidepath/little_endian.hpp"
+#include "tile_chunk_decoder.hpp"
+#include "tile_chunks.hpp"
 
 namespace glidepath::tile {
 
 namespace {
 
 TileError fail(Status status, TileSection section, std::uint32_t block_index = 0) {
-    TileError error;
-    error.status = status;
-    error.section = section;
-    error.block_index = block_index;
-    return error;
+    return tile_failure(status, section, block_index);
 }
 
 bool finite_positive(double value) { return std::isfinite(value) && value > 0.0; }
@@ -56,6 +54,73 @@ TileError decode_levels(const std::uint8_t* section, std::size_t size, const Til
     return {};
 }
 
+// Where a version-1 decoder puts sample (t, z, y, x, c): the whole tile's
+// array, or one block's ring of `ring` steps (ring 0: no ring).
+struct SampleLayout {
+    std::int16_t* base = nullptr;
+    std::size_t x0 = 0, y0 = 0, row_cells = 0, level_stride = 0, time_stride = 0, ring = 0;
+
+    std::int16_t& at(std::size_t t, std::size_t z, std::size_t y, std::size_t x, std::size_t c) const {
+        const std::size_t slot = ring != 0 ? t % ring : t;
+        return base[slot * time_stride + z * level_stride + (((y - y0) * row_cells + (x - x0)) << 1) + c];
+    }
+};
+
+// Decodes a version-1 block's steps 0..last_step into `layout`, calling
+// step_done(t) after each step. The whole stream must be consumed when
+// last_step is the tile's last step.
+template <class StepDone>
+TileError decode_block_steps(const TileHeader& header, const std::uint8_t* valid_levels, std::uint32_t block_index,
+                             const std::uint8_t* block_bytes, std::size_t block_size_bytes, const SampleLayout& layout,
+                             std::size_t last_step, StepDone step_done) {
+    if (block_index >= header.block_count()) return fail(Status::tile_inconsistent_sizes, TileSection::block, block_index);
+    const std::size_t nx = header.nx, nz = header.nz;
+    const BlockCells cells = block_cells_of(header, block_index);
+    const std::uint8_t deepest_levels = deepest_levels_of(header, valid_levels, cells);
+    BitReader bits(block_bytes, block_size_bytes);
+    for (std::size_t t = 0; t <= last_step; ++t) {
+        for (std::size_t z = 0; z < nz; ++z) {
+            for (std::size_t c = 0; c < 2; ++c) {
+                if (z >= deepest_levels) {
+                    for (std::size_t y = cells.y0; y < cells.y1; ++y) {
+                        for (std::size_t x = cells.x0; x < cells.x1; ++x) layout.at(t, z, y, x, c) = kNoDataSample;
+                    }
+                    continue;
+                }
+                const bool temporal = bits.read_bit() != 0u;
+                const bool planar = bits.read_bit() != 0u;
+                const std::uint32_t rice_k = bits.read_bits(kRiceParameterBits);
+                if (temporal && t == 0) return fail(Status::tile_corrupt_block, TileSection::block, block_index);
+                const auto valid = [&](std::size_t x, std::size_t y) { return valid_levels[y * nx + x] > z; };
+                // The field coded for a cell: the sample, or its change since t-1.
+                const auto field = [&](std::size_t x, std::size_t y) -> std::int32_t {
+                    const std::int32_t now = layout.at(t, z, y, x, c);
+                    return temporal ? now - layout.at(t - 1, z, y, x, c) : now;
+                };
+                const auto store = [&](std::size_t x, std::size_t y, std::int32_t value) {
+                    if (temporal) value += layout.at(t - 1, z, y, x, c);
+                    if (value > kMaxAbsSample || value < -kMaxAbsSample) return false;
+                    layout.at(t, z, y, x, c) = static_cast<std::int16_t>(value);
+                    return true;
+                };
+                for (std::size_t y = cells.y0; y < cells.y1; ++y) {
+                    for (std::size_t x = cells.x0; x < cells.x1; ++x) {
+                        if (!valid(x, y)) layout.at(t, z, y, x, c) = kNoDataSample;
+                    }
+                }
+                if (!decode_plane_residuals(bits, planar, rice_k, cells, valid, field, store)) {
+                    return fail(Status::tile_corrupt_block, TileSection::block, block_index);
+                }
+            }
+        }
+        step_done(t);
+    }
+    if (last_step + 1 == header.nt && (bits.bit_position() + 7u) / 8u != block_size_bytes) {
+        return fail(Status::tile_corrupt_block, TileSection::block, block_index);
+    }
+    return {};
+}
+
 }  // namespace
 
 TileError parse_tile_header(const std::uint8_t* bytes, std::size_t size_bytes, TileHeader& header) {
@@ -64,7 +129,9 @@ TileError parse_tile_header(const std::uint8_t* bytes, std::size_t size_bytes, T
         if (bytes[offset::magic + i] != kMagic[i]) return fail(Status::tile_bad_magic, TileSection::header);
     }
     header.format_version = le::load_u16(bytes + offset::format_version);
-    if (header.format_version != kFormatVersion) return fail(Status::tile_unsupported_version, TileSection::header);
+    if (header.format_version != kFormatVersion && header.format_version != kBudgetedFormatVersion) {
+        return fail(Status::tile_unsupported_version, TileSection::header);
+    }
     if (crc32(bytes, kHeaderCrcOffset) != le::load_u32(bytes + offset::header_crc)) {
         return fail(Status::tile_crc_mismatch, TileSection::header);
     }
@@ -105,6 +172,32 @@ TileError parse_tile_header(const std::uint8_t* bytes, std::size_t size_bytes, T
         header.source_label[i] = (c >= 0x20 && c < 0x7F) ? static_cast<char>(c) : '\0';
     }
     header.source_label[kSourceLabelBytes] = '\0';
+    if (header.budgeted()) {
+        header.basis_offset = le::load_u32(bytes + offset::basis_offset);
+        header.basis_size = le::load_u32(bytes + offset::basis_size);
+        header.basis_crc = le::load_u32(bytes + offset::basis_crc);
+        header.knot_count = le::load_u16(bytes + offset::knot_count);
+        header.mode_count = bytes[offset::mode_count];
+        header.frequency_count = bytes[offset::frequency_count];
+        header.coefficient_step_m_s = le::load_f64(bytes + offset::coefficient_step_m_s);
+        header.spatial_factor = bytes[offset::spatial_factor];
+        const bool basis_ok = header.knot_count >= 2 && header.knot_count <= kMaxKnots && header.mode_count >= 1 &&
+                              header.mode_count <= header.nz && header.frequency_count <= kMaxFrequencies &&
+                              finite_positive(header.coefficient_step_m_s) && header.spatial_factor >= 1 &&
+                              bytes[offset::reserved_249] == 0 && bytes[offset::reserved_249 + 1] == 0 &&
+                              bytes[offset::reserved_249 + 2] == 0;
+        if (!basis_ok) return fail(Status::tile_inconsistent_sizes, TileSection::header);
+        if (header.basis_size != header.knot_count * 8u + header.frequency_count * 8u + header.nz * header.mode_count * 4u) {
+            return fail(Status::tile_inconsistent_sizes, TileSection::basis);
+        }
+        if (!section_fits(header.basis_offset, header.basis_size, header.file_size)) {
+            return fail(Status::tile_inconsistent_sizes, TileSection::basis);
+        }
+    } else {
+        for (std::size_t i = offset::reserved_224; i < offset::header_crc; ++i) {
+            if (bytes[i] != 0) return fail(Status::tile_inconsistent_sizes, TileSection::header);
+        }
+    }
 
     const bool grid_ok = header.nx >= 1 && header.nx <= kMaxCellsPerAxis && header.ny >= 1 &&
                          header.ny <= kMaxCellsPerAxis && header.nz >= 1 && header.nz <= kMaxDepthLevels &&
@@ -125,8 +218,7 @@ TileError parse_tile_header(const std::uint8_t* bytes, std::size_t size_bytes, T
     if (header.levels_size < 2 || header.levels_size > cells * 6u) {
         return fail(Status::tile_inconsistent_sizes, TileSection::levels);
     }
-    if (static_cast<std::uint64_t>(header.directory_size) !=
-        static_cast<std::uint64_t>(header.block_count()) * kDirectoryEntryBytes) {
+    if (static_cast<std::uint64_t>(header.directory_size) != static_cast<std::uint64_t>(header.chunk_count()) * kDirectoryEntryBytes) {
         return fail(Status::tile_inconsistent_sizes, TileSection::directory);
     }
     // Sections must lie inside the declared file; the declared file must be
@@ -144,6 +236,9 @@ TileError parse_tile_header(const std::uint8_t* bytes, std::size_t size_bytes, T
         // Name the first section the truncation cuts into.
         if (!section_fits(header.axes_offset, header.axes_size, size_bytes)) return fail(Status::tile_truncated, TileSection::axes);
         if (!section_fits(header.levels_offset, header.levels_size, size_bytes)) return fail(Status::tile_truncated, TileSection::levels);
+        if (header.budgeted() && !section_fits(header.basis_offset, header.basis_size, size_bytes)) {
+            return fail(Status::tile_truncated, TileSection::basis);
+        }
         if (!section_fits(header.directory_offset, header.directory_size, size_bytes)) {
             return fail(Status::tile_truncated, TileSection::directory);
         }
@@ -153,139 +248,245 @@ TileError parse_tile_header(const std::uint8_t* bytes, std::size_t size_bytes, T
     return {};
 }
 
+TileWindow whole_tile_window(const TileHeader& header) {
+    TileWindow w;
+    w.nx = header.nx;
+    w.ny = header.ny;
+    w.nt = header.nt;
+    return w;
+}
+
+TileWindow tile_window_covering(const TileHeader& header, const std::uint8_t* bytes, double x_min_m, double y_min_m,
+                                double x_max_m, double y_max_m, double t_min_utc_s, double t_max_utc_s) {
+    // Cells within one cell of the box (bilinear stencils reach that far).
+    const auto first_cell = [&](double coordinate_m, double origin_m, std::uint32_t count) -> std::uint32_t {
+        const double f = std::floor((coordinate_m - origin_m) / header.spacing_m) - 1.0;
+        if (!(f > 0.0)) return 0;
+        return f >= count - 1.0 ? count - 1u : static_cast<std::uint32_t>(f);
+    };
+    const auto last_cell = [&](double coordinate_m, double origin_m, std::uint32_t count) -> std::uint32_t {
+        const double f = std::ceil((coordinate_m - origin_m) / header.spacing_m) + 1.0;
+        if (!(f < count - 1.0)) return count - 1u;
+        return f <= 0.0 ? 0u : static_cast<std::uint32_t>(f);
+    };
+    TileWindow w;
+    w.x0 = first_cell(x_min_m, header.origin_x_m, header.nx);
+    w.y0 = first_cell(y_min_m, header.origin_y_m, header.ny);
+    const std::uint32_t x1 = last_cell(x_max_m, header.origin_x_m, header.nx);
+    const std::uint32_t y1 = last_cell(y_max_m, header.origin_y_m, header.ny);
+    w.nx = x1 >= w.x0 ? x1 - w.x0 + 1u : 1u;
+    w.ny = y1 >= w.y0 ? y1 - w.y0 + 1u : 1u;
+    // Steps: the last at or before t_min, through the first at or after t_max.
+    const std::uint8_t* axes = bytes + header.axes_offset;
+    const auto time_at = [&](std::size_t t) { return static_cast<double>(le::load_i64(axes + 8 * t)); };
+    std::size_t t0 = 0;
+    while (t0 + 1 < header.nt && time_at(t0 + 1) <= t_min_utc_s) ++t0;
+    std::size_t t1 = t0;
+    while (t1 + 1 < header.nt && time_at(t1) < t_max_utc_s) ++t1;
+    w.t0 = static_cast<std::uint16_t>(t0);
+    w.nt = static_cast<std::uint16_t>(t1 - t0 + 1);
+    return w;
+}
+
+std::size_t tile_scratch_bytes(const TileHeader& header) {
+    const std::size_t levels = (header.cell_count() + 7u) & ~std::size_t{7};
+    if (header.budgeted()) return levels + budgeted_scratch_bytes(header);
+    const std::size_t block = static_cast<std::size_t>(header.block_cells) * header.block_cells;
+    return levels + 2u * block * header.nz * 2u * sizeof(std::int16_t) + 16u;
+}
+
 TileError decode_tile_block(const TileHeader& header, const std::uint8_t* valid_levels, std::uint32_t block_index,
                             const std::uint8_t* block_bytes, std::size_t block_size_bytes, std::int16_t* samples) {
-    if (block_index >= header.block_count()) return fail(Status::tile_inconsistent_sizes, TileSection::block, block_index);
-    const std::size_t nx = header.nx, ny = header.ny, nz = header.nz;
-    const std::size_t x0 = static_cast<std::size_t>(block_index % header.blocks_x()) * header.block_cells;
-    const std::size_t y0 = static_cast<std::size_t>(block_index / header.blocks_x()) * header.block_cells;
-    const std::size_t x1 = (x0 + header.block_cells < nx) ? x0 + header.block_cells : nx;
-    const std::size_t y1 = (y0 + header.block_cells < ny) ? y0 + header.block_cells : ny;
+    SampleLayout layout;
+    layout.base = samples;
+    layout.row_cells = header.nx;
+    layout.level_stride = 2u * header.cell_count();
+    layout.time_stride = layout.level_stride * header.nz;
+    return decode_block_steps(header, valid_levels, block_index, block_bytes, block_size_bytes, layout, header.nt - 1u,
+                              [](std::size_t) {});
+}
 
-    std::uint8_t deepest_levels = 0;
-    for (std::size_t y = y0; y < y1; ++y) {
-        for (std::size_t x = x0; x < x1; ++x) {
-            const std::uint8_t levels = valid_levels[y * nx + x];
-            if (levels > deepest_levels) deepest_levels = levels;
-        }
-    }
+namespace {
 
-    BitReader bits(block_bytes, block_size_bytes);
+// Checks and decodes the axes, levels (into `file_levels`, the whole grid),
+// basis and directory of a parsed file; the window's times go to `times`.
+TileError load_sections(const TileHeader& header, const std::uint8_t* bytes, std::size_t size_bytes,
+                        const TileWindow& window, std::int64_t* times, float* depths, std::uint8_t* file_levels) {
+    TileError error = check_section(header.axes_offset, header.axes_size, header.axes_crc, bytes, size_bytes, TileSection::axes);
+    if (!error.ok()) return error;
+    const std::uint8_t* axes = bytes + header.axes_offset;
+    std::int64_t previous = 0;
     for (std::size_t t = 0; t < header.nt; ++t) {
-        for (std::size_t z = 0; z < nz; ++z) {
-            for (std::size_t c = 0; c < 2; ++c) {
-                const bool plane_present = z < deepest_levels;
-                // The field coded for a cell: the sample, or its change since t-1.
-                const auto field_at = [&](bool temporal, std::size_t x, std::size_t y) -> std::int32_t {
-                    const std::int32_t now = samples[sample_index(t, z, y, x, c, nx, ny, nz)];
-                    if (!temporal) return now;
-                    return now - samples[sample_index(t - 1, z, y, x, c, nx, ny, nz)];
-                };
-                if (!plane_present) {
-                    for (std::size_t y = y0; y < y1; ++y) {
-                        for (std::size_t x = x0; x < x1; ++x) samples[sample_index(t, z, y, x, c, nx, ny, nz)] = kNoDataSample;
-                    }
-                    continue;
-                }
-                const bool temporal = bits.read_bit() != 0u;
-                const bool planar = bits.read_bit() != 0u;
-                const std::uint32_t rice_k = bits.read_bits(kRiceParameterBits);
-                if (temporal && t == 0) return fail(Status::tile_corrupt_block, TileSection::block, block_index);
-                for (std::size_t y = y0; y < y1; ++y) {
-                    for (std::size_t x = x0; x < x1; ++x) {
-                        const std::size_t index = sample_index(t, z, y, x, c, nx, ny, nz);
-                        if (valid_levels[y * nx + x] <= z) {
-                            samples[index] = kNoDataSample;
-                            continue;
+        const std::int64_t time = le::load_i64(axes + 8 * t);
+        if (t > 0 && time <= previous) return fail(Status::tile_inconsistent_sizes, TileSection::axes);
+        if (times != nullptr && t >= window.t0 && t < static_cast<std::size_t>(window.t0) + window.nt) times[t - window.t0] = time;
+        previous = time;
+    }
+    for (std::size_t z = 0; z < header.nz; ++z) {
+        const float depth_m = le::load_f32(axes + 8 * static_cast<std::size_t>(header.nt) + 4 * z);
+        if (!std::isfinite(depth_m) || depth_m < 0.0f || (z > 0 && !(depth_m > le::load_f32(axes + 8 * header.nt + 4 * (z - 1))))) {
+            return fail(Status::tile_inconsistent_sizes, TileSection::axes);
+        }
+        if (depths != nullptr) depths[z] = depth_m;
+    }
+    error = check_section(header.levels_offset, header.levels_size, header.levels_crc, bytes, size_bytes, TileSection::levels);
+    if (!error.ok()) return error;
+    error = decode_levels(bytes + header.levels_offset, header.levels_size, header, file_levels);
+    if (!error.ok()) return error;
+    if (header.budgeted()) {
+        error = check_section(header.basis_offset, header.basis_size, header.basis_crc, bytes, size_bytes, TileSection::basis);
+        if (!error.ok()) return error;
+    }
+    return check_section(header.directory_offset, header.directory_size, header.directory_crc, bytes, size_bytes,
+                         TileSection::directory);
+}
+
+bool window_inside(const TileHeader& header, const TileWindow& w) {
+    return w.nx >= 1 && w.ny >= 1 && w.nt >= 1 && static_cast<std::uint64_t>(w.x0) + w.nx <= header.nx &&
+           static_cast<std::uint64_t>(w.y0) + w.ny <= header.ny && static_cast<std::uint32_t>(w.t0) + w.nt <= header.nt;
+}
+
+// Decodes a version-1 file's blocks that `window` overlaps into `samples`.
+TileError decode_plain_window(const TileHeader& header, const std::uint8_t* bytes, std::size_t size_bytes,
+                              const std::uint8_t* file_levels, const TileWindow& w, std::int16_t* samples,
+                              std::uint8_t* scratch) {
+    const bool whole = w.x0 == 0 && w.y0 == 0 && w.nx == header.nx && w.ny == header.ny && w.t0 == 0 && w.nt == header.nt;
+    for (std::uint32_t block = 0; block < header.block_count(); ++block) {
+        const BlockCells cells = block_cells_of(header, block);
+        if (!block_meets_window(cells, w)) continue;
+        const std::uint8_t* chunk = nullptr;
+        std::size_t chunk_size = 0;
+        TileError error = chunk_bytes(header, bytes, size_bytes, block, chunk, chunk_size);
+        if (!error.ok()) return error;
+        if (whole) {
+            error = decode_tile_block(header, file_levels, block, chunk, chunk_size, samples);
+            if (!error.ok()) return error;
+            continue;
+        }
+        // A ring of two steps of this block; the window's steps copied out.
+        SampleLayout ring;
+        ring.base = reinterpret_cast<std::int16_t*>(scratch);  // 8-byte aligned scratch
+        ring.x0 = cells.x0;
+        ring.y0 = cells.y0;
+        ring.row_cells = cells.x1 - cells.x0;
+        ring.level_stride = 2u * (cells.x1 - cells.x0) * (cells.y1 - cells.y0);
+        ring.time_stride = ring.level_stride * header.nz;
+        ring.ring = 2;
+        const std::size_t xa = cells.x0 > w.x0 ? cells.x0 : w.x0, xb = cells.x1 < w.x0 + w.nx ? cells.x1 : w.x0 + w.nx;
+        const std::size_t ya = cells.y0 > w.y0 ? cells.y0 : w.y0, yb = cells.y1 < w.y0 + w.ny ? cells.y1 : w.y0 + w.ny;
+        const auto copy_step = [&](std::size_t t) {
+            if (t < w.t0) return;
+            for (std::size_t z = 0; z < header.nz; ++z) {
+                for (std::size_t y = ya; y < yb; ++y) {
+                    for (std::size_t x = xa; x < xb; ++x) {
+                        for (std::size_t c = 0; c < 2; ++c) {
+                            samples[sample_index(t - w.t0, z, y - w.y0, x - w.x0, c, w.nx, w.ny, header.nz)] = ring.at(t, z, y, x, c);
                         }
-                        const bool has_a = x > x0 && valid_levels[y * nx + x - 1] > z;
-                        const bool has_b = y > y0 && valid_levels[(y - 1) * nx + x] > z;
-                        const bool has_c = has_a && has_b && valid_levels[(y - 1) * nx + x - 1] > z;
-                        const std::int32_t prediction = predict_from_neighbours(
-                            planar, has_a, has_a ? field_at(temporal, x - 1, y) : 0, has_b, has_b ? field_at(temporal, x, y - 1) : 0,
-                            has_c, has_c ? field_at(temporal, x - 1, y - 1) : 0);
-                        const std::uint32_t quotient = bits.read_unary(kRiceEscapeQuotient);
-                        std::uint32_t code = 0;
-                        if (quotient >= kRiceEscapeQuotient) {
-                            code = bits.read_bits(kRiceEscapeBits);
-                        } else {
-                            code = (quotient << rice_k) | bits.read_bits(rice_k);
-                        }
-                        if (bits.overrun()) return fail(Status::tile_corrupt_block, TileSection::block, block_index);
-                        std::int32_t value = prediction + zigzag_decode(code);
-                        if (temporal) value += samples[sample_index(t - 1, z, y, x, c, nx, ny, nz)];
-                        if (value > kMaxAbsSample || value < -kMaxAbsSample) {
-                            return fail(Status::tile_corrupt_block, TileSection::block, block_index);
-                        }
-                        samples[index] = static_cast<std::int16_t>(value);
                     }
                 }
             }
+        };
+        error = decode_block_steps(header, file_levels, block, chunk, chunk_size, ring,
+                                   static_cast<std::size_t>(w.t0) + w.nt - 1u, copy_step);
+        if (!error.ok()) return error;
+    }
+    return {};
+}
+
+}  // namespace
+
+TileError load_tile_window(const std::uint8_t* bytes, std::size_t size_bytes, const TileWindow& window,
+                           const TileStorage& storage, Tile& tile) {
+    TileHeader header;
+    TileError error = parse_tile_header(bytes, size_bytes, header);
+    if (!error.ok()) return error;
+    if (!window_inside(header, window)) return fail(Status::invalid_parameters, TileSection::none);
+    const std::size_t cells = window.cell_count();
+    const std::size_t samples = cells * header.nz * window.nt * 2u;
+    if (storage.time_capacity < window.nt || storage.depth_capacity < header.nz || storage.cell_capacity < cells ||
+        storage.sample_capacity < samples || storage.scratch_capacity < tile_scratch_bytes(header) ||
+        storage.times_utc_s == nullptr || storage.depths_m == nullptr || storage.valid_levels == nullptr ||
+        storage.samples == nullptr || storage.scratch == nullptr) {
+        return fail(Status::capacity_too_small, TileSection::none);
+    }
+    std::uint8_t* file_levels = storage.scratch;
+    std::uint8_t* scratch = storage.scratch + ((header.cell_count() + 7u) & ~std::size_t{7});
+    const std::size_t rest = storage.scratch_capacity - static_cast<std::size_t>(scratch - storage.scratch);
+    error = load_sections(header, bytes, size_bytes, window, storage.times_utc_s, storage.depths_m, file_levels);
+    if (!error.ok()) return error;
+    for (std::size_t y = 0; y < window.ny; ++y) {
+        for (std::size_t x = 0; x < window.nx; ++x) {
+            storage.valid_levels[y * window.nx + x] = file_levels[(window.y0 + y) * header.nx + window.x0 + x];
         }
     }
-    if ((bits.bit_position() + 7u) / 8u != block_size_bytes) {
-        return fail(Status::tile_corrupt_block, TileSection::block, block_index);
+    if (header.budgeted()) {
+        // All of the window's times (the whole axis is checked against the knots).
+        error = check_basis(header, bytes);
+        if (!error.ok()) return error;
+        error = decode_budgeted_window(header, bytes, size_bytes, file_levels, storage.times_utc_s, window,
+                                       storage.samples, scratch, rest);
+    } else {
+        error = decode_plain_window(header, bytes, size_bytes, file_levels, window, storage.samples, scratch);
     }
+    if (!error.ok()) return error;
+
+    tile.header = header;
+    tile.header.nx = window.nx;
+    tile.header.ny = window.ny;
+    tile.header.nt = window.nt;
+    tile.header.origin_x_m = header.origin_x_m + window.x0 * header.spacing_m;
+    tile.header.origin_y_m = header.origin_y_m + window.y0 * header.spacing_m;
+    tile.header.window_x0 = window.x0;
+    tile.header.window_y0 = window.y0;
+    tile.header.window_t0 = window.t0;
+    tile.times_utc_s = storage.times_utc_s;
+    tile.depths_m = storage.depths_m;
+    tile.valid_levels = storage.valid_levels;
+    tile.samples = storage.samples;
     return {};
 }
 
 TileError load_tile(const std::uint8_t* bytes, std::size_t size_bytes, const TileStorage& storage, Tile& tile) {
     TileHeader header;
+    const TileError error = parse_tile_header(bytes, size_bytes, header);
+    if (!error.ok()) return error;
+    return load_tile_window(bytes, size_bytes, whole_tile_window(header), storage, tile);
+}
+
+TileError verify_tile(const std::uint8_t* bytes, std::size_t size_bytes, const TileStorage& storage) {
+    TileHeader header;
     TileError error = parse_tile_header(bytes, size_bytes, header);
     if (!error.ok()) return error;
-    if (storage.time_capacity < header.nt || storage.depth_capacity < header.nz ||
-        storage.cell_capacity < header.cell_count() || storage.sample_capacity < header.sample_count() ||
-        storage.times_utc_s == nullptr || storage.depths_m == nullptr || storage.valid_levels == nullptr ||
-        storage.samples == nullptr) {
+    if (storage.scratch == nullptr || storage.scratch_capacity < tile_scratch_bytes(header)) {
         return fail(Status::capacity_too_small, TileSection::none);
     }
-
-    error = check_section(header.axes_offset, header.axes_size, header.axes_crc, bytes, size_bytes, TileSection::axes);
+    std::uint8_t* file_levels = storage.scratch;
+    std::uint8_t* scratch = storage.scratch + ((header.cell_count() + 7u) & ~std::size_t{7});
+    const std::size_t rest = storage.scratch_capacity - static_cast<std::size_t>(scratch - storage.scratch);
+    error = load_sections(header, bytes, size_bytes, whole_tile_window(header), nullptr, nullptr, file_levels);
     if (!error.ok()) return error;
-    const std::uint8_t* axes = bytes + header.axes_offset;
-    for (std::size_t t = 0; t < header.nt; ++t) {
-        storage.times_utc_s[t] = le::load_i64(axes + 8 * t);
-        if (t > 0 && storage.times_utc_s[t] <= storage.times_utc_s[t - 1]) {
-            return fail(Status::tile_inconsistent_sizes, TileSection::axes);
-        }
+    if (header.budgeted()) {
+        error = check_basis(header, bytes);
+        if (!error.ok()) return error;
+        return verify_budgeted_chunks(header, bytes, size_bytes, file_levels, scratch, rest);
     }
-    for (std::size_t z = 0; z < header.nz; ++z) {
-        const float depth_m = le::load_f32(axes + 8 * static_cast<std::size_t>(header.nt) + 4 * z);
-        if (!std::isfinite(depth_m) || depth_m < 0.0f || (z > 0 && depth_m <= storage.depths_m[z - 1])) {
-            return fail(Status::tile_inconsistent_sizes, TileSection::axes);
-        }
-        storage.depths_m[z] = depth_m;
-    }
-
-    error = check_section(header.levels_offset, header.levels_size, header.levels_crc, bytes, size_bytes,
-                          TileSection::levels);
-    if (!error.ok()) return error;
-    error = decode_levels(bytes + header.levels_offset, header.levels_size, header, storage.valid_levels);
-    if (!error.ok()) return error;
-
-    error = check_section(header.directory_offset, header.directory_size, header.directory_crc, bytes, size_bytes,
-                          TileSection::directory);
-    if (!error.ok()) return error;
     for (std::uint32_t block = 0; block < header.block_count(); ++block) {
-        const std::uint8_t* entry = bytes + header.directory_offset + kDirectoryEntryBytes * block;
-        const std::uint32_t block_offset = le::load_u32(entry);
-        const std::uint32_t block_size = le::load_u32(entry + 4);
-        const std::uint32_t block_crc = le::load_u32(entry + 8);
-        if (!section_fits(block_offset, block_size, size_bytes)) {
-            return fail(Status::tile_inconsistent_sizes, TileSection::block, block);
-        }
-        if (crc32(bytes + block_offset, block_size) != block_crc) {
-            return fail(Status::tile_crc_mismatch, TileSection::block, block);
-        }
-        error = decode_tile_block(header, storage.valid_levels, block, bytes + block_offset, block_size, storage.samples);
+        const std::uint8_t* chunk = nullptr;
+        std::size_t chunk_size = 0;
+        error = chunk_bytes(header, bytes, size_bytes, block, chunk, chunk_size);
+        if (!error.ok()) return error;
+        const BlockCells cells = block_cells_of(header, block);
+        SampleLayout ring;
+        ring.base = reinterpret_cast<std::int16_t*>(scratch);  // 8-byte aligned scratch
+        ring.x0 = cells.x0;
+        ring.y0 = cells.y0;
+        ring.row_cells = cells.x1 - cells.x0;
+        ring.level_stride = 2u * (cells.x1 - cells.x0) * (cells.y1 - cells.y0);
+        ring.time_stride = ring.level_stride * header.nz;
+        ring.ring = 2;
+        error = decode_block_steps(header, file_levels, block, chunk, chunk_size, ring, header.nt - 1u, [](std::size_t) {});
         if (!error.ok()) return error;
     }
-
-    tile.header = header;
-    tile.times_utc_s = storage.times_utc_s;
-    tile.depths_m = storage.depths_m;
-    tile.valid_levels = storage.valid_levels;
-    tile.samples = storage.samples;
     return {};
 }
 

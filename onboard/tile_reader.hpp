@@ -1,6 +1,7 @@
-// Reads and validates a glidepath tile file (shared/glidepath/tile_format.hpp)
-// into caller-provided memory. No heap, no exceptions: every failure is a
-// TileError naming the status and the section (and block) at fault.
+// Reads and validates a glidepath tile file (shared/glidepath/tile_format.hpp,
+// versions 1 and 2) into caller-provided memory, whole or a window of its
+// cells and time steps. No heap, no exceptions: every failure is a TileError
+// naming the status and the section (and block) at fault.
 #pragma once
 
 #include <cstddef>
@@ -37,6 +38,21 @@ struct TileHeader {
     std::uint32_t directory_offset = 0, directory_size = 0, directory_crc = 0;
     std::uint32_t file_size = 0;
     char source_label[kSourceLabelBytes + 1] = {};
+    // Version 2 (budgeted) only; zero in version 1.
+    std::uint32_t basis_offset = 0, basis_size = 0, basis_crc = 0;
+    std::uint16_t knot_count = 0;
+    std::uint8_t mode_count = 0;
+    std::uint8_t frequency_count = 0;
+    std::uint8_t spatial_factor = 0;
+    double coefficient_step_m_s = 0.0;
+    // Where a decoded window sits in the file's grid (0 for a whole tile).
+    std::uint32_t window_x0 = 0, window_y0 = 0;
+    std::uint16_t window_t0 = 0;
+
+    bool budgeted() const { return format_version == kBudgetedFormatVersion; }
+    std::size_t terms_per_knot() const { return term_count(frequency_count); }
+    // Chunks of the file: blocks (version 1) or blocks x knots (version 2).
+    std::size_t chunk_count() const { return static_cast<std::size_t>(block_count()) * (budgeted() ? knot_count : 1u); }
 
     std::uint32_t blocks_x() const { return (nx + block_cells - 1u) / block_cells; }
     std::uint32_t blocks_y() const { return (ny + block_cells - 1u) / block_cells; }
@@ -55,8 +71,32 @@ struct TileError {
     bool ok() const { return status == Status::ok; }
 };
 
-// Memory the caller hands over for one decoded tile. Sizes come from
-// TileHeader (nt, nz, cell_count(), sample_count()).
+// The part of a file's grid to decode: cells [x0, x0+nx) x [y0, y0+ny) and
+// time steps [t0, t0+nt).
+struct TileWindow {
+    std::uint32_t x0 = 0, y0 = 0, nx = 0, ny = 0;
+    std::uint16_t t0 = 0, nt = 0;
+
+    std::size_t cell_count() const { return static_cast<std::size_t>(nx) * ny; }
+};
+
+// The whole grid of `header`.
+TileWindow whole_tile_window(const TileHeader& header);
+
+// The smallest window of the file holding every cell whose centre lies within
+// one cell of [x_min, x_max] x [y_min, y_max] (plane metres) and the steps
+// bracketing [t_min, t_max] (UTC s), clipped to the file. `bytes` holds at
+// least the axes section (parse_tile_header checked its bounds).
+TileWindow tile_window_covering(const TileHeader& header, const std::uint8_t* bytes, double x_min_m, double y_min_m,
+                                double x_max_m, double y_max_m, double t_min_utc_s, double t_max_utc_s);
+
+// Scratch bytes the decoder needs for `header` beside the decoded window:
+// the file's level counts, one block's ring of two steps (version 1), or the
+// basis and two knots of one block's coefficients (version 2).
+std::size_t tile_scratch_bytes(const TileHeader& header);
+
+// Memory the caller hands over for one decoded tile or window. Sizes come
+// from TileHeader and TileWindow (tile_storage.hpp sizes and carves them).
 struct TileStorage {
     std::int64_t* times_utc_s = nullptr;
     std::size_t time_capacity = 0;
@@ -66,9 +106,13 @@ struct TileStorage {
     std::size_t cell_capacity = 0;
     std::int16_t* samples = nullptr;
     std::size_t sample_capacity = 0;
+    std::uint8_t* scratch = nullptr;  // tile_scratch_bytes(), 8-byte aligned
+    std::size_t scratch_capacity = 0;
 };
 
-// A decoded tile: the header plus views into the caller's TileStorage.
+// A decoded tile or window: its header (for a window, the window's grid:
+// nx, ny, nt, origin, and window_x0/y0/t0 its place in the file) plus views
+// into the caller's TileStorage.
 struct Tile {
     TileHeader header;
     const std::int64_t* times_utc_s = nullptr;
@@ -87,9 +131,22 @@ struct Tile {
 [[nodiscard]] TileError load_tile(const std::uint8_t* bytes, std::size_t size_bytes, const TileStorage& storage,
                                   Tile& tile);
 
-// Decodes one block's bit stream (already CRC-checked by the caller) into
-// `samples` (sized header.sample_count()), using the tile's valid_levels.
-// This is how a replaced block from a forecast update is applied.
+// Validates the header, axes, levels, basis and directory, checks and decodes
+// only the chunks `window` needs, into `storage` sized for the window; on
+// success `tile` is the window. Version 1 chunks before the window's first
+// step are decoded too (each step is coded against the previous one) but
+// not kept; version 2 decodes only the knots around the window's steps.
+[[nodiscard]] TileError load_tile_window(const std::uint8_t* bytes, std::size_t size_bytes, const TileWindow& window,
+                                         const TileStorage& storage, Tile& tile);
+
+// Checks every chunk's bounds and CRC and decodes it (into the caller's
+// scratch, nothing kept): what an update is verified with before it
+// replaces a tile.
+[[nodiscard]] TileError verify_tile(const std::uint8_t* bytes, std::size_t size_bytes, const TileStorage& storage);
+
+// Decodes one version-1 block's bit stream (already CRC-checked by the
+// caller) into `samples` (sized header.sample_count()), using the tile's
+// valid_levels.
 [[nodiscard]] TileError decode_tile_block(const TileHeader& header, const std::uint8_t* valid_levels,
                                           std::uint32_t block_index, const std::uint8_t* block_bytes,
                                           std::size_t block_size_bytes, std::int16_t* samples);

@@ -13,6 +13,7 @@
 #include "ingest/forecast_source.hpp"
 #include "ingest/remote_file.hpp"
 #include "common/input_error.hpp"
+#include "ingest/tile_budget.hpp"
 #include "ingest/tile_builder.hpp"
 #include "ingest/tile_encoder.hpp"
 #include "ingest/tile_file.hpp"
@@ -27,6 +28,7 @@ struct TilesOptions {
     std::string out, region, depth = "0,1000", time, method = "bilinear", u_name, v_name;
     double spacing_m = 2000.0;
     int block_cells = 16;
+    std::optional<std::size_t> max_bytes;
     bool quiet = false;
     std::optional<std::size_t> realization;
 };
@@ -61,13 +63,27 @@ void run_tiles(const TilesOptions& options) {
 
     TileBuildReport report;
     const TileContent content = build_tile(source, request, report);
-    const std::vector<std::uint8_t> bytes = encode_tile(content);
+    std::vector<std::uint8_t> bytes;
+    std::vector<std::string> budget_notes;
+    if (options.max_bytes) {
+        if (*options.max_bytes < 1024) throw InputError("--max-bytes: must be at least 1024 bytes");
+        BudgetedTile budgeted = make_budgeted_tile(content, *options.max_bytes);
+        bytes = std::move(budgeted.bytes);
+        budget_notes = std::move(budgeted.notes);
+        char text[160];
+        std::snprintf(text, sizeof text, "%zu representations tried for a %zu-byte budget", budgeted.candidates_tried,
+                      *options.max_bytes);
+        budget_notes.insert(budget_notes.begin(), text);
+    } else {
+        bytes = encode_tile(content);
+    }
     // Verify what we wrote with the onboard reader before it replaces anything.
     const LoadedTile check = load_tile_bytes(bytes, options.out + " (before writing)");
     write_file_atomically(options.out, bytes.data(), bytes.size());
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (options.quiet) return;
     for (const std::string& note : report.notes) std::printf("note: %s\n", note.c_str());
+    for (const std::string& note : budget_notes) std::printf("budget: %s\n", note.c_str());
     std::printf("wrote %s (%zu bytes) in %.3f s, %s resampling from u=%s v=%s\n", options.out.c_str(), bytes.size(),
                 seconds, resample_method_name(request.method), source.u.name.c_str(), source.v.name.c_str());
     std::fputs(summarise_tile(check, options.out).c_str(), stdout);
@@ -99,6 +115,8 @@ void add_tiles_command(CLI::App& app) {
     command->add_option("--v", options->v_name, "name of the northward (or grid-y) velocity variable");
     command->add_option("--block", options->block_cells, "block edge in cells (unit of partial updates)")
         ->capture_default_str();
+    command->add_option("--max-bytes", options->max_bytes,
+                        "write the most faithful budgeted (version 2) tile of at most this many bytes, for Iridium");
     command->add_flag("--quiet,-q", options->quiet, "print nothing on success");
     command->callback([options] { run_tiles(*options); });
 }

@@ -8,51 +8,13 @@
 #include "glidepath/crc32.hpp"
 #include "glidepath/little_endian.hpp"
 #include "glidepath/tile_format.hpp"
+#include "ingest/plane_coder.hpp"
 
 namespace glidepath {
 
 namespace {
 
 using tile::sample_index;
-
-class BitWriter {
-public:
-    void write_bits(std::uint32_t value, std::uint32_t count) {
-        for (std::uint32_t i = 0; i < count; ++i) write_bit((value >> i) & 1u);
-    }
-    void write_bit(std::uint32_t bit) {
-        if ((bit_count_ & 7u) == 0) bytes_.push_back(0);
-        if (bit) bytes_.back() = static_cast<std::uint8_t>(bytes_.back() | (1u << (bit_count_ & 7u)));
-        ++bit_count_;
-    }
-    void write_ones(std::uint32_t count) {
-        for (std::uint32_t i = 0; i < count; ++i) write_bit(1);
-    }
-    const std::vector<std::uint8_t>& bytes() const { return bytes_; }
-
-private:
-    std::vector<std::uint8_t> bytes_;
-    std::size_t bit_count_ = 0;
-};
-
-// Bits needed to Rice-code `code` with parameter k (with the escape).
-std::uint64_t rice_bits(std::uint32_t code, std::uint32_t k) {
-    const std::uint32_t quotient = code >> k;
-    if (quotient >= tile::kRiceEscapeQuotient) return tile::kRiceEscapeQuotient + tile::kRiceEscapeBits;
-    return quotient + 1u + k;
-}
-
-void write_rice(BitWriter& writer, std::uint32_t code, std::uint32_t k) {
-    const std::uint32_t quotient = code >> k;
-    if (quotient >= tile::kRiceEscapeQuotient) {
-        writer.write_ones(tile::kRiceEscapeQuotient);
-        writer.write_bits(code, tile::kRiceEscapeBits);
-        return;
-    }
-    writer.write_ones(quotient);
-    writer.write_bit(0);
-    writer.write_bits(code & ((1u << k) - 1u), k);
-}
 
 struct BlockBounds {
     std::size_t x0, x1, y0, y1;
@@ -67,35 +29,7 @@ std::vector<std::uint32_t> plane_codes(const TileContent& c, const BlockBounds& 
         const std::int32_t now = c.samples[sample_index(t, z, y, x, comp, nx, ny, nz)];
         return temporal ? now - c.samples[sample_index(t - 1, z, y, x, comp, nx, ny, nz)] : now;
     };
-    std::vector<std::uint32_t> codes;
-    for (std::size_t y = b.y0; y < b.y1; ++y) {
-        for (std::size_t x = b.x0; x < b.x1; ++x) {
-            if (!valid(x, y)) continue;
-            const bool has_a = x > b.x0 && valid(x - 1, y);
-            const bool has_b = y > b.y0 && valid(x, y - 1);
-            const bool has_c = has_a && has_b && valid(x - 1, y - 1);
-            const std::int32_t prediction =
-                tile::predict_from_neighbours(planar, has_a, has_a ? field(x - 1, y) : 0, has_b, has_b ? field(x, y - 1) : 0,
-                                              has_c, has_c ? field(x - 1, y - 1) : 0);
-            codes.push_back(tile::zigzag_encode(field(x, y) - prediction));
-        }
-    }
-    return codes;
-}
-
-// Best Rice parameter and its cost in bits for a list of codes.
-std::pair<std::uint32_t, std::uint64_t> best_rice(const std::vector<std::uint32_t>& codes) {
-    std::uint32_t best_k = 0;
-    std::uint64_t best_bits = UINT64_MAX;
-    for (std::uint32_t k = 0; k < (1u << tile::kRiceParameterBits); ++k) {
-        std::uint64_t bits = 0;
-        for (std::uint32_t code : codes) bits += rice_bits(code, k);
-        if (bits < best_bits) {
-            best_bits = bits;
-            best_k = k;
-        }
-    }
-    return {best_k, best_bits};
+    return plane_residual_codes(PlaneBounds{b.x0, b.x1, b.y0, b.y1}, valid, field, planar);
 }
 
 std::vector<std::uint8_t> encode_block(const TileContent& c, const BlockBounds& b) {
@@ -136,24 +70,6 @@ std::vector<std::uint8_t> encode_block(const TileContent& c, const BlockBounds& 
     return writer.bytes();
 }
 
-// Run-length codes the levels layer: (LEB128 run length >= 1, uint8 value)*.
-std::vector<std::uint8_t> encode_levels(const std::vector<std::uint8_t>& levels) {
-    std::vector<std::uint8_t> out;
-    for (std::size_t start = 0; start < levels.size();) {
-        std::size_t end = start;
-        while (end < levels.size() && levels[end] == levels[start]) ++end;
-        std::size_t run = end - start;
-        do {
-            const auto low = static_cast<std::uint8_t>(run & 0x7Fu);
-            run >>= 7;
-            out.push_back(run ? static_cast<std::uint8_t>(low | 0x80u) : low);
-        } while (run);
-        out.push_back(levels[start]);
-        start = end;
-    }
-    return out;
-}
-
 void check_content(const TileContent& c) {
     const auto fail = [](const std::string& what) { throw std::invalid_argument("tile content: " + what); };
     if (c.nx == 0 || c.ny == 0 || c.nx > tile::kMaxCellsPerAxis || c.ny > tile::kMaxCellsPerAxis) fail("grid size out of range");
@@ -187,40 +103,28 @@ void check_content(const TileContent& c) {
     }
 }
 
+std::vector<std::uint8_t> encode_levels_section(const std::vector<std::uint8_t>& levels) {
+    std::vector<std::uint8_t> out;
+    for (std::size_t start = 0; start < levels.size();) {
+        std::size_t end = start;
+        while (end < levels.size() && levels[end] == levels[start]) ++end;
+        std::size_t run = end - start;
+        do {
+            const auto low = static_cast<std::uint8_t>(run & 0x7Fu);
+            run >>= 7;
+            out.push_back(run ? static_cast<std::uint8_t>(low | 0x80u) : low);
+        } while (run);
+        out.push_back(levels[start]);
+        start = end;
+    }
+    return out;
+}
+
 }  // namespace
 
-std::vector<std::uint8_t> encode_tile(const TileContent& c) {
-    check_content(c);
-    const std::uint32_t blocks_x = (c.nx + c.block_cells - 1u) / c.block_cells;
-    const std::uint32_t blocks_y = (c.ny + c.block_cells - 1u) / c.block_cells;
-    const std::uint32_t block_count = blocks_x * blocks_y;
-
-    std::vector<std::uint8_t> axes(c.nt() * 8 + c.nz() * 4);
-    for (std::size_t t = 0; t < c.nt(); ++t) le::store_i64(axes.data() + 8 * t, c.times_utc_s[t]);
-    for (std::size_t z = 0; z < c.nz(); ++z) le::store_f32(axes.data() + 8 * c.nt() + 4 * z, c.depths_m[z]);
-
-    std::vector<std::vector<std::uint8_t>> blocks;
-    for (std::uint32_t by = 0; by < blocks_y; ++by) {
-        for (std::uint32_t bx = 0; bx < blocks_x; ++bx) {
-            const BlockBounds bounds{bx * std::size_t{c.block_cells}, std::min<std::size_t>(c.nx, (bx + 1u) * std::size_t{c.block_cells}),
-                                     by * std::size_t{c.block_cells}, std::min<std::size_t>(c.ny, (by + 1u) * std::size_t{c.block_cells})};
-            blocks.push_back(encode_block(c, bounds));
-        }
-    }
-
-    const std::size_t axes_offset = tile::kHeaderSizeBytes;
-    const std::size_t levels_offset = axes_offset + axes.size();
-    const std::vector<std::uint8_t> levels = encode_levels(c.valid_levels);
-    const std::size_t directory_offset = levels_offset + levels.size();
-    const std::size_t directory_size = block_count * tile::kDirectoryEntryBytes;
-    std::size_t total = directory_offset + directory_size;
-    for (const auto& block : blocks) total += block.size();
-    if (total > UINT32_MAX) throw std::invalid_argument("tile content: encoded file exceeds 4 GiB");
-
-    std::vector<std::uint8_t> file(total, 0);
-    std::uint8_t* h = file.data();
+void write_common_header(std::uint8_t* h, const TileContent& c, std::uint16_t format_version) {
     std::copy(std::begin(tile::kMagic), std::end(tile::kMagic), h + tile::offset::magic);
-    le::store_u16(h + tile::offset::format_version, tile::kFormatVersion);
+    le::store_u16(h + tile::offset::format_version, format_version);
     le::store_u16(h + tile::offset::header_size, static_cast<std::uint16_t>(tile::kHeaderSizeBytes));
     le::store_u32(h + tile::offset::nx, c.nx);
     le::store_u32(h + tile::offset::ny, c.ny);
@@ -240,6 +144,49 @@ std::vector<std::uint8_t> encode_tile(const TileContent& c) {
     le::store_f64(h + tile::offset::max_quantisation_error_m_s, c.max_quantisation_error_m_s);
     le::store_f64(h + tile::offset::rms_quantisation_error_m_s, c.rms_quantisation_error_m_s);
     le::store_i64(h + tile::offset::created_utc_s, c.created_utc_s);
+    const std::size_t label_bytes = std::min(c.source_label.size(), tile::kSourceLabelBytes);
+    std::copy(c.source_label.begin(), c.source_label.begin() + static_cast<std::ptrdiff_t>(label_bytes),
+              h + tile::offset::source_label);
+}
+
+std::vector<std::uint8_t> tile_axes_section(const TileContent& c) {
+    std::vector<std::uint8_t> axes(c.nt() * 8 + c.nz() * 4);
+    for (std::size_t t = 0; t < c.nt(); ++t) le::store_i64(axes.data() + 8 * t, c.times_utc_s[t]);
+    for (std::size_t z = 0; z < c.nz(); ++z) le::store_f32(axes.data() + 8 * c.nt() + 4 * z, c.depths_m[z]);
+    return axes;
+}
+
+std::vector<std::uint8_t> tile_levels_section(const std::vector<std::uint8_t>& levels) { return encode_levels_section(levels); }
+
+std::vector<std::uint8_t> encode_tile(const TileContent& c) {
+    check_content(c);
+    const std::uint32_t blocks_x = (c.nx + c.block_cells - 1u) / c.block_cells;
+    const std::uint32_t blocks_y = (c.ny + c.block_cells - 1u) / c.block_cells;
+    const std::uint32_t block_count = blocks_x * blocks_y;
+
+    const std::vector<std::uint8_t> axes = tile_axes_section(c);
+
+    std::vector<std::vector<std::uint8_t>> blocks;
+    for (std::uint32_t by = 0; by < blocks_y; ++by) {
+        for (std::uint32_t bx = 0; bx < blocks_x; ++bx) {
+            const BlockBounds bounds{bx * std::size_t{c.block_cells}, std::min<std::size_t>(c.nx, (bx + 1u) * std::size_t{c.block_cells}),
+                                     by * std::size_t{c.block_cells}, std::min<std::size_t>(c.ny, (by + 1u) * std::size_t{c.block_cells})};
+            blocks.push_back(encode_block(c, bounds));
+        }
+    }
+
+    const std::size_t axes_offset = tile::kHeaderSizeBytes;
+    const std::size_t levels_offset = axes_offset + axes.size();
+    const std::vector<std::uint8_t> levels = tile_levels_section(c.valid_levels);
+    const std::size_t directory_offset = levels_offset + levels.size();
+    const std::size_t directory_size = block_count * tile::kDirectoryEntryBytes;
+    std::size_t total = directory_offset + directory_size;
+    for (const auto& block : blocks) total += block.size();
+    if (total > UINT32_MAX) throw std::invalid_argument("tile content: encoded file exceeds 4 GiB");
+
+    std::vector<std::uint8_t> file(total, 0);
+    std::uint8_t* h = file.data();
+    write_common_header(h, c, tile::kFormatVersion);
     le::store_u32(h + tile::offset::axes_offset, static_cast<std::uint32_t>(axes_offset));
     le::store_u32(h + tile::offset::axes_size, static_cast<std::uint32_t>(axes.size()));
     le::store_u32(h + tile::offset::axes_crc, crc32(axes.data(), axes.size()));
@@ -249,10 +196,6 @@ std::vector<std::uint8_t> encode_tile(const TileContent& c) {
     le::store_u32(h + tile::offset::directory_offset, static_cast<std::uint32_t>(directory_offset));
     le::store_u32(h + tile::offset::directory_size, static_cast<std::uint32_t>(directory_size));
     le::store_u32(h + tile::offset::file_size, static_cast<std::uint32_t>(total));
-    const std::size_t label_bytes = std::min(c.source_label.size(), tile::kSourceLabelBytes);
-    std::copy(c.source_label.begin(), c.source_label.begin() + static_cast<std::ptrdiff_t>(label_bytes),
-              h + tile::offset::source_label);
-
     std::copy(axes.begin(), axes.end(), file.begin() + static_cast<std::ptrdiff_t>(axes_offset));
     std::copy(levels.begin(), levels.end(), file.begin() + static_cast<std::ptrdiff_t>(levels_offset));
     std::size_t block_offset = directory_offset + directory_size;

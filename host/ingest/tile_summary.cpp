@@ -5,6 +5,7 @@
 #include <cstdarg>
 #include <cstdio>
 
+#include "glidepath/little_endian.hpp"
 #include "ingest/cf_time.hpp"
 #include "transverse_mercator.hpp"
 #include "tile_frame.hpp"
@@ -94,8 +95,21 @@ std::string summarise_tile(const LoadedTile& loaded, const std::string& name) {
     }
     append(text, "currents:     max %.3f m/s, mean %.3f m/s over %zu samples (grid x/y components)\n", max_speed,
            speeds ? sum_speed / speeds : 0.0, speeds);
-    append(text, "quantisation: step %.6f m/s; error against the resampled source max %.3f mm/s, rms %.3f mm/s\n",
-           h.velocity_step_m_s, h.max_quantisation_error_m_s * 1000.0, h.rms_quantisation_error_m_s * 1000.0);
+    if (h.budgeted()) {
+        const std::uint8_t* basis = loaded.bytes.data() + h.basis_offset;
+        const double spacing_h = static_cast<double>(le::load_i64(basis + 8) - le::load_i64(basis)) / 3600.0;
+        append(text,
+               "budgeted:     %u x %u cells of %u source cells each, %u depth mode%s, %u knots %.0f h apart%s, coefficient "
+               "step %.5f m/s, %u chunks (blocks x knots)\n",
+               h.nx, h.ny, h.spatial_factor, h.mode_count, h.mode_count == 1 ? "" : "s", h.knot_count, spacing_h,
+               h.frequency_count > 0 ? " x semidiurnal and diurnal harmonics" : "", h.coefficient_step_m_s,
+               static_cast<unsigned>(h.chunk_count()));
+        append(text, "error:        against the full tile it was made from: max %.2f cm/s, rms %.2f cm/s (decoded step %.6f m/s)\n",
+               h.max_quantisation_error_m_s * 100.0, h.rms_quantisation_error_m_s * 100.0, h.velocity_step_m_s);
+    } else {
+        append(text, "quantisation: step %.6f m/s; error against the resampled source max %.3f mm/s, rms %.3f mm/s\n",
+               h.velocity_step_m_s, h.max_quantisation_error_m_s * 1000.0, h.rms_quantisation_error_m_s * 1000.0);
+    }
     append(text, "compactness:  %.3f bytes per stored velocity component (%zu components)\n",
            speeds ? static_cast<double>(loaded.bytes.size()) / (2.0 * speeds) : 0.0, 2 * speeds);
     return text;

@@ -25,6 +25,7 @@ const char* tile_section_name(TileSection section) {
         case TileSection::levels: return "levels";
         case TileSection::directory: return "directory";
         case TileSection::block: return "block";
+        case TileSection::basis: return "basis";
     }
     return "unknown_section";
 }

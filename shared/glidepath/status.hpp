@@ -26,7 +26,8 @@ enum class TileSection : std::uint8_t {
     axes,
     levels,
     directory,
-    block,
+    block,  // a version-1 block, or a version-2 chunk (its directory index)
+    basis,  // version 2: knots, frequencies, depth modes
 };
 
 // Returns a stable lower-case identifier for the status (never null).

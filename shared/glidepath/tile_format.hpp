@@ -1,6 +1,9 @@
-// The glidepath tile file format, version 1: the one definition that the host
-// writer and the onboard reader both include. docs/tile-format.md explains it
-// in prose; this header is normative.
+// The glidepath tile file format, versions 1 and 2: the one definition that
+// the host writer and the onboard reader both include. docs/tile-format.md
+// explains it in prose; this header is normative. Version 1 (lossless fixed
+// point, blocks coded step after step) is described first; version 2 (the
+// budgeted representation: depth modes, a time basis of knots and tidal
+// harmonics, coefficients per block and knot) after it, from "Version 2".
 //
 // All integers and floats are little-endian; there is no padding beyond what
 // is listed. A file is, in order:
@@ -47,7 +50,8 @@
 namespace glidepath::tile {
 
 inline constexpr std::uint8_t kMagic[8] = {'G', 'L', 'I', 'D', 'T', 'I', 'L', 'E'};
-inline constexpr std::uint16_t kFormatVersion = 1;
+inline constexpr std::uint16_t kFormatVersion = 1;          // lossless, step after step
+inline constexpr std::uint16_t kBudgetedFormatVersion = 2;  // depth modes x time basis
 inline constexpr std::size_t kHeaderSizeBytes = 256;
 
 // Header field offsets (bytes from the start of the file).
@@ -87,7 +91,17 @@ inline constexpr std::size_t directory_crc = 160;        // uint32
 inline constexpr std::size_t file_size = 164;            // uint32 total bytes
 inline constexpr std::size_t rms_quantisation_error_m_s = 168;  // float64, measured at write
 inline constexpr std::size_t source_label = 176;         // kSourceLabelBytes, NUL padded
-inline constexpr std::size_t reserved_224 = 224;         // 28 bytes, 0
+inline constexpr std::size_t reserved_224 = 224;         // 28 bytes, 0 in version 1
+// Version 2 only (the version-1 reserved bytes 224..251):
+inline constexpr std::size_t basis_offset = 224;         // uint32
+inline constexpr std::size_t basis_size = 228;           // uint32
+inline constexpr std::size_t basis_crc = 232;            // uint32
+inline constexpr std::size_t knot_count = 236;           // uint16 time knots
+inline constexpr std::size_t mode_count = 238;           // uint8 depth modes M, 1..nz
+inline constexpr std::size_t frequency_count = 239;      // uint8 harmonic frequencies F, 0..kMaxFrequencies
+inline constexpr std::size_t coefficient_step_m_s = 240; // float64 quantum of the coefficients
+inline constexpr std::size_t spatial_factor = 248;       // uint8 source cells per tile cell along x and y (information)
+inline constexpr std::size_t reserved_249 = 249;         // 3 bytes, 0
 inline constexpr std::size_t header_crc = 252;           // uint32 CRC of bytes [0, 252)
 }  // namespace offset
 
@@ -151,6 +165,55 @@ inline std::int32_t predict_from_neighbours(bool planar, bool has_a, std::int32_
 inline std::size_t sample_index(std::size_t t, std::size_t z, std::size_t y, std::size_t x, std::size_t c,
                                 std::size_t nx, std::size_t ny, std::size_t nz) {
     return ((((t * nz + z) * ny + y) * nx + x) << 1) + c;
+}
+
+// ---------------------------------------------------------------------------
+// Version 2: the budgeted tile. The header is version 1's with the version-2
+// fields above; velocity_step_m_s is the quantum of the decoded samples and
+// max/rms_quantisation_error_m_s are the representation's measured error
+// against the full tile it was made from. A file is, in order:
+//
+//   header     as above
+//   axes       as version 1: the times and depths the decoded tile has
+//   levels     as version 1
+//   basis      knot_count x int64 knot_utc_s (strictly ascending; the first
+//              <= times[0], the last >= times[nt-1]), then frequency_count x
+//              float64 angular frequency (rad/s, > 0), then nz x mode_count
+//              float32 depth modes Z[z][m] (row-major, z then m)
+//   directory  block_count x knot_count x {uint32 offset, uint32 size, uint32
+//              crc32}, entry (block b, knot j) at index b * knot_count + j
+//   chunks     one bit stream per (block, knot): that knot's coefficients
+//
+// The current at cell (x, y), level z < valid_level_count, time t, component
+// c (u, v along x, y as in version 1) is, with the knot interval
+// knot[j] <= t <= knot[j+1] and hat weights h_j = (knot[j+1] - t) /
+// (knot[j+1] - knot[j]), h_j+1 = 1 - h_j:
+//
+//   value(t, z) = coefficient_step_m_s * sum_m Z[z][m] * sum_{i in j, j+1} h_i
+//                 * sum_k g_k(t) * a[i][k][m][c](x, y)
+//
+// over modes m < min(mode_count, valid_level_count), terms k of
+// term_count(F) = 1 + 2F: g_0 = 1, g_2f+1 = cos(w_f t), g_2f+2 = sin(w_f t)
+// with t in UTC seconds since 1970 (so the basis is the same from one
+// forecast run to the next). The decoder rounds value / velocity_step_m_s to
+// the int16 samples of a version-1 decoded tile.
+//
+// Chunk bit stream (LSB-first), for k in 0..terms-1, m in 0..mode_count-1,
+// c in {u, v}: if no cell of the block has valid_level_count > m the plane is
+// absent, otherwise it is a plane exactly as in version 1 with its field bit
+// 0 (a coefficient, never a difference), the planar/median predictor bit, a
+// 4-bit Rice parameter and the residuals of the block's cells with
+// valid_level_count > m, raster order. |a| <= kMaxAbsSample.
+inline constexpr std::uint16_t kMaxKnots = 4096;
+inline constexpr std::uint8_t kMaxFrequencies = 4;
+
+// Terms per knot for F harmonic frequencies: the constant, then a cosine and
+// a sine per frequency.
+inline constexpr std::size_t term_count(std::size_t frequency_count) { return 1u + 2u * frequency_count; }
+
+// Directory index of (block, knot) in a version-2 file.
+inline std::size_t chunk_index(std::size_t block, std::size_t knot, std::size_t knot_count) {
+    return block * knot_count + knot;
 }
 
 }  // namespace glidepath::tile

@@ -189,7 +189,7 @@ TEST_CASE("corrupt tile files give their specific errors") {
     }
     SUBCASE("an unknown version is refused before anything else is trusted") {
         std::vector<std::uint8_t> bytes = good;
-        le::store_u16(bytes.data() + tile::offset::format_version, 2);
+        le::store_u16(bytes.data() + tile::offset::format_version, 3);
         reseal_header(bytes);
         CHECK(error_of(bytes).status == Status::tile_unsupported_version);
     }
@@ -245,8 +245,11 @@ TEST_CASE("validating and decoding a tile makes no heap allocation") {
     std::vector<float> depths(h.nz);
     std::vector<std::uint8_t> levels(h.cell_count());
     std::vector<std::int16_t> samples(h.sample_count());
-    const tile::TileStorage storage{times.data(), times.size(), depths.data(), depths.size(),
-                                    levels.data(), levels.size(), samples.data(), samples.size()};
+    std::vector<std::int64_t> scratch((tile::tile_scratch_bytes(h) + 7) / 8);
+    const tile::TileStorage storage{times.data(),   times.size(),   depths.data(),
+                                    depths.size(),  levels.data(),  levels.size(),
+                                    samples.data(), samples.size(), reinterpret_cast<std::uint8_t*>(scratch.data()),
+                                    scratch.size() * 8};
     tile::Tile tile;
     const test::AllocationScope scope;
     const tile::TileError error = tile::load_tile(bytes.data(), bytes.size(), storage, tile);
