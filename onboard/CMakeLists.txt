@@ -14,6 +14,7 @@ add_library(glidepath_onboard STATIC
   planning_space.cpp
   replan_inputs.cpp
   replanner.cpp
+  replan_window.cpp
   text_lines.cpp
   tile_current_model.cpp
   tile_reader.cpp

@@ -36,7 +36,6 @@ PlanePoint triangle_heading(PlanePoint to_target_m, double speed_m_s, PlanePoint
 
 namespace {
 
-double distance(PlanePoint a, PlanePoint b) { return std::hypot(b.x_m - a.x_m, b.y_m - a.y_m); }
 
 // The flight's state between steps.
 struct Glider {

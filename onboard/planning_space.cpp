@@ -23,7 +23,6 @@ bool point_in_polygon(PlanePoint p, const RestrictedArea& area) {
     return inside;
 }
 
-double distance(PlanePoint a, PlanePoint b) { return std::hypot(b.x_m - a.x_m, b.y_m - a.y_m); }
 
 // The sample status a mask block stands for, for callers that read LegTime's
 // blocking_status.

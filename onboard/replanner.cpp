@@ -12,7 +12,6 @@ namespace glidepath {
 
 namespace {
 
-double distance(PlanePoint a, PlanePoint b) { return std::hypot(b.x_m - a.x_m, b.y_m - a.y_m); }
 
 // Mask cells for a lattice of `vertices`: a square region needs about four
 // per vertex (lattice_size().mask_cells()); room for an elongated one too.
@@ -179,6 +178,16 @@ void Replanner::take_route(const MissionPlanFile& plan, std::size_t found_count,
     }
 }
 
+std::size_t first_target_not_passed(PlanePoint fix, const PlanePoint* targets, std::size_t count) {
+    std::size_t first = 0;
+    for (std::size_t k = 0; k + 1 < count; ++k) {
+        for (std::size_t j = k + 1; j < count; ++j) {
+            if (distance(fix, targets[j]) < distance(targets[k], targets[j])) first = k + 1;
+        }
+    }
+    return first;
+}
+
 ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& plan, const SurfacingState& state) {
     DacHistory history;
     return replan(tile, plan, state, history);
@@ -186,6 +195,14 @@ ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& pl
 
 ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& plan, const SurfacingState& state,
                                DacHistory& history, const CurrentGotoList* current) {
+    const TileCurrentModel forecast(tile, InterpolationMethods{}, max_current_m_s(tile));
+    ReplanResult result = replan_through(tile, forecast, plan, state, history, current);
+    result.sampled_beyond_window = forecast.sampled_beyond_window();
+    return result;
+}
+
+ReplanResult Replanner::replan_through(const tile::Tile& tile, const TileCurrentModel& forecast, const MissionPlanFile& plan,
+                                       const SurfacingState& state, DacHistory& history, const CurrentGotoList* current) {
     ReplanResult result;
     const tile::TileHeader& h = tile.header;
     // The parser guarantees these; a plan built another way must too.
@@ -198,7 +215,6 @@ ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& pl
                      return internal_error());
     GLIDEPATH_ASSERT(path_ != nullptr, return internal_error());  // setup() succeeded
     const TransverseMercator frame = tile_frame(h);
-    const TileCurrentModel forecast(tile, InterpolationMethods{}, max_current_m_s(tile));
     const PlanePoint fix = frame.forward(GeoPoint{state.lat_deg, state.lon_deg});
     const double now = state.time_utc_s;
 
@@ -221,14 +237,9 @@ ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& pl
         targets[k] = frame.forward(GeoPoint{plan.targets[k].lat_deg, plan.targets[k].lon_deg});
     }
     const std::size_t last = plan.target_count - 1;
-    // The first target not yet passed.
-    std::size_t first = 0;
-    for (std::size_t k = 0; k < last; ++k) {
-        for (std::size_t j = k + 1; j <= last; ++j) {
-            if (distance(fix, targets[j]) < distance(targets[k], targets[j])) first = k + 1;
-        }
-    }
-    const double forecast_end = forecast.last_time_utc_s();
+    const std::size_t first = first_target_not_passed(fix, targets, plan.target_count);
+    // The file's end, not a decoded window's.
+    const double forecast_end = h.forecast_end_utc_s > 0 ? static_cast<double>(h.forecast_end_utc_s) : forecast.last_time_utc_s();
 
     for (std::size_t k = first; k <= last; ++k) {
         const double to_go_m = distance(fix, targets[k]);

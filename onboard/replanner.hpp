@@ -61,6 +61,10 @@ inline constexpr std::size_t kMaxReplanWaypoints = 64;
 
 const char* replan_status_name(ReplanStatus status);
 
+// The first of `count` targets not yet passed from `fix`: a target is passed
+// when a later one is nearer the fix than to it.
+std::size_t first_target_not_passed(PlanePoint fix, const PlanePoint* targets, std::size_t count);
+
 struct ReplanResult {
     ReplanStatus status = ReplanStatus::no_target_left;
     PlanStatus plan_status = PlanStatus::impassable;
@@ -77,6 +81,7 @@ struct ReplanResult {
     double dac_delta_u_m_s = 0.0, dac_delta_v_m_s = 0.0;  // the newest DAC minus the forecast's dive average (plane x/y)
     ForecastErrorEstimate estimate;                        // what the replan corrected the forecast with
     std::uint64_t expansions = 0;
+    bool sampled_beyond_window = false;  // the tile was a window and the replan needed more of the file
 };
 
 class Replanner {
@@ -101,6 +106,9 @@ public:
     [[nodiscard]] ReplanResult replan(const tile::Tile& tile, const MissionPlanFile& plan, const SurfacingState& state);
 
 private:
+    // replan() through the forecast model made from `tile`.
+    ReplanResult replan_through(const tile::Tile& tile, const TileCurrentModel& forecast, const MissionPlanFile& plan,
+                                const SurfacingState& state, DacHistory& history, const CurrentGotoList* current);
     // The tile's largest current, scanned once per tile (it bounds A*).
     double max_current_m_s(const tile::Tile& tile);
 

@@ -46,6 +46,9 @@
 #include "gliderdos_files.hpp"
 #include "tile_frame.hpp"
 #include "tile_storage.hpp"
+#include "replan_window.hpp"
+#include "glidepath/crc32.hpp"
+#include "glidepath/little_endian.hpp"
 
 using namespace glidepath;
 
@@ -72,6 +75,7 @@ char g_existing_yo[4 * 1024];
 char g_history_text[16 * 1024];
 char g_existing_goto[8 * 1024];
 MissionPlanFile g_plan;
+std::uint32_t g_tile_crc = 0;  // CRC-32 of the whole tile file: the name of the forecast planned with
 SurfacingState g_state;
 DacHistory g_history;
 Replanner g_replanner;
@@ -92,6 +96,7 @@ struct Options {
     const char* out = nullptr;
     const char* goto_name = "goto_l10.ma";
     const char* yo_name = "yo10.ma";
+    bool whole_tile = false;  // --decode whole: the whole tile, not the replan's window
 };
 
 // Reads a whole file into buf (capacity bytes); returns its size or -1.
@@ -205,7 +210,8 @@ int fail(const Options& o, int code, const char* reason, const char* goto_file =
 }
 
 constexpr const char* kUsageText =
-    "usage: glidepath-onboard --tile FILE --plan FILE --state FILE --out DIR [--goto NAME] [--yo NAME]\n";
+    "usage: glidepath-onboard --tile FILE --plan FILE --state FILE --out DIR [--goto NAME] [--yo NAME]\n"
+    "                         [--decode window|whole]\n";
 
 // The command line into `o`; kOk, or the exit code (usage, help, bad folder).
 int parse_options(int argc, char** argv, Options& o) {
@@ -220,6 +226,9 @@ int parse_options(int argc, char** argv, Options& o) {
         else if (!std::strcmp(argv[i], "--out")) o.out = argv[i + 1];
         else if (!std::strcmp(argv[i], "--goto")) o.goto_name = argv[i + 1];
         else if (!std::strcmp(argv[i], "--yo")) o.yo_name = argv[i + 1];
+        else if (!std::strcmp(argv[i], "--decode") && (!std::strcmp(argv[i + 1], "whole") || !std::strcmp(argv[i + 1], "window"))) {
+            o.whole_tile = !std::strcmp(argv[i + 1], "whole");
+        }
         else {
             (void)std::fprintf(stderr, "glidepath-onboard: unknown option %s\n", argv[i]);
             return kUsage;
@@ -291,22 +300,30 @@ int read_tile_header(const Options& o, std::size_t& tile_bytes, tile::TileHeader
     return kOk;
 }
 
-// Reads and decodes the tile into the start of `block` and sets up the
-// replanner in the rest; kOk or the exit code.
-int load_tile_and_replanner(const Options& o, const Arena& block, std::size_t arena_bytes, std::size_t tile_bytes,
-                            const tile::TileHeader& header, tile::Tile& tile) {
-    std::uint8_t* const arena = block.bytes;
-    std::uint8_t* cursor = arena;
-    std::uint8_t* file = cursor;
-    cursor += tile_bytes;
-    if (read_file(o.tile, reinterpret_cast<char*>(file), tile_bytes) != static_cast<long>(tile_bytes)) {
+// Reads the whole tile file into `file` (tile_bytes).
+int read_tile_file(const Options& o, Arena& file, std::size_t tile_bytes) {
+    file.bytes = static_cast<std::uint8_t*>(std::malloc(tile_bytes));
+    if (file.bytes == nullptr) return fail(o, kBadRequest, "cannot reserve memory for the tile file");
+    if (read_file(o.tile, reinterpret_cast<char*>(file.bytes), tile_bytes) != static_cast<long>(tile_bytes)) {
         return fail(o, kBadTile, "cannot read the tile file");
     }
+    return kOk;
+}
+
+// Decodes `window` of the tile into a new `block` (the storage, then the
+// replanner's memory) and sets up the replanner; kOk or the exit code.
+int load_window_and_replanner(const Options& o, const Arena& file, std::size_t tile_bytes, const tile::TileHeader& header,
+                              const tile::TileWindow& window, Arena& block, std::size_t& block_bytes, tile::Tile& tile) {
+    std::free(block.bytes);
+    block_bytes = window_storage_bytes(header, window) + Replanner::required_bytes(g_plan) + 64;
+    block.bytes = static_cast<std::uint8_t*>(std::malloc(block_bytes));  // start-up memory: nothing after it
+    if (block.bytes == nullptr) return fail(o, kBadRequest, "cannot reserve memory for the configured capacities");
+    std::uint8_t* cursor = block.bytes;
     tile::TileStorage storage;
-    if (!carve_tile_storage(header, cursor, arena + arena_bytes, storage)) {
+    if (!carve_window_storage(header, window, cursor, block.bytes + block_bytes, storage)) {
         return fail(o, kInternal, "internal: the start-up block is too small for the tile");
     }
-    const tile::TileError tile_error = tile::load_tile(file, tile_bytes, storage, tile);
+    const tile::TileError tile_error = tile::load_tile_window(file.bytes, tile_bytes, window, storage, tile);
     if (!tile_error.ok()) {
         char reason[160];
         TextBuffer(reason, sizeof reason)
@@ -322,22 +339,31 @@ int load_tile_and_replanner(const Options& o, const Arena& block, std::size_t ar
             .append("state time_utc_s %s is before the forecast's first time %s", now, start);
         return fail(o, kBadState, reason);
     }
-    if (g_state.time_utc_s > static_cast<double>(tile.times_utc_s[tile.header.nt - 1])) {
+    if (g_state.time_utc_s > static_cast<double>(tile.header.forecast_end_utc_s)) {
         char reason[160], end[32];
-        iso_time(static_cast<double>(tile.times_utc_s[tile.header.nt - 1]), end, sizeof end);
+        iso_time(static_cast<double>(tile.header.forecast_end_utc_s), end, sizeof end);
         TextBuffer(reason, sizeof reason).append("stale tile: its forecast ended at %s, before the fix", end);
         return fail(o, kBadTile, reason);
     }
-    if (g_replanner.setup(cursor, static_cast<std::size_t>(arena + arena_bytes - cursor), g_plan) != Status::ok) {
+    if (g_replanner.setup(cursor, static_cast<std::size_t>(block.bytes + block_bytes - cursor), g_plan) != Status::ok) {
         return fail(o, kBadPlan, "the dive profile parameters give no valid profile, or too little memory");
     }
     return kOk;
 }
 
+// The window of the file the replan is expected to need (replan_window.hpp).
+tile::TileWindow expected_window(const tile::TileHeader& header, const std::uint8_t* file, const CurrentGotoList* current) {
+    const std::int64_t end_utc_s = le::load_i64(file + header.axes_offset + 8u * (header.nt - 1u));
+    const ReplanReach reach =
+        replan_reach(tile_frame(header), g_plan, g_state, g_history, current, static_cast<double>(end_utc_s));
+    return tile::tile_window_covering(header, file, reach.min.x_m, reach.min.y_m, reach.max.x_m, reach.max.y_m,
+                                      reach.start_utc_s, reach.end_utc_s);
+}
+
 // Writes the fix record, the goto file and (if changed) the yo file, then
 // the status line; kOk or the exit code.
 int write_outputs(const Options& o, const ReplanResult& result, const tile::Tile& tile, long state_size,
-                  double compute_s, std::size_t arena_bytes, const char* history_note) {
+                  double compute_s, std::size_t arena_bytes, const char* history_note, const char* window_note) {
     const bool kept = result.status == ReplanStatus::kept;
     const TransverseMercator frame = tile_frame(tile.header);
     GotoWaypoint waypoints[kMaxReplanWaypoints];
@@ -401,6 +427,7 @@ int write_outputs(const Options& o, const ReplanResult& result, const tile::Tile
         iso_time(result.kept_eta_utc_s, kept_eta, sizeof kept_eta);
         text.append(" kept_list_eta=%s", kept_eta);
     }
+    text.append(" tile=%s crc=%08x window=\"%s\"", tile.header.source_label, g_tile_crc, window_note);
     text.append(" expansions=%llu compute_s=%.3f arena_bytes=%zu peak_rss_kib=%ld",
                 static_cast<unsigned long long>(result.expansions), compute_s, arena_bytes, static_cast<long>(usage.ru_maxrss));
     log_line(o.out, line);
@@ -420,31 +447,59 @@ int main(int argc, char** argv) {
     std::size_t tile_bytes = 0;
     tile::TileHeader header;
     if ((code = read_tile_header(o, tile_bytes, header)) != kOk) return code;
-    const std::size_t arena_bytes = tile_bytes + tile_storage_bytes(header) + Replanner::required_bytes(g_plan) + 64;
-    Arena block;
-    block.bytes = static_cast<std::uint8_t*>(std::malloc(arena_bytes));  // the only allocation
-    if (block.bytes == nullptr) return fail(o, kBadRequest, "cannot reserve memory for the configured capacities");
-    tile::Tile tile;
-    if ((code = load_tile_and_replanner(o, block, arena_bytes, tile_bytes, header, tile)) != kOk) return code;
+    Arena file;
+    if ((code = read_tile_file(o, file, tile_bytes)) != kOk) return code;
+    g_tile_crc = crc32(file.bytes, tile_bytes);
+    {
+        const tile::TileError e = tile::parse_tile_header(file.bytes, tile_bytes, header);
+        if (!e.ok()) {
+            char reason[160];
+            TextBuffer(reason, sizeof reason).append("tile: %s in %s", status_name(e.status), tile_section_name(e.section));
+            return fail(o, kBadTile, reason);
+        }
+    }
 
     char history_note[160];
     read_history(o.out, history_note, sizeof history_note);
-    const TransverseMercator frame = tile_frame(tile.header);
+    const TransverseMercator frame = tile_frame(header);
     const std::size_t current_count = read_current_goto(o);
     for (std::size_t k = 0; k < current_count; ++k) g_current_plane[k] = frame.forward(g_current_geo[k]);
     // The yo being flown: the state's climb-to/dive-to, else the mission's range.
     const CurrentGotoList current{g_current_plane, current_count, g_state.has_profile ? g_state.climb_to_m : g_plan.dive.min_depth_m,
                                   g_state.has_profile ? g_state.dive_to_m : g_plan.dive.max_depth_m};
+    const CurrentGotoList* flying = current_count > 0 ? &current : nullptr;
 
-    // Planning: no allocation from here on.
+    // Start-up memory: the decoded window (or the whole tile) and the planner.
+    tile::TileWindow window = o.whole_tile ? tile::whole_tile_window(header) : expected_window(header, file.bytes, flying);
+    Arena block;
+    std::size_t arena_bytes = 0;
+    tile::Tile tile;
+    if ((code = load_window_and_replanner(o, file, tile_bytes, header, window, block, arena_bytes, tile)) != kOk) return code;
+
+    // Planning: no allocation from here on, unless the replan needed more
+    // of the tile than the window held: then once more on the whole tile.
+    const DacHistory history_before = g_history;
     struct timespec started {}, ended {};
     (void)clock_gettime(CLOCK_MONOTONIC, &started);
-    const ReplanResult result = g_replanner.replan(tile, g_plan, g_state, g_history, current_count > 0 ? &current : nullptr);
+    ReplanResult result = g_replanner.replan(tile, g_plan, g_state, g_history, flying);
+    bool widened = false;
+    if (result.sampled_beyond_window) {
+        window = tile::whole_tile_window(header);
+        g_history = history_before;
+        if ((code = load_window_and_replanner(o, file, tile_bytes, header, window, block, arena_bytes, tile)) != kOk) return code;
+        result = g_replanner.replan(tile, g_plan, g_state, g_history, flying);
+        widened = true;
+    }
     (void)clock_gettime(CLOCK_MONOTONIC, &ended);
     const double compute_s = static_cast<double>(ended.tv_sec - started.tv_sec) + 1e-9 * (ended.tv_nsec - started.tv_nsec);
     if (result.status == ReplanStatus::no_target_left) return fail(o, kNoTarget, "no reachable subordinate target left");
     if (result.status == ReplanStatus::bad_request) return fail(o, kBadRequest, "the fix is outside the tile, on land or in too shallow water");
     if (result.status == ReplanStatus::capacity_exceeded) return fail(o, kBadRequest, "the replanning area exceeds the configured capacity");
     if (result.status == ReplanStatus::internal_error) return fail(o, kInternal, "internal error: a broken invariant (see stderr)");
-    return write_outputs(o, result, tile, state_size, compute_s, arena_bytes, history_note);
+    char window_note[160];
+    TextBuffer(window_note, sizeof window_note)
+        .append("%ux%u cells x %u steps of %ux%ux%u%s", window.nx, window.ny, window.nt, header.nx, header.ny, header.nt,
+                widened ? " (widened: the replan reached beyond the expected window)" : "");
+    arena_bytes += tile_bytes;
+    return write_outputs(o, result, tile, state_size, compute_s, arena_bytes, history_note, window_note);
 }

@@ -23,6 +23,14 @@ TileCurrentModel::TileCurrentModel(const tile::Tile& tile, InterpolationMethods 
       time_stride_(2 * nx_ * ny_ * nz_),
       max_speed_cache_m_s_(max_speed_m_s) {}
 
+void TileCurrentModel::note_if_beyond_window(double fx, double fy) const {
+    const tile::TileHeader& h = tile_.header;
+    if (!h.cut_in_x() && !h.cut_in_y()) return;
+    const bool in_file_x = fx >= -0.5 - h.window_x0 && fx <= static_cast<double>(h.file_nx - h.window_x0) - 0.5;
+    const bool in_file_y = fy >= -0.5 - h.window_y0 && fy <= static_cast<double>(h.file_ny - h.window_y0) - 0.5;
+    if (in_file_x && in_file_y) sampled_beyond_window_ = true;
+}
+
 bool TileCurrentModel::nearest_cell(double fx, double fy, std::size_t& ix, std::size_t& iy) const {
     if (!(fx >= -0.5 && fx <= static_cast<double>(nx_) - 0.5 && fy >= -0.5 && fy <= static_cast<double>(ny_) - 0.5)) {
         return false;
@@ -109,6 +117,7 @@ CurrentSample TileCurrentModel::sample(double x_m, double y_m, double depth_m, d
     const double fy = (y_m - h.origin_y_m) / h.spacing_m;
     std::size_t ix = 0, iy = 0;
     if (!nearest_cell(fx, fy, ix, iy)) {
+        note_if_beyond_window(fx, fy);
         result.status = SampleStatus::outside_region;
         return result;
     }
@@ -149,10 +158,16 @@ CurrentSample TileCurrentModel::sample(double x_m, double y_m, double depth_m, d
     const double first_s = static_cast<double>(tile_.times_utc_s[0]);
     const double last_s = static_cast<double>(tile_.times_utc_s[nt_ - 1]);
     if (t_utc_s <= first_s) {
-        if (t_utc_s < first_s) result.status = SampleStatus::held_first_step;
+        if (t_utc_s < first_s) {
+            result.status = SampleStatus::held_first_step;
+            if (h.cut_before()) sampled_beyond_window_ = true;
+        }
     } else if (t_utc_s >= last_s) {
         t0 = t1 = nt_ - 1;
-        if (t_utc_s > last_s) result.status = SampleStatus::held_last_step;
+        if (t_utc_s > last_s) {
+            result.status = SampleStatus::held_last_step;
+            if (h.cut_after()) sampled_beyond_window_ = true;
+        }
     } else {
         std::size_t lo = 0, hi = nt_ - 1;  // times[lo] < t < times[hi]
         while (hi - lo > 1) {
@@ -213,7 +228,11 @@ CurrentSample TileCurrentModel::sample(double x_m, double y_m, double depth_m, d
 double TileCurrentModel::seabed_depth_m(double x_m, double y_m) const {
     const tile::TileHeader& h = tile_.header;
     std::size_t ix = 0, iy = 0;
-    if (!nearest_cell((x_m - h.origin_x_m) / h.spacing_m, (y_m - h.origin_y_m) / h.spacing_m, ix, iy)) return -1.0;
+    const double fx = (x_m - h.origin_x_m) / h.spacing_m, fy = (y_m - h.origin_y_m) / h.spacing_m;
+    if (!nearest_cell(fx, fy, ix, iy)) {
+        note_if_beyond_window(fx, fy);
+        return -1.0;
+    }
     const std::size_t levels = tile_.valid_levels[iy * nx_ + ix];
     if (levels == 0) return -1.0;
     if (levels == nz_) return std::numeric_limits<double>::infinity();

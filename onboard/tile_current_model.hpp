@@ -55,6 +55,10 @@ public:
     // The largest current speed anywhere in the tile (scans it; for setup).
     double max_speed_m_s() const;
     const tile::Tile& tile() const { return tile_; }
+    // True once a sample fell outside a decoded window but inside its file
+    // (beyond the window's cells or steps): what the window left out was
+    // needed, and a result from it may differ from the whole tile's.
+    bool sampled_beyond_window() const { return sampled_beyond_window_; }
     InterpolationMethods methods() const { return methods_; }
 
 private:
@@ -74,6 +78,8 @@ private:
     }
     // Fills directional_max_m_s_ (see directional_bound_m_s).
     void scan_directional_maxima() const;
+    // Sets sampled_beyond_window_ when (fx, fy), outside the window, is in its file.
+    void note_if_beyond_window(double fx, double fy) const;
     // Nearest cell to fractional position (fx, fy), or false outside.
     bool nearest_cell(double fx, double fy, std::size_t& ix, std::size_t& iy) const;
     // The cells and weights of one x/y interpolation, shared by every level
@@ -99,6 +105,7 @@ private:
     static constexpr int kBoundDirections = 16;
     mutable double directional_max_m_s_[kBoundDirections] = {};
     mutable bool directional_scanned_ = false;
+    mutable bool sampled_beyond_window_ = false;
 };
 
 }  // namespace glidepath

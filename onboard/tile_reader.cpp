@@ -439,6 +439,10 @@ TileError load_tile_window(const std::uint8_t* bytes, std::size_t size_bytes, co
     tile.header.window_x0 = window.x0;
     tile.header.window_y0 = window.y0;
     tile.header.window_t0 = window.t0;
+    tile.header.file_nx = header.nx;
+    tile.header.file_ny = header.ny;
+    tile.header.file_nt = header.nt;
+    tile.header.forecast_end_utc_s = le::load_i64(bytes + header.axes_offset + 8u * (header.nt - 1u));
     tile.times_utc_s = storage.times_utc_s;
     tile.depths_m = storage.depths_m;
     tile.valid_levels = storage.valid_levels;

@@ -45,11 +45,20 @@ struct TileHeader {
     std::uint8_t frequency_count = 0;
     std::uint8_t spatial_factor = 0;
     double coefficient_step_m_s = 0.0;
-    // Where a decoded window sits in the file's grid (0 for a whole tile).
+    // Where a decoded window sits in the file's grid (0 for a whole tile),
+    // the file's grid and its forecast's last time (set by the loaders).
     std::uint32_t window_x0 = 0, window_y0 = 0;
     std::uint16_t window_t0 = 0;
+    std::uint32_t file_nx = 0, file_ny = 0;
+    std::uint16_t file_nt = 0;
+    std::int64_t forecast_end_utc_s = 0;
 
     bool budgeted() const { return format_version == kBudgetedFormatVersion; }
+    // A window short of the file along x, y or time (loaded headers only).
+    bool cut_in_x() const { return nx < file_nx; }
+    bool cut_in_y() const { return ny < file_ny; }
+    bool cut_after() const { return static_cast<std::uint32_t>(window_t0) + nt < file_nt; }
+    bool cut_before() const { return window_t0 > 0; }
     std::size_t terms_per_knot() const { return term_count(frequency_count); }
     // Chunks of the file: blocks (version 1) or blocks x knots (version 2).
     std::size_t chunk_count() const { return static_cast<std::size_t>(block_count()) * (budgeted() ? knot_count : 1u); }

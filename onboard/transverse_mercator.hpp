@@ -4,6 +4,8 @@
 // hundred km of the origin. No heap, no PROJ.
 #pragma once
 
+#include <cmath>
+
 namespace glidepath {
 
 struct GeoPoint {
@@ -15,6 +17,9 @@ struct PlanePoint {
     double x_m = 0.0;
     double y_m = 0.0;
 };
+
+// Straight-line distance in the plane, metres.
+inline double distance(PlanePoint a, PlanePoint b) { return std::hypot(b.x_m - a.x_m, b.y_m - a.y_m); }
 
 // A vector's geographic components (e.g. a current in m/s east and north).
 struct EastNorth {

@@ -1,0 +1,64 @@
+#include "replan_window.hpp"
+
+#include <cmath>
+
+namespace glidepath {
+
+namespace {
+
+void include(ReplanReach& reach, PlanePoint p) {
+    reach.min.x_m = std::fmin(reach.min.x_m, p.x_m);
+    reach.min.y_m = std::fmin(reach.min.y_m, p.y_m);
+    reach.max.x_m = std::fmax(reach.max.x_m, p.x_m);
+    reach.max.y_m = std::fmax(reach.max.y_m, p.y_m);
+}
+
+}  // namespace
+
+ReplanReach replan_reach(const TransverseMercator& frame, const MissionPlanFile& plan, const SurfacingState& state,
+                         const DacHistory& history, const CurrentGotoList* current, double forecast_end_utc_s) {
+    const PlanePoint fix = frame.forward(GeoPoint{state.lat_deg, state.lon_deg});
+    ReplanReach reach;
+    reach.min = reach.max = fix;
+    reach.start_utc_s = reach.end_utc_s = state.time_utc_s;
+    PlanePoint targets[kMaxTargets];
+    for (std::size_t k = 0; k < plan.target_count; ++k) {
+        targets[k] = frame.forward(GeoPoint{plan.targets[k].lat_deg, plan.targets[k].lon_deg});
+    }
+    // The next target, and the one after it when the next is close (the
+    // replanner aims past it).
+    const std::size_t first = first_target_not_passed(fix, targets, plan.target_count);
+    for (std::size_t k = first; k < plan.target_count; ++k) {
+        const double to_go_m = distance(fix, targets[k]);
+        include(reach, targets[k]);
+        // Late arrivals are searched for up to the lateness tolerance, and a
+        // slow crossing takes up to three times the still-water time.
+        const double by_s = std::fmax(plan.targets[k].planned_utc_s + plan.lateness_tolerance_s,
+                                      state.time_utc_s + 3.0 * to_go_m / plan.speed_m_s) + 43200.0;
+        reach.end_utc_s = std::fmax(reach.end_utc_s, by_s);
+        if (to_go_m >= plan.target_close_m) break;
+    }
+    reach.end_utc_s = std::fmin(reach.end_utc_s, forecast_end_utc_s);
+    // The dives the estimate compares with the forecast.
+    if (state.has_previous_fix) {
+        include(reach, frame.forward(GeoPoint{state.previous_lat_deg, state.previous_lon_deg}));
+        reach.start_utc_s = std::fmin(reach.start_utc_s, state.previous_time_utc_s);
+    }
+    for (std::size_t k = 0; k < history.count; ++k) {
+        const DiveRecord& dive = history.dives[k];
+        include(reach, frame.forward(GeoPoint{dive.start_lat_deg, dive.start_lon_deg}));
+        include(reach, frame.forward(GeoPoint{dive.end_lat_deg, dive.end_lon_deg}));
+        reach.start_utc_s = std::fmin(reach.start_utc_s, dive.start_utc_s);
+    }
+    if (current != nullptr) {
+        for (std::size_t k = 0; k < current->count; ++k) include(reach, current->waypoints[k]);
+    }
+    // The search area's margin around all of it.
+    reach.min.x_m -= plan.region_margin_m;
+    reach.min.y_m -= plan.region_margin_m;
+    reach.max.x_m += plan.region_margin_m;
+    reach.max.y_m += plan.region_margin_m;
+    return reach;
+}
+
+}  // namespace glidepath
