@@ -72,10 +72,9 @@ TileError decode_chunk(const TileHeader& h, const std::uint8_t* bytes, std::size
                 std::int32_t* plane = slot + coefficient_index(k, m, c, 0, h.mode_count, count);
                 for (std::size_t i = 0; i < count; ++i) plane[i] = 0;
                 if (m >= deepest) continue;
-                const bool difference = bits.read_bit() != 0u;
+                if (bits.read_bit() != 0u) continue;  // a plane of zeros
                 const bool planar = bits.read_bit() != 0u;
                 const std::uint32_t rice_k = bits.read_bits(kRiceParameterBits);
-                if (difference) return tile_failure(Status::tile_corrupt_block, TileSection::block, at);
                 const auto local = [&](std::size_t x, std::size_t y) { return (y - cells.y0) * cells.width() + (x - cells.x0); };
                 const auto valid = [&](std::size_t x, std::size_t y) { return file_levels[y * h.nx + x] > m; };
                 const auto field = [&](std::size_t x, std::size_t y) { return plane[local(x, y)]; };

@@ -56,6 +56,7 @@ if(NOT GLIDEPATH_ONBOARD_ONLY)
     host/ingest/projection_test.cpp
     host/ingest/real_data_test.cpp
     host/ingest/tile_round_trip_test.cpp
+    host/ingest/budgeted_tile_test.cpp
     host/common/atomic_file_test.cpp
     host/layering_test.cpp
     host/temporary_folder.cpp

@@ -13,6 +13,7 @@
 #include "ingest/forecast_source.hpp"
 #include "ingest/remote_file.hpp"
 #include "common/input_error.hpp"
+#include "ingest/forecast_loading.hpp"
 #include "ingest/tile_budget.hpp"
 #include "ingest/tile_builder.hpp"
 #include "ingest/tile_encoder.hpp"
@@ -33,8 +34,32 @@ struct TilesOptions {
     std::optional<std::size_t> realization;
 };
 
+// A tile file as input: re-encoded within the budget (region, depth and
+// time options do not apply: the tile's own grid is kept).
+bool run_tiles_from_tile(const TilesOptions& options, std::chrono::steady_clock::time_point started) {
+    if (options.inputs.size() != 1 || !is_tile_file(options.inputs.front())) return false;
+    const std::string& input = options.inputs.front();
+    if (!options.max_bytes) throw InputError(input + ": a tile as input needs --max-bytes (it is re-encoded within the budget)");
+    if (!options.region.empty() || !options.time.empty()) {
+        throw InputError(input + ": --region and --time apply to netCDF input, not to a tile");
+    }
+    const LoadedTile full = load_tile_file(input);
+    if (full.tile.header.budgeted()) throw InputError(input + ": already a budgeted tile; give the full tile it was made from");
+    BudgetedTile budgeted = make_budgeted_tile(content_of(full), *options.max_bytes);
+    const LoadedTile check = load_tile_bytes(budgeted.bytes, options.out + " (before writing)");
+    write_file_atomically(options.out, budgeted.bytes.data(), budgeted.bytes.size());
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (options.quiet) return true;
+    std::printf("budget: %zu representations tried for a %zu-byte budget\n", budgeted.candidates_tried, *options.max_bytes);
+    for (const std::string& note : budgeted.notes) std::printf("budget: %s\n", note.c_str());
+    std::printf("wrote %s (%zu bytes) in %.3f s from %s\n", options.out.c_str(), budgeted.bytes.size(), seconds, input.c_str());
+    std::fputs(summarise_tile(check, options.out).c_str(), stdout);
+    return true;
+}
+
 void run_tiles(const TilesOptions& options) {
     const auto started = std::chrono::steady_clock::now();
+    if (run_tiles_from_tile(options, started)) return;
     ForecastOpenOptions open_options;
     open_options.u_name = options.u_name;
     open_options.v_name = options.v_name;
@@ -96,7 +121,8 @@ void add_tiles_command(CLI::App& app) {
     CLI::App* command = app.add_subcommand(
         "tiles", "Convert CF netCDF ocean forecasts into a compact, verified glidepath tile file");
     command->add_option("forecast", options->inputs,
-                        "netCDF file(s) or http(s):// URL(s); u and v may be in separate files, a forecast in several along time")
+                        "netCDF file(s) or http(s):// URL(s); u and v may be in separate files, a forecast in several along time; "
+                        "or one full tile file to re-encode with --max-bytes")
         ->required()
         ->check(file_or_url());
     command->add_option("--out,-o", options->out, "tile file to write (atomically)")->required();

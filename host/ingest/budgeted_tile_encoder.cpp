@@ -124,13 +124,14 @@ std::string BudgetedRepresentation::describe() const {
     char text[160];
     std::snprintf(text, sizeof text, "%dx cells, %d depth mode%s, %lld h knots%s, coefficient step %.4f m/s", spatial_factor,
                   mode_count, mode_count == 1 ? "" : "s", static_cast<long long>(knot_spacing_s / 3600),
-                  tidal ? " x semidiurnal and diurnal harmonics" : "", coefficient_step_m_s);
+                  harmonics == 0 ? "" : harmonics == 1 ? " x semidiurnal harmonic" : " x semidiurnal and diurnal harmonics",
+                  coefficient_step_m_s);
     return text;
 }
 
 BudgetedFit fit_budgeted(const TileContent& full, const BudgetedRepresentation& representation) {
     const BudgetedRepresentation& r = representation;
-    if (r.spatial_factor < 1 || r.spatial_factor > 64 || r.mode_count < 1 || r.knot_spacing_s < 60 || r.block_cells < 1 ||
+    if (r.spatial_factor < 1 || r.spatial_factor > 64 || r.mode_count < 1 || r.harmonics < 0 || r.harmonics > 2 || r.knot_spacing_s < 60 || r.block_cells < 1 ||
         r.block_cells > tile::kMaxBlockCells) {
         throw std::invalid_argument("budgeted tile: representation out of range (" + r.describe() + ")");
     }
@@ -142,7 +143,8 @@ BudgetedFit fit_budgeted(const TileContent& full, const BudgetedRepresentation& 
     int modes = std::min<int>(r.mode_count, static_cast<int>(full.nz()));
     fit.modes = depth_modes(fit.coarse, values, modes);
     fit.representation.mode_count = modes;
-    if (r.tidal) fit.frequencies_rad_s = {kSemidiurnalRadPerS, kDiurnalRadPerS};
+    if (r.harmonics >= 1) fit.frequencies_rad_s.push_back(kSemidiurnalRadPerS);
+    if (r.harmonics >= 2) fit.frequencies_rad_s.push_back(kDiurnalRadPerS);
 
     // Knots at UTC multiples of the spacing, covering the times.
     const std::int64_t spacing = r.knot_spacing_s;
@@ -245,6 +247,14 @@ std::vector<std::uint8_t> encode_budgeted(const BudgetedFit& fit, double step_m_
                             const auto field = [&](std::size_t x, std::size_t y) {
                                 return quanta[((((y * c.nx + x) * knots + j) * terms + k) * modes + m) * 2 + comp];
                             };
+                            bool all_zero = true;
+                            for (std::size_t y = b.y0; y < b.y1 && all_zero; ++y) {
+                                for (std::size_t x = b.x0; x < b.x1 && all_zero; ++x) all_zero = !valid(x, y) || field(x, y) == 0;
+                            }
+                            if (all_zero) {
+                                writer.write_bit(1);  // a plane of zeros: nothing more
+                                continue;
+                            }
                             write_plane(writer, false, plane_residual_codes(b, valid, field, false),
                                         plane_residual_codes(b, valid, field, true));
                         }

@@ -25,7 +25,7 @@ struct BudgetedRepresentation {
     int spatial_factor = 1;               // full cells per budgeted cell along x and y
     int mode_count = 1;                   // depth modes kept
     std::int64_t knot_spacing_s = 86400;  // knots at UTC multiples of this
-    bool tidal = false;                   // hats times {1, cos, sin} of the two tidal frequencies
+    int harmonics = 0;                    // 0; 1: hats times {1, cos, sin} of the semidiurnal; 2: and the diurnal
     double coefficient_step_m_s = 0.01;   // coefficient quantum
     int block_cells = 32;                 // budgeted cells per block edge
 

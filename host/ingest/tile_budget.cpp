@@ -30,14 +30,16 @@ std::vector<Candidate> candidates_for(const TileContent& full, std::size_t max_b
     const double span_s = static_cast<double>(full.times_utc_s.back() - full.times_utc_s.front());
     struct TimeBasis {
         std::int64_t spacing_s;
-        bool tidal;
+        int harmonics;
     };
-    std::vector<TimeBasis> bases = {{step_s, false}, {2 * step_s, false}, {3 * step_s, false}, {6 * step_s, false}};
+    std::vector<TimeBasis> bases = {{step_s, 0}, {2 * step_s, 0}, {3 * step_s, 0}, {6 * step_s, 0}};
     // Tidal terms need knots at least a few hours apart, and a window that
     // holds a few semidiurnal cycles.
     if (span_s >= 86400.0) {
         for (std::int64_t hours : {6, 12, 24, 48}) {
-            if (hours * 3600 >= step_s) bases.push_back({hours * 3600, true});
+            if (hours * 3600 < step_s) continue;
+            bases.push_back({hours * 3600, 1});
+            bases.push_back({hours * 3600, 2});
         }
     }
     std::vector<int> mode_counts;
@@ -55,9 +57,9 @@ std::vector<Candidate> candidates_for(const TileContent& full, std::size_t max_b
                 c.representation.spatial_factor = s;
                 c.representation.mode_count = m;
                 c.representation.knot_spacing_s = basis.spacing_s;
-                c.representation.tidal = basis.tidal;
+                c.representation.harmonics = basis.harmonics;
                 const double knots = std::ceil(span_s / static_cast<double>(basis.spacing_s)) + 2.0;
-                const double terms = basis.tidal ? 5.0 : 1.0;
+                const double terms = 1.0 + 2.0 * basis.harmonics;
                 c.coefficient_count = static_cast<std::size_t>(static_cast<double>(wet) / (s * s) * m * 2.0 * knots * terms);
                 // From half a bit to 12 bits a coefficient: outside, the
                 // candidate is too coarse to fit or wastes the budget.

@@ -16,6 +16,11 @@ struct LoadedTile {
     tile::Tile tile;
 };
 
+// The decoded content of a whole loaded tile (for re-encoding it: a
+// budgeted tile made from a full one, an update against it).
+struct TileContent;
+TileContent content_of(const LoadedTile& loaded);
+
 // Describes a reader error for a user: "tile_crc_mismatch in block 3".
 std::string describe_tile_error(const tile::TileError& error);
 

@@ -200,9 +200,9 @@ inline std::size_t sample_index(std::size_t t, std::size_t z, std::size_t y, std
 //
 // Chunk bit stream (LSB-first), for k in 0..terms-1, m in 0..mode_count-1,
 // c in {u, v}: if no cell of the block has valid_level_count > m the plane is
-// absent, otherwise it is a plane exactly as in version 1 with its field bit
-// 0 (a coefficient, never a difference), the planar/median predictor bit, a
-// 4-bit Rice parameter and the residuals of the block's cells with
+// absent. Otherwise its first bit is 1 for a plane of zeros (nothing more
+// follows), else 0 and then, as in version 1, the planar/median predictor
+// bit, a 4-bit Rice parameter and the residuals of the block's cells with
 // valid_level_count > m, raster order. |a| <= kMaxAbsSample.
 inline constexpr std::uint16_t kMaxKnots = 4096;
 inline constexpr std::uint8_t kMaxFrequencies = 4;

@@ -1,5 +1,6 @@
-// Fuzz target: the onboard tile reader (parse_tile_header, load_tile) and
-// sampling of whatever it accepts. Each input is tried twice: as given (the
+// Fuzz target: the onboard tile reader, versions 1 and 2 (parse_tile_header,
+// load_tile, load_tile_window, verify_tile) and sampling of whatever it
+// accepts. Each input is tried twice: as given (the
 // CRCs turn most mutations away at the door) and re-sealed, every section's
 // CRC recomputed, so that mutations reach the level and block decoders.
 #include <cmath>
@@ -36,6 +37,9 @@ void reseal(std::vector<std::uint8_t>& file) {
     };
     seal(tile::offset::axes_offset, tile::offset::axes_size, tile::offset::axes_crc);
     seal(tile::offset::levels_offset, tile::offset::levels_size, tile::offset::levels_crc);
+    if (le::load_u16(h + tile::offset::format_version) == tile::kBudgetedFormatVersion) {
+        seal(tile::offset::basis_offset, tile::offset::basis_size, tile::offset::basis_crc);
+    }
     const std::uint32_t dir_offset = le::load_u32(h + tile::offset::directory_offset);
     const std::uint32_t dir_size = le::load_u32(h + tile::offset::directory_size);
     if (section_in_file(dir_offset, dir_size, file.size())) {
@@ -54,6 +58,28 @@ void load_and_sample(const std::uint8_t* bytes, std::size_t size) {
     if (!tile::parse_tile_header(bytes, size, header).ok()) return;
     FUZZ_CHECK(header.nx > 0 && header.ny > 0 && header.nz > 0 && header.nt > 0);
     if (header.sample_count() > kMaxFuzzSamples) return;
+    // A window (a corner of the grid, the later steps) and verification
+    // must agree with the whole decode on acceptance.
+    {
+        tile::TileWindow window;
+        window.x0 = header.nx / 3;
+        window.y0 = header.ny / 2;
+        window.nx = header.nx - window.x0;
+        window.ny = header.ny - window.y0;
+        window.t0 = static_cast<std::uint16_t>(header.nt / 2);
+        window.nt = static_cast<std::uint16_t>(header.nt - window.t0);
+        std::vector<std::uint8_t> memory(window_storage_bytes(header, window));
+        std::uint8_t* cursor = memory.data();
+        tile::TileStorage storage;
+        FUZZ_CHECK(carve_window_storage(header, window, cursor, memory.data() + memory.size(), storage));
+        tile::Tile part;
+        const tile::TileError window_error = tile::load_tile_window(bytes, size, window, storage, part);
+        if (window_error.ok()) {
+            FUZZ_CHECK(part.header.nx == window.nx && part.header.nt == window.nt);
+            for (std::size_t c = 0; c < window.cell_count(); ++c) FUZZ_CHECK(part.valid_levels[c] <= header.nz);
+        }
+        (void)tile::verify_tile(bytes, size, storage);
+    }
     const test::OwnedTile owned = test::load_owned(std::vector<std::uint8_t>(bytes, bytes + size));
     if (!owned.error.ok()) return;
     const tile::Tile& tile = owned.tile;

@@ -10,6 +10,7 @@
 #include "flow_comparison.hpp"
 #include "glidepath/crc32.hpp"
 #include "glidepath/little_endian.hpp"
+#include "tile_current_model.hpp"
 #include "tile_test_support.hpp"
 
 using namespace glidepath;
@@ -260,4 +261,97 @@ TEST_CASE("validating and decoding a tile makes no heap allocation") {
     const test::AllocationScope check_scope;
     std::vector<int> probe(10);
     CHECK(check_scope.allocations() >= 1);
+}
+
+namespace {
+
+// `window` of the tile in `bytes`, decoded into `memory`.
+tile::TileError load_window(const std::vector<std::uint8_t>& bytes, const tile::TileWindow& window,
+                            std::vector<std::uint8_t>& memory, tile::Tile& part) {
+    tile::TileHeader h;
+    const tile::TileError parsed = tile::parse_tile_header(bytes.data(), bytes.size(), h);
+    if (!parsed.ok()) return parsed;
+    memory.assign(window_storage_bytes(h, window), 0);
+    std::uint8_t* cursor = memory.data();
+    tile::TileStorage storage;
+    REQUIRE(carve_window_storage(h, window, cursor, memory.data() + memory.size(), storage));
+    return tile::load_tile_window(bytes.data(), bytes.size(), window, storage, part);
+}
+
+}  // namespace
+
+TEST_CASE("a window holds exactly the whole tile's samples of its cells and steps") {
+    const std::vector<std::uint8_t> bytes = fixture_bytes("tidal_jet_4km");
+    const test::OwnedTile whole = test::load_owned(bytes);
+    REQUIRE(whole.error.ok());
+    const tile::TileHeader& h = whole.tile.header;
+    REQUIRE(h.nt >= 4);
+    // Inside one block, across block edges, the last steps only, one cell.
+    const tile::TileWindow windows[] = {{2, 3, 5, 4, 0, h.nt},
+                                        {10, 12, 30, 20, 3, static_cast<std::uint16_t>(h.nt - 3)},
+                                        {0, 0, h.nx, h.ny, static_cast<std::uint16_t>(h.nt - 1), 1},
+                                        {h.nx - 1, h.ny - 1, 1, 1, 1, 2}};
+    for (const tile::TileWindow& w : windows) {
+        CAPTURE(w.x0);
+        CAPTURE(w.t0);
+        std::vector<std::uint8_t> memory;
+        tile::Tile part;
+        REQUIRE(load_window(bytes, w, memory, part).ok());
+        CHECK(part.header.nx == w.nx);
+        CHECK(part.header.nt == w.nt);
+        CHECK(part.header.origin_x_m == doctest::Approx(h.origin_x_m + w.x0 * h.spacing_m));
+        CHECK(part.header.forecast_end_utc_s == whole.tile.times_utc_s[h.nt - 1]);
+        std::size_t mismatches = 0;
+        for (std::size_t t = 0; t < w.nt; ++t) {
+            CHECK(part.times_utc_s[t] == whole.tile.times_utc_s[w.t0 + t]);
+            for (std::size_t z = 0; z < h.nz; ++z) {
+                for (std::size_t y = 0; y < w.ny; ++y) {
+                    for (std::size_t x = 0; x < w.nx; ++x) {
+                        for (std::size_t c = 0; c < 2; ++c) {
+                            const auto a = part.samples[tile::sample_index(t, z, y, x, c, w.nx, w.ny, h.nz)];
+                            const auto b = whole.tile.samples[tile::sample_index(w.t0 + t, z, w.y0 + y, w.x0 + x, c, h.nx, h.ny, h.nz)];
+                            mismatches += a != b;
+                        }
+                    }
+                }
+            }
+        }
+        CHECK(mismatches == 0);
+    }
+    SUBCASE("a window beyond the grid is refused") {
+        std::vector<std::uint8_t> memory;
+        tile::Tile part;
+        CHECK(load_window(bytes, tile::TileWindow{h.nx - 2, 0, 3, 1, 0, 1}, memory, part).status == Status::invalid_parameters);
+    }
+}
+
+TEST_CASE("the current model says when a window left out what was sampled") {
+    const std::vector<std::uint8_t> bytes = fixture_bytes("tidal_jet_4km");
+    tile::TileHeader h;
+    REQUIRE(tile::parse_tile_header(bytes.data(), bytes.size(), h).ok());
+    const tile::TileWindow w{10, 10, 20, 15, 2, 4};
+    std::vector<std::uint8_t> memory;
+    tile::Tile part;
+    REQUIRE(load_window(bytes, w, memory, part).ok());
+    const double inside_x = part.header.origin_x_m + 5 * h.spacing_m, inside_y = part.header.origin_y_m + 5 * h.spacing_m;
+    const double first = static_cast<double>(part.times_utc_s[0]), last = static_cast<double>(part.times_utc_s[w.nt - 1]);
+    {
+        const TileCurrentModel model(part, InterpolationMethods{});
+        (void)model.sample(inside_x, inside_y, 0.0, 0.5 * (first + last));
+        CHECK_FALSE(model.sampled_beyond_window());
+        (void)model.sample(h.origin_x_m, h.origin_y_m, 0.0, first);  // the file's corner: in the file, not the window
+        CHECK(model.sampled_beyond_window());
+    }
+    {
+        const TileCurrentModel model(part, InterpolationMethods{});
+        (void)model.sample(h.origin_x_m - 10 * h.spacing_m, inside_y, 0.0, first);  // outside the file too: nothing left out
+        CHECK_FALSE(model.sampled_beyond_window());
+        (void)model.sample(inside_x, inside_y, 0.0, last + 60.0);  // after the window, before the file's end
+        CHECK(model.sampled_beyond_window());
+    }
+    {
+        const TileCurrentModel model(part, InterpolationMethods{});
+        (void)model.sample(inside_x, inside_y, 0.0, first - 60.0);  // before the window, after the file's start
+        CHECK(model.sampled_beyond_window());
+    }
 }
