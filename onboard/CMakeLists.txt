@@ -19,6 +19,7 @@ add_library(glidepath_onboard STATIC
   tile_current_model.cpp
   tile_reader.cpp
   tile_chunk_decoder.cpp
+  tile_update.cpp
   transverse_mercator.cpp
   travel_time.cpp
 )

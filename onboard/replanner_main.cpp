@@ -1,7 +1,14 @@
 // glidepath-onboard: the replanner a glider runs after each surfacing.
 //
 //   glidepath-onboard --tile FILE --plan mission_plan.gpm --state STATE --out DIR
-//                     [--goto goto_l10.ma] [--yo yo10.ma]
+//                     [--goto goto_l10.ma] [--yo yo10.ma] [--decode window|whole]
+//   glidepath-onboard --apply-update UPDATE --tile FILE
+//
+// The second form applies a forecast update sent to the glider
+// (shared/glidepath/tile_update_format.hpp): the new tile is built from FILE
+// and UPDATE in memory, checked against the size and CRC-32 the update
+// names and read whole, and only then replaces FILE (atomically); on any
+// failure FILE is left as it was and one line on stderr says why.
 //
 // Reads the tile on board, the mission plan written by `glidepath plan`, and
 // the surfacing state (replan_inputs.hpp documents both); writes DIR/GOTO
@@ -26,6 +33,9 @@
 //   12 bad state (garbled, or older than the last replan's)   13 no reachable target left   14 cannot write outputs
 //   15 bad request or capacity (fix outside the tile or on land, area too large)
 //   16 internal error (a broken invariant, GLIDEPATH_ASSERT; the log names where)
+// and for --apply-update: 0 applied; 2 usage; 10 the tile cannot be read;
+//   20 bad update (not one, truncated, CRC); 21 made for another tile;
+//   22 the built tile is not the one named or does not read; 14 cannot write
 #include <fcntl.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
@@ -46,6 +56,7 @@
 #include "gliderdos_files.hpp"
 #include "tile_frame.hpp"
 #include "tile_storage.hpp"
+#include "tile_update.hpp"
 #include "replan_window.hpp"
 #include "glidepath/crc32.hpp"
 #include "glidepath/little_endian.hpp"
@@ -64,6 +75,9 @@ enum ExitCode {
     kCannotWrite = 14,
     kBadRequest = 15,
     kInternal = 16,
+    kBadUpdate = 20,
+    kWrongBase = 21,
+    kBadResult = 22,
     kHelp = -1,  // --help printed: exit 0
 };
 
@@ -211,7 +225,8 @@ int fail(const Options& o, int code, const char* reason, const char* goto_file =
 
 constexpr const char* kUsageText =
     "usage: glidepath-onboard --tile FILE --plan FILE --state FILE --out DIR [--goto NAME] [--yo NAME]\n"
-    "                         [--decode window|whole]\n";
+    "                         [--decode window|whole]\n"
+    "       glidepath-onboard --apply-update UPDATE --tile FILE\n";
 
 // The command line into `o`; kOk, or the exit code (usage, help, bad folder).
 int parse_options(int argc, char** argv, Options& o) {
@@ -436,7 +451,64 @@ int write_outputs(const Options& o, const ReplanResult& result, const tile::Tile
 
 }  // namespace
 
+// Reads a whole file into a new heap block of its size (start-up only).
+bool read_whole_file(const char* path, Arena& block, std::size_t& size) {
+    struct stat info {};
+    if (::stat(path, &info) != 0 || info.st_size <= 0 || info.st_size > (static_cast<off_t>(1) << 30)) return false;
+    size = static_cast<std::size_t>(info.st_size);
+    block.bytes = static_cast<std::uint8_t*>(std::malloc(size));
+    return block.bytes != nullptr && read_file(path, reinterpret_cast<char*>(block.bytes), size) == static_cast<long>(size);
+}
+
+// glidepath-onboard --apply-update UPDATE --tile FILE.
+int apply_update(const char* update_path, const char* tile_path) {
+    const auto refuse = [&](int code, const char* reason) {
+        (void)std::fprintf(stderr, "glidepath-onboard update=failed exit=%d tile=%s reason=\"%s\" (the tile is unchanged)\n", code,
+                           tile_path, reason);
+        return code;
+    };
+    Arena base, update;
+    std::size_t base_size = 0, update_size = 0;
+    if (!read_whole_file(tile_path, base, base_size)) return refuse(kBadTile, "cannot read the tile");
+    if (!read_whole_file(update_path, update, update_size)) return refuse(kBadUpdate, "cannot read the update");
+    std::size_t result_size = 0;
+    tile::TileHeader result_header;
+    if (!update_result_header(update.bytes, update_size, result_size, result_header)) {
+        return refuse(kBadUpdate, "not a valid tile update (header, sizes or CRC)");
+    }
+    Arena result, scratch;
+    const std::size_t scratch_size = tile::tile_scratch_bytes(result_header) + 16;
+    result.bytes = static_cast<std::uint8_t*>(std::malloc(result_size));
+    scratch.bytes = static_cast<std::uint8_t*>(std::malloc(scratch_size));
+    if (result.bytes == nullptr || scratch.bytes == nullptr) return refuse(kBadRequest, "cannot reserve memory for the new tile");
+    tile::TileStorage verify;
+    std::uint8_t* cursor = scratch.bytes;
+    verify.scratch = reinterpret_cast<std::uint8_t*>(carve<std::int64_t>(cursor, scratch.bytes + scratch_size, (scratch_size - 16) / 8));
+    verify.scratch_capacity = (scratch_size - 16) / 8 * 8;
+    const UpdateOutcome applied = apply_tile_update(base.bytes, base_size, update.bytes, update_size, result.bytes, result_size, verify);
+    if (!applied.ok()) {
+        char reason[240];
+        TextBuffer text(reason, sizeof reason);
+        text.append("%s: %s", update_status_name(applied.status), applied.what);
+        if (applied.status == UpdateStatus::bad_result && !applied.tile_error.ok()) {
+            text.append(" (%s in %s %u)", status_name(applied.tile_error.status), tile_section_name(applied.tile_error.section),
+                        applied.tile_error.block_index);
+        }
+        const int code = applied.status == UpdateStatus::wrong_base ? kWrongBase
+                         : applied.status == UpdateStatus::bad_result ? kBadResult
+                         : applied.status == UpdateStatus::capacity_too_small ? kBadRequest
+                                                                               : kBadUpdate;
+        return refuse(code, reason);
+    }
+    if (!replace_file_atomically(tile_path, result.bytes, result_size).ok()) return refuse(kCannotWrite, "cannot replace the tile");
+    (void)std::fprintf(stderr, "glidepath-onboard update=applied tile=%s crc=%08x->%08x bytes=%zu->%zu update_bytes=%zu\n", tile_path,
+                       crc32(base.bytes, base_size), crc32(result.bytes, result_size), base_size, result_size, update_size);
+    return kOk;
+}
+
 int main(int argc, char** argv) {
+    if (argc == 5 && !std::strcmp(argv[1], "--apply-update") && !std::strcmp(argv[3], "--tile")) return apply_update(argv[2], argv[4]);
+    if (argc == 5 && !std::strcmp(argv[1], "--tile") && !std::strcmp(argv[3], "--apply-update")) return apply_update(argv[4], argv[2]);
     Options o;
     int code = parse_options(argc, argv, o);
     if (code == kHelp) return kOk;

@@ -15,6 +15,7 @@
 #include "common/input_error.hpp"
 #include "ingest/forecast_loading.hpp"
 #include "ingest/tile_budget.hpp"
+#include "ingest/tile_update_encoder.hpp"
 #include "ingest/tile_builder.hpp"
 #include "ingest/tile_encoder.hpp"
 #include "ingest/tile_file.hpp"
@@ -30,9 +31,26 @@ struct TilesOptions {
     double spacing_m = 2000.0;
     int block_cells = 16;
     std::optional<std::size_t> max_bytes;
+    std::string update_from;
     bool quiet = false;
     std::optional<std::size_t> realization;
 };
+
+// --update-from BASE: the update from BASE to the newer forecast `content`.
+void write_update(const TilesOptions& options, const TileContent& content, std::chrono::steady_clock::time_point started) {
+    if (!options.max_bytes) throw InputError("--update-from: needs --max-bytes (the update's budget)");
+    const TileUpdate update = make_tile_update(read_file_bytes(options.update_from), content, *options.max_bytes);
+    write_file_atomically(options.out, update.bytes.data(), update.bytes.size());
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (options.quiet) return;
+    std::printf("wrote update %s (%zu bytes) in %.3f s: %zu of %zu chunks sent (%zu for knots the base lacks), the rest reused\n",
+                options.out.c_str(), update.bytes.size(), seconds, update.chunks_sent, update.chunks_total, update.chunks_new_knots);
+    std::printf("updated tile: %zu bytes; against the newer forecast rms %.2f cm/s, max %.2f cm/s (the base alone: rms %.2f, "
+                "max %.2f cm/s); largest change left unsent %.2f cm/s\n",
+                update.result.size(), 100 * update.result_fidelity.rms_error_m_s, 100 * update.result_fidelity.max_error_m_s,
+                100 * update.stale_fidelity.rms_error_m_s, 100 * update.stale_fidelity.max_error_m_s,
+                100 * update.largest_unsent_change_m_s);
+}
 
 // A tile file as input: re-encoded within the budget (region, depth and
 // time options do not apply: the tile's own grid is kept).
@@ -45,6 +63,10 @@ bool run_tiles_from_tile(const TilesOptions& options, std::chrono::steady_clock:
     }
     const LoadedTile full = load_tile_file(input);
     if (full.tile.header.budgeted()) throw InputError(input + ": already a budgeted tile; give the full tile it was made from");
+    if (!options.update_from.empty()) {
+        write_update(options, content_of(full), started);
+        return true;
+    }
     BudgetedTile budgeted = make_budgeted_tile(content_of(full), *options.max_bytes);
     const LoadedTile check = load_tile_bytes(budgeted.bytes, options.out + " (before writing)");
     write_file_atomically(options.out, budgeted.bytes.data(), budgeted.bytes.size());
@@ -88,6 +110,11 @@ void run_tiles(const TilesOptions& options) {
 
     TileBuildReport report;
     const TileContent content = build_tile(source, request, report);
+    if (!options.update_from.empty()) {
+        for (const std::string& note : report.notes) std::printf("note: %s\n", note.c_str());
+        write_update(options, content, started);
+        return;
+    }
     std::vector<std::uint8_t> bytes;
     std::vector<std::string> budget_notes;
     if (options.max_bytes) {
@@ -143,6 +170,10 @@ void add_tiles_command(CLI::App& app) {
         ->capture_default_str();
     command->add_option("--max-bytes", options->max_bytes,
                         "write the most faithful budgeted (version 2) tile of at most this many bytes, for Iridium");
+    command->add_option("--update-from", options->update_from,
+                        "write, instead of a tile, the update (within --max-bytes) that turns this budgeted tile the glider has "
+                        "into the newer forecast (same --region, --depth, --spacing)")
+        ->check(CLI::ExistingFile);
     command->add_flag("--quiet,-q", options->quiet, "print nothing on success");
     command->callback([options] { run_tiles(*options); });
 }

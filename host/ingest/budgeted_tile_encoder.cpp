@@ -129,7 +129,8 @@ std::string BudgetedRepresentation::describe() const {
     return text;
 }
 
-BudgetedFit fit_budgeted(const TileContent& full, const BudgetedRepresentation& representation) {
+BudgetedFit fit_budgeted(const TileContent& full, const BudgetedRepresentation& representation,
+                         const std::vector<float>* fixed_modes) {
     const BudgetedRepresentation& r = representation;
     if (r.spatial_factor < 1 || r.spatial_factor > 64 || r.mode_count < 1 || r.harmonics < 0 || r.harmonics > 2 || r.knot_spacing_s < 60 || r.block_cells < 1 ||
         r.block_cells > tile::kMaxBlockCells) {
@@ -141,7 +142,14 @@ BudgetedFit fit_budgeted(const TileContent& full, const BudgetedRepresentation& 
     fit.coarse = coarsen(full, r.spatial_factor, values);
     fit.coarse.block_cells = static_cast<std::uint16_t>(r.block_cells);
     int modes = std::min<int>(r.mode_count, static_cast<int>(full.nz()));
-    fit.modes = depth_modes(fit.coarse, values, modes);
+    if (fixed_modes != nullptr) {
+        if (fixed_modes->size() != full.nz() * static_cast<std::size_t>(modes)) {
+            throw std::invalid_argument("budgeted tile: the fixed depth modes do not match the levels");
+        }
+        fit.modes = *fixed_modes;
+    } else {
+        fit.modes = depth_modes(fit.coarse, values, modes);
+    }
     fit.representation.mode_count = modes;
     if (r.harmonics >= 1) fit.frequencies_rad_s.push_back(kSemidiurnalRadPerS);
     if (r.harmonics >= 2) fit.frequencies_rad_s.push_back(kDiurnalRadPerS);

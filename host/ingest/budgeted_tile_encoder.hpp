@@ -47,7 +47,11 @@ struct BudgetedFit {
 
 // Fits `full` with `representation` (its quantum ignored); throws
 // std::invalid_argument when the representation does not fit the content.
-BudgetedFit fit_budgeted(const TileContent& full, const BudgetedRepresentation& representation);
+// With `fixed_modes` ([z][m], nz x mode_count), the columns go on those
+// depth modes instead of the content's own (an update keeps the basis of
+// the tile the glider has).
+BudgetedFit fit_budgeted(const TileContent& full, const BudgetedRepresentation& representation,
+                         const std::vector<float>* fixed_modes = nullptr);
 
 // The version-2 file of `fit` at `coefficient_step_m_s`, recording the given
 // measured errors in the header (0 until measured). Throws

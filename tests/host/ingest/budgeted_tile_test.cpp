@@ -12,8 +12,10 @@
 #include "ingest/tile_budget.hpp"
 #include "ingest/tile_file.hpp"
 #include "ingest/tile_fidelity.hpp"
+#include "ingest/tile_update_encoder.hpp"
 #include "tile_current_model.hpp"
 #include "tile_storage.hpp"
+#include "tile_update.hpp"
 
 using namespace glidepath;
 
@@ -212,4 +214,79 @@ TEST_CASE("the budget search fits the budget and is at least as faithful as a ha
 TEST_CASE("a budget nothing fits is refused by name") {
     const TileContent content = analytic_content();
     CHECK_THROWS_WITH_AS(make_budgeted_tile(content, 300), doctest::Contains("--max-bytes 300"), InputError);
+}
+
+namespace {
+
+// The analytic content as a later forecast run: the tide later by
+// `shift_h` hours and stronger by `scale`.
+TileContent later_run(double shift_h, double scale) {
+    TileContent c = analytic_content();
+    for (std::size_t t = 0; t < c.nt(); ++t) {
+        for (std::size_t z = 0; z < c.nz(); ++z) {
+            for (std::size_t y = 0; y < kNy; ++y) {
+                for (std::size_t x = 0; x < kNx; ++x) {
+                    if (c.valid_levels[y * kNx + x] <= z) continue;
+                    double u = 0.0, v = 0.0;
+                    analytic(c.origin_x_m + x * kSpacingM, c.origin_y_m + y * kSpacingM, kDepths[z],
+                             static_cast<double>(c.times_utc_s[t]) + 3600.0 * shift_h, u, v);
+                    c.samples[tile::sample_index(t, z, y, x, 0, kNx, kNy, c.nz())] = static_cast<std::int16_t>(std::lround(scale * u * 512.0));
+                    c.samples[tile::sample_index(t, z, y, x, 1, kNx, kNy, c.nz())] = static_cast<std::int16_t>(std::lround(scale * v * 512.0));
+                }
+            }
+        }
+    }
+    return c;
+}
+
+}  // namespace
+
+TEST_CASE("an update built on the host and applied on board gives the tile the host built, verified") {
+    const std::vector<std::uint8_t> base = encode_budgeted(fit_budgeted(analytic_content(), tidal_two_modes(0.002)), 0.002);
+    const TileContent newer = later_run(0.7, 1.1);
+    const TileUpdate update = make_tile_update(base, newer, 64 * 1024);
+    CHECK(update.chunks_sent > 0);
+    CHECK(update.bytes.size() < update.result.size() + 600);
+    CHECK(update.result_fidelity.rms_error_m_s < 0.5 * update.stale_fidelity.rms_error_m_s);
+    tile::TileHeader result_header;
+    std::size_t result_size = 0;
+    REQUIRE(update_result_header(update.bytes.data(), update.bytes.size(), result_size, result_header));
+    CHECK(result_size == update.result.size());
+    std::vector<std::int64_t> scratch((tile::tile_scratch_bytes(result_header) + 7) / 8);
+    tile::TileStorage verify;
+    verify.scratch = reinterpret_cast<std::uint8_t*>(scratch.data());
+    verify.scratch_capacity = scratch.size() * 8;
+    std::vector<std::uint8_t> result(result_size);
+    const UpdateOutcome applied =
+        apply_tile_update(base.data(), base.size(), update.bytes.data(), update.bytes.size(), result.data(), result.size(), verify);
+    CHECK(applied.ok());
+    CHECK(result == update.result);
+
+    SUBCASE("made for another tile") {
+        std::vector<std::uint8_t> other = base;
+        other[other.size() - 1] ^= 1u;
+        CHECK(apply_tile_update(other.data(), other.size(), update.bytes.data(), update.bytes.size(), result.data(), result.size(), verify)
+                  .status == UpdateStatus::wrong_base);
+    }
+    SUBCASE("damaged or cut short") {
+        std::vector<std::uint8_t> damaged = update.bytes;
+        damaged[damaged.size() / 2] ^= 0x10u;
+        CHECK(apply_tile_update(base.data(), base.size(), damaged.data(), damaged.size(), result.data(), result.size(), verify).status ==
+              UpdateStatus::bad_update);
+        CHECK(apply_tile_update(base.data(), base.size(), update.bytes.data(), update.bytes.size() - 9, result.data(), result.size(),
+                                verify)
+                  .status == UpdateStatus::bad_update);
+    }
+    SUBCASE("a small budget sends the most changed chunks and says what it left") {
+        const TileUpdate small = make_tile_update(base, newer, update.bytes.size() / 2);
+        CHECK(small.bytes.size() <= update.bytes.size() / 2);
+        CHECK(small.chunks_sent < update.chunks_sent);
+        CHECK(small.largest_unsent_change_m_s > kUpdateToleranceMS);
+        CHECK(small.result_fidelity.rms_error_m_s < small.stale_fidelity.rms_error_m_s);
+    }
+    SUBCASE("an update for a different grid is refused by name") {
+        TileContent moved = newer;
+        moved.origin_x_m += 1000.0;
+        CHECK_THROWS_WITH_AS(make_tile_update(base, moved, 64 * 1024), doctest::Contains("--update-from"), InputError);
+    }
 }
