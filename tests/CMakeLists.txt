@@ -75,5 +75,7 @@ if(NOT GLIDEPATH_ONBOARD_ONLY)
     $<TARGET_FILE:glidepath> $<TARGET_FILE:glidepath-fixture>)
   add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/host/cli/cli_test.sh
     $<TARGET_FILE:glidepath> $<TARGET_FILE:glidepath-fixture> ${GLIDEPATH_SHARED_DATA_DIR})
+  add_test(NAME iridium_tile_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/host/cli/iridium_tile_test.sh
+    $<TARGET_FILE:glidepath> $<TARGET_FILE:glidepath-fixture> $<TARGET_FILE:glidepath-onboard>)
 endif()
 add_subdirectory(fuzz)
