@@ -80,8 +80,11 @@ public:
         return amplitude_ * forecast_.directional_bound_m_s(ex, ey) + added_m_s_;
     }
     bool varies_with_depth() const override { return forecast_.varies_with_depth(); }
-    double first_time_utc_s() const override { return forecast_.first_time_utc_s() + lag_s_; }
-    double last_time_utc_s() const override { return forecast_.last_time_utc_s() + lag_s_; }
+    // The forecast's times and the same shifted by the lag: a fix at the
+    // forecast's first step is inside whichever way the lag goes (outside
+    // the shifted times the forecast's end steps are held).
+    double first_time_utc_s() const override { return std::fmin(forecast_.first_time_utc_s(), forecast_.first_time_utc_s() + lag_s_); }
+    double last_time_utc_s() const override { return std::fmax(forecast_.last_time_utc_s(), forecast_.last_time_utc_s() + lag_s_); }
 
 private:
     const CurrentField& forecast_;

@@ -25,18 +25,24 @@ ReplanReach replan_reach(const TransverseMercator& frame, const MissionPlanFile&
     for (std::size_t k = 0; k < plan.target_count; ++k) {
         targets[k] = frame.forward(GeoPoint{plan.targets[k].lat_deg, plan.targets[k].lon_deg});
     }
-    // The next target, and the one after it when the next is close (the
-    // replanner aims past it).
+    // The next target, and the ones after it while the replanner may skip
+    // it (close, or not to be met in time or within the forecast even by
+    // the slowest reckoning: the tile's largest current is not known yet).
     const std::size_t first = first_target_not_passed(fix, targets, plan.target_count);
     for (std::size_t k = first; k < plan.target_count; ++k) {
         const double to_go_m = distance(fix, targets[k]);
         include(reach, targets[k]);
-        // Late arrivals are searched for up to the lateness tolerance, and a
-        // slow crossing takes up to three times the still-water time.
+        const double slowest_s = state.time_utc_s + to_go_m / plan.speed_m_s;
+        const bool kept = to_go_m >= plan.target_close_m &&
+                          slowest_s <= std::fmin(plan.targets[k].planned_utc_s + plan.lateness_tolerance_s, forecast_end_utc_s);
+        // Late arrivals are searched for up to the lateness tolerance; a
+        // slower crossing than 1.5 times the still-water time, or one that
+        // needs more than half a day beyond, reaches past the window, which
+        // the replan notices (the window is then widened).
         const double by_s = std::fmax(plan.targets[k].planned_utc_s + plan.lateness_tolerance_s,
-                                      state.time_utc_s + 3.0 * to_go_m / plan.speed_m_s) + 43200.0;
+                                      state.time_utc_s + 1.5 * to_go_m / plan.speed_m_s) + 43200.0;
         reach.end_utc_s = std::fmax(reach.end_utc_s, by_s);
-        if (to_go_m >= plan.target_close_m) break;
+        if (kept) break;
     }
     reach.end_utc_s = std::fmin(reach.end_utc_s, forecast_end_utc_s);
     // The dives the estimate compares with the forecast.

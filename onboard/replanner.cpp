@@ -82,6 +82,20 @@ double Replanner::max_current_m_s(const tile::Tile& tile) {
     return max_current_m_s_;
 }
 
+bool Replanner::window_cuts_area(const tile::TileHeader& h, const MissionPlanFile& plan, PlanePoint fix, PlanePoint target) {
+    if (!h.cut_in_x() && !h.cut_in_y()) return false;
+    const double margin = plan.region_margin_m;
+    const double file_x0 = h.origin_x_m - h.window_x0 * h.spacing_m, file_y0 = h.origin_y_m - h.window_y0 * h.spacing_m;
+    const double file_x1 = file_x0 + (h.file_nx - 1.0) * h.spacing_m, file_y1 = file_y0 + (h.file_ny - 1.0) * h.spacing_m;
+    const double window_x1 = h.origin_x_m + (h.nx - 1.0) * h.spacing_m, window_y1 = h.origin_y_m + (h.ny - 1.0) * h.spacing_m;
+    // The area inside the file, and whether the window holds all of it.
+    const double x0 = std::fmax(file_x0, std::fmin(fix.x_m, target.x_m) - margin);
+    const double y0 = std::fmax(file_y0, std::fmin(fix.y_m, target.y_m) - margin);
+    const double x1 = std::fmin(file_x1, std::fmax(fix.x_m, target.x_m) + margin);
+    const double y1 = std::fmin(file_y1, std::fmax(fix.y_m, target.y_m) + margin);
+    return x0 < h.origin_x_m || y0 < h.origin_y_m || x1 > window_x1 || y1 > window_y1;
+}
+
 PlanRequest Replanner::replan_request(const tile::TileHeader& h, const MissionPlanFile& plan, PlanePoint fix,
                                       PlanePoint target, double now) const {
     // The replanning area: fix-target box plus margin, inside the tile.
@@ -248,6 +262,12 @@ ReplanResult Replanner::replan_through(const tile::Tile& tile, const TileCurrent
             if (to_go_m < plan.target_close_m) continue;                                     // close: aim further
             if (earliest > plan.targets[k].planned_utc_s + plan.lateness_tolerance_s) continue;  // cannot be met
             if (earliest > forecast_end) continue;                                           // beyond the forecast
+        }
+        // A decoded window that cuts this search's area short: the caller
+        // decodes more of the tile and replans.
+        if (window_cuts_area(h, plan, fix, targets[k])) {
+            result.sampled_beyond_window = true;
+            return result;
         }
         // The ideal route first; when the glider's own steering cannot fly it
         // (a current close to its speed and a lagging estimate), the routes

@@ -109,6 +109,9 @@ private:
     // replan() through the forecast model made from `tile`.
     ReplanResult replan_through(const tile::Tile& tile, const TileCurrentModel& forecast, const MissionPlanFile& plan,
                                 const SurfacingState& state, DacHistory& history, const CurrentGotoList* current);
+    // True when `h` is a decoded window that holds less of the search area
+    // from `fix` to `target` than its file does.
+    static bool window_cuts_area(const tile::TileHeader& h, const MissionPlanFile& plan, PlanePoint fix, PlanePoint target);
     // The tile's largest current, scanned once per tile (it bounds A*).
     double max_current_m_s(const tile::Tile& tile);
 

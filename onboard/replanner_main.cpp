@@ -37,6 +37,7 @@
 //   20 bad update (not one, truncated, CRC); 21 made for another tile;
 //   22 the built tile is not the one named or does not read; 14 cannot write
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <time.h>
@@ -89,7 +90,10 @@ char g_existing_yo[4 * 1024];
 char g_history_text[16 * 1024];
 char g_existing_goto[8 * 1024];
 MissionPlanFile g_plan;
-std::uint32_t g_tile_crc = 0;  // CRC-32 of the whole tile file: the name of the forecast planned with
+// The tile's header CRC: it covers the CRCs of every section and, through
+// the directory's, of every chunk, so it names the forecast planned with
+// (glidepath info prints it) without reading the whole file.
+std::uint32_t g_tile_crc = 0;
 SurfacingState g_state;
 DacHistory g_history;
 Replanner g_replanner;
@@ -315,19 +319,30 @@ int read_tile_header(const Options& o, std::size_t& tile_bytes, tile::TileHeader
     return kOk;
 }
 
-// Reads the whole tile file into `file` (tile_bytes).
-int read_tile_file(const Options& o, Arena& file, std::size_t tile_bytes) {
-    file.bytes = static_cast<std::uint8_t*>(std::malloc(tile_bytes));
-    if (file.bytes == nullptr) return fail(o, kBadRequest, "cannot reserve memory for the tile file");
-    if (read_file(o.tile, reinterpret_cast<char*>(file.bytes), tile_bytes) != static_cast<long>(tile_bytes)) {
-        return fail(o, kBadTile, "cannot read the tile file");
+// The tile file, mapped read-only: only the pages a window's chunks (and
+// the header, axes, levels, basis and directory) are read from count.
+struct MappedFile {
+    std::uint8_t* bytes = nullptr;
+    std::size_t size = 0;
+    ~MappedFile() {
+        if (bytes != nullptr) (void)::munmap(bytes, size);
     }
+};
+
+int map_tile_file(const Options& o, MappedFile& file, std::size_t tile_bytes) {
+    const int fd = ::open(o.tile, O_RDONLY);
+    if (fd < 0) return fail(o, kBadTile, "cannot read the tile file");
+    void* mapped = ::mmap(nullptr, tile_bytes, PROT_READ, MAP_PRIVATE, fd, 0);
+    ::close(fd);
+    if (mapped == MAP_FAILED) return fail(o, kBadTile, "cannot map the tile file");
+    file.bytes = static_cast<std::uint8_t*>(mapped);
+    file.size = tile_bytes;
     return kOk;
 }
 
 // Decodes `window` of the tile into a new `block` (the storage, then the
 // replanner's memory) and sets up the replanner; kOk or the exit code.
-int load_window_and_replanner(const Options& o, const Arena& file, std::size_t tile_bytes, const tile::TileHeader& header,
+int load_window_and_replanner(const Options& o, const MappedFile& file, std::size_t tile_bytes, const tile::TileHeader& header,
                               const tile::TileWindow& window, Arena& block, std::size_t& block_bytes, tile::Tile& tile) {
     std::free(block.bytes);
     block_bytes = window_storage_bytes(header, window) + Replanner::required_bytes(g_plan) + 64;
@@ -363,6 +378,9 @@ int load_window_and_replanner(const Options& o, const Arena& file, std::size_t t
     if (g_replanner.setup(cursor, static_cast<std::size_t>(block.bytes + block_bytes - cursor), g_plan) != Status::ok) {
         return fail(o, kBadPlan, "the dive profile parameters give no valid profile, or too little memory");
     }
+    // The decoded window is all the replan reads: the file's pages can go
+    // (they are read again from the file if the window is widened).
+    (void)::madvise(file.bytes, file.size, MADV_DONTNEED);
     return kOk;
 }
 
@@ -442,7 +460,7 @@ int write_outputs(const Options& o, const ReplanResult& result, const tile::Tile
         iso_time(result.kept_eta_utc_s, kept_eta, sizeof kept_eta);
         text.append(" kept_list_eta=%s", kept_eta);
     }
-    text.append(" tile=%s crc=%08x window=\"%s\"", tile.header.source_label, g_tile_crc, window_note);
+    text.append(" tile=%s tile_id=%08x window=\"%s\"", tile.header.source_label, g_tile_crc, window_note);
     text.append(" expansions=%llu compute_s=%.3f arena_bytes=%zu peak_rss_kib=%ld",
                 static_cast<unsigned long long>(result.expansions), compute_s, arena_bytes, static_cast<long>(usage.ru_maxrss));
     log_line(o.out, line);
@@ -519,9 +537,9 @@ int main(int argc, char** argv) {
     std::size_t tile_bytes = 0;
     tile::TileHeader header;
     if ((code = read_tile_header(o, tile_bytes, header)) != kOk) return code;
-    Arena file;
-    if ((code = read_tile_file(o, file, tile_bytes)) != kOk) return code;
-    g_tile_crc = crc32(file.bytes, tile_bytes);
+    MappedFile file;
+    if ((code = map_tile_file(o, file, tile_bytes)) != kOk) return code;
+    g_tile_crc = le::load_u32(file.bytes + tile::offset::header_crc);
     {
         const tile::TileError e = tile::parse_tile_header(file.bytes, tile_bytes, header);
         if (!e.ok()) {
@@ -572,6 +590,5 @@ int main(int argc, char** argv) {
     TextBuffer(window_note, sizeof window_note)
         .append("%ux%u cells x %u steps of %ux%ux%u%s", window.nx, window.ny, window.nt, header.nx, header.ny, header.nt,
                 widened ? " (widened: the replan reached beyond the expected window)" : "");
-    arena_bytes += tile_bytes;
     return write_outputs(o, result, tile, state_size, compute_s, arena_bytes, history_note, window_note);
 }

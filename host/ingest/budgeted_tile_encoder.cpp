@@ -276,10 +276,19 @@ std::vector<std::uint8_t> encode_budgeted(const BudgetedFit& fit, double step_m_
     const std::vector<std::uint8_t> axes = tile_axes_section(c);
     const std::vector<std::uint8_t> levels = tile_levels_section(c.valid_levels);
     std::vector<std::uint8_t> basis(knots * 8 + fit.frequencies_rad_s.size() * 8 + fit.modes.size() * 4);
-    std::size_t at = 0;
-    for (std::int64_t knot : fit.knots_utc_s) le::store_i64(basis.data() + (at += 8) - 8, knot);
-    for (double w : fit.frequencies_rad_s) le::store_f64(basis.data() + (at += 8) - 8, w);
-    for (float z : fit.modes) le::store_f32(basis.data() + (at += 4) - 4, z);
+    std::uint8_t* at = basis.data();
+    for (std::int64_t knot : fit.knots_utc_s) {
+        le::store_i64(at, knot);
+        at += 8;
+    }
+    for (double w : fit.frequencies_rad_s) {
+        le::store_f64(at, w);
+        at += 8;
+    }
+    for (float z : fit.modes) {
+        le::store_f32(at, z);
+        at += 4;
+    }
 
     const std::size_t axes_offset = tile::kHeaderSizeBytes;
     const std::size_t levels_offset = axes_offset + axes.size();

@@ -61,10 +61,9 @@ std::vector<Candidate> candidates_for(const TileContent& full, std::size_t max_b
                 const double knots = std::ceil(span_s / static_cast<double>(basis.spacing_s)) + 2.0;
                 const double terms = 1.0 + 2.0 * basis.harmonics;
                 c.coefficient_count = static_cast<std::size_t>(static_cast<double>(wet) / (s * s) * m * 2.0 * knots * terms);
-                // From half a bit to 12 bits a coefficient: outside, the
-                // candidate is too coarse to fit or wastes the budget.
+                // Under half a bit a coefficient the candidate cannot fit.
                 const double bits = 8.0 * static_cast<double>(max_bytes) / std::max<double>(1.0, static_cast<double>(c.coefficient_count));
-                if (bits < 0.5 || bits > 12.0) continue;
+                if (bits < 0.5) continue;
                 const int cells_across = static_cast<int>((std::max(full.nx, full.ny) + s - 1) / s);
                 c.representation.block_cells = std::min(64, cells_across);
                 out.push_back(c);
@@ -93,7 +92,8 @@ std::vector<std::uint8_t> finest_fitting(const BudgetedFit& fit, std::size_t max
         step_m_s = fine;
         return at_fine;
     }
-    for (int i = 0; i < 14; ++i) {
+    // To 2% of the step: finer searching changes the error by less.
+    while (coarse > 1.02 * fine) {
         const double middle = std::sqrt(fine * coarse);
         std::vector<std::uint8_t> bytes = encode(middle);
         if (!bytes.empty() && bytes.size() <= max_bytes) {
@@ -113,11 +113,13 @@ struct Measured {
     TileFidelity fidelity;
 };
 
-// Coverage first (a tile that loses water is worse), then rms error.
-bool better(const TileFidelity& a, const TileFidelity& b) {
-    const bool a_covers = a.covered_fraction() >= 0.99, b_covers = b.covered_fraction() >= 0.99;
+// Coverage first (a tile that loses water is worse), then rms error, then
+// (errors within 0.1 mm/s) the smaller file.
+bool better(const Measured& a, const Measured& b) {
+    const bool a_covers = a.fidelity.covered_fraction() >= 0.99, b_covers = b.fidelity.covered_fraction() >= 0.99;
     if (a_covers != b_covers) return a_covers;
-    return a.rms_error_m_s < b.rms_error_m_s;
+    if (std::fabs(a.fidelity.rms_error_m_s - b.fidelity.rms_error_m_s) < 1e-4) return a.bytes.size() < b.bytes.size();
+    return a.fidelity.rms_error_m_s < b.fidelity.rms_error_m_s;
 }
 
 }  // namespace
@@ -152,14 +154,14 @@ BudgetedTile make_budgeted_tile(const TileContent& full, std::size_t max_bytes) 
                       smallest == SIZE_MAX ? std::size_t{0} : smallest);
         throw InputError(text);
     }
-    std::sort(measured.begin(), measured.end(), [](const Measured& a, const Measured& b) { return better(a.fidelity, b.fidelity); });
+    std::sort(measured.begin(), measured.end(), better);
     // The leaders measured on every sample; the best of them kept.
     const std::size_t finalists = std::min<std::size_t>(3, measured.size());
     std::size_t best = 0;
     for (std::size_t i = 0; i < finalists; ++i) {
         const LoadedTile decoded = load_tile_bytes(measured[i].bytes, "budgeted candidate");
         measured[i].fidelity = measure_fidelity(full, decoded.tile);
-        if (better(measured[i].fidelity, measured[best].fidelity)) best = i;
+        if (better(measured[i], measured[best])) best = i;
     }
     for (std::size_t i = 0; i < finalists; ++i) {
         char text[300];

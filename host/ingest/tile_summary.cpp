@@ -5,7 +5,9 @@
 #include <cstdarg>
 #include <cstdio>
 
+#include "glidepath/crc32.hpp"
 #include "glidepath/little_endian.hpp"
+#include "glidepath/tile_format.hpp"
 #include "ingest/cf_time.hpp"
 #include "transverse_mercator.hpp"
 #include "tile_frame.hpp"
@@ -30,7 +32,8 @@ std::string summarise_tile(const LoadedTile& loaded, const std::string& name) {
     const tile::TileHeader& h = t.header;
     std::string text;
     append(text, "file:         %s (%zu bytes)\n", name.c_str(), loaded.bytes.size());
-    append(text, "format:       glidepath tile v%u, all CRCs verified\n", h.format_version);
+    append(text, "format:       glidepath tile v%u, all CRCs verified; file CRC-32 %08x, tile id %08x (header CRC, as the replan log names it)\n",
+           h.format_version, crc32(loaded.bytes.data(), loaded.bytes.size()), le::load_u32(loaded.bytes.data() + tile::offset::header_crc));
     append(text, "source:       %s\n", h.source_label);
     append(text, "created:      %s\n", format_iso8601_utc(h.created_utc_s).c_str());
     append(text, "projection:   transverse Mercator lat0=%.6f lon0=%.6f k0=%.6f, ellipsoid a=%.3f m 1/f=%.9f\n",

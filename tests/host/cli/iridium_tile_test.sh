@@ -82,7 +82,8 @@ for s in "1704070800 47.85 -52.05" "1704092400 47.95 -51.90" "1704121200 48.10 -
   eta_whole=$(grep -o ' eta=[^ ]*' "$work/out_whole/replan.log"); eta_window=$(grep -o ' eta=[^ ]*' "$work/out_window/replan.log")
   [ "$eta_whole" = "$eta_window" ] || fail "ETA$eta_window on the window, ETA$eta_whole on the whole tile, from $s"
   grep -q 'window="[0-9]*x[0-9]* cells' "$work/out_window/replan.log" || fail "the log does not give the window"
-  grep -q " crc=[0-9a-f]\{8\} " "$work/out_window/replan.log" || fail "the log does not name the tile by its CRC"
+  id=$("$glidepath" info "$work/full.tile" | sed -n 's/.*tile id \([0-9a-f]\{8\}\).*/\1/p')
+  grep -q " tile_id=$id " "$work/out_window/replan.log" || fail "the log does not name the tile by the id info gives ($id)"
 done
 # The replan on the budgeted tile runs and names it.
 rm -rf "$work/out_b"; mkdir -p "$work/out_b"
