@@ -53,9 +53,10 @@ std::size_t coefficient_index(std::size_t term, std::size_t mode, std::size_t co
     return ((term * modes + mode) * 2u + component) * block_cell_count + cell;
 }
 
-// Decodes chunk (block, knot) into one knot slot of coefficients.
+// Decodes chunk (block, knot) into one knot slot of coefficients and its
+// step (coefficient_step_m_s times 2^shift).
 TileError decode_chunk(const TileHeader& h, const std::uint8_t* bytes, std::size_t size_bytes, const std::uint8_t* file_levels,
-                       std::uint32_t block, std::size_t knot, std::int32_t* slot) {
+                       std::uint32_t block, std::size_t knot, std::int32_t* slot, double& step_m_s) {
     const std::size_t index = chunk_index(block, knot, h.knot_count);
     const std::uint8_t* chunk = nullptr;
     std::size_t chunk_size = 0;
@@ -66,6 +67,7 @@ TileError decode_chunk(const TileHeader& h, const std::uint8_t* bytes, std::size
     const std::size_t count = static_cast<std::size_t>(h.block_cells) * h.block_cells;
     const std::uint8_t deepest = deepest_levels_of(h, file_levels, cells);
     BitReader bits(chunk, chunk_size);
+    step_m_s = h.coefficient_step_m_s * static_cast<double>(1u << bits.read_bits(kStepShiftBits));
     for (std::size_t k = 0; k < h.terms_per_knot(); ++k) {
         for (std::size_t m = 0; m < h.mode_count; ++m) {
             for (std::size_t c = 0; c < 2; ++c) {
@@ -103,7 +105,8 @@ std::size_t knot_interval(const BudgetedScratch& s, std::size_t knot_count, doub
 // Reconstructs step `t` (window index) of the window cells in `cells` from
 // the two knot slots of interval j.
 void reconstruct_step(const TileHeader& h, const BudgetedScratch& s, const std::uint8_t* file_levels, const BlockCells& cells,
-                      const TileWindow& w, std::size_t t, double time_utc_s, std::size_t j, std::int16_t* samples) {
+                      const TileWindow& w, std::size_t t, double time_utc_s, std::size_t j, const double* slot_step_m_s,
+                      std::int16_t* samples) {
     constexpr std::size_t kMaxTerms = term_count(kMaxFrequencies);
     const double span_s = static_cast<double>(s.knots_utc_s[j + 1] - s.knots_utc_s[j]);
     const double h0 = (static_cast<double>(s.knots_utc_s[j + 1]) - time_utc_s) / span_s;
@@ -116,8 +119,8 @@ void reconstruct_step(const TileHeader& h, const BudgetedScratch& s, const std::
     }
     double weight[2][kMaxTerms];
     for (std::size_t k = 0; k < h.terms_per_knot(); ++k) {
-        weight[0][k] = h0 * g[k] * h.coefficient_step_m_s;
-        weight[1][k] = (1.0 - h0) * g[k] * h.coefficient_step_m_s;
+        weight[0][k] = h0 * g[k] * slot_step_m_s[j % 2];
+        weight[1][k] = (1.0 - h0) * g[k] * slot_step_m_s[(j + 1) % 2];
     }
     const std::int32_t* slots[2] = {s.coefficients + (j % 2) * s.slot_stride, s.coefficients + ((j + 1) % 2) * s.slot_stride};
     const std::size_t count = static_cast<std::size_t>(h.block_cells) * h.block_cells;
@@ -198,16 +201,19 @@ TileError decode_budgeted_window(const TileHeader& h, const std::uint8_t* bytes,
     for (std::uint32_t block = 0; block < h.block_count(); ++block) {
         const BlockCells cells = block_cells_of(h, block);
         if (!block_meets_window(cells, w)) continue;
-        TileError error = decode_chunk(h, bytes, size_bytes, file_levels, block, first, s.coefficients + (first % 2) * s.slot_stride);
+        double slot_step_m_s[2] = {0.0, 0.0};  // by slot: knot j's is slot j % 2
+        TileError error = decode_chunk(h, bytes, size_bytes, file_levels, block, first, s.coefficients + (first % 2) * s.slot_stride,
+                                       slot_step_m_s[first % 2]);
         if (!error.ok()) return error;
         std::size_t t = 0;
         for (std::size_t j = first; j <= last; ++j) {
-            error = decode_chunk(h, bytes, size_bytes, file_levels, block, j + 1, s.coefficients + ((j + 1) % 2) * s.slot_stride);
+            error = decode_chunk(h, bytes, size_bytes, file_levels, block, j + 1, s.coefficients + ((j + 1) % 2) * s.slot_stride,
+                                 slot_step_m_s[(j + 1) % 2]);
             if (!error.ok()) return error;
             for (; t < w.nt; ++t) {
                 const double time = static_cast<double>(times_utc_s[t]);
                 if (knot_interval(s, h.knot_count, time) != j) break;
-                reconstruct_step(h, s, file_levels, cells, w, t, time, j, samples);
+                reconstruct_step(h, s, file_levels, cells, w, t, time, j, slot_step_m_s, samples);
             }
         }
     }
@@ -220,7 +226,8 @@ TileError verify_budgeted_chunks(const TileHeader& h, const std::uint8_t* bytes,
     const BudgetedScratch s = carve_scratch(h, scratch);
     for (std::uint32_t block = 0; block < h.block_count(); ++block) {
         for (std::size_t knot = 0; knot < h.knot_count; ++knot) {
-            const TileError error = decode_chunk(h, bytes, size_bytes, file_levels, block, knot, s.coefficients);
+            double step_m_s = 0.0;
+            const TileError error = decode_chunk(h, bytes, size_bytes, file_levels, block, knot, s.coefficients, step_m_s);
             if (!error.ok()) return error;
         }
     }

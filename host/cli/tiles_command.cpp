@@ -43,8 +43,10 @@ void write_update(const TilesOptions& options, const TileContent& content, std::
     write_file_atomically(options.out, update.bytes.data(), update.bytes.size());
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (options.quiet) return;
-    std::printf("wrote update %s (%zu bytes) in %.3f s: %zu of %zu chunks sent (%zu for knots the base lacks), the rest reused\n",
-                options.out.c_str(), update.bytes.size(), seconds, update.chunks_sent, update.chunks_total, update.chunks_new_knots);
+    std::printf("wrote update %s (%zu bytes) in %.3f s: %zu of %zu chunks sent (%zu for knots the base lacks) at %dx the base's "
+                "coefficient step, the rest reused\n",
+                options.out.c_str(), update.bytes.size(), seconds, update.chunks_sent, update.chunks_total, update.chunks_new_knots,
+                1 << update.step_shift);
     std::printf("updated tile: %zu bytes; against the newer forecast rms %.2f cm/s, max %.2f cm/s (the base alone: rms %.2f, "
                 "max %.2f cm/s); largest change left unsent %.2f cm/s\n",
                 update.result.size(), 100 * update.result_fidelity.rms_error_m_s, 100 * update.result_fidelity.max_error_m_s,

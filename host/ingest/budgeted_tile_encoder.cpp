@@ -224,16 +224,16 @@ BudgetedFit fit_budgeted(const TileContent& full, const BudgetedRepresentation& 
     return fit;
 }
 
-std::vector<std::uint8_t> encode_budgeted(const BudgetedFit& fit, double step_m_s, double max_error_m_s, double rms_error_m_s) {
+std::vector<std::uint8_t> encode_budgeted(const BudgetedFit& fit, double step_m_s, double max_error_m_s, double rms_error_m_s,
+                                          const std::vector<int>* chunk_shifts) {
     const TileContent& c = fit.coarse;
     const std::size_t knots = fit.knots_utc_s.size(), terms = fit.terms();
     const auto modes = static_cast<std::size_t>(fit.representation.mode_count);
     if (!(step_m_s > 0.0)) throw std::invalid_argument("budgeted tile: coefficient step must be positive");
-    std::vector<std::int32_t> quanta(fit.coefficients.size());
-    for (std::size_t i = 0; i < quanta.size(); ++i) {
-        const double q = std::nearbyint(fit.coefficients[i] / step_m_s);
-        if (!(std::fabs(q) <= tile::kMaxAbsSample)) throw std::invalid_argument("budgeted tile: a coefficient exceeds the int16 range at this step");
-        quanta[i] = static_cast<std::int32_t>(q);
+    for (const double coefficient : fit.coefficients) {
+        if (!(std::fabs(std::nearbyint(coefficient / step_m_s)) <= tile::kMaxAbsSample)) {
+            throw std::invalid_argument("budgeted tile: a coefficient exceeds the int16 range at this step");
+        }
     }
     const std::uint32_t blocks_x = (c.nx + c.block_cells - 1u) / c.block_cells;
     const std::uint32_t blocks_y = (c.ny + c.block_cells - 1u) / c.block_cells;
@@ -247,13 +247,18 @@ std::vector<std::uint8_t> encode_budgeted(const BudgetedFit& fit, double step_m_
                 for (std::size_t x = b.x0; x < b.x1; ++x) deepest = std::max(deepest, c.valid_levels[y * c.nx + x]);
             }
             for (std::size_t j = 0; j < knots; ++j) {
+                const int shift = chunk_shifts != nullptr ? chunk_shifts->at(chunks.size()) : 0;
+                if (shift < 0 || shift >= (1 << tile::kStepShiftBits)) throw std::invalid_argument("budgeted tile: chunk step shift out of range");
+                const double chunk_step_m_s = step_m_s * static_cast<double>(1 << shift);
                 BitWriter writer;
+                writer.write_bits(static_cast<std::uint32_t>(shift), tile::kStepShiftBits);
                 for (std::size_t k = 0; k < terms; ++k) {
                     for (std::size_t m = 0; m < modes && m < deepest; ++m) {
                         for (std::size_t comp = 0; comp < 2; ++comp) {
                             const auto valid = [&](std::size_t x, std::size_t y) { return c.valid_levels[y * c.nx + x] > m; };
                             const auto field = [&](std::size_t x, std::size_t y) {
-                                return quanta[((((y * c.nx + x) * knots + j) * terms + k) * modes + m) * 2 + comp];
+                                const double coefficient = fit.coefficients[((((y * c.nx + x) * knots + j) * terms + k) * modes + m) * 2 + comp];
+                                return static_cast<std::int32_t>(std::nearbyint(coefficient / chunk_step_m_s));
                             };
                             bool all_zero = true;
                             for (std::size_t y = b.y0; y < b.y1 && all_zero; ++y) {

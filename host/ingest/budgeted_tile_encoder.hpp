@@ -56,8 +56,10 @@ BudgetedFit fit_budgeted(const TileContent& full, const BudgetedRepresentation& 
 // The version-2 file of `fit` at `coefficient_step_m_s`, recording the given
 // measured errors in the header (0 until measured). Throws
 // std::invalid_argument when a coefficient does not fit at that quantum.
+// `chunk_shifts` (may be null: all 0) gives each chunk (directory order)
+// its step shift: its coefficients in units of the step times 2^shift.
 std::vector<std::uint8_t> encode_budgeted(const BudgetedFit& fit, double coefficient_step_m_s, double max_error_m_s = 0.0,
-                                          double rms_error_m_s = 0.0);
+                                          double rms_error_m_s = 0.0, const std::vector<int>* chunk_shifts = nullptr);
 
 // Rewrites the measured errors in a version-2 file's header (and its CRC).
 void record_budgeted_errors(std::vector<std::uint8_t>& file, double max_error_m_s, double rms_error_m_s);

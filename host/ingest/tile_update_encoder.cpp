@@ -129,56 +129,80 @@ TileUpdate make_tile_update(const std::vector<std::uint8_t>& base_bytes, const T
     const TileCurrentModel base_model(base.tile, InterpolationMethods{});
 
     // Each chunk: mandatory (its knot is new), or its change if reused.
-    TileUpdate update;
-    update.chunks_total = nh.chunk_count();
-    std::vector<std::uint32_t> sources(update.chunks_total, tile_update::kChunkInUpdate);
-    struct Candidate {
-        std::size_t index;
-        double change_m_s;
-        std::uint32_t size;
-    };
-    std::vector<Candidate> optional;
-    std::size_t mandatory_bytes = 0;
+    const std::size_t chunk_total = nh.chunk_count();
+    std::vector<std::uint32_t> base_source(chunk_total, tile_update::kChunkInUpdate);
+    std::vector<double> change_m_s(chunk_total, INFINITY);
     for (std::size_t block = 0; block < nh.block_count(); ++block) {
         for (std::size_t j = 0; j < newer_knots.size(); ++j) {
             const std::size_t index = tile::chunk_index(block, j, newer_knots.size());
             const auto found = std::find(base_knots.begin(), base_knots.end(), newer_knots[j]);
-            const std::uint32_t size = chunk_at(newer, nh, index).size;
+            if (found == base_knots.end()) continue;
             const std::int64_t before = j > 0 ? newer_knots[j - 1] : newer_knots[j] - r.knot_spacing_s;
             const std::int64_t after = j + 1 < newer_knots.size() ? newer_knots[j + 1] : newer_knots[j] + r.knot_spacing_s;
-            const double change = found == base_knots.end() ? INFINITY : chunk_change_m_s(newer_tile.tile, base_model, block, before, after);
-            if (!std::isfinite(change)) {
-                mandatory_bytes += size;
-                ++update.chunks_new_knots;
-                continue;
+            change_m_s[index] = chunk_change_m_s(newer_tile.tile, base_model, block, before, after);
+            if (std::isfinite(change_m_s[index])) {
+                base_source[index] = static_cast<std::uint32_t>(
+                    tile::chunk_index(block, static_cast<std::size_t>(found - base_knots.begin()), base_knots.size()));
             }
-            sources[index] = static_cast<std::uint32_t>(tile::chunk_index(block, static_cast<std::size_t>(found - base_knots.begin()), base_knots.size()));
-            optional.push_back({index, change, size});
         }
     }
-    const std::size_t fixed_bytes = tile_update::kUpdateHeaderBytes + nh.directory_offset + nh.directory_size + 4 * update.chunks_total + 4;
-    if (fixed_bytes + mandatory_bytes > max_bytes) {
+    std::vector<std::size_t> by_change;  // reusable chunks, the most changed first
+    for (std::size_t i = 0; i < chunk_total; ++i) {
+        if (base_source[i] != tile_update::kChunkInUpdate) by_change.push_back(i);
+    }
+    std::sort(by_change.begin(), by_change.end(), [&](std::size_t a, std::size_t b) { return change_m_s[a] > change_m_s[b]; });
+    const std::size_t fixed_bytes = tile_update::kUpdateHeaderBytes + nh.directory_offset + nh.directory_size + 4 * chunk_total + 4;
+
+    // The sent chunks at a coarser step (2^shift) when the budget needs it:
+    // the shift whose result is nearest the newer forecast.
+    TileUpdate update;
+    update.chunks_total = chunk_total;
+    std::vector<std::uint32_t> sources;
+    std::size_t smallest_needed = SIZE_MAX;
+    bool found_any = false;
+    for (int shift = 0; shift < 10; ++shift) {
+        const std::vector<int> shifts(chunk_total, shift);
+        const std::vector<std::uint8_t> coarser = shift == 0 ? newer : encode_budgeted(fit, r.coefficient_step_m_s, 0.0, 0.0, &shifts);
+        std::vector<std::uint32_t> trial = base_source;
+        std::size_t used = fixed_bytes, new_knots = 0;
+        for (std::size_t i = 0; i < chunk_total; ++i) {
+            if (trial[i] == tile_update::kChunkInUpdate) {
+                used += chunk_at(coarser, nh, i).size;
+                ++new_knots;
+            }
+        }
+        smallest_needed = std::min(smallest_needed, used);
+        if (used > max_bytes) continue;
+        double unsent = 0.0;
+        for (std::size_t i : by_change) {
+            const std::uint32_t size = chunk_at(coarser, nh, i).size;
+            if (change_m_s[i] > kUpdateToleranceMS && used + size <= max_bytes) {
+                trial[i] = tile_update::kChunkInUpdate;
+                used += size;
+            } else {
+                unsent = std::fmax(unsent, change_m_s[i]);
+            }
+        }
+        std::vector<std::uint8_t> result = assemble(coarser, nh, base.bytes, bh, trial);
+        const TileFidelity fidelity = measure_fidelity(newer_full, load_tile_bytes(result, "the updated tile").tile);
+        if (!found_any || fidelity.rms_error_m_s < update.result_fidelity.rms_error_m_s) {
+            found_any = true;
+            update.result = std::move(result);
+            update.result_fidelity = fidelity;
+            update.step_shift = shift;
+            update.chunks_new_knots = new_knots;
+            update.largest_unsent_change_m_s = unsent;
+            sources = trial;
+        }
+    }
+    if (!found_any) {
         char text[240];
         std::snprintf(text, sizeof text,
-                      "--max-bytes %zu: the update needs at least %zu bytes (its header and directory %zu, the %zu chunks of knots the "
-                      "base does not have %zu)",
-                      max_bytes, fixed_bytes + mandatory_bytes, fixed_bytes, update.chunks_new_knots, mandatory_bytes);
+                      "--max-bytes %zu: the update needs at least %zu bytes (its header and directory, and the chunks of knots the base "
+                      "does not have at the coarsest step tried)",
+                      max_bytes, smallest_needed);
         throw InputError(text);
     }
-    // The most changed chunks first, while they fit and matter.
-    std::sort(optional.begin(), optional.end(), [](const Candidate& a, const Candidate& b) { return a.change_m_s > b.change_m_s; });
-    std::size_t used = fixed_bytes + mandatory_bytes;
-    for (const Candidate& c : optional) {
-        if (c.change_m_s > kUpdateToleranceMS && used + c.size <= max_bytes) {
-            sources[c.index] = tile_update::kChunkInUpdate;
-            used += c.size;
-        } else {
-            update.largest_unsent_change_m_s = std::fmax(update.largest_unsent_change_m_s, c.change_m_s);
-        }
-    }
-    update.result = assemble(newer, nh, base.bytes, bh, sources);
-    const LoadedTile result = load_tile_bytes(update.result, "the updated tile");
-    update.result_fidelity = measure_fidelity(newer_full, result.tile);
     update.stale_fidelity = measure_fidelity(newer_full, base.tile);
     record_budgeted_errors(update.result, update.result_fidelity.max_error_m_s, update.result_fidelity.rms_error_m_s);
 

@@ -1,8 +1,10 @@
 // A tile update (shared/glidepath/tile_update_format.hpp) from the budgeted
 // tile a glider has to a newer forecast, within a byte budget: the newer
 // forecast on the base's own representation (grid, depth modes, knots,
-// harmonics, coefficient step), and only the chunks that changed most sent;
-// the rest reuse the base's bytes.
+// harmonics, coefficient step), the chunks of new knots and those that
+// changed most sent, at the base's step or a power of two coarser, whichever
+// brings the result nearest the newer forecast; the rest reuse the base's
+// bytes.
 #pragma once
 
 #include <cstddef>
@@ -21,6 +23,7 @@ struct TileUpdate {
     TileFidelity result_fidelity;      // the result against the newer full forecast
     TileFidelity stale_fidelity;       // the base against it (no update), where the base covers
     double largest_unsent_change_m_s = 0.0;
+    int step_shift = 0;                // the sent chunks' step is the base's times 2^step_shift
 };
 
 // Chunks whose change is below this are never sent.

@@ -190,7 +190,7 @@ inline std::size_t sample_index(std::size_t t, std::size_t z, std::size_t y, std
 // (knot[j+1] - knot[j]), h_j+1 = 1 - h_j:
 //
 //   value(t, z) = coefficient_step_m_s * sum_m Z[z][m] * sum_{i in j, j+1} h_i
-//                 * sum_k g_k(t) * a[i][k][m][c](x, y)
+//                 * 2^s_i * sum_k g_k(t) * a[i][k][m][c](x, y)
 //
 // over modes m < min(mode_count, valid_level_count), terms k of
 // term_count(F) = 1 + 2F: g_0 = 1, g_2f+1 = cos(w_f t), g_2f+2 = sin(w_f t)
@@ -198,14 +198,17 @@ inline std::size_t sample_index(std::size_t t, std::size_t z, std::size_t y, std
 // forecast run to the next). The decoder rounds value / velocity_step_m_s to
 // the int16 samples of a version-1 decoded tile.
 //
-// Chunk bit stream (LSB-first), for k in 0..terms-1, m in 0..mode_count-1,
-// c in {u, v}: if no cell of the block has valid_level_count > m the plane is
+// Chunk bit stream (LSB-first): 4 bits step shift s (the chunk's
+// coefficients are in units of coefficient_step_m_s * 2^s: an update may
+// send a chunk coarser than the rest), then for k in 0..terms-1, m in
+// 0..mode_count-1, c in {u, v}: if no cell of the block has valid_level_count > m the plane is
 // absent. Otherwise its first bit is 1 for a plane of zeros (nothing more
 // follows), else 0 and then, as in version 1, the planar/median predictor
 // bit, a 4-bit Rice parameter and the residuals of the block's cells with
 // valid_level_count > m, raster order. |a| <= kMaxAbsSample.
 inline constexpr std::uint16_t kMaxKnots = 4096;
 inline constexpr std::uint8_t kMaxFrequencies = 4;
+inline constexpr std::uint32_t kStepShiftBits = 4;
 
 // Terms per knot for F harmonic frequencies: the constant, then a cosine and
 // a sine per frequency.

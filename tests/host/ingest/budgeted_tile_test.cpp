@@ -277,12 +277,17 @@ TEST_CASE("an update built on the host and applied on board gives the tile the h
                                 verify)
                   .status == UpdateStatus::bad_update);
     }
-    SUBCASE("a small budget sends the most changed chunks and says what it left") {
-        const TileUpdate small = make_tile_update(base, newer, update.bytes.size() / 2);
-        CHECK(small.bytes.size() <= update.bytes.size() / 2);
-        CHECK(small.chunks_sent < update.chunks_sent);
-        CHECK(small.largest_unsent_change_m_s > kUpdateToleranceMS);
-        CHECK(small.result_fidelity.rms_error_m_s < small.stale_fidelity.rms_error_m_s);
+    SUBCASE("a small budget sends the chunks at a coarser step, nearer the newer forecast than the base") {
+        const TileUpdate small = make_tile_update(base, newer, update.bytes.size() / 3);
+        CHECK(small.bytes.size() <= update.bytes.size() / 3);
+        CHECK(small.step_shift > update.step_shift);
+        CHECK(small.result_fidelity.rms_error_m_s > update.result_fidelity.rms_error_m_s);
+        CHECK(small.result_fidelity.rms_error_m_s < 0.5 * small.stale_fidelity.rms_error_m_s);
+        MESSAGE("update of " << small.bytes.size() << " bytes at step x" << (1 << small.step_shift) << ": rms "
+                             << small.result_fidelity.rms_error_m_s << " m/s (base alone " << small.stale_fidelity.rms_error_m_s << ")");
+    }
+    SUBCASE("a budget below the header and directory is refused by name") {
+        CHECK_THROWS_WITH_AS(make_tile_update(base, newer, 200), doctest::Contains("--max-bytes 200"), InputError);
     }
     SUBCASE("an update for a different grid is refused by name") {
         TileContent moved = newer;
