@@ -386,7 +386,7 @@ int load_window_and_replanner(const Options& o, const MappedFile& file, std::siz
 
 // The window of the file the replan is expected to need (replan_window.hpp).
 tile::TileWindow expected_window(const tile::TileHeader& header, const std::uint8_t* file, const CurrentGotoList* current) {
-    const std::int64_t end_utc_s = le::load_i64(file + header.axes_offset + 8u * (header.nt - 1u));
+    const std::int64_t end_utc_s = le::load_i64(file + header.axes_offset + std::size_t{8} * (header.nt - 1u));
     const ReplanReach reach =
         replan_reach(tile_frame(header), g_plan, g_state, g_history, current, static_cast<double>(end_utc_s));
     return tile::tile_window_covering(header, file, reach.min.x_m, reach.min.y_m, reach.max.x_m, reach.max.y_m,

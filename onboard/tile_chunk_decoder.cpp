@@ -41,9 +41,9 @@ BudgetedScratch carve_scratch(const TileHeader& h, std::uint8_t* scratch) {
 void load_basis(const TileHeader& h, const std::uint8_t* bytes, const BudgetedScratch& s) {
     const std::uint8_t* basis = bytes + h.basis_offset;
     for (std::size_t j = 0; j < h.knot_count; ++j) s.knots_utc_s[j] = le::load_i64(basis + 8 * j);
-    basis += 8u * h.knot_count;
+    basis += std::size_t{8} * h.knot_count;
     for (std::size_t f = 0; f < h.frequency_count; ++f) s.frequencies_rad_s[f] = le::load_f64(basis + 8 * f);
-    basis += 8u * h.frequency_count;
+    basis += std::size_t{8} * h.frequency_count;
     for (std::size_t i = 0; i < static_cast<std::size_t>(h.nz) * h.mode_count; ++i) s.modes[i] = le::load_f32(basis + 4 * i);
 }
 
@@ -174,15 +174,15 @@ TileError check_basis(const TileHeader& h, const std::uint8_t* bytes) {
         if (le::load_i64(basis + 8 * j) <= le::load_i64(basis + 8 * (j - 1))) return tile_failure(Status::tile_inconsistent_sizes, TileSection::basis);
     }
     if (le::load_i64(basis) > le::load_i64(axes) ||
-        le::load_i64(basis + 8u * (h.knot_count - 1u)) < le::load_i64(axes + 8u * (h.nt - 1u))) {
+        le::load_i64(basis + std::size_t{8} * (h.knot_count - 1u)) < le::load_i64(axes + std::size_t{8} * (h.nt - 1u))) {
         return tile_failure(Status::tile_inconsistent_sizes, TileSection::basis);
     }
-    basis += 8u * h.knot_count;
+    basis += std::size_t{8} * h.knot_count;
     for (std::size_t f = 0; f < h.frequency_count; ++f) {
         const double w = le::load_f64(basis + 8 * f);
         if (!(std::isfinite(w) && w > 0.0 && w < 1.0)) return tile_failure(Status::tile_inconsistent_sizes, TileSection::basis);
     }
-    basis += 8u * h.frequency_count;
+    basis += std::size_t{8} * h.frequency_count;
     for (std::size_t i = 0; i < static_cast<std::size_t>(h.nz) * h.mode_count; ++i) {
         const float z = le::load_f32(basis + 4 * i);
         if (!(std::isfinite(z) && std::fabs(z) <= 1e3f)) return tile_failure(Status::tile_inconsistent_sizes, TileSection::basis);

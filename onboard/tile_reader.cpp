@@ -324,7 +324,7 @@ TileError load_sections(const TileHeader& header, const std::uint8_t* bytes, std
     }
     for (std::size_t z = 0; z < header.nz; ++z) {
         const float depth_m = le::load_f32(axes + 8 * static_cast<std::size_t>(header.nt) + 4 * z);
-        if (!std::isfinite(depth_m) || depth_m < 0.0f || (z > 0 && !(depth_m > le::load_f32(axes + 8 * header.nt + 4 * (z - 1))))) {
+        if (!std::isfinite(depth_m) || depth_m < 0.0f || (z > 0 && !(depth_m > le::load_f32(axes + 8 * static_cast<std::size_t>(header.nt) + 4 * (z - 1))))) {
             return fail(Status::tile_inconsistent_sizes, TileSection::axes);
         }
         if (depths != nullptr) depths[z] = depth_m;
@@ -442,7 +442,7 @@ TileError load_tile_window(const std::uint8_t* bytes, std::size_t size_bytes, co
     tile.header.file_nx = header.nx;
     tile.header.file_ny = header.ny;
     tile.header.file_nt = header.nt;
-    tile.header.forecast_end_utc_s = le::load_i64(bytes + header.axes_offset + 8u * (header.nt - 1u));
+    tile.header.forecast_end_utc_s = le::load_i64(bytes + header.axes_offset + std::size_t{8} * (header.nt - 1u));
     tile.times_utc_s = storage.times_utc_s;
     tile.depths_m = storage.depths_m;
     tile.valid_levels = storage.valid_levels;
