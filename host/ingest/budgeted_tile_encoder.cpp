@@ -22,7 +22,7 @@ using tile::sample_index;
 // The full tile averaged over s x s groups of cells: levels are the group's
 // fewest (a cell is wet only where all its full cells are), values the
 // group's mean. Returns the coarse grid and its values [t][z][cell][c].
-TileContent coarsen(const TileContent& full, int s, std::vector<double>& values) {
+TileContent coarsen_into(const TileContent& full, int s, std::vector<double>& values) {
     TileContent coarse;
     coarse.nx = static_cast<std::uint32_t>((full.nx + s - 1) / s);
     coarse.ny = static_cast<std::uint32_t>((full.ny + s - 1) / s);
@@ -120,6 +120,14 @@ double term_value(const std::vector<double>& frequencies, std::size_t k, double 
 
 }  // namespace
 
+CoarseGrid coarsen(const TileContent& full, int factor) {
+    if (factor < 1 || factor > 64) throw std::invalid_argument("budgeted tile: cell averaging factor out of range");
+    CoarseGrid g;
+    g.factor = factor;
+    g.grid = coarsen_into(full, factor, g.values);
+    return g;
+}
+
 std::string BudgetedRepresentation::describe() const {
     char text[160];
     std::snprintf(text, sizeof text, "%dx cells, %d depth mode%s, %lld h knots%s, coefficient step %.4f m/s", spatial_factor,
@@ -131,15 +139,22 @@ std::string BudgetedRepresentation::describe() const {
 
 BudgetedFit fit_budgeted(const TileContent& full, const BudgetedRepresentation& representation,
                          const std::vector<float>* fixed_modes) {
+    return fit_budgeted(coarsen(full, representation.spatial_factor), representation, fixed_modes);
+}
+
+BudgetedFit fit_budgeted(const CoarseGrid& grid, const BudgetedRepresentation& representation,
+                         const std::vector<float>* fixed_modes) {
     const BudgetedRepresentation& r = representation;
+    const TileContent& full = grid.grid;  // its times and depths are the full tile's
     if (r.spatial_factor < 1 || r.spatial_factor > 64 || r.mode_count < 1 || r.harmonics < 0 || r.harmonics > 2 || r.knot_spacing_s < 60 || r.block_cells < 1 ||
         r.block_cells > tile::kMaxBlockCells) {
         throw std::invalid_argument("budgeted tile: representation out of range (" + r.describe() + ")");
     }
+    if (grid.factor != r.spatial_factor) throw std::invalid_argument("budgeted tile: the averaged grid is not the representation's");
     BudgetedFit fit;
     fit.representation = r;
-    std::vector<double> values;
-    fit.coarse = coarsen(full, r.spatial_factor, values);
+    const std::vector<double>& values = grid.values;
+    fit.coarse = grid.grid;
     fit.coarse.block_cells = static_cast<std::uint16_t>(r.block_cells);
     int modes = std::min<int>(r.mode_count, static_cast<int>(full.nz()));
     if (fixed_modes != nullptr) {

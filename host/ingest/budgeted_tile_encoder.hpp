@@ -47,10 +47,22 @@ struct BudgetedFit {
 
 // Fits `full` with `representation` (its quantum ignored); throws
 // std::invalid_argument when the representation does not fit the content.
+// A full tile averaged over s x s groups of cells: the grid (a cell is wet
+// only where all its full cells are) and the values [t][z][cell][c], m/s.
+struct CoarseGrid {
+    int factor = 1;
+    TileContent grid;            // samples unused
+    std::vector<double> values;
+};
+CoarseGrid coarsen(const TileContent& full, int factor);
+
 // With `fixed_modes` ([z][m], nz x mode_count), the columns go on those
 // depth modes instead of the content's own (an update keeps the basis of
 // the tile the glider has).
 BudgetedFit fit_budgeted(const TileContent& full, const BudgetedRepresentation& representation,
+                         const std::vector<float>* fixed_modes = nullptr);
+// The same from the grid already averaged (its factor is the representation's).
+BudgetedFit fit_budgeted(const CoarseGrid& coarse, const BudgetedRepresentation& representation,
                          const std::vector<float>* fixed_modes = nullptr);
 
 // The version-2 file of `fit` at `coefficient_step_m_s`, recording the given

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <cstdio>
 #include <stdexcept>
 
 #include "common/input_error.hpp"
+#include "ingest/tile_encoder.hpp"
 #include "ingest/tile_file.hpp"
 
 namespace glidepath {
@@ -75,8 +77,8 @@ std::vector<Candidate> candidates_for(const TileContent& full, std::size_t max_b
 
 // The finest coefficient step whose file fits, by bisection on a log scale;
 // empty bytes when even the coarsest does not fit.
-std::vector<std::uint8_t> finest_fitting(const BudgetedFit& fit, std::size_t max_bytes, double& step_m_s) {
-    double fine = 1e-4, coarse = 0.5;
+std::vector<std::uint8_t> finest_fitting(const BudgetedFit& fit, std::size_t max_bytes, double finest_m_s, double& step_m_s) {
+    double fine = finest_m_s, coarse = 0.5;
     const auto encode = [&](double step) -> std::vector<std::uint8_t> {
         try {
             return encode_budgeted(fit, step);
@@ -125,16 +127,31 @@ bool better(const Measured& a, const Measured& b) {
 }  // namespace
 
 BudgetedTile make_budgeted_tile(const TileContent& full, std::size_t max_bytes) {
-    std::vector<Candidate> candidates = candidates_for(full, max_bytes);
     BudgetedTile result;
+    // The full tile itself when it fits: nothing is more faithful.
+    std::vector<std::uint8_t> lossless = encode_tile(full);
+    if (lossless.size() <= max_bytes) {
+        result.bytes = std::move(lossless);
+        result.lossless = true;
+        result.fidelity = measure_fidelity(full, load_tile_bytes(result.bytes, "the full tile").tile);
+        result.notes.emplace_back("the full (lossless, version 1) tile fits the budget: written as it is");
+        return result;
+    }
+    std::vector<Candidate> candidates = candidates_for(full, max_bytes);
     std::vector<Measured> measured;
     std::size_t smallest = SIZE_MAX;
     // Quick comparisons on every other cell and every third step.
-    const std::size_t cell_stride = full.nx * full.ny > 2000 ? 2 : 1, time_stride = full.nt() > 24 ? 3 : 1;
+    const std::size_t cell_stride = full.nx * full.ny > 8000 ? 3 : full.nx * full.ny > 2000 ? 2 : 1;
+    const std::size_t time_stride = full.nt() > 24 ? 3 : 1;
+    std::map<int, CoarseGrid> grids;  // each averaging factor's grid, made once
     for (const Candidate& candidate : candidates) {
-        const BudgetedFit fit = fit_budgeted(full, candidate.representation);
+        const int factor = candidate.representation.spatial_factor;
+        if (grids.find(factor) == grids.end()) grids.emplace(factor, coarsen(full, factor));
+        const BudgetedFit fit = fit_budgeted(grids.at(factor), candidate.representation);
         double step_m_s = 0.0;
-        std::vector<std::uint8_t> bytes = finest_fitting(fit, max_bytes, step_m_s);
+        // No finer than a quarter of the full tile's own quantum: finer
+        // steps spend bytes on the full tile's rounding.
+        std::vector<std::uint8_t> bytes = finest_fitting(fit, max_bytes, 0.25 * full.velocity_step_m_s, step_m_s);
         ++result.candidates_tried;
         if (bytes.empty()) {
             try {

@@ -16,7 +16,8 @@
 namespace glidepath {
 
 struct BudgetedTile {
-    std::vector<std::uint8_t> bytes;  // the version-2 file, its measured errors in the header
+    std::vector<std::uint8_t> bytes;  // the version-2 file, its measured errors in the header (or the full version-1 tile)
+    bool lossless = false;            // the full tile fitted: `bytes` is it, version 1
     BudgetedRepresentation representation;
     TileFidelity fidelity;            // against the full tile, every sample
     std::size_t candidates_tried = 0;

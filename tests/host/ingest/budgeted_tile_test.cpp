@@ -10,6 +10,7 @@
 #include "glidepath/units.hpp"
 #include "ingest/budgeted_tile_encoder.hpp"
 #include "ingest/tile_budget.hpp"
+#include "ingest/tile_encoder.hpp"
 #include "ingest/tile_file.hpp"
 #include "ingest/tile_fidelity.hpp"
 #include "ingest/tile_update_encoder.hpp"
@@ -294,4 +295,14 @@ TEST_CASE("an update built on the host and applied on board gives the tile the h
         moved.origin_x_m += 1000.0;
         CHECK_THROWS_WITH_AS(make_tile_update(base, moved, 64 * 1024), doctest::Contains("--update-from"), InputError);
     }
+}
+
+TEST_CASE("a budget the full tile fits in gives the full tile") {
+    const TileContent content = analytic_content();
+    const std::size_t full_bytes = encode_tile(content).size();
+    const BudgetedTile chosen = make_budgeted_tile(content, full_bytes + 10);
+    CHECK(chosen.lossless);
+    CHECK(chosen.bytes.size() == full_bytes);
+    CHECK(load_tile_bytes(chosen.bytes, "full").tile.header.format_version == tile::kFormatVersion);
+    CHECK(chosen.fidelity.max_error_m_s == 0.0);
 }
