@@ -22,6 +22,7 @@
 #include "plan/region_growth.hpp"
 #include "outputs/output_folder.hpp"
 #include "outputs/plan_outputs.hpp"
+#include "ingest/tile_budget.hpp"
 #include "ingest/tile_builder.hpp"
 #include "ingest/tile_encoder.hpp"
 #include "ingest/tile_file.hpp"
@@ -181,11 +182,32 @@ void run_plan(const PlanOptions& options) {
     const PlannedMission& plan = grown.plan;
     OutputFolder folder(options.out);
     write_plan_outputs(folder.path(), plan, grown.tile_or(tile), grown.field_or(given_field), context);
+    std::string onboard_note;
+    if (mission.onboard_tile_max_bytes > 0) {
+        // The forecast planned with, for the glider, within the byte budget.
+        const LoadedTile& planned_with = grown.tile_or(tile);
+        std::vector<std::uint8_t> bytes = planned_with.bytes;
+        char text[200];
+        if (bytes.size() > static_cast<std::size_t>(mission.onboard_tile_max_bytes)) {
+            if (planned_with.tile.header.budgeted()) {
+                throw InputError("[tiles] onboard_max_bytes: the forecast is already a budgeted tile larger than the budget");
+            }
+            const BudgetedTile budgeted = make_budgeted_tile(content_of(planned_with), static_cast<std::size_t>(mission.onboard_tile_max_bytes));
+            bytes = budgeted.bytes;
+            std::snprintf(text, sizeof text, ", onboard.tile (%zu bytes: %s; rms %.2f cm/s, max %.2f cm/s against the forecast)",
+                          bytes.size(), budgeted.lossless ? "the full tile" : budgeted.representation.describe().c_str(),
+                          100 * budgeted.fidelity.rms_error_m_s, 100 * budgeted.fidelity.max_error_m_s);
+        } else {
+            std::snprintf(text, sizeof text, ", onboard.tile (%zu bytes: the forecast planned with, within the budget)", bytes.size());
+        }
+        onboard_note = text;
+        write_file_atomically(folder.path() + "/onboard.tile", bytes.data(), bytes.size());
+    }
     folder.commit();
     if (terminal) std::fprintf(stderr, "                                        \r");
     std::fputs(plan_summary(plan).c_str(), stdout);
-    std::printf("outputs in %s/: plan.json, %zu goto_lNN.ma + yoNN.ma, route.geojson/.kml/.gpx/.csv, map.svg\n",
-                options.out.c_str(), plan.goto_lists.size());
+    std::printf("outputs in %s/: plan.json, %zu goto_lNN.ma + yoNN.ma, route.geojson/.kml/.gpx/.csv, map.svg%s\n",
+                options.out.c_str(), plan.goto_lists.size(), onboard_note.c_str());
 }
 
 }  // namespace

@@ -183,9 +183,10 @@ void read_output_and_tiles(const toml::table& root, const std::string& path, Mis
     output.number("extra_time_for_fewer_waypoints_s", m.extra_time_for_fewer_waypoints_s);
 
     const TableReader tiles(subtable(root, "tiles", path), path, "tiles.");
-    tiles.only({"spacing_m", "depth_max_m"});
+    tiles.only({"spacing_m", "depth_max_m", "onboard_max_bytes"});
     tiles.number("spacing_m", m.tile_spacing_m);
     tiles.number("depth_max_m", m.tile_depth_max_m);
+    tiles.integer("onboard_max_bytes", m.onboard_tile_max_bytes, 1024, 1 << 30);
 }
 
 }  // namespace

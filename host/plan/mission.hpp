@@ -64,6 +64,7 @@ struct Mission {
     // [tiles] (netCDF input)
     double tile_spacing_m = 2000.0;
     double tile_depth_max_m = 1000.0;
+    int onboard_tile_max_bytes = 0;  // > 0: also write DIR/onboard.tile, budgeted to this many bytes
 };
 
 // What of the mission the netCDF conversion needs.

@@ -89,5 +89,19 @@ done
 rm -rf "$work/out_b"; mkdir -p "$work/out_b"
 "$onboard" --tile "$work/b.tile" --plan "$work/plan.gpm" --state "$work/state.txt" --out "$work/out_b" 2>/dev/null || fail "replan on the budgeted tile"
 
+# glidepath plan writes the forecast for the glider within the mission's budget.
+cat >"$work/mission.toml" <<TOML
+[mission]
+start = [47.85, -52.05]
+goal = [48.30, -51.20]
+depart = "2024-01-01T01:00:00Z"
+[tiles]
+onboard_max_bytes = 6000
+TOML
+"$glidepath" plan "$work/full.tile" --mission "$work/mission.toml" --out "$work/plan" >"$work/plan.txt" 2>&1 || fail "plan: $(cat "$work/plan.txt")"
+[ -f "$work/plan/onboard.tile" ] || fail "plan wrote no onboard.tile"
+[ "$(stat -c %s "$work/plan/onboard.tile" 2>/dev/null || echo 99999)" -le 6000 ] || fail "onboard.tile is over the mission's budget"
+grep -q "onboard.tile (" "$work/plan.txt" || fail "plan did not report onboard.tile"
+
 [ $failures -eq 0 ] && echo "iridium tile tests passed"
 exit $failures
