@@ -337,6 +337,8 @@ int map_tile_file(const Options& o, MappedFile& file, std::size_t tile_bytes) {
     if (mapped == MAP_FAILED) return fail(o, kBadTile, "cannot map the tile file");
     file.bytes = static_cast<std::uint8_t*>(mapped);
     file.size = tile_bytes;
+    // Only the window's chunks are read: no read-ahead around them.
+    (void)::madvise(mapped, tile_bytes, MADV_RANDOM);
     return kOk;
 }
 
