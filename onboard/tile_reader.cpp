@@ -66,6 +66,19 @@ struct SampleLayout {
     }
 };
 
+// One block's ring of two steps in the scratch (8-byte aligned).
+SampleLayout block_ring(const TileHeader& header, const BlockCells& cells, std::uint8_t* scratch) {
+    SampleLayout ring;
+    ring.base = reinterpret_cast<std::int16_t*>(scratch);
+    ring.x0 = cells.x0;
+    ring.y0 = cells.y0;
+    ring.row_cells = cells.width();
+    ring.level_stride = 2u * cells.count();
+    ring.time_stride = ring.level_stride * header.nz;
+    ring.ring = 2;
+    return ring;
+}
+
 // Decodes a version-1 block's steps 0..last_step into `layout`, calling
 // step_done(t) after each step. The whole stream must be consumed when
 // last_step is the tile's last step.
@@ -364,14 +377,7 @@ TileError decode_plain_window(const TileHeader& header, const std::uint8_t* byte
             continue;
         }
         // A ring of two steps of this block; the window's steps copied out.
-        SampleLayout ring;
-        ring.base = reinterpret_cast<std::int16_t*>(scratch);  // 8-byte aligned scratch
-        ring.x0 = cells.x0;
-        ring.y0 = cells.y0;
-        ring.row_cells = cells.x1 - cells.x0;
-        ring.level_stride = 2u * (cells.x1 - cells.x0) * (cells.y1 - cells.y0);
-        ring.time_stride = ring.level_stride * header.nz;
-        ring.ring = 2;
+        const SampleLayout ring = block_ring(header, cells, scratch);
         const std::size_t xa = cells.x0 > w.x0 ? cells.x0 : w.x0, xb = cells.x1 < w.x0 + w.nx ? cells.x1 : w.x0 + w.nx;
         const std::size_t ya = cells.y0 > w.y0 ? cells.y0 : w.y0, yb = cells.y1 < w.y0 + w.ny ? cells.y1 : w.y0 + w.ny;
         const auto copy_step = [&](std::size_t t) {
@@ -480,14 +486,7 @@ TileError verify_tile(const std::uint8_t* bytes, std::size_t size_bytes, const T
         error = chunk_bytes(header, bytes, size_bytes, block, chunk, chunk_size);
         if (!error.ok()) return error;
         const BlockCells cells = block_cells_of(header, block);
-        SampleLayout ring;
-        ring.base = reinterpret_cast<std::int16_t*>(scratch);  // 8-byte aligned scratch
-        ring.x0 = cells.x0;
-        ring.y0 = cells.y0;
-        ring.row_cells = cells.x1 - cells.x0;
-        ring.level_stride = 2u * (cells.x1 - cells.x0) * (cells.y1 - cells.y0);
-        ring.time_stride = ring.level_stride * header.nz;
-        ring.ring = 2;
+        const SampleLayout ring = block_ring(header, cells, scratch);
         error = decode_block_steps(header, file_levels, block, chunk, chunk_size, ring, header.nt - 1u, [](std::size_t) {});
         if (!error.ok()) return error;
     }
