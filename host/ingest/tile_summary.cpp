@@ -105,7 +105,8 @@ std::string summarise_tile(const LoadedTile& loaded, const std::string& name) {
                "budgeted:     %u x %u cells of %u source cells each, %u depth mode%s, %u knots %.0f h apart%s, coefficient "
                "step %.5f m/s, %u chunks (blocks x knots)\n",
                h.nx, h.ny, h.spatial_factor, h.mode_count, h.mode_count == 1 ? "" : "s", h.knot_count, spacing_h,
-               h.frequency_count > 0 ? " x semidiurnal and diurnal harmonics" : "", h.coefficient_step_m_s,
+               h.frequency_count == 0 ? "" : h.frequency_count == 1 ? " x semidiurnal harmonic" : " x semidiurnal and diurnal harmonics",
+               h.coefficient_step_m_s,
                static_cast<unsigned>(h.chunk_count()));
         append(text, "error:        against the full tile it was made from: max %.2f cm/s, rms %.2f cm/s (decoded step %.6f m/s)\n",
                h.max_quantisation_error_m_s * 100.0, h.rms_quantisation_error_m_s * 100.0, h.velocity_step_m_s);

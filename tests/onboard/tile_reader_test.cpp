@@ -355,3 +355,66 @@ TEST_CASE("the current model says when a window left out what was sampled") {
         CHECK(model.sampled_beyond_window());
     }
 }
+
+TEST_CASE("a budgeted tile decodes, whole or a window, without heap allocation and within the error it records") {
+    const std::vector<std::uint8_t> full_bytes = fixture_bytes("tidal_jet_4km");
+    const std::vector<std::uint8_t> bytes = fixture_bytes("tidal_jet_4km_budgeted");
+    const test::OwnedTile full = test::load_owned(full_bytes);
+    REQUIRE(full.error.ok());
+    tile::TileHeader h;
+    REQUIRE(tile::parse_tile_header(bytes.data(), bytes.size(), h).ok());
+    REQUIRE(h.budgeted());
+    REQUIRE(h.spatial_factor == 1);  // the same grid as the full tile: compare cell by cell
+    std::vector<std::uint8_t> memory(tile_storage_bytes(h));
+    std::uint8_t* cursor = memory.data();
+    tile::TileStorage storage;
+    REQUIRE(carve_tile_storage(h, cursor, memory.data() + memory.size(), storage));
+    tile::Tile decoded;
+    const test::AllocationScope scope;
+    const tile::TileError error = tile::load_tile(bytes.data(), bytes.size(), storage, decoded);
+    const tile::TileError verified = tile::verify_tile(bytes.data(), bytes.size(), storage);
+    const long allocations = scope.allocations();
+    REQUIRE(error.ok());
+    CHECK(verified.ok());
+    CHECK(allocations == 0);
+    // Every sample within the recorded max error (plus the decoded sample's
+    // own rounding), on this machine's arithmetic as on the host's.
+    const double tolerance_m_s = h.max_quantisation_error_m_s + h.velocity_step_m_s;
+    double worst_m_s = 0.0;
+    for (std::size_t t = 0; t < h.nt; ++t) {
+        for (std::size_t z = 0; z < h.nz; ++z) {
+            for (std::size_t y = 0; y < h.ny; ++y) {
+                for (std::size_t x = 0; x < h.nx; ++x) {
+                    if (full.tile.valid_levels[y * h.nx + x] <= z) continue;
+                    double error_m_s = 0.0;
+                    for (std::size_t c = 0; c < 2; ++c) {
+                        const double a = decoded.samples[tile::sample_index(t, z, y, x, c, h.nx, h.ny, h.nz)] * h.velocity_step_m_s;
+                        const double b = full.tile.samples[tile::sample_index(t, z, y, x, c, h.nx, h.ny, h.nz)] * h.velocity_step_m_s;
+                        error_m_s += (a - b) * (a - b);
+                    }
+                    worst_m_s = std::fmax(worst_m_s, std::sqrt(error_m_s));
+                }
+            }
+        }
+    }
+    CHECK(worst_m_s <= tolerance_m_s);
+    // A window in the later steps, across the grid's middle, matches the whole decode.
+    const tile::TileWindow w{20, 10, 17, 21, static_cast<std::uint16_t>(h.nt / 2), static_cast<std::uint16_t>(h.nt - h.nt / 2)};
+    std::vector<std::uint8_t> window_memory;
+    tile::Tile part;
+    REQUIRE(load_window(bytes, w, window_memory, part).ok());
+    std::size_t mismatches = 0;
+    for (std::size_t t = 0; t < w.nt; ++t) {
+        for (std::size_t z = 0; z < h.nz; ++z) {
+            for (std::size_t y = 0; y < w.ny; ++y) {
+                for (std::size_t x = 0; x < w.nx; ++x) {
+                    for (std::size_t c = 0; c < 2; ++c) {
+                        mismatches += part.samples[tile::sample_index(t, z, y, x, c, w.nx, w.ny, h.nz)] !=
+                                      decoded.samples[tile::sample_index(w.t0 + t, z, w.y0 + y, w.x0 + x, c, h.nx, h.ny, h.nz)];
+                    }
+                }
+            }
+        }
+    }
+    CHECK(mismatches == 0);
+}
