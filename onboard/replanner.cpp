@@ -55,6 +55,7 @@ std::size_t Replanner::required_bytes(const MissionPlanFile& plan) {
 
 Status Replanner::setup(void* memory, std::size_t bytes, const MissionPlanFile& plan) {
     if (memory == nullptr || bytes < required_bytes(plan)) return Status::invalid_parameters;
+    max_current_samples_ = nullptr;  // a new set-up: scan the next tile afresh
     const PlannerCapacity capacity = capacity_for(plan);
     std::uint8_t* cursor = static_cast<std::uint8_t*>(memory);
     std::uint8_t* const end = cursor + bytes;
@@ -74,10 +75,18 @@ Status Replanner::setup(void* memory, std::size_t bytes, const MissionPlanFile& 
 }
 
 double Replanner::max_current_m_s(const tile::Tile& tile) {
-    if (tile.samples != max_current_samples_ || tile.header.created_utc_s != max_current_created_utc_s_) {
+    // A tile, or a window of one, is known by its samples' address, its
+    // creation time and its place and size in the file (a widened window
+    // may be decoded at the same address).
+    const tile::TileHeader& h = tile.header;
+    const std::uint64_t shape = (static_cast<std::uint64_t>(h.window_x0) << 48) ^ (static_cast<std::uint64_t>(h.window_y0) << 32) ^
+                                (static_cast<std::uint64_t>(h.window_t0) << 16) ^ (static_cast<std::uint64_t>(h.nx) << 40) ^
+                                (static_cast<std::uint64_t>(h.ny) << 24) ^ h.nt;
+    if (tile.samples != max_current_samples_ || h.created_utc_s != max_current_created_utc_s_ || shape != max_current_shape_) {
         max_current_m_s_ = TileCurrentModel(tile, InterpolationMethods{}).max_speed_m_s();
         max_current_samples_ = tile.samples;
-        max_current_created_utc_s_ = tile.header.created_utc_s;
+        max_current_created_utc_s_ = h.created_utc_s;
+        max_current_shape_ = shape;
     }
     return max_current_m_s_;
 }

@@ -137,6 +137,7 @@ private:
     PlanningSpace space_;
     const std::int16_t* max_current_samples_ = nullptr;
     std::int64_t max_current_created_utc_s_ = 0;
+    std::uint64_t max_current_shape_ = 0;
     double max_current_m_s_ = 0.0;
     PlanWaypoint* path_ = nullptr;
     std::size_t path_capacity_ = 0;
