@@ -23,6 +23,7 @@ add_library(glidepath_host STATIC
   ingest/budgeted_tile_encoder.cpp
   ingest/tile_fidelity.cpp
   ingest/tile_budget.cpp
+  ingest/unstructured_mesh.cpp
   ingest/tile_update_encoder.cpp
   ingest/tile_file.cpp
   ingest/tile_summary.cpp

@@ -9,6 +9,7 @@
 
 #include "ingest/cf_time.hpp"
 #include "common/input_error.hpp"
+#include "ingest/unstructured_mesh.hpp"
 #include "common/text_helpers.hpp"
 #include "common/utc_time.hpp"
 #include "ingest/cf_coordinates.hpp"
@@ -513,7 +514,13 @@ ForecastSource open_forecast(const std::vector<std::string>& paths, const Foreca
         throw InputError("--u and --v must be given together (got only one of them)");
     }
     ForecastSource source;
-    for (const std::string& path : paths) source.files.push_back(std::make_unique<NetcdfFile>(path));
+    for (const std::string& path : paths) {
+        source.files.push_back(std::make_unique<NetcdfFile>(path));
+        if (const std::optional<std::string> mesh = unstructured_mesh(*source.files.back())) {
+            throw InputError(path + ": " + *mesh + ". glidepath converts structured grids only (regular, curvilinear or " +
+                             "ROMS-style); interpolate the forecast to a longitude/latitude grid first");
+        }
+    }
     std::vector<const NetcdfFile*> all;
     for (const auto& file : source.files) all.push_back(file.get());
     // Several files each holding both components: one forecast split in time.

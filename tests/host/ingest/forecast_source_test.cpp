@@ -511,3 +511,30 @@ TEST_CASE("grid-relative currents on a curvilinear grid without 'angle' are rota
     CHECK(counted > 0);
     CHECK(worst < 0.004);
 }
+
+TEST_CASE("unstructured meshes are refused by what they are") {
+    const TemporaryFolder folder;
+    {
+        // FVCOM's layout: nodes, elements, triangles, sigma layers.
+        NetcdfBuilder nc(folder.path("fvcom.nc"));
+        nc.dim("time", 1).dim("node", 4).dim("nele", 2).dim("siglay", 2).dim("three", 3);
+        nc.var("lon", NC_FLOAT, {"node"}, {-70.0, -69.9, -70.0, -69.9}, {{"units", "degrees_east"}});
+        nc.var("lat", NC_FLOAT, {"node"}, {42.0, 42.0, 42.1, 42.1}, {{"units", "degrees_north"}});
+        nc.var("lonc", NC_FLOAT, {"nele"}, {-69.97, -69.93});
+        nc.var("latc", NC_FLOAT, {"nele"}, {42.03, 42.07});
+        nc.var("nv", NC_INT, {"three", "nele"}, {1, 2, 2, 4, 3, 3});
+        nc.var("siglay", NC_FLOAT, {"siglay", "node"}, {-0.25, -0.25, -0.25, -0.25, -0.75, -0.75, -0.75, -0.75});
+        nc.var("u", NC_FLOAT, {"time", "siglay", "nele"}, {0.1, 0.2, 0.1, 0.2}, {{"units", "m s-1"}});
+        nc.var("v", NC_FLOAT, {"time", "siglay", "nele"}, {0.0, 0.1, 0.0, 0.1}, {{"units", "m s-1"}});
+    }
+    CHECK_THROWS_WITH_AS(open(folder.path("fvcom.nc")), doctest::Contains("fvcom.nc: an FVCOM unstructured triangular mesh"), InputError);
+    CHECK_THROWS_WITH_AS(open(folder.path("fvcom.nc")), doctest::Contains("structured grids only"), InputError);
+    {
+        NetcdfBuilder nc(folder.path("ugrid.nc"));
+        nc.dim("time", 1).dim("nMesh2_face", 2);
+        nc.var("Mesh2", NC_INT, {}, {0.0}, {{"cf_role", "mesh_topology"}, {"topology_dimension", "2"}});
+        nc.var("u", NC_FLOAT, {"time", "nMesh2_face"}, {0.1, 0.2}, {{"mesh", "Mesh2"}, {"location", "face"}});
+    }
+    CHECK_THROWS_WITH_AS(open(folder.path("ugrid.nc")), doctest::Contains("UGRID unstructured mesh (mesh topology variable 'Mesh2')"),
+                         InputError);
+}

@@ -1,0 +1,17 @@
+// Recognises forecasts on unstructured meshes (FVCOM, UGRID), which
+// glidepath does not convert, so that they are refused by what they are
+// rather than by what the structured-grid reader then fails to find.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "ingest/netcdf_file.hpp"
+
+namespace glidepath {
+
+// A description of the unstructured mesh `file` holds ("an FVCOM triangular
+// mesh: ..."), or nothing for a structured grid.
+std::optional<std::string> unstructured_mesh(const NetcdfFile& file);
+
+}  // namespace glidepath
