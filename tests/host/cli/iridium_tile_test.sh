@@ -38,6 +38,8 @@ cmp -s "$work/b.tile" "$work/keep.tile" || fail "a refused budget clobbered the 
 "$glidepath" tiles "$work/run2.nc" $region --update-from "$work/b.tile" --max-bytes 6000 --out "$work/u.bin" >"$work/u.txt" 2>&1 ||
   fail "update: $(cat "$work/u.txt")"
 grep -q "chunks sent" "$work/u.txt" || fail "the update did not report its chunks"
+base_crc=$("$glidepath" info "$work/b.tile" | sed -n 's/.*file CRC-32 \([0-9a-f]\{8\}\).*/\1/p')
+"$glidepath" info "$work/u.bin" | grep -q "^for the tile: .*file CRC-32 $base_crc" || fail "info on the update does not name its base ($base_crc)"
 [ "$(stat -c %s "$work/u.bin")" -le 6000 ] || fail "the update is over its budget"
 cp "$work/b.tile" "$work/glider.tile"
 "$onboard" --apply-update "$work/u.bin" --tile "$work/glider.tile" 2>"$work/apply.txt" || fail "apply: $(cat "$work/apply.txt")"
