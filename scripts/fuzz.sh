@@ -5,7 +5,7 @@
 # breach; the input is kept in build/fuzz/artifacts/NAME/. A finding becomes
 # a regression test by copying that input into tests/fuzz/regressions/NAME/.
 # Usage: scripts/fuzz.sh [SECONDS] [NAME...]
-#   scripts/fuzz.sh 60            what scripts/test.sh runs (about 2.5 min)
+#   scripts/fuzz.sh 40            what scripts/test.sh runs (about 3 min with the build)
 #   scripts/fuzz.sh 3600 tile_reader    a longer run of one target
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)

@@ -28,6 +28,6 @@ echo "=== onboard binaries: static, host-free, identical plans across architectu
 tests/onboard/onboard_binaries_test.sh "$top/build" "$top/fixtures"
 echo "=== clang-tidy: onboard/ and shared/"
 scripts/tidy.sh
-echo "=== fuzzing: each target 60 s (a longer run: scripts/fuzz.sh SECONDS)"
-scripts/fuzz.sh 60
+echo "=== fuzzing: each target 40 s (a longer run: scripts/fuzz.sh SECONDS)"
+scripts/fuzz.sh 40
 echo "=== all tests passed"

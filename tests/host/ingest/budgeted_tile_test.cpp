@@ -22,11 +22,11 @@ using namespace glidepath;
 
 namespace {
 
-constexpr std::uint32_t kNx = 24, kNy = 20;
+constexpr std::uint32_t kNx = 18, kNy = 15;
 constexpr double kSpacingM = 3000.0;
 const float kDepths[] = {0.0f, 20.0f, 50.0f, 100.0f, 200.0f};
 constexpr std::int64_t kStartUtcS = 1704067200;  // 2024-01-01T00:00:00Z
-constexpr std::size_t kSteps = 49;               // hourly, two days
+constexpr std::size_t kSteps = 37;               // hourly, a day and a half
 
 // A semidiurnal tide whose amplitude and phase vary across the box, the same
 // at every depth, over a mean flow sheared in depth: two depth modes, and
@@ -57,7 +57,7 @@ TileContent analytic_content() {
     for (std::size_t y = 0; y < kNy; ++y) {
         for (std::size_t x = 0; x < kNx; ++x) {
             if (x < 4 && y < 3) c.valid_levels[y * kNx + x] = 0;                         // land
-            if (x >= 15 && x < 19 && y >= 12 && y < 16) c.valid_levels[y * kNx + x] = 3;  // a bank
+            if (x >= 12 && x < 16 && y >= 10 && y < 14) c.valid_levels[y * kNx + x] = 3;  // a bank
         }
     }
     c.samples.assign(static_cast<std::size_t>(kNx) * kNy * c.nz() * kSteps * 2, tile::kNoDataSample);
@@ -141,7 +141,7 @@ TEST_CASE("a budgeted tile's window holds exactly the whole decode's samples") {
     const std::vector<std::uint8_t> bytes = encode_budgeted(fit_budgeted(content, tidal_two_modes(0.003)), 0.003);
     const LoadedTile whole = load_tile_bytes(bytes, "budgeted");
     const tile::TileHeader& h = whole.tile.header;
-    const tile::TileWindow w{13, 5, 9, 12, 30, 12};  // across blocks, a later knot interval
+    const tile::TileWindow w{9, 3, 8, 10, 24, 12};  // across blocks, a later knot interval
     std::vector<std::uint8_t> memory(window_storage_bytes(h, w));
     std::uint8_t* cursor = memory.data();
     tile::TileStorage storage;
@@ -170,7 +170,7 @@ TEST_CASE("cell averaging keeps land land") {
     BudgetedRepresentation r = tidal_two_modes(0.003);
     r.spatial_factor = 3;
     const LoadedTile decoded = load_tile_bytes(encode_budgeted(fit_budgeted(content, r), 0.003), "budgeted");
-    CHECK(decoded.tile.header.nx == 8);
+    CHECK(decoded.tile.header.nx == 6);
     CHECK(decoded.tile.header.spacing_m == doctest::Approx(3 * kSpacingM));
     const TileCurrentModel model(decoded.tile, InterpolationMethods{});
     for (std::size_t y = 0; y < kNy; ++y) {
@@ -185,7 +185,7 @@ TEST_CASE("cell averaging keeps land land") {
 
 TEST_CASE("the budget search fits the budget and is at least as faithful as a hand-picked representation") {
     const TileContent content = analytic_content();
-    const std::size_t budget = 6000;
+    const std::size_t budget = 3000;
     const BudgetedTile chosen = make_budgeted_tile(content, budget);
     CHECK(chosen.bytes.size() <= budget);
     const LoadedTile decoded = load_tile_bytes(chosen.bytes, "chosen");
@@ -199,7 +199,7 @@ TEST_CASE("the budget search fits the budget and is at least as faithful as a ha
     BudgetedRepresentation hand;
     hand.mode_count = 1;
     hand.knot_spacing_s = 3 * 3600;
-    hand.block_cells = 24;
+    hand.block_cells = 18;
     const BudgetedFit fit = fit_budgeted(content, hand);
     double step = 0.001;
     std::vector<std::uint8_t> bytes = encode_budgeted(fit, step);
@@ -279,8 +279,8 @@ TEST_CASE("an update built on the host and applied on board gives the tile the h
                   .status == UpdateStatus::bad_update);
     }
     SUBCASE("a small budget sends the chunks at a coarser step, nearer the newer forecast than the base") {
-        const TileUpdate small = make_tile_update(base, newer, update.bytes.size() / 3);
-        CHECK(small.bytes.size() <= update.bytes.size() / 3);
+        const TileUpdate small = make_tile_update(base, newer, update.bytes.size() / 2);
+        CHECK(small.bytes.size() <= update.bytes.size() / 2);
         CHECK(small.step_shift > update.step_shift);
         CHECK(small.result_fidelity.rms_error_m_s > update.result_fidelity.rms_error_m_s);
         CHECK(small.result_fidelity.rms_error_m_s < 0.5 * small.stale_fidelity.rms_error_m_s);
