@@ -24,6 +24,8 @@ add_library(glidepath_host STATIC
   ingest/tile_fidelity.cpp
   ingest/tile_budget.cpp
   ingest/unstructured_mesh.cpp
+  ingest/roms_staggered_grid.cpp
+  ingest/terrain_following_levels.cpp
   ingest/tile_update_encoder.cpp
   ingest/tile_file.cpp
   ingest/tile_summary.cpp

@@ -13,6 +13,8 @@
 #include "common/text_helpers.hpp"
 #include "common/utc_time.hpp"
 #include "ingest/cf_coordinates.hpp"
+#include "ingest/roms_staggered_grid.hpp"
+#include "ingest/terrain_following_levels.hpp"
 #include "glidepath/units.hpp"
 
 namespace glidepath {
@@ -131,6 +133,12 @@ GriddedVariable describe_variable(const NetcdfFile& file, const std::string& var
         if (gridded.dims[d].length == 0) throw InputError(gridded.where() + ": dimension '" + dim_name + "' has zero length");
     }
     gridded.grid = find_horizontal_grid(file, var, gridded.dims);
+    if (gridded.grid.curvilinear && holds_no_positions(gridded.grid)) {
+        // A ROMS subset that zeroed lon_u/lat_u: placed from the RHO grid.
+        std::string note;
+        gridded.grid = roms_grid_from_rho(file, var, gridded.dims, gridded.grid, note);
+        gridded.notes.push_back(note);
+    }
     for (double value : gridded.grid.lat_deg) {
         if (!std::isfinite(value) || std::fabs(value) > 90.0) {
             throw InputError(file.path() + ": " + gridded.grid.lat_variable + ": latitude missing, NaN or beyond 90 degrees");
@@ -199,9 +207,14 @@ std::vector<double> time_axis_utc(const GriddedVariable& var) {
     return times;
 }
 
-std::vector<double> depth_axis_m(const GriddedVariable& var, std::vector<std::string>& notes) {
+std::vector<double> depth_axis_m(GriddedVariable& var, std::vector<std::string>& notes) {
     if (var.depth_dim >= 0) {
         const std::string& name = var.dims[static_cast<std::size_t>(var.depth_dim)].name;
+        if (is_parametric_vertical(*var.file, name)) {
+            var.terrain_following = establish_terrain_following(*var.file, name, var);
+            notes.push_back(var.where() + ": " + var.terrain_following->description());
+            return var.terrain_following->depths_m;
+        }
         std::vector<double> depths = vertical_depths_m(*var.file, name);
         for (std::size_t i = 1; i < depths.size(); ++i) {
             if (!(depths[i] > depths[i - 1])) {
@@ -265,6 +278,19 @@ std::vector<double> GriddedVariable::read_slab(std::size_t time_index, std::size
         const auto& [part, local_index] = time_steps.at(time_index);
         return time_parts[part].read_slab(local_index, depth_index, window);
     }
+    if (terrain_following) return read_at_fixed_depth(*this, *terrain_following, time_index, depth_index, window);
+    return read_source_level(time_index, depth_index, window);
+}
+
+double GriddedVariable::bytes_per_point() const {
+    const double per_level = mask_variable.empty() ? 8.0 : 16.0;
+    if (!terrain_following) return per_level;
+    // Every s-level of the window and its depths are held at once.
+    return per_level + 16.0 * static_cast<double>(dims[static_cast<std::size_t>(depth_dim)].length) + 8.0;
+}
+
+std::vector<double> GriddedVariable::read_source_level(std::size_t time_index, std::size_t depth_index,
+                                                       const GridWindow& window) const {
     std::vector<std::size_t> start(dims.size(), 0), count(dims.size(), 1);
     if (time_dim >= 0) start[static_cast<std::size_t>(time_dim)] = time_index;
     if (depth_dim >= 0) start[static_cast<std::size_t>(depth_dim)] = depth_index;
@@ -346,6 +372,8 @@ void establish_pair(ForecastSource& source, const std::vector<const NetcdfFile*>
     if (v_times != source.times_utc_s) {
         throw InputError(source.v.where() + ": time axis differs from that of " + source.u.where());
     }
+    source.notes.insert(source.notes.end(), source.u.notes.begin(), source.u.notes.end());
+    source.notes.insert(source.notes.end(), source.v.notes.begin(), source.v.notes.end());
     source.depths_m = depth_axis_m(source.u, source.notes);
     std::vector<std::string> v_notes;
     if (depth_axis_m(source.v, v_notes) != source.depths_m) {

@@ -15,6 +15,8 @@
 
 namespace glidepath {
 
+struct TerrainFollowingLevels;  // ingest/terrain_following_levels.hpp
+
 // Longitudes and latitudes of a horizontal grid, in degrees; longitudes are
 // raw from the file (any multiple of 360 offset).
 struct HorizontalGrid {
@@ -64,11 +66,21 @@ struct GriddedVariable {
     // A variable computed in memory over the whole grid (the grid angle
     // derived from 2-D lon/lat), row-major; read_slab returns its window.
     std::shared_ptr<const std::vector<double>> computed;
+    // Levels that follow the terrain (ROMS s-coordinates): the variable is
+    // read at fixed depths below the moving surface, interpolated per column.
+    std::shared_ptr<const TerrainFollowingLevels> terrain_following;
+    std::vector<std::string> notes;  // decisions taken while describing it, for the user
 
     std::string where() const { return file->path() + ": " + name; }
-    // Reads level `depth_index` at `time_index` over `window` as physical
-    // values (scaled, in SI units), NaN where fill, out of range or masked.
+    // Reads depth level `depth_index` (of ForecastSource::depths_m) at
+    // `time_index` over `window` as physical values (scaled, in SI units),
+    // NaN where fill, out of range, masked or below the seabed.
     std::vector<double> read_slab(std::size_t time_index, std::size_t depth_index, const GridWindow& window) const;
+    // Reads level `level` of the file's own vertical dimension (an s-level
+    // where the levels follow the terrain), as read_slab does.
+    std::vector<double> read_source_level(std::size_t time_index, std::size_t level, const GridWindow& window) const;
+    // Bytes held per window point while reading one depth level.
+    double bytes_per_point() const;
 };
 
 struct ForecastSource {

@@ -323,7 +323,7 @@ std::vector<double> sample_cells(const GriddedVariable& var, const Located& at, 
     const std::size_t cells = at.where.size(), ny = at.window.ny(), nx = at.window.nx();
     std::vector<double> values(cells, std::nan(""));
     const long margin = rows_needed(at, request.method);
-    const double row_bytes = static_cast<double>(nx) * (var.mask_variable.empty() ? 8.0 : 16.0);
+    const double row_bytes = static_cast<double>(nx) * var.bytes_per_point();
     const long budget_rows = static_cast<long>(request.memory_budget_bytes / 2.0 / row_bytes);  // u and v alike
     const long strip = std::max<long>(1, budget_rows - 2 * margin - 1);
     // Cells by the strip their row falls in.
@@ -365,7 +365,7 @@ void check_memory_budget(const ForecastSource& source, const GeoBox& region, con
     for (const GriddedVariable* var : {&source.u, &source.v}) {
         const GridWindow window = window_for_box(var->grid, region, kWindowMarginCells, var->where());
         const double points = static_cast<double>(window.ny()) * static_cast<double>(window.nx());
-        const double row_bytes = static_cast<double>(window.nx()) * (var->mask_variable.empty() ? 8.0 : 16.0);
+        const double row_bytes = static_cast<double>(window.nx()) * var->bytes_per_point();
         const double held_bytes = 2.0 * 4.0 * row_bytes + (var->grid.curvilinear ? 40.0 * points : 0.0);
         char text[640];
         if (points > request.max_source_points) {

@@ -297,3 +297,71 @@ TEST_CASE("a grid's rotation derived from its 2-D lon/lat agrees with WCOFS's ow
     CHECK(typical > 0.1);           // a grid that is really rotated (the check means something)
     CHECK(worst < 0.5 * 0.0174533);  // within half a degree
 }
+
+TEST_CASE("ROMS Nordic-4km: 35 s-levels read at fixed depths, each column's depth mean close to the model's own ubar/vbar") {
+    const std::vector<std::string> days = {data("roms-nordic/Nordic_subset_day1.nc"), data("roms-nordic/Nordic_subset_day2.nc"),
+                                           data("roms-nordic/Nordic_subset_day3.nc")};
+    const ForecastSource source = open_forecast(days, {});
+    REQUIRE(source.times_utc_s.size() == 3);
+    REQUIRE(source.grid_relative);
+    CHECK(source.angle->name == "angle");
+    CHECK(source.depths_m.front() == 0.0);
+    const NetcdfFile& file = *source.u.time_parts.at(0).file;
+    const std::vector<double> h = read_scaled(file, "h");
+    const std::size_t rho_ny = file.dimensions("h")[0].length, rho_nx = file.dimensions("h")[1].length;
+    for (const bool is_u : {true, false}) {
+        const GriddedVariable& var = is_u ? source.u : source.v;
+        const GridWindow window{0, var.grid.ny, 0, var.grid.nx};
+        std::vector<std::vector<double>> slabs;
+        for (std::size_t z = 0; z < source.depths_m.size(); ++z) slabs.push_back(var.read_slab(0, z, window));
+        const std::vector<double> barotropic = read_scaled(file, is_u ? "ubar" : "vbar");
+        const std::vector<double> zeta = read_scaled(file, "zeta");
+        const std::vector<double> top = read_scaled(file, is_u ? "u" : "v");  // (time, s_rho, eta, xi), surface level last
+        const std::size_t points = var.grid.ny * var.grid.nx, levels = 35;
+        double worst = 0.0, sum_squares = 0.0, worst_top = 0.0, strongest = 0.0;
+        std::size_t columns = 0;
+        for (std::size_t j = 0; j < var.grid.ny; ++j) {
+            for (std::size_t i = 0; i < var.grid.nx; ++i) {
+                const std::size_t p = j * var.grid.nx + i;
+                if (std::isnan(slabs[0][p])) continue;
+                // The surface value is the top s-level's, read straight from the file.
+                worst_top = std::max(worst_top, std::fabs(slabs[0][p] - top[(levels - 1) * points + p]));
+                // Seabed below the moving surface: the mean of the two RHO neighbours (or the one inside).
+                const std::size_t a = j * rho_nx + i, b = is_u ? (i + 1 < rho_nx ? a + 1 : a) : (j + 1 < rho_ny ? a + rho_nx : a);
+                const double seabed = 0.5 * (h[a] + h[b]) + 0.5 * (zeta[a] + zeta[b]);
+                // Trapezoids over the fixed depths, the deepest value held to the seabed.
+                double integral = 0.0, last_depth = 0.0, last_value = slabs[0][p];
+                for (std::size_t z = 1; z < source.depths_m.size() && !std::isnan(slabs[z][p]); ++z) {
+                    integral += 0.5 * (last_value + slabs[z][p]) * (source.depths_m[z] - last_depth);
+                    last_depth = source.depths_m[z], last_value = slabs[z][p];
+                }
+                integral += last_value * (seabed - last_depth);
+                const double error = integral / seabed - barotropic[p];
+                worst = std::max(worst, std::fabs(error));
+                sum_squares += error * error;
+                strongest = std::max(strongest, std::fabs(barotropic[p]));
+                ++columns;
+            }
+        }
+        const double rms = std::sqrt(sum_squares / static_cast<double>(columns));
+        MESSAGE((is_u ? "u" : "v") << ": " << columns << " columns; depth mean against " << (is_u ? "ubar" : "vbar") << " (up to "
+                                   << strongest * 1000 << " mm/s): rms " << rms * 1000 << " mm/s, worst " << worst * 1000
+                                   << " mm/s; surface against the top s-level within " << worst_top * 1000 << " mm/s");
+        CHECK(columns > 400);
+        CHECK(worst_top < 1e-6);
+        // The fixed depths sample thin surface and bottom layers (the top
+        // s-level lies 1-3 m down) coarsely: a few mm/s in the mean.
+        CHECK(rms < 0.004);
+        CHECK(worst < 0.03);
+    }
+    // And through to a tile: the coverage, levels to the seabed, water where the model has it.
+    TileRequest request;
+    request.spacing_m = 4000.0;
+    request.depth_max_m = 200.0;
+    TileBuildReport report;
+    const TileContent content = build_tile(source, request, report);
+    CHECK(content.depths_m.back() == 200.0f);
+    CHECK(report.water_cells > 200);
+    CHECK(report.max_speed_m_s > 0.2);
+    CHECK(report.max_speed_m_s < 2.0);
+}
