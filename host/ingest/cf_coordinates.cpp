@@ -8,6 +8,7 @@
 #include "common/input_error.hpp"
 #include "glidepath/units.hpp"
 #include "common/text_helpers.hpp"
+#include "ingest/cf_grid_mapping.hpp"
 #include "ingest/cf_time.hpp"
 #include "ingest/cf_units.hpp"
 
@@ -163,11 +164,22 @@ std::vector<double> grid_x_angle_rad(const HorizontalGrid& grid) {
     if (grid.nx < 2) return angle;
     for (std::size_t j = 0; j < grid.ny; ++j) {
         for (std::size_t i = 0; i < grid.nx; ++i) {
-            const std::size_t a = i > 0 ? i - 1 : i, b = i + 1 < grid.nx ? i + 1 : i;
-            const double lon_a = grid.lon_at(j, a), lat_a = grid.lat_at(j, a);
-            const double dlon = unwrap_longitude(grid.lon_at(j, b), lon_a) - lon_a, dlat = grid.lat_at(j, b) - lat_a;
-            const double coslat = std::cos(0.5 * (lat_a + grid.lat_at(j, b)) * kDegToRad);
-            angle[j * grid.nx + i] = std::atan2(dlat, dlon * coslat);
+            // d(lon, lat)/di: centred inside; at the edges one-sided to second
+            // order where three points allow ((-3 f0 + 4 f1 - f2) / 2).
+            const double lon_i = grid.lon_at(j, i), lat_i = grid.lat_at(j, i);
+            const auto lon = [&](std::size_t k) { return unwrap_longitude(grid.lon_at(j, k), lon_i); };
+            double dlon, dlat;
+            if (i > 0 && i + 1 < grid.nx) {
+                dlon = lon(i + 1) - lon(i - 1), dlat = grid.lat_at(j, i + 1) - grid.lat_at(j, i - 1);
+            } else if (grid.nx >= 3) {
+                const std::size_t k1 = i == 0 ? 1 : i - 1, k2 = i == 0 ? 2 : i - 2;
+                const double sign = i == 0 ? 1.0 : -1.0;
+                dlon = sign * (-3.0 * lon_i + 4.0 * lon(k1) - lon(k2));
+                dlat = sign * (-3.0 * lat_i + 4.0 * grid.lat_at(j, k1) - grid.lat_at(j, k2));
+            } else {
+                dlon = lon(1) - lon(0), dlat = grid.lat_at(j, 1) - grid.lat_at(j, 0);
+            }
+            angle[j * grid.nx + i] = std::atan2(dlat, dlon * std::cos(lat_i * kDegToRad));
         }
     }
     return angle;
@@ -201,9 +213,22 @@ HorizontalGrid find_horizontal_grid(const NetcdfFile& file, const std::string& v
         if (grid.lat_variable.empty() && is_latitude(file, name)) grid.lat_variable = name;
     }
     if (grid.lon_variable.empty() || grid.lat_variable.empty()) {
+        // Projection x/y axes and a grid_mapping: every node placed by PROJ.
+        const std::optional<std::string> mapping = grid_mapping_of(file, var);
+        const std::optional<std::vector<double>> x_m = projection_coordinate_m(file, x_dim.name, 'x');
+        const std::optional<std::vector<double>> y_m = projection_coordinate_m(file, y_dim.name, 'y');
+        if (mapping && x_m && y_m) {
+            const GridMapping projection(file, *mapping);
+            HorizontalGrid projected = projected_grid(projection, *x_m, *y_m, file.path() + ": " + var);
+            projected.lon_variable = "longitude by grid mapping '" + *mapping + "'";
+            projected.lat_variable = "latitude by grid mapping '" + *mapping + "'";
+            return projected;
+        }
+        const std::string missing = !mapping && x_m && y_m ? "its axes are projection coordinates but it names no grid_mapping"
+                                                           : "a projected grid needs projection x/y axes and a grid_mapping";
         throw InputError(file.path() + ": " + var + ": cannot find its longitude and latitude (neither 1-D coordinate "
                          "variables '" + x_dim.name + "', '" + y_dim.name + "' nor 2-D coordinates on (" + y_dim.name +
-                         ", " + x_dim.name + ")); an unstructured or projected grid without lat/lon is not supported");
+                         ", " + x_dim.name + "); " + missing + ")");
     }
     grid.curvilinear = true;
     grid.lon_deg = read_scaled(file, grid.lon_variable);

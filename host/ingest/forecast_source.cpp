@@ -13,6 +13,7 @@
 #include "common/text_helpers.hpp"
 #include "common/utc_time.hpp"
 #include "ingest/cf_coordinates.hpp"
+#include "ingest/cf_grid_mapping.hpp"
 #include "ingest/roms_staggered_grid.hpp"
 #include "ingest/terrain_following_levels.hpp"
 #include "glidepath/units.hpp"
@@ -410,9 +411,20 @@ void establish_pair(ForecastSource& source, const std::vector<const NetcdfFile*>
             }
             if (source.angle) break;
         }
+        const std::optional<std::string> mapping = grid_mapping_of(*source.u.file, source.u.name);
+        if (!source.angle && mapping) {
+            // No 'angle' variable: the rotation of the grid's projection.
+            const GridMapping projection(*source.u.file, *mapping);
+            GriddedVariable derived;
+            derived.file = source.u.file;
+            derived.name = "grid angle of grid mapping '" + *mapping + "' (" + projection.definition() + ")";
+            derived.grid = source.u.grid;
+            derived.computed = std::make_shared<const std::vector<double>>(mapping_x_angle_rad(projection, source.u.grid));
+            source.angle = std::move(derived);
+        }
         if (!source.angle) {
-            // No 'angle' variable: the rotation from the grid lines of the 2-D
-            // lon/lat themselves (the grid is curvilinear here).
+            // Neither: the rotation from the grid lines of the 2-D lon/lat
+            // themselves (the grid is curvilinear here).
             GriddedVariable derived;
             derived.file = source.u.file;
             derived.name = "grid angle derived from " + source.u.grid.lon_variable + "/" + source.u.grid.lat_variable;

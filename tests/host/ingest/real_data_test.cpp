@@ -295,7 +295,7 @@ TEST_CASE("a grid's rotation derived from its 2-D lon/lat agrees with WCOFS's ow
     }
     MESSAGE("WCOFS angle up to " << typical * 57.2958 << " deg; derived from lon_rho/lat_rho within " << worst * 57.2958 << " deg");
     CHECK(typical > 0.1);           // a grid that is really rotated (the check means something)
-    CHECK(worst < 0.5 * 0.0174533);  // within half a degree
+    CHECK(worst < 0.01 * 0.0174533);  // within a hundredth of a degree
 }
 
 TEST_CASE("ROMS Nordic-4km: 35 s-levels read at fixed depths, each column's depth mean close to the model's own ubar/vbar") {
