@@ -54,8 +54,11 @@ std::string proj_string_from_cf(const NetcdfFile& file, const std::string& mappi
         if (std::fabs(std::fabs(origin) - 90.0) > 1e-9) {
             throw InputError(where + ": a polar_stereographic latitude_of_projection_origin must be +90 or -90, not " + number(origin));
         }
-        double lon0 = optional("straight_vertical_longitude_from_pole", std::nan(""));
-        if (std::isnan(lon0)) lon0 = required("longitude_of_projection_origin");
+        double lon0 = optional("straight_vertical_longitude_from_pole", optional("longitude_of_projection_origin", std::nan("")));
+        if (std::isnan(lon0)) {
+            throw InputError(where + " (" + name + ") has neither 'straight_vertical_longitude_from_pole' nor "
+                             "'longitude_of_projection_origin'");
+        }
         text = "+proj=stere +lat_0=" + number(origin) + " +lon_0=" + number(lon0);
         const auto standard = values_of(file, mapping, "standard_parallel");
         if (standard && !standard->empty()) {

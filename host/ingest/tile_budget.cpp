@@ -147,6 +147,9 @@ BudgetedTile make_budgeted_tile(const TileContent& full, std::size_t max_bytes) 
     for (const Candidate& candidate : candidates) {
         const int factor = candidate.representation.spatial_factor;
         if (grids.find(factor) == grids.end()) grids.emplace(factor, coarsen(full, factor));
+        // Averaging so coarse that no cell is wholly water (a coast, fjords) keeps nothing.
+        const std::vector<std::uint8_t>& coarse_levels = grids.at(factor).grid.valid_levels;
+        if (std::none_of(coarse_levels.begin(), coarse_levels.end(), [](std::uint8_t levels) { return levels > 0; })) continue;
         const BudgetedFit fit = fit_budgeted(grids.at(factor), candidate.representation);
         double step_m_s = 0.0;
         // No finer than a quarter of the full tile's own quantum: finer

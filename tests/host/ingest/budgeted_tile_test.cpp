@@ -212,6 +212,29 @@ TEST_CASE("the budget search fits the budget and is at least as faithful as a ha
     CHECK(chosen.fidelity.rms_error_m_s < 0.01);
 }
 
+TEST_CASE("a coast where no averaged cell is wholly water still gets a budgeted tile, at full resolution") {
+    // Water only in channels one cell wide (fjords): any averaging of cells
+    // leaves no coarse cell wholly water, so those candidates are skipped.
+    TileContent content = analytic_content();
+    for (std::size_t y = 0; y < kNy; ++y) {
+        for (std::size_t x = 0; x < kNx; ++x) {
+            if (x % 2 == 1 || y % 2 == 1) continue;
+            content.valid_levels[y * kNx + x] = 0;
+            for (std::size_t t = 0; t < kSteps; ++t) {
+                for (std::size_t z = 0; z < content.nz(); ++z) {
+                    for (std::size_t c = 0; c < 2; ++c) {
+                        content.samples[tile::sample_index(t, z, y, x, c, kNx, kNy, content.nz())] = tile::kNoDataSample;
+                    }
+                }
+            }
+        }
+    }
+    const BudgetedTile chosen = make_budgeted_tile(content, 3000);
+    CHECK(chosen.bytes.size() <= 3000);
+    CHECK(chosen.representation.spatial_factor == 1);
+    CHECK(chosen.fidelity.covered_fraction() == doctest::Approx(1.0));
+}
+
 TEST_CASE("a budget nothing fits is refused by name") {
     const TileContent content = analytic_content();
     CHECK_THROWS_WITH_AS(make_budgeted_tile(content, 300), doctest::Contains("--max-bytes 300"), InputError);

@@ -354,6 +354,25 @@ TEST_CASE("ROMS Nordic-4km: 35 s-levels read at fixed depths, each column's dept
         CHECK(rms < 0.004);
         CHECK(worst < 0.03);
     }
+    // Spot values worked out by hand from ncdump's numbers of day 1 (the
+    // g2 formula, h and zeta averaged to the u point, linear between s-levels).
+    struct Spot {
+        std::size_t j, i;
+        double u_at_0, u_at_20, u_at_50, u_at_100;
+    };
+    const GridWindow all{0, source.u.grid.ny, 0, source.u.grid.nx};
+    const auto level_of = [&](double depth) {
+        const auto found = std::find(source.depths_m.begin(), source.depths_m.end(), depth);
+        REQUIRE(found != source.depths_m.end());
+        return static_cast<std::size_t>(found - source.depths_m.begin());
+    };
+    for (const Spot& spot : {Spot{10, 10, 0.00680, 0.00739, 0.00161, -0.01818}, Spot{15, 8, 0.01788, 0.02206, 0.02602, 0.03172}}) {
+        const std::size_t p = spot.j * source.u.grid.nx + spot.i;
+        CHECK(std::fabs(source.u.read_slab(0, level_of(0), all)[p] - spot.u_at_0) < 1e-5);
+        CHECK(std::fabs(source.u.read_slab(0, level_of(20), all)[p] - spot.u_at_20) < 1e-5);
+        CHECK(std::fabs(source.u.read_slab(0, level_of(50), all)[p] - spot.u_at_50) < 1e-5);
+        CHECK(std::fabs(source.u.read_slab(0, level_of(100), all)[p] - spot.u_at_100) < 1e-5);
+    }
     // And through to a tile: the coverage, levels to the seabed, water where the model has it.
     TileRequest request;
     request.spacing_m = 4000.0;
