@@ -236,7 +236,7 @@ ForecastErrorEstimate estimate_forecast_error(const CurrentField& forecast, cons
 }
 
 EstimatedField::EstimatedField(const CurrentField& forecast, const ForecastErrorEstimate& estimate, double length_scale_m,
-                               double time_scale_s)
+                               double time_scale_s, double hold_until_utc_s)
     : forecast_(forecast),
       estimate_(estimate),
       amplitude_(estimate.amplitude),
@@ -244,7 +244,8 @@ EstimatedField::EstimatedField(const CurrentField& forecast, const ForecastError
       added_m_s_(estimate.bias_m_s() + estimate.residual_m_s()),
       shifted_(estimate.shift_x_m != 0.0 || estimate.shift_y_m != 0.0),
       length_scale_m_(length_scale_m > 0 ? length_scale_m : 1.0),
-      time_scale_s_(time_scale_s > 0 ? time_scale_s : 1.0) {}
+      time_scale_s_(time_scale_s > 0 ? time_scale_s : 1.0),
+      hold_until_utc_s_(hold_until_utc_s) {}
 
 CurrentSample EstimatedField::sample(double x_m, double y_m, double depth_m, double t_utc_s) const {
     const double t = t_utc_s - lag_s_;

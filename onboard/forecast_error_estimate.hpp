@@ -71,8 +71,10 @@ ForecastErrorEstimate estimate_forecast_error(const CurrentField& forecast, cons
 // and seabed stay the forecast's.
 class EstimatedField final : public CurrentField {
 public:
+    // `hold_until_utc_s`: the field's last time is at least this (the
+    // forecast's last currents held beyond its end).
     EstimatedField(const CurrentField& forecast, const ForecastErrorEstimate& estimate, double length_scale_m,
-                   double time_scale_s);
+                   double time_scale_s, double hold_until_utc_s = -1e300);
     CurrentSample sample(double x_m, double y_m, double depth_m, double t_utc_s) const override;
     double seabed_depth_m(double x_m, double y_m) const override { return forecast_.seabed_depth_m(x_m, y_m); }
     double speed_bound_m_s() const override { return amplitude_ * forecast_.speed_bound_m_s() + added_m_s_; }
@@ -84,7 +86,9 @@ public:
     // forecast's first step is inside whichever way the lag goes (outside
     // the shifted times the forecast's end steps are held).
     double first_time_utc_s() const override { return std::fmin(forecast_.first_time_utc_s(), forecast_.first_time_utc_s() + lag_s_); }
-    double last_time_utc_s() const override { return std::fmax(forecast_.last_time_utc_s(), forecast_.last_time_utc_s() + lag_s_); }
+    double last_time_utc_s() const override {
+        return std::fmax(hold_until_utc_s_, std::fmax(forecast_.last_time_utc_s(), forecast_.last_time_utc_s() + lag_s_));
+    }
 
 private:
     const CurrentField& forecast_;
@@ -92,6 +96,7 @@ private:
     double amplitude_, lag_s_, added_m_s_;
     bool shifted_;
     double length_scale_m_, time_scale_s_;
+    double hold_until_utc_s_;
 };
 
 }  // namespace glidepath

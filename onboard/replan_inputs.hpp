@@ -14,6 +14,9 @@
 //                                          the vehicle the ETA is predicted with (glider_flight.hpp)
 //   target_close_m 5000                    aim past a target closer than this
 //   lateness_tolerance_s 21600             skip a target that cannot be met within this
+//   forecast_hold_s 0                      a fix past the forecast's end replans with its last
+//                                          currents held (persistence) this long; beyond, the tile is
+//                                          stale and refused (0: at once; docs/planning.md says why)
 //   region_margin_m 30000                  replanning area: fix-target box + margin
 //   max_compute_s 30 | max_vertices 40000 | extra_time_s 1800
 //   dac_correction 1 | dac_length_scale_m 20000 | dac_time_scale_s 21600
@@ -66,6 +69,7 @@ struct MissionPlanFile {
     bool current_correction = true;  // u_use_current_correction the goto lists are flown with
     double target_close_m = 5000.0;
     double lateness_tolerance_s = 6 * 3600.0;
+    double forecast_hold_s = 0.0;  // past the forecast's end, its last currents are held this long (0: refused)
     double region_margin_m = 30000.0;
     double max_compute_s = 30.0;
     std::uint32_t max_vertices = 40000;

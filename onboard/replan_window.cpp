@@ -18,6 +18,7 @@ void include(ReplanReach& reach, PlanePoint p) {
 ReplanReach replan_reach(const TransverseMercator& frame, const MissionPlanFile& plan, const SurfacingState& state,
                          const DacHistory& history, const CurrentGotoList* current, double forecast_end_utc_s) {
     const PlanePoint fix = frame.forward(GeoPoint{state.lat_deg, state.lon_deg});
+    const double usable_end_utc_s = usable_forecast_end_utc_s(forecast_end_utc_s, state.time_utc_s, plan);
     ReplanReach reach;
     reach.min = reach.max = fix;
     reach.start_utc_s = reach.end_utc_s = state.time_utc_s;
@@ -34,7 +35,7 @@ ReplanReach replan_reach(const TransverseMercator& frame, const MissionPlanFile&
         include(reach, targets[k]);
         const double slowest_s = state.time_utc_s + to_go_m / plan.speed_m_s;
         const bool kept = to_go_m >= plan.target_close_m &&
-                          slowest_s <= std::fmin(plan.targets[k].planned_utc_s + plan.lateness_tolerance_s, forecast_end_utc_s);
+                          slowest_s <= std::fmin(plan.targets[k].planned_utc_s + plan.lateness_tolerance_s, usable_end_utc_s);
         // Late arrivals are searched for up to the lateness tolerance; a
         // slower crossing than 1.5 times the still-water time, or one that
         // needs more than half a day beyond, reaches past the window, which
@@ -44,7 +45,9 @@ ReplanReach replan_reach(const TransverseMercator& frame, const MissionPlanFile&
         reach.end_utc_s = std::fmax(reach.end_utc_s, by_s);
         if (kept) break;
     }
+    // Past the forecast's end only its last step is read (held).
     reach.end_utc_s = std::fmin(reach.end_utc_s, forecast_end_utc_s);
+    reach.start_utc_s = std::fmin(reach.start_utc_s, forecast_end_utc_s);
     // The dives the estimate compares with the forecast.
     if (state.has_previous_fix) {
         include(reach, frame.forward(GeoPoint{state.previous_lat_deg, state.previous_lon_deg}));

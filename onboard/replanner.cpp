@@ -252,7 +252,10 @@ ReplanResult Replanner::replan_through(const tile::Tile& tile, const TileCurrent
     result.estimate = estimate_forecast_error(forecast, frame, history, plan, now);
     result.dac_delta_u_m_s = result.estimate.innovation_x_m_s;
     result.dac_delta_v_m_s = result.estimate.innovation_y_m_s;
-    const EstimatedField corrected(forecast, result.estimate, plan.dac_length_scale_m, plan.dac_time_scale_s);
+    // The file's end, not a decoded window's; past it, the last currents held.
+    const double forecast_end = usable_forecast_end_utc_s(
+        h.forecast_end_utc_s > 0 ? static_cast<double>(h.forecast_end_utc_s) : forecast.last_time_utc_s(), now, plan);
+    const EstimatedField corrected(forecast, result.estimate, plan.dac_length_scale_m, plan.dac_time_scale_s, forecast_end);
     const double bound_speed = plan.speed_m_s + corrected.speed_bound_m_s();
 
     PlanePoint targets[kMaxTargets];
@@ -261,8 +264,6 @@ ReplanResult Replanner::replan_through(const tile::Tile& tile, const TileCurrent
     }
     const std::size_t last = plan.target_count - 1;
     const std::size_t first = first_target_not_passed(fix, targets, plan.target_count);
-    // The file's end, not a decoded window's.
-    const double forecast_end = h.forecast_end_utc_s > 0 ? static_cast<double>(h.forecast_end_utc_s) : forecast.last_time_utc_s();
 
     for (std::size_t k = first; k <= last; ++k) {
         const double to_go_m = distance(fix, targets[k]);
@@ -282,7 +283,7 @@ ReplanResult Replanner::replan_through(const tile::Tile& tile, const TileCurrent
         // (a current close to its speed and a lagging estimate), the routes
         // of a slower glider, which keep clear of such currents.
         bool have_route = false;
-        ReplanResult first_try;
+        ReplanResult first_try;  // the ideal route, when no flight arrives
         for (std::size_t attempt = 0; attempt < kPlanningSpeedAttempts; ++attempt) {
             PlanRequest request = replan_request(tile.header, plan, fix, targets[k], now);
             request.travel.speed_m_s = plan.speed_m_s * kPlanningSpeedFactors[attempt];
@@ -313,15 +314,30 @@ ReplanResult Replanner::replan_through(const tile::Tile& tile, const TileCurrent
             result.eta_utc_s = flight.arrived() ? flight.arrival_utc_s : result.ideal_eta_utc_s;
             result.lateness_s = result.eta_utc_s - plan.targets[k].planned_utc_s;
             result.status = found.status == PlanStatus::budget_exhausted ? ReplanStatus::partial : ReplanStatus::planned;
-            if (!have_route) first_try = result;
+            const bool first_route = !have_route;
             have_route = true;
             if (result.eta_flown) break;
+            if (first_route) first_try = result;
         }
         if (!have_route) continue;  // impassable: try the next target
         if (!result.eta_flown) {
             const std::uint64_t expansions = result.expansions;  // all attempts count
             result = first_try;
             result.expansions = expansions;
+            // No route is flown to the target by the glider's own steering:
+            // the target itself as the list (a pilot's goto), if that flight
+            // arrives.
+            ReplanResult direct = result;
+            direct.waypoint_count = 1;
+            direct.waypoints[0] = PlanWaypoint{targets[k], result.ideal_eta_utc_s, result.waypoints[0].profile_index};
+            const FlightPrediction flight = flown_eta(corrected, plan, direct, fix, now, targets[k], measured);
+            if (flight.arrived()) {
+                result = direct;
+                result.eta_flown = true;
+                result.flight_end = flight.end;
+                result.eta_utc_s = flight.arrival_utc_s;
+                result.lateness_s = result.eta_utc_s - plan.targets[k].planned_utc_s;
+            }
         }
         // Keep the list being flown unless the new route is clearly earlier.
         if (current != nullptr && current->count > 0) {

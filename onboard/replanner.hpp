@@ -61,6 +61,14 @@ inline constexpr std::size_t kMaxReplanWaypoints = 64;
 
 const char* replan_status_name(ReplanStatus status);
 
+// The last time a replan at `now` may use a tile whose forecast ends at
+// `forecast_end_utc_s`: that end; or, where the fix is already past it, that
+// end plus the plan's forecast_hold_s, the tile's last currents held
+// (persistence, corrected by the DAC estimate), as the host plan holds them.
+inline double usable_forecast_end_utc_s(double forecast_end_utc_s, double now_utc_s, const MissionPlanFile& plan) {
+    return now_utc_s > forecast_end_utc_s ? forecast_end_utc_s + plan.forecast_hold_s : forecast_end_utc_s;
+}
+
 // The first of `count` targets not yet passed from `fix`: a target is passed
 // when a later one is nearer the fix than to it.
 std::size_t first_target_not_passed(PlanePoint fix, const PlanePoint* targets, std::size_t count);

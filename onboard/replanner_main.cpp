@@ -28,7 +28,9 @@
 // Exit codes (the old goto file is untouched on every failure):
 //   0 planned (or partial: compute deadline, best route so far; or kept: the list being flown is no later)
 //   0 also for --help (usage on stdout)
-//   2 usage        10 bad, unreadable or stale tile (forecast ended before the fix)
+//   2 usage        10 bad, unreadable or stale tile (forecast ended more than the
+//                     plan's forecast_hold_s before the fix; within it, its last
+//                     currents are held and the status line says held_h=)
 //   11 bad mission plan
 //   12 bad state (garbled, or older than the last replan's)   13 no reachable target left   14 cannot write outputs
 //   15 bad request or capacity (fix outside the tile or on land, area too large)
@@ -371,10 +373,13 @@ int load_window_and_replanner(const Options& o, const MappedFile& file, std::siz
             .append("state time_utc_s %s is before the forecast's first time %s", now, start);
         return fail(o, kBadState, reason);
     }
-    if (g_state.time_utc_s > static_cast<double>(tile.header.forecast_end_utc_s)) {
-        char reason[160], end[32];
-        iso_time(static_cast<double>(tile.header.forecast_end_utc_s), end, sizeof end);
-        TextBuffer(reason, sizeof reason).append("stale tile: its forecast ended at %s, before the fix", end);
+    const double forecast_end_utc_s = static_cast<double>(tile.header.forecast_end_utc_s);
+    if (g_state.time_utc_s > forecast_end_utc_s + g_plan.forecast_hold_s) {
+        char reason[200], end[32];
+        iso_time(forecast_end_utc_s, end, sizeof end);
+        TextBuffer(reason, sizeof reason)
+            .append("stale tile: its forecast ended at %s, more than forecast_hold_s %.0f s before the fix", end,
+                    g_plan.forecast_hold_s);
         return fail(o, kBadTile, reason);
     }
     if (g_replanner.setup(cursor, static_cast<std::size_t>(block.bytes + block_bytes - cursor), g_plan) != Status::ok) {
@@ -463,6 +468,10 @@ int write_outputs(const Options& o, const ReplanResult& result, const tile::Tile
         text.append(" kept_list_eta=%s", kept_eta);
     }
     text.append(" tile=%s tile_id=%08x window=\"%s\"", tile.header.source_label, g_tile_crc, window_note);
+    if (g_state.time_utc_s > static_cast<double>(tile.header.forecast_end_utc_s)) {
+        // Past the forecast: its last currents were held (persistence).
+        text.append(" forecast_held_h=%.1f", (g_state.time_utc_s - static_cast<double>(tile.header.forecast_end_utc_s)) / 3600.0);
+    }
     text.append(" expansions=%llu compute_s=%.3f arena_bytes=%zu peak_rss_kib=%ld",
                 static_cast<unsigned long long>(result.expansions), compute_s, arena_bytes, static_cast<long>(usage.ru_maxrss));
     log_line(o.out, line);

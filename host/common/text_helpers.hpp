@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cctype>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,13 @@ inline std::string trim_blanks(const std::string& text) {
     if (first == std::string::npos) return "";
     const auto last = text.find_last_not_of(" \t\r\n");
     return text.substr(first, last - first + 1);
+}
+
+// `value` in the shortest of fixed and exponent form, to `significant` digits.
+inline std::string number_text(double value, int significant = 6) {
+    char text[40];
+    std::snprintf(text, sizeof text, "%.*g", significant, value);
+    return text;
 }
 
 // True if `part` occurs in `text`.

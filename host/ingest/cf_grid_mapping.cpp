@@ -15,11 +15,7 @@ namespace glidepath {
 
 namespace {
 
-std::string number(double value) {
-    char text[40];
-    std::snprintf(text, sizeof text, "%.12g", value);
-    return text;
-}
+std::string number(double value) { return number_text(value, 12); }
 
 // A CF attribute's values, or nullopt.
 std::optional<std::vector<double>> values_of(const NetcdfFile& file, const std::string& mapping, const char* attribute) {

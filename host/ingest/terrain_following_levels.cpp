@@ -32,11 +32,7 @@ double scalar_value(const NetcdfFile& file, const std::string& var) {
     return values.empty() ? std::nan("") : values[0];
 }
 
-std::string number(double value) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%g", value);
-    return text;
-}
+std::string number(double value) { return number_text(value); }
 
 }  // namespace
 

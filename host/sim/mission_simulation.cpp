@@ -102,7 +102,7 @@ MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile&
         state.has_profile = report.dive_to_m > report.climb_to_m;
         state.climb_to_m = report.climb_to_m;
         state.dive_to_m = report.dive_to_m;
-        if (t > forecast.tile.times_utc_s[fh.nt - 1]) {
+        if (t > static_cast<double>(forecast.tile.times_utc_s[fh.nt - 1]) + plan_file.forecast_hold_s) {
             note = "stale tile: not replanned";
             return std::nullopt;  // as the binary refuses it: keep flying the old list
         }
@@ -113,10 +113,11 @@ MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile&
         const CurrentGotoList current{flying.data(), flying.size(), report.climb_to_m, report.dive_to_m};
         const ReplanResult r = replanner.replan(forecast.tile, plan_file, state, history, flying.empty() ? nullptr : &current);
         const ForecastErrorEstimate& e = r.estimate;
-        char line[320];
+        char line[400];
         std::snprintf(line, sizeof line,
-                      "%s target=%d bias=%.3f,%.3f amplitude=%.2f lag_h=%.2f shift_km=%.1f,%.1f residual=%.3f,%.3f dives=%zu rejected=%zu%s",
-                      replan_status_name(r.status), r.target_index + 1, e.bias_x_m_s, e.bias_y_m_s, e.amplitude,
+                      "%s target=%d eta_h=%.1f%s kept_eta_h=%.1f bias=%.3f,%.3f amplitude=%.2f lag_h=%.2f shift_km=%.1f,%.1f residual=%.3f,%.3f dives=%zu rejected=%zu%s",
+                      replan_status_name(r.status), r.target_index + 1, (r.eta_utc_s - t) / 3600.0, r.eta_flown ? "" : "(ideal)",
+                      r.kept_eta_utc_s > 0 ? (r.kept_eta_utc_s - t) / 3600.0 : -1.0, e.bias_x_m_s, e.bias_y_m_s, e.amplitude,
                       e.lag_s / 3600.0, e.shift_x_m / 1000.0, e.shift_y_m / 1000.0, e.residual_x_m_s, e.residual_y_m_s,
                       e.dives_used, e.dives_rejected, e.newest_rejected ? " newest_dac=rejected" : "");
         note = line;

@@ -65,8 +65,16 @@ expect_exit 10 "corrupt tile" -- --tile "$work/corrupt.tile" --plan "$plan" --st
 head -c 1000 "$tile" >"$work/short.tile"
 expect_exit 10 "truncated tile" -- --tile "$work/short.tile" --plan "$plan" --state "$state" --out "$work/out"
 printf 'time_utc_s 1704200000\nlat_deg 47.95\nlon_deg -52.1\nm_water_vx 0\nm_water_vy 0\n' >"$work/late.txt"
+# Past the forecast's end: refused as stale (the default forecast_hold_s 0);
+# with a hold long enough, replanned with its last currents held, and said so.
 expect_exit 10 "stale tile" -- --tile "$tile" --plan "$plan" --state "$work/late.txt" --out "$work/out"
-grep -q "stale tile" "$work/out/replan.log" || fail "stale tile not logged"
+grep -q "stale tile: its forecast ended at .*, more than forecast_hold_s 0 s before the fix" "$work/out/replan.log" ||
+  fail "stale tile not logged"
+sed '1a forecast_hold_s 864000' "$plan" >"$work/long_hold.gpm"
+mkdir -p "$work/held_out"
+expect_exit 0 "a fix past the forecast's end, held" -- --tile "$tile" --plan "$work/long_hold.gpm" --state "$work/late.txt" --out "$work/held_out"
+tail -1 "$work/held_out/replan.log" | grep -q "status=planned .*forecast_held_h=" ||
+  fail "held currents not logged: $(tail -1 "$work/held_out/replan.log")"
 mkdir -p "$work/early_out"
 printf 'time_utc_s 0\nlat_deg 47.95\nlon_deg -52.1\nm_water_vx 0\nm_water_vy 0\n' >"$work/early.txt"
 expect_exit 12 "fix before the forecast" -- --tile "$tile" --plan "$plan" --state "$work/early.txt" --out "$work/early_out"

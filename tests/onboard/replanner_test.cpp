@@ -243,3 +243,21 @@ TEST_CASE("state and plan numbers are decimal, with an exponent; hexadecimal, in
     const std::string hex_plan = "format glidepath-mission-plan-1\nspeed_m_s 0x1p-2\ntarget 48 -51 1704067200\n";
     CHECK_FALSE(parse_mission_plan(hex_plan.data(), hex_plan.size(), plan).ok());
 }
+
+TEST_CASE("a fix past the forecast's end replans with its last currents held, within forecast_hold_s") {
+    // Six hourly steps of a 0.1 m/s eastward current; the fix is two days later.
+    const SyntheticTile s = make_synthetic_tile(90, 50, 2000.0, {0, 50, 100, 200}, static_cast<std::int64_t>(kT0), 3600, 6,
+                                                [](double, double, double, double) { return PlaneCurrent{0.1, 0.0, true}; });
+    const double now = kT0 + 2 * 86400.0;
+    Setup setup(plan_text("lateness_tolerance_s 1e7\nforecast_hold_s 864000\n"));
+    const ReplanResult held = setup.replan(s.tile, state_text(now, -45000, 0, 0.1, 0.0));
+    REQUIRE(held.status == ReplanStatus::planned);
+    CHECK(held.target_index == 0);
+    // Held, the current still helps: 15 km at 0.3 + 0.1 m/s.
+    CHECK(held.ideal_eta_utc_s - now == doctest::Approx(15000.0 / 0.4).epsilon(0.02));
+    CHECK(held.eta_flown);
+    // No hold (the default): no departure inside the usable forecast (the
+    // binary refuses such a tile as stale).
+    Setup short_hold(plan_text("lateness_tolerance_s 1e7\n"));  // the default: no hold
+    CHECK(short_hold.replan(s.tile, state_text(now, -45000, 0, 0.1, 0.0)).status == ReplanStatus::bad_request);
+}
