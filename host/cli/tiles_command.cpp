@@ -34,6 +34,7 @@ struct TilesOptions {
     std::string update_from;
     bool quiet = false;
     std::optional<std::size_t> realization;
+    std::string levels;
 };
 
 // --update-from BASE: the update from BASE to the newer forecast `content`.
@@ -88,6 +89,7 @@ void run_tiles(const TilesOptions& options) {
     open_options.u_name = options.u_name;
     open_options.v_name = options.v_name;
     open_options.realization = options.realization;
+    if (!options.levels.empty()) open_options.fixed_depths_m = parse_number_list(options.levels, 0, "--levels (D1,D2,... metres)");
     const ForecastSource source = open_forecast(local_inputs(options.inputs), open_options);  // URLs fetched into the cache
 
     TileRequest request;
@@ -161,6 +163,9 @@ void add_tiles_command(CLI::App& app) {
                         "S,W,N,E in degrees (default: the forecast's coverage, at most 2000 km a side)");
     command->add_option("--depth", options->depth, "MIN,MAX depth in metres to keep, plus one level beyond each")
         ->capture_default_str();
+    command->add_option("--levels", options->levels,
+                        "D1,D2,... metres: the depths s-coordinate (ROMS) levels are read at (default 0, 5, ... 30, 40, 50, "
+                        "60, 75, 100, 125, 150, 200, ... to the deepest seabed)");
     command->add_option("--time", options->time,
                         "START,END in ISO 8601 UTC to keep, plus one step beyond each (default: all)");
     command->add_option("--spacing", options->spacing_m, "grid spacing of the tile in metres")->capture_default_str();

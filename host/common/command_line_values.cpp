@@ -22,7 +22,8 @@ std::vector<double> parse_number_list(const std::string& text, std::size_t count
         }
         values.push_back(value);
     }
-    if (values.size() != count) {
+    if (count == 0 && values.empty()) throw InputError(option + ": expected one or more comma-separated numbers");
+    if (count != 0 && values.size() != count) {
         throw InputError(option + ": expected " + std::to_string(count) + " comma-separated numbers, got '" + text + "'");
     }
     return values;

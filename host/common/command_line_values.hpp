@@ -14,7 +14,7 @@ namespace glidepath {
 // "FLAG VALUE: must be between LO and HI UNIT" outside it (never ignored).
 void check_in_range(const char* flag, double value, double lo, double hi, const char* unit);
 
-// "a,b,c" to numbers; exactly `count` of them.
+// "a,b,c" to numbers; exactly `count` of them (0: one or more).
 std::vector<double> parse_number_list(const std::string& text, std::size_t count, const std::string& option);
 // "S,W,N,E" in degrees.
 GeoBox parse_region(const std::string& text, const std::string& option);

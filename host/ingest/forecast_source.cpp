@@ -208,14 +208,21 @@ std::vector<double> time_axis_utc(const GriddedVariable& var) {
     return times;
 }
 
-std::vector<double> depth_axis_m(GriddedVariable& var, std::vector<std::string>& notes) {
+std::vector<double> depth_axis_m(GriddedVariable& var, const std::vector<double>& fixed_depths_m, std::vector<std::string>& notes) {
+    const std::string depth_name = var.depth_dim >= 0 ? var.dims[static_cast<std::size_t>(var.depth_dim)].name : "";
+    const bool parametric = !depth_name.empty() && is_parametric_vertical(*var.file, depth_name);
+    if (!fixed_depths_m.empty() && !parametric) {
+        throw InputError("--levels: " + var.where() + " is not on terrain-following (s-coordinate) levels" +
+                         (depth_name.empty() ? std::string() : " ('" + depth_name + "' gives its depths)") +
+                         "; --levels applies to those only (use --depth to select among z levels)");
+    }
+    if (parametric) {
+        var.terrain_following = establish_terrain_following(*var.file, depth_name, var, fixed_depths_m);
+        notes.push_back(var.where() + ": " + var.terrain_following->description());
+        return var.terrain_following->depths_m;
+    }
     if (var.depth_dim >= 0) {
-        const std::string& name = var.dims[static_cast<std::size_t>(var.depth_dim)].name;
-        if (is_parametric_vertical(*var.file, name)) {
-            var.terrain_following = establish_terrain_following(*var.file, name, var);
-            notes.push_back(var.where() + ": " + var.terrain_following->description());
-            return var.terrain_following->depths_m;
-        }
+        const std::string& name = depth_name;
         std::vector<double> depths = vertical_depths_m(*var.file, name);
         for (std::size_t i = 1; i < depths.size(); ++i) {
             if (!(depths[i] > depths[i - 1])) {
@@ -375,9 +382,9 @@ void establish_pair(ForecastSource& source, const std::vector<const NetcdfFile*>
     }
     source.notes.insert(source.notes.end(), source.u.notes.begin(), source.u.notes.end());
     source.notes.insert(source.notes.end(), source.v.notes.begin(), source.v.notes.end());
-    source.depths_m = depth_axis_m(source.u, source.notes);
+    source.depths_m = depth_axis_m(source.u, options.fixed_depths_m, source.notes);
     std::vector<std::string> v_notes;
-    if (depth_axis_m(source.v, v_notes) != source.depths_m) {
+    if (depth_axis_m(source.v, options.fixed_depths_m, v_notes) != source.depths_m) {
         throw InputError(source.v.where() + ": depth levels differ from those of " + source.u.where());
     }
 

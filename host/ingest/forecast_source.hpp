@@ -98,6 +98,9 @@ struct ForecastOpenOptions {
     // The member of an ensemble file (its realization dimension, counted
     // from 0); required when that dimension has more than one member.
     std::optional<std::size_t> realization;
+    // The depths (m, increasing from 0 or more) terrain-following levels are
+    // read at (default: standard_depth_levels_m); refused for z levels.
+    std::vector<double> fixed_depths_m;
 };
 
 // Opens the files and establishes the velocity pair and its axes. Several

@@ -102,7 +102,13 @@ std::string TerrainFollowingLevels::description() const {
 }
 
 std::shared_ptr<const TerrainFollowingLevels> establish_terrain_following(const NetcdfFile& file, const std::string& coordinate,
-                                                                          const GriddedVariable& var) {
+                                                                          const GriddedVariable& var,
+                                                                          const std::vector<double>& fixed_depths_m) {
+    for (std::size_t k = 0; k < fixed_depths_m.size(); ++k) {
+        if (!std::isfinite(fixed_depths_m[k]) || fixed_depths_m[k] < 0.0 || (k > 0 && !(fixed_depths_m[k] > fixed_depths_m[k - 1]))) {
+            throw InputError("--levels: depths must be finite, 0 or more and increasing (" + number(fixed_depths_m[k]) + " is not)");
+        }
+    }
     const std::string where = file.path() + ": vertical coordinate '" + coordinate + "'";
     const std::string standard = to_lower(attribute_or_empty(file, coordinate, "standard_name"));
     const std::string label = standard.empty() ? "sigma" : standard;
@@ -235,7 +241,7 @@ std::shared_ptr<const TerrainFollowingLevels> establish_terrain_following(const 
             }
         }
     }
-    levels->depths_m = standard_depth_levels_m(deepest);
+    levels->depths_m = fixed_depths_m.empty() ? standard_depth_levels_m(deepest) : fixed_depths_m;
     return levels;
 }
 

@@ -85,9 +85,11 @@ struct TerrainFollowingLevels {
 // them, formula_terms that are missing from the file or absent, forms not
 // supported (the older ocean_s_coordinate with a and b, sigma-z, double
 // sigma), a Vtransform that contradicts the standard_name, and levels that
-// do not match the vertical dimension.
+// do not match the vertical dimension. `fixed_depths_m` (increasing, from 0
+// or more) replaces the standard depths when not empty.
 std::shared_ptr<const TerrainFollowingLevels> establish_terrain_following(const NetcdfFile& file, const std::string& coordinate,
-                                                                          const GriddedVariable& var);
+                                                                          const GriddedVariable& var,
+                                                                          const std::vector<double>& fixed_depths_m = {});
 
 // `var` at its fixed depth `level` at `time_index` over `window` of its own
 // grid, in SI units, NaN where land, below the seabed or fill.

@@ -310,3 +310,35 @@ TEST_CASE("terrain-following coordinates that cannot be converted are refused, n
     old_form.formula = "s: s_rho eta: zeta depth: h a: hc b: hc depth_c: hc";
     refused(old_form, "the ocean_s_coordinate form is not supported");
 }
+
+TEST_CASE("terrain-following levels are read at the depths asked for; --levels on z levels is refused") {
+    const TemporaryFolder folder;
+    RomsLayout layout;
+    write_roms(folder.path("roms.nc"), layout);
+    ForecastOpenOptions options;
+    options.fixed_depths_m = {0.0, 12.5, 37.5, 80.0, 300.0};
+    const ForecastSource source = open_forecast({folder.path("roms.nc")}, options);
+    CHECK(source.depths_m == options.fixed_depths_m);
+    std::size_t checked = 0, seabed = 0;
+    CHECK(worst_against_known(source, layout, checked, seabed) < 1e-9);
+    CHECK(checked > 100);
+    CHECK(seabed > 0);  // 300 m is below every seabed
+    options.fixed_depths_m = {0.0, 20.0, 10.0};
+    CHECK_THROWS_WITH_AS(open_forecast({folder.path("roms.nc")}, options), doctest::Contains("--levels: depths must be"),
+                         InputError);
+    {
+        NetcdfBuilder nc(folder.path("z.nc"));
+        nc.dim("time", 1).dim("depth", 2).dim("lat", 2).dim("lon", 2);
+        nc.var("time", NC_DOUBLE, {"time"}, {0}, {{"standard_name", "time"}, {"units", "hours since 2024-01-01 00:00:00"}});
+        nc.var("depth", NC_DOUBLE, {"depth"}, {0, 50}, {{"units", "m"}, {"positive", "down"}});
+        nc.var("lat", NC_DOUBLE, {"lat"}, {47.0, 47.1}, {{"units", "degrees_north"}});
+        nc.var("lon", NC_DOUBLE, {"lon"}, {-52.0, -51.9}, {{"units", "degrees_east"}});
+        nc.var("uo", NC_FLOAT, {"time", "depth", "lat", "lon"}, std::vector<double>(8, 0.1),
+               {{"units", "m s-1"}, {"standard_name", "eastward_sea_water_velocity"}});
+        nc.var("vo", NC_FLOAT, {"time", "depth", "lat", "lon"}, std::vector<double>(8, 0.0),
+               {{"units", "m s-1"}, {"standard_name", "northward_sea_water_velocity"}});
+    }
+    options.fixed_depths_m = {0.0, 10.0};
+    CHECK_THROWS_WITH_AS(open_forecast({folder.path("z.nc")}, options),
+                         doctest::Contains("is not on terrain-following (s-coordinate) levels ('depth' gives its depths)"), InputError);
+}
