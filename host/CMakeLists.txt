@@ -26,6 +26,7 @@ add_library(glidepath_host STATIC
   ingest/unstructured_mesh.cpp
   ingest/roms_staggered_grid.cpp
   ingest/cf_grid_mapping.cpp
+  ingest/fvcom_mesh.cpp
   ingest/terrain_following_levels.cpp
   ingest/tile_update_encoder.cpp
   ingest/tile_file.cpp

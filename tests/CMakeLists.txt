@@ -59,6 +59,7 @@ if(NOT GLIDEPATH_ONBOARD_ONLY)
     host/ingest/budgeted_tile_test.cpp
     host/ingest/terrain_following_levels_test.cpp
     host/ingest/cf_grid_mapping_test.cpp
+    host/ingest/fvcom_mesh_test.cpp
     host/common/atomic_file_test.cpp
     host/layering_test.cpp
     host/temporary_folder.cpp

@@ -14,6 +14,7 @@
 #include "common/utc_time.hpp"
 #include "ingest/cf_coordinates.hpp"
 #include "ingest/cf_grid_mapping.hpp"
+#include "ingest/fvcom_mesh.hpp"
 #include "ingest/roms_staggered_grid.hpp"
 #include "ingest/terrain_following_levels.hpp"
 #include "glidepath/units.hpp"
@@ -287,6 +288,7 @@ std::vector<double> GriddedVariable::read_slab(std::size_t time_index, std::size
         return time_parts[part].read_slab(local_index, depth_index, window);
     }
     if (terrain_following) return read_at_fixed_depth(*this, *terrain_following, time_index, depth_index, window);
+    if (fvcom) return read_fvcom_at_fixed_depth(*this, *fvcom, time_index, depth_index, window);
     return read_source_level(time_index, depth_index, window);
 }
 
@@ -563,9 +565,22 @@ ForecastSource open_forecast(const std::vector<std::string>& paths, const Foreca
     ForecastSource source;
     for (const std::string& path : paths) {
         source.files.push_back(std::make_unique<NetcdfFile>(path));
-        if (const std::optional<std::string> mesh = unstructured_mesh(*source.files.back())) {
-            throw InputError(path + ": " + *mesh + ". glidepath converts structured grids only (regular, curvilinear or " +
-                             "ROMS-style); interpolate the forecast to a longitude/latitude grid first");
+        const NetcdfFile& file = *source.files.back();
+        if (is_fvcom_mesh(file) && paths.size() == 1) {
+            if (!options.u_name.empty() && (options.u_name != "u" || options.v_name != "v")) {
+                throw InputError(path + ": an FVCOM mesh's velocities are u and v; --u and --v cannot choose others");
+            }
+            if (options.realization) throw InputError(path + ": an FVCOM mesh has no realization dimension");
+            open_fvcom_forecast(source, file, options.fixed_depths_m);
+            source.times_utc_s = time_axis_utc(source.u);
+            return source;
+        }
+        if (const std::optional<std::string> mesh = unstructured_mesh(file)) {
+            throw InputError(path + ": " + *mesh + (is_fvcom_mesh(file) ? ". An FVCOM forecast is converted from one file, "
+                                                                         "not aggregated from several"
+                                                                       : ". glidepath converts structured grids and FVCOM "
+                                                                         "meshes; interpolate the forecast to a "
+                                                                         "longitude/latitude grid first"));
         }
     }
     std::vector<const NetcdfFile*> all;

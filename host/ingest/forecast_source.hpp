@@ -16,6 +16,7 @@
 namespace glidepath {
 
 struct TerrainFollowingLevels;  // ingest/terrain_following_levels.hpp
+struct FvcomMesh;               // ingest/fvcom_mesh.hpp
 
 // Longitudes and latitudes of a horizontal grid, in degrees; longitudes are
 // raw from the file (any multiple of 360 offset).
@@ -69,6 +70,8 @@ struct GriddedVariable {
     // Levels that follow the terrain (ROMS s-coordinates): the variable is
     // read at fixed depths below the moving surface, interpolated per column.
     std::shared_ptr<const TerrainFollowingLevels> terrain_following;
+    // An FVCOM velocity: read on a lattice over its unstructured mesh.
+    std::shared_ptr<const FvcomMesh> fvcom;
     std::vector<std::string> notes;  // decisions taken while describing it, for the user
 
     std::string where() const { return file->path() + ": " + name; }

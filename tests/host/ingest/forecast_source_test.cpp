@@ -512,7 +512,7 @@ TEST_CASE("grid-relative currents on a curvilinear grid without 'angle' are rota
     CHECK(worst < 0.004);
 }
 
-TEST_CASE("unstructured meshes are refused by what they are") {
+TEST_CASE("unstructured meshes are recognised by what they are: FVCOM converted, UGRID refused") {
     const TemporaryFolder folder;
     {
         // FVCOM's layout: nodes, elements, triangles, sigma layers.
@@ -527,8 +527,8 @@ TEST_CASE("unstructured meshes are refused by what they are") {
         nc.var("u", NC_FLOAT, {"time", "siglay", "nele"}, {0.1, 0.2, 0.1, 0.2}, {{"units", "m s-1"}});
         nc.var("v", NC_FLOAT, {"time", "siglay", "nele"}, {0.0, 0.1, 0.0, 0.1}, {{"units", "m s-1"}});
     }
-    CHECK_THROWS_WITH_AS(open(folder.path("fvcom.nc")), doctest::Contains("fvcom.nc: an FVCOM unstructured triangular mesh"), InputError);
-    CHECK_THROWS_WITH_AS(open(folder.path("fvcom.nc")), doctest::Contains("structured grids only"), InputError);
+    // FVCOM goes to its converter (fvcom_mesh_test.cpp), which says what this one lacks.
+    CHECK_THROWS_WITH_AS(open(folder.path("fvcom.nc")), doctest::Contains("fvcom.nc: FVCOM mesh: no seabed depth ('h')"), InputError);
     {
         NetcdfBuilder nc(folder.path("ugrid.nc"));
         nc.dim("time", 1).dim("nMesh2_face", 2);
