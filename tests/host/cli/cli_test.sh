@@ -47,6 +47,23 @@ for side in "179.2 -179.3" "-0.8 0.7"; do
 done
 expect 0 "across 180" -- "$glidepath" tiles "$work/g360.nc" --region -2,179,2,-179 --spacing 4000 --out "$work/seam360.tile"
 expect 0 "lon -1.0" -- "$glidepath" tiles "$work/g360.nc" --region -2,-1,2,1 --spacing 4000 --out "$work/seam0.tile"
+# The same tidal jet as a z-level grid and as an FVCOM mesh: planned the same
+# within 2% (the mesh's velocity is constant over each 3 km element).
+printf '[mission]\nstart = [48.25, -52.0]\ngoal = [48.25, -51.0]\ndepart = "2024-01-01T00:00:00Z"\n[dive]\nmax_depth_m = 200.0\n' >"$work/fvcom.toml"
+for layout in grid fvcom; do
+  flag=""; [ "$layout" = fvcom ] && flag="--fvcom"
+  "$fixture" --flow tidal_jet --speed 0.35 --hours 72 --step-hours 3 --no-island $flag --out "$work/tj_$layout.nc" >/dev/null ||
+    fail "fixture generator ($layout)"
+  expect 0 "reached" -- "$glidepath" plan "$work/tj_$layout.nc" --mission "$work/fvcom.toml" --out "$work/plan_$layout"
+done
+grep -q "FVCOM mesh: .* elements" <("$glidepath" tiles "$work/tj_fvcom.nc" --depth 0,100 --spacing 4000 --out "$work/fvcom.tile" 2>&1) ||
+  fail "the FVCOM conversion was not described"
+/usr/bin/python3 - "$work/plan_grid/plan.json" "$work/plan_fvcom/plan.json" <<'PY' || fail "FVCOM and grid plans of the same flow differ by more than 2%"
+import json, sys
+grid, mesh = (json.load(open(p))["travel_time_s"] for p in sys.argv[1:3])
+print(f"tidal jet planned: grid {grid / 3600:.2f} h, FVCOM mesh {mesh / 3600:.2f} h")
+sys.exit(0 if abs(mesh / grid - 1) <= 0.02 else 1)
+PY
 # A forecast delivered as daily files, given in any order: the same tile as one file.
 "$fixture" --flow jet --hours 45 --step-hours 3 --out "$work/days.nc" >/dev/null
 "$fixture" --flow jet --hours 21 --step-hours 3 --out "$work/day1.nc" >/dev/null
