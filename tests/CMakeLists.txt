@@ -44,6 +44,7 @@ if(NOT GLIDEPATH_ONBOARD_ONLY)
   add_executable(host_tests
     test_main.cpp
     host/common/axis_interpolation_test.cpp
+    host/common/geo_types_test.cpp
     host/ingest/cf_time_test.cpp
     host/model/gridded_current_model_test.cpp
     host/plan/plan_test.cpp

@@ -1,8 +1,19 @@
 #include "common/geo_types.hpp"
 
+#include <algorithm>
 #include <cmath>
 
+#include "glidepath/units.hpp"
+
 namespace glidepath {
+
+double great_circle_km(GeoPosition a, GeoPosition b) {
+    constexpr double kMeanEarthRadiusKm = 6371.0088;
+    const double p1 = a.lat_deg * kDegToRad, p2 = b.lat_deg * kDegToRad;
+    const double dp = p2 - p1, dl = (b.lon_deg - a.lon_deg) * kDegToRad;
+    const double h = std::sin(dp / 2) * std::sin(dp / 2) + std::cos(p1) * std::cos(p2) * std::sin(dl / 2) * std::sin(dl / 2);
+    return 2 * kMeanEarthRadiusKm * std::asin(std::min(1.0, std::sqrt(h)));
+}
 
 double unwrap_longitude(double lon_deg, double centre_lon_deg) {
     double delta = std::fmod(lon_deg - centre_lon_deg + 180.0, 360.0);

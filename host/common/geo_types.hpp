@@ -20,4 +20,8 @@ struct GeoBox {
 // Longitude shifted by a multiple of 360 to lie within 180 degrees of centre.
 double unwrap_longitude(double lon_deg, double centre_lon_deg);
 
+// Great-circle distance on the mean Earth sphere (haversine), km: for sizing
+// areas, not for navigation (that is the tile frame's, by PROJ).
+double great_circle_km(GeoPosition a, GeoPosition b);
+
 }  // namespace glidepath

@@ -5,18 +5,12 @@
 #include <cstdio>
 #include <string>
 
+#include "common/geo_types.hpp"
 #include "glidepath/units.hpp"
 
 namespace glidepath {
 
 namespace {
-
-double great_circle_km(GeoPosition a, GeoPosition b) {
-    const double p1 = a.lat_deg * kDegToRad, p2 = b.lat_deg * kDegToRad;
-    const double dp = p2 - p1, dl = (b.lon_deg - a.lon_deg) * kDegToRad;
-    const double h = std::sin(dp / 2) * std::sin(dp / 2) + std::cos(p1) * std::cos(p2) * std::sin(dl / 2) * std::sin(dl / 2);
-    return 2 * 6371.0088 * std::asin(std::min(1.0, std::sqrt(h)));
-}
 
 std::string km_text(double km) {
     char text[32];
