@@ -13,6 +13,7 @@ add_library(glidepath_host STATIC
   ingest/cf_units.cpp
   ingest/remote_file.cpp
   ingest/forecast_source.cpp
+  ingest/forecast_aggregation.cpp
   ingest/gridded_currents.cpp
   ingest/horizontal_locator.cpp
   ingest/netcdf_file.cpp
