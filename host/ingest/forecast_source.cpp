@@ -460,7 +460,15 @@ ForecastSource open_forecast(const std::vector<std::string>& paths, const Foreca
             }
             if (options.realization) throw InputError(path + ": an FVCOM mesh has no realization dimension");
             open_fvcom_forecast(source, file, options.fixed_depths_m);
-            source.times_utc_s = time_axis_utc(source.u);
+            source.times_utc_s = fvcom_integer_times_utc_s(file);
+            if (source.times_utc_s.empty()) {
+                source.times_utc_s = time_axis_utc(source.u);
+            } else if (source.times_utc_s.size() != source.u.dims[0].length) {
+                throw InputError(path + ": Itime has " + std::to_string(source.times_utc_s.size()) + " steps, u " +
+                                 std::to_string(source.u.dims[0].length));
+            } else {
+                source.notes.push_back(path + ": times from the integer Itime/Itime2 (the float 'time' is good to minutes)");
+            }
             return source;
         }
         if (const std::optional<std::string> mesh = unstructured_mesh(file)) {

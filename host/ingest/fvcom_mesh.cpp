@@ -12,6 +12,7 @@
 #include "common/text_helpers.hpp"
 #include "glidepath/units.hpp"
 #include "ingest/cf_coordinates.hpp"
+#include "ingest/cf_time.hpp"
 #include "ingest/terrain_following_levels.hpp"
 
 namespace glidepath {
@@ -205,6 +206,23 @@ void open_fvcom_forecast(ForecastSource& source, const NetcdfFile& file, const s
                   where.c_str(), mesh->nodes, mesh->elements, mesh->element_size_m, mesh->layers, ny, nx, spacing,
                   mesh->depths_m.size(), mesh->surface_variable.empty() ? " (no zeta: taken as 0)" : ", zeta");
     source.notes.push_back(note);
+}
+
+std::vector<double> fvcom_integer_times_utc_s(const NetcdfFile& file) {
+    if (!file.has_variable("Itime") || !file.has_variable("Itime2")) return {};
+    const std::string where = file.path() + ": Itime";
+    const std::optional<std::string> units = file.text_attribute("Itime", "units");
+    if (!units) throw InputError(where + " has no units; its epoch is unknown, refusing to guess");
+    const CfTimeAxis axis(*units, file.text_attribute("Itime", "calendar").value_or(""), where);
+    const std::vector<double> days = file.read_all("Itime"), milliseconds = file.read_all("Itime2");
+    if (days.size() != milliseconds.size()) throw InputError(where + " and Itime2 differ in length");
+    std::vector<double> times;
+    for (std::size_t k = 0; k < days.size(); ++k) {
+        if (!std::isfinite(days[k]) || !std::isfinite(milliseconds[k])) throw InputError(where + ": a missing value");
+        times.push_back(axis.to_utc_seconds(days[k]) + milliseconds[k] / 1000.0);
+        if (k > 0 && !(times[k] > times[k - 1])) throw InputError(where + "/Itime2: times are not strictly increasing at step " + std::to_string(k));
+    }
+    return times;
 }
 
 std::vector<double> read_fvcom_at_fixed_depth(const GriddedVariable& var, const FvcomMesh& mesh, std::size_t time_index,

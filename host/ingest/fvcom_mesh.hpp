@@ -51,6 +51,11 @@ struct FvcomMesh {
 // (a Cartesian mesh, velocities without sigma layers).
 void open_fvcom_forecast(ForecastSource& source, const NetcdfFile& file, const std::vector<double>& fixed_depths_m);
 
+// FVCOM's exact times from its integer `Itime` (days, with units) and
+// `Itime2` (milliseconds of the day), UTC seconds; empty when the file lacks
+// them (its float `time` is then used, good to a few minutes only).
+std::vector<double> fvcom_integer_times_utc_s(const NetcdfFile& file);
+
 // `var` (an FVCOM velocity) at its fixed depth `level` at `time_index` over
 // `window` of its lattice, m/s, NaN outside the mesh or below the seabed.
 std::vector<double> read_fvcom_at_fixed_depth(const GriddedVariable& var, const FvcomMesh& mesh, std::size_t time_index,

@@ -69,7 +69,10 @@ void write_fvcom(const std::string& path, const Mesh& m, bool with_h = true) {
     NetcdfBuilder nc(path);
     const std::size_t nodes = m.lon.size(), elements = m.triangles.size() / 3;
     nc.dim("time", kSteps).dim("node", nodes).dim("nele", elements).dim("siglay", kLayers).dim("three", 3);
-    nc.var("time", NC_FLOAT, {"time"}, {60310.0, 60310.125}, {{"units", "days since 1858-11-17 00:00:00"}, {"time_zone", "UTC"}});
+    // The float time as FVCOM writes it, here 86 s off; Itime/Itime2 exact.
+    nc.var("time", NC_FLOAT, {"time"}, {60310.0, 60310.126}, {{"units", "days since 1858-11-17 00:00:00"}, {"time_zone", "UTC"}});
+    nc.var("Itime", NC_INT, {"time"}, {60310, 60310}, {{"units", "days since 1858-11-17 00:00:00"}, {"time_zone", "UTC"}});
+    nc.var("Itime2", NC_INT, {"time"}, {0, 10800000}, {{"units", "msec since 00:00:00"}, {"time_zone", "UTC"}});
     nc.var("lon", NC_FLOAT, {"node"}, m.lon, {{"units", "degrees_east"}});
     nc.var("lat", NC_FLOAT, {"node"}, m.lat, {{"units", "degrees_north"}});
     std::vector<double> lonc, latc, nv(3 * elements);
@@ -142,7 +145,7 @@ TEST_CASE("an FVCOM mesh is read on a lattice from the element holding each node
     CHECK_FALSE(source.grid_relative);
     REQUIRE(source.times_utc_s.size() == 2);
     CHECK(source.times_utc_s[0] == doctest::Approx(1704067200.0));  // MJD 60310 = 2024-01-01
-    CHECK(source.times_utc_s[1] - source.times_utc_s[0] == doctest::Approx(10800.0));
+    CHECK(source.times_utc_s[1] - source.times_utc_s[0] == 10800.0);  // from Itime2, not the float time
     CHECK(source.depths_m.back() == 100.0);  // the first standard depth below the deepest h (90 m + 0.3)
     const HorizontalGrid& grid = source.u.grid;
     const GridWindow all{0, grid.ny, 0, grid.nx};
