@@ -11,6 +11,12 @@
 // later than the forecast's end, can no longer be met and is skipped. The goal
 // is never skipped. If the chosen target is impassable the next is tried.
 //
+// Routes: the search at the glider's speed, then as for 0.8 and 0.65 of it,
+// until one is flown to the target by the vehicle model (glider_flight.hpp);
+// if none is, the target itself as a one-point list when that flight
+// arrives, else the ideal route. A fix past the tile's forecast replans with
+// its last currents held for up to the plan's forecast_hold_s (default 0).
+//
 // Correction: the forecast-error estimate of the mission's recent dives
 // (forecast_error_estimate.hpp): each DAC against the forecast averaged
 // along its dive, a fit of bias, amplitude, phase and displacement, a gate
