@@ -50,9 +50,10 @@ bool same_dims(const std::vector<NetcdfDimension>& a, const std::vector<NetcdfDi
     return true;
 }
 
-// Reads a coordinate-like variable with scale_factor/add_offset applied.
-std::vector<double> read_scaled(const NetcdfFile& file, const std::string& var) {
-    std::vector<double> values = file.read_all(var);
+namespace {
+
+// Raw values of `var` scaled, its fill and missing values NaN.
+std::vector<double> unpacked(const NetcdfFile& file, const std::string& var, std::vector<double> values) {
     const double scale = file.numeric_attribute(var, "scale_factor").value_or(std::vector<double>{1.0})[0];
     const double offset = file.numeric_attribute(var, "add_offset").value_or(std::vector<double>{0.0})[0];
     const auto fill = file.numeric_attribute(var, "_FillValue");
@@ -62,6 +63,15 @@ std::vector<double> read_scaled(const NetcdfFile& file, const std::string& var) 
         value = is_fill ? std::nan("") : value * scale + offset;
     }
     return values;
+}
+
+}  // namespace
+
+std::vector<double> read_scaled(const NetcdfFile& file, const std::string& var) { return unpacked(file, var, file.read_all(var)); }
+
+std::vector<double> read_scaled_slab(const NetcdfFile& file, const std::string& var, const std::vector<std::size_t>& start,
+                                     const std::vector<std::size_t>& count) {
+    return unpacked(file, var, file.read(var, start, count));
 }
 
 bool is_time_coordinate(const NetcdfFile& file, const std::string& var) {

@@ -27,8 +27,12 @@ bool is_latitude(const NetcdfFile& file, const std::string& var);
 // True if both lists name the same dimensions, in order, of the same lengths.
 bool same_dims(const std::vector<NetcdfDimension>& a, const std::vector<NetcdfDimension>& b);
 
-// Reads a coordinate-like variable with scale_factor/add_offset applied.
+// Reads a coordinate-like variable with scale_factor/add_offset applied,
+// _FillValue and missing_value NaN.
 std::vector<double> read_scaled(const NetcdfFile& file, const std::string& var);
+// The same for a hyperslab.
+std::vector<double> read_scaled_slab(const NetcdfFile& file, const std::string& var, const std::vector<std::size_t>& start,
+                                     const std::vector<std::size_t>& count);
 
 // True if the variable is a CF time coordinate ("UNITS since DATE", or axis T).
 bool is_time_coordinate(const NetcdfFile& file, const std::string& var);

@@ -17,11 +17,6 @@ namespace {
 
 std::string number(double value) { return number_text(value, 12); }
 
-// A CF attribute's values, or nullopt.
-std::optional<std::vector<double>> values_of(const NetcdfFile& file, const std::string& mapping, const char* attribute) {
-    return file.numeric_attribute(mapping, attribute);
-}
-
 std::string text_of_error(pj_ctx* context) { return proj_context_errno_string(context, proj_context_errno(context)); }
 
 }  // namespace
@@ -31,16 +26,16 @@ std::string proj_string_from_cf(const NetcdfFile& file, const std::string& mappi
     const std::string name = to_lower(attribute_or_empty(file, mapping, "grid_mapping_name"));
     if (name.empty()) throw InputError(where + " has no grid_mapping_name (nor crs_wkt or a proj4 string)");
     const auto required = [&](const char* attribute) {
-        const auto values = values_of(file, mapping, attribute);
+        const auto values = file.numeric_attribute(mapping, attribute);
         if (!values || values->empty()) throw InputError(where + " (" + name + ") has no '" + attribute + "' attribute");
         return (*values)[0];
     };
     const auto optional = [&](const char* attribute, double fallback) {
-        const auto values = values_of(file, mapping, attribute);
+        const auto values = file.numeric_attribute(mapping, attribute);
         return values && !values->empty() ? (*values)[0] : fallback;
     };
     const auto parallels = [&](std::string& text) {
-        const auto values = values_of(file, mapping, "standard_parallel");
+        const auto values = file.numeric_attribute(mapping, "standard_parallel");
         if (!values || values->empty()) throw InputError(where + " (" + name + ") has no 'standard_parallel' attribute");
         text += " +lat_1=" + number((*values)[0]) + " +lat_2=" + number(values->size() > 1 ? (*values)[1] : (*values)[0]);
     };
@@ -56,7 +51,7 @@ std::string proj_string_from_cf(const NetcdfFile& file, const std::string& mappi
                              "'longitude_of_projection_origin'");
         }
         text = "+proj=stere +lat_0=" + number(origin) + " +lon_0=" + number(lon0);
-        const auto standard = values_of(file, mapping, "standard_parallel");
+        const auto standard = file.numeric_attribute(mapping, "standard_parallel");
         if (standard && !standard->empty()) {
             text += " +lat_ts=" + number((*standard)[0]);
         } else {
@@ -82,7 +77,7 @@ std::string proj_string_from_cf(const NetcdfFile& file, const std::string& mappi
                " +k_0=" + number(required("scale_factor_at_central_meridian"));
     } else if (name == "mercator") {
         text = "+proj=merc +lon_0=" + number(required("longitude_of_projection_origin"));
-        const auto standard = values_of(file, mapping, "standard_parallel");
+        const auto standard = file.numeric_attribute(mapping, "standard_parallel");
         if (standard && !standard->empty()) {
             text += " +lat_ts=" + number((*standard)[0]);
         } else {

@@ -1,7 +1,5 @@
 #include "ingest/fvcom_mesh.hpp"
 
-#include <netcdf.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -29,22 +27,6 @@ std::vector<double> node_values(const NetcdfFile& file, const std::string& var, 
         throw InputError(file.path() + ": " + var + ": expected one value per " + dim + " (" + std::to_string(length) + ")");
     }
     return read_scaled(file, var);
-}
-
-// Raw values scaled, fill and non-finite values NaN.
-void unpack(const NetcdfFile& file, const std::string& var, std::vector<double>& values) {
-    const double scale = file.numeric_attribute(var, "scale_factor").value_or(std::vector<double>{1.0})[0];
-    const double offset = file.numeric_attribute(var, "add_offset").value_or(std::vector<double>{0.0})[0];
-    std::vector<double> fill;
-    for (const char* attribute : {"_FillValue", "missing_value"}) {
-        if (auto f = file.numeric_attribute(var, attribute)) fill.insert(fill.end(), f->begin(), f->end());
-    }
-    if (fill.empty()) fill = {NC_FILL_FLOAT, NC_FILL_DOUBLE};
-    for (double& value : values) {
-        bool missing = !std::isfinite(value);
-        for (double f : fill) missing = missing || value == f;
-        value = missing ? std::nan("") : value * scale + offset;
-    }
 }
 
 // True if (px, py) lies in the triangle a, b, c (edges included).
@@ -231,12 +213,10 @@ std::vector<double> read_fvcom_at_fixed_depth(const GriddedVariable& var, const 
     std::lock_guard<std::mutex> lock(mesh.columns_mutex);
     FvcomMesh::Columns& columns = mesh.columns[var.name == mesh.u_variable ? 0 : 1];
     if (!columns.filled || columns.time_index != time_index) {
-        std::vector<double> values = var.file->read(var.name, {time_index, 0, 0}, {1, layers, elements});
-        unpack(*var.file, var.name, values);
+        const std::vector<double> values = read_scaled_slab(*var.file, var.name, {time_index, 0, 0}, {1, layers, elements});
         std::vector<double> zeta(mesh.nodes, 0.0);
         if (!mesh.surface_variable.empty()) {
-            zeta = var.file->read(mesh.surface_variable, {time_index, 0}, {1, mesh.nodes});
-            unpack(*var.file, mesh.surface_variable, zeta);
+            zeta = read_scaled_slab(*var.file, mesh.surface_variable, {time_index, 0}, {1, mesh.nodes});
         }
         columns.depths_m.assign(elements * layers, std::nan(""));
         columns.values_m_s.assign(elements * layers, std::nan(""));

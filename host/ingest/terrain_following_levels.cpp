@@ -233,13 +233,6 @@ std::shared_ptr<const TerrainFollowingLevels> establish_terrain_following(const 
         }
         levels->surface_variable = zeta;
         levels->surface_has_time = with_time;
-        levels->surface_scale = file.numeric_attribute(zeta, "scale_factor").value_or(std::vector<double>{1.0})[0];
-        levels->surface_offset = file.numeric_attribute(zeta, "add_offset").value_or(std::vector<double>{0.0})[0];
-        for (const char* attribute : {"_FillValue", "missing_value"}) {
-            if (auto fill = file.numeric_attribute(zeta, attribute)) {
-                levels->surface_fill_raw.insert(levels->surface_fill_raw.end(), fill->begin(), fill->end());
-            }
-        }
     }
     levels->depths_m = fixed_depths_m.empty() ? standard_depth_levels_m(deepest) : fixed_depths_m;
     return levels;
@@ -268,13 +261,11 @@ std::vector<double> read_at_fixed_depth(const GriddedVariable& var, const Terrai
         std::vector<double> zeta((rj1 - rj0) * (ri1 - ri0), 0.0);
         if (!levels.surface_variable.empty()) {
             std::vector<std::size_t> start{rj0, ri0}, count{rj1 - rj0, ri1 - ri0};
-            if (levels.surface_has_time) start.insert(start.begin(), time_index), count.insert(count.begin(), 1);
-            zeta = var.file->read(levels.surface_variable, start, count);
-            for (double& z : zeta) {
-                bool fill = !std::isfinite(z);
-                for (double f : levels.surface_fill_raw) fill = fill || z == f;
-                z = fill ? std::nan("") : z * levels.surface_scale + levels.surface_offset;
+            if (levels.surface_has_time) {
+                start.insert(start.begin(), time_index);
+                count.insert(count.begin(), 1);
             }
+            zeta = read_scaled_slab(*var.file, levels.surface_variable, start, count);
         }
         for (std::size_t j = window.j0; j < window.j1; ++j) {
             for (std::size_t i = window.i0; i < window.i1; ++i) {

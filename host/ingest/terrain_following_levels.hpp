@@ -58,8 +58,6 @@ struct TerrainFollowingLevels {
     std::string surface_variable;  // zeta, "" when the file has none (taken as 0)
     std::vector<double> seabed_m;  // h at every RHO point, row-major (NaN where missing)
     StaggerOnRho stagger;          // the variable's points on the RHO grid
-    double surface_scale = 1.0, surface_offset = 0.0;
-    std::vector<double> surface_fill_raw;
     bool surface_has_time = false;
     std::vector<double> depths_m;  // the fixed depths read, positive down
     std::vector<std::size_t> surface_first;  // source levels ordered shallowest first

@@ -301,22 +301,8 @@ TEST_CASE("a window holds exactly the whole tile's samples of its cells and step
         CHECK(part.header.nt == w.nt);
         CHECK(part.header.origin_x_m == doctest::Approx(h.origin_x_m + w.x0 * h.spacing_m));
         CHECK(part.header.forecast_end_utc_s == whole.tile.times_utc_s[h.nt - 1]);
-        std::size_t mismatches = 0;
-        for (std::size_t t = 0; t < w.nt; ++t) {
-            CHECK(part.times_utc_s[t] == whole.tile.times_utc_s[w.t0 + t]);
-            for (std::size_t z = 0; z < h.nz; ++z) {
-                for (std::size_t y = 0; y < w.ny; ++y) {
-                    for (std::size_t x = 0; x < w.nx; ++x) {
-                        for (std::size_t c = 0; c < 2; ++c) {
-                            const auto a = part.samples[tile::sample_index(t, z, y, x, c, w.nx, w.ny, h.nz)];
-                            const auto b = whole.tile.samples[tile::sample_index(w.t0 + t, z, w.y0 + y, w.x0 + x, c, h.nx, h.ny, h.nz)];
-                            mismatches += a != b;
-                        }
-                    }
-                }
-            }
-        }
-        CHECK(mismatches == 0);
+        for (std::size_t t = 0; t < w.nt; ++t) CHECK(part.times_utc_s[t] == whole.tile.times_utc_s[w.t0 + t]);
+        CHECK(window_mismatches(part, w, whole.tile) == 0);
     }
     SUBCASE("a window beyond the grid is refused") {
         std::vector<std::uint8_t> memory;
@@ -403,18 +389,5 @@ TEST_CASE("a budgeted tile decodes, whole or a window, without heap allocation a
     std::vector<std::uint8_t> window_memory;
     tile::Tile part;
     REQUIRE(load_window(bytes, w, window_memory, part).ok());
-    std::size_t mismatches = 0;
-    for (std::size_t t = 0; t < w.nt; ++t) {
-        for (std::size_t z = 0; z < h.nz; ++z) {
-            for (std::size_t y = 0; y < w.ny; ++y) {
-                for (std::size_t x = 0; x < w.nx; ++x) {
-                    for (std::size_t c = 0; c < 2; ++c) {
-                        mismatches += part.samples[tile::sample_index(t, z, y, x, c, w.nx, w.ny, h.nz)] !=
-                                      decoded.samples[tile::sample_index(w.t0 + t, z, w.y0 + y, w.x0 + x, c, h.nx, h.ny, h.nz)];
-                    }
-                }
-            }
-        }
-    }
-    CHECK(mismatches == 0);
+    CHECK(window_mismatches(part, w, decoded) == 0);
 }

@@ -60,4 +60,24 @@ inline void east_north_to_plane(const TransverseMercator& tm, GeoPoint where, do
     y = east * (pe.y_m - p.y_m) / le + north * (pn.y_m - p.y_m) / ln;
 }
 
+// Samples of `part` (window `w` of a tile) that differ from the same
+// samples of `whole`.
+inline std::size_t window_mismatches(const tile::Tile& part, const tile::TileWindow& w, const tile::Tile& whole) {
+    const tile::TileHeader& h = whole.header;
+    std::size_t mismatches = 0;
+    for (std::size_t t = 0; t < w.nt; ++t) {
+        for (std::size_t z = 0; z < h.nz; ++z) {
+            for (std::size_t y = 0; y < w.ny; ++y) {
+                for (std::size_t x = 0; x < w.nx; ++x) {
+                    for (std::size_t c = 0; c < 2; ++c) {
+                        mismatches += part.samples[tile::sample_index(t, z, y, x, c, w.nx, w.ny, h.nz)] !=
+                                      whole.samples[tile::sample_index(w.t0 + t, z, w.y0 + y, w.x0 + x, c, h.nx, h.ny, h.nz)];
+                    }
+                }
+            }
+        }
+    }
+    return mismatches;
+}
+
 }  // namespace glidepath::test

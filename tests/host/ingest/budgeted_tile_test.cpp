@@ -14,6 +14,7 @@
 #include "ingest/tile_file.hpp"
 #include "ingest/tile_fidelity.hpp"
 #include "ingest/tile_update_encoder.hpp"
+#include "onboard/tile_test_support.hpp"
 #include "tile_current_model.hpp"
 #include "tile_storage.hpp"
 #include "tile_update.hpp"
@@ -148,20 +149,7 @@ TEST_CASE("a budgeted tile's window holds exactly the whole decode's samples") {
     REQUIRE(carve_window_storage(h, w, cursor, memory.data() + memory.size(), storage));
     tile::Tile part;
     REQUIRE(tile::load_tile_window(bytes.data(), bytes.size(), w, storage, part).ok());
-    std::size_t mismatches = 0;
-    for (std::size_t t = 0; t < w.nt; ++t) {
-        for (std::size_t z = 0; z < h.nz; ++z) {
-            for (std::size_t y = 0; y < w.ny; ++y) {
-                for (std::size_t x = 0; x < w.nx; ++x) {
-                    for (std::size_t c = 0; c < 2; ++c) {
-                        mismatches += part.samples[tile::sample_index(t, z, y, x, c, w.nx, w.ny, h.nz)] !=
-                                      whole.tile.samples[tile::sample_index(w.t0 + t, z, w.y0 + y, w.x0 + x, c, h.nx, h.ny, h.nz)];
-                    }
-                }
-            }
-        }
-    }
-    CHECK(mismatches == 0);
+    CHECK(test::window_mismatches(part, w, whole.tile) == 0);
     CHECK(tile::verify_tile(bytes.data(), bytes.size(), storage).ok());
 }
 
