@@ -4,11 +4,15 @@
 // the seabed minus the altitude margin) at a vertical speed; V through the
 // water; steering by the current triangle with one current estimate per
 // dive (the dive-averaged current of the previous dive, as the glider's DAC
-// is), or straight at the waypoint with current correction off; switching
-// to the next waypoint within the waypoint radius; surfacing on the timer
+// is), or straight at the waypoint with current correction off, from where
+// its dead reckoning puts it (the last fix, plus its heading at V, plus the
+// estimate when correction is on); switching to the next waypoint when that
+// dead-reckoned position is within the waypoint radius; surfacing on the timer
 // and at the end of each list, then drifting with the surface current for
 // the time at the surface (GPS fix, Iridium call). After the last list it
-// heads for the goal. The host's simulation harness (host/sim) flies the
+// heads for the goal. It arrives when it truly passes within the waypoint
+// radius of the goal, or when its dead reckoning reaches the goal and it is
+// truly within kGoalReachedByReckoningFactor radii. The host's simulation harness (host/sim) flies the
 // same rule with its own code through a "true" ocean: the oracle this
 // prediction is checked against. No heap, no exceptions.
 #pragma once
@@ -22,6 +26,12 @@
 
 namespace glidepath {
 
+// A glider whose dead reckoning puts it at the goal at the end of its
+// lists has arrived if it truly is within this many waypoint radii (the
+// list ends there and it surfaces; a pilot counts it as there). Otherwise
+// it takes a fix and heads for the goal again.
+inline constexpr double kGoalReachedByReckoningFactor = 2.0;
+
 struct VehicleModel {
     double speed_m_s = defaults::kSpeedMS;                 // horizontal, through the water
     double vertical_speed_m_s = defaults::kVerticalSpeedMS;  // dive and climb
@@ -32,6 +42,16 @@ struct VehicleModel {
     double step_s = 10.0;                                   // integration step
     bool current_correction = true;                         // u_use_current_correction
     PlanePoint initial_estimate_m_s;                        // the DAC it carries at the start (plane x/y)
+    // How its own estimates err (all 0: exact dead reckoning and dive
+    // averages); a plan is also flown with plausible errors to see that it
+    // does not rely on their absence: its dead reckoning takes the speed
+    // through the water this fraction too high; its compass reads this far
+    // off (it flies the heading turned by it, and dead-reckons the one it
+    // meant); this fraction of each surfacing's drift falls before its fix,
+    // inside the DAC's interval.
+    double dr_speed_error_fraction = 0.0;
+    double compass_bias_rad = 0.0;
+    double surface_drift_in_dac_fraction = 0.0;
 };
 
 // One goto list as flown: its waypoints (plane metres) and yo depths.
@@ -63,9 +83,42 @@ PlanePoint triangle_heading(PlanePoint to_target_m, double speed_m_s, PlanePoint
 // Flies `lists` in order from `start` at `depart_utc_s` through `field`
 // until within the waypoint radius of `goal` or `max_duration_s`. When
 // `passed_utc_s` is given it receives, for each waypoint of every list in
-// order, the time the glider switched past it (NaN if never).
+// order, the time the glider switched past it (NaN if never); `passed_at`,
+// where it truly was then (its dead reckoning said: at the waypoint).
 FlightPrediction predict_flight(const CurrentField& field, const VehicleModel& vehicle, PlanePoint start,
                                 double depart_utc_s, PlanePoint goal, const FlightList* lists, std::size_t list_count,
-                                double max_duration_s, double* passed_utc_s = nullptr);
+                                double max_duration_s, double* passed_utc_s = nullptr,
+                                PlanePoint* passed_at = nullptr);
+
+// The glider's own estimate errors a flight is also predicted with, to see
+// that it does not rely on their absence (typical magnitudes, as the
+// harness's glider has them: host/sim/glider_simulator.hpp).
+struct EstimateErrors {
+    double dr_speed_error_fraction = 0.05;
+    double compass_bias_deg = 2.0;
+    double surface_drift_in_dac_fraction = 0.2;
+};
+
+// A flight predicted with exact estimates and with the errors both ways
+// (speed and compass +, then -; the drift fraction both times).
+struct FlightSpread {
+    FlightPrediction exact;
+    std::size_t error_flights_arrived = 0;                 // of 2
+    double error_arrival_utc_s[2] = {0.0, 0.0};            // 0: that flight does not arrive
+    double latest_arrival_utc_s = 0.0;                     // of the exact flight and the error flights that arrive
+    bool arrives_robustly() const { return exact.arrived() && error_flights_arrived == 2; }
+};
+
+// predict_flight three times: exact, then with `errors` each way; the
+// passing times and places are the exact flight's.
+FlightSpread predict_flight_spread(const CurrentField& field, const VehicleModel& vehicle, const EstimateErrors& errors,
+                                   PlanePoint start, double depart_utc_s, PlanePoint goal, const FlightList* lists,
+                                   std::size_t list_count, double max_duration_s, double* passed_utc_s = nullptr,
+                                   PlanePoint* passed_at = nullptr);
+
+// Whether `a` is the better flight: it arrives with exact estimates, then
+// more of its error flights arrive, then its latest arrival is sooner by
+// more than `margin_s`, then (within the margin) its exact arrival is sooner.
+bool flies_better(const FlightSpread& a, const FlightSpread& b, double margin_s = 0.0);
 
 }  // namespace glidepath

@@ -157,9 +157,9 @@ VehicleModel plan_vehicle(const MissionPlanFile& plan, PlanePoint estimate_m_s) 
 
 }  // namespace
 
-FlightPrediction Replanner::kept_flight(const CurrentField& field, const MissionPlanFile& plan, const CurrentGotoList& current,
-                                        PlanePoint fix, double now, PlanePoint target, PlanePoint estimate_m_s,
-                                        double max_duration_s) {
+FlightSpread Replanner::kept_flight(const CurrentField& field, const MissionPlanFile& plan, const CurrentGotoList& current,
+                                    PlanePoint fix, double now, PlanePoint target, PlanePoint estimate_m_s,
+                                    double max_duration_s) {
     // Waypoints passed: a later one is nearer the fix than it is to that one.
     std::size_t first = 0;
     for (std::size_t k = 0; k + 1 < current.count; ++k) {
@@ -168,19 +168,36 @@ FlightPrediction Replanner::kept_flight(const CurrentField& field, const Mission
         }
     }
     const FlightList list{current.waypoints + first, current.count - first, current.climb_to_m, current.dive_to_m};
-    return predict_flight(field, plan_vehicle(plan, estimate_m_s), fix, now, target, &list, 1, max_duration_s);
+    return predict_flight_spread(field, plan_vehicle(plan, estimate_m_s), EstimateErrors{}, fix, now, target, &list, 1,
+                                 max_duration_s);
 }
 
-FlightPrediction Replanner::flown_eta(const CurrentField& field, const MissionPlanFile& plan, const ReplanResult& result,
-                                      PlanePoint fix, double now, PlanePoint target, PlanePoint estimate_m_s) {
+FlightSpread Replanner::flown_eta(const CurrentField& field, const MissionPlanFile& plan, const ReplanResult& result,
+                                  PlanePoint fix, double now, PlanePoint target, PlanePoint estimate_m_s) {
     // The ETA as the glider flies the list (vehicle model), starting
     // with the DAC it measured as its estimate.
     PlanePoint list_points[kMaxReplanWaypoints];
     for (std::size_t w = 0; w < result.waypoint_count; ++w) list_points[w] = result.waypoints[w].position;
     const FlightList list{list_points, result.waypoint_count, result.climb_to_m, result.dive_to_m};
     const double ideal_s = result.ideal_eta_utc_s - now;
-    return predict_flight(field, plan_vehicle(plan, estimate_m_s), fix, now, target, &list, 1, 4.0 * ideal_s + 86400.0);
+    return predict_flight_spread(field, plan_vehicle(plan, estimate_m_s), EstimateErrors{}, fix, now, target, &list, 1,
+                                 4.0 * ideal_s + 86400.0);
 }
+
+namespace {
+
+// `result`'s ETA from `spread` (the ideal one where the exact flight does not arrive).
+void take_flight(const FlightSpread& spread, double target_planned_utc_s, ReplanResult& result) {
+    const FlightPrediction& flight = spread.exact;
+    result.eta_flown = flight.arrived();
+    result.flight_end = flight.end;
+    result.eta_utc_s = flight.arrived() ? flight.arrival_utc_s : result.ideal_eta_utc_s;
+    result.error_flights_arrived = spread.error_flights_arrived;
+    result.eta_latest_utc_s = flight.arrived() ? spread.latest_arrival_utc_s : 0.0;
+    result.lateness_s = result.eta_utc_s - target_planned_utc_s;
+}
+
+}  // namespace
 
 void Replanner::take_route(const MissionPlanFile& plan, std::size_t found_count, bool refine, ReplanResult& result) {
     std::size_t count = planner_.smooth(space_, path_, found_count);
@@ -284,6 +301,7 @@ ReplanResult Replanner::replan_through(const tile::Tile& tile, const TileCurrent
         // of a slower glider, which keep clear of such currents.
         bool have_route = false;
         ReplanResult first_try;  // the ideal route, when no flight arrives
+        FlightSpread result_spread, first_spread;  // their flights
         for (std::size_t attempt = 0; attempt < kPlanningSpeedAttempts; ++attempt) {
             PlanRequest request = replan_request(tile.header, plan, fix, targets[k], now);
             request.travel.speed_m_s = plan.speed_m_s * kPlanningSpeedFactors[attempt];
@@ -307,12 +325,9 @@ ReplanResult Replanner::replan_through(const tile::Tile& tile, const TileCurrent
             if (found.status == PlanStatus::impassable || found.waypoint_count < 2) break;  // try the next target
             take_route(plan, found.waypoint_count, found.fan_vertices > 0, result);
             result.target_index = static_cast<int>(k);
-            const FlightPrediction flight =
-                flown_eta(corrected, plan, result, fix, now, targets[k], measured);
-            result.eta_flown = flight.arrived();
-            result.flight_end = flight.end;
-            result.eta_utc_s = flight.arrived() ? flight.arrival_utc_s : result.ideal_eta_utc_s;
-            result.lateness_s = result.eta_utc_s - plan.targets[k].planned_utc_s;
+            result_spread = flown_eta(corrected, plan, result, fix, now, targets[k], measured);
+            take_flight(result_spread, plan.targets[k].planned_utc_s, result);
+            if (!have_route) first_spread = result_spread;
             result.status = found.status == PlanStatus::budget_exhausted ? ReplanStatus::partial : ReplanStatus::planned;
             const bool first_route = !have_route;
             have_route = true;
@@ -323,6 +338,7 @@ ReplanResult Replanner::replan_through(const tile::Tile& tile, const TileCurrent
         if (!result.eta_flown) {
             const std::uint64_t expansions = result.expansions;  // all attempts count
             result = first_try;
+            result_spread = first_spread;
             result.expansions = expansions;
             // No route is flown to the target by the glider's own steering:
             // the target itself as the list (a pilot's goto), if that flight
@@ -330,28 +346,25 @@ ReplanResult Replanner::replan_through(const tile::Tile& tile, const TileCurrent
             ReplanResult direct = result;
             direct.waypoint_count = 1;
             direct.waypoints[0] = PlanWaypoint{targets[k], result.ideal_eta_utc_s, result.waypoints[0].profile_index};
-            const FlightPrediction flight = flown_eta(corrected, plan, direct, fix, now, targets[k], measured);
-            if (flight.arrived()) {
+            const FlightSpread direct_spread = flown_eta(corrected, plan, direct, fix, now, targets[k], measured);
+            if (direct_spread.exact.arrived()) {
                 result = direct;
-                result.eta_flown = true;
-                result.flight_end = flight.end;
-                result.eta_utc_s = flight.arrival_utc_s;
-                result.lateness_s = result.eta_utc_s - plan.targets[k].planned_utc_s;
+                result_spread = direct_spread;
+                take_flight(direct_spread, plan.targets[k].planned_utc_s, result);
             }
         }
         // Keep the list being flown unless the new route is clearly earlier.
         if (current != nullptr && current->count > 0) {
             const double horizon_s = result.eta_flown ? 2.0 * (result.eta_utc_s - now) + 86400.0 : 4.0 * (result.ideal_eta_utc_s - now) + 86400.0;
-            const FlightPrediction kept = kept_flight(corrected, plan, *current, fix, now, targets[k], measured, horizon_s);
-            if (kept.arrived()) {
-                result.kept_eta_utc_s = kept.arrival_utc_s;
-                const double margin_s = std::fmax(kReplaceMarginS, kReplaceMarginFraction * (kept.arrival_utc_s - now));
-                if (!result.eta_flown || result.eta_utc_s > kept.arrival_utc_s - margin_s) {
+            const FlightSpread kept = kept_flight(corrected, plan, *current, fix, now, targets[k], measured, horizon_s);
+            if (kept.exact.arrived()) {
+                result.kept_eta_utc_s = kept.exact.arrival_utc_s;
+                // Replaced only by a route that flies better with the glider's
+                // estimate errors too, its latest arrival earlier by the margin.
+                const double margin_s = std::fmax(kReplaceMarginS, kReplaceMarginFraction * (kept.exact.arrival_utc_s - now));
+                if (!result.eta_flown || !flies_better(result_spread, kept, margin_s)) {
                     result.status = ReplanStatus::kept;
-                    result.eta_utc_s = kept.arrival_utc_s;
-                    result.eta_flown = true;
-                    result.flight_end = kept.end;
-                    result.lateness_s = result.eta_utc_s - plan.targets[k].planned_utc_s;
+                    take_flight(kept, plan.targets[k].planned_utc_s, result);
                 }
             }
         }

@@ -87,6 +87,11 @@ struct ReplanResult {
     double kept_eta_utc_s = 0.0;     // the list being flown, flown on to the target (0: no list given, or it does not arrive)
     double ideal_eta_utc_s = 0.0;    // the search's, with ideal steering and no surfacings
     bool eta_flown = false;          // eta from the vehicle model (false: it did not arrive; eta is ideal)
+    // The list also flown with the glider's own estimate errors both ways
+    // (onboard/glider_flight.hpp EstimateErrors): how many of the two
+    // arrive, and the latest arrival (with eta's) when eta is flown.
+    std::size_t error_flights_arrived = 0;
+    double eta_latest_utc_s = 0.0;
     FlightEnd flight_end = FlightEnd::out_of_time;  // how the vehicle model's flight of the list ended
     double lateness_s = 0.0;         // eta minus the target's planned time
     std::size_t waypoint_count = 0;  // goto waypoints (the fix excluded)
@@ -139,13 +144,14 @@ private:
     void take_route(const MissionPlanFile& plan, std::size_t found_count, bool refine, ReplanResult& result);
     // `result`'s goto list flown from the fix by the vehicle model, with
     // `estimate_m_s` (the measured DAC) as the glider's first estimate.
-    static FlightPrediction flown_eta(const CurrentField& field, const MissionPlanFile& plan, const ReplanResult& result,
-                                      PlanePoint fix, double now, PlanePoint target, PlanePoint estimate_m_s);
+    // Flown exactly and with the glider's estimate errors both ways.
+    static FlightSpread flown_eta(const CurrentField& field, const MissionPlanFile& plan, const ReplanResult& result,
+                                  PlanePoint fix, double now, PlanePoint target, PlanePoint estimate_m_s);
     // `current`, from its first waypoint not yet passed, flown on from the
-    // fix to `target` by the vehicle model.
-    static FlightPrediction kept_flight(const CurrentField& field, const MissionPlanFile& plan, const CurrentGotoList& current,
-                                        PlanePoint fix, double now, PlanePoint target, PlanePoint estimate_m_s,
-                                        double max_duration_s);
+    // fix to `target` by the vehicle model, exactly and with the errors.
+    static FlightSpread kept_flight(const CurrentField& field, const MissionPlanFile& plan, const CurrentGotoList& current,
+                                    PlanePoint fix, double now, PlanePoint target, PlanePoint estimate_m_s,
+                                    double max_duration_s);
 
     Planner planner_;
     PlanningSpace space_;

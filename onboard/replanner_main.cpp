@@ -462,6 +462,12 @@ int write_outputs(const Options& o, const ReplanResult& result, const tile::Tile
                 e.newest_track_known ? "previous_fix" : "fix_only(state lacks prev_time_utc_s/prev_lat_deg/prev_lon_deg)",
                 e.newest_profile_known ? "flown" : "mission_range(state lacks climb_to_m/dive_to_m)");
     if (history_note[0] != '\0') text.append(" dac_history=\"%s\"", history_note);
+    if (result.eta_flown) {
+        // The same list flown with the glider's own estimate errors both ways.
+        char latest_eta[32];
+        iso_time(result.eta_latest_utc_s, latest_eta, sizeof latest_eta);
+        text.append(" error_flights_arrived=%zu/2 eta_latest=%s", result.error_flights_arrived, latest_eta);
+    }
     if (result.kept_eta_utc_s > 0) {
         char kept_eta[32];
         iso_time(result.kept_eta_utc_s, kept_eta, sizeof kept_eta);

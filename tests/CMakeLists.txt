@@ -12,6 +12,7 @@ add_executable(onboard_tests
   onboard/dive_profiles_test.cpp
   onboard/dac_history_test.cpp
   onboard/forecast_error_estimate_test.cpp
+  onboard/glider_flight_test.cpp
   onboard/planner_test.cpp
   onboard/replanner_test.cpp
   onboard/tile_current_model_test.cpp

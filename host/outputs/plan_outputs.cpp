@@ -32,8 +32,10 @@ const char* choice_name(ProfileChoice choice) {
     return choice == ProfileChoice::fastest ? "fastest" : "deepest";
 }
 
+// A route waypoint: where and when the glider will be; `commanded`, where
+// its goto list points it to be carried there (only where displaced).
 nlohmann::json waypoint_json(const RouteWaypoint& w, double depart_utc_s) {
-    return {{"lat", w.geo.lat_deg},
+    nlohmann::json json = {{"lat", w.geo.lat_deg},
             {"lon", w.geo.lon_deg},
             {"x_m", w.plan.position.x_m},
             {"y_m", w.plan.position.y_m},
@@ -42,6 +44,19 @@ nlohmann::json waypoint_json(const RouteWaypoint& w, double depart_utc_s) {
             {"ideal_elapsed_s", w.ideal_arrival_utc_s - depart_utc_s},
             {"climb_to_m", w.climb_to_m},
             {"dive_to_m", w.dive_to_m}};
+    if (w.commanded) {
+        json["commanded"] = {{"lat", w.commanded->lat_deg},
+                             {"lon", w.commanded->lon_deg},
+                             {"offset_m", std::hypot(w.commanded_position.x_m - w.plan.position.x_m,
+                                                     w.commanded_position.y_m - w.plan.position.y_m)}};
+    }
+    return json;
+}
+
+// Error flight `e`'s travel time (null: it does not arrive).
+nlohmann::json error_travel_time(const PlannedMission& plan, std::size_t e) {
+    const double arrival = plan.flight_spread.error_arrival_utc_s[e];
+    return arrival > 0.0 ? nlohmann::json(arrival - plan.request.depart_utc_s) : nlohmann::json();
 }
 
 std::string plan_json(const PlannedMission& plan, const PlanContext& context) {
@@ -89,6 +104,16 @@ std::string plan_json(const PlannedMission& plan, const PlanContext& context) {
         {"surface_interval_h", m.surface_interval_h},
         {"surface_time_min", m.surface_time_min},
         {"vertical_speed_m_s", m.vertical_speed_m_s},
+        {"with_estimate_errors",
+         {{"model", "the same flight with the glider's own estimate errors: dead-reckoning speed +5% and compass "
+                    "+2 degrees, then -5% and -2 degrees; a fifth of each surfacing's drift in its DAC"},
+          {"flights_arrived", plan.flight_spread.error_flights_arrived},
+          {"flights", 2},
+          {"travel_times_s", {error_travel_time(plan, 0), error_travel_time(plan, 1)}},
+          {"latest_travel_time_s", plan.flight.arrived() ? nlohmann::json(plan.flight_spread.latest_arrival_utc_s - depart)
+                                                         : nlohmann::json()}}},
+        {"waypoints_commanded_displaced",
+         std::count_if(plan.route.begin(), plan.route.end(), [](const RouteWaypoint& w) { return w.commanded.has_value(); })},
         {"ideal_travel_time_s", ideal_arrival - depart},
         {"ideal_travel_time", format_duration(ideal_arrival - depart)}};
     nlohmann::json json = {
@@ -181,10 +206,21 @@ std::string goto_file(const GotoList& list, std::size_t index, std::size_t count
                                                         ".ma then (or let glidepath-onboard replan)"
                                                   : "\nthe last list: it ends at the goal");
     std::vector<std::string> comments;
-    for (const RouteWaypoint& w : list.waypoints) comments.push_back("planned " + iso(w.plan.arrival_utc_s));
+    for (const RouteWaypoint& w : list.waypoints) {
+        if (w.commanded) {
+            char lat[24], lon[24];
+            format_gliderdos_coordinate(w.geo.lat_deg, lat, sizeof lat);
+            format_gliderdos_coordinate(w.geo.lon_deg, lon, sizeof lon);
+            comments.push_back(std::string("commanded for planned point ") + lon + " " + lat + " at " +
+                               iso(w.plan.arrival_utc_s));
+        } else {
+            comments.push_back("planned " + iso(w.plan.arrival_utc_s));
+        }
+    }
     std::vector<GotoWaypoint> lines(list.waypoints.size());
     for (std::size_t k = 0; k < lines.size(); ++k) {
-        lines[k].position = GeoPoint{list.waypoints[k].geo.lat_deg, list.waypoints[k].geo.lon_deg};
+        const GeoPosition& steered = list.waypoints[k].commanded ? *list.waypoints[k].commanded : list.waypoints[k].geo;
+        lines[k].position = GeoPoint{steered.lat_deg, steered.lon_deg};
         lines[k].comment = comments[k].c_str();
     }
     std::vector<char> text(4096 + 256 * lines.size());

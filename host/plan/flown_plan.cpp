@@ -34,8 +34,9 @@ std::vector<FlightList> flight_lists(const PlannedMission& plan, const Transvers
     for (const GotoList& list : plan.goto_lists) {
         points.emplace_back();
         for (const RouteWaypoint& w : list.waypoints) {
+            const GeoPosition& g = w.commanded ? *w.commanded : w.geo;
             points.back().push_back(frame.forward(
-                GeoPoint{gliderdos_written_degrees(w.geo.lat_deg), gliderdos_written_degrees(w.geo.lon_deg)}));
+                GeoPoint{gliderdos_written_degrees(g.lat_deg), gliderdos_written_degrees(g.lon_deg)}));
         }
     }
     std::vector<FlightList> lists;
@@ -46,17 +47,106 @@ std::vector<FlightList> flight_lists(const PlannedMission& plan, const Transvers
     return lists;
 }
 
+// How long a flight of the plan may take before it counts as not arriving.
+double flight_limit_s(const PlannedMission& plan) {
+    const double ideal_s = plan.route.back().ideal_arrival_utc_s - plan.request.depart_utc_s;
+    return std::max(30.0 * 86400.0, 4.0 * ideal_s);
+}
+
 // The route's lists flown by the vehicle model; `passed` gets each route
-// waypoint's passing time after the start.
-FlightPrediction fly(const PlannedMission& plan, const CurrentField& field, const TransverseMercator& frame, bool current_correction,
-                     std::vector<double>& passed) {
+// waypoint's passing time after the start (when the glider switched past
+// its commanded point), `passed_at` where the glider truly was then.
+FlightPrediction fly(const PlannedMission& plan, const CurrentField& field, const TransverseMercator& frame, const VehicleModel& vehicle,
+                     std::vector<double>& passed, std::vector<PlanePoint>* passed_at = nullptr) {
     std::vector<std::vector<PlanePoint>> points;
     const std::vector<FlightList> lists = flight_lists(plan, frame, points);
-    passed.assign(plan.route.size() > 0 ? plan.route.size() - 1 : 0, 0.0);
-    const double ideal_s = plan.route.back().ideal_arrival_utc_s - plan.request.depart_utc_s;
-    const double max_s = std::max(30.0 * 86400.0, 4.0 * ideal_s);
-    return predict_flight(field, vehicle_model(plan.mission, current_correction), plan.request.start,
-                          plan.request.depart_utc_s, plan.request.goal, lists.data(), lists.size(), max_s, passed.data());
+    const std::size_t count = plan.route.size() > 0 ? plan.route.size() - 1 : 0;
+    passed.assign(count, 0.0);
+    if (passed_at != nullptr) passed_at->assign(count, PlanePoint{});
+    return predict_flight(field, vehicle, plan.request.start,
+                          plan.request.depart_utc_s, plan.request.goal, lists.data(), lists.size(), flight_limit_s(plan), passed.data(),
+                          passed_at != nullptr ? passed_at->data() : nullptr);
+}
+
+bool sooner(const FlightPrediction& a, const FlightPrediction& b) {
+    return a.arrived() && (!b.arrived() || a.arrival_utc_s < b.arrival_utc_s);
+}
+
+// Commands route waypoint k + 1 at its planned point plus offsets[k] (none
+// where the offset is zero) and rebuilds the goto lists.
+void command_offsets(PlannedMission& plan, const TransverseMercator& frame, const std::vector<PlanePoint>& offsets) {
+    for (std::size_t k = 0; k < offsets.size(); ++k) {
+        RouteWaypoint& w = plan.route[k + 1];
+        if (offsets[k].x_m == 0.0 && offsets[k].y_m == 0.0) {
+            w.commanded.reset();
+            continue;
+        }
+        w.commanded_position = PlanePoint{w.plan.position.x_m + offsets[k].x_m, w.plan.position.y_m + offsets[k].y_m};
+        const GeoPoint g = frame.inverse(w.commanded_position);
+        w.commanded = GeoPosition{g.lat_deg, g.lon_deg};
+    }
+    split_route(plan);
+}
+
+constexpr int kDisplacementIterations = 6;
+constexpr double kDisplacementGain = 0.5;             // of each miss moved per iteration (1 oscillates: surfacings shift)
+constexpr double kDisplacementConvergedM = 50.0;   // every passing point this close to the planned one: done
+constexpr double kMaxDisplacementM = 20000.0;      // no commanded point further from its planned one
+
+// Displaced waypoints (GENIoS-style, Chang et al. 2015): the glider switches
+// past a waypoint when its dead reckoning says it is there, while the
+// current its estimate leaves out has carried it elsewhere. Each commanded
+// point is moved by half the miss, the planned point less where the vehicle
+// model's glider truly was when it switched, and the lists are flown again
+// (a damped fixed-point iteration; it does not always converge, because a
+// moved point moves the surfacings). The soonest of those flights is kept if it
+// arrives sooner than `flight` (the lists as they stand); a commanded point
+// whose way from the planned point crosses land, shallows or a restricted
+// area is not moved. `passed` then holds the kept flight's passing times.
+bool displace_waypoints(PlannedMission& plan, const PlanningSpace& space, const TransverseMercator& frame,
+                        bool current_correction, FlightPrediction& flight, std::vector<double>& passed) {
+    const std::size_t count = plan.route.size() - 1;
+    std::vector<PlanePoint> offsets(count), best_offsets(count), passed_at;
+    std::vector<double> trial_passed;
+    bool improved = false;
+    const VehicleModel vehicle = vehicle_model(plan.mission, current_correction);
+    FlightPrediction trial = fly(plan, space.field(), frame, vehicle, trial_passed, &passed_at);
+    for (int iteration = 0; iteration < kDisplacementIterations; ++iteration) {
+        double worst_miss_m = 0.0, sum_squared_miss = 0.0;
+        std::size_t misses = 0;
+        bool moved = false;
+        for (std::size_t k = 0; k < count; ++k) {
+            // Never switched past: ended short of it (no miss to correct), or
+            // arrived at the goal, truly, before its dead reckoning got there.
+            if (!std::isfinite(passed_at[k].x_m)) {
+                if (!trial.arrived()) break;
+                continue;
+            }
+            const PlanePoint planned = plan.route[k + 1].plan.position;
+            const PlanePoint miss{planned.x_m - passed_at[k].x_m, planned.y_m - passed_at[k].y_m};
+            worst_miss_m = std::max(worst_miss_m, std::hypot(miss.x_m, miss.y_m));
+            PlanePoint next{offsets[k].x_m + kDisplacementGain * miss.x_m, offsets[k].y_m + kDisplacementGain * miss.y_m};
+            sum_squared_miss += miss.x_m * miss.x_m + miss.y_m * miss.y_m;
+            ++misses;
+            const double length_m = std::hypot(next.x_m, next.y_m);
+            if (length_m > kMaxDisplacementM) next = PlanePoint{next.x_m * kMaxDisplacementM / length_m, next.y_m * kMaxDisplacementM / length_m};
+            const PlanePoint commanded{planned.x_m + next.x_m, planned.y_m + next.y_m};
+            if (space.segment_block(planned, commanded) != NavigabilityBlock::none) continue;
+            moved = moved || next.x_m != offsets[k].x_m || next.y_m != offsets[k].y_m;
+            offsets[k] = next;
+        }
+        if (worst_miss_m < kDisplacementConvergedM || !moved) break;
+        command_offsets(plan, frame, offsets);
+        trial = fly(plan, space.field(), frame, vehicle, trial_passed, &passed_at);
+        if (sooner(trial, flight)) {
+            flight = trial;
+            passed = trial_passed;
+            best_offsets = offsets;
+            improved = true;
+        }
+    }
+    command_offsets(plan, frame, improved ? best_offsets : std::vector<PlanePoint>(count));
+    return improved;
 }
 
 // The plan as the glider will fly it: its goto lists flown by the vehicle
@@ -85,6 +175,30 @@ void note_held_forecast(PlannedMission& plan, const CurrentField& field) {
     }
 }
 
+// A way of flying the route: the steering mode, the commanded points and
+// the vehicle model's flights, exact and with estimate errors.
+struct FlightCandidate {
+    bool current_correction = true;
+    std::vector<std::optional<GeoPosition>> commanded;  // per route waypoint
+    FlightSpread spread;
+    std::vector<double> passed;                        // the exact flight's
+};
+
+// `plan`'s lists as they stand, flown exactly and with estimate errors.
+FlightCandidate fly_candidate(const PlannedMission& plan, const CurrentField& field, const TransverseMercator& frame,
+                              bool current_correction) {
+    FlightCandidate c;
+    c.current_correction = current_correction;
+    for (const RouteWaypoint& w : plan.route) c.commanded.push_back(w.commanded);
+    std::vector<std::vector<PlanePoint>> points;
+    const std::vector<FlightList> lists = flight_lists(plan, frame, points);
+    c.passed.assign(plan.route.size() > 0 ? plan.route.size() - 1 : 0, 0.0);
+    c.spread = predict_flight_spread(field, vehicle_model(plan.mission, current_correction), EstimateErrors{},
+                                     plan.request.start, plan.request.depart_utc_s, plan.request.goal, lists.data(),
+                                     lists.size(), flight_limit_s(plan), c.passed.data());
+    return c;
+}
+
 }  // namespace
 
 void fly_plan(PlannedMission& plan, const PlanningSpace& space, const TransverseMercator& frame) {
@@ -93,18 +207,29 @@ void fly_plan(PlannedMission& plan, const PlanningSpace& space, const Transverse
     std::vector<bool> modes;
     if (m.current_correction != CurrentCorrection::off) modes.push_back(true);
     if (m.current_correction != CurrentCorrection::on) modes.push_back(false);
-    std::vector<double> passed, best_passed;
-    const auto better = [](const FlightPrediction& a, const FlightPrediction& b) {
-        return a.arrived() && (!b.arrived() || a.arrival_utc_s < b.arrival_utc_s);
+    // Each steering mode with the planned points commanded, then with
+    // displaced ones; the candidate preferred (robust to estimate errors,
+    // then soonest) is the plan's.
+    std::optional<FlightCandidate> chosen;
+    const auto consider = [&](FlightCandidate c) {
+        if (!chosen || flies_better(c.spread, chosen->spread)) chosen = std::move(c);
     };
     for (bool mode : modes) {
-        const FlightPrediction flight = fly(plan, field, frame, mode, passed);
-        if (best_passed.empty() || better(flight, plan.flight)) {
-            plan.flight = flight;
-            plan.current_correction = mode;
-            best_passed = passed;
-        }
+        for (RouteWaypoint& w : plan.route) w.commanded.reset();
+        split_route(plan);
+        FlightCandidate planned_points = fly_candidate(plan, field, frame, mode);
+        FlightPrediction flight = planned_points.spread.exact;
+        std::vector<double> passed = planned_points.passed;
+        consider(std::move(planned_points));
+        if (displace_waypoints(plan, space, frame, mode, flight, passed)) consider(fly_candidate(plan, field, frame, mode));
     }
+    for (std::size_t k = 0; k < plan.route.size(); ++k) {
+        plan.route[k].commanded = chosen->commanded[k];
+        if (chosen->commanded[k]) plan.route[k].commanded_position = frame.forward(GeoPoint{chosen->commanded[k]->lat_deg, chosen->commanded[k]->lon_deg});
+    }
+    split_route(plan);
+    plan.flight = chosen->spread.exact;
+    plan.current_correction = chosen->current_correction;
     // The straight line, flown with correction on: what a pilot would do;
     // waypoints on it at the subordinate target spacing, so that a replan
     // on board still has targets.
@@ -118,6 +243,7 @@ void fly_plan(PlannedMission& plan, const PlanningSpace& space, const Transverse
     for (int k = 1; k <= pieces; ++k) {
         const double f = static_cast<double>(k) / pieces;
         RouteWaypoint w = plan.route.back();
+        w.commanded.reset();
         w.climb_to_m = plan.goto_lists.front().climb_to_m;
         w.dive_to_m = plan.goto_lists.front().dive_to_m;
         if (k < pieces) {
@@ -130,26 +256,36 @@ void fly_plan(PlannedMission& plan, const PlanningSpace& space, const Transverse
         straight.route.push_back(w);
     }
     split_route(straight);
-    std::vector<double> straight_passed;
-    const FlightPrediction straight_flight = fly(straight, field, frame, true, straight_passed);
+    FlightCandidate straight_candidate = fly_candidate(straight, field, frame, true);
+    const FlightPrediction& straight_flight = straight_candidate.spread.exact;
     if (straight_flight.arrived() && space.segment_block(plan.request.start, plan.request.goal) == NavigabilityBlock::none) plan.straight_line_flown_s = straight_flight.arrival_utc_s - plan.request.depart_utc_s;
     // Only a straight line clear of land, shallows and restricted areas.
     const bool straight_clear = space.segment_block(plan.request.start, plan.request.goal) == NavigabilityBlock::none;
-    if (straight_clear && better(straight_flight, plan.flight)) {
-        plan.notes.push_back("the straight line, flown with current correction, arrives sooner than the planned track "
+    if (straight_clear && flies_better(straight_candidate.spread, chosen->spread)) {
+        plan.notes.push_back("the straight line, flown with current correction, arrives sooner (or more surely with the glider's estimate errors) than the planned track "
                              "flown by the glider's own steering: the plan is the straight line");
         plan.route = straight.route;
         plan.route_length_m = plan.straight_line_length_m;
         plan.flight = straight_flight;
         plan.current_correction = true;
-        best_passed = straight_passed;
+        chosen = std::move(straight_candidate);
     }
+    plan.flight_spread = chosen->spread;
+    const std::vector<double>& best_passed = chosen->passed;
     if (!plan.flight.arrived()) {
         plan.notes.push_back(std::string("the glider's own steering does not reach the goal through the forecast (") +
                              flight_end_name(plan.flight.end) + "): the times are those of ideal steering");
         split_route(plan);
         note_held_forecast(plan, field);
         return;
+    }
+    std::size_t displaced = 0;
+    for (const RouteWaypoint& w : plan.route) displaced += w.commanded ? 1 : 0;
+    if (displaced > 0) {
+        plan.notes.push_back(std::to_string(displaced) + " of " + std::to_string(plan.route.size() - 1) +
+                             " waypoints are commanded displaced from the planned track, so that the glider's own "
+                             "steering and dead reckoning carry it through the planned points (plan.json "
+                             "waypoints[].commanded)");
     }
     for (std::size_t k = 1; k < plan.route.size(); ++k) {
         if (std::isfinite(best_passed[k - 1])) plan.route[k].plan.arrival_utc_s = best_passed[k - 1];
@@ -158,5 +294,9 @@ void fly_plan(PlannedMission& plan, const PlanningSpace& space, const Transverse
     split_route(plan);
     note_held_forecast(plan, field);
 }
+
+bool flies_better(const PlannedMission& a, const PlannedMission& b) { return flies_better(a.flight_spread, b.flight_spread); }
+
+bool flies_robustly(const PlannedMission& plan) { return plan.flight_spread.arrives_robustly(); }
 
 }  // namespace glidepath

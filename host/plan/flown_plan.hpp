@@ -19,4 +19,12 @@ VehicleModel vehicle_model(const Mission& mission, bool current_correction);
 // lists as flown; notes what it decided in plan.notes.
 void fly_plan(PlannedMission& plan, const PlanningSpace& space, const TransverseMercator& frame);
 
+// Whether flown plan `a` is the better one to fly: it arrives with exact
+// estimates, then more of its flights with estimate errors arrive, then its
+// latest arrival is sooner, then its exact one.
+bool flies_better(const PlannedMission& a, const PlannedMission& b);
+
+// Whether `plan` arrives with exact estimates and with each set of errors.
+bool flies_robustly(const PlannedMission& plan);
+
 }  // namespace glidepath

@@ -14,6 +14,10 @@
 
 namespace glidepath {
 
+// The ideal time a route with fewer waypoints may give up (Table II marker
+// V), as a fraction of the ideal travel time, when the mission sets none.
+constexpr double kFewerWaypointsExtraFraction = 0.01;
+
 namespace {
 
 // The default lattice's largest vertex count (see plan_mission).
@@ -305,11 +309,21 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
         return candidate;
     };
     if (m.extra_time_for_fewer_waypoints_s <= 0.0) {
-        PlannedMission candidate = route_candidate(unrefined);
-        if (candidate.flight.arrived() &&
-            (!plan.flight.arrived() || candidate.flight.arrival_utc_s < plan.flight.arrival_utc_s)) {
-            plan = std::move(candidate);
-            relink(plan);
+        // Fewer, longer legs: the glider switches waypoints by dead
+        // reckoning, so each one it passes is where its estimate's error
+        // can set it off the track; giving up a little of the ideal time
+        // for fewer waypoints often flies sooner (docs/planning.md).
+        std::vector<PlanWaypoint> fewer(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(count));
+        const double ideal_s = fewer.back().arrival_utc_s - r.depart_utc_s;
+        fewer.resize(planner.reduce(space, fewer.data(), fewer.size(), 2, kFewerWaypointsExtraFraction * ideal_s));
+        const std::vector<PlanWaypoint>& reduced = fewer;
+        for (const std::vector<PlanWaypoint>* other : {&unrefined, &reduced}) {
+            if (other == &reduced && reduced.size() == count) continue;  // nothing removed
+            PlannedMission candidate = route_candidate(*other);
+            if (flies_better(candidate, plan)) {
+                plan = std::move(candidate);
+                relink(plan);
+            }
         }
     }
     // A track the glider cannot fly by its own steering (a strong current
@@ -317,7 +331,7 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
     // which keeps clear of currents close to its speed, and fly that,
     // refined or, failing that, as smoothed.
     for (const double factor : {0.8, 0.65, 0.5}) {
-        if (plan.flight.arrived()) break;
+        if (flies_robustly(plan)) break;
         PlanRequest slower = r;
         slower.travel.speed_m_s = m.speed_m_s * factor;
         if (sized.space.build(field, slower) != SpaceStatus::ready) break;
@@ -328,13 +342,17 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
         planner.refine(space, path.data(), found_count);
         PlannedMission candidate =
             route_candidate(std::vector<PlanWaypoint>(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(found_count)));
-        if (!candidate.flight.arrived()) candidate = route_candidate(smoothed);
-        if (!candidate.flight.arrived()) continue;
+        if (!flies_robustly(candidate)) {
+            PlannedMission as_smoothed = route_candidate(smoothed);
+            if (flies_better(as_smoothed, candidate)) candidate = std::move(as_smoothed);
+        }
+        if (!flies_better(candidate, plan)) continue;
         candidate.notes.push_back("the track planned for " + fixed_text(m.speed_m_s, 2) +
-                                  " m/s cannot be flown by the glider's own steering; planned as for " +
+                                  " m/s cannot be flown by the glider's own steering (or fails with its estimate "
+                                  "errors); planned as for " +
                                   fixed_text(slower.travel.speed_m_s, 2) + " m/s (ideal times are for that speed)");
         plan = std::move(candidate);
-            relink(plan);
+        relink(plan);
     }
     plan.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     relink(plan);

@@ -42,6 +42,13 @@ struct RouteWaypoint {
     PlanWaypoint plan;  // arrival: when the glider will pass it (the vehicle model's prediction)
     double ideal_arrival_utc_s = 0.0;  // the search's time, with ideal steering and no surfacings
     double climb_to_m = 0.0, dive_to_m = 0.0;  // profile of the leg into this waypoint
+    // Where the goto list points the glider so that it passes here: its own
+    // steering and dead reckoning, by the forecast, carry it off a point it
+    // aims at; nullopt: the list commands this point itself.
+    std::optional<GeoPosition> commanded;
+    PlanePoint commanded_position;  // the same in plane metres (when commanded)
+    // The point the goto list commands (plane metres).
+    PlanePoint steered_position() const { return commanded ? commanded_position : plan.position; }
 };
 
 struct GotoList {
@@ -63,6 +70,10 @@ struct PlannedMission {
     std::optional<double> straight_line_flown_s;  // the straight line flown by the vehicle model; nullopt: not arriving
     FlightPrediction flight;                      // the plan flown by the vehicle model through the forecast
     bool current_correction = true;               // the u_use_current_correction the plan is flown with
+    // The plan also flown with the glider's own estimate errors (its dead
+    // reckoning's speed and compass, surface drift in its DAC; both signs);
+    // its `exact` is `flight`.
+    FlightSpread flight_spread;
     std::vector<std::string> notes;               // decisions the pilot should know of
     std::optional<std::size_t> forecast_held_from_waypoint;  // route index past the forecast's end, if any
     double straight_line_no_current_s = 0.0, straight_line_length_m = 0.0;

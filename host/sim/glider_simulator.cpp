@@ -36,7 +36,8 @@ SimulationOutcome simulate_glider(const CurrentField& truth, const GliderModel& 
     const double believed_speed_m_s = model.speed_m_s * (1.0 + model.dr_speed_error_fraction);
     std::size_t list = 0, waypoint = 0;
     double dac_u = 0.0, dac_v = 0.0;           // estimate applied during the dive
-    double dr_x = x, dr_y = y, dive_start = t; // dead reckoning since the dive began
+    double dr_x = x, dr_y = y, dive_start = t; // dead reckoning through the water since the dive began
+    double nav_x = x, nav_y = y;               // where it thinks it is: that, plus its estimate when it navigates by it
     double depth = 0.0;
     bool descending = true;
     double last_track_t = -1e300;
@@ -103,6 +104,8 @@ SimulationOutcome simulate_glider(const CurrentField& truth, const GliderModel& 
         out.surfacing_log.push_back(record);
         dr_x = x;
         dr_y = y;
+        nav_x = x;
+        nav_y = y;
         dive_start = t;
         dive_start_fix = PlanePoint{x, y};
         depth = 0.0;
@@ -118,7 +121,17 @@ SimulationOutcome simulate_glider(const CurrentField& truth, const GliderModel& 
         if (list >= queue.size()) queue.push_back(GotoPlan{{goal}, 0.0, queue.empty() ? 100.0 : queue.back().dive_to_m});
         const GotoPlan& plan = queue[list];
         const PlanePoint target = plan.waypoints[waypoint];
-        if (std::hypot(target.x_m - x, target.y_m - y) <= model.waypoint_radius_m) {
+        // Underwater it switches waypoints by its dead-reckoned position.
+        if (std::hypot(target.x_m - nav_x, target.y_m - nav_y) <= model.waypoint_radius_m) {
+            // At the goal by its reckoning, at the end of its last list: there
+            // if truly within twice the goal radius (the vehicle model's rule).
+            const bool last = list + 1 >= queue.size() && waypoint + 1 >= plan.waypoints.size();
+            if (last && std::hypot(target.x_m - goal.x_m, target.y_m - goal.y_m) <= 1.0 &&
+                std::hypot(goal.x_m - x, goal.y_m - y) <= model.goal_reached_by_reckoning_factor * model.goal_radius_m) {
+                out.arrived = true;
+                out.arrival_utc_s = t;
+                break;
+            }
             if (++waypoint >= plan.waypoints.size()) surface(true);
             continue;
         }
@@ -128,9 +141,9 @@ SimulationOutcome simulate_glider(const CurrentField& truth, const GliderModel& 
         }
         // Steering: toward the waypoint, by the current triangle with the
         // estimated current (or straight at it with correction off).
-        const PlanePoint to_target{target.x_m - x, target.y_m - y};
-        const PlanePoint h = model.current_correction ? steering_heading(to_target, model.speed_m_s, PlanePoint{dac_u, dac_v})
-                                                      : steering_heading(to_target, model.speed_m_s, PlanePoint{});
+        const PlanePoint to_target{target.x_m - nav_x, target.y_m - nav_y};
+        const PlanePoint steer_by = model.current_correction ? PlanePoint{dac_u, dac_v} : PlanePoint{};
+        const PlanePoint h = steering_heading(to_target, model.speed_m_s, steer_by);
         const double hx = h.x_m, hy = h.y_m;
         const double heading = std::atan2(hy, hx);
         // The saw-tooth.
@@ -153,6 +166,8 @@ SimulationOutcome simulate_glider(const CurrentField& truth, const GliderModel& 
         y += vy * model.dt_s;
         dr_x += believed_speed_m_s * hx * model.dt_s;
         dr_y += believed_speed_m_s * hy * model.dt_s;
+        nav_x += (believed_speed_m_s * hx + steer_by.x_m) * model.dt_s;
+        nav_y += (believed_speed_m_s * hy + steer_by.y_m) * model.dt_s;
         out.ground_track_m += std::hypot(vx, vy) * model.dt_s;
         t += model.dt_s;
         if (t - last_track_t >= 60.0) {

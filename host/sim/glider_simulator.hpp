@@ -3,8 +3,11 @@
 // horizontal speed V through the water, the true current at each moment and
 // depth (explicit steps of dt_s), steering toward the waypoint by the current
 // triangle with the depth-averaged current it estimated at its last surfacing
-// (steering_heading; ../shared/glider-facts.md), switching waypoints inside
-// the radius. It surfaces on a timer and at the end of each list, drifts with the
+// (steering_heading; ../shared/glider-facts.md), from where its dead
+// reckoning puts it (the last fix, its intended heading at the speed it
+// believes, plus the estimate when it navigates by it), switching waypoints
+// when that dead-reckoned position is inside the radius (the goal counts as
+// reached where it truly is). It surfaces on a timer and at the end of each list, drifts with the
 // surface current, takes a GPS fix, estimates the DAC from its dead-reckoning
 // error, and may be handed a new goto list (the onboard replanner).
 #pragma once
@@ -26,6 +29,10 @@ struct GliderModel {
     double surface_drift_s = 900.0;    // at the surface: GPS, Iridium
     double waypoint_radius_m = 500.0;
     double goal_radius_m = 500.0;
+    // When its dead reckoning reaches the goal at the end of its last list,
+    // it has arrived if truly within this many goal radii; otherwise it
+    // surfaces and heads for the goal again.
+    double goal_reached_by_reckoning_factor = 2.0;
     double dt_s = 10.0;                // integration step
     bool current_correction = true;    // u_use_current_correction
     // How the glider's own depth-averaged current estimate (its DAC, what it

@@ -94,19 +94,40 @@ TEST_CASE("the demo mission plans end to end and every output reads back") {
     CHECK(geo["features"][0]["geometry"]["coordinates"][0][0].get<double>() == doctest::Approx(-52.20));  // lon first
 
     // Goto lists: at most 8 waypoints each, together the whole route after
-    // the start, read back to the same positions to 1e-4 minutes.
+    // the start, read back to the points they command (the planned ones, or
+    // where displaced the commanded ones) to 1e-4 minutes.
     std::vector<GeoPosition> read_back;
+    std::string goto_text;
     for (std::size_t k = 0; k < plan.goto_lists.size(); ++k) {
-        const std::vector<GeoPosition> list = read_goto_file(out + "/goto_l" + std::to_string(10 + k) + ".ma");
+        const std::string file = out + "/goto_l" + std::to_string(10 + k) + ".ma";
+        const std::vector<GeoPosition> list = read_goto_file(file);
         CHECK(list.size() <= 8);
         CHECK(std::filesystem::exists(out + "/yo" + std::to_string(10 + k) + ".ma"));
         read_back.insert(read_back.end(), list.begin(), list.end());
+        std::ifstream stream(file);
+        goto_text += std::string(std::istreambuf_iterator<char>(stream), {});
     }
     REQUIRE(read_back.size() == plan.route.size() - 1);
+    std::size_t displaced = 0;
     for (std::size_t k = 0; k < read_back.size(); ++k) {
-        CHECK(std::fabs(read_back[k].lat_deg - plan.route[k + 1].geo.lat_deg) * 60 <= 1e-4);
-        CHECK(std::fabs(read_back[k].lon_deg - plan.route[k + 1].geo.lon_deg) * 60 <= 1e-4);
+        const RouteWaypoint& w = plan.route[k + 1];
+        const GeoPosition commanded = w.commanded ? *w.commanded : w.geo;
+        displaced += w.commanded ? 1 : 0;
+        CHECK(std::fabs(read_back[k].lat_deg - commanded.lat_deg) * 60 <= 1e-4);
+        CHECK(std::fabs(read_back[k].lon_deg - commanded.lon_deg) * 60 <= 1e-4);
     }
+    // Each displaced line names the planned point it stands for; plan.json
+    // carries both.
+    std::size_t named = 0;
+    for (std::size_t at = goto_text.find("commanded for planned point"); at != std::string::npos;
+         at = goto_text.find("commanded for planned point", at + 1)) {
+        ++named;
+    }
+    CHECK(displaced > 0);  // the demo through its tide: the glider is carried off points it aims at
+    CHECK(named == displaced);
+    std::size_t json_commanded = 0;
+    for (const auto& w : json["waypoints"]) json_commanded += w.contains("commanded") ? 1 : 0;
+    CHECK(json_commanded == displaced);
     // The restricted area in the mission is respected by every leg.
     const PlanRequest& r = plan.request;
     REQUIRE(plan.areas.size() == 1);

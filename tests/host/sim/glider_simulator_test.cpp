@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "glidepath/units.hpp"
+#include "glider_flight.hpp"
 #include "sim/glider_simulator.hpp"
 #include "onboard/analytic_plane_fields.hpp"
 
@@ -53,15 +54,26 @@ TEST_CASE("with current correction the track converges on the waypoint") {
     GliderModel pointing = model;
     pointing.current_correction = false;
     const SimulationOutcome uncorrected = simulate_glider(field, pointing, PlanePoint{0, 0}, 0.0, goal, lists, nullptr, 5 * 86400.0);
-    REQUIRE(uncorrected.arrived);
-    MESSAGE("arrival with correction " << out.arrival_utc_s << " s (track " << out.ground_track_m << " m), without "
+    MESSAGE("arrival with correction " << out.arrival_utc_s << " s (track " << out.ground_track_m << " m); without: "
+                                       << (uncorrected.arrived ? "arrived" : uncorrected.stop_reason) << " at "
                                        << uncorrected.arrival_utc_s << " s (track " << uncorrected.ground_track_m << " m)");
-    CHECK(out.arrival_utc_s < uncorrected.arrival_utc_s);
+    // Without correction its dead reckoning leaves the cross current out:
+    // it thinks it is at the goal while the current has set it north, and
+    // from there on each surfacing's drift undoes each short approach
+    // (switching by dead reckoning within the radius, short of the goal).
+    if (uncorrected.arrived) {
+        CHECK(out.arrival_utc_s < uncorrected.arrival_utc_s);
+    } else {
+        CHECK(uncorrected.surfacings > 2 * out.surfacings);
+        CHECK(std::hypot(uncorrected.track.back().x_m - goal.x_m, uncorrected.track.back().y_m - goal.y_m) <
+              model.waypoint_radius_m + 0.12 * (model.surface_drift_s + model.waypoint_radius_m / 0.18));
+    }
     double max_offset = 0.0;
     for (const TrackPoint& p : out.track) max_offset = std::fmax(max_offset, std::fabs(p.y_m));
     // The first dive drifts (no estimate yet); afterwards the offset only shrinks toward the waypoint.
     CHECK(max_offset < 1.5 * 0.12 * (4 * 3600 + 900));
-    CHECK(std::hypot(out.track.back().x_m - goal.x_m, out.track.back().y_m - goal.y_m) <= model.goal_radius_m + 10);
+    // (the track keeps a point a minute: the last is up to a minute short of arrival)
+    CHECK(std::hypot(out.track.back().x_m - goal.x_m, out.track.back().y_m - goal.y_m) <= model.goal_radius_m + 0.3 * 60);
     // Crabbing at V = 0.3 against 0.12 across: ground speed sqrt(0.09 - 0.0144) = 0.275 m/s.
     CHECK(out.arrival_utc_s < 60000 / 0.25);
 }
@@ -136,4 +148,64 @@ TEST_CASE("the DAC estimate carries the stated speed, compass and surface-drift 
     REQUIRE_FALSE(drifted.surfacing_log.empty());
     CHECK(drifted.surfacing_log[0].dac_v_m_s ==
           doctest::Approx(0.1 + 0.1 * 0.2 * drifting.surface_drift_s / drifting.surface_interval_s).epsilon(0.002));
+}
+
+TEST_CASE("the vehicle model and the harness, two implementations of one rule, fly the same with the same estimate errors") {
+    // A time-periodic double gyre 200 x 100 km, 0.25 m/s, and a list of
+    // waypoints across it: the glider's estimate lags a current that turns.
+    const PlaneFunctionField field(double_gyre_flow(0.25, 0.0, 0.0, 100000.0, 0.25, 12.42 * 3600.0));
+    const std::vector<PlanePoint> points = {{40000, 30000}, {90000, 60000}, {140000, 40000}, {180000, 70000}};
+    const PlanePoint start{10000, 10000}, goal = points.back();
+    const std::vector<GotoPlan> lists = {GotoPlan{points, 0.0, 100.0}};
+    const FlightList flight_list{points.data(), points.size(), 0.0, 100.0};
+    for (const bool with_errors : {false, true}) {
+        for (const bool correction : {true, false}) {
+            CAPTURE(with_errors);
+            CAPTURE(correction);
+            GliderModel harness = with_errors ? GliderModel{} : exact_glider();
+            harness.current_correction = correction;
+            VehicleModel model;
+            model.speed_m_s = harness.speed_m_s;
+            model.vertical_speed_m_s = harness.vertical_speed_m_s;
+            model.surface_interval_s = harness.surface_interval_s;
+            model.surface_time_s = harness.surface_drift_s;
+            model.waypoint_radius_m = harness.waypoint_radius_m;
+            model.step_s = harness.dt_s;
+            model.current_correction = correction;
+            model.dr_speed_error_fraction = harness.dr_speed_error_fraction;
+            model.compass_bias_rad = harness.compass_bias_deg * kDegToRad;
+            model.surface_drift_in_dac_fraction = harness.surface_drift_in_dac_fraction;
+            const SimulationOutcome flown = simulate_glider(field, harness, start, 0.0, goal, lists, nullptr, 20 * 86400.0);
+            const FlightPrediction predicted = predict_flight(field, model, start, 0.0, goal, &flight_list, 1, 20 * 86400.0);
+            // Both arrive or both do not (off, it may hover short of the goal, as a real one can).
+            REQUIRE(flown.arrived == predicted.arrived());
+            if (!flown.arrived) {
+                CHECK(flown.surfacings == doctest::Approx(static_cast<double>(predicted.surfacings)).epsilon(0.02));
+                continue;
+            }
+            MESSAGE("errors " << with_errors << ", correction " << correction << ": harness " << flown.arrival_utc_s
+                              << " s, vehicle model " << predicted.arrival_utc_s << " s, " << flown.surfacings << " / "
+                              << predicted.surfacings << " surfacings");
+            CHECK(predicted.arrival_utc_s == doctest::Approx(flown.arrival_utc_s).epsilon(0.005));
+            CHECK(predicted.surfacings == flown.surfacings);
+        }
+    }
+}
+
+TEST_CASE("the harness's glider navigates by dead reckoning: it switches where it thinks the waypoint is") {
+    // 0.1 m/s north across a 20 km leg east, correction off, one long dive:
+    // it points east from where it believes it is (the current left out),
+    // ends the list after 19.5 km through the water, and is then c T north.
+    const PlaneFunctionField field(uniform_flow(0.0, 0.1));
+    const std::vector<PlanePoint> points = {{20000, 0}};
+    GliderModel harness = exact_glider();
+    harness.current_correction = false;
+    harness.surface_interval_s = 86400.0;
+    const SimulationOutcome flown = simulate_glider(field, harness, PlanePoint{0, 0}, 0.0, PlanePoint{60000, 0},
+                                                    {GotoPlan{points, 0.0, 100.0}}, nullptr, 86400.0);
+    REQUIRE_FALSE(flown.surfacing_log.empty());
+    const double through_water_s = (20000.0 - harness.waypoint_radius_m) / harness.speed_m_s;
+    CHECK(flown.surfacing_log[0].t_utc_s == doctest::Approx(through_water_s).epsilon(0.002));
+    CHECK(flown.surfacing_log[0].x_m == doctest::Approx(20000.0 - harness.waypoint_radius_m).epsilon(0.002));
+    CHECK(flown.surfacing_log[0].y_m == doctest::Approx(0.1 * through_water_s).epsilon(0.002));
 }

@@ -52,7 +52,7 @@ TEST_CASE("with the truth equal to the forecast, the planned routes arrive as pr
     const test::TemporaryFolder folder;
     const LoadedTile ocean = jet_tile(folder.path(), "ocean", 0.0);
     const MissionSimulation sim = simulate_mission(ocean, ocean, jet_mission(48.15), GliderModel{}, 20 * 86400.0);
-    for (const ScenarioResult& s : sim.scenarios) REQUIRE_MESSAGE(s.outcome.arrived, s.name << ": " << s.outcome.stop_reason);
+    for (const ScenarioResult& s : sim.scenarios) REQUIRE_MESSAGE(s.outcome.arrived, s.name << ": " << s.outcome.stop_reason << " planned " << s.planned_travel_s << " last at " << s.outcome.track.back().x_m << "," << s.outcome.track.back().y_m << " surfacings " << s.outcome.surfacings);
     MESSAGE(simulation_table(sim));
     // The plan predicts the glider as it flies (surfacings, drift at the
     // surface, steering by the last dive's current), so the harness, with
@@ -74,7 +74,7 @@ TEST_CASE("when the forecast misplaces the jet, replanning beats the plan and th
     const LoadedTile truth = jet_tile(folder.path(), "truth", 20.0);  // the real jet is 20 km further north
     // Start and goal sit on the true jet's axis, 20 km north of the forecast's.
     const MissionSimulation sim = simulate_mission(forecast, truth, jet_mission(48.25 + 20.0 / 111.2), GliderModel{}, 20 * 86400.0);
-    for (const ScenarioResult& s : sim.scenarios) REQUIRE_MESSAGE(s.outcome.arrived, s.name << ": " << s.outcome.stop_reason);
+    for (const ScenarioResult& s : sim.scenarios) REQUIRE_MESSAGE(s.outcome.arrived, s.name << ": " << s.outcome.stop_reason << " planned " << s.planned_travel_s << " last at " << s.outcome.track.back().x_m << "," << s.outcome.track.back().y_m << " surfacings " << s.outcome.surfacings);
     MESSAGE(simulation_table(sim));
     const auto travel = [&](std::size_t k) { return sim.scenarios[k].outcome.arrival_utc_s - sim.depart_utc_s; };
     CHECK(travel(2) < travel(1));           // (c) earlier than (b)
