@@ -187,18 +187,24 @@ FlightPrediction predict_flight(const CurrentField& field, const VehicleModel& v
 
 FlightSpread predict_flight_spread(const CurrentField& field, const VehicleModel& vehicle, const EstimateErrors& errors,
                                    PlanePoint start, double depart_utc_s, PlanePoint goal, const FlightList* lists,
-                                   std::size_t list_count, double max_duration_s, double* passed_utc_s, PlanePoint* passed_at) {
+                                   std::size_t list_count, double max_duration_s, double* passed_utc_s, PlanePoint* passed_at,
+                                   const FlightSpread* incumbent) {
     FlightSpread spread;
     spread.exact = predict_flight(field, vehicle, start, depart_utc_s, goal, lists, list_count, max_duration_s, passed_utc_s,
                                   passed_at);
     spread.latest_arrival_utc_s = spread.exact.arrival_utc_s;
+    if (!spread.exact.arrived()) return spread;  // never preferred to an arriving flight
+    if (incumbent != nullptr && incumbent->arrives_robustly() && spread.exact.arrival_utc_s > incumbent->latest_arrival_utc_s) {
+        return spread;
+    }
+    const double error_max_s = std::fmin(max_duration_s, 2.0 * (spread.exact.arrival_utc_s - depart_utc_s) + 86400.0);
     for (std::size_t e = 0; e < 2; ++e) {
         const double sign = e == 0 ? 1.0 : -1.0;
         VehicleModel erring = vehicle;
         erring.dr_speed_error_fraction = sign * errors.dr_speed_error_fraction;
         erring.compass_bias_rad = sign * errors.compass_bias_deg * kDegToRad;
         erring.surface_drift_in_dac_fraction = errors.surface_drift_in_dac_fraction;
-        const FlightPrediction f = predict_flight(field, erring, start, depart_utc_s, goal, lists, list_count, max_duration_s);
+        const FlightPrediction f = predict_flight(field, erring, start, depart_utc_s, goal, lists, list_count, error_max_s);
         if (!f.arrived()) continue;
         ++spread.error_flights_arrived;
         spread.error_arrival_utc_s[e] = f.arrival_utc_s;

@@ -110,11 +110,15 @@ struct FlightSpread {
 };
 
 // predict_flight three times: exact, then with `errors` each way; the
-// passing times and places are the exact flight's.
+// passing times and places are the exact flight's. An error flight that
+// takes over twice the exact one's time (plus a day) counts as not
+// arriving. Given an `incumbent` that arrives robustly, the error flights
+// are skipped (none counted as arriving) when the exact arrival is already
+// later than the incumbent's latest: such a flight cannot be better.
 FlightSpread predict_flight_spread(const CurrentField& field, const VehicleModel& vehicle, const EstimateErrors& errors,
                                    PlanePoint start, double depart_utc_s, PlanePoint goal, const FlightList* lists,
                                    std::size_t list_count, double max_duration_s, double* passed_utc_s = nullptr,
-                                   PlanePoint* passed_at = nullptr);
+                                   PlanePoint* passed_at = nullptr, const FlightSpread* incumbent = nullptr);
 
 // Whether `a` is the better flight: it arrives with exact estimates, then
 // more of its error flights arrive, then its latest arrival is sooner by

@@ -185,8 +185,10 @@ struct FlightCandidate {
 };
 
 // `plan`'s lists as they stand, flown exactly and with estimate errors.
+// `incumbent` (if any): the best so far, against which the error flights
+// may be skipped (predict_flight_spread).
 FlightCandidate fly_candidate(const PlannedMission& plan, const CurrentField& field, const TransverseMercator& frame,
-                              bool current_correction) {
+                              bool current_correction, const FlightCandidate* incumbent) {
     FlightCandidate c;
     c.current_correction = current_correction;
     for (const RouteWaypoint& w : plan.route) c.commanded.push_back(w.commanded);
@@ -195,7 +197,8 @@ FlightCandidate fly_candidate(const PlannedMission& plan, const CurrentField& fi
     c.passed.assign(plan.route.size() > 0 ? plan.route.size() - 1 : 0, 0.0);
     c.spread = predict_flight_spread(field, vehicle_model(plan.mission, current_correction), EstimateErrors{},
                                      plan.request.start, plan.request.depart_utc_s, plan.request.goal, lists.data(),
-                                     lists.size(), flight_limit_s(plan), c.passed.data());
+                                     lists.size(), flight_limit_s(plan), c.passed.data(), nullptr,
+                                     incumbent != nullptr ? &incumbent->spread : nullptr);
     return c;
 }
 
@@ -207,22 +210,20 @@ void fly_plan(PlannedMission& plan, const PlanningSpace& space, const Transverse
     std::vector<bool> modes;
     if (m.current_correction != CurrentCorrection::off) modes.push_back(true);
     if (m.current_correction != CurrentCorrection::on) modes.push_back(false);
-    // Each steering mode with the planned points commanded, then with
-    // displaced ones; the candidate preferred (robust to estimate errors,
-    // then soonest) is the plan's.
+    // Each steering mode with the planned points commanded, then the
+    // better mode with displaced ones; the candidate preferred (robust to
+    // estimate errors, then soonest) is the plan's.
     std::optional<FlightCandidate> chosen;
     const auto consider = [&](FlightCandidate c) {
         if (!chosen || flies_better(c.spread, chosen->spread)) chosen = std::move(c);
     };
-    for (bool mode : modes) {
-        for (RouteWaypoint& w : plan.route) w.commanded.reset();
-        split_route(plan);
-        FlightCandidate planned_points = fly_candidate(plan, field, frame, mode);
-        FlightPrediction flight = planned_points.spread.exact;
-        std::vector<double> passed = planned_points.passed;
-        consider(std::move(planned_points));
-        if (displace_waypoints(plan, space, frame, mode, flight, passed)) consider(fly_candidate(plan, field, frame, mode));
-    }
+    for (RouteWaypoint& w : plan.route) w.commanded.reset();
+    split_route(plan);
+    for (bool mode : modes) consider(fly_candidate(plan, field, frame, mode, chosen ? &*chosen : nullptr));
+    FlightPrediction flight = chosen->spread.exact;
+    std::vector<double> passed = chosen->passed;
+    const bool mode = chosen->current_correction;
+    if (displace_waypoints(plan, space, frame, mode, flight, passed)) consider(fly_candidate(plan, field, frame, mode, &*chosen));
     for (std::size_t k = 0; k < plan.route.size(); ++k) {
         plan.route[k].commanded = chosen->commanded[k];
         if (chosen->commanded[k]) plan.route[k].commanded_position = frame.forward(GeoPoint{chosen->commanded[k]->lat_deg, chosen->commanded[k]->lon_deg});
@@ -256,7 +257,7 @@ void fly_plan(PlannedMission& plan, const PlanningSpace& space, const Transverse
         straight.route.push_back(w);
     }
     split_route(straight);
-    FlightCandidate straight_candidate = fly_candidate(straight, field, frame, true);
+    FlightCandidate straight_candidate = fly_candidate(straight, field, frame, true, &*chosen);
     const FlightPrediction& straight_flight = straight_candidate.spread.exact;
     if (straight_flight.arrived() && space.segment_block(plan.request.start, plan.request.goal) == NavigabilityBlock::none) plan.straight_line_flown_s = straight_flight.arrival_utc_s - plan.request.depart_utc_s;
     // Only a straight line clear of land, shallows and restricted areas.
