@@ -159,7 +159,13 @@ FlightPrediction predict_flight(const CurrentField& field, const VehicleModel& v
         if (g.descending && g.depth_m >= bottom_m) g.descending = false;
         if (!g.descending && g.depth_m <= climb_to_m) g.descending = true;
         if (g.depth_m < 0.0) g.depth_m = 0.0;
-        const CurrentSample c = field.sample(g.position.x_m, g.position.y_m, g.depth_m, g.t_utc_s);
+        CurrentSample c = field.sample(g.position.x_m, g.position.y_m, g.depth_m, g.t_utc_s);
+        if (c.status == SampleStatus::below_seabed) {
+            // The seabed rose under it: its altimeter turns it up above the bottom.
+            g.depth_m = std::fmax(0.0, field.seabed_depth_m(g.position.x_m, g.position.y_m) - vehicle.altitude_margin_m);
+            g.descending = false;
+            c = field.sample(g.position.x_m, g.position.y_m, g.depth_m, g.t_utc_s);
+        }
         if (!has_current(c.status)) {
             out.end = c.status == SampleStatus::outside_region ? FlightEnd::left_forecast : FlightEnd::aground;
             return out;

@@ -153,7 +153,13 @@ SimulationOutcome simulate_glider(const CurrentField& truth, const GliderModel& 
         if (descending && depth >= bottom) descending = false;
         if (!descending && depth <= plan.climb_to_m) descending = true;
         if (depth < 0.0) depth = 0.0;
-        const CurrentSample c = truth.sample(x, y, depth, t);
+        CurrentSample c = truth.sample(x, y, depth, t);
+        if (c.status == SampleStatus::below_seabed) {
+            // The seabed rose under it: its altimeter turns it up above the bottom.
+            depth = std::fmax(0.0, seabed - 5.0);
+            descending = false;
+            c = truth.sample(x, y, depth, t);
+        }
         if (!has_current(c.status)) {
             out.stop_reason = c.status == SampleStatus::outside_region ? "left the forecast region" : "ran aground";
             break;

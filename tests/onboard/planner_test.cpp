@@ -11,6 +11,7 @@
 #include "planner.hpp"
 #include "synthetic_tile.hpp"
 #include "tile_current_model.hpp"
+#include "glider_flight.hpp"
 #include "zermelo.hpp"
 
 using namespace glidepath;
@@ -268,9 +269,18 @@ TEST_CASE("smoothed paths come within 2% of Zermelo's continuous optimum, never 
         const double unsmoothed_s = result.arrival_utc_s, smoothed_s = path[smoothed - 1].arrival_utc_s;
         t.planner.refine(t.space, path.data(), smoothed);
         const double refined_s = path[smoothed - 1].arrival_utc_s;
+        // The refined path as the glider flies it by its own rule (the
+        // vehicle model: dead reckoning, last dive's estimate, surfacings).
+        std::vector<PlanePoint> points;
+        for (std::size_t k = 1; k < smoothed; ++k) points.push_back(path[k].position);
+        const FlightList list{points.data(), points.size(), 0.0, 100.0};
+        const FlightPrediction flown = predict_flight(field, VehicleModel{}, c.start, 0.0, c.goal, &list, 1, 10 * 86400.0);
+        REQUIRE(flown.arrived());
         MESSAGE(name << ": Zermelo " << optimum.time_s << " s, lattice path " << unsmoothed_s << " s ("
                        << result.waypoint_count << " waypoints), smoothed " << smoothed_s << " s (" << smoothed
-                       << " waypoints), ratio " << smoothed_s / optimum.time_s << ", refined " << refined_s / optimum.time_s);
+                       << " waypoints), ratio " << smoothed_s / optimum.time_s << ", refined " << refined_s / optimum.time_s
+                       << "; flown by the glider's rule " << flown.arrival_utc_s << " s, "
+                       << flown.arrival_utc_s / optimum.time_s << " of the optimum");
         CHECK(smoothed_s <= 1.02 * optimum.time_s);
         CHECK(refined_s <= 1.005 * optimum.time_s);
         CHECK(refined_s >= 0.998 * optimum.time_s);  // integration error of both sides
