@@ -45,6 +45,7 @@ const PlanKey kPlanKeys[] = {
     {"current_correction", [](const MissionPlanFile& p) { return p.current_correction ? 1.0 : 0.0; }, [](MissionPlanFile& p, double v) { p.current_correction = v != 0.0; }, 0, 1, true},
     {"target_close_m", [](const MissionPlanFile& p) { return p.target_close_m; }, [](MissionPlanFile& p, double v) { p.target_close_m = v; }, -kAny, kAny, false},
     {"lateness_tolerance_s", [](const MissionPlanFile& p) { return p.lateness_tolerance_s; }, [](MissionPlanFile& p, double v) { p.lateness_tolerance_s = v; }, -kAny, kAny, false},
+    {"commanded_waypoints", [](const MissionPlanFile& p) { return p.commanded_waypoints ? 1.0 : 0.0; }, [](MissionPlanFile& p, double v) { p.commanded_waypoints = v != 0.0; }, 0, 1, true},
     {"forecast_hold_s", [](const MissionPlanFile& p) { return p.forecast_hold_s; }, [](MissionPlanFile& p, double v) { p.forecast_hold_s = v; }, 0.0, 365 * 86400.0, false},
     {"region_margin_m", [](const MissionPlanFile& p) { return p.region_margin_m; }, [](MissionPlanFile& p, double v) { p.region_margin_m = v; }, -kAny, kAny, false},
     {"max_compute_s", [](const MissionPlanFile& p) { return p.max_compute_s; }, [](MissionPlanFile& p, double v) { p.max_compute_s = v; }, -kAny, kAny, false},

@@ -14,6 +14,9 @@
 //                                          the vehicle the ETA is predicted with (glider_flight.hpp)
 //   target_close_m 5000                    aim past a target closer than this
 //   lateness_tolerance_s 21600             skip a target that cannot be met within this
+//   commanded_waypoints 0                  1: the goto list commands displaced points (GENIoS-style)
+//                                          where the vehicle model flies them better (0: the route's
+//                                          own points; docs/planning.md says why off)
 //   forecast_hold_s 0                      a fix past the forecast's end replans with its last
 //                                          currents held (persistence) this long; beyond, the tile is
 //                                          stale and refused (0: at once; docs/planning.md says why)
@@ -67,6 +70,7 @@ struct MissionPlanFile {
     double surface_interval_s = defaults::kSurfaceIntervalS;
     double surface_time_s = defaults::kSurfaceTimeS;
     bool current_correction = true;  // u_use_current_correction the goto lists are flown with
+    bool commanded_waypoints = false;  // displaced goto points where they fly better (off: the route's own)
     double target_close_m = 5000.0;
     double lateness_tolerance_s = 6 * 3600.0;
     double forecast_hold_s = 0.0;  // past the forecast's end, its last currents are held this long (0: refused)

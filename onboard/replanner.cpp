@@ -176,9 +176,7 @@ FlightSpread Replanner::flown_eta(const CurrentField& field, const MissionPlanFi
                                   PlanePoint fix, double now, PlanePoint target, PlanePoint estimate_m_s) {
     // The ETA as the glider flies the list (vehicle model), starting
     // with the DAC it measured as its estimate.
-    PlanePoint list_points[kMaxReplanWaypoints];
-    for (std::size_t w = 0; w < result.waypoint_count; ++w) list_points[w] = result.waypoints[w].position;
-    const FlightList list{list_points, result.waypoint_count, result.climb_to_m, result.dive_to_m};
+    const FlightList list{result.commanded, result.waypoint_count, result.climb_to_m, result.dive_to_m};
     const double ideal_s = result.ideal_eta_utc_s - now;
     return predict_flight_spread(field, plan_vehicle(plan, estimate_m_s), EstimateErrors{}, fix, now, target, &list, 1,
                                  4.0 * ideal_s + 86400.0);
@@ -199,6 +197,59 @@ void take_flight(const FlightSpread& spread, double target_planned_utc_s, Replan
 
 }  // namespace
 
+bool Replanner::displace_commanded(const CurrentField& field, const MissionPlanFile& plan, PlanePoint fix, double now,
+                                   PlanePoint target, PlanePoint estimate_m_s, ReplanResult& result,
+                                   FlightSpread& spread) const {
+    const std::size_t count = result.waypoint_count;
+    const VehicleModel vehicle = plan_vehicle(plan, estimate_m_s);
+    const double max_s = 2.0 * (spread.exact.arrival_utc_s - now) + 86400.0;
+    PlanePoint trial[kMaxReplanWaypoints], best[kMaxReplanWaypoints], passed_at[kMaxReplanWaypoints];
+    for (std::size_t w = 0; w < count; ++w) trial[w] = result.commanded[w];
+    bool improved = false;
+    const FlightList first{trial, count, result.climb_to_m, result.dive_to_m};
+    FlightPrediction flight = predict_flight(field, vehicle, fix, now, target, &first, 1, max_s, nullptr, passed_at);
+    for (int iteration = 0; iteration < kDisplacementIterations; ++iteration) {
+        double worst_miss_m = 0.0;
+        bool moved = false;
+        for (std::size_t w = 0; w < count; ++w) {
+            if (!std::isfinite(passed_at[w].x_m)) {
+                if (!flight.arrived()) break;
+                continue;  // arrived, truly, before its reckoning got there
+            }
+            const PlanePoint planned = result.waypoints[w].position;
+            const PlanePoint miss{planned.x_m - passed_at[w].x_m, planned.y_m - passed_at[w].y_m};
+            worst_miss_m = std::fmax(worst_miss_m, std::hypot(miss.x_m, miss.y_m));
+            PlanePoint next{trial[w].x_m + kDisplacementGain * miss.x_m, trial[w].y_m + kDisplacementGain * miss.y_m};
+            const double offset_m = distance(next, planned);
+            if (offset_m > kMaxDisplacementM) {
+                const double f = kMaxDisplacementM / offset_m;
+                next = PlanePoint{planned.x_m + f * (next.x_m - planned.x_m), planned.y_m + f * (next.y_m - planned.y_m)};
+            }
+            if (space_.segment_block(planned, next) != NavigabilityBlock::none) continue;
+            moved = true;
+            trial[w] = next;
+        }
+        if (worst_miss_m < kDisplacementConvergedM || !moved) break;
+        const FlightList list{trial, count, result.climb_to_m, result.dive_to_m};
+        const FlightSpread candidate = predict_flight_spread(field, vehicle, EstimateErrors{}, fix, now, target, &list, 1,
+                                                             max_s, nullptr, passed_at, &spread);
+        flight = candidate.exact;
+        if (flies_better(candidate, spread)) {
+            spread = candidate;
+            for (std::size_t w = 0; w < count; ++w) best[w] = trial[w];
+            improved = true;
+        }
+    }
+    if (!improved) return false;
+    result.displaced_count = 0;
+    for (std::size_t w = 0; w < count; ++w) {
+        result.commanded[w] = best[w];
+        if (distance(best[w], result.waypoints[w].position) > 0.0) ++result.displaced_count;
+    }
+    take_flight(spread, plan.targets[static_cast<std::size_t>(result.target_index)].planned_utc_s, result);
+    return true;
+}
+
 void Replanner::take_route(const MissionPlanFile& plan, std::size_t found_count, bool refine, ReplanResult& result) {
     std::size_t count = planner_.smooth(space_, path_, found_count);
     // Off-lattice refinement where the fan was needed: across a current
@@ -210,7 +261,11 @@ void Replanner::take_route(const MissionPlanFile& plan, std::size_t found_count,
     // surfacing replans the rest.
     result.waypoint_count = count - 1 < static_cast<std::size_t>(plan.max_waypoints) ? count - 1
                                                                                     : static_cast<std::size_t>(plan.max_waypoints);
-    for (std::size_t w = 0; w < result.waypoint_count; ++w) result.waypoints[w] = path_[w + 1];
+    for (std::size_t w = 0; w < result.waypoint_count; ++w) {
+        result.waypoints[w] = path_[w + 1];
+        result.commanded[w] = path_[w + 1].position;
+    }
+    result.displaced_count = 0;
     result.ideal_eta_utc_s = path_[count - 1].arrival_utc_s;
     if (path_[1].profile_index >= 0) {
         result.climb_to_m = profiles_[static_cast<std::size_t>(path_[1].profile_index)].climb_to_m;
@@ -346,6 +401,8 @@ ReplanResult Replanner::replan_through(const tile::Tile& tile, const TileCurrent
             ReplanResult direct = result;
             direct.waypoint_count = 1;
             direct.waypoints[0] = PlanWaypoint{targets[k], result.ideal_eta_utc_s, result.waypoints[0].profile_index};
+            direct.commanded[0] = targets[k];
+            direct.displaced_count = 0;
             const FlightSpread direct_spread = flown_eta(corrected, plan, direct, fix, now, targets[k], measured);
             if (direct_spread.exact.arrived()) {
                 result = direct;
@@ -353,6 +410,9 @@ ReplanResult Replanner::replan_through(const tile::Tile& tile, const TileCurrent
                 take_flight(direct_spread, plan.targets[k].planned_utc_s, result);
             }
         }
+        // Re-tasked at every surfacing (as GENIoS was), the commanded points
+        // can lead the glider's own steering onto the route.
+        if (plan.commanded_waypoints && result.eta_flown) (void)displace_commanded(corrected, plan, fix, now, targets[k], measured, result, result_spread);
         // Keep the list being flown unless the new route is clearly earlier.
         if (current != nullptr && current->count > 0) {
             const double horizon_s = result.eta_flown ? 2.0 * (result.eta_utc_s - now) + 86400.0 : 4.0 * (result.ideal_eta_utc_s - now) + 86400.0;

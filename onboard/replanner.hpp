@@ -95,7 +95,12 @@ struct ReplanResult {
     FlightEnd flight_end = FlightEnd::out_of_time;  // how the vehicle model's flight of the list ended
     double lateness_s = 0.0;         // eta minus the target's planned time
     std::size_t waypoint_count = 0;  // goto waypoints (the fix excluded)
-    PlanWaypoint waypoints[kMaxReplanWaypoints];
+    PlanWaypoint waypoints[kMaxReplanWaypoints];  // the route: where and when the glider will be
+    // What the goto list commands for each waypoint: the waypoint itself, or
+    // where displaced (GENIoS-style) so that the glider's own steering and
+    // dead reckoning carry it through the waypoint.
+    PlanePoint commanded[kMaxReplanWaypoints];
+    std::size_t displaced_count = 0;
     double climb_to_m = 0.0, dive_to_m = 0.0;  // profile of the first leg
     double dac_delta_u_m_s = 0.0, dac_delta_v_m_s = 0.0;  // the newest DAC minus the forecast's dive average (plane x/y)
     ForecastErrorEstimate estimate;                        // what the replan corrected the forecast with
@@ -144,6 +149,13 @@ private:
     void take_route(const MissionPlanFile& plan, std::size_t found_count, bool refine, ReplanResult& result);
     // `result`'s goto list flown from the fix by the vehicle model, with
     // `estimate_m_s` (the measured DAC) as the glider's first estimate.
+    // Moves `result`'s commanded points by half the miss the vehicle
+    // model's glider makes at each (the waypoint less where it truly is when
+    // its dead reckoning switches past), up to kDisplacementIterations times,
+    // never across what is not navigable; keeps the soonest flight if it
+    // flies better than `spread` (which it then replaces). Returns whether.
+    bool displace_commanded(const CurrentField& field, const MissionPlanFile& plan, PlanePoint fix, double now,
+                            PlanePoint target, PlanePoint estimate_m_s, ReplanResult& result, FlightSpread& spread) const;
     // Flown exactly and with the glider's estimate errors both ways.
     static FlightSpread flown_eta(const CurrentField& field, const MissionPlanFile& plan, const ReplanResult& result,
                                   PlanePoint fix, double now, PlanePoint target, PlanePoint estimate_m_s);

@@ -407,7 +407,18 @@ int write_outputs(const Options& o, const ReplanResult& result, const tile::Tile
     const bool kept = result.status == ReplanStatus::kept;
     const TransverseMercator frame = tile_frame(tile.header);
     GotoWaypoint waypoints[kMaxReplanWaypoints];
-    for (std::size_t k = 0; k < result.waypoint_count; ++k) waypoints[k].position = frame.inverse(result.waypoints[k].position);
+    char route_point[kMaxReplanWaypoints][96];  // a displaced line names the route point it stands for
+    for (std::size_t k = 0; k < result.waypoint_count; ++k) {
+        waypoints[k].position = frame.inverse(result.commanded[k]);
+        if (distance(result.commanded[k], result.waypoints[k].position) > 0.0) {
+            const GeoPoint planned = frame.inverse(result.waypoints[k].position);
+            char lat[24], lon[24];
+            format_gliderdos_coordinate(planned.lat_deg, lat, sizeof lat);
+            format_gliderdos_coordinate(planned.lon_deg, lon, sizeof lon);
+            TextBuffer(route_point[k], sizeof route_point[k]).append("commanded for route point %s %s", lon, lat);
+            waypoints[k].comment = route_point[k];
+        }
+    }
     char eta[32], fix_time[32], comment[200];
     iso_time(result.eta_utc_s, eta, sizeof eta);
     iso_time(g_state.time_utc_s, fix_time, sizeof fix_time);
@@ -462,6 +473,7 @@ int write_outputs(const Options& o, const ReplanResult& result, const tile::Tile
                 e.newest_track_known ? "previous_fix" : "fix_only(state lacks prev_time_utc_s/prev_lat_deg/prev_lon_deg)",
                 e.newest_profile_known ? "flown" : "mission_range(state lacks climb_to_m/dive_to_m)");
     if (history_note[0] != '\0') text.append(" dac_history=\"%s\"", history_note);
+    text.append(" displaced=%zu", result.displaced_count);
     if (result.eta_flown) {
         // The same list flown with the glider's own estimate errors both ways.
         char latest_eta[32];

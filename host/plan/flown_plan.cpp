@@ -88,10 +88,6 @@ void command_offsets(PlannedMission& plan, const TransverseMercator& frame, cons
     split_route(plan);
 }
 
-constexpr int kDisplacementIterations = 6;
-constexpr double kDisplacementGain = 0.5;             // of each miss moved per iteration (1 oscillates: surfacings shift)
-constexpr double kDisplacementConvergedM = 50.0;   // every passing point this close to the planned one: done
-constexpr double kMaxDisplacementM = 20000.0;      // no commanded point further from its planned one
 
 // Displaced waypoints (GENIoS-style, Chang et al. 2015): the glider switches
 // past a waypoint when its dead reckoning says it is there, while the

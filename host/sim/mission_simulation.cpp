@@ -115,16 +115,16 @@ MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile&
         const ForecastErrorEstimate& e = r.estimate;
         char line[400];
         std::snprintf(line, sizeof line,
-                      "%s target=%d eta_h=%.1f%s eta_latest_h=%.1f kept_eta_h=%.1f bias=%.3f,%.3f amplitude=%.2f lag_h=%.2f shift_km=%.1f,%.1f residual=%.3f,%.3f dives=%zu rejected=%zu%s",
+                      "%s target=%d eta_h=%.1f%s eta_latest_h=%.1f displaced=%zu kept_eta_h=%.1f bias=%.3f,%.3f amplitude=%.2f lag_h=%.2f shift_km=%.1f,%.1f residual=%.3f,%.3f dives=%zu rejected=%zu%s",
                       replan_status_name(r.status), r.target_index + 1, (r.eta_utc_s - t) / 3600.0, r.eta_flown ? "" : "(ideal)",
-                      r.eta_flown ? (r.eta_latest_utc_s - t) / 3600.0 : -1.0,
+                      r.eta_flown ? (r.eta_latest_utc_s - t) / 3600.0 : -1.0, r.displaced_count,
                       r.kept_eta_utc_s > 0 ? (r.kept_eta_utc_s - t) / 3600.0 : -1.0, e.bias_x_m_s, e.bias_y_m_s, e.amplitude,
                       e.lag_s / 3600.0, e.shift_x_m / 1000.0, e.shift_y_m / 1000.0, e.residual_x_m_s, e.residual_y_m_s,
                       e.dives_used, e.dives_rejected, e.newest_rejected ? " newest_dac=rejected" : "");
         note = line;
         if (r.status != ReplanStatus::planned && r.status != ReplanStatus::partial) return std::nullopt;  // kept, or none
         GotoPlan fresh;
-        for (std::size_t k = 0; k < r.waypoint_count; ++k) fresh.waypoints.push_back(r.waypoints[k].position);
+        for (std::size_t k = 0; k < r.waypoint_count; ++k) fresh.waypoints.push_back(r.commanded[k]);
         fresh.climb_to_m = r.climb_to_m;
         fresh.dive_to_m = r.dive_to_m;
         // After the list, head for the goal (the next surfacing replans).

@@ -261,3 +261,32 @@ TEST_CASE("a fix past the forecast's end replans with its last currents held, wi
     Setup short_hold(plan_text("lateness_tolerance_s 1e7\n"));  // the default: no hold
     CHECK(short_hold.replan(s.tile, state_text(now, -45000, 0, 0.1, 0.0)).status == ReplanStatus::bad_request);
 }
+
+TEST_CASE("with commanded_waypoints, the goto points are displaced so that the glider's own steering meets the route") {
+    // 0.1 m/s north everywhere, but the glider's last DAC says no current,
+    // and it surfaces only once a day: for the dive to its target it steers
+    // and dead-reckons without the current and would be set north of it.
+    // Commanded points south of the route compensate, and the flight
+    // predicted through them arrives sooner.
+    const SyntheticTile s = make_synthetic_tile(90, 50, 2000.0, {0, 50, 100, 200}, static_cast<std::int64_t>(kT0), 3600, 240,
+                                                [](double, double, double, double) { return PlaneCurrent{0.0, 0.1, true}; });
+    const std::string state = state_text(kT0 + 20000, -45000, 0, 0.0, 0.0);
+    Setup route_points(plan_text("dac_correction 0\nsurface_interval_s 86400\n"));
+    const ReplanResult plain = route_points.replan(s.tile, state);
+    Setup displaced(plan_text("dac_correction 0\nsurface_interval_s 86400\ncommanded_waypoints 1\n"));
+    const ReplanResult moved = displaced.replan(s.tile, state);
+    REQUIRE(plain.eta_flown);
+    REQUIRE(moved.eta_flown);
+    CHECK(plain.displaced_count == 0);
+    for (std::size_t k = 0; k < plain.waypoint_count; ++k) {
+        CHECK(plain.commanded[k].x_m == plain.waypoints[k].position.x_m);
+        CHECK(plain.commanded[k].y_m == plain.waypoints[k].position.y_m);
+    }
+    REQUIRE(moved.displaced_count > 0);
+    MESSAGE("ETA with the route's points " << (plain.eta_utc_s - kT0) << " s, with commanded points " << (moved.eta_utc_s - kT0)
+                                           << " s; last commanded point y " << moved.commanded[moved.waypoint_count - 1].y_m << " m");
+    CHECK(moved.eta_utc_s < plain.eta_utc_s);
+    bool south = false;
+    for (std::size_t k = 0; k < moved.waypoint_count; ++k) south = south || moved.commanded[k].y_m < moved.waypoints[k].position.y_m - 100.0;
+    CHECK(south);  // against the current the estimate leaves out
+}
