@@ -44,8 +44,8 @@ CONF
   wait_port "$port" || fail "lighttpd did not start: $(cat "$work/lighttpd.error.log" 2>/dev/null)"
 }
 stop_lighttpd() { kill "$lighttpd_pid"; wait "$lighttpd_pid" 2>/dev/null; }
-logged() {  # STATUS: the access log holds an answer with that status (it is written shortly after)
-  for _ in $(seq 30); do grep -q "\" $1 " "$work/access.log" 2>/dev/null && return 0; sleep 0.1; done
+logged() {  # STATUS: the access log holds an answer with that status (lighttpd writes it shortly after; under load, seconds)
+  for _ in $(seq 150); do grep -q "\" $1 " "$work/access.log" 2>/dev/null && return 0; sleep 0.1; done
   return 1
 }
 
