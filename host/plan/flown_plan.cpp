@@ -108,8 +108,7 @@ bool displace_waypoints(PlannedMission& plan, const PlanningSpace& space, const 
     const VehicleModel vehicle = vehicle_model(plan.mission, current_correction);
     FlightPrediction trial = fly(plan, space.field(), frame, vehicle, trial_passed, &passed_at);
     for (int iteration = 0; iteration < kDisplacementIterations; ++iteration) {
-        double worst_miss_m = 0.0, sum_squared_miss = 0.0;
-        std::size_t misses = 0;
+        double worst_miss_m = 0.0;
         bool moved = false;
         for (std::size_t k = 0; k < count; ++k) {
             // Never switched past: ended short of it (no miss to correct), or
@@ -122,8 +121,6 @@ bool displace_waypoints(PlannedMission& plan, const PlanningSpace& space, const 
             const PlanePoint miss{planned.x_m - passed_at[k].x_m, planned.y_m - passed_at[k].y_m};
             worst_miss_m = std::max(worst_miss_m, std::hypot(miss.x_m, miss.y_m));
             PlanePoint next{offsets[k].x_m + kDisplacementGain * miss.x_m, offsets[k].y_m + kDisplacementGain * miss.y_m};
-            sum_squared_miss += miss.x_m * miss.x_m + miss.y_m * miss.y_m;
-            ++misses;
             const double length_m = std::hypot(next.x_m, next.y_m);
             if (length_m > kMaxDisplacementM) next = PlanePoint{next.x_m * kMaxDisplacementM / length_m, next.y_m * kMaxDisplacementM / length_m};
             const PlanePoint commanded{planned.x_m + next.x_m, planned.y_m + next.y_m};
