@@ -80,6 +80,9 @@ FlightPrediction predict_flight(const CurrentField& field, const VehicleModel& v
     // The DAC: (fix - dead-reckoned position) over the time under water,
     // with the part of the drift before the fix in it.
     const long surface_steps = static_cast<long>(std::ceil(vehicle.surface_time_s / dt));
+    // Its compass error and the speed its dead reckoning assumes, fixed for the flight.
+    const double bias_cos = std::cos(vehicle.compass_bias_rad), bias_sin = std::sin(vehicle.compass_bias_rad);
+    const double believed_speed_m_s = vehicle.speed_m_s * (1.0 + vehicle.dr_speed_error_fraction);
     const long steps_before_fix = static_cast<long>(std::ceil(vehicle.surface_drift_in_dac_fraction * vehicle.surface_time_s / dt));
     const auto surface = [&]() {
         const double under_s = g.t_utc_s - g.dive_start_utc_s;
@@ -173,12 +176,10 @@ FlightPrediction predict_flight(const CurrentField& field, const VehicleModel& v
         // It flies the heading its compass gives (turned by the bias) and
         // dead-reckons the one it meant at the speed it believes, plus the
         // estimate where it navigates by it.
-        const double bias_cos = std::cos(vehicle.compass_bias_rad), bias_sin = std::sin(vehicle.compass_bias_rad);
         const PlanePoint flown{bias_cos * heading.x_m - bias_sin * heading.y_m, bias_sin * heading.x_m + bias_cos * heading.y_m};
         const double vx = vehicle.speed_m_s * flown.x_m + c.u_m_s, vy = vehicle.speed_m_s * flown.y_m + c.v_m_s;
         g.position.x_m += vx * dt;
         g.position.y_m += vy * dt;
-        const double believed_speed_m_s = vehicle.speed_m_s * (1.0 + vehicle.dr_speed_error_fraction);
         g.water_track_m.x_m += believed_speed_m_s * heading.x_m * dt;
         g.water_track_m.y_m += believed_speed_m_s * heading.y_m * dt;
         g.believed.x_m += (believed_speed_m_s * heading.x_m + steer_by.x_m) * dt;
