@@ -121,8 +121,10 @@ FlightPrediction predict_flight(const CurrentField& field, const VehicleModel& v
         const bool in_lists = list < list_count;
         const PlanePoint target = in_lists ? lists[list].waypoints[waypoint] : goal;
         // Underwater it knows only its dead-reckoned position: it switches
-        // waypoints, and ends a list, when that is within the radius.
-        if (distance(g.believed, target) <= vehicle.waypoint_radius_m) {
+        // waypoints, and ends a list, when that is within the list's radius.
+        const double switch_radius_m =
+            in_lists && lists[list].waypoint_radius_m > 0.0 ? lists[list].waypoint_radius_m : vehicle.waypoint_radius_m;
+        if (distance(g.believed, target) <= switch_radius_m) {
             // Its dead reckoning says it is at the goal: the list is done,
             // and it counts as arrived if it truly is within twice the radius.
             const bool at_goal = distance(target, goal) <= 1.0 && (!in_lists || (list + 1 == list_count && waypoint + 1 == lists[list].count));

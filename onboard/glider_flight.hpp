@@ -10,8 +10,8 @@
 // dead-reckoned position is within the waypoint radius; surfacing on the timer
 // and at the end of each list, then drifting with the surface current for
 // the time at the surface (GPS fix, Iridium call). After the last list it
-// heads for the goal. It arrives when it truly passes within the waypoint
-// radius of the goal, or when its dead reckoning reaches the goal and it is
+// heads for the goal. A list may switch at its own, wider radius. It
+// arrives when it truly passes within the vehicle's waypoint radius of the goal, or when its dead reckoning reaches the goal and it is
 // truly within kGoalReachedByReckoningFactor radii. The host's simulation harness (host/sim) flies the
 // same rule with its own code through a "true" ocean: the oracle this
 // prediction is checked against. No heap, no exceptions.
@@ -54,12 +54,22 @@ struct VehicleModel {
     double surface_drift_in_dac_fraction = 0.0;
 };
 
-// One goto list as flown: its waypoints (plane metres) and yo depths.
+// One goto list as flown: its waypoints (plane metres), yo depths and the
+// distance at which it switches waypoints.
 struct FlightList {
     const PlanePoint* waypoints = nullptr;
     std::size_t count = 0;
     double climb_to_m = 0.0, dive_to_m = 100.0;
+    double waypoint_radius_m = 0.0;  // this list's list_when_wpt_dist (0: the vehicle's)
 };
+
+// Wider list_when_wpt_dist values a plan (or a replan) tries, in order,
+// where its lists with the mission's radius do not fly robustly: in a
+// current near or above the glider's speed, a waypoint missed by more than
+// the radius lies upstream, and the glider steers back to it without end.
+// A list that switches earlier goes on to the next point instead. The goal
+// is still reached within the vehicle's own radius.
+inline constexpr double kWideListRadiiM[] = {2000.0, 5000.0};
 
 enum class FlightEnd : std::uint8_t { arrived, out_of_time, left_forecast, aground };
 const char* flight_end_name(FlightEnd end);

@@ -120,4 +120,16 @@ long parse_goto_waypoints(const char* text, std::size_t size, GeoPoint* out, std
     return static_cast<long>(count < capacity ? count : capacity);
 }
 
+double parse_goto_list_when_wpt_dist(const char* text, std::size_t size) {
+    std::size_t pos = 0;
+    while (pos < size) {
+        const TextLine line = next_text_line(text, size, pos);
+        if (line.count < 3 || std::strcmp(line.words[0], "b_arg:") != 0) continue;
+        if (std::strcmp(line.words[1], "list_when_wpt_dist(m)") != 0) continue;
+        double metres = 0.0;
+        return decimal_number(line.words[2], metres) && metres >= kMinListWhenWptDistM ? metres : 0.0;
+    }
+    return 0.0;
+}
+
 }  // namespace glidepath

@@ -46,6 +46,10 @@ std::size_t format_goto_list(const GotoWaypoint* waypoints, std::size_t count, d
 // (at most `capacity`), or -1 if the text is not such a list.
 long parse_goto_waypoints(const char* text, std::size_t size, GeoPoint* out, std::size_t capacity);
 
+// The list_when_wpt_dist (m) of a goto list's text, or 0 when it has none
+// (or not a valid one).
+double parse_goto_list_when_wpt_dist(const char* text, std::size_t size);
+
 // Writes a GliderDOS yo behaviour for a dive profile, `comment` on its
 // second line (the host and the replanner write the same text for the same
 // profile and goto file); returns the length or 0 if it does not fit.

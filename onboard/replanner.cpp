@@ -167,7 +167,8 @@ FlightSpread Replanner::kept_flight(const CurrentField& field, const MissionPlan
             if (distance(fix, current.waypoints[j]) < distance(current.waypoints[k], current.waypoints[j])) first = k + 1;
         }
     }
-    const FlightList list{current.waypoints + first, current.count - first, current.climb_to_m, current.dive_to_m};
+    const FlightList list{current.waypoints + first, current.count - first, current.climb_to_m, current.dive_to_m,
+                          current.waypoint_radius_m};
     return predict_flight_spread(field, plan_vehicle(plan, estimate_m_s), EstimateErrors{}, fix, now, target, &list, 1,
                                  max_duration_s);
 }
@@ -176,7 +177,8 @@ FlightSpread Replanner::flown_eta(const CurrentField& field, const MissionPlanFi
                                   PlanePoint fix, double now, PlanePoint target, PlanePoint estimate_m_s) {
     // The ETA as the glider flies the list (vehicle model), starting
     // with the DAC it measured as its estimate.
-    const FlightList list{result.commanded, result.waypoint_count, result.climb_to_m, result.dive_to_m};
+    const FlightList list{result.commanded, result.waypoint_count, result.climb_to_m, result.dive_to_m,
+                          result.list_when_wpt_dist_m};
     const double ideal_s = result.ideal_eta_utc_s - now;
     return predict_flight_spread(field, plan_vehicle(plan, estimate_m_s), EstimateErrors{}, fix, now, target, &list, 1,
                                  4.0 * ideal_s + 86400.0);
@@ -206,7 +208,7 @@ bool Replanner::displace_commanded(const CurrentField& field, const MissionPlanF
     PlanePoint trial[kMaxReplanWaypoints], best[kMaxReplanWaypoints], passed_at[kMaxReplanWaypoints];
     for (std::size_t w = 0; w < count; ++w) trial[w] = result.commanded[w];
     bool improved = false;
-    const FlightList first{trial, count, result.climb_to_m, result.dive_to_m};
+    const FlightList first{trial, count, result.climb_to_m, result.dive_to_m, result.list_when_wpt_dist_m};
     FlightPrediction flight = predict_flight(field, vehicle, fix, now, target, &first, 1, max_s, nullptr, passed_at);
     for (int iteration = 0; iteration < kDisplacementIterations; ++iteration) {
         double worst_miss_m = 0.0;
@@ -230,7 +232,7 @@ bool Replanner::displace_commanded(const CurrentField& field, const MissionPlanF
             trial[w] = next;
         }
         if (worst_miss_m < kDisplacementConvergedM || !moved) break;
-        const FlightList list{trial, count, result.climb_to_m, result.dive_to_m};
+        const FlightList list{trial, count, result.climb_to_m, result.dive_to_m, result.list_when_wpt_dist_m};
         const FlightSpread candidate = predict_flight_spread(field, vehicle, EstimateErrors{}, fix, now, target, &list, 1,
                                                              max_s, nullptr, passed_at, &spread);
         flight = candidate.exact;
@@ -409,6 +411,24 @@ ReplanResult Replanner::replan_through(const tile::Tile& tile, const TileCurrent
                 result_spread = direct_spread;
                 take_flight(direct_spread, plan.targets[k].planned_utc_s, result);
             }
+            // Neither: the route, then the target, with the list switching
+            // wider, so that a point missed in the current is passed on
+            // rather than steered back to.
+            for (const double radius_m : kWideListRadiiM) {
+                if (result.eta_flown || radius_m <= plan.waypoint_radius_m) continue;
+                const ReplanResult* const lists[] = {&first_try, &direct};
+                for (const ReplanResult* candidate : lists) {
+                    ReplanResult wide = *candidate;
+                    wide.list_when_wpt_dist_m = radius_m;
+                    const FlightSpread wide_spread = flown_eta(corrected, plan, wide, fix, now, targets[k], measured);
+                    if (!wide_spread.exact.arrived()) continue;
+                    wide.expansions = expansions;
+                    result = wide;
+                    result_spread = wide_spread;
+                    take_flight(wide_spread, plan.targets[k].planned_utc_s, result);
+                    break;
+                }
+            }
         }
         // Re-tasked at every surfacing (as GENIoS was), the commanded points
         // can lead the glider's own steering onto the route.
@@ -426,6 +446,12 @@ ReplanResult Replanner::replan_through(const tile::Tile& tile, const TileCurrent
                     result.status = ReplanStatus::kept;
                     take_flight(kept, plan.targets[k].planned_utc_s, result);
                 }
+            } else if (!result.eta_flown) {
+                // Neither the list being flown nor a new route is flown to the
+                // target by the vehicle model: a new list would only be a
+                // different guess, so the glider keeps its list (and the
+                // Iridium call is saved).
+                result.status = ReplanStatus::kept;
             }
         }
         return result;

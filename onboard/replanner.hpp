@@ -55,6 +55,7 @@ struct CurrentGotoList {
     const PlanePoint* waypoints = nullptr;
     std::size_t count = 0;
     double climb_to_m = 0.0, dive_to_m = 100.0;
+    double waypoint_radius_m = 0.0;  // its list_when_wpt_dist (0: the plan's waypoint_radius_m)
 };
 
 // A new route replaces the list being flown only when it is predicted
@@ -102,6 +103,9 @@ struct ReplanResult {
     PlanePoint commanded[kMaxReplanWaypoints];
     std::size_t displaced_count = 0;
     double climb_to_m = 0.0, dive_to_m = 0.0;  // profile of the first leg
+    // The list's list_when_wpt_dist: 0 for the plan's waypoint_radius_m; wider
+    // (kWideListRadiiM) where only so does the vehicle model's glider arrive.
+    double list_when_wpt_dist_m = 0.0;
     double dac_delta_u_m_s = 0.0, dac_delta_v_m_s = 0.0;  // the newest DAC minus the forecast's dive average (plane x/y)
     ForecastErrorEstimate estimate;                        // what the replan corrected the forecast with
     std::uint64_t expansions = 0;

@@ -100,6 +100,7 @@ SurfacingState g_state;
 DacHistory g_history;
 Replanner g_replanner;
 GeoPoint g_current_geo[kMaxReplanWaypoints];
+double g_current_radius_m = 0.0;  // its list_when_wpt_dist (0: none read)
 PlanePoint g_current_plane[kMaxReplanWaypoints];
 constexpr const char* kHistoryName = "replan.dac_history";
 
@@ -195,6 +196,7 @@ std::size_t read_current_goto(const Options& o) {
     const long size = read_file(path, g_existing_goto, sizeof g_existing_goto);
     if (size <= 0) return 0;
     const long count = parse_goto_waypoints(g_existing_goto, static_cast<std::size_t>(size), g_current_geo, kMaxReplanWaypoints);
+    g_current_radius_m = parse_goto_list_when_wpt_dist(g_existing_goto, static_cast<std::size_t>(size));
     return count > 0 ? static_cast<std::size_t>(count) : 0;
 }
 
@@ -424,7 +426,8 @@ int write_outputs(const Options& o, const ReplanResult& result, const tile::Tile
     iso_time(g_state.time_utc_s, fix_time, sizeof fix_time);
     TextBuffer(comment, sizeof comment)
         .append("glidepath-onboard replan at %s toward target %d, ETA %s", fix_time, result.target_index + 1, eta);
-    const std::size_t goto_size = format_goto_list(waypoints, result.waypoint_count, g_plan.waypoint_radius_m, comment,
+    const double radius_m = result.list_when_wpt_dist_m > 0.0 ? result.list_when_wpt_dist_m : g_plan.waypoint_radius_m;
+    const std::size_t goto_size = format_goto_list(waypoints, result.waypoint_count, radius_m, comment,
                                                    g_goto_text, sizeof g_goto_text);
     char yo_comment[200];
     TextBuffer(yo_comment, sizeof yo_comment).append("glidepath dive profile for %s", o.goto_name);
@@ -474,6 +477,7 @@ int write_outputs(const Options& o, const ReplanResult& result, const tile::Tile
                 e.newest_profile_known ? "flown" : "mission_range(state lacks climb_to_m/dive_to_m)");
     if (history_note[0] != '\0') text.append(" dac_history=\"%s\"", history_note);
     text.append(" displaced=%zu", result.displaced_count);
+    if (result.list_when_wpt_dist_m > 0.0) text.append(" list_when_wpt_dist=%.0f", result.list_when_wpt_dist_m);
     if (result.eta_flown) {
         // The same list flown with the glider's own estimate errors both ways.
         char latest_eta[32];
@@ -585,7 +589,7 @@ int main(int argc, char** argv) {
     for (std::size_t k = 0; k < current_count; ++k) g_current_plane[k] = frame.forward(g_current_geo[k]);
     // The yo being flown: the state's climb-to/dive-to, else the mission's range.
     const CurrentGotoList current{g_current_plane, current_count, g_state.has_profile ? g_state.climb_to_m : g_plan.dive.min_depth_m,
-                                  g_state.has_profile ? g_state.dive_to_m : g_plan.dive.max_depth_m};
+                                  g_state.has_profile ? g_state.dive_to_m : g_plan.dive.max_depth_m, g_current_radius_m};
     const CurrentGotoList* flying = current_count > 0 ? &current : nullptr;
 
     // Start-up memory: the decoded window (or the whole tile) and the planner.

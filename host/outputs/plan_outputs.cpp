@@ -101,6 +101,8 @@ std::string plan_json(const PlannedMission& plan, const PlanContext& context) {
         {"track_over_ground_m", plan.flight.track_length_m},
         {"current_correction", plan.current_correction},
         {"u_use_current_correction", plan.current_correction ? 1 : 0},
+        {"list_when_wpt_dist_m", plan.switch_radius_m()},
+        {"goal_radius_m", m.waypoint_radius_m},
         {"surface_interval_h", m.surface_interval_h},
         {"surface_time_min", m.surface_time_min},
         {"vertical_speed_m_s", m.vertical_speed_m_s},
@@ -224,7 +226,7 @@ std::string goto_file(const GotoList& list, std::size_t index, std::size_t count
         lines[k].comment = comments[k].c_str();
     }
     std::vector<char> text(4096 + 256 * lines.size());
-    const std::size_t size = format_goto_list(lines.data(), lines.size(), plan.mission.waypoint_radius_m, header.c_str(),
+    const std::size_t size = format_goto_list(lines.data(), lines.size(), plan.switch_radius_m(), header.c_str(),
                                               text.data(), text.size());
     if (size == 0) throw InternalError("the goto file text does not fit its buffer");
     return std::string(text.data(), size);

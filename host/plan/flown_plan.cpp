@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <utility>
 
 #include "common/utc_time.hpp"
 #include "gliderdos_files.hpp"
@@ -42,7 +44,7 @@ std::vector<FlightList> flight_lists(const PlannedMission& plan, const Transvers
     std::vector<FlightList> lists;
     for (std::size_t k = 0; k < plan.goto_lists.size(); ++k) {
         lists.push_back(FlightList{points[k].data(), points[k].size(), plan.goto_lists[k].climb_to_m,
-                                   plan.goto_lists[k].dive_to_m});
+                                   plan.goto_lists[k].dive_to_m, plan.list_when_wpt_dist_m});
     }
     return lists;
 }
@@ -172,6 +174,7 @@ void note_held_forecast(PlannedMission& plan, const CurrentField& field) {
 // the vehicle model's flights, exact and with estimate errors.
 struct FlightCandidate {
     bool current_correction = true;
+    double list_when_wpt_dist_m = 0.0;  // PlannedMission's
     std::vector<std::optional<GeoPosition>> commanded;  // per route waypoint
     FlightSpread spread;
     std::vector<double> passed;                        // the exact flight's
@@ -184,6 +187,7 @@ FlightCandidate fly_candidate(const PlannedMission& plan, const CurrentField& fi
                               bool current_correction, const FlightCandidate* incumbent) {
     FlightCandidate c;
     c.current_correction = current_correction;
+    c.list_when_wpt_dist_m = plan.list_when_wpt_dist_m;
     for (const RouteWaypoint& w : plan.route) c.commanded.push_back(w.commanded);
     std::vector<std::vector<PlanePoint>> points;
     const std::vector<FlightList> lists = flight_lists(plan, frame, points);
@@ -211,12 +215,32 @@ void fly_plan(PlannedMission& plan, const PlanningSpace& space, const Transverse
         if (!chosen || flies_better(c.spread, chosen->spread)) chosen = std::move(c);
     };
     for (RouteWaypoint& w : plan.route) w.commanded.reset();
+    plan.list_when_wpt_dist_m = 0.0;
     split_route(plan);
     for (bool mode : modes) consider(fly_candidate(plan, field, frame, mode, chosen ? &*chosen : nullptr));
     FlightPrediction flight = chosen->spread.exact;
     std::vector<double> passed = chosen->passed;
     const bool mode = chosen->current_correction;
     if (displace_waypoints(plan, space, frame, mode, flight, passed)) consider(fly_candidate(plan, field, frame, mode, &*chosen));
+    // Not robust with the mission's radius: the planned points with the
+    // lists switching wider, so that a point missed in a strong current is
+    // passed on rather than steered back to.
+    if (!chosen->spread.arrives_robustly()) {
+        const std::vector<std::optional<GeoPosition>> commanded = [&] {
+            std::vector<std::optional<GeoPosition>> c;
+            for (RouteWaypoint& w : plan.route) c.push_back(std::exchange(w.commanded, std::nullopt));
+            return c;
+        }();
+        split_route(plan);
+        for (const double radius_m : kWideListRadiiM) {
+            if (radius_m <= m.waypoint_radius_m) continue;
+            plan.list_when_wpt_dist_m = radius_m;
+            for (bool wide_mode : modes) consider(fly_candidate(plan, field, frame, wide_mode, &*chosen));
+            if (chosen->spread.arrives_robustly()) break;
+        }
+        for (std::size_t k = 0; k < plan.route.size(); ++k) plan.route[k].commanded = commanded[k];
+    }
+    plan.list_when_wpt_dist_m = chosen->list_when_wpt_dist_m;
     for (std::size_t k = 0; k < plan.route.size(); ++k) {
         plan.route[k].commanded = chosen->commanded[k];
         if (chosen->commanded[k]) plan.route[k].commanded_position = frame.forward(GeoPoint{chosen->commanded[k]->lat_deg, chosen->commanded[k]->lon_deg});
@@ -272,6 +296,15 @@ void fly_plan(PlannedMission& plan, const PlanningSpace& space, const Transverse
         split_route(plan);
         note_held_forecast(plan, field);
         return;
+    }
+    if (plan.list_when_wpt_dist_m > 0.0) {
+        char text[400];
+        std::snprintf(text, sizeof text,
+                      "the goto lists switch waypoints within %.0f m (list_when_wpt_dist), not the mission's %.0f m: with "
+                      "%.0f m the glider's own steering misses waypoints in the current and steers back upstream to them "
+                      "(the goal is still reached within %.0f m)",
+                      plan.list_when_wpt_dist_m, m.waypoint_radius_m, m.waypoint_radius_m, m.waypoint_radius_m);
+        plan.notes.push_back(text);
     }
     std::size_t displaced = 0;
     for (const RouteWaypoint& w : plan.route) displaced += w.commanded ? 1 : 0;

@@ -70,6 +70,11 @@ struct PlannedMission {
     std::optional<double> straight_line_flown_s;  // the straight line flown by the vehicle model; nullopt: not arriving
     FlightPrediction flight;                      // the plan flown by the vehicle model through the forecast
     bool current_correction = true;               // the u_use_current_correction the plan is flown with
+    // The goto lists' list_when_wpt_dist: the mission's waypoint radius, or
+    // wider where the glider's own steering flies the lists more surely so
+    // (onboard/glider_flight.hpp kWideListRadiiM). The goal's radius stays the mission's.
+    double list_when_wpt_dist_m = 0.0;
+    double switch_radius_m() const { return list_when_wpt_dist_m > 0.0 ? list_when_wpt_dist_m : mission.waypoint_radius_m; }
     // The plan also flown with the glider's own estimate errors (its dead
     // reckoning's speed and compass, surface drift in its DAC; both signs);
     // its `exact` is `flight`.

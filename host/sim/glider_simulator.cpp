@@ -90,6 +90,7 @@ SimulationOutcome simulate_glider(const CurrentField& truth, const GliderModel& 
                 }
             }
             if (report.remaining_waypoints.empty()) report.remaining_waypoints.push_back(goal);
+            report.waypoint_radius_m = list < queue.size() ? queue[list].waypoint_radius_m : 0.0;
             const std::optional<GotoPlan> fresh = replan(report, record.replan_note);
             record.replan_compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - replan_started).count();
             out.replan_compute_s += record.replan_compute_s;
@@ -121,8 +122,10 @@ SimulationOutcome simulate_glider(const CurrentField& truth, const GliderModel& 
         if (list >= queue.size()) queue.push_back(GotoPlan{{goal}, 0.0, queue.empty() ? 100.0 : queue.back().dive_to_m});
         const GotoPlan& plan = queue[list];
         const PlanePoint target = plan.waypoints[waypoint];
-        // Underwater it switches waypoints by its dead-reckoned position.
-        if (std::hypot(target.x_m - nav_x, target.y_m - nav_y) <= model.waypoint_radius_m) {
+        // Underwater it switches waypoints by its dead-reckoned position,
+        // within the list's own list_when_wpt_dist.
+        const double switch_radius_m = plan.waypoint_radius_m > 0.0 ? plan.waypoint_radius_m : model.waypoint_radius_m;
+        if (std::hypot(target.x_m - nav_x, target.y_m - nav_y) <= switch_radius_m) {
             // At the goal by its reckoning, at the end of its last list: there
             // if truly within twice the goal radius (the vehicle model's rule).
             const bool last = list + 1 >= queue.size() && waypoint + 1 >= plan.waypoints.size();

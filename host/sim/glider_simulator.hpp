@@ -56,6 +56,7 @@ struct GliderModel {
 struct GotoPlan {
     std::vector<PlanePoint> waypoints;
     double climb_to_m = 0.0, dive_to_m = 100.0;
+    double waypoint_radius_m = 0.0;  // the list's list_when_wpt_dist (0: the model's)
 };
 
 struct TrackPoint {
@@ -108,6 +109,7 @@ struct SurfacingReport {
     double previous_fix_utc_s = 0.0;        // the departure for the first dive
     PlanePoint previous_fix;
     std::vector<PlanePoint> remaining_waypoints;  // what it flies next if not handed a new list
+    double waypoint_radius_m = 0.0;               // the list being flown's list_when_wpt_dist (0: the model's)
 };
 
 // Called at each surfacing; may return a new goto list to fly instead of the

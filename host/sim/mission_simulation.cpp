@@ -25,6 +25,7 @@ std::vector<GotoPlan> goto_plans(const PlannedMission& plan) {
         for (const RouteWaypoint& w : list.waypoints) g.waypoints.push_back(w.steered_position());
         g.climb_to_m = list.climb_to_m;
         g.dive_to_m = list.dive_to_m;
+        g.waypoint_radius_m = plan.switch_radius_m();
         lists.push_back(g);
     }
     return lists;
@@ -110,14 +111,15 @@ MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile&
         for (const PlanePoint& w : report.remaining_waypoints) {
             if (flying.size() < kMaxReplanWaypoints) flying.push_back(w);
         }
-        const CurrentGotoList current{flying.data(), flying.size(), report.climb_to_m, report.dive_to_m};
+        const CurrentGotoList current{flying.data(), flying.size(), report.climb_to_m, report.dive_to_m, report.waypoint_radius_m};
         const ReplanResult r = replanner.replan(forecast.tile, plan_file, state, history, flying.empty() ? nullptr : &current);
         const ForecastErrorEstimate& e = r.estimate;
         char line[400];
         std::snprintf(line, sizeof line,
-                      "%s target=%d eta_h=%.1f%s eta_latest_h=%.1f displaced=%zu kept_eta_h=%.1f bias=%.3f,%.3f amplitude=%.2f lag_h=%.2f shift_km=%.1f,%.1f residual=%.3f,%.3f dives=%zu rejected=%zu%s",
+                      "%s target=%d eta_h=%.1f%s eta_latest_h=%.1f displaced=%zu list_when_wpt_dist=%.0f kept_eta_h=%.1f bias=%.3f,%.3f amplitude=%.2f lag_h=%.2f shift_km=%.1f,%.1f residual=%.3f,%.3f dives=%zu rejected=%zu%s",
                       replan_status_name(r.status), r.target_index + 1, (r.eta_utc_s - t) / 3600.0, r.eta_flown ? "" : "(ideal)",
                       r.eta_flown ? (r.eta_latest_utc_s - t) / 3600.0 : -1.0, r.displaced_count,
+                      r.list_when_wpt_dist_m > 0.0 ? r.list_when_wpt_dist_m : plan_file.waypoint_radius_m,
                       r.kept_eta_utc_s > 0 ? (r.kept_eta_utc_s - t) / 3600.0 : -1.0, e.bias_x_m_s, e.bias_y_m_s, e.amplitude,
                       e.lag_s / 3600.0, e.shift_x_m / 1000.0, e.shift_y_m / 1000.0, e.residual_x_m_s, e.residual_y_m_s,
                       e.dives_used, e.dives_rejected, e.newest_rejected ? " newest_dac=rejected" : "");
@@ -127,6 +129,7 @@ MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile&
         for (std::size_t k = 0; k < r.waypoint_count; ++k) fresh.waypoints.push_back(r.commanded[k]);
         fresh.climb_to_m = r.climb_to_m;
         fresh.dive_to_m = r.dive_to_m;
+        fresh.waypoint_radius_m = r.list_when_wpt_dist_m;
         // After the list, head for the goal (the next surfacing replans).
         if (r.target_index + 1 < static_cast<int>(plan_file.target_count)) fresh.waypoints.push_back(goal);
         return fresh;

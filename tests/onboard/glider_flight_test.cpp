@@ -77,3 +77,28 @@ TEST_CASE("the better flight: arriving, then arriving with the errors, then the 
     CHECK_FALSE(flies_better(flight(true, 900, 2, 1100), flight(true, 1000, 2, 1150), 100.0));
     CHECK(flies_better(flight(true, 900, 2, 1000), flight(true, 1000, 2, 1150), 100.0));
 }
+
+TEST_CASE("a list that switches wider passes on from a waypoint the current swept it past, where the mission's radius circles") {
+    // 0.4 m/s east, faster than the glider. The first dive, with no
+    // estimate yet, heads at a waypoint 6 km away; the current carries the
+    // glider past it before its dead reckoning gets within 500 m, and from
+    // downstream it cannot steer back. Switching within 2 km, its dead
+    // reckoning passes the point in that dive and it goes on to the goal.
+    const PlaneFunctionField field(uniform_flow(0.4, 0.0));
+    const PlanePoint points[] = {{6000, 1500}, {40000, 8000}};
+    const PlanePoint goal = points[1];
+    VehicleModel model;  // 500 m radius, 4 h dives, correction on
+    FlightList list{points, 2, 0.0, 100.0};
+    const FlightPrediction narrow = predict_flight(field, model, PlanePoint{0, 0}, 0.0, goal, &list, 1, 10 * 86400.0);
+    CHECK_FALSE(narrow.arrived());
+    list.waypoint_radius_m = 2000.0;
+    double passed_s[2] = {0.0, 0.0};
+    const FlightPrediction wide = predict_flight(field, model, PlanePoint{0, 0}, 0.0, goal, &list, 1, 10 * 86400.0, passed_s);
+    REQUIRE(wide.arrived());
+    // Its dead reckoning came within 2 km of the point in the first dive.
+    CHECK(passed_s[0] < model.surface_interval_s);
+    CHECK(passed_s[0] == doctest::Approx((std::hypot(6000.0, 1500.0) - 2000.0) / model.speed_m_s).epsilon(0.01));
+    // The goal is still reached within the vehicle's own radius, or twice it
+    // where its dead reckoning ends the list there.
+    CHECK(wide.arrival_utc_s < 2 * 86400.0);
+}

@@ -152,6 +152,13 @@ TEST_CASE("replanning makes no heap allocation") {
     CHECK(goto_size > 0);
     CHECK(yo_size > 0);
     CHECK(std::strstr(goto_text, "num_waypoints(nodim)") != nullptr);
+    // The list's switching radius reads back (the replanner flies the list
+    // being flown with it); a list without one reads as 0.
+    CHECK(parse_goto_list_when_wpt_dist(goto_text, goto_size) == 500.0);
+    const std::size_t wide_size = format_goto_list(points, r.waypoint_count, 2000, "test", goto_text, sizeof goto_text);
+    CHECK(parse_goto_list_when_wpt_dist(goto_text, wide_size) == 2000.0);
+    const char none[] = "behavior_name=goto_list\n<start:waypoints>\n-5300.0 5400.0\n<end:waypoints>\n";
+    CHECK(parse_goto_list_when_wpt_dist(none, sizeof none - 1) == 0.0);
 }
 
 TEST_CASE("garbled state lines and mission plans are refused with the line") {

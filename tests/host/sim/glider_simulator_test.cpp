@@ -209,3 +209,26 @@ TEST_CASE("the harness's glider navigates by dead reckoning: it switches where i
     CHECK(flown.surfacing_log[0].x_m == doctest::Approx(20000.0 - harness.waypoint_radius_m).epsilon(0.002));
     CHECK(flown.surfacing_log[0].y_m == doctest::Approx(0.1 * through_water_s).epsilon(0.002));
 }
+
+TEST_CASE("the harness's lists switch at their own list_when_wpt_dist, as the vehicle model's do") {
+    // The vehicle model's case (glider_flight_test): 0.4 m/s east sweeps the
+    // glider past a waypoint 6 km away in its first dive. With the mission's
+    // 500 m both implementations circle; with the list's 2 km both pass on
+    // and arrive, at the same time to the step.
+    const PlaneFunctionField field(uniform_flow(0.4, 0.0));
+    const std::vector<PlanePoint> points = {{6000, 1500}, {40000, 8000}};
+    const PlanePoint goal = points[1];
+    const GliderModel harness = exact_glider();
+    const SimulationOutcome narrow =
+        simulate_glider(field, harness, PlanePoint{0, 0}, 0.0, goal, {GotoPlan{points, 0.0, 100.0}}, nullptr, 10 * 86400.0);
+    CHECK_FALSE(narrow.arrived);
+    const SimulationOutcome wide = simulate_glider(field, harness, PlanePoint{0, 0}, 0.0, goal,
+                                                   {GotoPlan{points, 0.0, 100.0, 2000.0}}, nullptr, 10 * 86400.0);
+    REQUIRE(wide.arrived);
+    VehicleModel model;
+    model.waypoint_radius_m = harness.waypoint_radius_m;
+    const FlightList list{points.data(), points.size(), 0.0, 100.0, 2000.0};
+    const FlightPrediction predicted = predict_flight(field, model, PlanePoint{0, 0}, 0.0, goal, &list, 1, 10 * 86400.0);
+    REQUIRE(predicted.arrived());
+    CHECK(predicted.arrival_utc_s == doctest::Approx(wide.arrival_utc_s).epsilon(1e-9));
+}
