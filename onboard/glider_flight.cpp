@@ -112,8 +112,9 @@ FlightPrediction predict_flight(const CurrentField& field, const VehicleModel& v
         g.descending = true;
     };
 
+    const double goal_radius_m = vehicle.goal_radius_m > 0.0 ? vehicle.goal_radius_m : vehicle.waypoint_radius_m;
     while (g.t_utc_s - depart_utc_s < max_duration_s) {
-        if (distance(g.position, goal) <= vehicle.waypoint_radius_m) {
+        if (distance(g.position, goal) <= goal_radius_m) {
             out.end = FlightEnd::arrived;
             out.arrival_utc_s = g.t_utc_s;
             return out;
@@ -128,7 +129,7 @@ FlightPrediction predict_flight(const CurrentField& field, const VehicleModel& v
             // Its dead reckoning says it is at the goal: the list is done,
             // and it counts as arrived if it truly is within twice the radius.
             const bool at_goal = distance(target, goal) <= 1.0 && (!in_lists || (list + 1 == list_count && waypoint + 1 == lists[list].count));
-            if (at_goal && distance(g.position, goal) <= kGoalReachedByReckoningFactor * vehicle.waypoint_radius_m) {
+            if (at_goal && distance(g.position, goal) <= kGoalReachedByReckoningFactor * goal_radius_m) {
                 if (in_lists && passed_utc_s != nullptr) passed_utc_s[passed_index] = g.t_utc_s;
                 if (in_lists && passed_at != nullptr) passed_at[passed_index] = g.position;
                 out.end = FlightEnd::arrived;

@@ -38,6 +38,7 @@ struct VehicleModel {
     double surface_interval_s = defaults::kSurfaceIntervalS;  // the surfacing timer (surfacNN.ma)
     double surface_time_s = defaults::kSurfaceTimeS;        // at the surface each surfacing, drifting
     double waypoint_radius_m = defaults::kWaypointRadiusM;  // list_when_wpt_dist
+    double goal_radius_m = 0.0;  // arrived within this of the goal (0: waypoint_radius_m)
     double altitude_margin_m = defaults::kAltitudeMarginM;
     double step_s = 10.0;                                   // integration step
     bool current_correction = true;                         // u_use_current_correction

@@ -142,8 +142,12 @@ PlanRequest Replanner::replan_request(const tile::TileHeader& h, const MissionPl
 namespace {
 
 // The vehicle the plan's ETAs are predicted with, carrying `estimate_m_s`.
-VehicleModel plan_vehicle(const MissionPlanFile& plan, PlanePoint estimate_m_s) {
+// A subordinate target short of the last counts as reached within the
+// list's switching radius `goal_radius_m` (0: the plan's): the glider passes
+// it and goes on; the last target needs the plan's waypoint radius.
+VehicleModel plan_vehicle(const MissionPlanFile& plan, PlanePoint estimate_m_s, double goal_radius_m = 0.0) {
     VehicleModel vehicle;
+    vehicle.goal_radius_m = goal_radius_m;
     vehicle.speed_m_s = plan.speed_m_s;
     vehicle.vertical_speed_m_s = plan.vertical_speed_m_s;
     vehicle.surface_interval_s = plan.surface_interval_s;
@@ -155,11 +159,17 @@ VehicleModel plan_vehicle(const MissionPlanFile& plan, PlanePoint estimate_m_s) 
     return vehicle;
 }
 
+// The radius `result`'s target is reached within (plan_vehicle).
+double goal_radius_for(const MissionPlanFile& plan, const ReplanResult& result) {
+    const bool final_target = result.target_index + 1 >= static_cast<int>(plan.target_count);
+    return final_target ? 0.0 : result.list_when_wpt_dist_m;
+}
+
 }  // namespace
 
 FlightSpread Replanner::kept_flight(const CurrentField& field, const MissionPlanFile& plan, const CurrentGotoList& current,
                                     PlanePoint fix, double now, PlanePoint target, PlanePoint estimate_m_s,
-                                    double max_duration_s) {
+                                    double max_duration_s, bool final_target) {
     // Waypoints passed: a later one is nearer the fix than it is to that one.
     std::size_t first = 0;
     for (std::size_t k = 0; k + 1 < current.count; ++k) {
@@ -169,8 +179,9 @@ FlightSpread Replanner::kept_flight(const CurrentField& field, const MissionPlan
     }
     const FlightList list{current.waypoints + first, current.count - first, current.climb_to_m, current.dive_to_m,
                           current.waypoint_radius_m};
-    return predict_flight_spread(field, plan_vehicle(plan, estimate_m_s), EstimateErrors{}, fix, now, target, &list, 1,
-                                 max_duration_s);
+    const double goal_radius_m = final_target ? 0.0 : current.waypoint_radius_m;
+    return predict_flight_spread(field, plan_vehicle(plan, estimate_m_s, goal_radius_m), EstimateErrors{}, fix, now,
+                                 target, &list, 1, max_duration_s);
 }
 
 FlightSpread Replanner::flown_eta(const CurrentField& field, const MissionPlanFile& plan, const ReplanResult& result,
@@ -180,8 +191,8 @@ FlightSpread Replanner::flown_eta(const CurrentField& field, const MissionPlanFi
     const FlightList list{result.commanded, result.waypoint_count, result.climb_to_m, result.dive_to_m,
                           result.list_when_wpt_dist_m};
     const double ideal_s = result.ideal_eta_utc_s - now;
-    return predict_flight_spread(field, plan_vehicle(plan, estimate_m_s), EstimateErrors{}, fix, now, target, &list, 1,
-                                 4.0 * ideal_s + 86400.0);
+    return predict_flight_spread(field, plan_vehicle(plan, estimate_m_s, goal_radius_for(plan, result)), EstimateErrors{},
+                                 fix, now, target, &list, 1, 4.0 * ideal_s + 86400.0);
 }
 
 namespace {
@@ -203,7 +214,7 @@ bool Replanner::displace_commanded(const CurrentField& field, const MissionPlanF
                                    PlanePoint target, PlanePoint estimate_m_s, ReplanResult& result,
                                    FlightSpread& spread) const {
     const std::size_t count = result.waypoint_count;
-    const VehicleModel vehicle = plan_vehicle(plan, estimate_m_s);
+    const VehicleModel vehicle = plan_vehicle(plan, estimate_m_s, goal_radius_for(plan, result));
     const double max_s = 2.0 * (spread.exact.arrival_utc_s - now) + 86400.0;
     PlanePoint trial[kMaxReplanWaypoints], best[kMaxReplanWaypoints], passed_at[kMaxReplanWaypoints];
     for (std::size_t w = 0; w < count; ++w) trial[w] = result.commanded[w];
@@ -429,6 +440,31 @@ ReplanResult Replanner::replan_through(const tile::Tile& tile, const TileCurrent
                     break;
                 }
             }
+            // Still none, where the target lies in a current the glider
+            // cannot stem: approach it from upstream, as a pilot aims off, by
+            // a point the current then carries it from onto the target.
+            const double depth_m = 0.5 * (direct.climb_to_m + direct.dive_to_m);
+            const CurrentSample at_target = corrected.sample(targets[k].x_m, targets[k].y_m, depth_m, direct.ideal_eta_utc_s);
+            for (const double lead_s : kUpstreamLeadS) {
+                if (result.eta_flown || !has_current(at_target.status)) break;
+                const PlanePoint aim{targets[k].x_m - lead_s * at_target.u_m_s, targets[k].y_m - lead_s * at_target.v_m_s};
+                if (distance(aim, targets[k]) <= plan.waypoint_radius_m) break;  // no current to speak of there
+                if (space_.segment_block(fix, aim) != NavigabilityBlock::none ||
+                    space_.segment_block(aim, targets[k]) != NavigabilityBlock::none) {
+                    continue;
+                }
+                ReplanResult upstream = direct;
+                upstream.waypoint_count = 2;
+                upstream.waypoints[1] = direct.waypoints[0];
+                upstream.waypoints[0] = PlanWaypoint{aim, now + 0.5 * (direct.ideal_eta_utc_s - now), direct.waypoints[0].profile_index};
+                upstream.commanded[0] = aim;
+                upstream.commanded[1] = targets[k];
+                const FlightSpread upstream_spread = flown_eta(corrected, plan, upstream, fix, now, targets[k], measured);
+                if (!upstream_spread.exact.arrived()) continue;
+                result = upstream;
+                result_spread = upstream_spread;
+                take_flight(upstream_spread, plan.targets[k].planned_utc_s, result);
+            }
         }
         // Re-tasked at every surfacing (as GENIoS was), the commanded points
         // can lead the glider's own steering onto the route.
@@ -436,7 +472,7 @@ ReplanResult Replanner::replan_through(const tile::Tile& tile, const TileCurrent
         // Keep the list being flown unless the new route is clearly earlier.
         if (current != nullptr && current->count > 0) {
             const double horizon_s = result.eta_flown ? 2.0 * (result.eta_utc_s - now) + 86400.0 : 4.0 * (result.ideal_eta_utc_s - now) + 86400.0;
-            const FlightSpread kept = kept_flight(corrected, plan, *current, fix, now, targets[k], measured, horizon_s);
+            const FlightSpread kept = kept_flight(corrected, plan, *current, fix, now, targets[k], measured, horizon_s, k == last);
             if (kept.exact.arrived()) {
                 result.kept_eta_utc_s = kept.exact.arrival_utc_s;
                 // Replaced only by a route that flies better with the glider's

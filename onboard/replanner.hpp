@@ -63,6 +63,11 @@ struct CurrentGotoList {
 inline constexpr double kReplaceMarginS = 900.0;
 inline constexpr double kReplaceMarginFraction = 0.01;
 
+// Where nothing else is flown to a target in a current the glider cannot
+// stem, the list approaches it from upstream: via the point this long
+// upstream of it in the current there (a pilot's aim-off), tried in order.
+inline constexpr double kUpstreamLeadS[] = {2.0 * 3600.0, 4.0 * 3600.0};
+
 // The longest goto list a replan writes.
 inline constexpr std::size_t kMaxReplanWaypoints = 64;
 
@@ -164,10 +169,11 @@ private:
     static FlightSpread flown_eta(const CurrentField& field, const MissionPlanFile& plan, const ReplanResult& result,
                                   PlanePoint fix, double now, PlanePoint target, PlanePoint estimate_m_s);
     // `current`, from its first waypoint not yet passed, flown on from the
-    // fix to `target` by the vehicle model, exactly and with the errors.
+    // fix to `target` (the mission's last when `final_target`) by the
+    // vehicle model, exactly and with the errors.
     static FlightSpread kept_flight(const CurrentField& field, const MissionPlanFile& plan, const CurrentGotoList& current,
                                     PlanePoint fix, double now, PlanePoint target, PlanePoint estimate_m_s,
-                                    double max_duration_s);
+                                    double max_duration_s, bool final_target);
 
     Planner planner_;
     PlanningSpace space_;
