@@ -102,3 +102,24 @@ TEST_CASE("a list that switches wider passes on from a waypoint the current swep
     // where its dead reckoning ends the list there.
     CHECK(wide.arrival_utc_s < 2 * 86400.0);
 }
+
+TEST_CASE("a goal radius of its own: a subordinate target counts as passed within the list's radius") {
+    // 0.02 m/s north across a 20 km leg east, correction off, one long
+    // dive: its dead reckoning ends the list 2 km short (the list's radius)
+    // while it truly is 1.2 km north of its track, 2.3 km from the target.
+    // Within twice the vehicle's 500 m that is no arrival; within twice a
+    // 2 km goal radius it is.
+    const PlaneFunctionField field(uniform_flow(0.0, 0.02));
+    const PlanePoint target{20000, 0};
+    const FlightList list{&target, 1, 0.0, 100.0, 2000.0};
+    VehicleModel model;
+    model.current_correction = false;
+    model.surface_interval_s = 86400.0;
+    const double reckoned_s = (20000.0 - 2000.0) / model.speed_m_s;
+    const FlightPrediction strict = predict_flight(field, model, PlanePoint{0, 0}, 0.0, target, &list, 1, reckoned_s + 600.0);
+    CHECK_FALSE(strict.arrived());
+    model.goal_radius_m = 2000.0;
+    const FlightPrediction loose = predict_flight(field, model, PlanePoint{0, 0}, 0.0, target, &list, 1, reckoned_s + 600.0);
+    REQUIRE(loose.arrived());
+    CHECK(loose.arrival_utc_s == doctest::Approx(reckoned_s).epsilon(0.002));
+}

@@ -7,8 +7,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "common/utc_time.hpp"
+#include "gliderdos_files.hpp"
+#include "replan_inputs.hpp"
 #include "fixture_paths.hpp"
 #include "fixture_writer.hpp"
 #include "ingest/forecast_source.hpp"
@@ -16,6 +19,7 @@
 #include "plan/mission.hpp"
 #include "plan/flown_plan.hpp"
 #include "plan/mission_planner.hpp"
+#include "plan/onboard_mission_plan.hpp"
 #include "host/netcdf_builder.hpp"
 #include "tile_frame.hpp"
 #include "outputs/plan_outputs.hpp"
@@ -85,6 +89,8 @@ TEST_CASE("the demo mission plans end to end and every output reads back") {
     CHECK(json["settings"]["graph"]["directions"] == 32);
     CHECK(json["used_forecast_beyond_its_end"] == false);  // 7.8 days on a 10-day forecast
     CHECK(json["forecast_held_from_waypoint"].is_null());
+    CHECK(onboard_mission_plan(plan).forecast_hold_s == 0.0);  // so the replanner refuses a stale tile
+    CHECK(json["flight"]["list_when_wpt_dist_m"] == plan.switch_radius_m());
     CHECK(json["projection"]["proj"].get<std::string>().find("+proj=tmerc") == 0);
     CHECK_FALSE(json["subordinate_targets"].empty());
 
@@ -186,16 +192,22 @@ TEST_CASE("a 210 km Labrador-shelf crossing on the Copernicus forecast: its goto
     // u_use_current_correction): they arrive when the plan says.
     const TransverseMercator frame = tile_frame(tile.tile.header);
     std::vector<std::vector<PlanePoint>> points;
+    std::vector<double> radii_m;  // each file's list_when_wpt_dist
     for (std::size_t k = 0; k < plan.goto_lists.size(); ++k) {
+        const std::string name = folder.path("goto_l" + std::to_string(10 + k) + ".ma");
         points.emplace_back();
-        for (const GeoPosition& g : read_goto_file(folder.path("goto_l" + std::to_string(10 + k) + ".ma"))) {
+        for (const GeoPosition& g : read_goto_file(name)) {
             points.back().push_back(frame.forward(GeoPoint{g.lat_deg, g.lon_deg}));
         }
+        std::ifstream stream(name);
+        const std::string text((std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
+        radii_m.push_back(parse_goto_list_when_wpt_dist(text.data(), text.size()));
+        CHECK(radii_m.back() == plan.switch_radius_m());
     }
     std::vector<FlightList> lists;
     for (std::size_t k = 0; k < points.size(); ++k) {
         lists.push_back(FlightList{points[k].data(), points[k].size(), plan.goto_lists[k].climb_to_m,
-                                   plan.goto_lists[k].dive_to_m});
+                                   plan.goto_lists[k].dive_to_m, radii_m[k]});
     }
     const FlightPrediction flown =
         predict_flight(field.field(), vehicle_model(plan.mission, plan.current_correction), plan.request.start,
@@ -214,6 +226,14 @@ TEST_CASE("a 210 km Labrador-shelf crossing on the Copernicus forecast: its goto
     const nlohmann::json json = read_json(folder.path("plan.json"));
     CHECK(json["used_forecast_beyond_its_end"] == true);
     CHECK(json["forecast_held_from_waypoint"] == 1);
+    // So the onboard replanner may hold it too: as long as the plan runs
+    // past the forecast's end, twice over, plus a day.
+    std::ifstream gpm(folder.path("mission_plan.gpm"));
+    const std::string gpm_text((std::istreambuf_iterator<char>(gpm)), std::istreambuf_iterator<char>());
+    MissionPlanFile plan_file;
+    REQUIRE(parse_mission_plan(gpm_text.data(), gpm_text.size(), plan_file).ok());
+    const double held_s = plan.route.back().plan.arrival_utc_s - static_cast<double>(tile.tile.times_utc_s[0]);
+    CHECK(plan_file.forecast_hold_s == doctest::Approx(2.0 * held_s + 86400.0).epsilon(1e-6));
 }
 
 TEST_CASE("mission files: unknown keys and wrong types are refused, naming the key") {
