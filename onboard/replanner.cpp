@@ -162,7 +162,7 @@ VehicleModel plan_vehicle(const MissionPlanFile& plan, PlanePoint estimate_m_s, 
 // The radius `result`'s target is reached within (plan_vehicle).
 double goal_radius_for(const MissionPlanFile& plan, const ReplanResult& result) {
     const bool final_target = result.target_index + 1 >= static_cast<int>(plan.target_count);
-    return final_target ? 0.0 : result.list_when_wpt_dist_m;
+    return final_target ? 0.0 : std::fmin(result.list_when_wpt_dist_m, kMaxPassedTargetRadiusM);
 }
 
 }  // namespace
@@ -179,7 +179,7 @@ FlightSpread Replanner::kept_flight(const CurrentField& field, const MissionPlan
     }
     const FlightList list{current.waypoints + first, current.count - first, current.climb_to_m, current.dive_to_m,
                           current.waypoint_radius_m};
-    const double goal_radius_m = final_target ? 0.0 : current.waypoint_radius_m;
+    const double goal_radius_m = final_target ? 0.0 : std::fmin(current.waypoint_radius_m, kMaxPassedTargetRadiusM);
     return predict_flight_spread(field, plan_vehicle(plan, estimate_m_s, goal_radius_m), EstimateErrors{}, fix, now,
                                  target, &list, 1, max_duration_s);
 }

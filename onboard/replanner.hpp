@@ -68,6 +68,12 @@ inline constexpr double kReplaceMarginFraction = 0.01;
 // upstream of it in the current there (a pilot's aim-off), tried in order.
 inline constexpr double kUpstreamLeadS[] = {2.0 * 3600.0, 4.0 * 3600.0};
 
+// A subordinate target short of the last counts as reached within its
+// list's switching radius, but never wider than this: a list switching at
+// 5 km would otherwise count a glider 10 km off the target (in a gyre, on
+// the wrong side of it) as there.
+inline constexpr double kMaxPassedTargetRadiusM = 2000.0;
+
 // The longest goto list a replan writes.
 inline constexpr std::size_t kMaxReplanWaypoints = 64;
 
