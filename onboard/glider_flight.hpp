@@ -11,10 +11,12 @@
 // and at the end of each list, then drifting with the surface current for
 // the time at the surface (GPS fix, Iridium call). After the last list it
 // heads for the goal. A list may switch at its own, wider radius. It
-// arrives when it truly passes within the vehicle's waypoint radius of the goal, or when its dead reckoning reaches the goal and it is
-// truly within kGoalReachedByReckoningFactor radii. The host's simulation harness (host/sim) flies the
-// same rule with its own code through a "true" ocean: the oracle this
-// prediction is checked against. No heap, no exceptions.
+// arrives when it truly passes within the goal radius (the vehicle's
+// waypoint radius unless set), or when its dead reckoning reaches the goal
+// and it is truly within kGoalReachedByReckoningFactor goal radii. The
+// host's simulation harness (host/sim) flies the same rule with its own
+// code through a "true" ocean: the oracle this prediction is checked
+// against. No heap, no exceptions.
 #pragma once
 
 #include <cstddef>

@@ -159,10 +159,16 @@ VehicleModel plan_vehicle(const MissionPlanFile& plan, PlanePoint estimate_m_s, 
     return vehicle;
 }
 
-// The radius `result`'s target is reached within (plan_vehicle).
+// The radius a target is reached within (plan_vehicle's `goal_radius_m`)
+// by a list switching at `list_radius_m`: 0 (the plan's) for the last.
+double passed_target_radius_m(bool final_target, double list_radius_m) {
+    return final_target ? 0.0 : std::fmin(list_radius_m, kMaxPassedTargetRadiusM);
+}
+
+// The same for `result`'s target and list.
 double goal_radius_for(const MissionPlanFile& plan, const ReplanResult& result) {
     const bool final_target = result.target_index + 1 >= static_cast<int>(plan.target_count);
-    return final_target ? 0.0 : std::fmin(result.list_when_wpt_dist_m, kMaxPassedTargetRadiusM);
+    return passed_target_radius_m(final_target, result.list_when_wpt_dist_m);
 }
 
 }  // namespace
@@ -179,9 +185,8 @@ FlightSpread Replanner::kept_flight(const CurrentField& field, const MissionPlan
     }
     const FlightList list{current.waypoints + first, current.count - first, current.climb_to_m, current.dive_to_m,
                           current.waypoint_radius_m};
-    const double goal_radius_m = final_target ? 0.0 : std::fmin(current.waypoint_radius_m, kMaxPassedTargetRadiusM);
-    return predict_flight_spread(field, plan_vehicle(plan, estimate_m_s, goal_radius_m), EstimateErrors{}, fix, now,
-                                 target, &list, 1, max_duration_s);
+    const VehicleModel vehicle = plan_vehicle(plan, estimate_m_s, passed_target_radius_m(final_target, current.waypoint_radius_m));
+    return predict_flight_spread(field, vehicle, EstimateErrors{}, fix, now, target, &list, 1, max_duration_s);
 }
 
 FlightSpread Replanner::flown_eta(const CurrentField& field, const MissionPlanFile& plan, const ReplanResult& result,

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <utility>
 
 #include "common/utc_time.hpp"
 #include "gliderdos_files.hpp"
@@ -225,12 +224,9 @@ void fly_plan(PlannedMission& plan, const PlanningSpace& space, const Transverse
     // Not robust with the mission's radius: the planned points with the
     // lists switching wider, so that a point missed in a strong current is
     // passed on rather than steered back to.
+    // (The chosen candidate's commanded points are set back below.)
     if (!chosen->spread.arrives_robustly()) {
-        const std::vector<std::optional<GeoPosition>> commanded = [&] {
-            std::vector<std::optional<GeoPosition>> c;
-            for (RouteWaypoint& w : plan.route) c.push_back(std::exchange(w.commanded, std::nullopt));
-            return c;
-        }();
+        for (RouteWaypoint& w : plan.route) w.commanded.reset();
         split_route(plan);
         for (const double radius_m : kWideListRadiiM) {
             if (radius_m <= m.waypoint_radius_m) continue;
@@ -238,7 +234,6 @@ void fly_plan(PlannedMission& plan, const PlanningSpace& space, const Transverse
             for (bool wide_mode : modes) consider(fly_candidate(plan, field, frame, wide_mode, &*chosen));
             if (chosen->spread.arrives_robustly()) break;
         }
-        for (std::size_t k = 0; k < plan.route.size(); ++k) plan.route[k].commanded = commanded[k];
     }
     plan.list_when_wpt_dist_m = chosen->list_when_wpt_dist_m;
     for (std::size_t k = 0; k < plan.route.size(); ++k) {
