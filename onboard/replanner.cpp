@@ -464,11 +464,15 @@ ReplanResult Replanner::replan_through(const tile::Tile& tile, const TileCurrent
                 upstream.waypoints[0] = PlanWaypoint{aim, now + 0.5 * (direct.ideal_eta_utc_s - now), direct.waypoints[0].profile_index};
                 upstream.commanded[0] = aim;
                 upstream.commanded[1] = targets[k];
-                const FlightSpread upstream_spread = flown_eta(corrected, plan, upstream, fix, now, targets[k], measured);
-                if (!upstream_spread.exact.arrived()) continue;
-                result = upstream;
-                result_spread = upstream_spread;
-                take_flight(upstream_spread, plan.targets[k].planned_utc_s, result);
+                for (const double aim_radius_m : kUpstreamAimRadiiM) {
+                    upstream.list_when_wpt_dist_m = aim_radius_m;
+                    const FlightSpread upstream_spread = flown_eta(corrected, plan, upstream, fix, now, targets[k], measured);
+                    if (!upstream_spread.exact.arrived()) continue;
+                    result = upstream;
+                    result_spread = upstream_spread;
+                    take_flight(upstream_spread, plan.targets[k].planned_utc_s, result);
+                    break;
+                }
             }
         }
         // Re-tasked at every surfacing (as GENIoS was), the commanded points

@@ -65,8 +65,15 @@ inline constexpr double kReplaceMarginFraction = 0.01;
 
 // Where nothing else is flown to a target in a current the glider cannot
 // stem, the list approaches it from upstream: via the point this long
-// upstream of it in the current there (a pilot's aim-off), tried in order.
-inline constexpr double kUpstreamLeadS[] = {2.0 * 3600.0, 4.0 * 3600.0};
+// upstream of it in the current there (a pilot's aim-off), tried in order,
+// the shortest first. The longer leads are for a current that sweeps the
+// glider past the target while it crosses into it (about the crossing's
+// width over the glider's speed: 8 h is some 9 km at 0.3 m/s).
+inline constexpr double kUpstreamLeadS[] = {2.0 * 3600.0, 4.0 * 3600.0, 6.0 * 3600.0, 8.0 * 3600.0};
+// The list switches from that point to the target within the plan's radius
+// (0) or, where only so does the glider arrive, the wider ones: the point
+// lies in the current, and is only to be passed.
+inline constexpr double kUpstreamAimRadiiM[] = {0.0, kWideListRadiiM[0], kWideListRadiiM[1]};
 
 // A subordinate target short of the last counts as reached within its
 // list's switching radius, but never wider than this: a list switching at

@@ -154,6 +154,7 @@ bool displace_waypoints(PlannedMission& plan, const PlanningSpace& space, const 
 // held from it: say from which waypoint on.
 void note_held_forecast(PlannedMission& plan, const CurrentField& field) {
     const double end_utc_s = field.last_time_utc_s();
+    plan.forecast_end_utc_s = end_utc_s;
     plan.forecast_held_from_waypoint.reset();
     for (std::size_t k = 0; k < plan.route.size(); ++k) {
         if (plan.route[k].plan.arrival_utc_s > end_utc_s) {

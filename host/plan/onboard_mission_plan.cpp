@@ -1,10 +1,15 @@
 #include "plan/onboard_mission_plan.hpp"
 
+#include <algorithm>
 #include <vector>
 
 #include "common/input_error.hpp"
 
 namespace glidepath {
+
+namespace {
+constexpr double kMaxForecastHoldS = 365 * 86400.0;  // the plan file key's upper bound (onboard/replan_inputs.cpp)
+}  // namespace
 
 MissionPlanFile onboard_mission_plan(const PlannedMission& plan) {
     const Mission& m = plan.mission;
@@ -21,6 +26,13 @@ MissionPlanFile onboard_mission_plan(const PlannedMission& plan) {
     file.surface_interval_s = m.surface_interval_h * 3600.0;
     file.surface_time_s = m.surface_time_min * 60.0;
     file.current_correction = plan.current_correction;
+    if (plan.forecast_held_from_waypoint && !plan.route.empty()) {
+        // The plan held the forecast's last currents past its end: the
+        // replanner may hold them as long, and as long again (a glider late
+        // on its plan), plus a day.
+        const double held_s = std::max(0.0, plan.route.back().plan.arrival_utc_s - plan.forecast_end_utc_s);
+        file.forecast_hold_s = std::min(kMaxForecastHoldS, 2.0 * held_s + 86400.0);
+    }
     if (plan.subordinate_targets.size() > kMaxTargets) {
         throw InputError("the mission has " + std::to_string(plan.subordinate_targets.size()) +
                          " subordinate targets; the onboard mission plan holds at most " + std::to_string(kMaxTargets) +

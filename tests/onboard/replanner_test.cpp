@@ -297,3 +297,98 @@ TEST_CASE("with commanded_waypoints, the goto points are displaced so that the g
     for (std::size_t k = 0; k < moved.waypoint_count; ++k) south = south || moved.commanded[k].y_m < moved.waypoints[k].position.y_m - 100.0;
     CHECK(south);  // against the current the estimate leaves out
 }
+
+namespace {
+
+// A band of southward current (v_m_s < 0) faster than the glider, centred
+// on x = 20 km, half_width_m either side; still water elsewhere.
+SyntheticTile southward_band(double v_m_s, double half_width_m) {
+    return make_synthetic_tile(90, 50, 2000.0, {0, 50, 100, 200}, static_cast<std::int64_t>(kT0), 3600, 240,
+                               [=](double x, double, double, double) {
+                                   return PlaneCurrent{0.0, std::fabs(x - 20000.0) < half_width_m ? v_m_s : 0.0, true};
+                               });
+}
+
+// One target, in the band's middle at y = 0, with time to spare.
+std::string band_plan_text() {
+    const GeoPoint g = geo(20000.0, 0.0);
+    char target[128];
+    std::snprintf(target, sizeof target, "target %.7f %.7f %.0f\n", g.lat_deg, g.lon_deg, kT0 + 400000.0);
+    return std::string("format glidepath-mission-plan-1\nspeed_m_s 0.3\nlattice_spacing_m 2000\nstencil_radius 2\n"
+                       "max_vertices 20000\nmax_compute_s 0\n") + target;
+}
+
+}  // namespace
+
+TEST_CASE("a target in a current faster than the glider is approached from upstream when no route flies") {
+    // 0.45 m/s south in a band 8 km wide; the glider comes from still water
+    // 50 km west with a DAC of nothing. Its estimate lags the band, so on
+    // the search's route and on the target alone it is set past the target
+    // and cannot stem the current back: neither arrives. Via the point
+    // kUpstreamLeadS upstream of the target it does.
+    const SyntheticTile s = southward_band(-0.45, 4000.0);
+    Setup setup(band_plan_text());
+    const ReplanResult r = setup.replan(s.tile, state_text(kT0, -30000, 0));
+    REQUIRE(r.status == ReplanStatus::planned);
+    CHECK(r.eta_flown);
+    REQUIRE(r.waypoint_count == 2);
+    const double v_m_s = -230.0 / 512.0;  // -0.45 as the tile quantises it
+    bool upstream = false;
+    for (const double lead_s : kUpstreamLeadS) {
+        upstream = upstream || (std::fabs(r.commanded[0].x_m - 20000.0) < 1.0 && std::fabs(r.commanded[0].y_m + lead_s * v_m_s) < 1.0);
+    }
+    MESSAGE("aim " << r.commanded[0].x_m << ", " << r.commanded[0].y_m << " m; ETA " << (r.eta_utc_s - kT0) / 3600.0
+                   << " h, ideal " << (r.ideal_eta_utc_s - kT0) / 3600.0 << " h");
+    CHECK(upstream);  // straight up the current from the target
+    CHECK(r.commanded[1].x_m == doctest::Approx(20000.0).epsilon(1e-6));
+    CHECK(std::fabs(r.commanded[1].y_m) < 1.0);
+    CHECK(r.eta_utc_s > r.ideal_eta_utc_s);  // the glider's own steering, not the search's ideal
+}
+
+TEST_CASE("where nothing is flown to the target, the list being flown is kept") {
+    // The band 16 km wide: no route, no single point and no upstream
+    // approach arrives with the glider's own steering.
+    const SyntheticTile s = southward_band(-0.45, 8000.0);
+    Setup setup(band_plan_text());
+    const std::string state = state_text(kT0, -30000, 0);
+    const ReplanResult fresh = setup.replan(s.tile, state);
+    REQUIRE(fresh.status == ReplanStatus::planned);  // no list given: the ideal route, and its ETA says so
+    CHECK_FALSE(fresh.eta_flown);
+    CHECK(fresh.eta_utc_s == fresh.ideal_eta_utc_s);
+    // Given the list being flown (the target itself), the glider keeps it:
+    // a new list would only be another guess, and its Iridium call is saved.
+    SurfacingState surfacing;
+    REQUIRE(parse_surfacing_state(state.data(), state.size(), surfacing).ok());
+    const PlanePoint flying[] = {{20000.0, 0.0}};
+    const CurrentGotoList current{flying, 1, 0.0, 100.0, 0.0};
+    DacHistory history;
+    const ReplanResult kept = setup.replanner.replan(s.tile, setup.plan, surfacing, history, &current);
+    CHECK(kept.status == ReplanStatus::kept);
+    CHECK_FALSE(kept.eta_flown);
+}
+
+TEST_CASE("a route no clearly earlier than the list being flown does not replace it") {
+    // Still water: the straight line to the first target is the route; the
+    // same line as the current list flies as soon.
+    const SyntheticTile s = still_water();
+    Setup setup(plan_text());
+    const std::string state = state_text(kT0, -45000, 0);
+    SurfacingState surfacing;
+    REQUIRE(parse_surfacing_state(state.data(), state.size(), surfacing).ok());
+    const PlanePoint flying[] = {{-30000.0, 0.0}};
+    const CurrentGotoList current{flying, 1, 0.0, 100.0, 0.0};
+    DacHistory history;
+    const ReplanResult r = setup.replanner.replan(s.tile, setup.plan, surfacing, history, &current);
+    CHECK(r.status == ReplanStatus::kept);
+    CHECK(r.eta_flown);
+    CHECK(r.kept_eta_utc_s > 0.0);
+    CHECK(r.eta_utc_s == r.kept_eta_utc_s);
+    // A list that goes round by a point not yet passed (the target is
+    // further from the fix than from it) is replaced: 25 km against 15.
+    const PlanePoint detour[] = {{-40000.0, 10000.0}, {-30000.0, 0.0}};
+    const CurrentGotoList roundabout{detour, 2, 0.0, 100.0, 0.0};
+    DacHistory history2;
+    const ReplanResult replaced = setup.replanner.replan(s.tile, setup.plan, surfacing, history2, &roundabout);
+    CHECK(replaced.status == ReplanStatus::planned);
+    CHECK(replaced.eta_utc_s < replaced.kept_eta_utc_s);
+}

@@ -19,6 +19,7 @@
 #include "plan/mission.hpp"
 #include "plan/flown_plan.hpp"
 #include "plan/mission_planner.hpp"
+#include "plan/onboard_mission_plan.hpp"
 #include "host/netcdf_builder.hpp"
 #include "tile_frame.hpp"
 #include "outputs/plan_outputs.hpp"
@@ -88,6 +89,7 @@ TEST_CASE("the demo mission plans end to end and every output reads back") {
     CHECK(json["settings"]["graph"]["directions"] == 32);
     CHECK(json["used_forecast_beyond_its_end"] == false);  // 7.8 days on a 10-day forecast
     CHECK(json["forecast_held_from_waypoint"].is_null());
+    CHECK(onboard_mission_plan(plan).forecast_hold_s == 0.0);  // so the replanner refuses a stale tile
     CHECK(json["flight"]["list_when_wpt_dist_m"] == plan.switch_radius_m());
     CHECK(json["projection"]["proj"].get<std::string>().find("+proj=tmerc") == 0);
     CHECK_FALSE(json["subordinate_targets"].empty());
@@ -224,14 +226,14 @@ TEST_CASE("a 210 km Labrador-shelf crossing on the Copernicus forecast: its goto
     const nlohmann::json json = read_json(folder.path("plan.json"));
     CHECK(json["used_forecast_beyond_its_end"] == true);
     CHECK(json["forecast_held_from_waypoint"] == 1);
-    // The onboard replanner still refuses the stale tile unless the pilot
-    // sets a hold (docs/planning.md says what holding it did, measured).
+    // So the onboard replanner may hold it too: as long as the plan runs
+    // past the forecast's end, twice over, plus a day.
     std::ifstream gpm(folder.path("mission_plan.gpm"));
     const std::string gpm_text((std::istreambuf_iterator<char>(gpm)), std::istreambuf_iterator<char>());
     MissionPlanFile plan_file;
     REQUIRE(parse_mission_plan(gpm_text.data(), gpm_text.size(), plan_file).ok());
-    CHECK(plan_file.forecast_hold_s == 0.0);
-    CHECK(plan_file.waypoint_radius_m == plan.mission.waypoint_radius_m);
+    const double held_s = plan.route.back().plan.arrival_utc_s - static_cast<double>(tile.tile.times_utc_s[0]);
+    CHECK(plan_file.forecast_hold_s == doctest::Approx(2.0 * held_s + 86400.0).epsilon(1e-6));
 }
 
 TEST_CASE("mission files: unknown keys and wrong types are refused, naming the key") {
