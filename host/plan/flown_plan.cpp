@@ -166,7 +166,9 @@ void note_held_forecast(PlannedMission& plan, const CurrentField& field) {
         plan.notes.push_back("the plan outlasts the forecast, which ends at " +
                              format_iso8601_utc(static_cast<std::int64_t>(end_utc_s)) +
                              ": its last currents are held from waypoint " +
-                             std::to_string(*plan.forecast_held_from_waypoint) + " on");
+                             std::to_string(*plan.forecast_held_from_waypoint) +
+                             " on, and the onboard replanner may hold them as long again, plus a day "
+                             "(forecast_hold_s in mission_plan.gpm)");
     }
 }
 

@@ -234,6 +234,10 @@ TEST_CASE("a 210 km Labrador-shelf crossing on the Copernicus forecast: its goto
     REQUIRE(parse_mission_plan(gpm_text.data(), gpm_text.size(), plan_file).ok());
     const double held_s = plan.route.back().plan.arrival_utc_s - static_cast<double>(tile.tile.times_utc_s[0]);
     CHECK(plan_file.forecast_hold_s == doctest::Approx(2.0 * held_s + 86400.0).epsilon(1e-6));
+    CHECK(plan_file.waypoint_radius_m == plan.mission.waypoint_radius_m);
+    bool noted = false;  // and the pilot is told where to find it
+    for (const std::string& note : plan.notes) noted = noted || note.find("forecast_hold_s in mission_plan.gpm") != std::string::npos;
+    CHECK(noted);
 }
 
 TEST_CASE("mission files: unknown keys and wrong types are refused, naming the key") {
