@@ -23,7 +23,10 @@ for m in 0 1 2; do
   "$glidepath" tiles "$work/m$m.nc" --region 47.6,-52.4,48.9,-49.6 --depth 0,200 --spacing 2000 --quiet \
     --out "$work/m$m.tile" || fail "tiles"
 done
-cp "$mission" "$work/mission.toml"
+# The demo mission cut to its first 80 km (2-3 days): the study's
+# machinery is what is tested here, and every case is planned and flown
+# dozens of times over (under the sanitizers too).
+sed 's/^goal = .*/goal = [48.25, -51.25]/' "$mission" >"$work/mission.toml"
 cat >"$work/study.toml" <<'TOML'
 [study]
 kind = "ensemble"
@@ -65,7 +68,7 @@ rm -rf "$work/local/cases/p-0-1-2-0"
 out=$("$glidepath" study "$work/study.toml" --out "$work/local" 2>&1) || fail "resume: $out"
 grep -q "1 cases run (0 failed), 8 already done" <<<"$out" || fail "resume ran more than the missing case: $out"
 # Two missions: every case for each, a robust choice for each.
-sed 's/^goal = .*/goal = [48.45, -50.40]/' "$work/mission.toml" >"$work/mission2.toml"
+sed 's/^goal = .*/goal = [48.45, -51.40]/' "$work/mission.toml" >"$work/mission2.toml"
 sed 's/^mission = "mission.toml"/missions = ["mission.toml", "mission2.toml"]/; s/^to = .*/to = "2024-01-01T00:00:00Z"/' \
   "$work/study.toml" >"$work/two.toml"
 out=$("$glidepath" study "$work/two.toml" --out "$work/two" 2>&1) || fail "two missions: $out"
