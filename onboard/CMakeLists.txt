@@ -2,6 +2,7 @@
 # EIGEN_NO_MALLOC) only, no heap after setup, no exceptions, no RTTI. Never
 # includes host headers.
 add_library(glidepath_onboard STATIC
+  commanded_displacement.cpp
   dac_history.cpp
   file_replacement.cpp
   forecast_error_estimate.cpp

@@ -103,16 +103,6 @@ FlightPrediction predict_flight(const CurrentField& field, const VehicleModel& v
                                 double max_duration_s, double* passed_utc_s = nullptr,
                                 PlanePoint* passed_at = nullptr);
 
-// Commanded (displaced) waypoints, GENIoS-style: each is moved by this
-// fraction of the miss the glider makes at it per iteration (1 oscillates:
-// a moved point moves the surfacings), at most this many iterations, done
-// when every miss is under the converged distance, and never further than
-// the largest displacement from its waypoint.
-inline constexpr int kDisplacementIterations = 6;
-inline constexpr double kDisplacementGain = 0.5;
-inline constexpr double kDisplacementConvergedM = 50.0;
-inline constexpr double kMaxDisplacementM = 20000.0;
-
 // The glider's own estimate errors a flight is also predicted with, to see
 // that it does not rely on their absence (typical magnitudes, as the
 // harness's glider has them: host/sim/glider_simulator.hpp).

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "commanded_displacement.hpp"
 #include "glidepath/assert.hpp"
 #include "glider_flight.hpp"
 #include "memory_carving.hpp"
@@ -221,33 +222,16 @@ bool Replanner::displace_commanded(const CurrentField& field, const MissionPlanF
     const std::size_t count = result.waypoint_count;
     const VehicleModel vehicle = plan_vehicle(plan, estimate_m_s, goal_radius_for(plan, result));
     const double max_s = 2.0 * (spread.exact.arrival_utc_s - now) + 86400.0;
-    PlanePoint trial[kMaxReplanWaypoints], best[kMaxReplanWaypoints], passed_at[kMaxReplanWaypoints];
-    for (std::size_t w = 0; w < count; ++w) trial[w] = result.commanded[w];
+    PlanePoint planned[kMaxReplanWaypoints], trial[kMaxReplanWaypoints], best[kMaxReplanWaypoints], passed_at[kMaxReplanWaypoints];
+    for (std::size_t w = 0; w < count; ++w) {
+        planned[w] = result.waypoints[w].position;
+        trial[w] = result.commanded[w];
+    }
     bool improved = false;
     const FlightList first{trial, count, result.climb_to_m, result.dive_to_m, result.list_when_wpt_dist_m};
     FlightPrediction flight = predict_flight(field, vehicle, fix, now, target, &first, 1, max_s, nullptr, passed_at);
     for (int iteration = 0; iteration < kDisplacementIterations; ++iteration) {
-        double worst_miss_m = 0.0;
-        bool moved = false;
-        for (std::size_t w = 0; w < count; ++w) {
-            if (!std::isfinite(passed_at[w].x_m)) {
-                if (!flight.arrived()) break;
-                continue;  // arrived, truly, before its reckoning got there
-            }
-            const PlanePoint planned = result.waypoints[w].position;
-            const PlanePoint miss{planned.x_m - passed_at[w].x_m, planned.y_m - passed_at[w].y_m};
-            worst_miss_m = std::fmax(worst_miss_m, std::hypot(miss.x_m, miss.y_m));
-            PlanePoint next{trial[w].x_m + kDisplacementGain * miss.x_m, trial[w].y_m + kDisplacementGain * miss.y_m};
-            const double offset_m = distance(next, planned);
-            if (offset_m > kMaxDisplacementM) {
-                const double f = kMaxDisplacementM / offset_m;
-                next = PlanePoint{planned.x_m + f * (next.x_m - planned.x_m), planned.y_m + f * (next.y_m - planned.y_m)};
-            }
-            if (space_.segment_block(planned, next) != NavigabilityBlock::none) continue;
-            moved = true;
-            trial[w] = next;
-        }
-        if (worst_miss_m < kDisplacementConvergedM || !moved) break;
+        if (displace_step(space_, planned, passed_at, count, flight.arrived(), trial).done()) break;
         const FlightList list{trial, count, result.climb_to_m, result.dive_to_m, result.list_when_wpt_dist_m};
         const FlightSpread candidate = predict_flight_spread(field, vehicle, EstimateErrors{}, fix, now, target, &list, 1,
                                                              max_s, nullptr, passed_at, &spread);

@@ -174,7 +174,7 @@ private:
     // Moves `result`'s commanded points by half the miss the vehicle
     // model's glider makes at each (the waypoint less where it truly is when
     // its dead reckoning switches past), up to kDisplacementIterations times,
-    // never across what is not navigable; keeps the soonest flight if it
+    // never across what is not navigable (displace_step, as the host does); keeps the soonest flight if it
     // flies better than `spread` (which it then replaces). Returns whether.
     bool displace_commanded(const CurrentField& field, const MissionPlanFile& plan, PlanePoint fix, double now,
                             PlanePoint target, PlanePoint estimate_m_s, ReplanResult& result, FlightSpread& spread) const;

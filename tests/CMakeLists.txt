@@ -9,6 +9,7 @@ add_executable(onboard_tests
   test_main.cpp
   allocation_counter.cpp
   onboard/bit_reader_test.cpp
+  onboard/commanded_displacement_test.cpp
   onboard/dive_profiles_test.cpp
   onboard/dac_history_test.cpp
   onboard/forecast_error_estimate_test.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "commanded_displacement.hpp"
 #include "common/utc_time.hpp"
 #include "gliderdos_files.hpp"
 #include "plan/route_lists.hpp"
@@ -99,37 +100,22 @@ void command_offsets(PlannedMission& plan, const TransverseMercator& frame, cons
 // moved point moves the surfacings). The soonest of those flights is kept if it
 // arrives sooner than `flight` (the lists as they stand); a commanded point
 // whose way from the planned point crosses land, shallows or a restricted
-// area is not moved. `passed` then holds the kept flight's passing times.
+// area is not moved (each iteration: displace_step, shared with the onboard
+// replanner). `passed` then holds the kept flight's passing times.
 bool displace_waypoints(PlannedMission& plan, const PlanningSpace& space, const TransverseMercator& frame,
                         bool current_correction, FlightPrediction& flight, std::vector<double>& passed) {
     const std::size_t count = plan.route.size() - 1;
-    std::vector<PlanePoint> offsets(count), best_offsets(count), passed_at;
+    std::vector<PlanePoint> planned(count), commanded(count), offsets(count), best_offsets(count), passed_at;
+    for (std::size_t k = 0; k < count; ++k) planned[k] = commanded[k] = plan.route[k + 1].plan.position;
     std::vector<double> trial_passed;
     bool improved = false;
     const VehicleModel vehicle = vehicle_model(plan.mission, current_correction);
     FlightPrediction trial = fly(plan, space.field(), frame, vehicle, trial_passed, &passed_at);
     for (int iteration = 0; iteration < kDisplacementIterations; ++iteration) {
-        double worst_miss_m = 0.0;
-        bool moved = false;
+        if (displace_step(space, planned.data(), passed_at.data(), count, trial.arrived(), commanded.data()).done()) break;
         for (std::size_t k = 0; k < count; ++k) {
-            // Never switched past: ended short of it (no miss to correct), or
-            // arrived at the goal, truly, before its dead reckoning got there.
-            if (!std::isfinite(passed_at[k].x_m)) {
-                if (!trial.arrived()) break;
-                continue;
-            }
-            const PlanePoint planned = plan.route[k + 1].plan.position;
-            const PlanePoint miss{planned.x_m - passed_at[k].x_m, planned.y_m - passed_at[k].y_m};
-            worst_miss_m = std::max(worst_miss_m, std::hypot(miss.x_m, miss.y_m));
-            PlanePoint next{offsets[k].x_m + kDisplacementGain * miss.x_m, offsets[k].y_m + kDisplacementGain * miss.y_m};
-            const double length_m = std::hypot(next.x_m, next.y_m);
-            if (length_m > kMaxDisplacementM) next = PlanePoint{next.x_m * kMaxDisplacementM / length_m, next.y_m * kMaxDisplacementM / length_m};
-            const PlanePoint commanded{planned.x_m + next.x_m, planned.y_m + next.y_m};
-            if (space.segment_block(planned, commanded) != NavigabilityBlock::none) continue;
-            moved = moved || next.x_m != offsets[k].x_m || next.y_m != offsets[k].y_m;
-            offsets[k] = next;
+            offsets[k] = PlanePoint{commanded[k].x_m - planned[k].x_m, commanded[k].y_m - planned[k].y_m};
         }
-        if (worst_miss_m < kDisplacementConvergedM || !moved) break;
         command_offsets(plan, frame, offsets);
         trial = fly(plan, space.field(), frame, vehicle, trial_passed, &passed_at);
         if (sooner(trial, flight)) {
