@@ -124,6 +124,9 @@ MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile&
                       e.lag_s / 3600.0, e.shift_x_m / 1000.0, e.shift_y_m / 1000.0, e.residual_x_m_s, e.residual_y_m_s,
                       e.dives_used, e.dives_rejected, e.newest_rejected ? " newest_dac=rejected" : "");
         note = line;
+        // No target: the replan's ETA fields mean nothing (as the binary, which
+        // reports only that no reachable target is left).
+        if (r.status == ReplanStatus::no_target_left) note = "no_target_left: no reachable subordinate target left";
         if (r.status != ReplanStatus::planned && r.status != ReplanStatus::partial) return std::nullopt;  // kept, or none
         GotoPlan fresh;
         for (std::size_t k = 0; k < r.waypoint_count; ++k) fresh.waypoints.push_back(r.commanded[k]);
