@@ -325,7 +325,8 @@ TEST_CASE("a target in a current faster than the glider is approached from upstr
     // 50 km west with a DAC of nothing. Its estimate lags the band, so on
     // the search's route and on the target alone it is set past the target
     // and cannot stem the current back: neither arrives. Via the point
-    // kUpstreamLeadS upstream of the target it does.
+    // kUpstreamLeadS upstream of the target it does (from this far, only
+    // with a lead of 6 h: the glider crosses 4 km of the band first).
     const SyntheticTile s = southward_band(-0.45, 4000.0);
     Setup setup(band_plan_text());
     const ReplanResult r = setup.replan(s.tile, state_text(kT0, -30000, 0));
@@ -337,9 +338,10 @@ TEST_CASE("a target in a current faster than the glider is approached from upstr
     for (const double lead_s : kUpstreamLeadS) {
         upstream = upstream || (std::fabs(r.commanded[0].x_m - 20000.0) < 1.0 && std::fabs(r.commanded[0].y_m + lead_s * v_m_s) < 1.0);
     }
-    MESSAGE("aim " << r.commanded[0].x_m << ", " << r.commanded[0].y_m << " m; ETA " << (r.eta_utc_s - kT0) / 3600.0
+    MESSAGE("aim " << r.commanded[0].x_m << ", " << r.commanded[0].y_m << " m passed within " << r.list_when_wpt_dist_m << " m; ETA " << (r.eta_utc_s - kT0) / 3600.0
                    << " h, ideal " << (r.ideal_eta_utc_s - kT0) / 3600.0 << " h");
     CHECK(upstream);  // straight up the current from the target
+    CHECK(r.commanded[0].y_m > 4.0 * 3600.0 * -v_m_s + 1.0);  // beyond the shorter leads
     CHECK(r.commanded[1].x_m == doctest::Approx(20000.0).epsilon(1e-6));
     CHECK(std::fabs(r.commanded[1].y_m) < 1.0);
     CHECK(r.eta_utc_s > r.ideal_eta_utc_s);  // the glider's own steering, not the search's ideal
@@ -350,7 +352,7 @@ TEST_CASE("where nothing is flown to the target, the list being flown is kept") 
     // approach arrives with the glider's own steering.
     const SyntheticTile s = southward_band(-0.45, 8000.0);
     Setup setup(band_plan_text());
-    const std::string state = state_text(kT0, -30000, 0);
+    const std::string state = state_text(kT0, -5000, 0);
     const ReplanResult fresh = setup.replan(s.tile, state);
     REQUIRE(fresh.status == ReplanStatus::planned);  // no list given: the ideal route, and its ETA says so
     CHECK_FALSE(fresh.eta_flown);
