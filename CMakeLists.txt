@@ -26,6 +26,12 @@ if(CMAKE_CROSSCOMPILING)
   set(GLIDEPATH_STATIC_LINK ON CACHE BOOL "" FORCE)
 endif()
 
+if(GLIDEPATH_SANITIZE OR GLIDEPATH_FUZZ)
+  # Line tables are all a sanitizer's report needs; full debug information
+  # made these builds a fifth slower to compile.
+  string(REPLACE "-g" "-g1" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
+  string(REPLACE "-g" "-g1" CMAKE_C_FLAGS_RELWITHDEBINFO "${CMAKE_C_FLAGS_RELWITHDEBINFO}")
+endif()
 if(GLIDEPATH_SANITIZE)
   # vptr checks need RTTI, which onboard code is built without.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -63,5 +69,7 @@ if(NOT GLIDEPATH_ONBOARD_ONLY)
   add_subdirectory(host)
   add_subdirectory(fixtures/generator)
 endif()
-add_subdirectory(bench)
+if(NOT GLIDEPATH_SANITIZE AND NOT GLIDEPATH_FUZZ)
+  add_subdirectory(bench)  # run by hand, never under the sanitizers
+endif()
 add_subdirectory(tests)

@@ -7,6 +7,7 @@
 #include "glidepath/assert.hpp"
 #include "glider_flight.hpp"
 #include "memory_carving.hpp"
+#include "region_margins.hpp"
 #include "tile_frame.hpp"
 
 namespace glidepath {
@@ -92,33 +93,31 @@ double Replanner::max_current_m_s(const tile::Tile& tile) {
     return max_current_m_s_;
 }
 
-bool Replanner::window_cuts_area(const tile::TileHeader& h, const MissionPlanFile& plan, PlanePoint fix, PlanePoint target) {
+bool Replanner::window_cuts_area(const tile::TileHeader& h, double margin_m, PlanePoint fix, PlanePoint target) {
     if (!h.cut_in_x() && !h.cut_in_y()) return false;
-    const double margin = plan.region_margin_m;
     const double file_x0 = h.origin_x_m - h.window_x0 * h.spacing_m, file_y0 = h.origin_y_m - h.window_y0 * h.spacing_m;
     const double file_x1 = file_x0 + (h.file_nx - 1.0) * h.spacing_m, file_y1 = file_y0 + (h.file_ny - 1.0) * h.spacing_m;
     const double window_x1 = h.origin_x_m + (h.nx - 1.0) * h.spacing_m, window_y1 = h.origin_y_m + (h.ny - 1.0) * h.spacing_m;
     // The area inside the file, and whether the window holds all of it.
-    const double x0 = std::fmax(file_x0, std::fmin(fix.x_m, target.x_m) - margin);
-    const double y0 = std::fmax(file_y0, std::fmin(fix.y_m, target.y_m) - margin);
-    const double x1 = std::fmin(file_x1, std::fmax(fix.x_m, target.x_m) + margin);
-    const double y1 = std::fmin(file_y1, std::fmax(fix.y_m, target.y_m) + margin);
+    const double x0 = std::fmax(file_x0, std::fmin(fix.x_m, target.x_m) - margin_m);
+    const double y0 = std::fmax(file_y0, std::fmin(fix.y_m, target.y_m) - margin_m);
+    const double x1 = std::fmin(file_x1, std::fmax(fix.x_m, target.x_m) + margin_m);
+    const double y1 = std::fmin(file_y1, std::fmax(fix.y_m, target.y_m) + margin_m);
     return x0 < h.origin_x_m || y0 < h.origin_y_m || x1 > window_x1 || y1 > window_y1;
 }
 
 PlanRequest Replanner::replan_request(const tile::TileHeader& h, const MissionPlanFile& plan, PlanePoint fix,
-                                      PlanePoint target, double now) const {
+                                      PlanePoint target, double now, double margin_m) const {
     // The replanning area: fix-target box plus margin, inside the tile.
     const double tile_x1 = h.origin_x_m + (h.nx - 1) * h.spacing_m, tile_y1 = h.origin_y_m + (h.ny - 1) * h.spacing_m;
     PlanRequest request;
     request.start = fix;
     request.goal = target;
     request.depart_utc_s = now;
-    const double margin = plan.region_margin_m;
-    request.region_min = PlanePoint{std::fmax(h.origin_x_m, std::fmin(fix.x_m, target.x_m) - margin),
-                                    std::fmax(h.origin_y_m, std::fmin(fix.y_m, target.y_m) - margin)};
-    request.region_max = PlanePoint{std::fmin(tile_x1, std::fmax(fix.x_m, target.x_m) + margin),
-                                    std::fmin(tile_y1, std::fmax(fix.y_m, target.y_m) + margin)};
+    request.region_min = PlanePoint{std::fmax(h.origin_x_m, std::fmin(fix.x_m, target.x_m) - margin_m),
+                                    std::fmax(h.origin_y_m, std::fmin(fix.y_m, target.y_m) - margin_m)};
+    request.region_max = PlanePoint{std::fmin(tile_x1, std::fmax(fix.x_m, target.x_m) + margin_m),
+                                    std::fmin(tile_y1, std::fmax(fix.y_m, target.y_m) + margin_m)};
     request.lattice_spacing_m = plan.lattice_spacing_m;
     // Coarsen the lattice until it fits the configured capacity.
     for (int attempt = 0; attempt < 20; ++attempt) {
@@ -347,49 +346,69 @@ ReplanResult Replanner::replan_through(const tile::Tile& tile, const TileCurrent
             if (earliest > plan.targets[k].planned_utc_s + plan.lateness_tolerance_s) continue;  // cannot be met
             if (earliest > forecast_end) continue;                                           // beyond the forecast
         }
-        // A decoded window that cuts this search's area short: the caller
-        // decodes more of the tile and replans.
-        if (window_cuts_area(h, plan, fix, targets[k])) {
-            result.sampled_beyond_window = true;
-            return result;
-        }
-        // The ideal route first; when the glider's own steering cannot fly it
-        // (a current close to its speed and a lagging estimate), the routes
-        // of a slower glider, which keep clear of such currents.
         bool have_route = false;
         ReplanResult first_try;  // the ideal route, when no flight arrives
         FlightSpread result_spread, first_spread;  // their flights
-        for (std::size_t attempt = 0; attempt < kPlanningSpeedAttempts; ++attempt) {
-            PlanRequest request = replan_request(tile.header, plan, fix, targets[k], now);
-            request.travel.speed_m_s = plan.speed_m_s * kPlanningSpeedFactors[attempt];
-            const SpaceStatus space_status = space_.build(corrected, request);
-            if (space_status == SpaceStatus::capacity_exceeded) {
-                result.status = ReplanStatus::capacity_exceeded;
+        // The fix-target box plus the plan's margin; for the mission's last
+        // target, where that holds no route, grown (region_margins.hpp)
+        // before the target is given up: a current the glider cannot stem
+        // may have set it outside the box, the way round lying wider.
+        const std::size_t growth_steps = k == last ? kRegionGrowthSteps : 0;
+        PlanePoint searched_min{}, searched_max{};  // the last area searched
+        for (std::size_t growth = 0; growth <= growth_steps && !have_route; ++growth) {
+            const double margin_m =
+                growth == 0 ? plan.region_margin_m : grown_region_margin(plan.region_margin_m, to_go_m, growth - 1);
+            // A decoded window that cuts this search's area short: the caller
+            // decodes more of the tile and replans.
+            if (window_cuts_area(h, margin_m, fix, targets[k])) {
+                result.sampled_beyond_window = true;
                 return result;
             }
-            const PlanResult found = planner_.plan(space_, path_, path_capacity_);
-            result.expansions += found.expansions;
-            result.plan_status = found.status;
-            if (found.status == PlanStatus::invalid_request) {
-                result.status = ReplanStatus::bad_request;
-                return result;
+            {
+                const PlanRequest area = replan_request(tile.header, plan, fix, targets[k], now, margin_m);
+                if (growth > 0 && area.region_min.x_m == searched_min.x_m && area.region_min.y_m == searched_min.y_m &&
+                    area.region_max.x_m == searched_max.x_m && area.region_max.y_m == searched_max.y_m) {
+                    break;  // the tile's edges: no wider than the last
+                }
+                searched_min = area.region_min;
+                searched_max = area.region_max;
             }
-            if (found.status == PlanStatus::internal_error) return internal_error();
-            if (found.status == PlanStatus::capacity_exceeded) {
-                result.status = ReplanStatus::capacity_exceeded;
-                return result;
+            // The ideal route first; when the glider's own steering cannot fly it
+            // (a current close to its speed and a lagging estimate), the routes
+            // of a slower glider, which keep clear of such currents.
+            for (std::size_t attempt = 0; attempt < kPlanningSpeedAttempts; ++attempt) {
+                PlanRequest request = replan_request(tile.header, plan, fix, targets[k], now, margin_m);
+                request.travel.speed_m_s = plan.speed_m_s * kPlanningSpeedFactors[attempt];
+                const SpaceStatus space_status = space_.build(corrected, request);
+                if (space_status == SpaceStatus::capacity_exceeded) {
+                    result.status = ReplanStatus::capacity_exceeded;
+                    return result;
+                }
+                const PlanResult found = planner_.plan(space_, path_, path_capacity_);
+                result.expansions += found.expansions;
+                result.plan_status = found.status;
+                if (found.status == PlanStatus::invalid_request) {
+                    result.status = ReplanStatus::bad_request;
+                    return result;
+                }
+                if (found.status == PlanStatus::internal_error) return internal_error();
+                if (found.status == PlanStatus::capacity_exceeded) {
+                    result.status = ReplanStatus::capacity_exceeded;
+                    return result;
+                }
+                if (found.status == PlanStatus::impassable || found.waypoint_count < 2) break;  // grow, or the next target
+                take_route(plan, found.waypoint_count, found.fan_vertices > 0, result);
+                result.target_index = static_cast<int>(k);
+                result.region_margin_m = margin_m;
+                result_spread = flown_eta(corrected, plan, result, fix, now, targets[k], measured);
+                take_flight(result_spread, plan.targets[k].planned_utc_s, result);
+                if (!have_route) first_spread = result_spread;
+                result.status = found.status == PlanStatus::budget_exhausted ? ReplanStatus::partial : ReplanStatus::planned;
+                const bool first_route = !have_route;
+                have_route = true;
+                if (result.eta_flown) break;
+                if (first_route) first_try = result;
             }
-            if (found.status == PlanStatus::impassable || found.waypoint_count < 2) break;  // try the next target
-            take_route(plan, found.waypoint_count, found.fan_vertices > 0, result);
-            result.target_index = static_cast<int>(k);
-            result_spread = flown_eta(corrected, plan, result, fix, now, targets[k], measured);
-            take_flight(result_spread, plan.targets[k].planned_utc_s, result);
-            if (!have_route) first_spread = result_spread;
-            result.status = found.status == PlanStatus::budget_exhausted ? ReplanStatus::partial : ReplanStatus::planned;
-            const bool first_route = !have_route;
-            have_route = true;
-            if (result.eta_flown) break;
-            if (first_route) first_try = result;
         }
         if (!have_route) continue;  // impassable: try the next target
         if (!result.eta_flown) {
@@ -400,17 +419,21 @@ ReplanResult Replanner::replan_through(const tile::Tile& tile, const TileCurrent
             // No route is flown to the target by the glider's own steering:
             // the target itself as the list (a pilot's goto), if that flight
             // arrives.
+            // `candidate` flown; taken as the result if that flight arrives.
+            const auto take_if_flown = [&](const ReplanResult& candidate) {
+                const FlightSpread spread = flown_eta(corrected, plan, candidate, fix, now, targets[k], measured);
+                if (!spread.exact.arrived()) return false;
+                result = candidate;
+                result_spread = spread;
+                take_flight(spread, plan.targets[k].planned_utc_s, result);
+                return true;
+            };
             ReplanResult direct = result;
             direct.waypoint_count = 1;
             direct.waypoints[0] = PlanWaypoint{targets[k], result.ideal_eta_utc_s, result.waypoints[0].profile_index};
             direct.commanded[0] = targets[k];
             direct.displaced_count = 0;
-            const FlightSpread direct_spread = flown_eta(corrected, plan, direct, fix, now, targets[k], measured);
-            if (direct_spread.exact.arrived()) {
-                result = direct;
-                result_spread = direct_spread;
-                take_flight(direct_spread, plan.targets[k].planned_utc_s, result);
-            }
+            (void)take_if_flown(direct);
             // Neither: the route, then the target, with the list switching
             // wider, so that a point missed in the current is passed on
             // rather than steered back to.
@@ -420,13 +443,8 @@ ReplanResult Replanner::replan_through(const tile::Tile& tile, const TileCurrent
                 for (const ReplanResult* candidate : lists) {
                     ReplanResult wide = *candidate;
                     wide.list_when_wpt_dist_m = radius_m;
-                    const FlightSpread wide_spread = flown_eta(corrected, plan, wide, fix, now, targets[k], measured);
-                    if (!wide_spread.exact.arrived()) continue;
                     wide.expansions = expansions;
-                    result = wide;
-                    result_spread = wide_spread;
-                    take_flight(wide_spread, plan.targets[k].planned_utc_s, result);
-                    break;
+                    if (take_if_flown(wide)) break;
                 }
             }
             // Still none, where the target lies in a current the glider
@@ -450,12 +468,7 @@ ReplanResult Replanner::replan_through(const tile::Tile& tile, const TileCurrent
                 upstream.commanded[1] = targets[k];
                 for (const double aim_radius_m : kUpstreamAimRadiiM) {
                     upstream.list_when_wpt_dist_m = aim_radius_m;
-                    const FlightSpread upstream_spread = flown_eta(corrected, plan, upstream, fix, now, targets[k], measured);
-                    if (!upstream_spread.exact.arrived()) continue;
-                    result = upstream;
-                    result_spread = upstream_spread;
-                    take_flight(upstream_spread, plan.targets[k].planned_utc_s, result);
-                    break;
+                    if (take_if_flown(upstream)) break;
                 }
             }
         }

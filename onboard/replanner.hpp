@@ -9,7 +9,9 @@
 // whose earliest possible arrival (distance / (V + the tile's largest
 // current)) is later than its planned time plus lateness_tolerance_s, or
 // later than the forecast's end, can no longer be met and is skipped. The goal
-// is never skipped. If the chosen target is impassable the next is tried.
+// is never skipped. If the chosen target is impassable the next is tried;
+// the last is searched again in the grown areas of region_margins.hpp (the
+// host's rule) before the replan reports no target left.
 //
 // Routes: the search at the glider's speed, then as for 0.8 and 0.65 of it,
 // until one is flown to the target by the vehicle model (glider_flight.hpp);
@@ -124,6 +126,7 @@ struct ReplanResult {
     // The list's list_when_wpt_dist: 0 for the plan's waypoint_radius_m; wider
     // (kWideListRadiiM) where only so does the vehicle model's glider arrive.
     double list_when_wpt_dist_m = 0.0;
+    double region_margin_m = 0.0;    // the route's search area: the fix-target box plus this (above the plan's: grown)
     double dac_delta_u_m_s = 0.0, dac_delta_v_m_s = 0.0;  // the newest DAC minus the forecast's dive average (plane x/y)
     ForecastErrorEstimate estimate;                        // what the replan corrected the forecast with
     std::uint64_t expansions = 0;
@@ -156,16 +159,16 @@ private:
     ReplanResult replan_through(const tile::Tile& tile, const TileCurrentModel& forecast, const MissionPlanFile& plan,
                                 const SurfacingState& state, DacHistory& history, const CurrentGotoList* current);
     // True when `h` is a decoded window that holds less of the search area
-    // from `fix` to `target` than its file does.
-    static bool window_cuts_area(const tile::TileHeader& h, const MissionPlanFile& plan, PlanePoint fix, PlanePoint target);
+    // (the box of `fix` and `target` plus `margin_m`) than its file does.
+    static bool window_cuts_area(const tile::TileHeader& h, double margin_m, PlanePoint fix, PlanePoint target);
     // The tile's largest current, scanned once per tile (it bounds A*).
     double max_current_m_s(const tile::Tile& tile);
 
     static PlannerCapacity capacity_for(const MissionPlanFile& plan);
-    // The search request from the fix toward one target, its lattice
-    // coarsened until it fits the configured capacity.
+    // The search request from the fix toward one target over their box
+    // plus `margin_m`, its lattice coarsened until it fits the capacity.
     PlanRequest replan_request(const tile::TileHeader& h, const MissionPlanFile& plan, PlanePoint fix, PlanePoint target,
-                               double now) const;
+                               double now, double margin_m) const;
     // Smooths (and if asked, reduces) the path the planner found, and takes
     // its first waypoints, ideal ETA and first profile into `result`.
     void take_route(const MissionPlanFile& plan, std::size_t found_count, bool refine, ReplanResult& result);

@@ -478,6 +478,10 @@ int write_outputs(const Options& o, const ReplanResult& result, const tile::Tile
     if (history_note[0] != '\0') text.append(" dac_history=\"%s\"", history_note);
     text.append(" displaced=%zu", result.displaced_count);
     if (result.list_when_wpt_dist_m > 0.0) text.append(" list_when_wpt_dist=%.0f", result.list_when_wpt_dist_m);
+    if (result.region_margin_m > g_plan.region_margin_m) {
+        // No route within the plan's margin: the area was grown.
+        text.append(" region_grown_km=%.0f", result.region_margin_m / 1000.0);
+    }
     if (result.eta_flown) {
         // The same list flown with the glider's own estimate errors both ways.
         char latest_eta[32];

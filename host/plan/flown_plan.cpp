@@ -136,9 +136,9 @@ bool displace_waypoints(PlannedMission& plan, const PlanningSpace& space, const 
 // the same way arrives sooner (and crosses no land, shallows or restricted
 // area), it becomes the route. Every route time, the
 // targets' and the lists', is then the predicted passing time.
-// Where the route's times pass the forecast's last time, the current was
-// held from it: say from which waypoint on.
-void note_held_forecast(PlannedMission& plan, const CurrentField& field) {
+// Records in `plan` the forecast's last time and the first waypoint the
+// route passes after it (from which the current was held), and notes that.
+void record_held_forecast(PlannedMission& plan, const CurrentField& field) {
     const double end_utc_s = field.last_time_utc_s();
     plan.forecast_end_utc_s = end_utc_s;
     plan.forecast_held_from_waypoint.reset();
@@ -278,7 +278,7 @@ void fly_plan(PlannedMission& plan, const PlanningSpace& space, const Transverse
         plan.notes.push_back(std::string("the glider's own steering does not reach the goal through the forecast (") +
                              flight_end_name(plan.flight.end) + "): the times are those of ideal steering");
         split_route(plan);
-        note_held_forecast(plan, field);
+        record_held_forecast(plan, field);
         return;
     }
     if (plan.list_when_wpt_dist_m > 0.0) {
@@ -303,7 +303,7 @@ void fly_plan(PlannedMission& plan, const PlanningSpace& space, const Transverse
     }
     plan.route.back().plan.arrival_utc_s = plan.flight.arrival_utc_s;
     split_route(plan);
-    note_held_forecast(plan, field);
+    record_held_forecast(plan, field);
 }
 
 bool flies_better(const PlannedMission& a, const PlannedMission& b) { return flies_better(a.flight_spread, b.flight_spread); }

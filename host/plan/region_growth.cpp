@@ -1,12 +1,12 @@
 #include "plan/region_growth.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "common/geo_types.hpp"
 #include "glidepath/units.hpp"
+#include "region_margins.hpp"
 
 namespace glidepath {
 
@@ -22,8 +22,8 @@ std::string km_text(double km) {
 
 std::vector<double> grown_margins_km(double margin_km, double distance_km) {
     std::vector<double> margins;
-    for (const auto& [factor, of_distance] : {std::pair{4.0, 0.5}, std::pair{16.0, 1.5}}) {
-        const double grown = std::max(factor * margin_km, of_distance * distance_km);
+    for (std::size_t step = 0; step < kRegionGrowthSteps; ++step) {
+        const double grown = grown_region_margin(margin_km, distance_km, step);
         if (grown > (margins.empty() ? margin_km : margins.back())) margins.push_back(grown);
     }
     return margins;

@@ -25,8 +25,8 @@ struct GrownPlan {
     const MissionField& field_or(const MissionField& given) const { return field ? *field : given; }
 };
 
-// The margins tried after `margin_km` for a start-goal distance: 4x (at
-// least half the distance), then 16x (at least 1.5x the distance).
+// The margins tried after `margin_km` for a start-goal distance
+// (grown_region_margin, onboard/region_margins.hpp), each wider than the last.
 std::vector<double> grown_margins_km(double margin_km, double distance_km);
 
 // plan_mission over `tile`; where it finds no route and the mission names

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <future>
 #include <sstream>
+#include <string>
 
 #include "common/input_error.hpp"
 #include "common/utc_time.hpp"
@@ -124,6 +125,9 @@ MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile&
                       e.lag_s / 3600.0, e.shift_x_m / 1000.0, e.shift_y_m / 1000.0, e.residual_x_m_s, e.residual_y_m_s,
                       e.dives_used, e.dives_rejected, e.newest_rejected ? " newest_dac=rejected" : "");
         note = line;
+        if (r.region_margin_m > plan_file.region_margin_m) {
+            note += " region_grown_km=" + std::to_string(static_cast<int>(std::lround(r.region_margin_m / 1000.0)));
+        }
         // No target: the replan's ETA fields mean nothing (as the binary, which
         // reports only that no reachable target is left).
         if (r.status == ReplanStatus::no_target_left) note = "no_target_left: no reachable subordinate target left";

@@ -9,6 +9,7 @@
 #include "gliderdos_files.hpp"
 #include "glidepath/assert.hpp"
 #include "indexed_heap.hpp"
+#include "region_margins.hpp"
 #include "replanner.hpp"
 #include "synthetic_tile.hpp"
 
@@ -393,4 +394,34 @@ TEST_CASE("a route no clearly earlier than the list being flown does not replace
     const ReplanResult replaced = setup.replanner.replan(s.tile, setup.plan, surfacing, history2, &roundabout);
     CHECK(replaced.status == ReplanStatus::planned);
     CHECK(replaced.eta_utc_s < replaced.kept_eta_utc_s);
+}
+
+TEST_CASE("where the last target is impassable within the plan's margin, the area is grown before giving up") {
+    // Still water with a wall of land 4 km thick across the way to the last
+    // target (x = 30 km), reaching 12 km either side of the track. The plan's
+    // 4 km margin holds no way round; grown (grown_region_margin: 4x the
+    // margin, here 16 km) it does.
+    const SyntheticTile s = make_synthetic_tile(90, 50, 2000.0, {0, 50, 100, 200}, static_cast<std::int64_t>(kT0), 3600, 240,
+                                                [](double x, double y, double, double) {
+                                                    const bool wall = std::fabs(x - 20000.0) <= 2000.0 && std::fabs(y) <= 12000.0;
+                                                    return PlaneCurrent{0.0, 0.0, !wall};
+                                                });
+    Setup setup(plan_text("region_margin_m 4000\n"));
+    const ReplanResult r = setup.replan(s.tile, state_text(kT0 + 100000, 8000, 0));
+    REQUIRE(r.status == ReplanStatus::planned);
+    CHECK(r.target_index == 2);
+    CHECK(r.region_margin_m == doctest::Approx(grown_region_margin(4000.0, 22000.0, 0)));
+    CHECK(r.region_margin_m == doctest::Approx(16000.0));
+    CHECK(r.eta_flown);
+    double widest_m = 0.0;
+    for (std::size_t k = 0; k < r.waypoint_count; ++k) widest_m = std::fmax(widest_m, std::fabs(r.waypoints[k].position.y_m));
+    CHECK(widest_m > 12000.0);  // round the end of the wall
+    const PlanWaypoint& end = r.waypoints[r.waypoint_count - 1];
+    CHECK(end.position.x_m == doctest::Approx(30000).epsilon(1e-6));
+    // A wall across the whole tile: nothing is reached, however grown.
+    const SyntheticTile closed = make_synthetic_tile(90, 50, 2000.0, {0, 50, 100, 200}, static_cast<std::int64_t>(kT0), 3600, 240,
+                                                     [](double x, double, double, double) {
+                                                         return PlaneCurrent{0.0, 0.0, std::fabs(x - 20000.0) > 2000.0};
+                                                     });
+    CHECK(setup.replan(closed.tile, state_text(kT0 + 100000, 8000, 0)).status == ReplanStatus::no_target_left);
 }
