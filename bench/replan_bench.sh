@@ -30,11 +30,13 @@ build/native/onboard/glidepath-onboard --tile "$work/replan.tile" --plan "$work/
 end=$(date +%s.%N)
 echo "bench replan wall_s=$(echo "$end - $start" | bc) tile_bytes=$(stat -c %s "$work/replan.tile")"
 tail -1 "$work/replan_out/replan.log" | grep -o 'compute_s=[0-9.]* arena_bytes=[0-9]* peak_rss_kib=[0-9]*' | sed 's/^/bench replan /'
-# The same replan again, under callgrind: nothing left from the timed run
-# (its state and the DAC history it started).
-rm -f "$work/replan_out/replan.last_state" "$work/replan_out/replan.dac_history"
+# The same replan again, under callgrind, into a fresh folder: nothing
+# left from the timed run (its state, the DAC history it started, and the
+# goto list it wrote, which a replan would compare itself with).
+rm -rf "$work/replan_out_callgrind"
+mkdir -p "$work/replan_out_callgrind"
 valgrind --tool=callgrind --callgrind-out-file="$work/replan.cg" build/native/onboard/glidepath-onboard --tile "$work/replan.tile" \
-  --plan "$work/replan.gpm" --state "$work/replan_state.txt" --out "$work/replan_out" 2>&1 | grep -E "refs" | sed 's/.*refs: */bench replan callgrind_instructions=/'
+  --plan "$work/replan.gpm" --state "$work/replan_state.txt" --out "$work/replan_out_callgrind" 2>&1 | grep -E "refs" | sed 's/.*refs: */bench replan callgrind_instructions=/'
 # The replan's aarch64 instruction count is not taken: qemu -singlestep
 # logs about a million instructions a second, over an hour for this replan
 # (the per-sample and per-leg aarch64 counts, onboard_cost_aarch64 in
