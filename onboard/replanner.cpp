@@ -297,6 +297,77 @@ ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& pl
     return result;
 }
 
+bool Replanner::search_target(const tile::TileHeader& h, const CurrentField& corrected, const MissionPlanFile& plan,
+                              PlanePoint fix, double now, PlanePoint target, std::size_t k, bool final_target,
+                              PlanePoint measured, ReplanResult& result, TargetSearch& search) {
+    // The fix-target box plus the plan's margin; for the mission's last
+    // target, where that holds no route, grown (region_margins.hpp)
+    // before the target is given up: a current the glider cannot stem
+    // may have set it outside the box, the way round lying wider.
+    const double to_go_m = distance(fix, target);
+    const std::size_t growth_steps = final_target ? kRegionGrowthSteps : 0;
+    PlanePoint searched_min{}, searched_max{};  // the last area searched
+    for (std::size_t growth = 0; growth <= growth_steps && !search.have_route; ++growth) {
+        const double margin_m =
+            growth == 0 ? plan.region_margin_m : grown_region_margin(plan.region_margin_m, to_go_m, growth - 1);
+        // A decoded window that cuts this search's area short: the caller
+        // decodes more of the tile and replans.
+        if (window_cuts_area(h, margin_m, fix, target)) {
+            result.sampled_beyond_window = true;
+            return false;
+        }
+        {
+            const PlanRequest area = replan_request(h, plan, fix, target, now, margin_m);
+            if (growth > 0 && area.region_min.x_m == searched_min.x_m && area.region_min.y_m == searched_min.y_m &&
+                area.region_max.x_m == searched_max.x_m && area.region_max.y_m == searched_max.y_m) {
+                break;  // the tile's edges: no wider than the last
+            }
+            searched_min = area.region_min;
+            searched_max = area.region_max;
+        }
+        // The ideal route first; when the glider's own steering cannot fly it
+        // (a current close to its speed and a lagging estimate), the routes
+        // of a slower glider, which keep clear of such currents.
+        for (std::size_t attempt = 0; attempt < kPlanningSpeedAttempts; ++attempt) {
+            PlanRequest request = replan_request(h, plan, fix, target, now, margin_m);
+            request.travel.speed_m_s = plan.speed_m_s * kPlanningSpeedFactors[attempt];
+            const SpaceStatus space_status = space_.build(corrected, request);
+            if (space_status == SpaceStatus::capacity_exceeded) {
+                result.status = ReplanStatus::capacity_exceeded;
+                return false;
+            }
+            const PlanResult found = planner_.plan(space_, path_, path_capacity_);
+            result.expansions += found.expansions;
+            result.plan_status = found.status;
+            if (found.status == PlanStatus::invalid_request) {
+                result.status = ReplanStatus::bad_request;
+                return false;
+            }
+            if (found.status == PlanStatus::internal_error) {
+                result.status = ReplanStatus::internal_error;
+                return false;
+            }
+            if (found.status == PlanStatus::capacity_exceeded) {
+                result.status = ReplanStatus::capacity_exceeded;
+                return false;
+            }
+            if (found.status == PlanStatus::impassable || found.waypoint_count < 2) break;  // grow, or the next target
+            take_route(plan, found.waypoint_count, found.fan_vertices > 0, result);
+            result.target_index = static_cast<int>(k);
+            result.region_margin_m = margin_m;
+            search.result_spread = flown_eta(corrected, plan, result, fix, now, target, measured);
+            take_flight(search.result_spread, plan.targets[k].planned_utc_s, result);
+            if (!search.have_route) search.first_spread = search.result_spread;
+            result.status = found.status == PlanStatus::budget_exhausted ? ReplanStatus::partial : ReplanStatus::planned;
+            const bool first_route = !search.have_route;
+            search.have_route = true;
+            if (result.eta_flown) break;
+            if (first_route) search.first_try = result;
+        }
+    }
+    return true;
+}
+
 ReplanResult Replanner::replan_through(const tile::Tile& tile, const TileCurrentModel& forecast, const MissionPlanFile& plan,
                                        const SurfacingState& state, DacHistory& history, const CurrentGotoList* current) {
     ReplanResult result;
@@ -346,71 +417,12 @@ ReplanResult Replanner::replan_through(const tile::Tile& tile, const TileCurrent
             if (earliest > plan.targets[k].planned_utc_s + plan.lateness_tolerance_s) continue;  // cannot be met
             if (earliest > forecast_end) continue;                                           // beyond the forecast
         }
-        bool have_route = false;
-        ReplanResult first_try;  // the ideal route, when no flight arrives
-        FlightSpread result_spread, first_spread;  // their flights
-        // The fix-target box plus the plan's margin; for the mission's last
-        // target, where that holds no route, grown (region_margins.hpp)
-        // before the target is given up: a current the glider cannot stem
-        // may have set it outside the box, the way round lying wider.
-        const std::size_t growth_steps = k == last ? kRegionGrowthSteps : 0;
-        PlanePoint searched_min{}, searched_max{};  // the last area searched
-        for (std::size_t growth = 0; growth <= growth_steps && !have_route; ++growth) {
-            const double margin_m =
-                growth == 0 ? plan.region_margin_m : grown_region_margin(plan.region_margin_m, to_go_m, growth - 1);
-            // A decoded window that cuts this search's area short: the caller
-            // decodes more of the tile and replans.
-            if (window_cuts_area(h, margin_m, fix, targets[k])) {
-                result.sampled_beyond_window = true;
-                return result;
-            }
-            {
-                const PlanRequest area = replan_request(tile.header, plan, fix, targets[k], now, margin_m);
-                if (growth > 0 && area.region_min.x_m == searched_min.x_m && area.region_min.y_m == searched_min.y_m &&
-                    area.region_max.x_m == searched_max.x_m && area.region_max.y_m == searched_max.y_m) {
-                    break;  // the tile's edges: no wider than the last
-                }
-                searched_min = area.region_min;
-                searched_max = area.region_max;
-            }
-            // The ideal route first; when the glider's own steering cannot fly it
-            // (a current close to its speed and a lagging estimate), the routes
-            // of a slower glider, which keep clear of such currents.
-            for (std::size_t attempt = 0; attempt < kPlanningSpeedAttempts; ++attempt) {
-                PlanRequest request = replan_request(tile.header, plan, fix, targets[k], now, margin_m);
-                request.travel.speed_m_s = plan.speed_m_s * kPlanningSpeedFactors[attempt];
-                const SpaceStatus space_status = space_.build(corrected, request);
-                if (space_status == SpaceStatus::capacity_exceeded) {
-                    result.status = ReplanStatus::capacity_exceeded;
-                    return result;
-                }
-                const PlanResult found = planner_.plan(space_, path_, path_capacity_);
-                result.expansions += found.expansions;
-                result.plan_status = found.status;
-                if (found.status == PlanStatus::invalid_request) {
-                    result.status = ReplanStatus::bad_request;
-                    return result;
-                }
-                if (found.status == PlanStatus::internal_error) return internal_error();
-                if (found.status == PlanStatus::capacity_exceeded) {
-                    result.status = ReplanStatus::capacity_exceeded;
-                    return result;
-                }
-                if (found.status == PlanStatus::impassable || found.waypoint_count < 2) break;  // grow, or the next target
-                take_route(plan, found.waypoint_count, found.fan_vertices > 0, result);
-                result.target_index = static_cast<int>(k);
-                result.region_margin_m = margin_m;
-                result_spread = flown_eta(corrected, plan, result, fix, now, targets[k], measured);
-                take_flight(result_spread, plan.targets[k].planned_utc_s, result);
-                if (!have_route) first_spread = result_spread;
-                result.status = found.status == PlanStatus::budget_exhausted ? ReplanStatus::partial : ReplanStatus::planned;
-                const bool first_route = !have_route;
-                have_route = true;
-                if (result.eta_flown) break;
-                if (first_route) first_try = result;
-            }
-        }
-        if (!have_route) continue;  // impassable: try the next target
+        TargetSearch search;
+        if (!search_target(h, corrected, plan, fix, now, targets[k], k, k == last, measured, result, search)) return result;
+        const ReplanResult& first_try = search.first_try;
+        FlightSpread& result_spread = search.result_spread;
+        const FlightSpread& first_spread = search.first_spread;
+        if (!search.have_route) continue;  // impassable: try the next target
         if (!result.eta_flown) {
             const std::uint64_t expansions = result.expansions;  // all attempts count
             result = first_try;

@@ -158,6 +158,21 @@ private:
     // replan() through the forecast model made from `tile`.
     ReplanResult replan_through(const tile::Tile& tile, const TileCurrentModel& forecast, const MissionPlanFile& plan,
                                 const SurfacingState& state, DacHistory& history, const CurrentGotoList* current);
+    // The routes searched toward one target (replan_through).
+    struct TargetSearch {
+        bool have_route = false;                   // a route was found; the one taken is in the result
+        ReplanResult first_try;                    // the ideal route, when no flight arrives
+        FlightSpread result_spread, first_spread;  // the flights of the one taken and of the ideal
+    };
+    // Searches from `fix` toward target `k` (plane `target`; the mission's
+    // last when `final_target`): the ideal route, then a slower glider's,
+    // until one is flown there; in the fix-target box plus the plan's
+    // margin and, for the last target where that holds none, the grown
+    // boxes. Fills `result` and `search`; false when the replan ends here
+    // with `result` (its status, or sampled_beyond_window, says why).
+    bool search_target(const tile::TileHeader& h, const CurrentField& corrected, const MissionPlanFile& plan, PlanePoint fix,
+                       double now, PlanePoint target, std::size_t k, bool final_target, PlanePoint measured,
+                       ReplanResult& result, TargetSearch& search);
     // True when `h` is a decoded window that holds less of the search area
     // (the box of `fix` and `target` plus `margin_m`) than its file does.
     static bool window_cuts_area(const tile::TileHeader& h, double margin_m, PlanePoint fix, PlanePoint target);
