@@ -15,9 +15,13 @@
 //
 // Routes: the search at the glider's speed, then as for 0.8 and 0.65 of it,
 // until one is flown to the target by the vehicle model (glider_flight.hpp);
-// if none is, the target itself as a one-point list when that flight
-// arrives, else the ideal route. A fix past the tile's forecast replans with
-// its last currents held for up to the plan's forecast_hold_s (default 0).
+// if none is, the target itself as a one-point list, then both with the
+// list switching wider (kWideListRadiiM), then the approach from upstream
+// (kUpstreamLeadS), the first whose flight arrives; else the ideal route,
+// or, given the list being flown, that list (status kept). A route flown is
+// taken over the list being flown only when clearly earlier
+// (kReplaceMarginS). A fix past the tile's forecast replans with its last
+// currents held for up to the plan's forecast_hold_s (default 0).
 //
 // Correction: the forecast-error estimate of the mission's recent dives
 // (forecast_error_estimate.hpp): each DAC against the forecast averaged
