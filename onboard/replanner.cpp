@@ -316,20 +316,18 @@ bool Replanner::search_target(const tile::TileHeader& h, const CurrentField& cor
             result.sampled_beyond_window = true;
             return false;
         }
-        {
-            const PlanRequest area = replan_request(h, plan, fix, target, now, margin_m);
-            if (growth > 0 && area.region_min.x_m == searched_min.x_m && area.region_min.y_m == searched_min.y_m &&
-                area.region_max.x_m == searched_max.x_m && area.region_max.y_m == searched_max.y_m) {
-                break;  // the tile's edges: no wider than the last
-            }
-            searched_min = area.region_min;
-            searched_max = area.region_max;
+        const PlanRequest area_request = replan_request(h, plan, fix, target, now, margin_m);
+        if (growth > 0 && area_request.region_min.x_m == searched_min.x_m && area_request.region_min.y_m == searched_min.y_m &&
+            area_request.region_max.x_m == searched_max.x_m && area_request.region_max.y_m == searched_max.y_m) {
+            break;  // the tile's edges: no wider than the last
         }
+        searched_min = area_request.region_min;
+        searched_max = area_request.region_max;
         // The ideal route first; when the glider's own steering cannot fly it
         // (a current close to its speed and a lagging estimate), the routes
         // of a slower glider, which keep clear of such currents.
         for (std::size_t attempt = 0; attempt < kPlanningSpeedAttempts; ++attempt) {
-            PlanRequest request = replan_request(h, plan, fix, target, now, margin_m);
+            PlanRequest request = area_request;
             request.travel.speed_m_s = plan.speed_m_s * kPlanningSpeedFactors[attempt];
             const SpaceStatus space_status = space_.build(corrected, request);
             if (space_status == SpaceStatus::capacity_exceeded) {
