@@ -14,10 +14,22 @@ namespace glidepath {
 
 namespace {
 
-
 // Mask cells for a lattice of `vertices`: a square region needs about four
 // per vertex (lattice_size().mask_cells()); room for an elongated one too.
 std::uint32_t mask_cells_for(std::uint32_t vertices) { return 6u * vertices + 4096u; }
+
+// An axis-aligned box in the plane, metres.
+struct PlaneBox {
+    PlanePoint min{}, max{};
+};
+
+// The box of `a` and `b` plus `margin_m` on every side, clipped to `within`.
+PlaneBox margin_box(PlanePoint a, PlanePoint b, double margin_m, const PlaneBox& within) {
+    return PlaneBox{PlanePoint{std::fmax(within.min.x_m, std::fmin(a.x_m, b.x_m) - margin_m),
+                               std::fmax(within.min.y_m, std::fmin(a.y_m, b.y_m) - margin_m)},
+                    PlanePoint{std::fmin(within.max.x_m, std::fmax(a.x_m, b.x_m) + margin_m),
+                               std::fmin(within.max.y_m, std::fmax(a.y_m, b.y_m) + margin_m)}};
+}
 
 }  // namespace
 
@@ -96,28 +108,26 @@ double Replanner::max_current_m_s(const tile::Tile& tile) {
 bool Replanner::window_cuts_area(const tile::TileHeader& h, double margin_m, PlanePoint fix, PlanePoint target) {
     if (!h.cut_in_x() && !h.cut_in_y()) return false;
     const double file_x0 = h.origin_x_m - h.window_x0 * h.spacing_m, file_y0 = h.origin_y_m - h.window_y0 * h.spacing_m;
-    const double file_x1 = file_x0 + (h.file_nx - 1.0) * h.spacing_m, file_y1 = file_y0 + (h.file_ny - 1.0) * h.spacing_m;
+    const PlaneBox file{PlanePoint{file_x0, file_y0},
+                        PlanePoint{file_x0 + (h.file_nx - 1.0) * h.spacing_m, file_y0 + (h.file_ny - 1.0) * h.spacing_m}};
     const double window_x1 = h.origin_x_m + (h.nx - 1.0) * h.spacing_m, window_y1 = h.origin_y_m + (h.ny - 1.0) * h.spacing_m;
     // The area inside the file, and whether the window holds all of it.
-    const double x0 = std::fmax(file_x0, std::fmin(fix.x_m, target.x_m) - margin_m);
-    const double y0 = std::fmax(file_y0, std::fmin(fix.y_m, target.y_m) - margin_m);
-    const double x1 = std::fmin(file_x1, std::fmax(fix.x_m, target.x_m) + margin_m);
-    const double y1 = std::fmin(file_y1, std::fmax(fix.y_m, target.y_m) + margin_m);
-    return x0 < h.origin_x_m || y0 < h.origin_y_m || x1 > window_x1 || y1 > window_y1;
+    const PlaneBox area = margin_box(fix, target, margin_m, file);
+    return area.min.x_m < h.origin_x_m || area.min.y_m < h.origin_y_m || area.max.x_m > window_x1 || area.max.y_m > window_y1;
 }
 
 PlanRequest Replanner::replan_request(const tile::TileHeader& h, const MissionPlanFile& plan, PlanePoint fix,
                                       PlanePoint target, double now, double margin_m) const {
     // The replanning area: fix-target box plus margin, inside the tile.
-    const double tile_x1 = h.origin_x_m + (h.nx - 1) * h.spacing_m, tile_y1 = h.origin_y_m + (h.ny - 1) * h.spacing_m;
+    const PlaneBox tile{PlanePoint{h.origin_x_m, h.origin_y_m},
+                        PlanePoint{h.origin_x_m + (h.nx - 1) * h.spacing_m, h.origin_y_m + (h.ny - 1) * h.spacing_m}};
+    const PlaneBox area = margin_box(fix, target, margin_m, tile);
     PlanRequest request;
     request.start = fix;
     request.goal = target;
     request.depart_utc_s = now;
-    request.region_min = PlanePoint{std::fmax(h.origin_x_m, std::fmin(fix.x_m, target.x_m) - margin_m),
-                                    std::fmax(h.origin_y_m, std::fmin(fix.y_m, target.y_m) - margin_m)};
-    request.region_max = PlanePoint{std::fmin(tile_x1, std::fmax(fix.x_m, target.x_m) + margin_m),
-                                    std::fmin(tile_y1, std::fmax(fix.y_m, target.y_m) + margin_m)};
+    request.region_min = area.min;
+    request.region_max = area.max;
     request.lattice_spacing_m = plan.lattice_spacing_m;
     // Coarsen the lattice until it fits the configured capacity.
     for (int attempt = 0; attempt < 20; ++attempt) {
