@@ -27,6 +27,11 @@ struct LatticeOffset {
     float ux = 0.0f, uy = 0.0f;   // unit direction
 };
 
+// Directions of the fixed stencil of `radius` (1..5): 8, 16, 32, 48, 80.
+inline constexpr int fixed_stencil_directions(int radius) {
+    return radius <= 1 ? 8 : radius == 2 ? 16 : radius == 3 ? 32 : radius == 4 ? 48 : 80;
+}
+
 // Rings up to this radius: directions within 4.8 degrees of any direction,
 // so currents up to about 8 times the glider's speed can be crossed.
 inline constexpr int kMaxFanRadius = 12;

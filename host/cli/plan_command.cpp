@@ -219,7 +219,8 @@ void add_plan_command(CLI::App& app) {
         "Plan a time-optimal glider mission through a forecast (tile or netCDF) and write the files a pilot uploads.\n"
         "Every mission-file key is documented in fixtures/demo/mission.toml; flags override the file.\n"
         "Defaults: region = start-goal box + 50 km, clipped to the forecast; lattice = the forecast's spacing\n"
-        "(1-5 km) with 32 directions (within 1% of finer settings, docs/planning.md); A*; bilinear/linear/linear.");
+        "(1-5 km) with 32 directions (within 1% of finer settings, docs/planning.md), or 1 km with 16 directions where\n"
+        "the currents exceed 2.2x the glider's speed; A*; bilinear/linear/linear.");
     c->add_option("forecast", o->inputs, "a tile file, or netCDF file(s) or URL(s) converted on the fly")->required()->check(file_or_url());
     c->add_option("--out,-o", o->out, "output folder (replaced whole, only when the plan succeeded)")->required();
     c->add_option("--mission,-m", o->mission_file, "mission file (TOML)")->check(CLI::ExistingFile);
@@ -230,7 +231,7 @@ void add_plan_command(CLI::App& app) {
     c->add_option("--realization", o->realization, "ensemble netCDF: the member to plan with (realization dimension, from 0)");
     c->add_option("--region", o->region, "S,W,N,E: the planning area (default: start-goal box + margin)");
     c->add_option("--spacing", o->spacing_m, "lattice spacing, m");
-    c->add_option("--stencil", o->stencil_radius, "stencil radius 1-5: 8, 16, 32, 48 or 80 directions (default 3)");
+    c->add_option("--stencil", o->stencil_radius, "stencil radius 1-5: 8, 16, 32, 48 or 80 directions (default 3; 2 in strong currents)");
     c->add_option("--algorithm", o->algorithm, "astar (default) or dijkstra");
     c->add_option("--method", o->method, "x/y interpolation: nearest, bilinear (default), bicubic");
     c->add_option("--depth-method", o->depth_method, "depth interpolation: nearest, linear (default), cubic, akima");

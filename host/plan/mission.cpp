@@ -104,7 +104,11 @@ void read_graph_and_interpolation(const toml::table& root, const std::string& pa
     const TableReader graph(subtable(root, "graph", path), path, "graph.");
     graph.only({"spacing_m", "stencil_radius", "algorithm", "max_compute_s"});
     graph.optional_number("spacing_m", m.lattice_spacing_m);
-    graph.integer("stencil_radius", m.stencil_radius, 1, 5);
+    if (graph.get("stencil_radius")) {
+        int radius = 0;
+        graph.integer("stencil_radius", radius, 1, 5);
+        m.stencil_radius = radius;
+    }
     graph.number("max_compute_s", m.max_compute_s);
     if (auto algorithm = graph.text("algorithm")) {
         if (*algorithm == "astar") m.algorithm = SearchAlgorithm::astar;

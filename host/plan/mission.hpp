@@ -44,7 +44,7 @@ struct Mission {
     double min_dive_depth_m = defaults::kMinDiveDepthM;
     // [graph]
     std::optional<double> lattice_spacing_m;  // default: see choose_defaults
-    int stencil_radius = defaults::kStencilRadius;
+    std::optional<int> stencil_radius;  // default: see plan_mission (3, or 2 in strong currents)
     SearchAlgorithm algorithm = SearchAlgorithm::astar;
     double max_compute_s = 0.0;
     // [interpolation]

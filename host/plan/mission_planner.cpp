@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "common/utc_time.hpp"
+#include "lattice_stencil.hpp"
 #include "common/input_error.hpp"
 #include "plan/flown_plan.hpp"
 #include "plan/route_lists.hpp"
@@ -20,8 +21,13 @@ constexpr double kFewerWaypointsExtraFraction = 0.01;
 
 namespace {
 
-// The default lattice's largest vertex count (see plan_mission).
+// The default lattice's largest vertex count (see plan_mission), and in
+// strong currents, where its spacing is finer.
 constexpr double kMaxDefaultLatticeVertices = 250000.0;
+constexpr double kMaxStrongCurrentLatticeVertices = 1000000.0;
+// The default lattice in strong currents: spacing and stencil radius.
+constexpr double kStrongCurrentSpacingM = 1000.0;
+constexpr int kStrongCurrentStencilRadius = 2;
 
 TransverseMercator frame_of(const LoadedTile& tile) {
     return tile_frame(tile.tile.header);
@@ -218,25 +224,42 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
 
     // Lattice: by default the forecast's own spacing (at least 1 km, at most
     // 5 km) and 32 directions; see docs/planning.md for the convergence study.
-    if (!m.lattice_spacing_m) {
-        m.lattice_spacing_m = std::clamp(h.spacing_m, 1000.0, 5000.0);
+    // In strong currents (where the fan starts at 32 directions, 2.2 V), a
+    // leg that holds its ground track follows a jet's flank only when it is
+    // short: there the search's default lattice is 1 km with 16 directions
+    // (the fan from 1.6 V), docs/benchmarks.md. The onboard plan keeps the
+    // forecast's spacing: the replanner sizes its own lattice.
+    const bool spacing_given = m.lattice_spacing_m.has_value(), stencil_given = m.stencil_radius.has_value();
+    const bool strong = field.speed_bound_m_s() >= FanSelector::threshold_m_s(m.speed_m_s, defaults::kStencilRadius);
+    const bool strong_defaults = strong && !spacing_given && !stencil_given;
+    const auto coarsened = [&](double spacing_m, double max_vertices, const char* finer_than, bool noted) {
         // A large region (an ocean crossing, a grown region) on a coarser
-        // lattice: at most kMaxDefaultLatticeVertices, so the search's cost
-        // follows the mission, not the square of its length.
-        const LatticeSize size = lattice_size(r.region_min, r.region_max, *m.lattice_spacing_m);
-        if (size.vertices() > kMaxDefaultLatticeVertices) {
-            const double area_m2 = (r.region_max.x_m - r.region_min.x_m) * (r.region_max.y_m - r.region_min.y_m);
-            m.lattice_spacing_m = std::ceil(std::sqrt(area_m2 / kMaxDefaultLatticeVertices) / 100.0) * 100.0;
-            plan.notes.push_back("the region (" + region_text(r.region_min, r.region_max) + ") is planned on a " +
-                                 fixed_text(*m.lattice_spacing_m / 1000.0, 1) +
-                                 " km lattice, coarser than the forecast's, to keep the search to about " +
-                                 std::to_string(static_cast<long>(kMaxDefaultLatticeVertices)) +
-                                 " vertices ([graph] spacing_m sets it)");
-        }
-    }
+        // lattice: at most max_vertices, so the search's cost follows the
+        // mission, not the square of its length.
+        const LatticeSize size = lattice_size(r.region_min, r.region_max, spacing_m);
+        if (size.vertices() <= max_vertices) return spacing_m;
+        const double area_m2 = (r.region_max.x_m - r.region_min.x_m) * (r.region_max.y_m - r.region_min.y_m);
+        const double coarser_m = std::ceil(std::sqrt(area_m2 / max_vertices) / 100.0) * 100.0;
+        if (!noted) return coarser_m;
+        plan.notes.push_back("the region (" + region_text(r.region_min, r.region_max) + ") is planned on a " +
+                             fixed_text(coarser_m / 1000.0, 1) + " km lattice, coarser than " + finer_than +
+                             ", to keep the search to about " + std::to_string(static_cast<long>(max_vertices)) +
+                             " vertices ([graph] spacing_m sets it)");
+        return coarser_m;
+    };
+    if (!spacing_given) m.lattice_spacing_m = coarsened(std::clamp(h.spacing_m, 1000.0, 5000.0), kMaxDefaultLatticeVertices, "the forecast's", !strong_defaults);
     if (!(*m.lattice_spacing_m >= 100.0)) throw InputError("[graph] spacing_m must be at least 100 m");
     r.lattice_spacing_m = *m.lattice_spacing_m;
-    r.stencil_radius = static_cast<std::uint8_t>(m.stencil_radius);
+    r.stencil_radius = static_cast<std::uint8_t>(m.stencil_radius.value_or(defaults::kStencilRadius));
+    if (strong_defaults) {
+        r.lattice_spacing_m = std::min(r.lattice_spacing_m, coarsened(kStrongCurrentSpacingM, kMaxStrongCurrentLatticeVertices, "1 km", true));
+        r.stencil_radius = static_cast<std::uint8_t>(kStrongCurrentStencilRadius);
+        plan.notes.push_back("currents up to " + fixed_text(field.speed_bound_m_s(), 2) + " m/s, over " +
+                             fixed_text(FanSelector::threshold_m_s(m.speed_m_s, defaults::kStencilRadius) / m.speed_m_s, 1) +
+                             " times the glider's speed: searched on a " + fixed_text(r.lattice_spacing_m / 1000.0, 1) +
+                             " km lattice with " + std::to_string(fixed_stencil_directions(r.stencil_radius)) +
+                             " directions and the strong-current fan ([graph] spacing_m or stencil_radius sets it)");
+    }
     r.min_dive_depth_m = m.min_dive_depth_m;
     r.algorithm = m.algorithm;
     r.max_compute_s = m.max_compute_s;

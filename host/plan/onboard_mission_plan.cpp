@@ -19,7 +19,7 @@ MissionPlanFile onboard_mission_plan(const PlannedMission& plan) {
     file.altitude_margin_m = m.altitude_margin_m;
     file.min_dive_depth_m = m.min_dive_depth_m;
     file.lattice_spacing_m = *m.lattice_spacing_m;
-    file.stencil_radius = m.stencil_radius;
+    file.stencil_radius = m.stencil_radius.value_or(defaults::kStencilRadius);
     file.max_waypoints = m.max_waypoints_per_list;
     file.waypoint_radius_m = m.waypoint_radius_m;
     file.vertical_speed_m_s = m.vertical_speed_m_s;

@@ -240,6 +240,61 @@ TEST_CASE("a 210 km Labrador-shelf crossing on the Copernicus forecast: its goto
     CHECK(noted);
 }
 
+TEST_CASE("in currents over 2.2x the glider's speed the default lattice is 1 km with 16 directions; given settings are kept") {
+    const std::string cmems =
+        test::shared_data_dir() + "/cmems/cmems_mod_glo_phy-cur_anfc_0.083deg_P1D-m_2024-01_100W-020E_10N-65N.nc";
+    REQUIRE_MESSAGE(std::filesystem::exists(cmems), "missing " << cmems << " (CI always has ../shared/data)");
+    const ForecastSource source = open_forecast({cmems}, {});
+    Mission mission;  // 60 km on the Labrador shelf, whose currents reach 0.9 m/s (3 V)
+    mission.start = GeoPosition{53.6, -55.0};
+    mission.goal = GeoPosition{54.0, -54.3};
+    mission.depart_utc_s = parse_iso8601_utc("2024-01-01T00:00:00Z", "test");
+    TileRequest request;
+    request.region = GeoBox{52.4, -56.2, 55.1, -51.8};
+    request.spacing_m = 2000;
+    TileBuildReport report;
+    const LoadedTile tile = load_tile_bytes(encode_tile(build_tile(source, request, report)), "cmems");
+    const MissionField field(tile, mission);
+    REQUIRE(field.field().speed_bound_m_s() > 2.2 * mission.speed_m_s);
+    const auto noted = [](const PlannedMission& plan) {
+        for (const std::string& note : plan.notes) {
+            if (note.find("km lattice with 16 directions and the strong-current fan") != std::string::npos) return true;
+        }
+        return false;
+    };
+    // Neither given: the search's lattice is 1 km with 16 directions, and
+    // the plan says so; the onboard plan keeps the forecast's spacing.
+    const PlannedMission strong = plan_mission(tile, field, mission);
+    REQUIRE(strong.search.status == PlanStatus::reached);
+    CHECK(strong.request.lattice_spacing_m == 1000.0);
+    CHECK(strong.request.stencil_radius == 2);
+    CHECK(noted(strong));
+    const MissionPlanFile onboard = onboard_mission_plan(strong);
+    CHECK(onboard.lattice_spacing_m == 2000.0);
+    CHECK(onboard.stencil_radius == 3);
+    // A stencil given: the forecast's spacing and that stencil, no note.
+    Mission given_stencil = mission;
+    given_stencil.stencil_radius = 3;
+    const PlannedMission with_stencil = plan_mission(tile, field, given_stencil);
+    CHECK(with_stencil.request.lattice_spacing_m == 2000.0);
+    CHECK(with_stencil.request.stencil_radius == 3);
+    CHECK_FALSE(noted(with_stencil));
+    // A spacing given: that spacing and the default stencil.
+    Mission given_spacing = mission;
+    given_spacing.lattice_spacing_m = 4000.0;
+    const PlannedMission with_spacing = plan_mission(tile, field, given_spacing);
+    CHECK(with_spacing.request.lattice_spacing_m == 4000.0);
+    CHECK(with_spacing.request.stencil_radius == 3);
+    CHECK_FALSE(noted(with_spacing));
+    // A faster glider (1 m/s: the currents are under 2.2 V): the defaults.
+    Mission fast = mission;
+    fast.speed_m_s = 1.0;
+    const PlannedMission gentle = plan_mission(tile, field, fast);
+    CHECK(gentle.request.lattice_spacing_m == 2000.0);
+    CHECK(gentle.request.stencil_radius == 3);
+    CHECK_FALSE(noted(gentle));
+}
+
 TEST_CASE("mission files: unknown keys and wrong types are refused, naming the key") {
     const test::TemporaryFolder folder;
     const auto write = [&](const std::string& text) {
