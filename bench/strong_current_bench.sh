@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Strong currents and large regions (issue 14), on the Copernicus file:
 # Gulf Stream crossings planned with default settings against a reference
-# (a 1 km lattice with 80 fixed directions and the fan, in the same grown
-# region), each crossing's compute against a gentle 100 km plan timed in the
+# (a 0.5 km lattice with 32 fixed directions and the fan, in the same grown
+# region; the lattice converges with its spacing there, docs/benchmarks.md), each crossing's compute against a gentle 100 km plan timed in the
 # same run, and plan time against mission length in gentle and strong flow.
 # Prints one "bench ..." line per case. Run from the top folder after
 # build/native is built.
@@ -32,7 +32,9 @@ p = json.load(open(path))
 grown = any(n.startswith("no route within") for n in p["notes"])
 flight = p.get("flight", {})
 print(f"bench strong_current case={name} travel_time_s={p['travel_time_s']:.0f} "
-      f"travel_days={p['travel_time_s']/86400:.3f} ideal_days={p['flight']['ideal_travel_time_s']/86400:.3f} path_km={p['path_length_m']/1000:.1f} "
+      f"travel_days={p['travel_time_s']/86400:.3f} ideal_days={p['flight']['ideal_travel_time_s']/86400:.3f} "
+      f"route_at_speed_days={p['route_at_speed_travel_time_s']/86400:.3f} lattice_days={p['unsmoothed_travel_time_s']/86400:.3f} "
+      f"spacing_m={p['settings']['graph']['spacing_m']:.0f} directions={p['settings']['graph']['directions']} path_km={p['path_length_m']/1000:.1f} "
       f"route_compute_s={p['route_compute_time_s']:.3f} compute_s={p['compute_time_s']:.3f} "
       f"fan_vertices={p['fan_vertices']} region_grown={int(grown)} flight_arrived={int(bool(flight.get('arrived', False)))}")
 PY
@@ -49,7 +51,7 @@ for c in $crossings; do
   IFS=: read -r name start goal <<<"$c"
   plan_case "$name" "$start" "$goal"
   if [ "$reference" != --no-reference ]; then
-    plan_case "${name}_reference" "$start" "$goal" --spacing 1000 --stencil 5
+    plan_case "${name}_reference" "$start" "$goal" --spacing 500 --stencil 3
   fi
 done
 

@@ -129,6 +129,7 @@ std::string plan_json(const PlannedMission& plan, const PlanContext& context) {
         {"notes", plan.notes},
         {"compute_time_s", plan.compute_s},
         {"route_compute_time_s", plan.route_compute_s},
+        {"route_at_speed_travel_time_s", plan.route_at_speed_s},
         {"fan_vertices", plan.search.fan_vertices},
         {"waypoints_unsmoothed", plan.unsmoothed.size()},
         {"unsmoothed_travel_time_s", plan.search.arrival_utc_s - depart},

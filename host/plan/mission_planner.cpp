@@ -305,6 +305,7 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
     }
     plan.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     plan.route_compute_s = plan.compute_s;
+    plan.route_at_speed_s = path[count - 1].arrival_utc_s - r.depart_utc_s;
 
     set_route(plan, frame, std::vector<PlanWaypoint>(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(count)),
               lattice_path);

@@ -86,6 +86,7 @@ struct PlannedMission {
     double route_length_m = 0.0;
     double compute_s = 0.0;        // everything: search, smoothing, flights, fallbacks
     double route_compute_s = 0.0;  // the first route: search, smoothing, refinement
+    double route_at_speed_s = 0.0;  // that route's travel time with ideal steering at the glider's speed
     std::string projection;  // PROJ string of the tile's frame
     double frame_lat0_deg = 0.0, frame_lon0_deg = 0.0;
     std::string field_description;
