@@ -54,6 +54,19 @@ LoadedTile demo_tile(const std::string& folder) {
     return load_tile_bytes(encode_tile(build_tile(source, request, report)), "demo");
 }
 
+// The Labrador shelf of the Copernicus file in ../shared/data, on a 2 km tile.
+LoadedTile labrador_shelf_tile() {
+    const std::string cmems =
+        test::shared_data_dir() + "/cmems/cmems_mod_glo_phy-cur_anfc_0.083deg_P1D-m_2024-01_100W-020E_10N-65N.nc";
+    REQUIRE_MESSAGE(std::filesystem::exists(cmems), "missing " << cmems << " (CI always has ../shared/data)");
+    const ForecastSource source = open_forecast({cmems}, {});
+    TileRequest request;
+    request.region = GeoBox{52.4, -56.2, 55.1, -51.8};
+    request.spacing_m = 2000;
+    TileBuildReport report;
+    return load_tile_bytes(encode_tile(build_tile(source, request, report)), "cmems");
+}
+
 }  // namespace
 
 TEST_CASE("the demo mission plans end to end and every output reads back") {
@@ -168,19 +181,11 @@ TEST_CASE("GliderDOS coordinates are degrees and decimal minutes, negative west 
 }
 
 TEST_CASE("a 210 km Labrador-shelf crossing on the Copernicus forecast: its goto files fly to the planned arrival within 0.5%") {
-    const std::string cmems =
-        test::shared_data_dir() + "/cmems/cmems_mod_glo_phy-cur_anfc_0.083deg_P1D-m_2024-01_100W-020E_10N-65N.nc";
-    REQUIRE_MESSAGE(std::filesystem::exists(cmems), "missing " << cmems << " (CI always has ../shared/data)");
-    const ForecastSource source = open_forecast({cmems}, {});
+    const LoadedTile tile = labrador_shelf_tile();
     Mission mission;
     mission.start = GeoPosition{53.0, -55.0};
     mission.goal = GeoPosition{54.5, -53.0};
     mission.depart_utc_s = parse_iso8601_utc("2024-01-01T00:00:00Z", "test");
-    TileRequest request;
-    request.region = GeoBox{52.4, -56.2, 55.1, -51.8};
-    request.spacing_m = 2000;
-    TileBuildReport report;
-    const LoadedTile tile = load_tile_bytes(encode_tile(build_tile(source, request, report)), "cmems");
     const MissionField field(tile, mission);
     const PlannedMission plan = plan_mission(tile, field, mission);
     REQUIRE(plan.search.status == PlanStatus::reached);
@@ -241,19 +246,11 @@ TEST_CASE("a 210 km Labrador-shelf crossing on the Copernicus forecast: its goto
 }
 
 TEST_CASE("in currents over 2.2x the glider's speed the default lattice is 1 km with 16 directions; given settings are kept") {
-    const std::string cmems =
-        test::shared_data_dir() + "/cmems/cmems_mod_glo_phy-cur_anfc_0.083deg_P1D-m_2024-01_100W-020E_10N-65N.nc";
-    REQUIRE_MESSAGE(std::filesystem::exists(cmems), "missing " << cmems << " (CI always has ../shared/data)");
-    const ForecastSource source = open_forecast({cmems}, {});
+    const LoadedTile tile = labrador_shelf_tile();
     Mission mission;  // 60 km on the Labrador shelf, whose currents reach 0.9 m/s (3 V)
     mission.start = GeoPosition{53.6, -55.0};
     mission.goal = GeoPosition{54.0, -54.3};
     mission.depart_utc_s = parse_iso8601_utc("2024-01-01T00:00:00Z", "test");
-    TileRequest request;
-    request.region = GeoBox{52.4, -56.2, 55.1, -51.8};
-    request.spacing_m = 2000;
-    TileBuildReport report;
-    const LoadedTile tile = load_tile_bytes(encode_tile(build_tile(source, request, report)), "cmems");
     const MissionField field(tile, mission);
     REQUIRE(field.field().speed_bound_m_s() > 2.2 * mission.speed_m_s);
     const auto noted = [](const PlannedMission& plan) {
@@ -272,27 +269,22 @@ TEST_CASE("in currents over 2.2x the glider's speed the default lattice is 1 km 
     const MissionPlanFile onboard = onboard_mission_plan(strong);
     CHECK(onboard.lattice_spacing_m == 2000.0);
     CHECK(onboard.stencil_radius == 3);
-    // A stencil given: the forecast's spacing and that stencil, no note.
-    Mission given_stencil = mission;
+    // `changed` planned: the lattice it searched, and no strong-current note.
+    const auto check_lattice = [&](const Mission& changed, double spacing_m, int stencil_radius) {
+        const PlannedMission plan = plan_mission(tile, field, changed);
+        CHECK(plan.request.lattice_spacing_m == spacing_m);
+        CHECK(plan.request.stencil_radius == stencil_radius);
+        CHECK_FALSE(noted(plan));
+    };
+    Mission given_stencil = mission;  // the forecast's spacing and that stencil
     given_stencil.stencil_radius = 3;
-    const PlannedMission with_stencil = plan_mission(tile, field, given_stencil);
-    CHECK(with_stencil.request.lattice_spacing_m == 2000.0);
-    CHECK(with_stencil.request.stencil_radius == 3);
-    CHECK_FALSE(noted(with_stencil));
-    // A spacing given: that spacing and the default stencil.
-    Mission given_spacing = mission;
+    check_lattice(given_stencil, 2000.0, 3);
+    Mission given_spacing = mission;  // that spacing and the default stencil
     given_spacing.lattice_spacing_m = 4000.0;
-    const PlannedMission with_spacing = plan_mission(tile, field, given_spacing);
-    CHECK(with_spacing.request.lattice_spacing_m == 4000.0);
-    CHECK(with_spacing.request.stencil_radius == 3);
-    CHECK_FALSE(noted(with_spacing));
-    // A faster glider (1 m/s: the currents are under 2.2 V): the defaults.
-    Mission fast = mission;
+    check_lattice(given_spacing, 4000.0, 3);
+    Mission fast = mission;  // 1 m/s: the currents are under 2.2 V
     fast.speed_m_s = 1.0;
-    const PlannedMission gentle = plan_mission(tile, field, fast);
-    CHECK(gentle.request.lattice_spacing_m == 2000.0);
-    CHECK(gentle.request.stencil_radius == 3);
-    CHECK_FALSE(noted(gentle));
+    check_lattice(fast, 2000.0, 3);
 }
 
 TEST_CASE("mission files: unknown keys and wrong types are refused, naming the key") {
