@@ -18,7 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         FUZZ_CHECK(std::isfinite(m.speed_m_s) && std::isfinite(m.waypoint_radius_m));
         if (m.start) FUZZ_CHECK(std::fabs(m.start->lat_deg) <= 90.0 && std::isfinite(m.start->lon_deg));
         if (m.goal) FUZZ_CHECK(std::fabs(m.goal->lat_deg) <= 90.0 && std::isfinite(m.goal->lon_deg));
-        FUZZ_CHECK(m.stencil_radius >= 1 && m.stencil_radius <= 5);
+        if (m.stencil_radius) FUZZ_CHECK(*m.stencil_radius >= 1 && *m.stencil_radius <= 5);
         for (const NamedPolygon& area : m.restricted_areas) FUZZ_CHECK(area.vertices.size() >= 3);
     } catch (const InputError& error) {
         FUZZ_CHECK(error.what()[0] != '\0');
