@@ -43,8 +43,10 @@ struct Mission {
     double deep_margin_fraction = 0.05;
     double min_dive_depth_m = defaults::kMinDiveDepthM;
     // [graph]
-    std::optional<double> lattice_spacing_m;  // default: see choose_defaults
-    std::optional<int> stencil_radius;  // default: see plan_mission (3, or 2 in strong currents)
+    // Defaults (plan_mission): the forecast's spacing and radius 3; in strong
+    // currents the search's own lattice (PlanRequest) is 1 km, radius 2.
+    std::optional<double> lattice_spacing_m;
+    std::optional<int> stencil_radius;
     SearchAlgorithm algorithm = SearchAlgorithm::astar;
     double max_compute_s = 0.0;
     // [interpolation]
