@@ -230,7 +230,8 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
     // (the fan from 1.6 V), docs/benchmarks.md. The onboard plan keeps the
     // forecast's spacing: the replanner sizes its own lattice.
     const bool spacing_given = m.lattice_spacing_m.has_value(), stencil_given = m.stencil_radius.has_value();
-    const bool strong = field.speed_bound_m_s() >= FanSelector::threshold_m_s(m.speed_m_s, defaults::kStencilRadius);
+    const double strong_m_s = FanSelector::threshold_m_s(m.speed_m_s, defaults::kStencilRadius);
+    const bool strong = field.speed_bound_m_s() >= strong_m_s;
     const bool strong_defaults = strong && !spacing_given && !stencil_given;
     const auto coarsened = [&](double spacing_m, double max_vertices, const char* finer_than, bool noted) {
         // A large region (an ocean crossing, a grown region) on a coarser
@@ -252,10 +253,11 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
     r.lattice_spacing_m = *m.lattice_spacing_m;
     r.stencil_radius = static_cast<std::uint8_t>(m.stencil_radius.value_or(defaults::kStencilRadius));
     if (strong_defaults) {
-        r.lattice_spacing_m = std::min(r.lattice_spacing_m, coarsened(kStrongCurrentSpacingM, kMaxStrongCurrentLatticeVertices, "1 km", true));
+        // (Never coarser than the forecast's default: 4x its vertex cap.)
+        r.lattice_spacing_m = coarsened(kStrongCurrentSpacingM, kMaxStrongCurrentLatticeVertices, "1 km", true);
         r.stencil_radius = static_cast<std::uint8_t>(kStrongCurrentStencilRadius);
         plan.notes.push_back("currents up to " + fixed_text(field.speed_bound_m_s(), 2) + " m/s, over " +
-                             fixed_text(FanSelector::threshold_m_s(m.speed_m_s, defaults::kStencilRadius) / m.speed_m_s, 1) +
+                             fixed_text(strong_m_s / m.speed_m_s, 1) +
                              " times the glider's speed: searched on a " + fixed_text(r.lattice_spacing_m / 1000.0, 1) +
                              " km lattice with " + std::to_string(fixed_stencil_directions(r.stencil_radius)) +
                              " directions and the strong-current fan ([graph] spacing_m or stencil_radius sets it)");
