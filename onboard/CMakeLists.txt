@@ -9,8 +9,10 @@ add_library(glidepath_onboard STATIC
   dive_profiles.cpp
   glider_flight.cpp
   gliderdos_files.cpp
+  held_track_bound.cpp
   lattice_stencil.cpp
   planner.cpp
+  planner_goal_bound.cpp
   planner_smoothing.cpp
   planning_space.cpp
   replan_inputs.cpp

@@ -4,8 +4,11 @@
 // with higher-order interpolation.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <limits>
+
+#include "glidepath/units.hpp"
 
 namespace glidepath {
 
@@ -22,6 +25,26 @@ enum class SampleStatus : std::uint8_t {
 inline bool has_current(SampleStatus status) {
     return status == SampleStatus::ok || status == SampleStatus::held_first_step ||
            status == SampleStatus::held_last_step;
+}
+
+// Upper bounds on the current over every sample a field gives inside a
+// region (any depth, any time): along_m_s[k] bounds e_k . c for the unit
+// vector e_k at angle 2 pi k / kBoundDirections from x, speed_m_s bounds |c|.
+// `water` is false when no sample there has a current.
+inline constexpr int kBoundDirections = 16;
+struct CurrentBounds {
+    float along_m_s[kBoundDirections] = {};
+    float speed_m_s = 0.0f;
+    bool water = true;
+};
+
+// The smallest float no less than value (bounds kept in floats stay bounds);
+// +infinity for NaN.
+inline float float_at_least(double value) {
+    if (!(value == value)) return std::numeric_limits<float>::infinity();
+    float rounded = static_cast<float>(value);
+    if (static_cast<double>(rounded) < value) rounded = std::nextafter(rounded, std::numeric_limits<float>::infinity());
+    return rounded;
 }
 
 struct CurrentSample {
@@ -52,6 +75,23 @@ public:
         (void)ex;
         (void)ey;
         return speed_bound_m_s();
+    }
+    // Bounds on every sample inside the box [x0, x1] x [y0, y1] (plane
+    // metres). By default the field's bounds over all samples, which hold
+    // anywhere; a field that knows its regions tightens them. (Inline: the
+    // class keeps no key function, as the host links it with RTTI.)
+    virtual CurrentBounds bounds_within(double x0_m, double y0_m, double x1_m, double y1_m) const {
+        (void)x0_m;
+        (void)y0_m;
+        (void)x1_m;
+        (void)y1_m;
+        CurrentBounds bounds;
+        for (int k = 0; k < kBoundDirections; ++k) {
+            const double angle = 2.0 * kPi * k / kBoundDirections;
+            bounds.along_m_s[k] = float_at_least(directional_bound_m_s(std::cos(angle), std::sin(angle)));
+        }
+        bounds.speed_m_s = float_at_least(speed_bound_m_s());
+        return bounds;
     }
     // False when every sample is the same at all depths (one level): a leg's
     // cost is then the same for every dive profile, and is computed once.

@@ -56,7 +56,7 @@ FanSelector::FanSelector(double speed_m_s, const CurrentSample* samples, std::si
         if (!has_current(samples[k].status)) continue;
         u_[count_] = samples[k].u_m_s;
         v_[count_] = samples[k].v_m_s;
-        const double speed = std::hypot(u_[count_], v_[count_]);
+        const double speed = std::sqrt(u_[count_] * u_[count_] + v_[count_] * v_[count_]);
         if (speed > strongest) strongest = speed;
         ++count_;
     }

@@ -42,8 +42,12 @@ const char* plan_problem_name(PlanProblem problem) {
 
 std::size_t Planner::required_bytes(const PlannerCapacity& c) {
     const std::size_t vertices = static_cast<std::size_t>(c.max_vertices) + 2;
+    const std::size_t bound_bytes =
+        c.max_bound_blocks > 0 ? vertices * sizeof(float) + c.max_bound_blocks * sizeof(LatticeBoundBlock) +
+                                     kBoundBuckets * sizeof(std::uint32_t) + 128
+                               : 0;
     return vertices * (2 * sizeof(double) + 3 * sizeof(std::uint32_t) + sizeof(std::int16_t) + 1) +
-           c.max_waypoints * (sizeof(PlanWaypoint) + 2 * sizeof(double)) + 64;
+           c.max_waypoints * (sizeof(PlanWaypoint) + 2 * sizeof(double)) + 64 + bound_bytes;
 }
 
 Status Planner::setup(void* memory, std::size_t bytes, const PlannerCapacity& capacity) {
@@ -64,6 +68,15 @@ Status Planner::setup(void* memory, std::size_t bytes, const PlannerCapacity& ca
     std::uint32_t* positions = carve<std::uint32_t>(cursor, end, vertices);
     profile_ = carve<std::int16_t>(cursor, end, vertices);
     settled_ = carve<std::uint8_t>(cursor, end, vertices);
+    to_go_bound_s_ = nullptr;
+    bound_blocks_ = nullptr;
+    if (capacity.max_bound_blocks > 0) {
+        to_go_bound_s_ = carve<float>(cursor, end, vertices);
+        bound_blocks_ = carve<LatticeBoundBlock>(cursor, end, capacity.max_bound_blocks);
+        std::uint32_t* bucket_heads = carve<std::uint32_t>(cursor, end, kBoundBuckets);
+        if (!to_go_bound_s_ || !bound_blocks_ || !bucket_heads || !heap_storage || !positions) return Status::invalid_parameters;
+        buckets_.setup(heap_storage, positions, bucket_heads, vertices, kBoundBuckets);
+    }
     if (!arrival_ || !key_ || !scratch_times_ || !scratch_ || !predecessor_ || !heap_storage || !positions ||
         !profile_ || !settled_) {
         return Status::invalid_parameters;
@@ -190,6 +203,11 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
         heuristic_speed[k] = std::fmax(request.travel.speed_m_s + space.field().directional_bound_m_s(heuristic_ex[k], heuristic_ey[k]),
                                        0.05 * request.travel.speed_m_s);
     }
+    // And where the capacity has room, the lattice's own bound: the time to
+    // the goal over the lattice at the held-track speed bounds of regional
+    // current bounds, which sees a jet a held track cannot cross.
+    const bool lattice_bound = directional && capacity_.max_bound_blocks > 0 &&
+                               bound_times_to_goal(space, fan, result.bound_expansions);
     const auto time_to_go = [&](PlanePoint p) {
         double best = distance(p, request.goal) / bound_speed;
         if (directional) {
@@ -227,8 +245,12 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
     double best_partial_to_go_m = distance(request.start, request.goal);
     bool out_of_budget = false;
 
+    // The lattice bound of vertex v (0 for the goal and the start).
+    const auto lattice_to_go = [&](std::uint32_t v) { return lattice_bound && v < lattice ? to_go_bound_s_[v] : 0.0f; };
     const auto relax = [&](std::uint32_t u, std::uint32_t v) {
         if (settled_[v]) return;
+        const double to_go_bound_s = lattice_to_go(v);
+        if (to_go_bound_s == kInfinity) return;  // no lattice path from v reaches the goal
         const PlanePoint from = position(u), to = position(v);
         if (space.segment_block(from, to) != NavigabilityBlock::none) return;
         ++result.edges_evaluated;
@@ -240,7 +262,7 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
         const double arrival = arrival_[u] + step.time_s;
         if (arrival < arrival_[v]) {
             arrival_[v] = arrival;
-            key_[v] = arrival + (astar ? time_to_go(to) : 0.0);
+            key_[v] = arrival + (astar ? std::fmax(time_to_go(to), to_go_bound_s) : 0.0);
             predecessor_[v] = u;
             profile_[v] = static_cast<std::int16_t>(step.profile_index);
             if (!heap_.push_or_decrease(v)) heap_failed = true;

@@ -25,6 +25,8 @@
 
 #include "current_field.hpp"
 #include "dive_profiles.hpp"
+#include "held_track_bound.hpp"
+#include "bucket_queue.hpp"
 #include "indexed_heap.hpp"
 #include "lattice_stencil.hpp"
 #include "mission_defaults.hpp"
@@ -68,6 +70,11 @@ struct RestrictedArea {
 struct PlannerCapacity {
     std::uint32_t max_vertices = 40000;        // lattice vertices (nx * ny)
     std::uint32_t max_waypoints = 4096;        // longest path kept and smoothed
+    // Blocks of regional current bounds for the strong-current bound on the
+    // time to the goal (A* in fields where the fan starts); 0: none, and A*
+    // uses the field's global bounds alone. 4 bytes a vertex, 248 a block
+    // and 32 KB.
+    std::uint32_t max_bound_blocks = 0;
 };
 
 struct PlanRequest {
@@ -104,6 +111,7 @@ struct PlanResult {
     std::uint64_t expansions = 0;
     std::uint64_t edges_evaluated = 0;
     std::uint64_t fan_vertices = 0;  // expansions that added the strong-current fan
+    std::uint64_t bound_expansions = 0;  // vertices settled by the backward pass bounding the time to the goal
     bool used_held_forecast = false;
 };
 
@@ -148,6 +156,14 @@ private:
     PlanResult write_path(const PlanningSpace& space, std::uint32_t last, PlanWaypoint* waypoints,
                           std::size_t waypoint_capacity, PlanResult result) const;
 
+    // Fills to_go_bound_s_ for the request: for every lattice vertex a lower
+    // bound on the time from it to the goal over the lattice (a backward
+    // Dijkstra from the goal over every edge the search may use, each costed
+    // at its length over the held-track speed bound of the current blocks it
+    // crosses); +infinity where no lattice path reaches the goal. `settled`:
+    // the vertices it settled. False (no bound) if its heap failed.
+    bool bound_times_to_goal(const PlanningSpace& space, bool fan, std::uint64_t& settled);
+
     PlannerCapacity capacity_;
     bool ready_ = false;
     // Per-vertex arrays (lattice vertices, then start and goal).
@@ -156,7 +172,13 @@ private:
     std::uint32_t* predecessor_ = nullptr;
     std::int16_t* profile_ = nullptr;
     std::uint8_t* settled_ = nullptr;
+    float* to_go_bound_s_ = nullptr;         // per vertex, when max_bound_blocks > 0
+    LatticeBoundBlock* bound_blocks_ = nullptr;  // max_bound_blocks of them
     IndexedHeap heap_;
+    // The backward pass's queue, on the heap's two per-vertex arrays (the
+    // forward search resets the heap after it) and its own bucket heads.
+    BucketQueue buckets_;
+    static constexpr std::size_t kBoundBuckets = 8192;
     LatticeStencil stencil_;
     // Smoothing scratch.
     PlanWaypoint* scratch_ = nullptr;

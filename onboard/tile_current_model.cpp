@@ -1,9 +1,11 @@
 #include "tile_current_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "glidepath/units.hpp"
 #include "grid_index.hpp"
+#include "held_track_bound.hpp"
 #include <limits>
 
 namespace glidepath {
@@ -245,50 +247,125 @@ double TileCurrentModel::speed_bound_m_s() const {
 }
 
 void TileCurrentModel::scan_directional_maxima() const {
-    const double sector = 2.0 * kPi / kBoundDirections;
-    // Directions k and k + 8 are opposite: one projection gives the largest
-    // along both (its maximum and minus its minimum).
-    constexpr int kHalf = kBoundDirections / 2;
-    double cos_k[kHalf], sin_k[kHalf], most[kHalf], least[kHalf];
-    for (int k = 0; k < kHalf; ++k) {
-        cos_k[k] = std::cos(k * sector);
-        sin_k[k] = std::sin(k * sector);
-        most[k] = -std::numeric_limits<double>::infinity();
-        least[k] = std::numeric_limits<double>::infinity();
-    }
-    for_each_valid_sample([&](double u, double v) {
-        for (int k = 0; k < kHalf; ++k) {
-            const double along = u * cos_k[k] + v * sin_k[k];
-            most[k] = std::fmax(most[k], along);
-            least[k] = std::fmin(least[k], along);
-        }
-    });
-    for (int k = 0; k < kHalf; ++k) {
-        directional_max_m_s_[k] = most[k];
-        directional_max_m_s_[k + kHalf] = -least[k];
-    }
-    for (int k = 0; k < kBoundDirections; ++k) {
-        // No valid sample at all: no bound better than zero current.
-        directional_max_m_s_[k] =
-            std::isfinite(directional_max_m_s_[k]) ? directional_max_m_s_[k] * tile_.header.velocity_step_m_s : 0.0;
-    }
+    const double everywhere = std::numeric_limits<double>::infinity();
+    const CurrentBounds whole = bounds_within(-everywhere, -everywhere, everywhere, everywhere);
+    for (int k = 0; k < kBoundDirections; ++k) directional_max_m_s_[k] = whole.along_m_s[k];
     directional_scanned_ = true;
 }
 
 double TileCurrentModel::directional_bound_m_s(double ex, double ey) const {
     if (!directional_scanned_) scan_directional_maxima();
-    const double sector = 2.0 * kPi / kBoundDirections;
-    double angle = std::atan2(ey, ex);
-    if (angle < 0) angle += 2.0 * kPi;
-    int k = static_cast<int>(angle / sector);
-    if (k >= kBoundDirections) k = kBoundDirections - 1;
-    const int next = (k + 1) % kBoundDirections;
-    // e = a e_k + b e_next, a, b >= 0.
-    const double offset = angle - k * sector;
-    const double a = std::sin(sector - offset) / std::sin(sector), b = std::sin(offset) / std::sin(sector);
-    const double bound = a * directional_max_m_s_[k] + b * directional_max_m_s_[next];
+    const BoundDirection d = bound_direction(ex, ey);
+    const double bound = d.a * directional_max_m_s_[d.k] + d.b * directional_max_m_s_[(d.k + 1) % kBoundDirections];
     // Quantisation rounding aside, never above the speed bound.
     return std::fmin(bound, speed_bound_m_s()) + 1e-9;
+}
+
+CurrentBounds TileCurrentModel::bounds_within(double x0_m, double y0_m, double x1_m, double y1_m) const {
+    const tile::TileHeader& h = tile_.header;
+    constexpr int kHalf = kBoundDirections / 2;
+    double cos_k[kHalf], sin_k[kHalf], most[kHalf], least[kHalf];
+    for (int k = 0; k < kHalf; ++k) {
+        cos_k[k] = std::cos(2.0 * kPi * k / kBoundDirections);
+        sin_k[k] = std::sin(2.0 * kPi * k / kBoundDirections);
+        most[k] = -std::numeric_limits<double>::infinity();
+        least[k] = std::numeric_limits<double>::infinity();
+    }
+    double max_squared = 0.0;
+    bool water = false;
+    const auto visit = [&](double u, double v) {
+        water = true;
+        max_squared = std::fmax(max_squared, u * u + v * v);
+        for (int k = 0; k < kHalf; ++k) {
+            const double along = u * cos_k[k] + v * sin_k[k];
+            most[k] = std::fmax(most[k], along);
+            least[k] = std::fmin(least[k], along);
+        }
+    };
+    // The box in fractional cell coordinates, clamped to the cells (beyond
+    // them the edge's values are held).
+    const auto fractional = [](double lo_m, double hi_m, double origin_m, double spacing_m, std::size_t n, double& lo,
+                               double& hi) {
+        const double top = static_cast<double>(n - 1);
+        lo = std::fmin(std::fmax((std::fmin(lo_m, hi_m) - origin_m) / spacing_m, 0.0), top);
+        hi = std::fmin(std::fmax((std::fmax(lo_m, hi_m) - origin_m) / spacing_m, 0.0), top);
+    };
+    double fx0 = 0, fx1 = 0, fy0 = 0, fy1 = 0;
+    fractional(x0_m, x1_m, h.origin_x_m, h.spacing_m, nx_, fx0, fx1);
+    fractional(y0_m, y1_m, h.origin_y_m, h.spacing_m, ny_, fy0, fy1);
+    if (methods_.horizontal == HorizontalInterpolation::nearest) {
+        // The nearest cells of the box's points, each at every level and step.
+        const auto first = [](double f) { return static_cast<std::size_t>(std::floor(f + 0.5)); };
+        for (std::size_t t = 0; t < nt_; ++t) {
+            for (std::size_t z = 0; z < nz_; ++z) {
+                const std::int16_t* plane = tile_.samples + t * time_stride_ + z * level_stride_;
+                for (std::size_t iy = first(fy0); iy <= first(fy1); ++iy) {
+                    for (std::size_t ix = first(fx0); ix <= first(fx1); ++ix) {
+                        const std::size_t c = iy * nx_ + ix;
+                        if (tile_.valid_levels[c] > z) visit(plane[2 * c], plane[2 * c + 1]);
+                    }
+                }
+            }
+        }
+    } else {
+        // Bilinear: within a cell whose four corners are wet, e . c and |c|
+        // take their extremes over a rectangle at its corners (affine, or
+        // convex, along each axis); a cell with a dry corner renormalises
+        // over the wet ones, a convex combination of their values.
+        const auto cells = [](double lo, double hi, std::size_t n, std::size_t& first, std::size_t& last) {
+            const std::size_t top_cell = n >= 2 ? n - 2 : 0;
+            first = std::min(static_cast<std::size_t>(lo), top_cell);
+            last = std::max(first, std::min(static_cast<std::size_t>(std::ceil(hi)), top_cell + 1) - 1);
+            if (n < 2) last = first;
+        };
+        std::size_t cx0 = 0, cx1 = 0, cy0 = 0, cy1 = 0;
+        cells(fx0, fx1, nx_, cx0, cx1);
+        cells(fy0, fy1, ny_, cy0, cy1);
+        for (std::size_t cy = cy0; cy <= cy1; ++cy) {
+            for (std::size_t cx = cx0; cx <= cx1; ++cx) {
+                const std::size_t xb = std::min(cx + 1, nx_ - 1), yb = std::min(cy + 1, ny_ - 1);
+                const std::size_t corner[4] = {cy * nx_ + cx, cy * nx_ + xb, yb * nx_ + cx, yb * nx_ + xb};
+                // The box's part of this cell, as weights along x and y.
+                const double tx[2] = {std::fmax(fx0 - cx, 0.0), std::fmin(fx1 - cx, 1.0)};
+                const double ty[2] = {std::fmax(fy0 - cy, 0.0), std::fmin(fy1 - cy, 1.0)};
+                for (std::size_t t = 0; t < nt_; ++t) {
+                    for (std::size_t z = 0; z < nz_; ++z) {
+                        const std::int16_t* plane = tile_.samples + t * time_stride_ + z * level_stride_;
+                        bool all_wet = true;
+                        for (const std::size_t c : corner) all_wet = all_wet && tile_.valid_levels[c] > z;
+                        if (!all_wet) {
+                            for (const std::size_t c : corner) {
+                                if (tile_.valid_levels[c] > z) visit(plane[2 * c], plane[2 * c + 1]);
+                            }
+                            continue;
+                        }
+                        for (const double wy : ty) {
+                            for (const double wx : tx) {
+                                const double w[4] = {(1 - wx) * (1 - wy), wx * (1 - wy), (1 - wx) * wy, wx * wy};
+                                double u = 0.0, v = 0.0;
+                                for (int k = 0; k < 4; ++k) {
+                                    u += w[k] * plane[2 * corner[k]];
+                                    v += w[k] * plane[2 * corner[k] + 1];
+                                }
+                                visit(u, v);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    CurrentBounds bounds;
+    bounds.water = water;
+    if (!water) return bounds;  // no sample here has a current: zero bounds
+    // (Rounding: a margin well above the sums' error, in quanta of ~1e-4.)
+    const double step = h.velocity_step_m_s;
+    for (int k = 0; k < kHalf; ++k) {
+        bounds.along_m_s[k] = float_at_least(most[k] * step + 1e-9);
+        bounds.along_m_s[k + kHalf] = float_at_least(-least[k] * step + 1e-9);
+    }
+    bounds.speed_m_s = float_at_least(std::sqrt(max_squared) * step + 1e-9);
+    return bounds;
 }
 
 double TileCurrentModel::max_speed_m_s() const {

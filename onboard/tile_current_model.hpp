@@ -52,6 +52,11 @@ public:
     // a, b >= 0, so a M_k + b M_k+1 bounds it; the weights are convex.
     double directional_bound_m_s(double ex, double ey) const override;
 
+    // From the cells whose values a sample inside the box can take (those
+    // around it, one cell beyond), at every level and time step: nearest
+    // and bilinear samples are convex combinations of them.
+    CurrentBounds bounds_within(double x0_m, double y0_m, double x1_m, double y1_m) const override;
+
     // The largest current speed anywhere in the tile (scans it; for setup).
     double max_speed_m_s() const;
     const tile::Tile& tile() const { return tile_; }
@@ -102,7 +107,6 @@ private:
     std::size_t level_stride_;  // samples between consecutive levels
     std::size_t time_stride_;   // samples between consecutive time steps
     mutable double max_speed_cache_m_s_;  // negative until scanned
-    static constexpr int kBoundDirections = 16;
     mutable double directional_max_m_s_[kBoundDirections] = {};
     mutable bool directional_scanned_ = false;
     mutable bool sampled_beyond_window_ = false;

@@ -19,7 +19,12 @@ struct PlanePoint {
 };
 
 // Straight-line distance in the plane, metres.
-inline double distance(PlanePoint a, PlanePoint b) { return std::hypot(b.x_m - a.x_m, b.y_m - a.y_m); }
+// (sqrt of the sum of squares, not std::hypot: plane distances are far from
+// overflow, and hypot's care costs several times as much on the search's path.)
+inline double distance(PlanePoint a, PlanePoint b) {
+    const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
+    return std::sqrt(dx * dx + dy * dy);
+}
 
 // A vector's geographic components (e.g. a current in m/s east and north).
 struct EastNorth {

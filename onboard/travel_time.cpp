@@ -88,7 +88,7 @@ LegTime travel_time_segment(const CurrentField& field, PlanePoint from, PlanePoi
                             double speed_hint_m_s, double limit_s) {
     LegTime result;
     const double ex = to.x_m - from.x_m, ey = to.y_m - from.y_m;
-    const double length_m = std::hypot(ex, ey);
+    const double length_m = std::sqrt(ex * ex + ey * ey);  // (not hypot: see distance())
     if (length_m <= 0.0) return result;
     const double dx = ex / length_m, dy = ey / length_m;
     const double step_limit_m = settings.step_m > 0.0 ? settings.step_m : length_m;

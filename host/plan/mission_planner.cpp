@@ -28,6 +28,10 @@ constexpr double kMaxStrongCurrentLatticeVertices = 1000000.0;
 // The default lattice in strong currents: spacing and stencil radius.
 constexpr double kStrongCurrentSpacingM = 1000.0;
 constexpr int kStrongCurrentStencilRadius = 2;
+// Regional current bounds for A* in strong currents (PlannerCapacity):
+// blocks of 4 x 4 lattice steps, 10 bytes a vertex; larger blocks bound the
+// time to the goal less tightly (docs/benchmarks.md).
+constexpr double kBoundBlockSteps = 4.0;
 
 TransverseMercator frame_of(const LoadedTile& tile) {
     return tile_frame(tile.tile.header);
@@ -46,6 +50,8 @@ struct SizedPlanner {
         PlannerCapacity capacity;
         capacity.max_vertices = static_cast<std::uint32_t>(size.vertices()) + 1;
         capacity.max_waypoints = max_waypoints > 0 ? max_waypoints : capacity.max_vertices + 2;
+        capacity.max_bound_blocks = static_cast<std::uint32_t>((std::ceil(size.nx / kBoundBlockSteps) + 1) *
+                                                               (std::ceil(size.ny / kBoundBlockSteps) + 1));
         planner_memory.resize(Planner::required_bytes(capacity));
         const auto mask_cells = static_cast<std::uint32_t>(size.mask_cells());
         space_memory.resize(PlanningSpace::required_bytes(mask_cells));

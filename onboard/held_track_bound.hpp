@@ -1,0 +1,47 @@
+// Upper bounds on the ground speed of a leg that holds its track, from
+// bounds on the current where it runs (CurrentBounds): what the planner's
+// lower bound on the time to the goal costs each lattice edge with.
+// No heap, no exceptions.
+#pragma once
+
+#include <cstdint>
+
+#include "current_field.hpp"
+#include "lattice_stencil.hpp"
+
+namespace glidepath {
+
+// A unit direction e as a e_k + b e_(k+1), a, b >= 0, over the bound
+// directions e_k (angle 2 pi k / kBoundDirections): e . c <= a M_k + b M_(k+1)
+// wherever e_k . c <= M_k.
+struct BoundDirection {
+    int k = 0;
+    double a = 1.0, b = 0.0;
+};
+BoundDirection bound_direction(double ex, double ey);
+
+// The most e . c can be where the current obeys `bounds`.
+inline double along_bound_m_s(const CurrentBounds& bounds, const BoundDirection& d) {
+    const int next = (d.k + 1) % kBoundDirections;
+    return d.a * bounds.along_m_s[d.k] + d.b * bounds.along_m_s[next];
+}
+
+// The most ground speed a glider of through-water speed V makes holding a
+// track along d where the current obeys `bounds`: sqrt(V^2 - m^2) + the most
+// e . c, where m is the least cross-track current the bounds allow; 0 when
+// no current they allow lets it hold the track (m > V, or no water).
+double held_track_speed_bound(const CurrentBounds& bounds, const BoundDirection& d, double speed_m_s);
+
+// A block of lattice vertices, for the planner's bound on the time to the
+// goal: the current's bounds over its area, and the fan offsets (bit k:
+// fan(k)) a vertex there may use.
+struct LatticeBoundBlock {
+    static constexpr std::size_t kWords = (kMaxLatticeOffsets + 63) / 64;
+    CurrentBounds bounds;
+    std::uint64_t fan_offsets[kWords] = {};
+    // The fan offsets of the blocks around, whose edges may end here.
+    std::uint64_t incoming_fan_offsets[kWords] = {};
+    bool uses_fan(std::size_t k) const { return (fan_offsets[k / 64] >> (k % 64)) & 1u; }
+};
+
+}  // namespace glidepath

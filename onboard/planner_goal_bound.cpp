@@ -1,0 +1,204 @@
+// Planner::bound_times_to_goal: A*'s lower bound on the time to the goal in
+// strong currents, computed over the search's own lattice (planner.hpp).
+#include <cmath>
+#include <limits>
+
+#include "held_track_bound.hpp"
+#include "planner.hpp"
+
+namespace glidepath {
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// The fan's widest ring at a vertex whose current obeys `bounds`, as
+// FanSelector picks it from the samples there (which these bound); 0 where
+// the fan cannot start. `threshold_m_s` is FanSelector::threshold_m_s.
+int fan_ring_bound(const CurrentBounds& bounds, double speed_m_s, double threshold_m_s) {
+    const double strongest = bounds.speed_m_s;
+    if (!bounds.water || strongest < threshold_m_s) return 0;
+    const double ring = std::ceil(3.0 * strongest / speed_m_s);
+    return ring >= kMaxFanRadius ? kMaxFanRadius : ring <= 1.0 ? 1 : static_cast<int>(ring);
+}
+
+}  // namespace
+
+bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uint64_t& settled) {
+    settled = 0;
+    const PlanRequest& request = space.request();
+    const CurrentField& field = space.field();
+    const std::uint32_t nx = space.lattice_nx(), ny = space.lattice_ny();
+    const std::uint32_t lattice = nx * ny, goal = lattice + 1;
+    const double spacing = space.lattice_spacing_m(), speed = request.travel.speed_m_s;
+    const PlanePoint origin = space.lattice_point(0, 0);
+    const std::size_t fixed = stencil_.fixed_count(), fans = fan ? stencil_.fan_count() : 0;
+    BoundDirection directions[kMaxLatticeOffsets];  // fixed, then fan
+    double lengths_m[kMaxLatticeOffsets];
+    for (std::size_t k = 0; k < fixed + fans; ++k) {
+        const LatticeOffset& o = k < fixed ? stencil_.fixed(k) : stencil_.fan(k - fixed);
+        directions[k] = bound_direction(o.dx, o.dy);
+        lengths_m[k] = spacing * std::hypot(o.dx, o.dy);
+    }
+
+    // Blocks of `steps` x `steps` vertices, as small as the capacity allows.
+    std::uint32_t steps = static_cast<std::uint32_t>(
+        std::fmax(1.0, std::ceil(std::sqrt(static_cast<double>(lattice) / capacity_.max_bound_blocks))));
+    std::uint32_t bnx = 0, bny = 0;
+    for (;; ++steps) {
+        bnx = (nx - 1) / steps + 1;
+        bny = (ny - 1) / steps + 1;
+        if (static_cast<std::uint64_t>(bnx) * bny <= capacity_.max_bound_blocks) break;
+    }
+    const double fan_threshold_m_s = FanSelector::threshold_m_s(speed, request.stencil_radius);
+    const double block_m = steps * spacing;
+    for (std::uint32_t bj = 0; bj < bny; ++bj) {
+        for (std::uint32_t bi = 0; bi < bnx; ++bi) {
+            // The block's area, up to the next block's first vertices; the
+            // last of a row or column reaches the region's edge and beyond.
+            const double x0 = origin.x_m + bi * block_m, y0 = origin.y_m + bj * block_m;
+            const double x1 = bi + 1 == bnx ? request.region_max.x_m + spacing : x0 + block_m;
+            const double y1 = bj + 1 == bny ? request.region_max.y_m + spacing : y0 + block_m;
+            LatticeBoundBlock& block = bound_blocks_[bj * bnx + bi];
+            block.bounds = field.bounds_within(x0, y0, x1, y1);
+            for (std::uint64_t& word : block.fan_offsets) word = 0;
+            const int rings = fans > 0 ? fan_ring_bound(block.bounds, speed, fan_threshold_m_s) : 0;
+            // FanSelector takes an offset that, for a current at the vertex,
+            // points downstream with a cross-track current below V.
+            for (std::size_t k = 0; k < fans && rings > 0; ++k) {
+                const BoundDirection& d = directions[fixed + k];
+                if (stencil_.fan(k).ring <= rings && along_bound_m_s(block.bounds, d) > 0.0 &&
+                    held_track_speed_bound(block.bounds, d, speed) > 0.0) {
+                    block.fan_offsets[k / 64] |= std::uint64_t{1} << (k % 64);
+                }
+            }
+        }
+    }
+    // The most ground speed a held track along d makes anywhere in the
+    // blocks the straight edge from lattice index (i0, j0) to (i1, j1)
+    // may cross; 0 if none lets it hold that track.
+    const auto block_index = [steps](double f, std::uint32_t n) {
+        const double b = std::floor(f / steps);
+        return b <= 0.0 ? 0u : b >= n - 1 ? n - 1 : static_cast<std::uint32_t>(b);
+    };
+    const auto edge_speed_bound = [&](double i0, double j0, double i1, double j1, const BoundDirection& d) {
+        const std::uint32_t bi0 = block_index(std::fmin(i0, i1), bnx), bi1 = block_index(std::fmax(i0, i1), bnx);
+        const std::uint32_t bj0 = block_index(std::fmin(j0, j1), bny), bj1 = block_index(std::fmax(j0, j1), bny);
+        double best = 0.0;
+        for (std::uint32_t bj = bj0; bj <= bj1; ++bj) {
+            for (std::uint32_t bi = bi0; bi <= bi1; ++bi) {
+                best = std::fmax(best, held_track_speed_bound(bound_blocks_[bj * bnx + bi].bounds, d, speed));
+            }
+        }
+        return best;
+    };
+    // Incoming fan offsets: a fan edge ends at most fan_radius steps from
+    // its start, so within `around` blocks of the start's block.
+    const long around = static_cast<long>((stencil_.fan_radius() + steps - 1) / steps);
+    for (long bj = 0; fans > 0 && bj < static_cast<long>(bny); ++bj) {
+        for (long bi = 0; bi < static_cast<long>(bnx); ++bi) {
+            LatticeBoundBlock& block = bound_blocks_[bj * bnx + bi];
+            for (std::uint64_t& word : block.incoming_fan_offsets) word = 0;
+            for (long nj = bj - around; nj <= bj + around; ++nj) {
+                for (long ni = bi - around; ni <= bi + around; ++ni) {
+                    if (ni < 0 || nj < 0 || ni >= static_cast<long>(bnx) || nj >= static_cast<long>(bny)) continue;
+                    const LatticeBoundBlock& from = bound_blocks_[nj * bnx + ni];
+                    for (std::size_t w = 0; w < LatticeBoundBlock::kWords; ++w) block.incoming_fan_offsets[w] |= from.fan_offsets[w];
+                }
+            }
+        }
+    }
+    const auto block_of = [&](std::uint32_t i, std::uint32_t j) -> const LatticeBoundBlock& {
+        return bound_blocks_[(j / steps) * bnx + i / steps];
+    };
+    const auto navigable = [&](std::uint32_t i, std::uint32_t j) {
+        return space.block_at(space.lattice_point(i, j)) == NavigabilityBlock::none;
+    };
+
+    // A vertex the mask blocks is marked settled: no edge leaves it.
+    for (std::uint32_t j = 0; j < ny; ++j) {
+        for (std::uint32_t i = 0; i < nx; ++i) {
+            key_[j * nx + i] = kInfinity;
+            settled_[j * nx + i] = navigable(i, j) ? 0 : 1;
+        }
+    }
+    key_[lattice] = key_[goal] = kInfinity;
+    settled_[lattice] = settled_[goal] = 0;
+    // Dial's buckets, a fixed edge's least time wide: no edge is shorter
+    // than a lattice step, and none is faster than V plus the field's bound
+    // (the directional interpolation exceeds it by at most 2%).
+    const double width_s = spacing / (1.1 * (speed + field.speed_bound_m_s()));
+    // No edge costed above what the buckets span: a smaller bound is still one.
+    const double longest_s = (static_cast<double>(buckets_.bucket_count()) - 3.0) * width_s;
+    if (!(width_s > 0.0) || !buckets_.reset(key_, lattice + 2, width_s)) return false;
+    // The goal's edges: from every lattice vertex within `reach` steps.
+    const int reach = request.stencil_radius + 1;
+    const double gi = (request.goal.x_m - origin.x_m) / spacing, gj = (request.goal.y_m - origin.y_m) / spacing;
+    for (long j = static_cast<long>(std::ceil(gj - reach)); j <= static_cast<long>(std::floor(gj + reach)); ++j) {
+        for (long i = static_cast<long>(std::ceil(gi - reach)); i <= static_cast<long>(std::floor(gi + reach)); ++i) {
+            if (i < 0 || j < 0 || i >= static_cast<long>(nx) || j >= static_cast<long>(ny)) continue;
+            const auto ui = static_cast<std::uint32_t>(i), uj = static_cast<std::uint32_t>(j);
+            if (!navigable(ui, uj)) continue;
+            const PlanePoint u = space.lattice_point(ui, uj);
+            const double length_m = distance(u, request.goal);
+            double bound_s = 0.0;
+            if (length_m > 0.0) {
+                const BoundDirection d = bound_direction(request.goal.x_m - u.x_m, request.goal.y_m - u.y_m);
+                const double ground_m_s = edge_speed_bound(ui, uj, gi, gj, d);
+                if (ground_m_s <= 0.0) continue;
+                bound_s = length_m / ground_m_s;
+            }
+            key_[uj * nx + ui] = std::fmin(bound_s, longest_s);
+            if (!buckets_.push_or_decrease(uj * nx + ui)) return false;
+        }
+    }
+    key_[goal] = 0.0;
+
+    // Backward: vertex u reaches v = u + offset, so u's time to the goal is
+    // at least the edge's bound plus v's.
+    while (!buckets_.empty()) {
+        const std::uint32_t v = buckets_.pop();
+        settled_[v] = 1;
+        ++settled;
+        const long vi = v % nx, vj = v / nx;
+        const auto relax = [&](const LatticeOffset& o, const BoundDirection& d, double length_m) {
+            const long i = vi - o.dx, j = vj - o.dy;
+            if (i < 0 || j < 0 || i >= static_cast<long>(nx) || j >= static_cast<long>(ny)) return true;
+            const auto ui = static_cast<std::uint32_t>(i), uj = static_cast<std::uint32_t>(j);
+            const std::uint32_t u = uj * nx + ui;
+            if (settled_[u]) return true;
+            const double ground_m_s = edge_speed_bound(static_cast<double>(i), static_cast<double>(j),
+                                                       static_cast<double>(vi), static_cast<double>(vj), d);
+            if (ground_m_s <= 0.0) return true;
+            const double candidate = key_[v] + std::fmin(length_m / ground_m_s, longest_s);
+            if (!(candidate < key_[u])) return true;
+            key_[u] = candidate;
+            return buckets_.push_or_decrease(u);
+        };
+        for (std::size_t k = 0; k < fixed; ++k) {
+            if (!relax(stencil_.fixed(k), directions[k], lengths_m[k])) return false;
+        }
+        // The fan edges that may end at v: the offsets some block around
+        // uses, each kept where its start's block uses it.
+        const LatticeBoundBlock& here = block_of(static_cast<std::uint32_t>(vi), static_cast<std::uint32_t>(vj));
+        for (std::size_t w = 0; fans > 0 && w < LatticeBoundBlock::kWords; ++w) {
+            for (std::uint64_t bits = here.incoming_fan_offsets[w]; bits != 0; bits &= bits - 1) {
+                const std::size_t k = 64 * w + static_cast<std::size_t>(__builtin_ctzll(bits));
+                const LatticeOffset& o = stencil_.fan(k);
+                const long i = vi - o.dx, j = vj - o.dy;
+                if (i < 0 || j < 0 || i >= static_cast<long>(nx) || j >= static_cast<long>(ny)) continue;
+                if (!block_of(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)).uses_fan(k)) continue;
+                if (!relax(o, directions[fixed + k], lengths_m[fixed + k])) return false;
+            }
+        }
+    }
+    for (std::uint32_t v = 0; v < lattice; ++v) {
+        // Rounded down, so the float stays a bound.
+        float bound = static_cast<float>(key_[v]);
+        if (static_cast<double>(bound) > key_[v]) bound = std::nextafter(bound, 0.0f);
+        to_go_bound_s_[v] = bound;
+    }
+    return true;
+}
+
+}  // namespace glidepath
