@@ -2,6 +2,7 @@
 // strong currents, computed over the search's own lattice (planner.hpp).
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "held_track_bound.hpp"
 #include "planner.hpp"
@@ -74,23 +75,55 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
             }
         }
     }
-    // The most ground speed a held track along d makes anywhere in the
-    // blocks the straight edge from lattice index (i0, j0) to (i1, j1)
-    // may cross; 0 if none lets it hold that track.
+    // The block holding fractional lattice index f along an axis of n blocks.
     const auto block_index = [steps](double f, std::uint32_t n) {
         const double b = std::floor(f / steps);
         return b <= 0.0 ? 0u : b >= n - 1 ? n - 1 : static_cast<std::uint32_t>(b);
     };
-    const auto edge_speed_bound = [&](double i0, double j0, double i1, double j1, const BoundDirection& d) {
-        const std::uint32_t bi0 = block_index(std::fmin(i0, i1), bnx), bi1 = block_index(std::fmax(i0, i1), bnx);
-        const std::uint32_t bj0 = block_index(std::fmin(j0, j1), bny), bj1 = block_index(std::fmax(j0, j1), bny);
-        double best = 0.0;
-        for (std::uint32_t bj = bj0; bj <= bj1; ++bj) {
-            for (std::uint32_t bi = bi0; bi <= bi1; ++bi) {
-                best = std::fmax(best, held_track_speed_bound(bound_blocks_[bj * bnx + bi].bounds, d, speed));
+    // The least time of a held track along d over the straight edge from
+    // lattice index (i0, j0) to (i1, j1), length_m long, from the blocks it
+    // passes through; +infinity if it cannot be held. Each integration step
+    // samples the current once, at its middle, and is at most step_limit_m
+    // long, so a block the edge crosses for more than that holds a sample
+    // for all but step_limit_m of its length there: the time is at least
+    // the sum of those lengths over the blocks' speed bounds, and at least
+    // the length over the fastest block's.
+    const double step_limit_m = request.travel.step_m > 0.0 ? 1.5 * request.travel.step_m : kInfinity;
+    const auto edge_time_bound = [&](double i0, double j0, double i1, double j1, const BoundDirection& d,
+                                     double length_m) {
+        // Where the edge crosses block boundaries, as fractions along it.
+        double cuts[2 * (kMaxFanRadius + 2) + 2];
+        std::size_t count = 0;
+        cuts[count++] = 0.0;
+        for (int axis = 0; axis < 2; ++axis) {
+            const double from = axis == 0 ? i0 : j0, to = axis == 0 ? i1 : j1;
+            const double lo = std::fmin(from, to), hi = std::fmax(from, to);
+            for (double line = (std::floor(lo / steps) + 1.0) * steps; line < hi && count + 1 < sizeof cuts / sizeof cuts[0];
+                 line += steps) {
+                cuts[count++] = (line - from) / (to - from);
             }
         }
-        return best;
+        cuts[count++] = 1.0;
+        // (A handful of cuts: insertion sort.)
+        for (std::size_t k = 1; k < count; ++k) {
+            for (std::size_t m = k; m > 0 && cuts[m] < cuts[m - 1]; --m) std::swap(cuts[m], cuts[m - 1]);
+        }
+        double fastest_m_s = 0.0, sampled_s = 0.0;
+        for (std::size_t k = 0; k + 1 < count; ++k) {
+            const double piece_m = (cuts[k + 1] - cuts[k]) * length_m;
+            if (piece_m <= 0.0) continue;
+            const double mid = 0.5 * (cuts[k] + cuts[k + 1]);
+            const CurrentBounds& bounds =
+                bound_blocks_[block_index(j0 + mid * (j1 - j0), bny) * bnx + block_index(i0 + mid * (i1 - i0), bnx)].bounds;
+            const double ground_m_s = held_track_speed_bound(bounds, d, speed);
+            fastest_m_s = std::fmax(fastest_m_s, ground_m_s);
+            if (piece_m > step_limit_m) {
+                if (ground_m_s <= 0.0) return kInfinity;  // a sample lies where no track is held
+                sampled_s += (piece_m - step_limit_m) / ground_m_s;
+            }
+        }
+        if (fastest_m_s <= 0.0) return kInfinity;
+        return std::fmax(length_m / fastest_m_s, sampled_s);
     };
     // Incoming fan offsets: a fan edge ends at most fan_radius steps from
     // its start, so within `around` blocks of the start's block.
@@ -144,9 +177,8 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
             double bound_s = 0.0;
             if (length_m > 0.0) {
                 const BoundDirection d = bound_direction(request.goal.x_m - u.x_m, request.goal.y_m - u.y_m);
-                const double ground_m_s = edge_speed_bound(ui, uj, gi, gj, d);
-                if (ground_m_s <= 0.0) continue;
-                bound_s = length_m / ground_m_s;
+                bound_s = edge_time_bound(ui, uj, gi, gj, d, length_m);
+                if (bound_s == kInfinity) continue;
             }
             key_[uj * nx + ui] = std::fmin(bound_s, longest_s);
             if (!buckets_.push_or_decrease(uj * nx + ui)) return false;
@@ -167,10 +199,10 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
             const auto ui = static_cast<std::uint32_t>(i), uj = static_cast<std::uint32_t>(j);
             const std::uint32_t u = uj * nx + ui;
             if (settled_[u]) return true;
-            const double ground_m_s = edge_speed_bound(static_cast<double>(i), static_cast<double>(j),
-                                                       static_cast<double>(vi), static_cast<double>(vj), d);
-            if (ground_m_s <= 0.0) return true;
-            const double candidate = key_[v] + std::fmin(length_m / ground_m_s, longest_s);
+            const double time_s = edge_time_bound(static_cast<double>(i), static_cast<double>(j), static_cast<double>(vi),
+                                                  static_cast<double>(vj), d, length_m);
+            if (time_s == kInfinity) return true;
+            const double candidate = key_[v] + std::fmin(time_s, longest_s);
             if (!(candidate < key_[u])) return true;
             key_[u] = candidate;
             return buckets_.push_or_decrease(u);

@@ -312,11 +312,12 @@ CurrentBounds TileCurrentModel::bounds_within(double x0_m, double y0_m, double x
         // take their extremes over a rectangle at its corners (affine, or
         // convex, along each axis); a cell with a dry corner renormalises
         // over the wet ones, a convex combination of their values.
+        // Cells [i, i + 1] meeting [lo, hi] (within 0 .. n - 1): from the
+        // one holding lo to the one holding hi, the last cell n - 2.
         const auto cells = [](double lo, double hi, std::size_t n, std::size_t& first, std::size_t& last) {
-            const std::size_t top_cell = n >= 2 ? n - 2 : 0;
-            first = std::min(static_cast<std::size_t>(lo), top_cell);
-            last = std::max(first, std::min(static_cast<std::size_t>(std::ceil(hi)), top_cell + 1) - 1);
-            if (n < 2) last = first;
+            const double top_cell = n >= 2 ? static_cast<double>(n - 2) : 0.0;
+            first = static_cast<std::size_t>(std::fmin(std::floor(lo), top_cell));
+            last = static_cast<std::size_t>(std::fmax(std::fmin(std::ceil(hi) - 1.0, top_cell), static_cast<double>(first)));
         };
         std::size_t cx0 = 0, cx1 = 0, cy0 = 0, cy1 = 0;
         cells(fx0, fx1, nx_, cx0, cx1);

@@ -14,6 +14,7 @@ add_executable(onboard_tests
   onboard/dac_history_test.cpp
   onboard/forecast_error_estimate_test.cpp
   onboard/glider_flight_test.cpp
+  onboard/held_track_bound_test.cpp
   onboard/planner_test.cpp
   onboard/replanner_test.cpp
   onboard/tile_current_model_test.cpp

@@ -219,6 +219,86 @@ TEST_CASE("in a tile with a jet faster than the glider, A*'s directional bounds 
     CHECK(astar.expansions < dijkstra.expansions);
 }
 
+TEST_CASE("in jets faster than the glider, the lattice bound keeps Dijkstra's arrival and expands fewer vertices") {
+    // The meandering 1.2 m/s jet, steady and pulsing (its core speed and
+    // meander changing over 12 h), on both interpolations; starts and goals
+    // across it, along it and against it.
+    PlannerCapacity with_bound;
+    with_bound.max_bound_blocks = 2000;
+    TestPlanner bounded(with_bound), plain;
+    const DiveProfileSet profiles = single_profile();
+    std::vector<PlanWaypoint> path(4096);
+    std::uint64_t plain_expansions = 0, bounded_expansions = 0;
+    int reached = 0;
+    for (const std::size_t steps : {std::size_t{1}, std::size_t{4}}) {
+        const SyntheticTile s = make_synthetic_tile(
+            70, 90, 2000.0, {0}, 0, 4 * 3600, steps, [](double x, double y, double, double t) {
+                const double pulse = 1.0 + 0.3 * std::sin(t / 20000.0);
+                const double core = 6000.0 * pulse * std::sin(x / 20000.0), ch = std::cosh((y - core) / 12000.0);
+                PlaneCurrent c;
+                c.u_m_s = 1.2 * pulse / (ch * ch);
+                c.v_m_s = 0.1 * std::cos(x / 20000.0) / (ch * ch);
+                return c;
+            });
+        for (const HorizontalInterpolation horizontal : {HorizontalInterpolation::bilinear, HorizontalInterpolation::nearest}) {
+            InterpolationMethods methods;
+            methods.horizontal = horizontal;
+            const TileCurrentModel model(s.tile, methods);
+            const PlanePoint ends[][2] = {{{-60000, -70000}, {40000, 70000}},
+                                          {{20000, 60000}, {-30000, -65000}},
+                                          {{-55000, 0}, {55000, 5000}},
+                                          {{50000, -10000}, {-50000, 10000}}};
+            for (const auto& end : ends) {
+                PlanRequest r = request_for(profiles, end[0], end[1], 68000, 88000, 2000, 2);
+                CAPTURE(steps);
+                CAPTURE(end[0].x_m);
+                r.algorithm = SearchAlgorithm::dijkstra;
+                const PlanResult dijkstra = plain.plan(model, r, path.data(), path.size());
+                r.algorithm = SearchAlgorithm::astar;
+                const PlanResult astar = plain.plan(model, r, path.data(), path.size());
+                const PlanResult bound = bounded.plan(model, r, path.data(), path.size());
+                CHECK(bound.status == dijkstra.status);
+                CHECK(bound.bound_expansions > 0);
+                if (dijkstra.status != PlanStatus::reached) continue;
+                ++reached;
+                CHECK(bound.arrival_utc_s == doctest::Approx(dijkstra.arrival_utc_s).epsilon(1e-9));
+                CHECK(bound.expansions <= astar.expansions);
+                plain_expansions += astar.expansions;
+                bounded_expansions += bound.expansions;
+            }
+        }
+    }
+    MESSAGE("A* expansions: " << plain_expansions << " with the field's bounds, " << bounded_expansions
+                              << " with the lattice bound, over " << reached << " plans");
+    CHECK(reached >= 12);
+    CHECK(bounded_expansions < 0.9 * plain_expansions);
+}
+
+TEST_CASE("the lattice bound finds a walled-off goal unreachable before searching") {
+    // The wall of current stronger than the glider, with no gap, in a tile.
+    const SyntheticTile s = make_synthetic_tile(40, 20, 2000.0, {0}, 0, 3600, 1, [](double x, double, double, double) {
+        PlaneCurrent c;
+        c.u_m_s = std::fabs(x) < 12000 ? -1.0 : 0.0;
+        return c;
+    });
+    const TileCurrentModel model(s.tile, InterpolationMethods{});
+    PlannerCapacity with_bound;
+    with_bound.max_bound_blocks = 500;
+    TestPlanner bounded(with_bound), plain;
+    const DiveProfileSet profiles = single_profile();
+    std::vector<PlanWaypoint> path(4096);
+    PlanRequest r = request_for(profiles, PlanePoint{-30000, 0}, PlanePoint{30000, 0}, 38000, 18000, 2000, 2);
+    // (The fan's edges are up to 12 lattice steps long: each is bounded by
+    // every block it crosses, not only by the best of them.)
+    const PlanResult searched = plain.plan(model, r, path.data(), path.size());
+    const PlanResult bound = bounded.plan(model, r, path.data(), path.size());
+    CHECK(searched.status == PlanStatus::impassable);
+    CHECK(bound.status == PlanStatus::impassable);
+    MESSAGE("expansions: " << searched.expansions << " searching, " << bound.expansions << " with the lattice bound");
+    CHECK(bound.expansions <= 1);  // the start alone: none of its neighbours reaches the goal
+    CHECK(searched.expansions > 100);
+}
+
 TEST_CASE("A* gives the same arrival as Dijkstra with fewer expansions") {
     const PlaneFunctionField field(jet_flow(0.25, 8000, 6000), nullptr, 0.25);
     const DiveProfileSet profiles = single_profile();

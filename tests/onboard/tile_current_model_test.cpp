@@ -155,3 +155,75 @@ TEST_CASE("sampling the current makes no heap allocation") {
     CHECK(scope.allocations() == 0);
     CHECK(std::isfinite(sum));
 }
+
+TEST_CASE("regional bounds hold every sample inside their box, at every depth and time, and are tight within a cell") {
+    // The double gyre with its island and bank (dry cells, a shallow shelf),
+    // 4 levels, 5 steps: boxes anywhere, sampled inside at random.
+    const SyntheticTile s = make_synthetic_tile(40, 30, 2000.0, {0, 20, 50, 100}, 0, 3600, 5,
+                                                plane_field_of(flow(fixtures::FlowKind::double_gyre, 0.8)));
+    const tile::TileHeader& h = s.tile.header;
+    std::mt19937 random(41);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    for (const HorizontalInterpolation horizontal : {HorizontalInterpolation::bilinear, HorizontalInterpolation::nearest}) {
+        InterpolationMethods methods;
+        methods.horizontal = horizontal;
+        const TileCurrentModel model(s.tile, methods);
+        int samples_checked = 0;
+        for (int trial = 0; trial < 300; ++trial) {
+            // Some boxes reach beyond the tile; some are a fraction of a cell.
+            const double width = trial % 3 == 0 ? 600.0 * unit(random) : 12000.0 * unit(random);
+            const double x0 = h.origin_x_m - 3000.0 + (40 * 2000.0 + 6000.0) * unit(random);
+            const double y0 = h.origin_y_m - 3000.0 + (30 * 2000.0 + 6000.0) * unit(random);
+            const CurrentBounds b = model.bounds_within(x0, y0, x0 + width, y0 + 0.7 * width);
+            for (int k = 0; k < 40; ++k) {
+                const double x = x0 + width * unit(random), y = y0 + 0.7 * width * unit(random);
+                const double depth = 120.0 * unit(random), t = -1800.0 + 6.0 * 3600.0 * unit(random);
+                const CurrentSample c = model.sample(x, y, depth, t);
+                if (!has_current(c.status)) continue;
+                ++samples_checked;
+                CHECK(b.water);
+                for (int d = 0; d < kBoundDirections; ++d) {
+                    const double a = 2.0 * kPi * d / kBoundDirections;
+                    CHECK(c.u_m_s * std::cos(a) + c.v_m_s * std::sin(a) <= b.along_m_s[d]);
+                }
+                CHECK(std::hypot(c.u_m_s, c.v_m_s) <= b.speed_m_s);
+            }
+        }
+        CHECK(samples_checked > 5000);
+        // Never looser than the whole tile's bound, and the whole tile's
+        // bound is the directional bound A* had before.
+        const CurrentBounds whole = model.bounds_within(-1e9, -1e9, 1e9, 1e9);
+        CHECK(whole.speed_m_s == doctest::Approx(model.max_speed_m_s()).epsilon(1e-6));
+        CHECK(model.directional_bound_m_s(1, 0) == doctest::Approx(whole.along_m_s[0]).epsilon(1e-6));
+    }
+    // Bilinear inside one wet cell: the bound is the largest of the box's
+    // corners (e . c is bilinear there), not of the cell's nodes.
+    const TileCurrentModel model(s.tile, InterpolationMethods{});
+    const double cx = h.origin_x_m + 20 * 2000.0 + 300.0, cy = h.origin_y_m + 8 * 2000.0 + 500.0;
+    const CurrentBounds b = model.bounds_within(cx, cy, cx + 900.0, cy + 700.0);
+    const CurrentBounds cell = model.bounds_within(cx - 300.0, cy - 500.0, cx + 1700.0, cy + 1500.0);
+    double corners_most = -1e9;
+    for (const double x : {cx, cx + 900.0}) {
+        for (const double y : {cy, cy + 700.0}) {
+            for (const float depth : s.depths) {
+                for (const std::int64_t t : s.times) {
+                    const CurrentSample c = model.sample(x, y, depth, static_cast<double>(t));
+                    REQUIRE(c.status == SampleStatus::ok);
+                    corners_most = std::fmax(corners_most, c.u_m_s);
+                }
+            }
+        }
+    }
+    CHECK(b.along_m_s[0] == doctest::Approx(corners_most).epsilon(1e-5));
+    CHECK(b.along_m_s[0] <= cell.along_m_s[0]);
+    // No water: a box on land more than a cell from the sea has none; one
+    // within a cell of it has the sea's currents.
+    const SyntheticTile coast = make_synthetic_tile(20, 10, 2000.0, {0}, 0, 3600, 1, [](double x, double, double, double) {
+        return PlaneCurrent{0.4, 0.1, x > 0.0};
+    });
+    const TileCurrentModel coast_model(coast.tile, InterpolationMethods{});
+    CHECK_FALSE(coast_model.bounds_within(-12000.0, -2000.0, -6000.0, 2000.0).water);
+    const CurrentBounds shore = coast_model.bounds_within(-900.0, -2000.0, -100.0, 2000.0);
+    CHECK(shore.water);
+    CHECK(shore.along_m_s[0] == doctest::Approx(0.4).epsilon(0.01));
+}

@@ -1,0 +1,154 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "bucket_queue.hpp"
+#include "held_track_bound.hpp"
+#include "indexed_heap.hpp"
+
+using namespace glidepath;
+
+namespace {
+
+// Bounds over a set of currents, as a field reports them: the largest
+// e_k . c and |c|.
+CurrentBounds bounds_of(const std::vector<CurrentSample>& currents) {
+    CurrentBounds b;
+    for (int k = 0; k < kBoundDirections; ++k) {
+        const double a = 2.0 * 3.14159265358979323846 * k / kBoundDirections;
+        double most = -1e300;
+        for (const CurrentSample& c : currents) most = std::fmax(most, c.u_m_s * std::cos(a) + c.v_m_s * std::sin(a));
+        b.along_m_s[k] = float_at_least(most + 1e-9);
+    }
+    double fastest = 0.0;
+    for (const CurrentSample& c : currents) fastest = std::fmax(fastest, std::hypot(c.u_m_s, c.v_m_s));
+    b.speed_m_s = float_at_least(fastest);
+    return b;
+}
+
+}  // namespace
+
+TEST_CASE("a direction is split over the two bound directions beside it with non-negative weights") {
+    std::mt19937 random(5);
+    std::uniform_real_distribution<double> angle(-4.0, 4.0);
+    for (int trial = 0; trial < 200; ++trial) {
+        const double ex = std::cos(angle(random)), ey = std::sin(angle(random));
+        const double n = std::hypot(ex, ey);
+        const BoundDirection d = bound_direction(ex / n, ey / n);
+        REQUIRE(d.k >= 0);
+        REQUIRE(d.k < kBoundDirections);
+        CHECK(d.a >= -1e-12);
+        CHECK(d.b >= -1e-12);
+        const double sector = 2.0 * 3.14159265358979323846 / kBoundDirections;
+        CHECK(d.a * std::cos(d.k * sector) + d.b * std::cos((d.k + 1) * sector) == doctest::Approx(ex / n).epsilon(1e-12));
+        CHECK(d.a * std::sin(d.k * sector) + d.b * std::sin((d.k + 1) * sector) == doctest::Approx(ey / n).epsilon(1e-12));
+    }
+}
+
+TEST_CASE("the held-track speed bound is at least every ground speed the bounded currents give, and 0 only where none holds the track") {
+    std::mt19937 random(17);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const double speed = 0.3;
+    int impassable_bounds = 0, tight_cases = 0;
+    for (int trial = 0; trial < 400; ++trial) {
+        // A few currents around a common one: a jet's block, or a gentle one.
+        const double strength = trial % 2 ? 1.5 * unit(random) : 0.2 * unit(random);
+        const double heading = 6.283185307179586 * unit(random);
+        std::vector<CurrentSample> currents;
+        for (int k = 0; k < 1 + trial % 5; ++k) {
+            const double s = strength * (0.8 + 0.4 * unit(random)), h = heading + 0.3 * (unit(random) - 0.5);
+            currents.push_back(CurrentSample{s * std::cos(h), s * std::sin(h), SampleStatus::ok});
+        }
+        const CurrentBounds bounds = bounds_of(currents);
+        for (int direction = 0; direction < 16; ++direction) {
+            const double a = 6.283185307179586 * unit(random), ex = std::cos(a), ey = std::sin(a);
+            const double bound = held_track_speed_bound(bounds, bound_direction(ex, ey), speed);
+            CHECK(bound >= 0.0);
+            bool any_holds = false;
+            for (const CurrentSample& c : currents) {
+                const double along = c.u_m_s * ex + c.v_m_s * ey, cross = -c.u_m_s * ey + c.v_m_s * ex;
+                if (std::fabs(cross) > speed) continue;
+                const double ground = std::sqrt(speed * speed - cross * cross) + along;
+                if (ground <= 0.0) continue;
+                any_holds = true;
+                CHECK(ground <= bound + 1e-9);
+                if (currents.size() == 1 && bound < ground * 1.05) ++tight_cases;
+            }
+            if (bound == 0.0) {
+                ++impassable_bounds;
+                CHECK_FALSE(any_holds);
+            }
+        }
+    }
+    // It has teeth: many directions in the jets are ruled out, and with a
+    // single current the bound is often within 5% of its ground speed.
+    MESSAGE(impassable_bounds << " directions bounded impassable, " << tight_cases << " within 5%");
+    CHECK(impassable_bounds > 300);
+    CHECK(tight_cases > 300);
+    // No water: nothing holds a track there.
+    CurrentBounds dry;
+    dry.water = false;
+    CHECK(held_track_speed_bound(dry, bound_direction(1, 0), speed) == 0.0);
+}
+
+TEST_CASE("Dial's buckets give the binary heap's Dijkstra distances on random graphs") {
+    std::mt19937 random(23);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    for (int trial = 0; trial < 20; ++trial) {
+        const std::uint32_t n = 300 + 50 * trial;
+        const double width = 10.0;
+        // Random edges weighing at least `width`, some long enough to wrap
+        // the buckets (64 of them here) many times over a path.
+        struct Edge {
+            std::uint32_t to;
+            double weight;
+        };
+        std::vector<std::vector<Edge>> edges(n);
+        for (std::uint32_t v = 0; v < n; ++v) {
+            for (int k = 0; k < 5; ++k) {
+                const double w = width * (1.0 + (k == 0 ? 50.0 : 5.0) * unit(random));
+                edges[v].push_back(Edge{static_cast<std::uint32_t>(unit(random) * n) % n, w});
+            }
+        }
+        const auto dijkstra = [&](auto& queue, std::vector<double>& key) {
+            std::vector<bool> done(n, false);
+            key.assign(n, INFINITY);
+            key[0] = 0.0;
+            REQUIRE(queue.push_or_decrease(0));
+            while (!queue.empty()) {
+                const std::uint32_t u = queue.pop();
+                done[u] = true;
+                for (const Edge& e : edges[u]) {
+                    if (done[e.to] || !(key[u] + e.weight < key[e.to])) continue;
+                    key[e.to] = key[u] + e.weight;
+                    REQUIRE(queue.push_or_decrease(e.to));
+                }
+            }
+        };
+        std::vector<std::uint32_t> a(n), b(n), heads(64);
+        std::vector<double> heap_key, bucket_key(n, INFINITY);
+        IndexedHeap heap;
+        heap.setup(a.data(), b.data(), n);
+        heap_key.assign(n, INFINITY);
+        REQUIRE(heap.reset(heap_key.data(), n));
+        dijkstra(heap, heap_key);
+        std::vector<std::uint32_t> next(n), prev(n);
+        BucketQueue buckets;
+        buckets.setup(next.data(), prev.data(), heads.data(), n, heads.size());
+        REQUIRE(buckets.reset(bucket_key.data(), n, width));
+        dijkstra(buckets, bucket_key);
+        std::size_t reached = 0;
+        for (std::uint32_t v = 0; v < n; ++v) {
+            CAPTURE(v);
+            if (std::isinf(heap_key[v])) {
+                CHECK(std::isinf(bucket_key[v]));
+                continue;
+            }
+            ++reached;
+            CHECK(bucket_key[v] == doctest::Approx(heap_key[v]).epsilon(1e-12));
+        }
+        CHECK(reached > n / 2);
+    }
+}
