@@ -1,6 +1,8 @@
 #include "held_track_bound.hpp"
 
 #include <cmath>
+#include <limits>
+#include <utility>
 
 #include "glidepath/units.hpp"
 
@@ -33,6 +35,48 @@ double held_track_speed_bound(const CurrentBounds& bounds, const BoundDirection&
     if (least_cross > speed_m_s) return 0.0;
     const double speed = std::sqrt(speed_m_s * speed_m_s - least_cross * least_cross) + along_bound_m_s(bounds, d);
     return speed > 0.0 ? speed : 0.0;
+}
+
+double LatticeBoundGrid::edge_time_bound(double i0, double j0, double i1, double j1, const BoundDirection& d,
+                                         double length_m) const {
+    constexpr double kInfinity = std::numeric_limits<double>::infinity();
+    const std::uint32_t bi = block_index(i0, nx), bj = block_index(j0, ny);
+    if (bi == block_index(i1, nx) && bj == block_index(j1, ny)) {
+        // Within one block (the common case): its speed bound alone.
+        const double ground_m_s = held_track_speed_bound(blocks[bj * nx + bi].bounds, d, speed_m_s);
+        return ground_m_s > 0.0 ? length_m / ground_m_s : kInfinity;
+    }
+    // Where the edge crosses block boundaries, as fractions along it.
+    double cuts[2 * (kMaxFanRadius + 3) + 2];
+    std::size_t count = 0;
+    cuts[count++] = 0.0;
+    for (int axis = 0; axis < 2; ++axis) {
+        const double from = axis == 0 ? i0 : j0, to = axis == 0 ? i1 : j1;
+        const double lo = std::fmin(from, to), hi = std::fmax(from, to);
+        for (double line = (std::floor(lo / steps) + 1.0) * steps; line < hi; line += steps) {
+            if (count + 1 == sizeof cuts / sizeof cuts[0]) return 0.0;  // (longer than promised: no bound)
+            cuts[count++] = (line - from) / (to - from);
+        }
+    }
+    cuts[count++] = 1.0;
+    for (std::size_t k = 1; k < count; ++k) {  // a handful: insertion sort
+        for (std::size_t m = k; m > 0 && cuts[m] < cuts[m - 1]; --m) std::swap(cuts[m], cuts[m - 1]);
+    }
+    double fastest_m_s = 0.0, sampled_s = 0.0;
+    for (std::size_t k = 0; k + 1 < count; ++k) {
+        const double piece_m = (cuts[k + 1] - cuts[k]) * length_m;
+        if (piece_m <= 0.0) continue;
+        const double mid = 0.5 * (cuts[k] + cuts[k + 1]);
+        const CurrentBounds& bounds = blocks[block_index(j0 + mid * (j1 - j0), ny) * nx + block_index(i0 + mid * (i1 - i0), nx)].bounds;
+        const double ground_m_s = held_track_speed_bound(bounds, d, speed_m_s);
+        fastest_m_s = std::fmax(fastest_m_s, ground_m_s);
+        if (piece_m > step_limit_m) {
+            if (ground_m_s <= 0.0) return kInfinity;  // a sample lies where no track is held
+            sampled_s += (piece_m - step_limit_m) / ground_m_s;
+        }
+    }
+    if (fastest_m_s <= 0.0) return kInfinity;
+    return std::fmax(length_m / fastest_m_s, sampled_s);
 }
 
 }  // namespace glidepath

@@ -44,4 +44,31 @@ struct LatticeBoundBlock {
     bool uses_fan(std::size_t k) const { return (fan_offsets[k / 64] >> (k % 64)) & 1u; }
 };
 
+// The lattice cut into blocks of steps x steps vertices (nx x ny of them,
+// row by row in `blocks`), for a glider of speed V whose leg costing
+// samples the current at least every step_limit_m.
+struct LatticeBoundGrid {
+    const LatticeBoundBlock* blocks = nullptr;
+    std::uint32_t steps = 1, nx = 0, ny = 0;
+    double speed_m_s = 0.0;
+    double step_limit_m = 0.0;
+
+    // The block holding fractional lattice index f along an axis of n blocks.
+    std::uint32_t block_index(double f, std::uint32_t n) const {
+        const double b = f / steps;
+        return b < 1.0 ? 0u : b >= n - 1 ? n - 1 : static_cast<std::uint32_t>(b);
+    }
+    const LatticeBoundBlock& block_of_vertex(std::uint32_t i, std::uint32_t j) const {
+        return blocks[(j / steps) * nx + i / steps];
+    }
+    // The least time of a held track along d over the straight edge from
+    // lattice index (i0, j0) to (i1, j1), length_m long; +infinity if no
+    // current the blocks it passes through allow lets it hold the track. A
+    // block the edge crosses for more than step_limit_m holds a sample, for
+    // all but step_limit_m of that length: the time is at least the sum of
+    // those lengths over the blocks' speed bounds, and at least the length
+    // over the fastest block's. Edges of up to kMaxFanRadius + 2 steps.
+    double edge_time_bound(double i0, double j0, double i1, double j1, const BoundDirection& d, double length_m) const;
+};
+
 }  // namespace glidepath

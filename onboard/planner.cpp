@@ -247,10 +247,24 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
 
     // The lattice bound of vertex v (0 for the goal and the start).
     const auto lattice_to_go = [&](std::uint32_t v) { return lattice_bound && v < lattice ? to_go_bound_s_[v] : 0.0f; };
-    const auto relax = [&](std::uint32_t u, std::uint32_t v) {
+    // Relaxes u -> v; `offset` (lattice to lattice), the index of the
+    // stencil offset taking u to v, or -1.
+    const auto relax = [&](std::uint32_t u, std::uint32_t v, long offset) {
         if (settled_[v]) return;
         const double to_go_bound_s = lattice_to_go(v);
         if (to_go_bound_s == kInfinity) return;  // no lattice path from v reaches the goal
+        if (lattice_bound && offset >= 0 && arrival_[v] < kInfinity) {
+            // Cost no leg that cannot arrive earlier than v's tentative arrival.
+            const double i = u % nx, j = u / nx;
+            const LatticeOffset& o = offset < static_cast<long>(stencil_.fixed_count())
+                                         ? stencil_.fixed(static_cast<std::size_t>(offset))
+                                         : stencil_.fan(static_cast<std::size_t>(offset) - stencil_.fixed_count());
+            if (arrival_[u] + bound_grid_.edge_time_bound(i, j, i + o.dx, j + o.dy, offset_directions_[offset],
+                                                          offset_lengths_m_[offset]) >= arrival_[v]) {
+                ++result.edges_bounded_out;
+                return;
+            }
+        }
         const PlanePoint from = position(u), to = position(v);
         if (space.segment_block(from, to) != NavigabilityBlock::none) return;
         ++result.edges_evaluated;
@@ -274,10 +288,10 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
         for (long j = static_cast<long>(std::ceil(sj - reach)); j <= static_cast<long>(std::floor(sj + reach)); ++j) {
             for (long i = static_cast<long>(std::ceil(si - reach)); i <= static_cast<long>(std::floor(si + reach)); ++i) {
                 if (i < 0 || j < 0 || i >= static_cast<long>(nx) || j >= static_cast<long>(ny)) continue;
-                relax(start, static_cast<std::uint32_t>(j) * nx + static_cast<std::uint32_t>(i));
+                relax(start, static_cast<std::uint32_t>(j) * nx + static_cast<std::uint32_t>(i), -1);
             }
         }
-        if (std::fabs(si - goal_i) <= reach && std::fabs(sj - goal_j) <= reach) relax(start, goal);
+        if (std::fabs(si - goal_i) <= reach && std::fabs(sj - goal_j) <= reach) relax(start, goal, -1);
     };
 
     while (!heap_.empty() && !heap_failed) {
@@ -301,12 +315,12 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
             continue;
         }
         const long ui = u % nx, uj = u / nx;
-        const auto relax_offset = [&](const LatticeOffset& offset) {
+        const auto relax_offset = [&](const LatticeOffset& offset, long index) {
             const long i = ui + offset.dx, j = uj + offset.dy;
             if (i < 0 || j < 0 || i >= static_cast<long>(nx) || j >= static_cast<long>(ny)) return;
-            relax(u, static_cast<std::uint32_t>(j) * nx + static_cast<std::uint32_t>(i));
+            relax(u, static_cast<std::uint32_t>(j) * nx + static_cast<std::uint32_t>(i), index);
         };
-        for (std::size_t k = 0; k < stencil_.fixed_count(); ++k) relax_offset(stencil_.fixed(k));
+        for (std::size_t k = 0; k < stencil_.fixed_count(); ++k) relax_offset(stencil_.fixed(k), static_cast<long>(k));
         if (fan) {
             const PlanePoint p = position(u);
             CurrentSample samples[3];
@@ -315,11 +329,13 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
             if (selector.active()) {
                 ++result.fan_vertices;
                 for (std::size_t k = 0; k < stencil_.fan_count(); ++k) {
-                    if (selector.uses(stencil_.fan(k))) relax_offset(stencil_.fan(k));
+                    if (selector.uses(stencil_.fan(k))) {
+                        relax_offset(stencil_.fan(k), static_cast<long>(stencil_.fixed_count() + k));
+                    }
                 }
             }
         }
-        if (std::fabs(ui - goal_i) <= reach && std::fabs(uj - goal_j) <= reach) relax(u, goal);
+        if (std::fabs(ui - goal_i) <= reach && std::fabs(uj - goal_j) <= reach) relax(u, goal, -1);
     }
 
     if (heap_failed) {

@@ -112,6 +112,7 @@ struct PlanResult {
     std::uint64_t edges_evaluated = 0;
     std::uint64_t fan_vertices = 0;  // expansions that added the strong-current fan
     std::uint64_t bound_expansions = 0;  // vertices settled by the backward pass bounding the time to the goal
+    std::uint64_t edges_bounded_out = 0;  // edges not costed: their bound arrives no earlier than the tentative
     bool used_held_forecast = false;
 };
 
@@ -174,6 +175,9 @@ private:
     std::uint8_t* settled_ = nullptr;
     float* to_go_bound_s_ = nullptr;         // per vertex, when max_bound_blocks > 0
     LatticeBoundBlock* bound_blocks_ = nullptr;  // max_bound_blocks of them
+    LatticeBoundGrid bound_grid_;               // over them, as the last bound pass cut the lattice
+    BoundDirection offset_directions_[kMaxLatticeOffsets];  // the stencil's offsets: fixed, then fan
+    double offset_lengths_m_[kMaxLatticeOffsets];
     IndexedHeap heap_;
     // The backward pass's queue, on the heap's two per-vertex arrays (the
     // forward search resets the heap after it) and its own bucket heads.

@@ -2,7 +2,6 @@
 // strong currents, computed over the search's own lattice (planner.hpp).
 #include <cmath>
 #include <limits>
-#include <utility>
 
 #include "held_track_bound.hpp"
 #include "planner.hpp"
@@ -34,8 +33,8 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
     const double spacing = space.lattice_spacing_m(), speed = request.travel.speed_m_s;
     const PlanePoint origin = space.lattice_point(0, 0);
     const std::size_t fixed = stencil_.fixed_count(), fans = fan ? stencil_.fan_count() : 0;
-    BoundDirection directions[kMaxLatticeOffsets];  // fixed, then fan
-    double lengths_m[kMaxLatticeOffsets];
+    BoundDirection* const directions = offset_directions_;  // fixed, then fan
+    double* const lengths_m = offset_lengths_m_;
     for (std::size_t k = 0; k < fixed + fans; ++k) {
         const LatticeOffset& o = k < fixed ? stencil_.fixed(k) : stencil_.fan(k - fixed);
         directions[k] = bound_direction(o.dx, o.dy);
@@ -75,56 +74,14 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
             }
         }
     }
-    // The block holding fractional lattice index f along an axis of n blocks.
-    const auto block_index = [steps](double f, std::uint32_t n) {
-        const double b = std::floor(f / steps);
-        return b <= 0.0 ? 0u : b >= n - 1 ? n - 1 : static_cast<std::uint32_t>(b);
-    };
-    // The least time of a held track along d over the straight edge from
-    // lattice index (i0, j0) to (i1, j1), length_m long, from the blocks it
-    // passes through; +infinity if it cannot be held. Each integration step
-    // samples the current once, at its middle, and is at most step_limit_m
-    // long, so a block the edge crosses for more than that holds a sample
-    // for all but step_limit_m of its length there: the time is at least
-    // the sum of those lengths over the blocks' speed bounds, and at least
-    // the length over the fastest block's.
-    const double step_limit_m = request.travel.step_m > 0.0 ? 1.5 * request.travel.step_m : kInfinity;
-    const auto edge_time_bound = [&](double i0, double j0, double i1, double j1, const BoundDirection& d,
-                                     double length_m) {
-        // Where the edge crosses block boundaries, as fractions along it.
-        double cuts[2 * (kMaxFanRadius + 2) + 2];
-        std::size_t count = 0;
-        cuts[count++] = 0.0;
-        for (int axis = 0; axis < 2; ++axis) {
-            const double from = axis == 0 ? i0 : j0, to = axis == 0 ? i1 : j1;
-            const double lo = std::fmin(from, to), hi = std::fmax(from, to);
-            for (double line = (std::floor(lo / steps) + 1.0) * steps; line < hi && count + 1 < sizeof cuts / sizeof cuts[0];
-                 line += steps) {
-                cuts[count++] = (line - from) / (to - from);
-            }
-        }
-        cuts[count++] = 1.0;
-        // (A handful of cuts: insertion sort.)
-        for (std::size_t k = 1; k < count; ++k) {
-            for (std::size_t m = k; m > 0 && cuts[m] < cuts[m - 1]; --m) std::swap(cuts[m], cuts[m - 1]);
-        }
-        double fastest_m_s = 0.0, sampled_s = 0.0;
-        for (std::size_t k = 0; k + 1 < count; ++k) {
-            const double piece_m = (cuts[k + 1] - cuts[k]) * length_m;
-            if (piece_m <= 0.0) continue;
-            const double mid = 0.5 * (cuts[k] + cuts[k + 1]);
-            const CurrentBounds& bounds =
-                bound_blocks_[block_index(j0 + mid * (j1 - j0), bny) * bnx + block_index(i0 + mid * (i1 - i0), bnx)].bounds;
-            const double ground_m_s = held_track_speed_bound(bounds, d, speed);
-            fastest_m_s = std::fmax(fastest_m_s, ground_m_s);
-            if (piece_m > step_limit_m) {
-                if (ground_m_s <= 0.0) return kInfinity;  // a sample lies where no track is held
-                sampled_s += (piece_m - step_limit_m) / ground_m_s;
-            }
-        }
-        if (fastest_m_s <= 0.0) return kInfinity;
-        return std::fmax(length_m / fastest_m_s, sampled_s);
-    };
+    LatticeBoundGrid& grid = bound_grid_;
+    grid.blocks = bound_blocks_;
+    grid.steps = steps;
+    grid.nx = bnx;
+    grid.ny = bny;
+    grid.speed_m_s = speed;
+    // Steps are at most step_m, a last sliver folded into the one before.
+    grid.step_limit_m = request.travel.step_m > 0.0 ? 1.5 * request.travel.step_m : kInfinity;
     // Incoming fan offsets: a fan edge ends at most fan_radius steps from
     // its start, so within `around` blocks of the start's block.
     const long around = static_cast<long>((stencil_.fan_radius() + steps - 1) / steps);
@@ -141,9 +98,6 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
             }
         }
     }
-    const auto block_of = [&](std::uint32_t i, std::uint32_t j) -> const LatticeBoundBlock& {
-        return bound_blocks_[(j / steps) * bnx + i / steps];
-    };
     const auto navigable = [&](std::uint32_t i, std::uint32_t j) {
         return space.block_at(space.lattice_point(i, j)) == NavigabilityBlock::none;
     };
@@ -177,7 +131,7 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
             double bound_s = 0.0;
             if (length_m > 0.0) {
                 const BoundDirection d = bound_direction(request.goal.x_m - u.x_m, request.goal.y_m - u.y_m);
-                bound_s = edge_time_bound(ui, uj, gi, gj, d, length_m);
+                bound_s = grid.edge_time_bound(ui, uj, gi, gj, d, length_m);
                 if (bound_s == kInfinity) continue;
             }
             key_[uj * nx + ui] = std::fmin(bound_s, longest_s);
@@ -199,7 +153,7 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
             const auto ui = static_cast<std::uint32_t>(i), uj = static_cast<std::uint32_t>(j);
             const std::uint32_t u = uj * nx + ui;
             if (settled_[u]) return true;
-            const double time_s = edge_time_bound(static_cast<double>(i), static_cast<double>(j), static_cast<double>(vi),
+            const double time_s = grid.edge_time_bound(static_cast<double>(i), static_cast<double>(j), static_cast<double>(vi),
                                                   static_cast<double>(vj), d, length_m);
             if (time_s == kInfinity) return true;
             const double candidate = key_[v] + std::fmin(time_s, longest_s);
@@ -212,14 +166,14 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
         }
         // The fan edges that may end at v: the offsets some block around
         // uses, each kept where its start's block uses it.
-        const LatticeBoundBlock& here = block_of(static_cast<std::uint32_t>(vi), static_cast<std::uint32_t>(vj));
+        const LatticeBoundBlock& here = grid.block_of_vertex(static_cast<std::uint32_t>(vi), static_cast<std::uint32_t>(vj));
         for (std::size_t w = 0; fans > 0 && w < LatticeBoundBlock::kWords; ++w) {
             for (std::uint64_t bits = here.incoming_fan_offsets[w]; bits != 0; bits &= bits - 1) {
                 const std::size_t k = 64 * w + static_cast<std::size_t>(__builtin_ctzll(bits));
                 const LatticeOffset& o = stencil_.fan(k);
                 const long i = vi - o.dx, j = vj - o.dy;
                 if (i < 0 || j < 0 || i >= static_cast<long>(nx) || j >= static_cast<long>(ny)) continue;
-                if (!block_of(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)).uses_fan(k)) continue;
+                if (!grid.block_of_vertex(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)).uses_fan(k)) continue;
                 if (!relax(o, directions[fixed + k], lengths_m[fixed + k])) return false;
             }
         }

@@ -263,6 +263,7 @@ TEST_CASE("in jets faster than the glider, the lattice bound keeps Dijkstra's ar
                 ++reached;
                 CHECK(bound.arrival_utc_s == doctest::Approx(dijkstra.arrival_utc_s).epsilon(1e-9));
                 CHECK(bound.expansions <= astar.expansions);
+                CHECK(bound.edges_evaluated < astar.edges_evaluated);
                 plain_expansions += astar.expansions;
                 bounded_expansions += bound.expansions;
             }
