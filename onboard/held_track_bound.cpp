@@ -53,9 +53,9 @@ double LatticeBoundGrid::edge_time_bound(double i0, double j0, double i1, double
     for (int axis = 0; axis < 2; ++axis) {
         const double from = axis == 0 ? i0 : j0, to = axis == 0 ? i1 : j1;
         const double lo = std::fmin(from, to), hi = std::fmax(from, to);
-        for (double line = (std::floor(lo / steps) + 1.0) * steps; line < hi; line += steps) {
+        for (long line = static_cast<long>(std::floor(lo / steps)) + 1; static_cast<double>(line) * steps < hi; ++line) {
             if (count + 1 == sizeof cuts / sizeof cuts[0]) return 0.0;  // (longer than promised: no bound)
-            cuts[count++] = (line - from) / (to - from);
+            cuts[count++] = (static_cast<double>(line) * steps - from) / (to - from);
         }
     }
     cuts[count++] = 1.0;

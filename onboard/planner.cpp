@@ -255,7 +255,8 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
         if (to_go_bound_s == kInfinity) return;  // no lattice path from v reaches the goal
         if (lattice_bound && offset >= 0 && arrival_[v] < kInfinity) {
             // Cost no leg that cannot arrive earlier than v's tentative arrival.
-            const double i = u % nx, j = u / nx;
+            const std::uint32_t row = u / nx;  // (u is a lattice vertex: offset >= 0)
+            const double i = static_cast<double>(u - row * nx), j = static_cast<double>(row);
             const LatticeOffset& o = offset < static_cast<long>(stencil_.fixed_count())
                                          ? stencil_.fixed(static_cast<std::size_t>(offset))
                                          : stencil_.fan(static_cast<std::size_t>(offset) - stencil_.fixed_count());

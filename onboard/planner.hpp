@@ -15,9 +15,14 @@
 // Start and goal need not be lattice points: they connect to every lattice
 // vertex within stencil_radius + 1 lattice steps.
 //
+// A* takes the larger of two admissible bounds on the time to the goal: the
+// field's global ones (distance over V plus its speed or directional bound),
+// and, in strong currents where the capacity gives it blocks, a bound over
+// the lattice itself (bound_times_to_goal, docs/planning.md).
+//
 // Memory: everything (per-vertex arrival, predecessor, profile, heap, mask,
-// smoothing scratch) lives in one block handed to setup(); plan() and
-// smooth() never allocate. No exceptions.
+// the lattice bound's blocks, smoothing scratch) lives in one block handed
+// to setup(); plan() and smooth() never allocate. No exceptions.
 #pragma once
 
 #include <cstddef>
@@ -176,8 +181,8 @@ private:
     float* to_go_bound_s_ = nullptr;         // per vertex, when max_bound_blocks > 0
     LatticeBoundBlock* bound_blocks_ = nullptr;  // max_bound_blocks of them
     LatticeBoundGrid bound_grid_;               // over them, as the last bound pass cut the lattice
-    BoundDirection offset_directions_[kMaxLatticeOffsets];  // the stencil's offsets: fixed, then fan
-    double offset_lengths_m_[kMaxLatticeOffsets];
+    BoundDirection offset_directions_[kMaxLatticeOffsets] = {};  // the stencil's offsets: fixed, then fan
+    double offset_lengths_m_[kMaxLatticeOffsets] = {};
     IndexedHeap heap_;
     // The backward pass's queue, on the heap's two per-vertex arrays (the
     // forward search resets the heap after it) and its own bucket heads.

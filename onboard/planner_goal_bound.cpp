@@ -29,6 +29,7 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
     const PlanRequest& request = space.request();
     const CurrentField& field = space.field();
     const std::uint32_t nx = space.lattice_nx(), ny = space.lattice_ny();
+    if (nx == 0 || ny == 0 || capacity_.max_bound_blocks == 0) return false;
     const std::uint32_t lattice = nx * ny, goal = lattice + 1;
     const double spacing = space.lattice_spacing_m(), speed = request.travel.speed_m_s;
     const PlanePoint origin = space.lattice_point(0, 0);

@@ -141,7 +141,13 @@ std::string plan_json(const PlannedMission& plan, const PlanContext& context) {
         {"straight_line", straight},
         {"subordinate_targets", targets},
         {"goto_lists", lists},
-        {"search", {{"expansions", plan.search.expansions}, {"edges_evaluated", plan.search.edges_evaluated}}},
+        {"search",
+         {{"expansions", plan.search.expansions},
+          {"edges_evaluated", plan.search.edges_evaluated},
+          // The lattice bound on the time to the goal (strong currents):
+          // vertices its backward pass settled, edges it spared costing.
+          {"bound_vertices", plan.search.bound_expansions},
+          {"edges_bounded_out", plan.search.edges_bounded_out}}},
         {"projection", {{"proj", plan.projection},
                         {"lat0_deg", plan.frame_lat0_deg},
                         {"lon0_deg", plan.frame_lon0_deg},
