@@ -1,9 +1,11 @@
 // Upper bounds on the ground speed of a leg that holds its track, from
-// bounds on the current where it runs (CurrentBounds): what the planner's
-// lower bound on the time to the goal costs each lattice edge with.
+// bounds on the current where it runs (CurrentBounds), and the lattice's
+// blocks of such bounds: what the planner's lower bound on the time to the
+// goal (planner_goal_bound.cpp) costs each lattice edge with.
 // No heap, no exceptions.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 #include "current_field.hpp"
