@@ -60,12 +60,16 @@ FanSelector::FanSelector(double speed_m_s, const CurrentSample* samples, std::si
         if (speed > strongest) strongest = speed;
         ++count_;
     }
-    if (!(speed_m_s > 0.0) || strongest < threshold_m_s(speed_m_s, fixed_radius)) return;
+    max_ring_ = max_ring(strongest, speed_m_s, fixed_radius);
+}
+
+int FanSelector::max_ring(double strongest_m_s, double speed_m_s, int fixed_radius) {
+    if (!(speed_m_s > 0.0) || strongest_m_s < threshold_m_s(speed_m_s, fixed_radius)) return 0;
     // The fastest track across a jet lies close to the cone's edge, where
     // the cross-stream progress falls steeply with the angle (10 degrees
     // instead of 14 loses a fifth at c = 4 V), so the fan needs directions
     // a degree or two apart there: rings up to 3 c / V, at most 12.
-    max_ring_ = clamp_int(static_cast<int>(std::ceil(3.0 * strongest / speed_m_s)), 1, kMaxFanRadius);
+    return clamp_int(static_cast<int>(std::ceil(3.0 * strongest_m_s / speed_m_s)), 1, kMaxFanRadius);
 }
 
 bool FanSelector::uses(const LatticeOffset& offset) const {

@@ -48,6 +48,8 @@ public:
     const LatticeOffset& fixed(std::size_t k) const { return offsets_[k]; }
     std::size_t fan_count() const { return count_ - fixed_count_; }
     const LatticeOffset& fan(std::size_t k) const { return offsets_[fixed_count_ + k]; }
+    // Every offset in one index: the fixed ones, then the fan's.
+    const LatticeOffset& offset(std::size_t k) const { return offsets_[k]; }
     int radius() const { return radius_; }
     int fan_radius() const { return fan_radius_; }
 
@@ -71,6 +73,9 @@ public:
     FanSelector(double speed_m_s, const CurrentSample* samples, std::size_t sample_count, int fixed_radius);
     // The current above which the fan is active, for a glider of speed V.
     static double threshold_m_s(double speed_m_s, int fixed_radius);
+    // The widest ring the fan takes where the strongest current is
+    // `strongest_m_s` (3 c / V, at most kMaxFanRadius); 0 below the threshold.
+    static int max_ring(double strongest_m_s, double speed_m_s, int fixed_radius);
     bool active() const { return max_ring_ > 0; }
     bool uses(const LatticeOffset& offset) const;
 

@@ -257,9 +257,7 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
             // Cost no leg that cannot arrive earlier than v's tentative arrival.
             const std::uint32_t row = u / nx;  // (u is a lattice vertex: offset >= 0)
             const double i = static_cast<double>(u - row * nx), j = static_cast<double>(row);
-            const LatticeOffset& o = offset < static_cast<long>(stencil_.fixed_count())
-                                         ? stencil_.fixed(static_cast<std::size_t>(offset))
-                                         : stencil_.fan(static_cast<std::size_t>(offset) - stencil_.fixed_count());
+            const LatticeOffset& o = stencil_.offset(static_cast<std::size_t>(offset));
             if (arrival_[u] + bound_grid_.edge_time_bound(i, j, i + o.dx, j + o.dy, offset_directions_[offset],
                                                           offset_lengths_m_[offset]) >= arrival_[v]) {
                 ++result.edges_bounded_out;

@@ -12,16 +12,6 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-// The fan's widest ring at a vertex whose current obeys `bounds`, as
-// FanSelector picks it from the samples there (which these bound); 0 where
-// the fan cannot start. `threshold_m_s` is FanSelector::threshold_m_s.
-int fan_ring_bound(const CurrentBounds& bounds, double speed_m_s, double threshold_m_s) {
-    const double strongest = bounds.speed_m_s;
-    if (!bounds.water || strongest < threshold_m_s) return 0;
-    const double ring = std::ceil(3.0 * strongest / speed_m_s);
-    return ring >= kMaxFanRadius ? kMaxFanRadius : ring <= 1.0 ? 1 : static_cast<int>(ring);
-}
-
 }  // namespace
 
 bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uint64_t& settled) {
@@ -37,7 +27,7 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
     BoundDirection* const directions = offset_directions_;  // fixed, then fan
     double* const lengths_m = offset_lengths_m_;
     for (std::size_t k = 0; k < fixed + fans; ++k) {
-        const LatticeOffset& o = k < fixed ? stencil_.fixed(k) : stencil_.fan(k - fixed);
+        const LatticeOffset& o = stencil_.offset(k);
         directions[k] = bound_direction(o.dx, o.dy);
         lengths_m[k] = spacing * std::hypot(o.dx, o.dy);
     }
@@ -51,7 +41,6 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
         bny = (ny - 1) / steps + 1;
         if (static_cast<std::uint64_t>(bnx) * bny <= capacity_.max_bound_blocks) break;
     }
-    const double fan_threshold_m_s = FanSelector::threshold_m_s(speed, request.stencil_radius);
     const double block_m = steps * spacing;
     for (std::uint32_t bj = 0; bj < bny; ++bj) {
         for (std::uint32_t bi = 0; bi < bnx; ++bi) {
@@ -63,7 +52,11 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
             LatticeBoundBlock& block = bound_blocks_[bj * bnx + bi];
             block.bounds = field.bounds_within(x0, y0, x1, y1);
             for (std::uint64_t& word : block.fan_offsets) word = 0;
-            const int rings = fans > 0 ? fan_ring_bound(block.bounds, speed, fan_threshold_m_s) : 0;
+            // The fan's widest ring at a vertex here, as FanSelector picks it
+            // from the currents there (which the block's bounds bound).
+            const int rings = fans > 0 && block.bounds.water
+                                  ? FanSelector::max_ring(block.bounds.speed_m_s, speed, request.stencil_radius)
+                                  : 0;
             // FanSelector takes an offset that, for a current at the vertex,
             // points downstream with a cross-track current below V.
             for (std::size_t k = 0; k < fans && rings > 0; ++k) {
