@@ -37,13 +37,27 @@ double held_track_speed_bound(const CurrentBounds& bounds, const BoundDirection&
     return speed > 0.0 ? speed : 0.0;
 }
 
+double LatticeBoundGrid::speed_bound(const LatticeBoundBlock& block, std::size_t offset, const BoundDirection& d) const {
+    if (speeds != nullptr && block.speeds != LatticeBoundBlock::kNoSpeeds && offset != kAnyOffset) {
+        if (offset < fixed_count) return speeds[block.speeds + offset];
+        if (offset >= fixed_count + fan_count) return speeds[block.speeds + (offset - fixed_count - fan_count)];
+        const std::size_t k = offset - fixed_count, w = k / 64, bit = k % 64;
+        const std::uint64_t word = block.incoming_fan_offsets[w];
+        if ((word >> bit) & 1u) {
+            const std::uint64_t below = word & ((std::uint64_t{1} << bit) - 1);
+            return speeds[block.speeds + fixed_count + block.speed_rank[w] + static_cast<std::size_t>(__builtin_popcountll(below))];
+        }
+    }
+    return held_track_speed_bound(block.bounds, d, speed_m_s);
+}
+
 double LatticeBoundGrid::edge_time_bound(double i0, double j0, double i1, double j1, const BoundDirection& d,
-                                         double length_m) const {
+                                         double length_m, std::size_t offset) const {
     constexpr double kInfinity = std::numeric_limits<double>::infinity();
     const std::uint32_t bi = block_index(i0, nx), bj = block_index(j0, ny);
     if (bi == block_index(i1, nx) && bj == block_index(j1, ny)) {
         // Within one block (the common case): its speed bound alone.
-        const double ground_m_s = held_track_speed_bound(blocks[bj * nx + bi].bounds, d, speed_m_s);
+        const double ground_m_s = speed_bound(blocks[bj * nx + bi], offset, d);
         return ground_m_s > 0.0 ? length_m / ground_m_s : kInfinity;
     }
     // Where the edge crosses block boundaries, as fractions along it.
@@ -67,13 +81,66 @@ double LatticeBoundGrid::edge_time_bound(double i0, double j0, double i1, double
         const double piece_m = (cuts[k + 1] - cuts[k]) * length_m;
         if (piece_m <= 0.0) continue;
         const double mid = 0.5 * (cuts[k] + cuts[k + 1]);
-        const CurrentBounds& bounds = blocks[block_index(j0 + mid * (j1 - j0), ny) * nx + block_index(i0 + mid * (i1 - i0), nx)].bounds;
-        const double ground_m_s = held_track_speed_bound(bounds, d, speed_m_s);
+        const LatticeBoundBlock& block = blocks[block_index(j0 + mid * (j1 - j0), ny) * nx + block_index(i0 + mid * (i1 - i0), nx)];
+        const double ground_m_s = speed_bound(block, offset, d);
         fastest_m_s = std::fmax(fastest_m_s, ground_m_s);
         if (piece_m > step_limit_m) {
             if (ground_m_s <= 0.0) return kInfinity;  // a sample lies where no track is held
             sampled_s += (piece_m - step_limit_m) / ground_m_s;
         }
+    }
+    if (fastest_m_s <= 0.0) return kInfinity;
+    return std::fmax(length_m / fastest_m_s, sampled_s);
+}
+
+double LatticeBoundGrid::lattice_edge_time_bound(std::uint32_t i0, std::uint32_t j0, int dx, int dy, const BoundDirection& d,
+                                                 double length_m, std::size_t offset) const {
+    constexpr double kInfinity = std::numeric_limits<double>::infinity();
+    // Per axis: the block the edge's first piece lies in (a start on a
+    // block line, going down, lies in the block below it), and the next
+    // block line it meets, as a lattice index and as a parameter 0..1
+    // along the edge (infinity: none).
+    struct Axis {
+        std::uint32_t block = 0;
+        long line = 0;
+        double next = kInfinity;
+    };
+    const auto start_axis = [this](std::uint32_t i, int di) {
+        Axis a;
+        a.block = di < 0 && i % steps == 0 ? i / steps - 1 : i / steps;
+        if (di > 0) a.line = (static_cast<long>(a.block) + 1) * static_cast<long>(steps);
+        if (di < 0) a.line = static_cast<long>(a.block) * static_cast<long>(steps);
+        if (di != 0) a.next = static_cast<double>(a.line - static_cast<long>(i)) / di;
+        return a;
+    };
+    Axis x = start_axis(i0, dx), y = start_axis(j0, dy);
+    if (x.next >= 1.0 && y.next >= 1.0) {
+        // Within one block (the common case): its speed bound alone.
+        const double ground_m_s = speed_bound(blocks[y.block * nx + x.block], offset, d);
+        return ground_m_s > 0.0 ? length_m / ground_m_s : kInfinity;
+    }
+    const auto cross = [this](Axis& a, std::uint32_t i, int di) {
+        a.block = static_cast<std::uint32_t>(static_cast<long>(a.block) + (di > 0 ? 1 : -1));
+        a.line += di > 0 ? static_cast<long>(steps) : -static_cast<long>(steps);
+        a.next = static_cast<double>(a.line - static_cast<long>(i)) / di;
+    };
+    double fastest_m_s = 0.0, sampled_s = 0.0, t = 0.0;
+    while (true) {
+        const double t_next = std::fmin(std::fmin(x.next, y.next), 1.0);
+        const double piece_m = (t_next - t) * length_m;
+        if (piece_m > 0.0) {
+            const double ground_m_s = speed_bound(blocks[y.block * nx + x.block], offset, d);
+            fastest_m_s = std::fmax(fastest_m_s, ground_m_s);
+            if (piece_m > step_limit_m) {
+                if (ground_m_s <= 0.0) return kInfinity;  // a sample lies where no track is held
+                sampled_s += (piece_m - step_limit_m) / ground_m_s;
+            }
+        }
+        if (t_next >= 1.0) break;
+        t = t_next;
+        // Into the next block across every line met here (both at a corner).
+        if (x.next <= t_next) cross(x, i0, dx);
+        if (y.next <= t_next) cross(y, j0, dy);
     }
     if (fastest_m_s <= 0.0) return kInfinity;
     return std::fmax(length_m / fastest_m_s, sampled_s);

@@ -43,6 +43,15 @@ struct LatticeBoundBlock {
     std::uint64_t fan_offsets[kWords] = {};
     // The fan offsets of the blocks around, whose edges may end here.
     std::uint64_t incoming_fan_offsets[kWords] = {};
+    // Every vertex of the block is used (PlanRequest::coarse_factor).
+    bool refined = true;
+    // Where the grid's speed table holds this block's held-track speed
+    // bounds: one per fixed offset, then one per incoming fan offset in bit
+    // order (speed_rank: the incoming offsets in the words before);
+    // kNoSpeeds: none, computed when asked.
+    static constexpr std::uint32_t kNoSpeeds = 0xFFFFFFFFu;
+    std::uint32_t speeds = kNoSpeeds;
+    std::uint16_t speed_rank[kWords] = {};
     bool uses_fan(std::size_t k) const { return (fan_offsets[k / 64] >> (k % 64)) & 1u; }
 };
 
@@ -54,6 +63,17 @@ struct LatticeBoundGrid {
     std::uint32_t steps = 1, nx = 0, ny = 0;
     double speed_m_s = 0.0;
     double step_limit_m = 0.0;
+    // The blocks' speed tables, and how the planner numbers its offsets:
+    // fixed_count fixed, fan_count fan, then the coarse ones (the fixed
+    // stencil scaled, in the same directions).
+    const float* speeds = nullptr;
+    std::size_t fixed_count = 0, fan_count = 0;
+    // An edge along no stencil offset (to the goal).
+    static constexpr std::size_t kAnyOffset = ~std::size_t{0};
+
+    // The held-track speed bound along offset `offset` (direction d) in
+    // `block`: from its table where it has one, else computed.
+    double speed_bound(const LatticeBoundBlock& block, std::size_t offset, const BoundDirection& d) const;
 
     // The block holding fractional lattice index f along an axis of n blocks.
     std::uint32_t block_index(double f, std::uint32_t n) const {
@@ -70,7 +90,12 @@ struct LatticeBoundGrid {
     // all but step_limit_m of that length: the time is at least the sum of
     // those lengths over the blocks' speed bounds, and at least the length
     // over the fastest block's. Edges of up to kMaxFanRadius + 2 steps.
-    double edge_time_bound(double i0, double j0, double i1, double j1, const BoundDirection& d, double length_m) const;
+    double edge_time_bound(double i0, double j0, double i1, double j1, const BoundDirection& d, double length_m,
+                           std::size_t offset = kAnyOffset) const;
+    // The same for the edge from lattice vertex (i0, j0) along offset
+    // (dx, dy) to another lattice vertex, walking the blocks it crosses.
+    double lattice_edge_time_bound(std::uint32_t i0, std::uint32_t j0, int dx, int dy, const BoundDirection& d,
+                                   double length_m, std::size_t offset) const;
 };
 
 }  // namespace glidepath

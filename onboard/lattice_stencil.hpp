@@ -37,6 +37,8 @@ inline constexpr int fixed_stencil_directions(int radius) {
 inline constexpr int kMaxFanRadius = 12;
 // Primitive offsets with max(|dx|, |dy|) <= 12: 8 * (phi(1) + ... + phi(12)).
 inline constexpr std::size_t kMaxLatticeOffsets = 368;
+// The most offsets of a fixed stencil (radius 5).
+inline constexpr std::size_t kMaxFixedOffsets = 80;
 
 class LatticeStencil {
 public:

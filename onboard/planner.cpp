@@ -44,7 +44,7 @@ std::size_t Planner::required_bytes(const PlannerCapacity& c) {
     const std::size_t vertices = static_cast<std::size_t>(c.max_vertices) + 2;
     const std::size_t bound_bytes =
         c.max_bound_blocks > 0 ? vertices * sizeof(float) + c.max_bound_blocks * sizeof(LatticeBoundBlock) +
-                                     kBoundBuckets * sizeof(std::uint32_t) + 128
+                                     c.max_bound_speeds * sizeof(float) + kBoundBuckets * sizeof(std::uint32_t) + 192
                                : 0;
     return vertices * (2 * sizeof(double) + 3 * sizeof(std::uint32_t) + sizeof(std::int16_t) + 1) +
            c.max_waypoints * (sizeof(PlanWaypoint) + 2 * sizeof(double)) + 64 + bound_bytes;
@@ -70,9 +70,14 @@ Status Planner::setup(void* memory, std::size_t bytes, const PlannerCapacity& ca
     settled_ = carve<std::uint8_t>(cursor, end, vertices);
     to_go_bound_s_ = nullptr;
     bound_blocks_ = nullptr;
+    bound_speeds_ = nullptr;
     if (capacity.max_bound_blocks > 0) {
         to_go_bound_s_ = carve<float>(cursor, end, vertices);
         bound_blocks_ = carve<LatticeBoundBlock>(cursor, end, capacity.max_bound_blocks);
+        if (capacity.max_bound_speeds > 0) {
+            bound_speeds_ = carve<float>(cursor, end, capacity.max_bound_speeds);
+            if (!bound_speeds_) return Status::invalid_parameters;
+        }
         std::uint32_t* bucket_heads = carve<std::uint32_t>(cursor, end, kBoundBuckets);
         if (!to_go_bound_s_ || !bound_blocks_ || !bucket_heads || !heap_storage || !positions) return Status::invalid_parameters;
         buckets_.setup(heap_storage, positions, bucket_heads, vertices, kBoundBuckets);
@@ -206,8 +211,13 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
     // And where the capacity has room, the lattice's own bound: the time to
     // the goal over the lattice at the held-track speed bounds of regional
     // current bounds, which sees a jet a held track cannot cross.
+    const std::uint32_t coarse_factor = request.coarse_factor > 1 ? request.coarse_factor : 1;
     const bool lattice_bound = directional && capacity_.max_bound_blocks > 0 &&
-                               bound_times_to_goal(space, fan, result.bound_expansions);
+                               bound_times_to_goal(space, fan, coarse_factor, result.bound_expansions);
+    // The lattice refined where the current is strong needs the bound's
+    // blocks (and leaves the vertices it does not use at +infinity there).
+    const std::uint32_t coarse = lattice_bound ? coarse_factor : 1;
+    const std::size_t coarse_base = stencil_.fixed_count() + (fan ? stencil_.fan_count() : 0);
     const auto time_to_go = [&](PlanePoint p) {
         double best = distance(p, request.goal) / bound_speed;
         if (directional) {
@@ -256,10 +266,10 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
         if (lattice_bound && offset >= 0 && arrival_[v] < kInfinity) {
             // Cost no leg that cannot arrive earlier than v's tentative arrival.
             const std::uint32_t row = u / nx;  // (u is a lattice vertex: offset >= 0)
-            const double i = static_cast<double>(u - row * nx), j = static_cast<double>(row);
-            const LatticeOffset& o = stencil_.offset(static_cast<std::size_t>(offset));
-            if (arrival_[u] + bound_grid_.edge_time_bound(i, j, i + o.dx, j + o.dy, offset_directions_[offset],
-                                                          offset_lengths_m_[offset]) >= arrival_[v]) {
+            const auto k = static_cast<std::size_t>(offset);
+            const LatticeOffset& o = k < coarse_base ? stencil_.offset(k) : coarse_offsets_[k - coarse_base];
+            if (arrival_[u] + bound_grid_.lattice_edge_time_bound(u - row * nx, row, o.dx, o.dy, offset_directions_[k],
+                                                                  offset_lengths_m_[k], k) >= arrival_[v]) {
                 ++result.edges_bounded_out;
                 return;
             }
@@ -319,8 +329,24 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
             if (i < 0 || j < 0 || i >= static_cast<long>(nx) || j >= static_cast<long>(ny)) return;
             relax(u, static_cast<std::uint32_t>(j) * nx + static_cast<std::uint32_t>(i), index);
         };
-        for (std::size_t k = 0; k < stencil_.fixed_count(); ++k) relax_offset(stencil_.fixed(k), static_cast<long>(k));
-        if (fan) {
+        // Where the lattice is refined (or uniform), the fixed stencil and the
+        // fan; from a coarse lattice vertex, the coarse stencil, to coarse
+        // lattice vertices where either end lies outside refined blocks.
+        const auto refined_at = [&](long i, long j) {
+            return bound_grid_.block_of_vertex(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)).refined;
+        };
+        const bool refined = coarse <= 1 || refined_at(ui, uj);
+        if (coarse > 1 && ui % coarse == 0 && uj % coarse == 0) {
+            for (std::size_t k = 0; k < coarse_count_; ++k) {
+                const LatticeOffset& o = coarse_offsets_[k];
+                const long i = ui + o.dx, j = uj + o.dy;
+                if (i < 0 || j < 0 || i >= static_cast<long>(nx) || j >= static_cast<long>(ny)) continue;
+                if (refined && refined_at(i, j)) continue;
+                relax_offset(o, static_cast<long>(coarse_base + k));
+            }
+        }
+        for (std::size_t k = 0; refined && k < stencil_.fixed_count(); ++k) relax_offset(stencil_.fixed(k), static_cast<long>(k));
+        if (fan && refined) {
             const PlanePoint p = position(u);
             CurrentSample samples[3];
             for (int d = 0; d < 3; ++d) samples[d] = space.field().sample(p.x_m, p.y_m, fan_depths_m[d], arrival_[u]);

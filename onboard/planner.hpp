@@ -80,6 +80,10 @@ struct PlannerCapacity {
     // uses the field's global bounds alone. 4 bytes a vertex, 248 a block
     // and 32 KB.
     std::uint32_t max_bound_blocks = 0;
+    // Room for the blocks' tables of held-track speed bounds (floats: one per
+    // fixed offset and per incoming fan offset of a block); a block that
+    // finds no room computes them when asked. 4 bytes each.
+    std::uint32_t max_bound_speeds = 0;
 };
 
 struct PlanRequest {
@@ -91,6 +95,13 @@ struct PlanRequest {
     // Strong-current fan (lattice_stencil.hpp): rings up to this radius where
     // the current is too fast for the fixed stencil; stencil_radius or less: none.
     std::uint8_t fan_radius = kMaxFanRadius;
+    // A lattice refined where the current is strong: with coarse_factor
+    // F > 1 and the lattice bound (its blocks), a block whose current stays
+    // below the glider's speed uses only every F-th vertex along each axis,
+    // joined by the fixed stencil scaled by F; the other blocks use every
+    // vertex, the fixed stencil and the fan. 1 (or no lattice bound): every
+    // vertex everywhere.
+    std::uint8_t coarse_factor = 1;
     double min_dive_depth_m = defaults::kMinDiveDepthM;  // cells shallower than this are unusable
     const RestrictedArea* areas = nullptr;
     std::size_t area_count = 0;
@@ -168,7 +179,9 @@ private:
     // at its length over the held-track speed bound of the current blocks it
     // crosses); +infinity where no lattice path reaches the goal. `settled`:
     // the vertices it settled. False (no bound) if its heap failed.
-    bool bound_times_to_goal(const PlanningSpace& space, bool fan, std::uint64_t& settled);
+    // With coarse_factor > 1 it also marks the blocks the lattice is refined
+    // in (LatticeBoundBlock::refined); vertices it leaves out get +infinity.
+    bool bound_times_to_goal(const PlanningSpace& space, bool fan, std::uint32_t coarse_factor, std::uint64_t& settled);
 
     PlannerCapacity capacity_;
     bool ready_ = false;
@@ -180,9 +193,14 @@ private:
     std::uint8_t* settled_ = nullptr;
     float* to_go_bound_s_ = nullptr;         // per vertex, when max_bound_blocks > 0
     LatticeBoundBlock* bound_blocks_ = nullptr;  // max_bound_blocks of them
+    float* bound_speeds_ = nullptr;              // max_bound_speeds of them
     LatticeBoundGrid bound_grid_;               // over them, as the last bound pass cut the lattice
-    BoundDirection offset_directions_[kMaxLatticeOffsets] = {};  // the stencil's offsets: fixed, then fan
-    double offset_lengths_m_[kMaxLatticeOffsets] = {};
+    // The coarse lattice's offsets (the fixed stencil scaled by the coarse
+    // factor), after the stencil's in the per-offset arrays below.
+    LatticeOffset coarse_offsets_[kMaxFixedOffsets] = {};
+    std::size_t coarse_count_ = 0;
+    BoundDirection offset_directions_[kMaxLatticeOffsets + kMaxFixedOffsets] = {};  // fixed, fan, then coarse
+    double offset_lengths_m_[kMaxLatticeOffsets + kMaxFixedOffsets] = {};
     IndexedHeap heap_;
     // The backward pass's queue, on the heap's two per-vertex arrays (the
     // forward search resets the heap after it) and its own bucket heads.

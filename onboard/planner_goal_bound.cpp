@@ -14,7 +14,7 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
-bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uint64_t& settled) {
+bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uint32_t coarse_factor, std::uint64_t& settled) {
     settled = 0;
     const PlanRequest& request = space.request();
     const CurrentField& field = space.field();
@@ -31,6 +31,20 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
         directions[k] = bound_direction(o.dx, o.dy);
         lengths_m[k] = spacing * std::hypot(o.dx, o.dy);
     }
+    // The coarse lattice's offsets, after them.
+    const std::uint32_t coarse = coarse_factor;
+    coarse_count_ = coarse > 1 ? fixed : 0;
+    for (std::size_t k = 0; k < coarse_count_; ++k) {
+        LatticeOffset o = stencil_.fixed(k);
+        o.dx = static_cast<std::int16_t>(o.dx * static_cast<int>(coarse));
+        o.dy = static_cast<std::int16_t>(o.dy * static_cast<int>(coarse));
+        coarse_offsets_[k] = o;
+        directions[fixed + fans + k] = directions[k];
+        lengths_m[fixed + fans + k] = coarse * lengths_m[k];
+    }
+    // Blocks are refined where the current may be faster than the glider:
+    // there the tracks it can hold narrow, and short legs follow them.
+    const double refine_above_m_s = speed;
 
     // Blocks of `steps` x `steps` vertices, as small as the capacity allows.
     std::uint32_t steps = static_cast<std::uint32_t>(
@@ -51,6 +65,7 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
             const double y1 = bj + 1 == bny ? request.region_max.y_m + spacing : y0 + block_m;
             LatticeBoundBlock& block = bound_blocks_[bj * bnx + bi];
             block.bounds = field.bounds_within(x0, y0, x1, y1);
+            block.refined = coarse <= 1 || (block.bounds.water && block.bounds.speed_m_s >= refine_above_m_s);
             for (std::uint64_t& word : block.fan_offsets) word = 0;
             // The fan's widest ring at a vertex here, as FanSelector picks it
             // from the currents there (which the block's bounds bound).
@@ -79,7 +94,7 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
     // Incoming fan offsets: a fan edge ends at most fan_radius steps from
     // its start, so within `around` blocks of the start's block.
     const long around = static_cast<long>((stencil_.fan_radius() + steps - 1) / steps);
-    for (long bj = 0; fans > 0 && bj < static_cast<long>(bny); ++bj) {
+    for (long bj = 0; bj < static_cast<long>(bny); ++bj) {
         for (long bi = 0; bi < static_cast<long>(bnx); ++bi) {
             LatticeBoundBlock& block = bound_blocks_[bj * bnx + bi];
             for (std::uint64_t& word : block.incoming_fan_offsets) word = 0;
@@ -92,15 +107,47 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
             }
         }
     }
+    // Each block's table of held-track speed bounds, while there is room:
+    // every edge crossing the block runs along a fixed (or coarse) offset
+    // or along one of its incoming fan offsets.
+    grid.speeds = bound_speeds_;
+    grid.fixed_count = fixed;
+    grid.fan_count = fans;
+    std::size_t speeds_used = 0;
+    for (std::uint32_t b = 0; b < bnx * bny; ++b) {
+        LatticeBoundBlock& block = bound_blocks_[b];
+        block.speeds = LatticeBoundBlock::kNoSpeeds;
+        std::size_t incoming = 0;
+        for (std::size_t w = 0; w < LatticeBoundBlock::kWords; ++w) {
+            block.speed_rank[w] = static_cast<std::uint16_t>(incoming);
+            incoming += static_cast<std::size_t>(__builtin_popcountll(block.incoming_fan_offsets[w]));
+        }
+        if (bound_speeds_ == nullptr || speeds_used + fixed + incoming > capacity_.max_bound_speeds) continue;
+        block.speeds = static_cast<std::uint32_t>(speeds_used);
+        float* table = bound_speeds_ + speeds_used;
+        for (std::size_t k = 0; k < fixed; ++k) *table++ = float_at_least(held_track_speed_bound(block.bounds, directions[k], speed));
+        for (std::size_t w = 0; w < LatticeBoundBlock::kWords; ++w) {
+            for (std::uint64_t bits = block.incoming_fan_offsets[w]; bits != 0; bits &= bits - 1) {
+                const std::size_t k = 64 * w + static_cast<std::size_t>(__builtin_ctzll(bits));
+                *table++ = float_at_least(held_track_speed_bound(block.bounds, directions[fixed + k], speed));
+            }
+        }
+        speeds_used += fixed + incoming;
+    }
     const auto navigable = [&](std::uint32_t i, std::uint32_t j) {
         return space.block_at(space.lattice_point(i, j)) == NavigabilityBlock::none;
     };
+    const auto on_coarse_lattice = [coarse](std::uint32_t i, std::uint32_t j) { return i % coarse == 0 && j % coarse == 0; };
+    const auto used = [&](std::uint32_t i, std::uint32_t j) {
+        return coarse <= 1 || on_coarse_lattice(i, j) || grid.block_of_vertex(i, j).refined;
+    };
 
-    // A vertex the mask blocks is marked settled: no edge leaves it.
+    // A vertex the mask blocks, or the lattice leaves out, is marked
+    // settled: no edge leaves it.
     for (std::uint32_t j = 0; j < ny; ++j) {
         for (std::uint32_t i = 0; i < nx; ++i) {
             key_[j * nx + i] = kInfinity;
-            settled_[j * nx + i] = navigable(i, j) ? 0 : 1;
+            settled_[j * nx + i] = navigable(i, j) && used(i, j) ? 0 : 1;
         }
     }
     key_[lattice] = key_[goal] = kInfinity;
@@ -119,7 +166,7 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
         for (long i = static_cast<long>(std::ceil(gi - reach)); i <= static_cast<long>(std::floor(gi + reach)); ++i) {
             if (i < 0 || j < 0 || i >= static_cast<long>(nx) || j >= static_cast<long>(ny)) continue;
             const auto ui = static_cast<std::uint32_t>(i), uj = static_cast<std::uint32_t>(j);
-            if (!navigable(ui, uj)) continue;
+            if (!navigable(ui, uj) || !used(ui, uj)) continue;
             const PlanePoint u = space.lattice_point(ui, uj);
             const double length_m = distance(u, request.goal);
             double bound_s = 0.0;
@@ -141,14 +188,21 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
         settled_[v] = 1;
         ++settled;
         const long vi = v % nx, vj = v / nx;
-        const auto relax = [&](const LatticeOffset& o, const BoundDirection& d, double length_m) {
+        // (A fine offset leaves only vertices of refined blocks; a coarse one
+        // joins coarse lattice vertices, one of them outside refined blocks.)
+        const bool v_refined = grid.block_of_vertex(static_cast<std::uint32_t>(vi), static_cast<std::uint32_t>(vj)).refined;
+        // `offset`: o's index in the per-offset arrays.
+        const auto relax = [&](const LatticeOffset& o, std::size_t offset, bool fine = true) {
             const long i = vi - o.dx, j = vj - o.dy;
             if (i < 0 || j < 0 || i >= static_cast<long>(nx) || j >= static_cast<long>(ny)) return true;
             const auto ui = static_cast<std::uint32_t>(i), uj = static_cast<std::uint32_t>(j);
             const std::uint32_t u = uj * nx + ui;
             if (settled_[u]) return true;
-            const double time_s = grid.edge_time_bound(static_cast<double>(i), static_cast<double>(j), static_cast<double>(vi),
-                                                  static_cast<double>(vj), d, length_m);
+            if (coarse > 1) {
+                const bool u_refined = grid.block_of_vertex(ui, uj).refined;
+                if (fine ? !u_refined : u_refined && v_refined) return true;
+            }
+            const double time_s = grid.lattice_edge_time_bound(ui, uj, o.dx, o.dy, directions[offset], lengths_m[offset], offset);
             if (time_s == kInfinity) return true;
             const double candidate = key_[v] + std::fmin(time_s, longest_s);
             if (!(candidate < key_[u])) return true;
@@ -156,7 +210,11 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
             return buckets_.push_or_decrease(u);
         };
         for (std::size_t k = 0; k < fixed; ++k) {
-            if (!relax(stencil_.fixed(k), directions[k], lengths_m[k])) return false;
+            if (!relax(stencil_.fixed(k), k)) return false;
+        }
+        // Coarse edges join coarse lattice vertices.
+        for (std::size_t k = 0; k < coarse_count_ && on_coarse_lattice(static_cast<std::uint32_t>(vi), static_cast<std::uint32_t>(vj)); ++k) {
+            if (!relax(coarse_offsets_[k], fixed + fans + k, false)) return false;
         }
         // The fan edges that may end at v: the offsets some block around
         // uses, each kept where its start's block uses it.
@@ -168,7 +226,7 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
                 const long i = vi - o.dx, j = vj - o.dy;
                 if (i < 0 || j < 0 || i >= static_cast<long>(nx) || j >= static_cast<long>(ny)) continue;
                 if (!grid.block_of_vertex(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)).uses_fan(k)) continue;
-                if (!relax(o, directions[fixed + k], lengths_m[fixed + k])) return false;
+                if (!relax(o, fixed + k)) return false;
             }
         }
     }

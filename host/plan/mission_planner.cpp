@@ -24,14 +24,27 @@ namespace {
 // The default lattice's largest vertex count (see plan_mission), and in
 // strong currents, where its spacing is finer.
 constexpr double kMaxDefaultLatticeVertices = 250000.0;
-constexpr double kMaxStrongCurrentLatticeVertices = 1000000.0;
-// The default lattice in strong currents: spacing and stencil radius.
-constexpr double kStrongCurrentSpacingM = 1000.0;
+constexpr double kMaxStrongCurrentLatticeVertices = 3000000.0;
+// The default lattice in strong currents: spacing and stencil radius, and
+// the coarse factor outside blocks whose current may exceed the glider's
+// speed (PlanRequest::coarse_factor): 0.5 km there, 2 km elsewhere.
+constexpr double kStrongCurrentSpacingM = 500.0;
 constexpr int kStrongCurrentStencilRadius = 2;
+constexpr int kStrongCurrentCoarseFactor = 4;
+// The lattice the slower-glider fallbacks also try in strong currents: the
+// uniform 1 km lattice, whose routes keep farther from what the glider can
+// just hold (docs/benchmarks.md).
+constexpr double kStrongCurrentUniformSpacingM = 1000.0;
 // Regional current bounds for A* in strong currents (PlannerCapacity):
 // blocks of 4 x 4 lattice steps, 10 bytes a vertex; larger blocks bound the
 // time to the goal less tightly (docs/benchmarks.md).
 constexpr double kBoundBlockSteps = 4.0;
+// Room for each block's table of held-track speed bounds, on average
+// (PlannerCapacity::max_bound_speeds): its fixed offsets and about 24
+// incoming fan offsets; blocks beyond compute theirs when asked.
+constexpr std::uint32_t kBoundSpeedsPerBlock = 40;
+// The longest lattice path a plan keeps: 131 000 km at 0.5 km.
+constexpr std::uint32_t kMaxLatticePathWaypoints = 262144;
 
 TransverseMercator frame_of(const LoadedTile& tile) {
     return tile_frame(tile.tile.header);
@@ -39,7 +52,8 @@ TransverseMercator frame_of(const LoadedTile& tile) {
 
 // A planner and its planning space with their memory, sized for a
 // request's lattice and navigability mask; paths of up to `max_waypoints`
-// (0: as many as the lattice has vertices, plus start and goal).
+// (0: as many as the lattice has vertices, plus start and goal, up to
+// kMaxLatticePathWaypoints).
 struct SizedPlanner {
     SizedPlanner(const PlanRequest& r, std::uint32_t max_waypoints) {
         const LatticeSize size = lattice_size(r.region_min, r.region_max, r.lattice_spacing_m);
@@ -49,19 +63,24 @@ struct SizedPlanner {
         }
         PlannerCapacity capacity;
         capacity.max_vertices = static_cast<std::uint32_t>(size.vertices()) + 1;
-        capacity.max_waypoints = max_waypoints > 0 ? max_waypoints : capacity.max_vertices + 2;
+        capacity.max_waypoints = max_waypoints > 0 ? max_waypoints : std::min(capacity.max_vertices + 2, kMaxLatticePathWaypoints);
         capacity.max_bound_blocks = static_cast<std::uint32_t>((std::ceil(size.nx / kBoundBlockSteps) + 1) *
                                                                (std::ceil(size.ny / kBoundBlockSteps) + 1));
-        planner_memory.resize(Planner::required_bytes(capacity));
+        capacity.max_bound_speeds = capacity.max_bound_blocks * kBoundSpeedsPerBlock;
+        // (Left uninitialised: the planner and space write what they read,
+        // and pages a plan never touches are never faulted in.)
+        const std::size_t planner_bytes = Planner::required_bytes(capacity);
+        planner_memory.reset(new std::uint8_t[planner_bytes]);
         const auto mask_cells = static_cast<std::uint32_t>(size.mask_cells());
-        space_memory.resize(PlanningSpace::required_bytes(mask_cells));
-        if (planner.setup(planner_memory.data(), planner_memory.size(), capacity) != Status::ok ||
-            space.setup(space_memory.data(), space_memory.size(), mask_cells) != Status::ok) {
+        const std::size_t space_bytes = PlanningSpace::required_bytes(mask_cells);
+        space_memory.reset(new std::uint8_t[space_bytes]);
+        if (planner.setup(planner_memory.get(), planner_bytes, capacity) != Status::ok ||
+            space.setup(space_memory.get(), space_bytes, mask_cells) != Status::ok) {
             throw InternalError("planner set-up failed");
         }
         path.resize(capacity.max_waypoints);
     }
-    std::vector<std::uint8_t> planner_memory, space_memory;
+    std::unique_ptr<std::uint8_t[]> planner_memory, space_memory;
     Planner planner;
     PlanningSpace space;
     std::vector<PlanWaypoint> path;
@@ -260,13 +279,17 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
     r.stencil_radius = static_cast<std::uint8_t>(m.stencil_radius.value_or(defaults::kStencilRadius));
     if (strong_defaults) {
         // (Never coarser than the forecast's default: 4x its vertex cap.)
-        r.lattice_spacing_m = coarsened(kStrongCurrentSpacingM, kMaxStrongCurrentLatticeVertices, "1 km", true);
+        r.lattice_spacing_m = coarsened(kStrongCurrentSpacingM, kMaxStrongCurrentLatticeVertices, "0.5 km", true);
         r.stencil_radius = static_cast<std::uint8_t>(kStrongCurrentStencilRadius);
+        r.coarse_factor = static_cast<std::uint8_t>(kStrongCurrentCoarseFactor);
         plan.notes.push_back("currents up to " + fixed_text(field.speed_bound_m_s(), 2) + " m/s, over " +
                              fixed_text(strong_m_s / m.speed_m_s, 1) +
                              " times the glider's speed: searched on a " + fixed_text(r.lattice_spacing_m / 1000.0, 1) +
                              " km lattice with " + std::to_string(fixed_stencil_directions(r.stencil_radius)) +
-                             " directions and the strong-current fan ([graph] spacing_m or stencil_radius sets it)");
+                             " directions and the strong-current fan where the current may exceed the glider's " +
+                             fixed_text(m.speed_m_s, 2) + " m/s, and " +
+                             fixed_text(r.coarse_factor * r.lattice_spacing_m / 1000.0, 1) +
+                             " km elsewhere ([graph] spacing_m or stencil_radius sets a uniform lattice)");
     }
     r.min_dive_depth_m = m.min_dive_depth_m;
     r.algorithm = m.algorithm;
@@ -362,13 +385,18 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
     // and an estimate that lags it): plan again as for a slower glider,
     // which keeps clear of currents close to its speed, and fly that,
     // refined or, failing that, as smoothed.
-    for (const double factor : {0.8, 0.65, 0.5}) {
-        if (flies_robustly(plan)) break;
+    // In strong currents each slower glider is planned on the refined
+    // lattice and, if that does not fly robustly, on the uniform 1 km one.
+    const auto plan_slower = [&](double factor, bool uniform) {
         PlanRequest slower = r;
         slower.travel.speed_m_s = m.speed_m_s * factor;
-        if (sized.space.build(field, slower) != SpaceStatus::ready) break;
+        if (uniform) {
+            slower.lattice_spacing_m = kStrongCurrentUniformSpacingM;
+            slower.coarse_factor = 1;
+        }
+        if (sized.space.build(field, slower) != SpaceStatus::ready) return;
         const PlanResult found = planner.plan(space, path.data(), path.size());
-        if (found.status != PlanStatus::reached) continue;
+        if (found.status != PlanStatus::reached) return;
         const std::size_t found_count = planner.smooth(space, path.data(), found.waypoint_count);
         const std::vector<PlanWaypoint> smoothed(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(found_count));
         planner.refine(space, path.data(), found_count);
@@ -378,13 +406,19 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
             PlannedMission as_smoothed = route_candidate(smoothed);
             if (flies_better(as_smoothed, candidate)) candidate = std::move(as_smoothed);
         }
-        if (!flies_better(candidate, plan)) continue;
+        if (!flies_better(candidate, plan)) return;
         candidate.notes.push_back("the track planned for " + fixed_text(m.speed_m_s, 2) +
                                   " m/s cannot be flown by the glider's own steering (or fails with its estimate "
                                   "errors); planned as for " +
-                                  fixed_text(slower.travel.speed_m_s, 2) + " m/s (ideal times are for that speed)");
+                                  fixed_text(slower.travel.speed_m_s, 2) + " m/s (ideal times are for that speed" +
+                                  (uniform ? ", on a uniform " + fixed_text(slower.lattice_spacing_m / 1000.0, 1) + " km lattice)" : ")"));
         plan = std::move(candidate);
         relink(plan);
+    };
+    for (const double factor : {0.8, 0.65, 0.5}) {
+        if (flies_robustly(plan)) break;
+        plan_slower(factor, false);
+        if (!flies_robustly(plan) && r.coarse_factor > 1) plan_slower(factor, true);
     }
     plan.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     relink(plan);

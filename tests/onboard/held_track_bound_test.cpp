@@ -152,3 +152,91 @@ TEST_CASE("Dial's buckets give the binary heap's Dijkstra distances on random gr
         CHECK(reached > n / 2);
     }
 }
+
+TEST_CASE("walking a lattice edge's blocks bounds it as cutting it does, with and without the blocks' speed tables") {
+    // A grid of 7 x 6 blocks of 4 x 4 steps, each with the bounds of a few
+    // random currents (jets and gentle water, some dry), and the fan's
+    // offsets of radius 2 to 12 all incoming everywhere.
+    std::mt19937 random(41);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    LatticeStencil stencil;
+    stencil.build(2, kMaxFanRadius);
+    const std::size_t fixed = stencil.fixed_count(), fans = stencil.fan_count();
+    std::vector<LatticeBoundBlock> blocks(7 * 6);
+    for (LatticeBoundBlock& block : blocks) {
+        const double strength = unit(random) < 0.5 ? 1.5 * unit(random) : 0.2 * unit(random);
+        const double heading = 6.283185307179586 * unit(random);
+        std::vector<CurrentSample> currents;
+        for (int k = 0; k < 3; ++k) {
+            const double s = strength * (0.8 + 0.4 * unit(random)), h = heading + 0.4 * (unit(random) - 0.5);
+            currents.push_back(CurrentSample{s * std::cos(h), s * std::sin(h), SampleStatus::ok});
+        }
+        block.bounds = bounds_of(currents);
+        block.bounds.water = unit(random) > 0.05;
+        for (std::size_t k = 0; k < fans; ++k) block.incoming_fan_offsets[k / 64] |= std::uint64_t{1} << (k % 64);
+    }
+    LatticeBoundGrid grid;
+    grid.blocks = blocks.data();
+    grid.steps = 4;
+    grid.nx = 7;
+    grid.ny = 6;
+    grid.speed_m_s = 0.3;
+    grid.step_limit_m = 750.0;
+    grid.fixed_count = fixed;
+    grid.fan_count = fans;
+    std::vector<BoundDirection> directions(fixed + fans);
+    std::vector<double> lengths_m(fixed + fans);
+    for (std::size_t k = 0; k < fixed + fans; ++k) {
+        const LatticeOffset& o = stencil.offset(k);
+        directions[k] = bound_direction(o.dx, o.dy);
+        lengths_m[k] = 500.0 * std::hypot(o.dx, o.dy);
+    }
+    // The tables, as the planner fills them: fixed offsets, then incoming.
+    std::vector<float> speeds;
+    for (LatticeBoundBlock& block : blocks) {
+        block.speeds = static_cast<std::uint32_t>(speeds.size());
+        std::size_t incoming = 0;
+        for (std::size_t w = 0; w < LatticeBoundBlock::kWords; ++w) {
+            block.speed_rank[w] = static_cast<std::uint16_t>(incoming);
+            incoming += static_cast<std::size_t>(__builtin_popcountll(block.incoming_fan_offsets[w]));
+        }
+        for (std::size_t k = 0; k < fixed + fans; ++k) {
+            speeds.push_back(float_at_least(held_track_speed_bound(block.bounds, directions[k], grid.speed_m_s)));
+        }
+    }
+    const std::uint32_t lattice_nx = 7 * 4 - 2, lattice_ny = 6 * 4 - 1;  // the last blocks part-filled
+    int compared = 0, crossing = 0, impassable = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+        const std::size_t k = static_cast<std::size_t>(unit(random) * (fixed + fans)) % (fixed + fans);
+        const LatticeOffset& o = stencil.offset(k);
+        const auto i0 = static_cast<std::uint32_t>(unit(random) * lattice_nx) % lattice_nx;
+        const auto j0 = static_cast<std::uint32_t>(unit(random) * lattice_ny) % lattice_ny;
+        const long i1 = static_cast<long>(i0) + o.dx, j1 = static_cast<long>(j0) + o.dy;
+        if (i1 < 0 || j1 < 0 || i1 >= static_cast<long>(lattice_nx) || j1 >= static_cast<long>(lattice_ny)) continue;
+        CAPTURE(i0);
+        CAPTURE(j0);
+        CAPTURE(o.dx);
+        CAPTURE(o.dy);
+        grid.speeds = nullptr;
+        const double cut = grid.edge_time_bound(i0, j0, static_cast<double>(i1), static_cast<double>(j1), directions[k], lengths_m[k]);
+        const double walked = grid.lattice_edge_time_bound(i0, j0, o.dx, o.dy, directions[k], lengths_m[k], k);
+        grid.speeds = speeds.data();
+        const double tabled = grid.lattice_edge_time_bound(i0, j0, o.dx, o.dy, directions[k], lengths_m[k], k);
+        ++compared;
+        if (i0 / 4 != static_cast<std::uint32_t>(i1) / 4 || j0 / 4 != static_cast<std::uint32_t>(j1) / 4) ++crossing;
+        if (std::isinf(cut)) {
+            ++impassable;
+            CHECK(std::isinf(walked));
+            CHECK(std::isinf(tabled));
+            continue;
+        }
+        CHECK(walked == doctest::Approx(cut).epsilon(1e-12));
+        // Speeds rounded up to floats: never a larger time, and barely less.
+        CHECK(tabled <= walked);
+        CHECK(tabled == doctest::Approx(walked).epsilon(1e-6));
+    }
+    MESSAGE(compared << " edges, " << crossing << " crossing blocks, " << impassable << " bounded impassable");
+    CHECK(crossing > 2000);
+    CHECK(impassable > 200);
+    CHECK(compared - impassable > 2000);
+}

@@ -275,6 +275,135 @@ TEST_CASE("in jets faster than the glider, the lattice bound keeps Dijkstra's ar
     CHECK(bounded_expansions < 0.9 * plain_expansions);
 }
 
+TEST_CASE("the blocks' tables of held-track speed bounds keep the arrival and the search of computing them") {
+    // The meandering jet of the test above, steady; a capacity with room
+    // for every block's table, one with room for some, and one with none.
+    const SyntheticTile s = make_synthetic_tile(70, 90, 2000.0, {0}, 0, 3600, 1, [](double x, double y, double, double) {
+        const double core = 6000.0 * std::sin(x / 20000.0), ch = std::cosh((y - core) / 12000.0);
+        PlaneCurrent c;
+        c.u_m_s = 1.2 / (ch * ch);
+        c.v_m_s = 0.1 * std::cos(x / 20000.0) / (ch * ch);
+        return c;
+    });
+    const TileCurrentModel model(s.tile, InterpolationMethods{});
+    PlannerCapacity none, some, all;
+    none.max_bound_blocks = some.max_bound_blocks = all.max_bound_blocks = 2000;
+    some.max_bound_speeds = 3000;
+    all.max_bound_speeds = 2000 * 400;
+    TestPlanner computed(none), partly(some), tabled(all);
+    const DiveProfileSet profiles = single_profile();
+    std::vector<PlanWaypoint> path(4096);
+    PlanRequest r = request_for(profiles, PlanePoint{-60000, -70000}, PlanePoint{40000, 70000}, 68000, 88000, 2000, 2);
+    const PlanResult a = computed.plan(model, r, path.data(), path.size());
+    const PlanResult b = partly.plan(model, r, path.data(), path.size());
+    const PlanResult c = tabled.plan(model, r, path.data(), path.size());
+    REQUIRE(a.status == PlanStatus::reached);
+    REQUIRE(b.status == PlanStatus::reached);
+    REQUIRE(c.status == PlanStatus::reached);
+    CHECK(b.arrival_utc_s == doctest::Approx(a.arrival_utc_s).epsilon(1e-12));
+    CHECK(c.arrival_utc_s == doctest::Approx(a.arrival_utc_s).epsilon(1e-12));
+    // (Float tables round the speeds up: a bound is at most a hair lower.)
+    CHECK(std::llabs(static_cast<long long>(c.expansions) - static_cast<long long>(a.expansions)) <= 2);
+    CHECK(c.bound_expansions == a.bound_expansions);
+}
+
+TEST_CASE("a lattice refined only where the current is strong plans near the fine lattice's arrival, with fewer expansions") {
+    // A 1.2 m/s jet 12 km wide across a gentle sea: the coarse lattice's
+    // long legs cross it poorly, the fine lattice everywhere costs most.
+    const SyntheticTile s = make_synthetic_tile(70, 90, 2000.0, {0}, 0, 3600, 1, [](double x, double y, double, double) {
+        const double core = 6000.0 * std::sin(x / 20000.0), ch = std::cosh((y - core) / 6000.0);
+        PlaneCurrent c;
+        c.u_m_s = 1.2 / (ch * ch) + 0.05;
+        c.v_m_s = 0.03;
+        return c;
+    });
+    const TileCurrentModel model(s.tile, InterpolationMethods{});
+    PlannerCapacity capacity;
+    capacity.max_bound_blocks = 2000;
+    capacity.max_bound_speeds = 2000 * 60;
+    TestPlanner planner(capacity);
+    const DiveProfileSet profiles = single_profile();
+    std::vector<PlanWaypoint> path(8192);
+    const PlanePoint ends[][2] = {{{-50000, -70000}, {30000, 70000}},
+                                  {{20000, 65000}, {-30000, -65000}},
+                                  {{-55000, -40000}, {55000, 45000}}};
+    std::uint64_t fine_expansions = 0, refined_expansions = 0;
+    for (const auto& end : ends) {
+        CAPTURE(end[0].x_m);
+        PlanRequest fine = request_for(profiles, end[0], end[1], 68000, 88000, 1000, 2);
+        PlanRequest refined = fine, coarse = fine;
+        refined.coarse_factor = 4;
+        coarse.lattice_spacing_m = 4000;
+        // Each lattice path as the host flies it: smoothed and refined.
+        bool on_used_vertices = true;
+        const auto planned = [&](const PlanRequest& r, PlanResult& result) {
+            result = planner.plan(model, r, path.data(), path.size());
+            if (result.status != PlanStatus::reached) return 0.0;
+            // Every vertex of a refined lattice's path is one it uses: on the
+            // coarse lattice (every 4th vertex along each axis), or in a
+            // block of 4 x 4 steps whose current may exceed the glider's.
+            for (std::size_t k = 1; r.coarse_factor > 1 && k + 1 < result.waypoint_count; ++k) {
+                const double i = (path[k].position.x_m + 68000) / 1000, j = (path[k].position.y_m + 88000) / 1000;
+                if (std::fmod(i, 4.0) == 0.0 && std::fmod(j, 4.0) == 0.0) continue;
+                const double x0 = std::floor(i / 4) * 4000 - 68000, y0 = std::floor(j / 4) * 4000 - 88000;
+                double fastest = 0.0;
+                for (int a = 0; a <= 8; ++a) {
+                    for (int b = 0; b <= 8; ++b) {
+                        const CurrentSample at = model.sample(x0 + 500.0 * a, y0 + 500.0 * b, 0.0, 0.0);
+                        fastest = std::fmax(fastest, std::hypot(at.u_m_s, at.v_m_s));
+                    }
+                }
+                if (fastest < kSpeed * 0.98) on_used_vertices = false;
+            }
+            const std::size_t n = planner.smooth_and_refine(path.data(), result.waypoint_count);
+            return path[n - 1].arrival_utc_s;
+        };
+        PlanResult f, m, c;
+        const double fine_s = planned(fine, f);
+        const double coarse_s = planned(coarse, c);
+        const double refined_s = planned(refined, m);
+        CHECK(on_used_vertices);
+        REQUIRE(f.status == PlanStatus::reached);
+        REQUIRE(m.status == PlanStatus::reached);
+        MESSAGE("smoothed arrival, h: fine " << fine_s / 3600 << ", refined " << refined_s / 3600 << ", coarse "
+                                             << (c.status == PlanStatus::reached ? coarse_s / 3600 : -1.0));
+        // Within 1% of the fine lattice, and no later than the coarse one
+        // (0.3% and 1.6-3.5% here).
+        CHECK(refined_s <= fine_s * 1.01);
+        CHECK(refined_s >= fine_s * 0.99);
+        if (c.status == PlanStatus::reached) CHECK(refined_s <= coarse_s * 1.001);
+        fine_expansions += f.expansions;
+        refined_expansions += m.expansions;
+    }
+    MESSAGE("expansions: " << fine_expansions << " fine, " << refined_expansions << " refined");
+    CHECK(refined_expansions < fine_expansions);
+}
+
+TEST_CASE("where the current is strong everywhere, the refined lattice is the uniform one") {
+    const SyntheticTile s = make_synthetic_tile(40, 40, 2000.0, {0}, 0, 3600, 1, [](double x, double, double, double) {
+        PlaneCurrent c;
+        c.u_m_s = 0.7 + 0.2 * std::sin(x / 9000.0);
+        c.v_m_s = 0.1;
+        return c;
+    });
+    const TileCurrentModel model(s.tile, InterpolationMethods{});
+    PlannerCapacity capacity;
+    capacity.max_bound_blocks = 2000;
+    TestPlanner planner(capacity);
+    const DiveProfileSet profiles = single_profile();
+    std::vector<PlanWaypoint> path(4096);
+    PlanRequest uniform = request_for(profiles, PlanePoint{-30000, -5000}, PlanePoint{30000, 8000}, 38000, 38000, 1000, 2);
+    PlanRequest refined = uniform;
+    refined.coarse_factor = 4;
+    const PlanResult a = planner.plan(model, uniform, path.data(), path.size());
+    const PlanResult b = planner.plan(model, refined, path.data(), path.size());
+    REQUIRE(a.status == PlanStatus::reached);
+    REQUIRE(b.status == PlanStatus::reached);
+    CHECK(b.arrival_utc_s == a.arrival_utc_s);
+    CHECK(b.expansions == a.expansions);
+    CHECK(b.bound_expansions == a.bound_expansions);
+}
+
 TEST_CASE("the lattice bound finds a walled-off goal unreachable before searching") {
     // The wall of current stronger than the glider, with no gap, in a tile.
     const SyntheticTile s = make_synthetic_tile(40, 20, 2000.0, {0}, 0, 3600, 1, [](double x, double, double, double) {

@@ -245,7 +245,7 @@ TEST_CASE("a 210 km Labrador-shelf crossing on the Copernicus forecast: its goto
     CHECK(noted);
 }
 
-TEST_CASE("in currents over 2.2x the glider's speed the default lattice is 1 km with 16 directions; given settings are kept") {
+TEST_CASE("in currents over 2.2x the glider's speed the default lattice is 0.5 km with 16 directions, 2 km in gentler water; given settings are kept") {
     const LoadedTile tile = labrador_shelf_tile();
     Mission mission;  // 60 km on the Labrador shelf, whose currents reach 0.9 m/s (3 V)
     mission.start = GeoPosition{53.6, -55.0};
@@ -259,12 +259,14 @@ TEST_CASE("in currents over 2.2x the glider's speed the default lattice is 1 km 
         }
         return false;
     };
-    // Neither given: the search's lattice is 1 km with 16 directions, and
-    // the plan says so; the onboard plan keeps the forecast's spacing.
+    // Neither given: the search's lattice is 0.5 km with 16 directions,
+    // coarsened 4 times where the current stays below the glider's speed,
+    // and the plan says so; the onboard plan keeps the forecast's spacing.
     const PlannedMission strong = plan_mission(tile, field, mission);
     REQUIRE(strong.search.status == PlanStatus::reached);
-    CHECK(strong.request.lattice_spacing_m == 1000.0);
+    CHECK(strong.request.lattice_spacing_m == 500.0);
     CHECK(strong.request.stencil_radius == 2);
+    CHECK(strong.request.coarse_factor == 4);
     CHECK(noted(strong));
     const MissionPlanFile onboard = onboard_mission_plan(strong);
     CHECK(onboard.lattice_spacing_m == 2000.0);
@@ -274,6 +276,7 @@ TEST_CASE("in currents over 2.2x the glider's speed the default lattice is 1 km 
         const PlannedMission plan = plan_mission(tile, field, changed);
         CHECK(plan.request.lattice_spacing_m == spacing_m);
         CHECK(plan.request.stencil_radius == stencil_radius);
+        CHECK(plan.request.coarse_factor == 1);
         CHECK_FALSE(noted(plan));
     };
     Mission given_stencil = mission;  // the forecast's spacing and that stencil
