@@ -77,7 +77,7 @@ struct PlannerCapacity {
     std::uint32_t max_waypoints = 4096;        // longest path kept and smoothed
     // Blocks of regional current bounds for the strong-current bound on the
     // time to the goal (A* in fields where the fan starts); 0: none, and A*
-    // uses the field's global bounds alone. 4 bytes a vertex, 248 a block
+    // uses the field's global bounds alone. 4 bytes a vertex, 192 a block
     // and 32 KB.
     std::uint32_t max_bound_blocks = 0;
     // Room for the blocks' tables of held-track speed bounds (floats: one per
