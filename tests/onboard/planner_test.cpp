@@ -187,19 +187,28 @@ TEST_CASE("the heap search and a naive O(V^2) search return the same arrival on 
     }
 }
 
+namespace {
+
+// A steady, meandering eastward jet of 1.2 m/s (4 V) in a 140 x 180 km
+// tile, its northward currents weak.
+SyntheticTile meandering_jet_tile() {
+    return make_synthetic_tile(70, 90, 2000.0, {0}, 0, 3600, 1, [](double x, double y, double, double) {
+        const double core = 6000.0 * std::sin(x / 20000.0), ch = std::cosh((y - core) / 12000.0);
+        PlaneCurrent c;
+        c.u_m_s = 1.2 / (ch * ch);
+        c.v_m_s = 0.1 * std::cos(x / 20000.0) / (ch * ch);
+        return c;
+    });
+}
+
+}  // namespace
+
 TEST_CASE("in a tile with a jet faster than the glider, A*'s directional bounds keep Dijkstra's arrival") {
     // A meandering eastward jet of 1.2 m/s (4 V) in a tile, its northward
     // currents weak: progress north is bounded by V + max(v), far below
     // V + max |c|, so A* may skip much of the region and must still find
     // Dijkstra's arrival exactly.
-    const SyntheticTile s = make_synthetic_tile(
-        70, 90, 2000.0, {0}, 0, 3600, 1, [](double x, double y, double, double) {
-            const double core = 6000.0 * std::sin(x / 20000.0), ch = std::cosh((y - core) / 12000.0);
-            PlaneCurrent c;
-            c.u_m_s = 1.2 / (ch * ch);
-            c.v_m_s = 0.1 * std::cos(x / 20000.0) / (ch * ch);
-            return c;
-        });
+    const SyntheticTile s = meandering_jet_tile();
     const TileCurrentModel model(s.tile, InterpolationMethods{});
     CHECK(model.directional_bound_m_s(0, 1) < 0.2);
     CHECK(model.directional_bound_m_s(1, 0) == doctest::Approx(model.speed_bound_m_s()).epsilon(0.01));
@@ -276,15 +285,9 @@ TEST_CASE("in jets faster than the glider, the lattice bound keeps Dijkstra's ar
 }
 
 TEST_CASE("the blocks' tables of held-track speed bounds keep the arrival and the search of computing them") {
-    // The meandering jet of the test above, steady; a capacity with room
-    // for every block's table, one with room for some, and one with none.
-    const SyntheticTile s = make_synthetic_tile(70, 90, 2000.0, {0}, 0, 3600, 1, [](double x, double y, double, double) {
-        const double core = 6000.0 * std::sin(x / 20000.0), ch = std::cosh((y - core) / 12000.0);
-        PlaneCurrent c;
-        c.u_m_s = 1.2 / (ch * ch);
-        c.v_m_s = 0.1 * std::cos(x / 20000.0) / (ch * ch);
-        return c;
-    });
+    // The meandering jet; a capacity with room for every block's table,
+    // one with room for some, and one with none.
+    const SyntheticTile s = meandering_jet_tile();
     const TileCurrentModel model(s.tile, InterpolationMethods{});
     PlannerCapacity none, some, all;
     none.max_bound_blocks = some.max_bound_blocks = all.max_bound_blocks = 2000;
