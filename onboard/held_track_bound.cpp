@@ -107,7 +107,7 @@ double LatticeBoundGrid::lattice_edge_time_bound(std::uint32_t i0, std::uint32_t
     };
     const auto start_axis = [this](std::uint32_t i, int di) {
         Axis a;
-        a.block = di < 0 && i % steps == 0 ? i / steps - 1 : i / steps;
+        a.block = (i >> steps_shift) - (di < 0 && (i & (steps - 1)) == 0 ? 1 : 0);
         if (di > 0) a.line = (static_cast<long>(a.block) + 1) * static_cast<long>(steps);
         if (di < 0) a.line = static_cast<long>(a.block) * static_cast<long>(steps);
         if (di != 0) a.next = static_cast<double>(a.line - static_cast<long>(i)) / di;

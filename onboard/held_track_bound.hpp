@@ -55,12 +55,13 @@ struct LatticeBoundBlock {
     bool uses_fan(std::size_t k) const { return (fan_offsets[k / 64] >> (k % 64)) & 1u; }
 };
 
-// The lattice cut into blocks of steps x steps vertices (nx x ny of them,
-// row by row in `blocks`), for a glider of speed V whose leg costing
-// samples the current at least every step_limit_m.
+// The lattice cut into blocks of steps x steps vertices, steps a power of
+// two (nx x ny of them, row by row in `blocks`), for a glider of speed V
+// whose leg costing samples the current at least every step_limit_m.
 struct LatticeBoundGrid {
     const LatticeBoundBlock* blocks = nullptr;
     std::uint32_t steps = 1, nx = 0, ny = 0;
+    std::uint32_t steps_shift = 0;  // steps = 2^steps_shift
     double speed_m_s = 0.0;
     double step_limit_m = 0.0;
     // The blocks' speed tables, and how the planner numbers its offsets:
@@ -81,7 +82,7 @@ struct LatticeBoundGrid {
         return b < 1.0 ? 0u : b >= n - 1 ? n - 1 : static_cast<std::uint32_t>(b);
     }
     const LatticeBoundBlock& block_of_vertex(std::uint32_t i, std::uint32_t j) const {
-        return blocks[(j / steps) * nx + i / steps];
+        return blocks[(j >> steps_shift) * nx + (i >> steps_shift)];
     }
     // The least time of a held track along d over the straight edge from
     // lattice index (i0, j0) to (i1, j1), length_m long; +infinity if no

@@ -46,11 +46,13 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
     // there the tracks it can hold narrow, and short legs follow them.
     const double refine_above_m_s = speed;
 
-    // Blocks of `steps` x `steps` vertices, as small as the capacity allows.
-    std::uint32_t steps = static_cast<std::uint32_t>(
-        std::fmax(1.0, std::ceil(std::sqrt(static_cast<double>(lattice) / capacity_.max_bound_blocks))));
-    std::uint32_t bnx = 0, bny = 0;
-    for (;; ++steps) {
+    // Blocks of `steps` x `steps` vertices, as small as the capacity allows,
+    // a power of two (the block of a vertex is then a shift away).
+    std::uint32_t steps_shift = 0;
+    const double vertices_per_block = static_cast<double>(lattice) / capacity_.max_bound_blocks;
+    while (steps_shift < 15 && std::ldexp(1.0, 2 * static_cast<int>(steps_shift)) < vertices_per_block) ++steps_shift;
+    std::uint32_t steps = 1u << steps_shift, bnx = 0, bny = 0;
+    for (;; steps = 1u << ++steps_shift) {
         bnx = (nx - 1) / steps + 1;
         bny = (ny - 1) / steps + 1;
         if (static_cast<std::uint64_t>(bnx) * bny <= capacity_.max_bound_blocks) break;
@@ -86,6 +88,7 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
     LatticeBoundGrid& grid = bound_grid_;
     grid.blocks = bound_blocks_;
     grid.steps = steps;
+    grid.steps_shift = steps_shift;
     grid.nx = bnx;
     grid.ny = bny;
     grid.speed_m_s = speed;

@@ -178,6 +178,7 @@ TEST_CASE("walking a lattice edge's blocks bounds it as cutting it does, with an
     LatticeBoundGrid grid;
     grid.blocks = blocks.data();
     grid.steps = 4;
+    grid.steps_shift = 2;
     grid.nx = 7;
     grid.ny = 6;
     grid.speed_m_s = 0.3;
