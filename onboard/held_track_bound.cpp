@@ -52,12 +52,12 @@ double LatticeBoundGrid::speed_bound(const LatticeBoundBlock& block, std::size_t
 }
 
 double LatticeBoundGrid::edge_time_bound(double i0, double j0, double i1, double j1, const BoundDirection& d,
-                                         double length_m, std::size_t offset) const {
+                                         double length_m) const {
     constexpr double kInfinity = std::numeric_limits<double>::infinity();
     const std::uint32_t bi = block_index(i0, nx), bj = block_index(j0, ny);
     if (bi == block_index(i1, nx) && bj == block_index(j1, ny)) {
         // Within one block (the common case): its speed bound alone.
-        const double ground_m_s = speed_bound(blocks[bj * nx + bi], offset, d);
+        const double ground_m_s = speed_bound(blocks[bj * nx + bi], kAnyOffset, d);
         return ground_m_s > 0.0 ? length_m / ground_m_s : kInfinity;
     }
     // Where the edge crosses block boundaries, as fractions along it.
@@ -82,7 +82,7 @@ double LatticeBoundGrid::edge_time_bound(double i0, double j0, double i1, double
         if (piece_m <= 0.0) continue;
         const double mid = 0.5 * (cuts[k] + cuts[k + 1]);
         const LatticeBoundBlock& block = blocks[block_index(j0 + mid * (j1 - j0), ny) * nx + block_index(i0 + mid * (i1 - i0), nx)];
-        const double ground_m_s = speed_bound(block, offset, d);
+        const double ground_m_s = speed_bound(block, kAnyOffset, d);
         fastest_m_s = std::fmax(fastest_m_s, ground_m_s);
         if (piece_m > step_limit_m) {
             if (ground_m_s <= 0.0) return kInfinity;  // a sample lies where no track is held

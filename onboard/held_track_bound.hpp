@@ -91,8 +91,7 @@ struct LatticeBoundGrid {
     // all but step_limit_m of that length: the time is at least the sum of
     // those lengths over the blocks' speed bounds, and at least the length
     // over the fastest block's. Edges of up to kMaxFanRadius + 2 steps.
-    double edge_time_bound(double i0, double j0, double i1, double j1, const BoundDirection& d, double length_m,
-                           std::size_t offset = kAnyOffset) const;
+    double edge_time_bound(double i0, double j0, double i1, double j1, const BoundDirection& d, double length_m) const;
     // The same for the edge from lattice vertex (i0, j0) along offset
     // (dx, dy) to another lattice vertex, walking the blocks it crosses.
     double lattice_edge_time_bound(std::uint32_t i0, std::uint32_t j0, int dx, int dy, const BoundDirection& d,

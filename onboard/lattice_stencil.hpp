@@ -38,7 +38,7 @@ inline constexpr int kMaxFanRadius = 12;
 // Primitive offsets with max(|dx|, |dy|) <= 12: 8 * (phi(1) + ... + phi(12)).
 inline constexpr std::size_t kMaxLatticeOffsets = 368;
 // The most offsets of a fixed stencil (radius 5).
-inline constexpr std::size_t kMaxFixedOffsets = 80;
+inline constexpr std::size_t kMaxFixedOffsets = fixed_stencil_directions(5);
 
 class LatticeStencil {
 public:

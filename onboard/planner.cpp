@@ -342,7 +342,7 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
                 const long i = ui + o.dx, j = uj + o.dy;
                 if (i < 0 || j < 0 || i >= static_cast<long>(nx) || j >= static_cast<long>(ny)) continue;
                 if (refined && refined_at(i, j)) continue;
-                relax_offset(o, static_cast<long>(coarse_base + k));
+                relax(u, static_cast<std::uint32_t>(j) * nx + static_cast<std::uint32_t>(i), static_cast<long>(coarse_base + k));
             }
         }
         for (std::size_t k = 0; refined && k < stencil_.fixed_count(); ++k) relax_offset(stencil_.fixed(k), static_cast<long>(k));

@@ -391,7 +391,8 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
         PlanRequest slower = r;
         slower.travel.speed_m_s = m.speed_m_s * factor;
         if (uniform) {
-            slower.lattice_spacing_m = kStrongCurrentUniformSpacingM;
+            // (Never finer than the refined lattice: it fits the same memory.)
+            slower.lattice_spacing_m = std::max(kStrongCurrentUniformSpacingM, r.lattice_spacing_m);
             slower.coarse_factor = 1;
         }
         if (sized.space.build(field, slower) != SpaceStatus::ready) return;
