@@ -37,20 +37,6 @@ double held_track_speed_bound(const CurrentBounds& bounds, const BoundDirection&
     return speed > 0.0 ? speed : 0.0;
 }
 
-double LatticeBoundGrid::speed_bound(const LatticeBoundBlock& block, std::size_t offset, const BoundDirection& d) const {
-    if (speeds != nullptr && block.speeds != LatticeBoundBlock::kNoSpeeds && offset != kAnyOffset) {
-        if (offset < fixed_count) return speeds[block.speeds + offset];
-        if (offset >= fixed_count + fan_count) return speeds[block.speeds + (offset - fixed_count - fan_count)];
-        const std::size_t k = offset - fixed_count, w = k / 64, bit = k % 64;
-        const std::uint64_t word = block.incoming_fan_offsets[w];
-        if ((word >> bit) & 1u) {
-            const std::uint64_t below = word & ((std::uint64_t{1} << bit) - 1);
-            return speeds[block.speeds + fixed_count + block.speed_rank[w] + static_cast<std::size_t>(__builtin_popcountll(below))];
-        }
-    }
-    return held_track_speed_bound(block.bounds, d, speed_m_s);
-}
-
 double LatticeBoundGrid::edge_time_bound(double i0, double j0, double i1, double j1, const BoundDirection& d,
                                          double length_m) const {
     constexpr double kInfinity = std::numeric_limits<double>::infinity();
@@ -113,12 +99,23 @@ double LatticeBoundGrid::lattice_edge_time_bound(std::uint32_t i0, std::uint32_t
         if (di != 0) a.next = static_cast<double>(a.line - static_cast<long>(i)) / di;
         return a;
     };
-    Axis x = start_axis(i0, dx), y = start_axis(j0, dy);
-    if (x.next >= 1.0 && y.next >= 1.0) {
-        // Within one block (the common case): its speed bound alone.
-        const double ground_m_s = speed_bound(blocks[y.block * nx + x.block], offset, d);
+    // Within one block (the common case): its speed bound alone. Along an
+    // axis the edge stays in its first piece's block when the lattice steps
+    // to the next block line, ahead of it, are at least its own.
+    const std::uint32_t within_mask = steps - 1;
+    const auto stays = [this, within_mask](std::uint32_t i, int di) {
+        const std::uint32_t r = i & within_mask;
+        if (di > 0) return static_cast<long>(steps - r) >= di;
+        if (di < 0) return static_cast<long>(r == 0 ? steps : r) >= -static_cast<long>(di);
+        return true;
+    };
+    if (stays(i0, dx) && stays(j0, dy)) {
+        const std::uint32_t bx = (i0 >> steps_shift) - (dx < 0 && (i0 & within_mask) == 0 ? 1 : 0);
+        const std::uint32_t by = (j0 >> steps_shift) - (dy < 0 && (j0 & within_mask) == 0 ? 1 : 0);
+        const double ground_m_s = speed_bound(blocks[by * nx + bx], offset, d);
         return ground_m_s > 0.0 ? length_m / ground_m_s : kInfinity;
     }
+    Axis x = start_axis(i0, dx), y = start_axis(j0, dy);
     const auto cross = [this](Axis& a, std::uint32_t i, int di) {
         a.block = static_cast<std::uint32_t>(static_cast<long>(a.block) + (di > 0 ? 1 : -1));
         a.line += di > 0 ? static_cast<long>(steps) : -static_cast<long>(steps);
@@ -126,7 +123,8 @@ double LatticeBoundGrid::lattice_edge_time_bound(std::uint32_t i0, std::uint32_t
     };
     double fastest_m_s = 0.0, sampled_s = 0.0, t = 0.0;
     while (true) {
-        const double t_next = std::fmin(std::fmin(x.next, y.next), 1.0);
+        const double nearest_line = x.next < y.next ? x.next : y.next;
+        const double t_next = nearest_line < 1.0 ? nearest_line : 1.0;
         const double piece_m = (t_next - t) * length_m;
         if (piece_m > 0.0) {
             const double ground_m_s = speed_bound(blocks[y.block * nx + x.block], offset, d);

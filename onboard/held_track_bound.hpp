@@ -74,7 +74,20 @@ struct LatticeBoundGrid {
 
     // The held-track speed bound along offset `offset` (direction d) in
     // `block`: from its table where it has one, else computed.
-    double speed_bound(const LatticeBoundBlock& block, std::size_t offset, const BoundDirection& d) const;
+    double speed_bound(const LatticeBoundBlock& block, std::size_t offset, const BoundDirection& d) const {
+        if (speeds != nullptr && block.speeds != LatticeBoundBlock::kNoSpeeds && offset != kAnyOffset) {
+            if (offset < fixed_count) return speeds[block.speeds + offset];
+            if (offset >= fixed_count + fan_count) return speeds[block.speeds + (offset - fixed_count - fan_count)];
+            const std::size_t k = offset - fixed_count, w = k / 64, bit = k % 64;
+            const std::uint64_t word = block.incoming_fan_offsets[w];
+            if ((word >> bit) & 1u) {
+                const std::uint64_t below = word & ((std::uint64_t{1} << bit) - 1);
+                return speeds[block.speeds + fixed_count + block.speed_rank[w] +
+                              static_cast<std::size_t>(__builtin_popcountll(below))];
+            }
+        }
+        return held_track_speed_bound(block.bounds, d, speed_m_s);
+    }
 
     // The block holding fractional lattice index f along an axis of n blocks.
     std::uint32_t block_index(double f, std::uint32_t n) const {

@@ -12,6 +12,9 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr std::uint32_t kNoVertex = 0xFFFFFFFFu;
+// How far past its own key an expansion costs its deferred edges: a glider
+// hour (docs/benchmarks.md: an hour spares more costing than it adds returns).
+constexpr double kDeferralWindowS = 3600.0;
 
 }  // namespace
 
@@ -217,6 +220,8 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
     // The lattice refined where the current is strong needs the bound's
     // blocks (and leaves the vertices it does not use at +infinity there).
     const std::uint32_t coarse = lattice_bound ? coarse_factor : 1;
+    // A*'s weight on its bound (PlanRequest::search_weight).
+    const double weight = request.search_weight > 1.0 ? request.search_weight : 1.0;
     const std::size_t coarse_base = stencil_.fixed_count() + (fan ? stencil_.fan_count() : 0);
     const auto time_to_go = [&](PlanePoint p) {
         double best = distance(p, request.goal) / bound_speed;
@@ -242,7 +247,7 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
         settled_[v] = 0;
     }
     arrival_[start] = request.depart_utc_s;
-    key_[start] = request.depart_utc_s + (astar ? time_to_go(request.start) : 0.0);
+    key_[start] = request.depart_utc_s + (astar ? weight * time_to_go(request.start) : 0.0);
     if (!heap_.reset(key_, lattice + 2) || !heap_.push_or_decrease(start)) {
         result.status = PlanStatus::internal_error;
         return result;
@@ -257,19 +262,44 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
 
     // The lattice bound of vertex v (0 for the goal and the start).
     const auto lattice_to_go = [&](std::uint32_t v) { return lattice_bound && v < lattice ? to_go_bound_s_[v] : 0.0f; };
+    // Deferred costing: where the lattice bound is on, a lattice edge u -> v
+    // is costed only once the queue reaches its optimistic key, u's arrival
+    // plus the edge's time bound plus v's (weighted) lattice bound, a lower
+    // bound on the key of any path through it. An expansion costs the edges
+    // whose optimistic key is within kDeferralWindowS of its own key and
+    // returns u to the queue at the least optimistic key of the rest. Many
+    // are never costed: v is settled first, by a better edge.
+    const bool defer = lattice_bound && astar;
+    double expansion_key = 0.0;    // the key u was popped at
+    bool first_expansion = true;   // u's first time out of the queue
+    double next_deferred_key = kInfinity;  // the least optimistic key left for u's next return
+    // settled_[u] on a return: 1 plus the bits of the edge kinds it deferred.
+    constexpr std::uint8_t kDeferredCoarse = 2, kDeferredFixed = 4, kDeferredFan = 8;
+    std::uint8_t deferring_kind = 0, deferred_kinds = 0;
     // Relaxes u -> v; `offset` (lattice to lattice), the index of the
     // stencil offset taking u to v, or -1.
     const auto relax = [&](std::uint32_t u, std::uint32_t v, long offset) {
         if (settled_[v]) return;
         const double to_go_bound_s = lattice_to_go(v);
         if (to_go_bound_s == kInfinity) return;  // no lattice path from v reaches the goal
-        if (lattice_bound && offset >= 0 && arrival_[v] < kInfinity) {
-            // Cost no leg that cannot arrive earlier than v's tentative arrival.
+        if (lattice_bound && offset >= 0) {
             const std::uint32_t row = u / nx;  // (u is a lattice vertex: offset >= 0)
             const auto k = static_cast<std::size_t>(offset);
             const LatticeOffset& o = k < coarse_base ? stencil_.offset(k) : coarse_offsets_[k - coarse_base];
-            if (arrival_[u] + bound_grid_.lattice_edge_time_bound(u - row * nx, row, o.dx, o.dy, offset_directions_[k],
-                                                                  offset_lengths_m_[k], k) >= arrival_[v]) {
+            const double earliest = arrival_[u] + bound_grid_.lattice_edge_time_bound(u - row * nx, row, o.dx, o.dy, offset_directions_[k],
+                                                                                    offset_lengths_m_[k], k);
+            if (earliest == kInfinity) return;  // no current the blocks allow lets it hold the track
+            if (defer) {
+                const double optimistic_key = earliest + weight * to_go_bound_s;
+                if (!first_expansion && optimistic_key < expansion_key) return;  // costed on an earlier return
+                if (optimistic_key > expansion_key + kDeferralWindowS) {
+                    next_deferred_key = std::fmin(next_deferred_key, optimistic_key);
+                    deferred_kinds |= deferring_kind;
+                    return;
+                }
+            }
+            // Cost no leg that cannot arrive earlier than v's tentative arrival.
+            if (earliest >= arrival_[v]) {
                 ++result.edges_bounded_out;
                 return;
             }
@@ -285,7 +315,7 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
         const double arrival = arrival_[u] + step.time_s;
         if (arrival < arrival_[v]) {
             arrival_[v] = arrival;
-            key_[v] = arrival + (astar ? std::fmax(time_to_go(to), to_go_bound_s) : 0.0);
+            key_[v] = arrival + (astar ? weight * std::fmax(time_to_go(to), to_go_bound_s) : 0.0);
             predecessor_[v] = u;
             profile_[v] = static_cast<std::int16_t>(step.profile_index);
             if (!heap_.push_or_decrease(v)) heap_failed = true;
@@ -305,8 +335,17 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
 
     while (!heap_.empty() && !heap_failed) {
         const std::uint32_t u = heap_.pop();
+        first_expansion = settled_[u] == 0;
+        const std::uint8_t pending = first_expansion ? 0xFF : settled_[u];
+        deferred_kinds = 0;
+        expansion_key = key_[u];
+        next_deferred_key = kInfinity;
         settled_[u] = 1;
-        ++result.expansions;
+        if (first_expansion) {
+            ++result.expansions;
+        } else {
+            ++result.deferred_expansions;
+        }
         if (u == goal) break;
         const double to_go_m = distance(position(u), request.goal);
         if (to_go_m < best_partial_to_go_m) {
@@ -337,7 +376,8 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
         };
         const bool refined = coarse <= 1 || refined_at(ui, uj);
         if (coarse > 1 && ui % coarse == 0 && uj % coarse == 0) {
-            for (std::size_t k = 0; k < coarse_count_; ++k) {
+            deferring_kind = kDeferredCoarse;
+            for (std::size_t k = 0; (pending & kDeferredCoarse) && k < coarse_count_; ++k) {
                 const LatticeOffset& o = coarse_offsets_[k];
                 const long i = ui + o.dx, j = uj + o.dy;
                 if (i < 0 || j < 0 || i >= static_cast<long>(nx) || j >= static_cast<long>(ny)) continue;
@@ -345,14 +385,18 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
                 relax(u, static_cast<std::uint32_t>(j) * nx + static_cast<std::uint32_t>(i), static_cast<long>(coarse_base + k));
             }
         }
-        for (std::size_t k = 0; refined && k < stencil_.fixed_count(); ++k) relax_offset(stencil_.fixed(k), static_cast<long>(k));
-        if (fan && refined) {
+        deferring_kind = kDeferredFixed;
+        for (std::size_t k = 0; refined && (pending & kDeferredFixed) && k < stencil_.fixed_count(); ++k) {
+            relax_offset(stencil_.fixed(k), static_cast<long>(k));
+        }
+        deferring_kind = kDeferredFan;
+        if (fan && refined && (pending & kDeferredFan)) {
             const PlanePoint p = position(u);
             CurrentSample samples[3];
             for (int d = 0; d < 3; ++d) samples[d] = space.field().sample(p.x_m, p.y_m, fan_depths_m[d], arrival_[u]);
             const FanSelector selector(request.travel.speed_m_s, samples, 3, request.stencil_radius);
             if (selector.active()) {
-                ++result.fan_vertices;
+                if (first_expansion) ++result.fan_vertices;
                 for (std::size_t k = 0; k < stencil_.fan_count(); ++k) {
                     if (selector.uses(stencil_.fan(k))) {
                         relax_offset(stencil_.fan(k), static_cast<long>(stencil_.fixed_count() + k));
@@ -360,7 +404,12 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
                 }
             }
         }
-        if (std::fabs(ui - goal_i) <= reach && std::fabs(uj - goal_j) <= reach) relax(u, goal, -1);
+        if (first_expansion && std::fabs(ui - goal_i) <= reach && std::fabs(uj - goal_j) <= reach) relax(u, goal, -1);
+        if (next_deferred_key < kInfinity) {
+            settled_[u] = static_cast<std::uint8_t>(1 | deferred_kinds);
+            key_[u] = next_deferred_key;
+            if (!heap_.push_or_decrease(u)) heap_failed = true;
+        }
     }
 
     if (heap_failed) {

@@ -102,6 +102,10 @@ struct PlanRequest {
     // vertex, the fixed stencil and the fan. 1 (or no lattice bound): every
     // vertex everywhere.
     std::uint8_t coarse_factor = 1;
+    // A*'s weight w >= 1 on its bound (keys are arrival + w x bound): the
+    // lattice path found arrives within w times the lattice's best, and far
+    // fewer vertices are expanded where the bound is loose. 1: the best.
+    double search_weight = 1.0;
     double min_dive_depth_m = defaults::kMinDiveDepthM;  // cells shallower than this are unusable
     const RestrictedArea* areas = nullptr;
     std::size_t area_count = 0;
@@ -129,6 +133,7 @@ struct PlanResult {
     std::uint64_t fan_vertices = 0;  // expansions that added the strong-current fan
     std::uint64_t bound_expansions = 0;  // vertices settled by the backward pass bounding the time to the goal
     std::uint64_t edges_bounded_out = 0;  // edges not costed: their bound arrives no earlier than the tentative
+    std::uint64_t deferred_expansions = 0;  // returns to a settled vertex for the edges its first expansion deferred
     bool used_held_forecast = false;
 };
 

@@ -96,17 +96,38 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
     grid.step_limit_m = request.travel.step_m > 0.0 ? 1.5 * request.travel.step_m : kInfinity;
     // Incoming fan offsets: a fan edge ends at most fan_radius steps from
     // its start, so within `around` blocks of the start's block.
+    // (The union over the square of blocks around, along rows, then along
+    // columns through a ring of the row unions the column pass has
+    // overwritten or is about to.)
     const long around = static_cast<long>((stencil_.fan_radius() + steps - 1) / steps);
+    constexpr std::size_t kWords = LatticeBoundBlock::kWords;
     for (long bj = 0; bj < static_cast<long>(bny); ++bj) {
         for (long bi = 0; bi < static_cast<long>(bnx); ++bi) {
-            LatticeBoundBlock& block = bound_blocks_[bj * bnx + bi];
-            for (std::uint64_t& word : block.incoming_fan_offsets) word = 0;
+            std::uint64_t* row_union = bound_blocks_[bj * bnx + bi].incoming_fan_offsets;
+            for (std::size_t w = 0; w < kWords; ++w) row_union[w] = 0;
+            for (long ni = bi - around; ni <= bi + around; ++ni) {
+                if (ni < 0 || ni >= static_cast<long>(bnx)) continue;
+                for (std::size_t w = 0; w < kWords; ++w) row_union[w] |= bound_blocks_[bj * bnx + ni].fan_offsets[w];
+            }
+        }
+    }
+    constexpr long kMaxAround = kMaxFanRadius;  // (blocks of at least one step)
+    std::uint64_t ring[2 * kMaxAround + 1][kWords];
+    const long ring_size = 2 * around + 1;
+    for (long bi = 0; bi < static_cast<long>(bnx) && around <= kMaxAround; ++bi) {
+        const auto row_union = [&](long bj) { return bound_blocks_[bj * bnx + bi].incoming_fan_offsets; };
+        for (long nj = 0; nj < around && nj < static_cast<long>(bny); ++nj) {
+            for (std::size_t w = 0; w < kWords; ++w) ring[nj % ring_size][w] = row_union(nj)[w];
+        }
+        for (long bj = 0; bj < static_cast<long>(bny); ++bj) {
+            if (bj + around < static_cast<long>(bny)) {
+                for (std::size_t w = 0; w < kWords; ++w) ring[(bj + around) % ring_size][w] = row_union(bj + around)[w];
+            }
+            std::uint64_t* incoming = row_union(bj);
+            for (std::size_t w = 0; w < kWords; ++w) incoming[w] = 0;
             for (long nj = bj - around; nj <= bj + around; ++nj) {
-                for (long ni = bi - around; ni <= bi + around; ++ni) {
-                    if (ni < 0 || nj < 0 || ni >= static_cast<long>(bnx) || nj >= static_cast<long>(bny)) continue;
-                    const LatticeBoundBlock& from = bound_blocks_[nj * bnx + ni];
-                    for (std::size_t w = 0; w < LatticeBoundBlock::kWords; ++w) block.incoming_fan_offsets[w] |= from.fan_offsets[w];
-                }
+                if (nj < 0 || nj >= static_cast<long>(bny)) continue;
+                for (std::size_t w = 0; w < kWords; ++w) incoming[w] |= ring[nj % ring_size][w];
             }
         }
     }
@@ -150,7 +171,7 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
     for (std::uint32_t j = 0; j < ny; ++j) {
         for (std::uint32_t i = 0; i < nx; ++i) {
             key_[j * nx + i] = kInfinity;
-            settled_[j * nx + i] = navigable(i, j) && used(i, j) ? 0 : 1;
+            settled_[j * nx + i] = used(i, j) && navigable(i, j) ? 0 : 1;
         }
     }
     key_[lattice] = key_[goal] = kInfinity;
@@ -186,10 +207,24 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
 
     // Backward: vertex u reaches v = u + offset, so u's time to the goal is
     // at least the edge's bound plus v's.
+    // The pass stops once it has settled one of the start's lattice
+    // neighbours (and the rest of its key): a vertex it has not settled is
+    // then at least as far from the goal as the next key, less a bucket's
+    // width, and the bound capped there is still consistent (min(bound,
+    // cap) is). The forward search rarely needs more: what lies farther from
+    // the goal than the start is seldom on the way.
+    const double si = (request.start.x_m - origin.x_m) / spacing, sj = (request.start.y_m - origin.y_m) / spacing;
+    const auto near_start = [&](long i, long j) { return std::fabs(i - si) <= reach && std::fabs(j - sj) <= reach; };
+    double stop_key_s = kInfinity, cap_s = kInfinity;
     while (!buckets_.empty()) {
         const std::uint32_t v = buckets_.pop();
+        if (key_[v] > stop_key_s) {
+            cap_s = std::fmax(key_[v] - width_s, 0.0);  // (the lowest bucket's keys lie within a width of each other)
+            break;
+        }
         settled_[v] = 1;
         ++settled;
+        if (stop_key_s == kInfinity && near_start(static_cast<long>(v % nx), static_cast<long>(v / nx))) stop_key_s = key_[v];
         const long vi = v % nx, vj = v / nx;
         // (A fine offset leaves only vertices of refined blocks; a coarse one
         // joins coarse lattice vertices, one of them outside refined blocks.)
@@ -207,7 +242,7 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
             }
             const double time_s = grid.lattice_edge_time_bound(ui, uj, o.dx, o.dy, directions[offset], lengths_m[offset], offset);
             if (time_s == kInfinity) return true;
-            const double candidate = key_[v] + std::fmin(time_s, longest_s);
+            const double candidate = key_[v] + (time_s < longest_s ? time_s : longest_s);
             if (!(candidate < key_[u])) return true;
             key_[u] = candidate;
             return buckets_.push_or_decrease(u);
@@ -235,7 +270,7 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
     }
     for (std::uint32_t v = 0; v < lattice; ++v) {
         // Rounded down, so the float stays a bound.
-        float bound = static_cast<float>(key_[v]);
+        float bound = static_cast<float>(settled_[v] ? key_[v] : cap_s);
         if (static_cast<double>(bound) > key_[v]) bound = std::nextafter(bound, 0.0f);
         to_go_bound_s_[v] = bound;
     }

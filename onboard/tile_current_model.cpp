@@ -273,13 +273,16 @@ CurrentBounds TileCurrentModel::bounds_within(double x0_m, double y0_m, double x
     }
     double max_squared = 0.0;
     bool water = false;
+    // (Plain comparisons, not fmax / fmin: the samples are finite, and this
+    // runs for every block of the planner's bound.)
     const auto visit = [&](double u, double v) {
         water = true;
-        max_squared = std::fmax(max_squared, u * u + v * v);
+        const double squared = u * u + v * v;
+        if (squared > max_squared) max_squared = squared;
         for (int k = 0; k < kHalf; ++k) {
             const double along = u * cos_k[k] + v * sin_k[k];
-            most[k] = std::fmax(most[k], along);
-            least[k] = std::fmin(least[k], along);
+            if (along > most[k]) most[k] = along;
+            if (along < least[k]) least[k] = along;
         }
     };
     // The box in fractional cell coordinates, clamped to the cells (beyond

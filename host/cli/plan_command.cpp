@@ -37,7 +37,7 @@ struct PlanOptions {
     std::optional<std::size_t> realization;
     std::string depart_sweep, speed_sweep, algorithm;
     // Unset unless given; a given value is checked like any other.
-    std::optional<double> speed_m_s, spacing_m, tile_spacing_m, extra_time_s, max_compute_s;
+    std::optional<double> speed_m_s, spacing_m, tile_spacing_m, extra_time_s, max_compute_s, search_weight;
     std::optional<int> stencil_radius, max_waypoints;
     bool compare_interpolation = false;
     std::string command_line;
@@ -78,6 +78,10 @@ Mission mission_from(const PlanOptions& options) {
     if (options.max_compute_s) {
         in_range("--max-compute", *options.max_compute_s, 0.0, 86400.0, " s (0: unlimited)");
         m.max_compute_s = *options.max_compute_s;
+    }
+    if (options.search_weight) {
+        in_range("--search-weight", *options.search_weight, 1.0, kMaxSearchWeight, " (1: the lattice's best path)");
+        m.search_weight = *options.search_weight;
     }
     if (!options.method.empty()) m.horizontal = parse_resample_method(options.method, "--method");
     if (!options.depth_method.empty()) m.depth_method = parse_axis_method(options.depth_method, "--depth-method");
@@ -219,8 +223,9 @@ void add_plan_command(CLI::App& app) {
         "Plan a time-optimal glider mission through a forecast (tile or netCDF) and write the files a pilot uploads.\n"
         "Every mission-file key is documented in fixtures/demo/mission.toml; flags override the file.\n"
         "Defaults: region = start-goal box + 50 km, clipped to the forecast; lattice = the forecast's spacing\n"
-        "(1-5 km) with 32 directions (within 1% of finer settings, docs/planning.md), or 1 km with 16 directions where\n"
-        "the currents exceed 2.2x the glider's speed; A*; bilinear/linear/linear.");
+        "(1-5 km) with 32 directions (within 1% of finer settings, docs/planning.md); where the currents exceed\n"
+        "2.2x the glider's speed, 0.5 km with 16 directions where they may beat the glider and 2 km elsewhere,\n"
+        "searched by A* weighted 1.1; A*; bilinear/linear/linear.");
     c->add_option("forecast", o->inputs, "a tile file, or netCDF file(s) or URL(s) converted on the fly")->required()->check(file_or_url());
     c->add_option("--out,-o", o->out, "output folder (replaced whole, only when the plan succeeded)")->required();
     c->add_option("--mission,-m", o->mission_file, "mission file (TOML)")->check(CLI::ExistingFile);
@@ -239,6 +244,8 @@ void add_plan_command(CLI::App& app) {
     c->add_option("--max-waypoints", o->max_waypoints, "waypoints per goto list (default 8)");
     c->add_option("--extra-time", o->extra_time_s, "seconds of arrival a pilot gives up for fewer waypoints (default 0)");
     c->add_option("--max-compute", o->max_compute_s, "search wall-clock budget in seconds (default unlimited)");
+    c->add_option("--search-weight", o->search_weight,
+                  "A* weight 1-4: a lattice path within that factor of the best, found faster (default 1; 1.1 in strong currents)");
     c->add_option("--tile-spacing", o->tile_spacing_m, "netCDF input: tile spacing, m (default 2000)");
     c->add_option("--u", o->u_name, "netCDF input: eastward velocity variable");
     c->add_option("--v", o->v_name, "netCDF input: northward velocity variable");

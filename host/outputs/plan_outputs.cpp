@@ -145,9 +145,11 @@ std::string plan_json(const PlannedMission& plan, const PlanContext& context) {
          {{"expansions", plan.search.expansions},
           {"edges_evaluated", plan.search.edges_evaluated},
           // The lattice bound on the time to the goal (strong currents):
-          // vertices its backward pass settled, edges it spared costing.
+          // vertices its backward pass settled, edges it spared costing,
+          // and returns to settled vertices for the edges they deferred.
           {"bound_vertices", plan.search.bound_expansions},
-          {"edges_bounded_out", plan.search.edges_bounded_out}}},
+          {"edges_bounded_out", plan.search.edges_bounded_out},
+          {"deferred_expansions", plan.search.deferred_expansions}}},
         {"projection", {{"proj", plan.projection},
                         {"lat0_deg", plan.frame_lat0_deg},
                         {"lon0_deg", plan.frame_lon0_deg},
@@ -178,7 +180,8 @@ std::string plan_json(const PlannedMission& plan, const PlanContext& context) {
             {"stencil_radius", plan.request.stencil_radius},
             {"directions", fixed_stencil_directions(plan.request.stencil_radius)},
             {"algorithm", m.algorithm == SearchAlgorithm::astar ? "astar" : "dijkstra"},
-            {"max_compute_s", m.max_compute_s}}},
+            {"max_compute_s", m.max_compute_s},
+            {"search_weight", plan.request.search_weight}}},
           {"interpolation",
            {{"horizontal", resample_method_name(m.horizontal)},
             {"depth", axis_method_name(m.depth_method)},

@@ -102,7 +102,7 @@ void read_dive(const toml::table& root, const std::string& path, Mission& m) {
 // [graph] and [interpolation]: the search and the current model.
 void read_graph_and_interpolation(const toml::table& root, const std::string& path, Mission& m) {
     const TableReader graph(subtable(root, "graph", path), path, "graph.");
-    graph.only({"spacing_m", "stencil_radius", "algorithm", "max_compute_s"});
+    graph.only({"spacing_m", "stencil_radius", "algorithm", "max_compute_s", "search_weight"});
     graph.optional_number("spacing_m", m.lattice_spacing_m);
     if (graph.get("stencil_radius")) {
         int radius = 0;
@@ -110,6 +110,11 @@ void read_graph_and_interpolation(const toml::table& root, const std::string& pa
         m.stencil_radius = radius;
     }
     graph.number("max_compute_s", m.max_compute_s);
+    graph.optional_number("search_weight", m.search_weight);
+    if (m.search_weight && !(*m.search_weight >= 1.0 && *m.search_weight <= kMaxSearchWeight)) {
+        throw InputError(graph.name("search_weight") + " must be between 1 and " + std::to_string(static_cast<int>(kMaxSearchWeight)) +
+                         " (1: the lattice's best path)");
+    }
     if (auto algorithm = graph.text("algorithm")) {
         if (*algorithm == "astar") m.algorithm = SearchAlgorithm::astar;
         else if (*algorithm == "dijkstra") m.algorithm = SearchAlgorithm::dijkstra;

@@ -26,6 +26,9 @@ struct NamedPolygon {
     std::vector<GeoPosition> vertices;
 };
 
+// The largest A* weight a mission may give ([graph] search_weight).
+inline constexpr double kMaxSearchWeight = 4.0;
+
 struct Mission {
     // [mission]
     std::optional<GeoPosition> start, goal;
@@ -44,11 +47,15 @@ struct Mission {
     double min_dive_depth_m = defaults::kMinDiveDepthM;
     // [graph]
     // Defaults (plan_mission): the forecast's spacing and radius 3; in strong
-    // currents the search's own lattice (PlanRequest) is 1 km, radius 2.
+    // currents the search's own lattice (PlanRequest): 0.5 km, radius 2,
+    // refined where the current may beat the glider and 2 km elsewhere.
     std::optional<double> lattice_spacing_m;
     std::optional<int> stencil_radius;
     SearchAlgorithm algorithm = SearchAlgorithm::astar;
     double max_compute_s = 0.0;
+    // A*'s weight (PlanRequest::search_weight); default 1, or
+    // kStrongCurrentSearchWeight on the strong-current default lattice.
+    std::optional<double> search_weight;
     // [interpolation]
     ResampleMethod horizontal = ResampleMethod::bilinear;
     AxisMethod depth_method = AxisMethod::linear;

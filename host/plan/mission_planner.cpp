@@ -31,6 +31,11 @@ constexpr double kMaxStrongCurrentLatticeVertices = 3000000.0;
 constexpr double kStrongCurrentSpacingM = 500.0;
 constexpr int kStrongCurrentStencilRadius = 2;
 constexpr int kStrongCurrentCoarseFactor = 4;
+// And A*'s weight there (PlanRequest::search_weight): a lattice path within
+// 10% of the lattice's best, found with about a third of the expansions;
+// smoothing and refinement take back nearly all of the difference (0.2% at
+// most on the Gulf Stream crossings, docs/benchmarks.md).
+constexpr double kStrongCurrentSearchWeight = 1.1;
 // The lattice the slower-glider fallbacks also try in strong currents: the
 // uniform 1 km lattice, whose routes keep farther from what the glider can
 // just hold (docs/benchmarks.md).
@@ -251,9 +256,10 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
     // 5 km) and 32 directions; see docs/planning.md for the convergence study.
     // In strong currents (where the fan starts at 32 directions, 2.2 V), a
     // leg that holds its ground track follows a jet's flank only when it is
-    // short: there the search's default lattice is 1 km with 16 directions
-    // (the fan from 1.6 V), docs/benchmarks.md. The onboard plan keeps the
-    // forecast's spacing: the replanner sizes its own lattice.
+    // short: there the search's default lattice is 0.5 km with 16 directions
+    // (the fan from 1.6 V) where the current may beat the glider, 2 km
+    // elsewhere, searched by a weighted A*, docs/benchmarks.md. The onboard
+    // plan keeps the forecast's spacing: the replanner sizes its own lattice.
     const bool spacing_given = m.lattice_spacing_m.has_value(), stencil_given = m.stencil_radius.has_value();
     const double strong_m_s = FanSelector::threshold_m_s(m.speed_m_s, defaults::kStencilRadius);
     const bool strong = field.speed_bound_m_s() >= strong_m_s;
@@ -282,6 +288,7 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
         r.lattice_spacing_m = coarsened(kStrongCurrentSpacingM, kMaxStrongCurrentLatticeVertices, "0.5 km", true);
         r.stencil_radius = static_cast<std::uint8_t>(kStrongCurrentStencilRadius);
         r.coarse_factor = static_cast<std::uint8_t>(kStrongCurrentCoarseFactor);
+        r.search_weight = m.search_weight.value_or(kStrongCurrentSearchWeight);
         plan.notes.push_back("currents up to " + fixed_text(field.speed_bound_m_s(), 2) + " m/s, over " +
                              fixed_text(strong_m_s / m.speed_m_s, 1) +
                              " times the glider's speed: searched on a " + fixed_text(r.lattice_spacing_m / 1000.0, 1) +
@@ -289,8 +296,12 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
                              " directions and the strong-current fan where the current may exceed the glider's " +
                              fixed_text(m.speed_m_s, 2) + " m/s, and " +
                              fixed_text(r.coarse_factor * r.lattice_spacing_m / 1000.0, 1) +
-                             " km elsewhere ([graph] spacing_m or stencil_radius sets a uniform lattice)");
+                             " km elsewhere ([graph] spacing_m or stencil_radius sets a uniform lattice)" +
+                             (r.search_weight > 1.0 ? ", with A* weighted " + fixed_text(r.search_weight, 2) +
+                                                          " (a lattice path within that factor of its best; [graph] search_weight)"
+                                                    : std::string()));
     }
+    if (!strong_defaults) r.search_weight = m.search_weight.value_or(1.0);
     r.min_dive_depth_m = m.min_dive_depth_m;
     r.algorithm = m.algorithm;
     r.max_compute_s = m.max_compute_s;
@@ -390,6 +401,10 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
     const auto plan_slower = [&](double factor, bool uniform) {
         PlanRequest slower = r;
         slower.travel.speed_m_s = m.speed_m_s * factor;
+        // The search's best (unless the mission gave a weight): which route
+        // the glider's own steering can fly turns on small differences, and
+        // the exact one was flown more often on the Gulf Stream crossings.
+        slower.search_weight = m.search_weight.value_or(1.0);
         if (uniform) {
             // (Never finer than the refined lattice: it fits the same memory.)
             slower.lattice_spacing_m = std::max(kStrongCurrentUniformSpacingM, r.lattice_spacing_m);
