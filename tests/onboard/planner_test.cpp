@@ -284,6 +284,83 @@ TEST_CASE("in jets faster than the glider, the lattice bound keeps Dijkstra's ar
     CHECK(bounded_expansions < 0.9 * plain_expansions);
 }
 
+TEST_CASE("deferred costing and a backward pass stopped at the start keep Dijkstra's arrival and cost fewer edges") {
+    // The meandering jet; a goal across it, and goals near their starts in
+    // the slow water beside it (the region much larger than they need).
+    PlannerCapacity with_bound;
+    with_bound.max_bound_blocks = 2000;
+    with_bound.max_bound_speeds = 2000 * 400;
+    TestPlanner bounded(with_bound), plain;
+    const SyntheticTile s = meandering_jet_tile();
+    const TileCurrentModel model(s.tile, InterpolationMethods{});
+    const DiveProfileSet profiles = single_profile();
+    std::vector<PlanWaypoint> path(4096);
+    const PlanePoint ends[][2] = {{{-20000, -70000}, {-5000, -76000}},  // south of the jet, 16 km apart
+                                  {{45000, 75000}, {30000, 68000}},     // north of it
+                                  {{-60000, -70000}, {40000, 70000}}};  // across it, corner to corner
+    std::uint64_t deferred = 0;
+    for (const auto& end : ends) {
+        CAPTURE(end[0].x_m);
+        PlanRequest r = request_for(profiles, end[0], end[1], 68000, 88000, 2000, 2);
+        r.algorithm = SearchAlgorithm::dijkstra;
+        const PlanResult dijkstra = plain.plan(model, r, path.data(), path.size());
+        r.algorithm = SearchAlgorithm::astar;
+        const PlanResult astar = plain.plan(model, r, path.data(), path.size());
+        const PlanResult bound = bounded.plan(model, r, path.data(), path.size());
+        REQUIRE(dijkstra.status == PlanStatus::reached);
+        REQUIRE(bound.status == PlanStatus::reached);
+        CHECK(bound.arrival_utc_s == doctest::Approx(dijkstra.arrival_utc_s).epsilon(1e-9));
+        CHECK(bound.edges_evaluated < astar.edges_evaluated);
+        const auto vertices = static_cast<std::uint64_t>(bounded.space.lattice_nx()) * bounded.space.lattice_ny();
+        MESSAGE("bound pass settled " << bound.bound_expansions << " of " << vertices << " vertices; "
+                                      << bound.deferred_expansions << " returns for deferred edges; "
+                                      << bound.edges_evaluated << " edges costed against " << astar.edges_evaluated);
+        // Beside the jet, the pass stops long before it has swept the region.
+        if (end[0].x_m > -60000) CHECK(bound.bound_expansions < vertices / 4);
+        deferred += bound.deferred_expansions;
+    }
+    CHECK(deferred > 0);  // some edges were deferred to a later return
+}
+
+TEST_CASE("a weighted A* arrives within its weight of the best arrival, expanding fewer vertices") {
+    // The meandering jet, with and without the lattice bound; time to go
+    // is what the weight bounds.
+    PlannerCapacity with_bound;
+    with_bound.max_bound_blocks = 2000;
+    with_bound.max_bound_speeds = 2000 * 400;
+    TestPlanner bounded(with_bound), plain;
+    const SyntheticTile s = meandering_jet_tile();
+    const TileCurrentModel model(s.tile, InterpolationMethods{});
+    const DiveProfileSet profiles = single_profile();
+    std::vector<PlanWaypoint> path(4096);
+    const PlanePoint ends[][2] = {{{-60000, -70000}, {40000, 70000}},
+                                  {{20000, 60000}, {-30000, -65000}},
+                                  {{-55000, 0}, {55000, 5000}}};
+    for (TestPlanner* planner : {&bounded, &plain}) {
+        for (const double weight : {1.1, 1.5}) {
+            std::uint64_t exact_expansions = 0, weighted_expansions = 0;
+            for (const auto& end : ends) {
+                CAPTURE(weight);
+                CAPTURE(end[0].x_m);
+                PlanRequest r = request_for(profiles, end[0], end[1], 68000, 88000, 2000, 2);
+                const PlanResult exact = planner->plan(model, r, path.data(), path.size());
+                r.search_weight = weight;
+                const PlanResult weighted = planner->plan(model, r, path.data(), path.size());
+                REQUIRE(exact.status == PlanStatus::reached);
+                REQUIRE(weighted.status == PlanStatus::reached);
+                const double best_s = exact.arrival_utc_s - r.depart_utc_s, found_s = weighted.arrival_utc_s - r.depart_utc_s;
+                CHECK(found_s >= best_s * (1.0 - 1e-12));
+                CHECK(found_s <= weight * best_s);
+                exact_expansions += exact.expansions;
+                weighted_expansions += weighted.expansions;
+            }
+            const std::string bounds = planner == &bounded ? "lattice bound" : "field bounds";
+            MESSAGE(bounds << ", weight " << weight << ": " << weighted_expansions << " expansions against " << exact_expansions);
+            CHECK(weighted_expansions < exact_expansions);
+        }
+    }
+}
+
 TEST_CASE("the blocks' tables of held-track speed bounds keep the arrival and the search of computing them") {
     // The meandering jet; a capacity with room for every block's table,
     // one with room for some, and one with none.

@@ -125,6 +125,7 @@ plan_at=("$glidepath" plan "$work/plan.tile" --start 48.0,-51.5 --goal 48.3,-50.
 expect 2 "--speed 0: must be between 0.05 and 5 m/s" -- "${plan_at[@]}" --speed 0 --out "$work/out"
 expect 2 "--speed -0.3: must be between 0.05 and 5 m/s" -- "${plan_at[@]}" --speed -0.3 --out "$work/out"
 expect 2 "--stencil 0: must be between 1 and 5" -- "${plan[@]}" --stencil 0 --out "$work/out"
+expect 2 "--search-weight 0.9: must be between 1 and 4" -- "${plan[@]}" --search-weight 0.9 --out "$work/out"
 expect 2 "--max-waypoints 0: must be between 1 and 64" -- "${plan[@]}" --max-waypoints 0 --out "$work/out"
 printf '[mission]\nstart = [48.0, -51.5]\ngoal = [48.3, -50.9]\ndepart = "2024-01-01T00:00:00Z"\n' >"$work/sim_flags.toml"
 for flag in "--max-days 0:0.01 and 365 days" "--dt 0:0.1 and 600 s" "--surface-hours 0:0.05 and 48 h" "--drift-minutes -1:0 and 240 min" "--speed 0:0.05 and 5 m/s"; do

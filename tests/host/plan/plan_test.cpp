@@ -267,7 +267,11 @@ TEST_CASE("in currents over 2.2x the glider's speed the default lattice is 0.5 k
     CHECK(strong.request.lattice_spacing_m == 500.0);
     CHECK(strong.request.stencil_radius == 2);
     CHECK(strong.request.coarse_factor == 4);
+    CHECK(strong.request.search_weight == 1.1);  // A* weighted there, unless the mission gives a weight
     CHECK(noted(strong));
+    Mission exact = mission;
+    exact.search_weight = 1.0;
+    CHECK(plan_mission(tile, field, exact).request.search_weight == 1.0);
     const MissionPlanFile onboard = onboard_mission_plan(strong);
     CHECK(onboard.lattice_spacing_m == 2000.0);
     CHECK(onboard.stencil_radius == 3);
@@ -277,6 +281,7 @@ TEST_CASE("in currents over 2.2x the glider's speed the default lattice is 0.5 k
         CHECK(plan.request.lattice_spacing_m == spacing_m);
         CHECK(plan.request.stencil_radius == stencil_radius);
         CHECK(plan.request.coarse_factor == 1);
+        CHECK(plan.request.search_weight == 1.0);
         CHECK_FALSE(noted(plan));
     };
     Mission given_stencil = mission;  // the forecast's spacing and that stencil
@@ -302,6 +307,8 @@ TEST_CASE("mission files: unknown keys and wrong types are refused, naming the k
                          InputError);
     CHECK_THROWS_WITH_AS(read_mission_file(write("[graph]\nstencil_radius = 9\n")), doctest::Contains("between 1 and 5"),
                          InputError);
+    CHECK_THROWS_WITH_AS(read_mission_file(write("[graph]\nsearch_weight = 0.5\n")),
+                         doctest::Contains("'graph.search_weight' must be between 1 and 4"), InputError);
     CHECK_THROWS_WITH_AS(read_mission_file(write("[mission\n")), doctest::Contains("m.toml:1"), InputError);
     CHECK_THROWS_WITH_AS(read_mission_file(write("[[restricted_areas]]\npolygon = [[1, 2], [3, 4]]\n")),
                          doctest::Contains("at least 3"), InputError);
