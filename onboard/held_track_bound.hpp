@@ -67,23 +67,35 @@ struct LatticeBoundGrid {
     // The blocks' speed tables, and how the planner numbers its offsets:
     // fixed_count fixed, fan_count fan, then the coarse ones (the fixed
     // stencil scaled, in the same directions).
-    const float* speeds = nullptr;
+    // Entries are kUnfilled until first asked for (most never are).
+    float* speeds = nullptr;
+    static constexpr float kUnfilled = -1.0f;
     std::size_t fixed_count = 0, fan_count = 0;
     // An edge along no stencil offset (to the goal).
     static constexpr std::size_t kAnyOffset = ~std::size_t{0};
 
     // The held-track speed bound along offset `offset` (direction d) in
-    // `block`: from its table where it has one, else computed.
+    // `block`: from its table where it has one (filling the entry when it is
+    // first asked for), else computed.
     double speed_bound(const LatticeBoundBlock& block, std::size_t offset, const BoundDirection& d) const {
         if (speeds != nullptr && block.speeds != LatticeBoundBlock::kNoSpeeds && offset != kAnyOffset) {
-            if (offset < fixed_count) return speeds[block.speeds + offset];
-            if (offset >= fixed_count + fan_count) return speeds[block.speeds + (offset - fixed_count - fan_count)];
-            const std::size_t k = offset - fixed_count, w = k / 64, bit = k % 64;
-            const std::uint64_t word = block.incoming_fan_offsets[w];
-            if ((word >> bit) & 1u) {
-                const std::uint64_t below = word & ((std::uint64_t{1} << bit) - 1);
-                return speeds[block.speeds + fixed_count + block.speed_rank[w] +
-                              static_cast<std::size_t>(__builtin_popcountll(below))];
+            float* entry = nullptr;
+            if (offset < fixed_count) {
+                entry = speeds + block.speeds + offset;
+            } else if (offset >= fixed_count + fan_count) {
+                entry = speeds + block.speeds + (offset - fixed_count - fan_count);
+            } else {
+                const std::size_t k = offset - fixed_count, w = k / 64, bit = k % 64;
+                const std::uint64_t word = block.incoming_fan_offsets[w];
+                if ((word >> bit) & 1u) {
+                    const std::uint64_t below = word & ((std::uint64_t{1} << bit) - 1);
+                    entry = speeds + block.speeds + fixed_count + block.speed_rank[w] +
+                            static_cast<std::size_t>(__builtin_popcountll(below));
+                }
+            }
+            if (entry != nullptr) {
+                if (*entry == kUnfilled) *entry = float_at_least(held_track_speed_bound(block.bounds, d, speed_m_s));
+                return *entry;
             }
         }
         return held_track_speed_bound(block.bounds, d, speed_m_s);

@@ -133,7 +133,8 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
     }
     // Each block's table of held-track speed bounds, while there is room:
     // every edge crossing the block runs along a fixed (or coarse) offset
-    // or along one of its incoming fan offsets.
+    // or along one of its incoming fan offsets. Each entry is computed the
+    // first time a walk asks for it.
     grid.speeds = bound_speeds_;
     grid.fixed_count = fixed;
     grid.fan_count = fans;
@@ -148,14 +149,8 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
         }
         if (bound_speeds_ == nullptr || speeds_used + fixed + incoming > capacity_.max_bound_speeds) continue;
         block.speeds = static_cast<std::uint32_t>(speeds_used);
-        float* table = bound_speeds_ + speeds_used;
-        for (std::size_t k = 0; k < fixed; ++k) *table++ = float_at_least(held_track_speed_bound(block.bounds, directions[k], speed));
-        for (std::size_t w = 0; w < LatticeBoundBlock::kWords; ++w) {
-            for (std::uint64_t bits = block.incoming_fan_offsets[w]; bits != 0; bits &= bits - 1) {
-                const std::size_t k = 64 * w + static_cast<std::size_t>(__builtin_ctzll(bits));
-                *table++ = float_at_least(held_track_speed_bound(block.bounds, directions[fixed + k], speed));
-            }
-        }
+        float* const table = bound_speeds_ + speeds_used;
+        for (std::size_t k = 0; k < fixed + incoming; ++k) table[k] = LatticeBoundGrid::kUnfilled;
         speeds_used += fixed + incoming;
     }
     const auto navigable = [&](std::uint32_t i, std::uint32_t j) {
