@@ -325,6 +325,12 @@ CurrentBounds TileCurrentModel::bounds_within(double x0_m, double y0_m, double x
         std::size_t cx0 = 0, cx1 = 0, cy0 = 0, cy1 = 0;
         cells(fx0, fx1, nx_, cx0, cx1);
         cells(fy0, fy1, ny_, cy0, cy1);
+        // A cell all of whose corners are wet at level z.
+        const auto all_wet_at = [this](std::size_t cx, std::size_t cy, std::size_t z) {
+            const std::size_t xb = std::min(cx + 1, nx_ - 1), yb = std::min(cy + 1, ny_ - 1);
+            return tile_.valid_levels[cy * nx_ + cx] > z && tile_.valid_levels[cy * nx_ + xb] > z &&
+                   tile_.valid_levels[yb * nx_ + cx] > z && tile_.valid_levels[yb * nx_ + xb] > z;
+        };
         for (std::size_t cy = cy0; cy <= cy1; ++cy) {
             for (std::size_t cx = cx0; cx <= cx1; ++cx) {
                 const std::size_t xb = std::min(cx + 1, nx_ - 1), yb = std::min(cy + 1, ny_ - 1);
@@ -335,16 +341,21 @@ CurrentBounds TileCurrentModel::bounds_within(double x0_m, double y0_m, double x
                 for (std::size_t t = 0; t < nt_; ++t) {
                     for (std::size_t z = 0; z < nz_; ++z) {
                         const std::int16_t* plane = tile_.samples + t * time_stride_ + z * level_stride_;
-                        bool all_wet = true;
-                        for (const std::size_t c : corner) all_wet = all_wet && tile_.valid_levels[c] > z;
-                        if (!all_wet) {
+                        if (!all_wet_at(cx, cy, z)) {
                             for (const std::size_t c : corner) {
                                 if (tile_.valid_levels[c] > z) visit(plane[2 * c], plane[2 * c + 1]);
                             }
                             continue;
                         }
-                        for (const double wy : ty) {
-                            for (const double wx : tx) {
+                        // The box's corners in this cell, less those on its left
+                        // or lower line that the wet cell there has visited
+                        // (the same values: bilinear agrees along a shared line).
+                        const int first_x = cx > cx0 && all_wet_at(cx - 1, cy, z) ? 1 : 0;
+                        const int first_y = cy > cy0 && all_wet_at(cx, cy - 1, z) ? 1 : 0;
+                        for (int iy = first_y; iy < 2; ++iy) {
+                            const double wy = ty[iy];
+                            for (int ix = first_x; ix < 2; ++ix) {
+                                const double wx = tx[ix];
                                 const double w[4] = {(1 - wx) * (1 - wy), wx * (1 - wy), (1 - wx) * wy, wx * wy};
                                 double u = 0.0, v = 0.0;
                                 for (int k = 0; k < 4; ++k) {
