@@ -201,6 +201,22 @@ SyntheticTile meandering_jet_tile() {
     });
 }
 
+// The meandering jet, a planner with the lattice bound (room for every
+// block's speed table) and one without, and a path buffer.
+struct JetPlanners {
+    static PlannerCapacity with_bound() {
+        PlannerCapacity capacity;
+        capacity.max_bound_blocks = 2000;
+        capacity.max_bound_speeds = 2000 * 400;
+        return capacity;
+    }
+    TestPlanner bounded{with_bound()}, plain;
+    SyntheticTile tile = meandering_jet_tile();
+    TileCurrentModel model{tile.tile, InterpolationMethods{}};
+    DiveProfileSet profiles = single_profile();
+    std::vector<PlanWaypoint> path = std::vector<PlanWaypoint>(4096);
+};
+
 }  // namespace
 
 TEST_CASE("in a tile with a jet faster than the glider, A*'s directional bounds keep Dijkstra's arrival") {
@@ -287,14 +303,11 @@ TEST_CASE("in jets faster than the glider, the lattice bound keeps Dijkstra's ar
 TEST_CASE("deferred costing and a backward pass stopped at the start keep Dijkstra's arrival and cost fewer edges") {
     // The meandering jet; a goal across it, and goals near their starts in
     // the slow water beside it (the region much larger than they need).
-    PlannerCapacity with_bound;
-    with_bound.max_bound_blocks = 2000;
-    with_bound.max_bound_speeds = 2000 * 400;
-    TestPlanner bounded(with_bound), plain;
-    const SyntheticTile s = meandering_jet_tile();
-    const TileCurrentModel model(s.tile, InterpolationMethods{});
-    const DiveProfileSet profiles = single_profile();
-    std::vector<PlanWaypoint> path(4096);
+    JetPlanners jet;
+    TestPlanner &bounded = jet.bounded, &plain = jet.plain;
+    const TileCurrentModel& model = jet.model;
+    const DiveProfileSet& profiles = jet.profiles;
+    std::vector<PlanWaypoint>& path = jet.path;
     const PlanePoint ends[][2] = {{{-20000, -70000}, {-5000, -76000}},  // south of the jet, 16 km apart
                                   {{45000, 75000}, {30000, 68000}},     // north of it
                                   {{-60000, -70000}, {40000, 70000}}};  // across it, corner to corner
@@ -325,14 +338,11 @@ TEST_CASE("deferred costing and a backward pass stopped at the start keep Dijkst
 TEST_CASE("a weighted A* arrives within its weight of the best arrival, expanding fewer vertices") {
     // The meandering jet, with and without the lattice bound; time to go
     // is what the weight bounds.
-    PlannerCapacity with_bound;
-    with_bound.max_bound_blocks = 2000;
-    with_bound.max_bound_speeds = 2000 * 400;
-    TestPlanner bounded(with_bound), plain;
-    const SyntheticTile s = meandering_jet_tile();
-    const TileCurrentModel model(s.tile, InterpolationMethods{});
-    const DiveProfileSet profiles = single_profile();
-    std::vector<PlanWaypoint> path(4096);
+    JetPlanners jet;
+    TestPlanner &bounded = jet.bounded, &plain = jet.plain;
+    const TileCurrentModel& model = jet.model;
+    const DiveProfileSet& profiles = jet.profiles;
+    std::vector<PlanWaypoint>& path = jet.path;
     const PlanePoint ends[][2] = {{{-60000, -70000}, {40000, 70000}},
                                   {{20000, 60000}, {-30000, -65000}},
                                   {{-55000, 0}, {55000, 5000}}};
