@@ -162,11 +162,15 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
     };
 
     // A vertex the mask blocks, or the lattice leaves out, is marked
-    // settled: no edge leaves it.
+    // settled (bit 0): no edge leaves it. A used vertex outside refined
+    // blocks is marked kCoarseOnly, so an edge's start is told without its
+    // block.
+    constexpr std::uint8_t kSettled = 1, kCoarseOnly = 2;
     for (std::uint32_t j = 0; j < ny; ++j) {
         for (std::uint32_t i = 0; i < nx; ++i) {
             key_[j * nx + i] = kInfinity;
-            settled_[j * nx + i] = used(i, j) && navigable(i, j) ? 0 : 1;
+            const bool in_refined_block = coarse <= 1 || grid.block_of_vertex(i, j).refined;
+            settled_[j * nx + i] = used(i, j) && navigable(i, j) ? (in_refined_block ? 0 : kCoarseOnly) : kSettled;
         }
     }
     key_[lattice] = key_[goal] = kInfinity;
@@ -217,7 +221,7 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
             cap_s = std::fmax(key_[v] - width_s, 0.0);  // (the lowest bucket's keys lie within a width of each other)
             break;
         }
-        settled_[v] = 1;
+        settled_[v] = kSettled;
         ++settled;
         if (stop_key_s == kInfinity && near_start(static_cast<long>(v % nx), static_cast<long>(v / nx))) stop_key_s = key_[v];
         const long vi = v % nx, vj = v / nx;
@@ -230,9 +234,10 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
             if (i < 0 || j < 0 || i >= static_cast<long>(nx) || j >= static_cast<long>(ny)) return true;
             const auto ui = static_cast<std::uint32_t>(i), uj = static_cast<std::uint32_t>(j);
             const std::uint32_t u = uj * nx + ui;
-            if (settled_[u]) return true;
+            const std::uint8_t state = settled_[u];
+            if (state & kSettled) return true;
             if (coarse > 1) {
-                const bool u_refined = grid.block_of_vertex(ui, uj).refined;
+                const bool u_refined = (state & kCoarseOnly) == 0;
                 if (fine ? !u_refined : u_refined && v_refined) return true;
             }
             const double time_s = grid.lattice_edge_time_bound(ui, uj, o.dx, o.dy, directions[offset], lengths_m[offset], offset);
@@ -258,6 +263,7 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
                 const LatticeOffset& o = stencil_.fan(k);
                 const long i = vi - o.dx, j = vj - o.dy;
                 if (i < 0 || j < 0 || i >= static_cast<long>(nx) || j >= static_cast<long>(ny)) continue;
+                if (settled_[static_cast<std::size_t>(j) * nx + static_cast<std::size_t>(i)] & kSettled) continue;
                 if (!grid.block_of_vertex(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)).uses_fan(k)) continue;
                 if (!relax(o, fixed + k)) return false;
             }
@@ -265,7 +271,7 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
     }
     for (std::uint32_t v = 0; v < lattice; ++v) {
         // Rounded down, so the float stays a bound.
-        float bound = static_cast<float>(settled_[v] ? key_[v] : cap_s);
+        float bound = static_cast<float>((settled_[v] & kSettled) ? key_[v] : cap_s);
         if (static_cast<double>(bound) > key_[v]) bound = std::nextafter(bound, 0.0f);
         to_go_bound_s_[v] = bound;
     }

@@ -423,14 +423,24 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
             if (flies_better(as_smoothed, candidate)) candidate = std::move(as_smoothed);
         }
         if (!flies_better(candidate, plan)) return;
-        candidate.notes.push_back("the track planned for " + fixed_text(m.speed_m_s, 2) +
-                                  " m/s cannot be flown by the glider's own steering (or fails with its estimate "
-                                  "errors); planned as for " +
-                                  fixed_text(slower.travel.speed_m_s, 2) + " m/s (ideal times are for that speed" +
-                                  (uniform ? ", on a uniform " + fixed_text(slower.lattice_spacing_m / 1000.0, 1) + " km lattice)" : ")"));
+        if (factor == 1.0) {
+            candidate.notes.push_back("the track the weighted search found (search_weight " + fixed_text(r.search_weight, 2) +
+                                      ") cannot be flown robustly by the glider's own steering; the search's best track "
+                                      "(unweighted) is planned instead");
+        } else {
+            candidate.notes.push_back("the track planned for " + fixed_text(m.speed_m_s, 2) +
+                                      " m/s cannot be flown by the glider's own steering (or fails with its estimate "
+                                      "errors); planned as for " +
+                                      fixed_text(slower.travel.speed_m_s, 2) + " m/s (ideal times are for that speed" +
+                                      (uniform ? ", on a uniform " + fixed_text(slower.lattice_spacing_m / 1000.0, 1) + " km lattice)" : ")"));
+        }
         plan = std::move(candidate);
         relink(plan);
     };
+    // A weighted search's track first gives way to the search's best one at
+    // the glider's own speed (on the Labrador shelf the weighted track needs
+    // a slower glider, the best one flies as planned).
+    if (!flies_robustly(plan) && r.search_weight > 1.0 && !m.search_weight) plan_slower(1.0, false);
     for (const double factor : {0.8, 0.65, 0.5}) {
         if (flies_robustly(plan)) break;
         plan_slower(factor, false);
