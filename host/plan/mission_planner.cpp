@@ -416,11 +416,22 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
         const std::size_t found_count = planner.smooth(space, path.data(), found.waypoint_count);
         const std::vector<PlanWaypoint> smoothed(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(found_count));
         planner.refine(space, path.data(), found_count);
-        PlannedMission candidate =
-            route_candidate(std::vector<PlanWaypoint>(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(found_count)));
+        const std::vector<PlanWaypoint> refined(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(found_count));
+        PlannedMission candidate = route_candidate(refined);
         if (!flies_robustly(candidate)) {
             PlannedMission as_smoothed = route_candidate(smoothed);
             if (flies_better(as_smoothed, candidate)) candidate = std::move(as_smoothed);
+        }
+        if (factor == 1.0 && m.extra_time_for_fewer_waypoints_s <= 0.0) {
+            // At the glider's own speed, also with fewer waypoints, as the
+            // first track was.
+            std::vector<PlanWaypoint> fewer = refined;
+            const double ideal_s = fewer.back().arrival_utc_s - r.depart_utc_s;
+            fewer.resize(planner.reduce(space, fewer.data(), fewer.size(), 2, kFewerWaypointsExtraFraction * ideal_s));
+            if (fewer.size() < refined.size()) {
+                PlannedMission reduced = route_candidate(fewer);
+                if (flies_better(reduced, candidate)) candidate = std::move(reduced);
+            }
         }
         if (!flies_better(candidate, plan)) return;
         if (factor == 1.0) {
@@ -437,12 +448,14 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
         plan = std::move(candidate);
         relink(plan);
     };
-    // A weighted search's track first gives way to the search's best one at
-    // the glider's own speed (on the Labrador shelf the weighted track needs
-    // a slower glider, the best one flies as planned).
-    if (!flies_robustly(plan) && r.search_weight > 1.0 && !m.search_weight) plan_slower(1.0, false);
+    // A weighted search's track that does not fly robustly is set against
+    // the search's best one at the glider's own speed and the first slower
+    // glider, whichever flies sooner (on the Labrador shelf the best track
+    // flies as planned; at 60W north the slower glider's is sooner).
+    const bool weighted_failed = !flies_robustly(plan) && r.search_weight > 1.0 && !m.search_weight;
+    if (weighted_failed) plan_slower(1.0, false);
     for (const double factor : {0.8, 0.65, 0.5}) {
-        if (flies_robustly(plan)) break;
+        if (flies_robustly(plan) && !(weighted_failed && factor == 0.8)) break;
         plan_slower(factor, false);
         if (!flies_robustly(plan) && r.coarse_factor > 1) plan_slower(factor, true);
     }

@@ -295,6 +295,41 @@ TEST_CASE("in currents over 2.2x the glider's speed the default lattice is 0.5 k
     check_lattice(fast, 2000.0, 3);
 }
 
+TEST_CASE("in strong currents the weighted search's plan flies no later than the search's best") {
+    // The closed-loop study's Labrador mission (bench/closed_loop_study.sh's
+    // tile): the weighted search's track needs a slower glider there, so the
+    // plan falls back to the unweighted track at the glider's own speed.
+    const std::string cmems =
+        test::shared_data_dir() + "/cmems/cmems_mod_glo_phy-cur_anfc_0.083deg_P1D-m_2024-01_100W-020E_10N-65N.nc";
+    REQUIRE_MESSAGE(std::filesystem::exists(cmems), "missing " << cmems << " (CI always has ../shared/data)");
+    TileRequest request;
+    request.region = GeoBox{52.0, -56.6, 55.5, -51.4};
+    request.spacing_m = 2000;
+    request.depth_min_m = 0.0;
+    request.depth_max_m = 200.0;
+    TileBuildReport report;
+    const LoadedTile tile = load_tile_bytes(encode_tile(build_tile(open_forecast({cmems}, {}), request, report)), "cmems");
+    Mission mission;
+    mission.start = GeoPosition{53.0, -55.0};
+    mission.goal = GeoPosition{54.5, -53.0};
+    mission.depart_utc_s = parse_iso8601_utc("2024-01-01T00:00:00Z", "test");
+    mission.dive.max_depth_m = 200.0;
+    const MissionField field(tile, mission);
+    const PlannedMission weighted = plan_mission(tile, field, mission);
+    Mission exact_mission = mission;
+    exact_mission.search_weight = 1.0;
+    const PlannedMission exact = plan_mission(tile, field, exact_mission);
+    CHECK(weighted.request.search_weight == 1.1);
+    REQUIRE(weighted.flight.arrived());
+    REQUIRE(exact.flight.arrived());
+    const double weighted_days = (weighted.flight.arrival_utc_s - *mission.depart_utc_s) / 86400.0;
+    const double exact_days = (exact.flight.arrival_utc_s - *mission.depart_utc_s) / 86400.0;
+    bool gave_way = false;
+    for (const std::string& note : weighted.notes) gave_way = gave_way || note.find("the search's best track") != std::string::npos;
+    MESSAGE("flown: " << weighted_days << " days by default, " << exact_days << " unweighted; gave way: " << gave_way);
+    CHECK(weighted_days <= exact_days + 1e-9);
+}
+
 TEST_CASE("mission files: unknown keys and wrong types are refused, naming the key") {
     const test::TemporaryFolder folder;
     const auto write = [&](const std::string& text) {
