@@ -224,8 +224,8 @@ void add_plan_command(CLI::App& app) {
         "Every mission-file key is documented in fixtures/demo/mission.toml; flags override the file.\n"
         "Defaults: region = start-goal box + 50 km, clipped to the forecast; lattice = the forecast's spacing\n"
         "(1-5 km) with 32 directions (within 1% of finer settings, docs/planning.md); where the currents exceed\n"
-        "2.2x the glider's speed, 0.5 km with 16 directions where they may beat the glider and 2 km elsewhere,\n"
-        "searched by A* weighted 1.1; A*; bilinear/linear/linear.");
+        "2.2x the glider's speed, 0.5 km with 16 directions where they may beat the glider and 2 km elsewhere;\n"
+        "A* (weighted 1.1 in strong currents); bilinear/linear/linear.");
     c->add_option("forecast", o->inputs, "a tile file, or netCDF file(s) or URL(s) converted on the fly")->required()->check(file_or_url());
     c->add_option("--out,-o", o->out, "output folder (replaced whole, only when the plan succeeded)")->required();
     c->add_option("--mission,-m", o->mission_file, "mission file (TOML)")->check(CLI::ExistingFile);
