@@ -111,10 +111,10 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
             }
         }
     }
-    constexpr long kMaxAround = kMaxFanRadius;  // (blocks of at least one step)
-    std::uint64_t ring[2 * kMaxAround + 1][kWords];
+    // (around <= fan_radius <= kMaxFanRadius: blocks are at least a step.)
+    std::uint64_t ring[2 * kMaxFanRadius + 1][kWords];
     const long ring_size = 2 * around + 1;
-    for (long bi = 0; bi < static_cast<long>(bnx) && around <= kMaxAround; ++bi) {
+    for (long bi = 0; bi < static_cast<long>(bnx); ++bi) {
         const auto row_union = [&](long bj) { return bound_blocks_[bj * bnx + bi].incoming_fan_offsets; };
         for (long nj = 0; nj < around && nj < static_cast<long>(bny); ++nj) {
             for (std::size_t w = 0; w < kWords; ++w) ring[nj % ring_size][w] = row_union(nj)[w];
@@ -170,7 +170,8 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
         for (std::uint32_t i = 0; i < nx; ++i) {
             key_[j * nx + i] = kInfinity;
             const bool in_refined_block = coarse <= 1 || grid.block_of_vertex(i, j).refined;
-            settled_[j * nx + i] = used(i, j) && navigable(i, j) ? (in_refined_block ? 0 : kCoarseOnly) : kSettled;
+            const bool used_here = in_refined_block || on_coarse_lattice(i, j);  // (used(i, j))
+            settled_[j * nx + i] = used_here && navigable(i, j) ? (in_refined_block ? 0 : kCoarseOnly) : kSettled;
         }
     }
     key_[lattice] = key_[goal] = kInfinity;

@@ -398,7 +398,9 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
     // refined or, failing that, as smoothed.
     // In strong currents each slower glider is planned on the refined
     // lattice and, if that does not fly robustly, on the uniform 1 km one.
-    const auto plan_slower = [&](double factor, bool uniform) {
+    // plan_again(factor, uniform): planned for factor x the glider's speed
+    // (1: its own, after a weighted track), kept if it flies sooner.
+    const auto plan_again = [&](double factor, bool uniform) {
         PlanRequest slower = r;
         slower.travel.speed_m_s = m.speed_m_s * factor;
         // The search's best (unless the mission gave a weight): which route
@@ -453,11 +455,11 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
     // glider, whichever flies sooner (on the Labrador shelf the best track
     // flies as planned; at 60W north the slower glider's is sooner).
     const bool weighted_failed = !flies_robustly(plan) && r.search_weight > 1.0 && !m.search_weight;
-    if (weighted_failed) plan_slower(1.0, false);
+    if (weighted_failed) plan_again(1.0, false);
     for (const double factor : {0.8, 0.65, 0.5}) {
         if (flies_robustly(plan) && !(weighted_failed && factor == 0.8)) break;
-        plan_slower(factor, false);
-        if (!flies_robustly(plan) && r.coarse_factor > 1) plan_slower(factor, true);
+        plan_again(factor, false);
+        if (!flies_robustly(plan) && r.coarse_factor > 1) plan_again(factor, true);
     }
     plan.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     relink(plan);

@@ -304,27 +304,23 @@ TEST_CASE("deferred costing and a backward pass stopped at the start keep Dijkst
     // The meandering jet; a goal across it, and goals near their starts in
     // the slow water beside it (the region much larger than they need).
     JetPlanners jet;
-    TestPlanner &bounded = jet.bounded, &plain = jet.plain;
-    const TileCurrentModel& model = jet.model;
-    const DiveProfileSet& profiles = jet.profiles;
-    std::vector<PlanWaypoint>& path = jet.path;
     const PlanePoint ends[][2] = {{{-20000, -70000}, {-5000, -76000}},  // south of the jet, 16 km apart
                                   {{45000, 75000}, {30000, 68000}},     // north of it
                                   {{-60000, -70000}, {40000, 70000}}};  // across it, corner to corner
     std::uint64_t deferred = 0;
     for (const auto& end : ends) {
         CAPTURE(end[0].x_m);
-        PlanRequest r = request_for(profiles, end[0], end[1], 68000, 88000, 2000, 2);
+        PlanRequest r = request_for(jet.profiles, end[0], end[1], 68000, 88000, 2000, 2);
         r.algorithm = SearchAlgorithm::dijkstra;
-        const PlanResult dijkstra = plain.plan(model, r, path.data(), path.size());
+        const PlanResult dijkstra = jet.plain.plan(jet.model, r, jet.path.data(), jet.path.size());
         r.algorithm = SearchAlgorithm::astar;
-        const PlanResult astar = plain.plan(model, r, path.data(), path.size());
-        const PlanResult bound = bounded.plan(model, r, path.data(), path.size());
+        const PlanResult astar = jet.plain.plan(jet.model, r, jet.path.data(), jet.path.size());
+        const PlanResult bound = jet.bounded.plan(jet.model, r, jet.path.data(), jet.path.size());
         REQUIRE(dijkstra.status == PlanStatus::reached);
         REQUIRE(bound.status == PlanStatus::reached);
         CHECK(bound.arrival_utc_s == doctest::Approx(dijkstra.arrival_utc_s).epsilon(1e-9));
         CHECK(bound.edges_evaluated < astar.edges_evaluated);
-        const auto vertices = static_cast<std::uint64_t>(bounded.space.lattice_nx()) * bounded.space.lattice_ny();
+        const auto vertices = static_cast<std::uint64_t>(jet.bounded.space.lattice_nx()) * jet.bounded.space.lattice_ny();
         MESSAGE("bound pass settled " << bound.bound_expansions << " of " << vertices << " vertices; "
                                       << bound.deferred_expansions << " returns for deferred edges; "
                                       << bound.edges_evaluated << " edges costed against " << astar.edges_evaluated);
@@ -339,23 +335,19 @@ TEST_CASE("a weighted A* arrives within its weight of the best arrival, expandin
     // The meandering jet, with and without the lattice bound; time to go
     // is what the weight bounds.
     JetPlanners jet;
-    TestPlanner &bounded = jet.bounded, &plain = jet.plain;
-    const TileCurrentModel& model = jet.model;
-    const DiveProfileSet& profiles = jet.profiles;
-    std::vector<PlanWaypoint>& path = jet.path;
     const PlanePoint ends[][2] = {{{-60000, -70000}, {40000, 70000}},
                                   {{20000, 60000}, {-30000, -65000}},
                                   {{-55000, 0}, {55000, 5000}}};
-    for (TestPlanner* planner : {&bounded, &plain}) {
+    for (TestPlanner* planner : {&jet.bounded, &jet.plain}) {
         for (const double weight : {1.1, 1.5}) {
             std::uint64_t exact_expansions = 0, weighted_expansions = 0;
             for (const auto& end : ends) {
                 CAPTURE(weight);
                 CAPTURE(end[0].x_m);
-                PlanRequest r = request_for(profiles, end[0], end[1], 68000, 88000, 2000, 2);
-                const PlanResult exact = planner->plan(model, r, path.data(), path.size());
+                PlanRequest r = request_for(jet.profiles, end[0], end[1], 68000, 88000, 2000, 2);
+                const PlanResult exact = planner->plan(jet.model, r, jet.path.data(), jet.path.size());
                 r.search_weight = weight;
-                const PlanResult weighted = planner->plan(model, r, path.data(), path.size());
+                const PlanResult weighted = planner->plan(jet.model, r, jet.path.data(), jet.path.size());
                 REQUIRE(exact.status == PlanStatus::reached);
                 REQUIRE(weighted.status == PlanStatus::reached);
                 const double best_s = exact.arrival_utc_s - r.depart_utc_s, found_s = weighted.arrival_utc_s - r.depart_utc_s;
@@ -364,7 +356,7 @@ TEST_CASE("a weighted A* arrives within its weight of the best arrival, expandin
                 exact_expansions += exact.expansions;
                 weighted_expansions += weighted.expansions;
             }
-            const std::string bounds = planner == &bounded ? "lattice bound" : "field bounds";
+            const std::string bounds = planner == &jet.bounded ? "lattice bound" : "field bounds";
             MESSAGE(bounds << ", weight " << weight << ": " << weighted_expansions << " expansions against " << exact_expansions);
             CHECK(weighted_expansions < exact_expansions);
         }
