@@ -37,6 +37,14 @@ double held_track_speed_bound(const CurrentBounds& bounds, const BoundDirection&
     return speed > 0.0 ? speed : 0.0;
 }
 
+double fastest_held_track_speed_bound(const CurrentBounds& bounds, double speed_m_s) {
+    if (!bounds.water) return 0.0;
+    double most_along = 0.0;
+    for (const float along : bounds.along_m_s) most_along = std::fmax(most_along, static_cast<double>(along));
+    // (With a margin for the rounding of the bounds it is compared with.)
+    return (speed_m_s + most_along / std::cos(kPi / kBoundDirections)) * (1.0 + 1e-6);
+}
+
 double LatticeBoundGrid::edge_time_bound(double i0, double j0, double i1, double j1, const BoundDirection& d,
                                          double length_m) const {
     constexpr double kInfinity = std::numeric_limits<double>::infinity();

@@ -28,6 +28,11 @@ inline double along_bound_m_s(const CurrentBounds& bounds, const BoundDirection&
     return d.a * bounds.along_m_s[d.k] + d.b * bounds.along_m_s[next];
 }
 
+// At least held_track_speed_bound along every direction where the current
+// obeys `bounds`: V + most(e_k . c) / cos(pi / kBoundDirections) (a bound
+// direction's weights a + b are at most the divisor's inverse).
+double fastest_held_track_speed_bound(const CurrentBounds& bounds, double speed_m_s);
+
 // The most ground speed a glider of through-water speed V makes holding a
 // track along d where the current obeys `bounds`: sqrt(V^2 - m^2) + the most
 // e . c, where m is the least cross-track current the bounds allow; 0 when
@@ -45,6 +50,10 @@ struct LatticeBoundBlock {
     std::uint64_t incoming_fan_offsets[kWords] = {};
     // Every vertex of the block is used (PlanRequest::coarse_factor).
     bool refined = true;
+    // At most the time per metre of any lattice edge from a vertex here:
+    // the inverse of a bound on every held-track speed bound of the blocks
+    // such an edge may cross (0: none known).
+    float least_pace_s_per_m = 0.0f;
     // Where the grid's speed table holds this block's held-track speed
     // bounds: one per fixed offset, then one per incoming fan offset in bit
     // order (speed_rank: the incoming offsets in the words before);

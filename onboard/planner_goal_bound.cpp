@@ -1,6 +1,8 @@
 // Planner::bound_times_to_goal: A*'s lower bound on the time to the goal in
 // strong currents, computed over the search's own lattice (planner.hpp).
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 
 #include "held_track_bound.hpp"
@@ -11,6 +13,20 @@ namespace glidepath {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// Replaces each of at(0) .. at(n - 1) by the least of the values within
+// `radius` places of it (ring: room for 2 radius + 1 values).
+template <typename At>
+void least_within(At at, long n, long radius, float* ring) {
+    const long size = 2 * radius + 1;
+    for (long k = 0; k < radius && k < n; ++k) ring[k % size] = at(k);
+    for (long k = 0; k < n; ++k) {
+        if (k + radius < n) ring[(k + radius) % size] = at(k + radius);  // (the ring holds the originals from k - radius)
+        float least = std::numeric_limits<float>::infinity();
+        for (long m = k > radius ? k - radius : 0; m <= k + radius && m < n; ++m) least = std::fmin(least, ring[m % size]);
+        at(k) = least;
+    }
+}
 
 }  // namespace
 
@@ -84,6 +100,31 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
                 }
             }
         }
+    }
+    // Each block's least pace: the inverse of its fastest held-track speed
+    // bound, then the least over the blocks an edge from it may cross (all
+    // within `pace_reach` blocks: no offset runs more than reach_steps along
+    // an axis).
+    int reach_steps = 0;
+    for (std::size_t k = 0; k < fixed + fans + coarse_count_; ++k) {
+        const LatticeOffset& o = k < fixed + fans ? stencil_.offset(k) : coarse_offsets_[k - fixed - fans];
+        reach_steps = std::max({reach_steps, std::abs(static_cast<int>(o.dx)), std::abs(static_cast<int>(o.dy))});
+    }
+    const long pace_reach = (reach_steps + static_cast<long>(steps) - 1) / static_cast<long>(steps);
+    constexpr long kMaxPaceReach = 16;
+    for (std::uint32_t b = 0; b < bnx * bny; ++b) {
+        LatticeBoundBlock& block = bound_blocks_[b];
+        const double fastest_m_s = fastest_held_track_speed_bound(block.bounds, speed);
+        float pace = fastest_m_s > 0.0 ? static_cast<float>(1.0 / fastest_m_s) : std::numeric_limits<float>::infinity();
+        if (fastest_m_s > 0.0 && static_cast<double>(pace) * fastest_m_s > 1.0) pace = std::nextafter(pace, 0.0f);  // (rounded down)
+        block.least_pace_s_per_m = pace_reach <= kMaxPaceReach ? pace : 0.0f;  // (farther: no pace is known)
+    }
+    float pace_ring[2 * kMaxPaceReach + 1];
+    for (std::uint32_t bj = 0; bj < bny && pace_reach <= kMaxPaceReach; ++bj) {
+        least_within([&](long bi) -> float& { return bound_blocks_[bj * bnx + bi].least_pace_s_per_m; }, bnx, pace_reach, pace_ring);
+    }
+    for (std::uint32_t bi = 0; bi < bnx && pace_reach <= kMaxPaceReach; ++bi) {
+        least_within([&](long bj) -> float& { return bound_blocks_[bj * bnx + bi].least_pace_s_per_m; }, bny, pace_reach, pace_ring);
     }
     LatticeBoundGrid& grid = bound_grid_;
     grid.blocks = bound_blocks_;
@@ -241,6 +282,9 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
                 const bool u_refined = (state & kCoarseOnly) == 0;
                 if (fine ? !u_refined : u_refined && v_refined) return true;
             }
+            // (No better through v even at the least pace: not costed.)
+            const double least_s = lengths_m[offset] * grid.block_of_vertex(ui, uj).least_pace_s_per_m;
+            if (!(key_[v] + (least_s < longest_s ? least_s : longest_s) < key_[u])) return true;
             const double time_s = grid.lattice_edge_time_bound(ui, uj, o.dx, o.dy, directions[offset], lengths_m[offset], offset);
             if (time_s == kInfinity) return true;
             const double candidate = key_[v] + (time_s < longest_s ? time_s : longest_s);

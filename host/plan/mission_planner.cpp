@@ -5,6 +5,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <new>
+
+#include <sys/mman.h>
 
 #include "common/utc_time.hpp"
 #include "lattice_stencil.hpp"
@@ -55,6 +58,19 @@ TransverseMercator frame_of(const LoadedTile& tile) {
     return tile_frame(tile.tile.header);
 }
 
+// Memory of at least `bytes` in whole 2 MiB pages, which the kernel is asked
+// to back with huge pages (where it does, a search over millions of
+// vertices takes a fraction of the page faults and TLB misses); freed with
+// std::free.
+std::uint8_t* huge_page_memory(std::size_t bytes) {
+    constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
+    const std::size_t rounded = (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
+    void* memory = std::aligned_alloc(kHugePageBytes, rounded);
+    if (memory == nullptr) throw std::bad_alloc();
+    (void)madvise(memory, rounded, MADV_HUGEPAGE);  // (only advice: without huge pages it runs as before)
+    return static_cast<std::uint8_t*>(memory);
+}
+
 // A planner and its planning space with their memory, sized for a
 // request's lattice and navigability mask; paths of up to `max_waypoints`
 // (0: as many as the lattice has vertices, plus start and goal, up to
@@ -75,17 +91,20 @@ struct SizedPlanner {
         // (Left uninitialised: the planner and space write what they read,
         // and pages a plan never touches are never faulted in.)
         const std::size_t planner_bytes = Planner::required_bytes(capacity);
-        planner_memory.reset(new std::uint8_t[planner_bytes]);
+        planner_memory.reset(huge_page_memory(planner_bytes));
         const auto mask_cells = static_cast<std::uint32_t>(size.mask_cells());
         const std::size_t space_bytes = PlanningSpace::required_bytes(mask_cells);
-        space_memory.reset(new std::uint8_t[space_bytes]);
+        space_memory.reset(huge_page_memory(space_bytes));
         if (planner.setup(planner_memory.get(), planner_bytes, capacity) != Status::ok ||
             space.setup(space_memory.get(), space_bytes, mask_cells) != Status::ok) {
             throw InternalError("planner set-up failed");
         }
         path.resize(capacity.max_waypoints);
     }
-    std::unique_ptr<std::uint8_t[]> planner_memory, space_memory;
+    struct FreeMemory {
+        void operator()(std::uint8_t* memory) const { std::free(memory); }
+    };
+    std::unique_ptr<std::uint8_t[], FreeMemory> planner_memory, space_memory;
     Planner planner;
     PlanningSpace space;
     std::vector<PlanWaypoint> path;

@@ -93,6 +93,40 @@ TEST_CASE("the held-track speed bound is at least every ground speed the bounded
     CHECK(held_track_speed_bound(dry, bound_direction(1, 0), speed) == 0.0);
 }
 
+TEST_CASE("the fastest held-track speed bound is at least the bound along every direction, and within 2% of the most of them") {
+    std::mt19937 random(29);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const double speed = 0.3;
+    for (int trial = 0; trial < 200; ++trial) {
+        const double strength = trial % 2 ? 2.0 * unit(random) : 0.2 * unit(random);
+        const double heading = 6.283185307179586 * unit(random);
+        std::vector<CurrentSample> currents;
+        for (int k = 0; k < 1 + trial % 4; ++k) {
+            const double s = strength * (0.8 + 0.4 * unit(random)), h = heading + 0.5 * (unit(random) - 0.5);
+            currents.push_back(CurrentSample{s * std::cos(h), s * std::sin(h), SampleStatus::ok});
+        }
+        const CurrentBounds bounds = bounds_of(currents);
+        const double fastest = fastest_held_track_speed_bound(bounds, speed);
+        // Every direction, the sectors' middles among them (where a bound
+        // direction's weights sum to the most).
+        double most = 0.0;
+        for (int direction = 0; direction < 64 * kBoundDirections; ++direction) {
+            const double a = 6.283185307179586 * (direction + 0.5) / (64 * kBoundDirections);
+            const double bound = held_track_speed_bound(bounds, bound_direction(std::cos(a), std::sin(a)), speed);
+            CHECK(bound <= fastest);
+            most = std::fmax(most, bound);
+        }
+        // And not far above V plus the fastest current.
+        double fastest_current = 0.0;
+        for (const CurrentSample& c : currents) fastest_current = std::fmax(fastest_current, std::hypot(c.u_m_s, c.v_m_s));
+        CHECK(fastest <= 1.02 * (speed + fastest_current) + 1e-6);
+        CHECK(fastest >= speed + fastest_current * std::cos(0.25));  // (the currents lie within 0.25 rad of their heading)
+    }
+    CurrentBounds dry;
+    dry.water = false;
+    CHECK(fastest_held_track_speed_bound(dry, speed) == 0.0);
+}
+
 TEST_CASE("Dial's buckets give the binary heap's Dijkstra distances on random graphs") {
     std::mt19937 random(23);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
