@@ -96,6 +96,10 @@ public:
     // False when every sample is the same at all depths (one level): a leg's
     // cost is then the same for every dive profile, and is computed once.
     virtual bool varies_with_depth() const { return true; }
+    // False when seabed_depth_m is +infinity wherever sample finds water and
+    // negative elsewhere (one level: no seabed within the forecast's reach):
+    // a sample's status then tells water from land without the seabed.
+    virtual bool has_seabed_depths() const { return true; }
     // The forecast's time span (UTC seconds); a steady field spans all time.
     virtual double first_time_utc_s() const { return -std::numeric_limits<double>::infinity(); }
     virtual double last_time_utc_s() const { return std::numeric_limits<double>::infinity(); }

@@ -82,6 +82,7 @@ public:
         return amplitude_ * forecast_.directional_bound_m_s(ex, ey) + added_m_s_;
     }
     bool varies_with_depth() const override { return forecast_.varies_with_depth(); }
+    bool has_seabed_depths() const override { return forecast_.has_seabed_depths(); }
     // The forecast's times and the same shifted by the lag: a fix at the
     // forecast's first step is inside whichever way the lag goes (outside
     // the shifted times the forecast's end steps are held).

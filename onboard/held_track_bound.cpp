@@ -136,7 +136,7 @@ double LatticeBoundGrid::lattice_edge_time_bound(std::uint32_t i0, std::uint32_t
         const double piece_m = (t_next - t) * length_m;
         if (piece_m > 0.0) {
             const double ground_m_s = speed_bound(blocks[y.block * nx + x.block], offset, d);
-            fastest_m_s = std::fmax(fastest_m_s, ground_m_s);
+            if (ground_m_s > fastest_m_s) fastest_m_s = ground_m_s;  // (not fmax: a call, and no NaN here)
             if (piece_m > step_limit_m) {
                 if (ground_m_s <= 0.0) return kInfinity;  // a sample lies where no track is held
                 sampled_s += (piece_m - step_limit_m) / ground_m_s;
@@ -149,7 +149,8 @@ double LatticeBoundGrid::lattice_edge_time_bound(std::uint32_t i0, std::uint32_t
         if (y.next <= t_next) cross(y, j0, dy);
     }
     if (fastest_m_s <= 0.0) return kInfinity;
-    return std::fmax(length_m / fastest_m_s, sampled_s);
+    const double fastest_s = length_m / fastest_m_s;
+    return fastest_s > sampled_s ? fastest_s : sampled_s;
 }
 
 }  // namespace glidepath

@@ -39,6 +39,19 @@ double fastest_held_track_speed_bound(const CurrentBounds& bounds, double speed_
 // no current they allow lets it hold the track (m > V, or no water).
 double held_track_speed_bound(const CurrentBounds& bounds, const BoundDirection& d, double speed_m_s);
 
+// The number of bits set in `word`, inline (__builtin_popcountll is a
+// library call where the target has no popcount instruction).
+inline std::size_t bits_set(std::uint64_t word) {
+#if defined(__POPCNT__) || defined(__aarch64__)
+    return static_cast<std::size_t>(__builtin_popcountll(word));
+#else
+    word -= (word >> 1) & 0x5555555555555555ULL;
+    word = (word & 0x3333333333333333ULL) + ((word >> 2) & 0x3333333333333333ULL);
+    word = (word + (word >> 4)) & 0x0F0F0F0F0F0F0F0FULL;
+    return static_cast<std::size_t>((word * 0x0101010101010101ULL) >> 56);
+#endif
+}
+
 // A block of lattice vertices, for the planner's bound on the time to the
 // goal: the current's bounds over its area, and the fan offsets (bit k:
 // fan(k)) a vertex there may use.
@@ -99,7 +112,7 @@ struct LatticeBoundGrid {
                 if ((word >> bit) & 1u) {
                     const std::uint64_t below = word & ((std::uint64_t{1} << bit) - 1);
                     entry = speeds + block.speeds + fixed_count + block.speed_rank[w] +
-                            static_cast<std::size_t>(__builtin_popcountll(below));
+                            bits_set(below);
                 }
             }
             if (entry != nullptr) {

@@ -121,10 +121,12 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
     }
     float pace_ring[2 * kMaxPaceReach + 1];
     for (std::uint32_t bj = 0; bj < bny && pace_reach <= kMaxPaceReach; ++bj) {
-        least_within([&](long bi) -> float& { return bound_blocks_[bj * bnx + bi].least_pace_s_per_m; }, bnx, pace_reach, pace_ring);
+        const auto row_pace = [&](long bi) -> float& { return bound_blocks_[std::size_t{bj} * bnx + static_cast<std::size_t>(bi)].least_pace_s_per_m; };
+        least_within(row_pace, bnx, pace_reach, pace_ring);
     }
     for (std::uint32_t bi = 0; bi < bnx && pace_reach <= kMaxPaceReach; ++bi) {
-        least_within([&](long bj) -> float& { return bound_blocks_[bj * bnx + bi].least_pace_s_per_m; }, bny, pace_reach, pace_ring);
+        const auto column_pace = [&](long bj) -> float& { return bound_blocks_[static_cast<std::size_t>(bj) * bnx + bi].least_pace_s_per_m; };
+        least_within(column_pace, bny, pace_reach, pace_ring);
     }
     LatticeBoundGrid& grid = bound_grid_;
     grid.blocks = bound_blocks_;
@@ -186,7 +188,7 @@ bool Planner::bound_times_to_goal(const PlanningSpace& space, bool fan, std::uin
         std::size_t incoming = 0;
         for (std::size_t w = 0; w < LatticeBoundBlock::kWords; ++w) {
             block.speed_rank[w] = static_cast<std::uint16_t>(incoming);
-            incoming += static_cast<std::size_t>(__builtin_popcountll(block.incoming_fan_offsets[w]));
+            incoming += bits_set(block.incoming_fan_offsets[w]);
         }
         if (bound_speeds_ == nullptr || speeds_used + fixed + incoming > capacity_.max_bound_speeds) continue;
         block.speeds = static_cast<std::uint32_t>(speeds_used);

@@ -23,7 +23,12 @@ TileCurrentModel::TileCurrentModel(const tile::Tile& tile, InterpolationMethods 
       nt_(tile.header.nt),
       level_stride_(2 * nx_ * ny_),
       time_stride_(2 * nx_ * ny_ * nz_),
-      max_speed_cache_m_s_(max_speed_m_s) {}
+      max_speed_cache_m_s_(max_speed_m_s) {
+    for (int k = 0; k < kBoundDirections / 2; ++k) {
+        bound_cos_[k] = std::cos(2.0 * kPi * k / kBoundDirections);
+        bound_sin_[k] = std::sin(2.0 * kPi * k / kBoundDirections);
+    }
+}
 
 void TileCurrentModel::note_if_beyond_window(double fx, double fy) const {
     const tile::TileHeader& h = tile_.header;
@@ -197,11 +202,26 @@ CurrentSample TileCurrentModel::sample(double x_m, double y_m, double depth_m, d
         const std::size_t o10 = t1 * time_stride_ + z0 * level_stride_, o11 = t1 * time_stride_ + z1 * level_stride_;
         const double p00 = (1.0 - wt) * (1.0 - wz), p01 = (1.0 - wt) * wz, p10 = wt * (1.0 - wz), p11 = wt * wz;
         double sum_u = 0.0, sum_v = 0.0;
-        for (int k = 0; k < st.count; ++k) {
-            const std::int16_t* cell = tile_.samples + 2 * st.cells[k];
-            const double w = st.weights[k];
-            sum_u += w * (p00 * cell[o00] + p01 * cell[o01] + p10 * cell[o10] + p11 * cell[o11]);
-            sum_v += w * (p00 * cell[o00 + 1] + p01 * cell[o01 + 1] + p10 * cell[o10 + 1] + p11 * cell[o11 + 1]);
+        // (One level, or one step, leaves terms of weight 0 out: the same sums.)
+        if (z1 == z0 && t1 == t0) {
+            for (int k = 0; k < st.count; ++k) {
+                const std::int16_t* cell = tile_.samples + 2 * st.cells[k] + o00;
+                sum_u += st.weights[k] * (p00 * cell[0]);
+                sum_v += st.weights[k] * (p00 * cell[1]);
+            }
+        } else if (z1 == z0) {
+            for (int k = 0; k < st.count; ++k) {
+                const std::int16_t* cell = tile_.samples + 2 * st.cells[k];
+                sum_u += st.weights[k] * (p00 * cell[o00] + p10 * cell[o10]);
+                sum_v += st.weights[k] * (p00 * cell[o00 + 1] + p10 * cell[o10 + 1]);
+            }
+        } else {
+            for (int k = 0; k < st.count; ++k) {
+                const std::int16_t* cell = tile_.samples + 2 * st.cells[k];
+                const double w = st.weights[k];
+                sum_u += w * (p00 * cell[o00] + p01 * cell[o01] + p10 * cell[o10] + p11 * cell[o11]);
+                sum_v += w * (p00 * cell[o00 + 1] + p01 * cell[o01 + 1] + p10 * cell[o10 + 1] + p11 * cell[o11 + 1]);
+            }
         }
         u = sum_u;
         v = sum_v;
@@ -264,10 +284,10 @@ double TileCurrentModel::directional_bound_m_s(double ex, double ey) const {
 CurrentBounds TileCurrentModel::bounds_within(double x0_m, double y0_m, double x1_m, double y1_m) const {
     const tile::TileHeader& h = tile_.header;
     constexpr int kHalf = kBoundDirections / 2;
-    double cos_k[kHalf], sin_k[kHalf], most[kHalf], least[kHalf];
+    const double* const cos_k = bound_cos_;
+    const double* const sin_k = bound_sin_;
+    double most[kHalf], least[kHalf];
     for (int k = 0; k < kHalf; ++k) {
-        cos_k[k] = std::cos(2.0 * kPi * k / kBoundDirections);
-        sin_k[k] = std::sin(2.0 * kPi * k / kBoundDirections);
         most[k] = -std::numeric_limits<double>::infinity();
         least[k] = std::numeric_limits<double>::infinity();
     }

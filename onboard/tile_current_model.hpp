@@ -47,6 +47,7 @@ public:
     // so no sample is faster than the tile's largest current.
     double speed_bound_m_s() const override;
     bool varies_with_depth() const override { return nz_ > 1; }
+    bool has_seabed_depths() const override { return nz_ > 1; }
     // From the largest e_k . c over the tile for 16 directions e_k (scanned
     // when first asked): e between e_k and e_k+1 is a e_k + b e_k+1 with
     // a, b >= 0, so a M_k + b M_k+1 bounds it; the weights are convex.
@@ -107,6 +108,7 @@ private:
     std::size_t level_stride_;  // samples between consecutive levels
     std::size_t time_stride_;   // samples between consecutive time steps
     mutable double max_speed_cache_m_s_;  // negative until scanned
+    double bound_cos_[kBoundDirections / 2] = {}, bound_sin_[kBoundDirections / 2] = {};  // bound direction k's, for bounds_within
     mutable double directional_max_m_s_[kBoundDirections] = {};
     mutable bool directional_scanned_ = false;
     mutable bool sampled_beyond_window_ = false;

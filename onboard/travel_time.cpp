@@ -1,6 +1,7 @@
 #include "travel_time.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace glidepath {
 
@@ -14,11 +15,13 @@ struct GroundSpeed {
     SampleStatus status = SampleStatus::ok;
 };
 
-// Ground speed along unit direction (dx, dy) at a point, depth and time.
-GroundSpeed ground_speed(const CurrentField& field, double x, double y, double nominal_depth_m, double t,
+// Ground speed along unit direction (dx, dy) at a point, depth and time;
+// `seabed`: field.has_seabed_depths() (where false, the sample's status
+// alone says whether there is water).
+GroundSpeed ground_speed(const CurrentField& field, bool seabed, double x, double y, double nominal_depth_m, double t,
                          double dx, double dy, const TravelSettings& settings) {
     GroundSpeed result;
-    const double seabed_m = field.seabed_depth_m(x, y);
+    const double seabed_m = seabed ? field.seabed_depth_m(x, y) : std::numeric_limits<double>::infinity();
     const double allowed_m = seabed_m - settings.altitude_margin_m;
     if (seabed_m < 0.0 || allowed_m < 0.0) {
         result.outcome = LegOutcome::not_navigable;
@@ -96,9 +99,10 @@ LegTime travel_time_segment(const CurrentField& field, PlanePoint from, PlanePoi
     double t = t_start_utc_s;
     double s = 0.0;
     double previous_speed_m_s = speed_hint_m_s;
+    const bool seabed = field.has_seabed_depths();
     if (!(previous_speed_m_s > 0.0)) {
         // No hint: sample the start once to time the first step.
-        const GroundSpeed start = ground_speed(field, from.x_m, from.y_m, from_depth_m, t, dx, dy, settings);
+        const GroundSpeed start = ground_speed(field, seabed, from.x_m, from.y_m, from_depth_m, t, dx, dy, settings);
         if (start.outcome != LegOutcome::passable) return blocked(start);
         previous_speed_m_s = start.speed_m_s;
     }
@@ -111,7 +115,7 @@ LegTime travel_time_segment(const CurrentField& field, PlanePoint from, PlanePoi
         // there if it keeps the previous step's speed.
         const double s_mid = s + 0.5 * step_m;
         const double t_mid_estimate = t + 0.5 * step_m / previous_speed_m_s;
-        const GroundSpeed mid = ground_speed(field, from.x_m + dx * s_mid, from.y_m + dy * s_mid,
+        const GroundSpeed mid = ground_speed(field, seabed, from.x_m + dx * s_mid, from.y_m + dy * s_mid,
                                              from_depth_m + (to_depth_m - from_depth_m) * (s_mid / length_m),
                                              t_mid_estimate, dx, dy, settings);
         if (mid.outcome != LegOutcome::passable) return blocked(mid);

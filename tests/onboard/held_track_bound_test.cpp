@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <vector>
 
@@ -29,6 +30,17 @@ CurrentBounds bounds_of(const std::vector<CurrentSample>& currents) {
 }
 
 }  // namespace
+
+TEST_CASE("bits_set counts the bits of a word as a bit-by-bit count does") {
+    std::mt19937_64 random(3);
+    std::vector<std::uint64_t> words = {0, 1, ~std::uint64_t{0}, std::uint64_t{1} << 63, 0x5555555555555555ULL};
+    for (int k = 0; k < 200; ++k) words.push_back(random() & random());  // (sparser than one draw)
+    for (const std::uint64_t word : words) {
+        std::size_t count = 0;
+        for (int bit = 0; bit < 64; ++bit) count += (word >> bit) & 1u;
+        CHECK(bits_set(word) == count);
+    }
+}
 
 TEST_CASE("a direction is split over the two bound directions beside it with non-negative weights") {
     std::mt19937 random(5);

@@ -219,6 +219,64 @@ TEST_CASE("a leg on land or beyond the tile is not navigable") {
     CHECK(outside.blocking_status == SampleStatus::outside_region);
 }
 
+namespace {
+
+// A field as `inner` is, but saying it has seabed depths: every leg sample
+// then looks the seabed up, as for a field of many levels.
+class SeabedLookedUp final : public CurrentField {
+public:
+    explicit SeabedLookedUp(const CurrentField& inner) : inner_(inner) {}
+    CurrentSample sample(double x, double y, double z, double t) const override { return inner_.sample(x, y, z, t); }
+    double seabed_depth_m(double x, double y) const override { return inner_.seabed_depth_m(x, y); }
+    bool varies_with_depth() const override { return inner_.varies_with_depth(); }
+    bool has_seabed_depths() const override { return true; }
+
+private:
+    const CurrentField& inner_;
+};
+
+}  // namespace
+
+TEST_CASE("a one-level tile's legs cost the same without the seabed looked up: past land, beyond the tile, in held time") {
+    const SyntheticTile s = make_synthetic_tile(110, 80, 2000.0, {0}, 0, 3600, 2,
+                                                plane_field_of(flow(fixtures::FlowKind::double_gyre, 0.2)));
+    const TileCurrentModel model(s.tile, InterpolationMethods{});
+    CHECK_FALSE(model.has_seabed_depths());
+    const SeabedLookedUp looked_up(model);
+    const PlanePoint island = TransverseMercator(48.25, -51.0, 6378137.0, 298.257223563, 1.0).forward(GeoPoint{48.55, -51.6});
+    TravelSettings settings;
+    settings.altitude_margin_m = 10.0;
+    int passable = 0, land = 0, outside = 0;
+    for (int k = 0; k < 400; ++k) {
+        // Legs of up to 60 km from all over the tile and a little beyond it,
+        // some starting after the forecast's last step.
+        const double angle = 0.37 * k, length_m = 2000.0 + 150.0 * k;
+        const PlanePoint anywhere{-120000.0 + 600.0 * k, -90000.0 + 449.0 * ((k * 7) % 400)};
+        const PlanePoint near_island{island.x_m - length_m * std::cos(angle) / 2, island.y_m - length_m * std::sin(angle) / 2};
+        const PlanePoint from = k % 4 == 0 ? near_island : anywhere;
+        const PlanePoint to{from.x_m + length_m * std::cos(angle), from.y_m + length_m * std::sin(angle)};
+        const double depart_s = 30.0 * k;
+        const LegTime fast = travel_time_glider(model, from, to, DiveProfile{0, 100}, depart_s, settings);
+        const LegTime slow = travel_time_glider(looked_up, from, to, DiveProfile{0, 100}, depart_s, settings);
+        REQUIRE(fast.outcome == slow.outcome);
+        CHECK(fast.blocking_status == slow.blocking_status);
+        CHECK(fast.time_s == slow.time_s);
+        CHECK(fast.used_held_forecast == slow.used_held_forecast);
+        passable += fast.passable();
+        land += fast.blocking_status == SampleStatus::land;
+        outside += fast.blocking_status == SampleStatus::outside_region;
+    }
+    // (Each kind of leg is among them.)
+    MESSAGE(passable << " passable, " << land << " past land, " << outside << " beyond the tile");
+    CHECK(passable > 20);
+    CHECK(land > 5);
+    CHECK(outside > 5);
+    // A tile of several levels has seabed depths.
+    const SyntheticTile deep = make_synthetic_tile(10, 10, 2000.0, {0, 100}, 0, 3600, 2,
+                                                   plane_field_of(flow(fixtures::FlowKind::uniform, 0.1)));
+    CHECK(TileCurrentModel(deep.tile, InterpolationMethods{}).has_seabed_depths());
+}
+
 TEST_CASE("costing a leg over ten profiles makes no heap allocation") {
     const SyntheticTile s = make_synthetic_tile(60, 60, 2000.0, {0, 20, 50, 100, 150, 200}, 0, 3600, 6,
                                                 plane_field_of(flow(fixtures::FlowKind::double_gyre, 0.3)));
