@@ -4,7 +4,8 @@
 # (a 0.5 km lattice with 32 fixed directions and the fan, in the same grown
 # region; the lattice converges with its spacing there, docs/benchmarks.md), each crossing's compute against a gentle 100 km plan timed in the
 # same run, and plan time against mission length in gentle and strong flow.
-# Prints one "bench ..." line per case. Run from the top folder after
+# Prints one "bench ..." line per case (each crossing planned three times;
+# last, each one's best route compute against the gentle plan's best). Run from the top folder after
 # build/native is built.
 # Usage: bench/strong_current_bench.sh WORK_DIR [SHARED_DATA_DIR] [--no-reference]
 set -euo pipefail
@@ -50,6 +51,8 @@ gs_70w_north:34.0,-70.0:39.5,-70.0 gs_70w_south:39.5,-70.0:34.0,-70.0"
 for c in $crossings; do
   IFS=: read -r name start goal <<<"$c"
   plan_case "$name" "$start" "$goal"
+  # Twice more, for the best of three as the baseline is timed.
+  for k in 2 3; do plan_case "${name}_repeat$k" "$start" "$goal" >/dev/null; done
   if [ "$reference" != --no-reference ]; then
     plan_case "${name}_reference" "$start" "$goal" --spacing 500 --stencil 3
   fi
@@ -63,3 +66,23 @@ for km in 100 200 400 800 1600; do
   plan_case "length_gentle_${km}km" 30.0,-60.0 "30.0,$gentle_lon"
   plan_case "length_strong_${km}km" 38.0,-70.0 "38.0,$strong_lon"
 done
+
+# Each crossing's compute against the gentle plan's: the best of three
+# route compute times of each, in the same run.
+/usr/bin/python3 - "$work" $crossings <<'PY'
+import json, os, sys
+work = sys.argv[1]
+def best_route_s(names):
+    paths = [os.path.join(work, n, "plan.json") for n in names]
+    times = [json.load(open(p))["route_compute_time_s"] for p in paths if os.path.exists(p)]
+    return min(times) if times else None
+gentle = best_route_s([f"gentle_100km_{k}" for k in (1, 2, 3)])
+for c in sys.argv[2:]:
+    name = c.split(":")[0]
+    best = best_route_s([name, f"{name}_repeat2", f"{name}_repeat3"])
+    if best is None or gentle is None:
+        print(f"bench strong_current_ratio case={name} status=failed")
+        continue
+    print(f"bench strong_current_ratio case={name} best_route_compute_s={best:.3f} gentle_best_s={gentle:.3f} "
+          f"ratio={best / gentle:.1f} target_met={int(best / gentle <= 25.0)}")
+PY
