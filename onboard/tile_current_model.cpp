@@ -203,13 +203,14 @@ CurrentSample TileCurrentModel::sample(double x_m, double y_m, double depth_m, d
         const double p00 = (1.0 - wt) * (1.0 - wz), p01 = (1.0 - wt) * wz, p10 = wt * (1.0 - wz), p11 = wt * wz;
         double sum_u = 0.0, sum_v = 0.0;
         // (One level, or one step, leaves terms of weight 0 out: the same sums.)
-        if (z1 == z0 && t1 == t0) {
+        if (z1 != z0) {
             for (int k = 0; k < st.count; ++k) {
-                const std::int16_t* cell = tile_.samples + 2 * st.cells[k] + o00;
-                sum_u += st.weights[k] * (p00 * cell[0]);
-                sum_v += st.weights[k] * (p00 * cell[1]);
+                const std::int16_t* cell = tile_.samples + 2 * st.cells[k];
+                const double w = st.weights[k];
+                sum_u += w * (p00 * cell[o00] + p01 * cell[o01] + p10 * cell[o10] + p11 * cell[o11]);
+                sum_v += w * (p00 * cell[o00 + 1] + p01 * cell[o01 + 1] + p10 * cell[o10 + 1] + p11 * cell[o11 + 1]);
             }
-        } else if (z1 == z0) {
+        } else if (t1 != t0) {
             for (int k = 0; k < st.count; ++k) {
                 const std::int16_t* cell = tile_.samples + 2 * st.cells[k];
                 sum_u += st.weights[k] * (p00 * cell[o00] + p10 * cell[o10]);
@@ -217,10 +218,9 @@ CurrentSample TileCurrentModel::sample(double x_m, double y_m, double depth_m, d
             }
         } else {
             for (int k = 0; k < st.count; ++k) {
-                const std::int16_t* cell = tile_.samples + 2 * st.cells[k];
-                const double w = st.weights[k];
-                sum_u += w * (p00 * cell[o00] + p01 * cell[o01] + p10 * cell[o10] + p11 * cell[o11]);
-                sum_v += w * (p00 * cell[o00 + 1] + p01 * cell[o01 + 1] + p10 * cell[o10 + 1] + p11 * cell[o11 + 1]);
+                const std::int16_t* cell = tile_.samples + 2 * st.cells[k] + o00;
+                sum_u += st.weights[k] * (p00 * cell[0]);
+                sum_v += st.weights[k] * (p00 * cell[1]);
             }
         }
         u = sum_u;

@@ -16,12 +16,13 @@ struct GroundSpeed {
 };
 
 // Ground speed along unit direction (dx, dy) at a point, depth and time;
-// `seabed`: field.has_seabed_depths() (where false, the sample's status
+// kSeabed: field.has_seabed_depths() (where false, the sample's status
 // alone says whether there is water).
-GroundSpeed ground_speed(const CurrentField& field, bool seabed, double x, double y, double nominal_depth_m, double t,
+template <bool kSeabed>
+GroundSpeed ground_speed(const CurrentField& field, double x, double y, double nominal_depth_m, double t,
                          double dx, double dy, const TravelSettings& settings) {
     GroundSpeed result;
-    const double seabed_m = seabed ? field.seabed_depth_m(x, y) : std::numeric_limits<double>::infinity();
+    const double seabed_m = kSeabed ? field.seabed_depth_m(x, y) : std::numeric_limits<double>::infinity();
     const double allowed_m = seabed_m - settings.altitude_margin_m;
     if (seabed_m < 0.0 || allowed_m < 0.0) {
         result.outcome = LegOutcome::not_navigable;
@@ -62,6 +63,53 @@ bool held(SampleStatus status) {
     return status == SampleStatus::held_first_step || status == SampleStatus::held_last_step;
 }
 
+// travel_time_segment, for a field with (kSeabed) or without seabed depths.
+template <bool kSeabed>
+LegTime segment_time(const CurrentField& field, PlanePoint from, PlanePoint to, double from_depth_m, double to_depth_m,
+                     double t_start_utc_s, const TravelSettings& settings, double speed_hint_m_s, double limit_s) {
+    LegTime result;
+    const double ex = to.x_m - from.x_m, ey = to.y_m - from.y_m;
+    const double length_m = std::sqrt(ex * ex + ey * ey);  // (not hypot: see distance())
+    if (length_m <= 0.0) return result;
+    const double dx = ex / length_m, dy = ey / length_m;
+    const double step_limit_m = settings.step_m > 0.0 ? settings.step_m : length_m;
+    const double step_limit_s = settings.step_s > 0.0 ? settings.step_s : 1e300;
+    double t = t_start_utc_s;
+    double s = 0.0;
+    double previous_speed_m_s = speed_hint_m_s;
+    if (!(previous_speed_m_s > 0.0)) {
+        // No hint: sample the start once to time the first step.
+        const GroundSpeed start = ground_speed<kSeabed>(field, from.x_m, from.y_m, from_depth_m, t, dx, dy, settings);
+        if (start.outcome != LegOutcome::passable) return blocked(start);
+        previous_speed_m_s = start.speed_m_s;
+    }
+    while (s < length_m) {
+        // Steps of at most step_m and of about step_s at the previous speed;
+        // a last sliver is folded into the step before it.
+        double step_m = std::fmin(step_limit_m, previous_speed_m_s * step_limit_s);
+        if (length_m - s < 1.5 * step_m) step_m = length_m - s;
+        // One sample per step, at its middle, at the time the glider gets
+        // there if it keeps the previous step's speed.
+        const double s_mid = s + 0.5 * step_m;
+        const double t_mid_estimate = t + 0.5 * step_m / previous_speed_m_s;
+        const GroundSpeed mid = ground_speed<kSeabed>(field, from.x_m + dx * s_mid, from.y_m + dy * s_mid,
+                                             from_depth_m + (to_depth_m - from_depth_m) * (s_mid / length_m),
+                                             t_mid_estimate, dx, dy, settings);
+        if (mid.outcome != LegOutcome::passable) return blocked(mid);
+        result.used_held_forecast = result.used_held_forecast || held(mid.status);
+        t += step_m / mid.speed_m_s;
+        s += step_m;
+        previous_speed_m_s = mid.speed_m_s;
+        if (t - t_start_utc_s > limit_s) {
+            result.outcome = LegOutcome::over_time_limit;
+            return result;
+        }
+    }
+    result.end_speed_m_s = previous_speed_m_s;
+    result.time_s = t - t_start_utc_s;
+    return result;
+}
+
 }  // namespace
 
 const char* navigability_block_name(NavigabilityBlock block) {
@@ -89,48 +137,9 @@ const char* leg_outcome_name(LegOutcome outcome) {
 LegTime travel_time_segment(const CurrentField& field, PlanePoint from, PlanePoint to, double from_depth_m,
                             double to_depth_m, double t_start_utc_s, const TravelSettings& settings,
                             double speed_hint_m_s, double limit_s) {
-    LegTime result;
-    const double ex = to.x_m - from.x_m, ey = to.y_m - from.y_m;
-    const double length_m = std::sqrt(ex * ex + ey * ey);  // (not hypot: see distance())
-    if (length_m <= 0.0) return result;
-    const double dx = ex / length_m, dy = ey / length_m;
-    const double step_limit_m = settings.step_m > 0.0 ? settings.step_m : length_m;
-    const double step_limit_s = settings.step_s > 0.0 ? settings.step_s : 1e300;
-    double t = t_start_utc_s;
-    double s = 0.0;
-    double previous_speed_m_s = speed_hint_m_s;
-    const bool seabed = field.has_seabed_depths();
-    if (!(previous_speed_m_s > 0.0)) {
-        // No hint: sample the start once to time the first step.
-        const GroundSpeed start = ground_speed(field, seabed, from.x_m, from.y_m, from_depth_m, t, dx, dy, settings);
-        if (start.outcome != LegOutcome::passable) return blocked(start);
-        previous_speed_m_s = start.speed_m_s;
-    }
-    while (s < length_m) {
-        // Steps of at most step_m and of about step_s at the previous speed;
-        // a last sliver is folded into the step before it.
-        double step_m = std::fmin(step_limit_m, previous_speed_m_s * step_limit_s);
-        if (length_m - s < 1.5 * step_m) step_m = length_m - s;
-        // One sample per step, at its middle, at the time the glider gets
-        // there if it keeps the previous step's speed.
-        const double s_mid = s + 0.5 * step_m;
-        const double t_mid_estimate = t + 0.5 * step_m / previous_speed_m_s;
-        const GroundSpeed mid = ground_speed(field, seabed, from.x_m + dx * s_mid, from.y_m + dy * s_mid,
-                                             from_depth_m + (to_depth_m - from_depth_m) * (s_mid / length_m),
-                                             t_mid_estimate, dx, dy, settings);
-        if (mid.outcome != LegOutcome::passable) return blocked(mid);
-        result.used_held_forecast = result.used_held_forecast || held(mid.status);
-        t += step_m / mid.speed_m_s;
-        s += step_m;
-        previous_speed_m_s = mid.speed_m_s;
-        if (t - t_start_utc_s > limit_s) {
-            result.outcome = LegOutcome::over_time_limit;
-            return result;
-        }
-    }
-    result.end_speed_m_s = previous_speed_m_s;
-    result.time_s = t - t_start_utc_s;
-    return result;
+    return field.has_seabed_depths()
+               ? segment_time<true>(field, from, to, from_depth_m, to_depth_m, t_start_utc_s, settings, speed_hint_m_s, limit_s)
+               : segment_time<false>(field, from, to, from_depth_m, to_depth_m, t_start_utc_s, settings, speed_hint_m_s, limit_s);
 }
 
 LegTime travel_time_glider(const CurrentField& field, PlanePoint from, PlanePoint to, const DiveProfile& profile,
