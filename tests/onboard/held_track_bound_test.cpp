@@ -29,6 +29,18 @@ CurrentBounds bounds_of(const std::vector<CurrentSample>& currents) {
     return b;
 }
 
+// `count` currents of 0.8-1.2 times `strength`, their headings within
+// `spread` radians of `heading`: a jet's block, or a gentle one.
+std::vector<CurrentSample> currents_around(std::mt19937& random, double strength, double heading, double spread, int count) {
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::vector<CurrentSample> currents;
+    for (int k = 0; k < count; ++k) {
+        const double s = strength * (0.8 + 0.4 * unit(random)), h = heading + spread * (unit(random) - 0.5);
+        currents.push_back(CurrentSample{s * std::cos(h), s * std::sin(h), SampleStatus::ok});
+    }
+    return currents;
+}
+
 }  // namespace
 
 TEST_CASE("bits_set counts the bits of a word as a bit-by-bit count does") {
@@ -65,14 +77,9 @@ TEST_CASE("the held-track speed bound is at least every ground speed the bounded
     const double speed = 0.3;
     int impassable_bounds = 0, tight_cases = 0;
     for (int trial = 0; trial < 400; ++trial) {
-        // A few currents around a common one: a jet's block, or a gentle one.
         const double strength = trial % 2 ? 1.5 * unit(random) : 0.2 * unit(random);
         const double heading = 6.283185307179586 * unit(random);
-        std::vector<CurrentSample> currents;
-        for (int k = 0; k < 1 + trial % 5; ++k) {
-            const double s = strength * (0.8 + 0.4 * unit(random)), h = heading + 0.3 * (unit(random) - 0.5);
-            currents.push_back(CurrentSample{s * std::cos(h), s * std::sin(h), SampleStatus::ok});
-        }
+        const std::vector<CurrentSample> currents = currents_around(random, strength, heading, 0.3, 1 + trial % 5);
         const CurrentBounds bounds = bounds_of(currents);
         for (int direction = 0; direction < 16; ++direction) {
             const double a = 6.283185307179586 * unit(random), ex = std::cos(a), ey = std::sin(a);
@@ -105,18 +112,14 @@ TEST_CASE("the held-track speed bound is at least every ground speed the bounded
     CHECK(held_track_speed_bound(dry, bound_direction(1, 0), speed) == 0.0);
 }
 
-TEST_CASE("the fastest held-track speed bound is at least the bound along every direction, and within 2% of the most of them") {
+TEST_CASE("the fastest held-track speed bound is at least the bound along every direction, and within 2% of V plus the fastest current") {
     std::mt19937 random(29);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     const double speed = 0.3;
     for (int trial = 0; trial < 200; ++trial) {
         const double strength = trial % 2 ? 2.0 * unit(random) : 0.2 * unit(random);
         const double heading = 6.283185307179586 * unit(random);
-        std::vector<CurrentSample> currents;
-        for (int k = 0; k < 1 + trial % 4; ++k) {
-            const double s = strength * (0.8 + 0.4 * unit(random)), h = heading + 0.5 * (unit(random) - 0.5);
-            currents.push_back(CurrentSample{s * std::cos(h), s * std::sin(h), SampleStatus::ok});
-        }
+        const std::vector<CurrentSample> currents = currents_around(random, strength, heading, 0.5, 1 + trial % 4);
         const CurrentBounds bounds = bounds_of(currents);
         const double fastest = fastest_held_track_speed_bound(bounds, speed);
         // Every direction, the sectors' middles among them (where a bound
