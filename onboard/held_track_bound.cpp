@@ -39,8 +39,12 @@ double held_track_speed_bound(const CurrentBounds& bounds, const BoundDirection&
 
 double fastest_held_track_speed_bound(const CurrentBounds& bounds, double speed_m_s) {
     if (!bounds.water) return 0.0;
-    double most_along = 0.0;
-    for (const float along : bounds.along_m_s) most_along = std::fmax(most_along, static_cast<double>(along));
+    // (Plain comparisons: gcc 12's aarch64 vectoriser fails on an fmax
+    // reduction of floats into a double here.)
+    float most_along = 0.0f;
+    for (const float along : bounds.along_m_s) {
+        if (along > most_along) most_along = along;
+    }
     // (With a margin for the rounding of the bounds it is compared with.)
     return (speed_m_s + most_along / std::cos(kPi / kBoundDirections)) * (1.0 + 1e-6);
 }

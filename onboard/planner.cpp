@@ -189,6 +189,8 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
         fan_depths_m[2] = std::fmax(fan_depths_m[2], (*request.profiles)[k].dive_to_m);
     }
     fan_depths_m[1] = 0.5 * (fan_depths_m[0] + fan_depths_m[2]);
+    // (A field the same at every depth gives the same sample at all three.)
+    const std::size_t fan_depth_count = space.field().varies_with_depth() ? 3 : 1;
     const int reach = request.stencil_radius + 1;  // start/goal connect this many lattice steps around them
     const auto position = [&](std::uint32_t v) { return vertex_position(space, v); };
     // A*'s heuristic: the straight distance at the fastest ground speed any
@@ -393,8 +395,8 @@ PlanResult Planner::plan(const PlanningSpace& space, PlanWaypoint* waypoints, st
         if (fan && refined && (pending & kDeferredFan)) {
             const PlanePoint p = position(u);
             CurrentSample samples[3];
-            for (int d = 0; d < 3; ++d) samples[d] = space.field().sample(p.x_m, p.y_m, fan_depths_m[d], arrival_[u]);
-            const FanSelector selector(request.travel.speed_m_s, samples, 3, request.stencil_radius);
+            for (std::size_t d = 0; d < fan_depth_count; ++d) samples[d] = space.field().sample(p.x_m, p.y_m, fan_depths_m[d], arrival_[u]);
+            const FanSelector selector(request.travel.speed_m_s, samples, fan_depth_count, request.stencil_radius);
             if (selector.active()) {
                 if (first_expansion) ++result.fan_vertices;
                 for (std::size_t k = 0; k < stencil_.fan_count(); ++k) {
