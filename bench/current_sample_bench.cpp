@@ -16,11 +16,11 @@
 #include "ingest/forecast_source.hpp"
 #include "common/input_error.hpp"
 #include "ingest/tile_builder.hpp"
-#include "tile_current_model.hpp"
+#include "ocean/tile_current_model.hpp"
 #include "ingest/tile_encoder.hpp"
 #include "ingest/tile_file.hpp"
-#include "transverse_mercator.hpp"
-#include "tile_frame.hpp"
+#include "base/transverse_mercator.hpp"
+#include "tiles/tile_frame.hpp"
 
 using namespace glidepath;
 

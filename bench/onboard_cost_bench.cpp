@@ -15,10 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "dive_profiles.hpp"
-#include "tile_current_model.hpp"
-#include "tile_reader.hpp"
-#include "travel_time.hpp"
+#include "flight/dive_profiles.hpp"
+#include "ocean/tile_current_model.hpp"
+#include "tiles/tile_reader.hpp"
+#include "flight/travel_time.hpp"
 
 using namespace glidepath;
 

@@ -11,8 +11,8 @@
 
 #include "glidepath/units.hpp"
 #include "onboard/synthetic_tile.hpp"
-#include "planner.hpp"
-#include "tile_current_model.hpp"
+#include "search/planner.hpp"
+#include "ocean/tile_current_model.hpp"
 
 #ifdef GLIDEPATH_HAVE_BOOST_GRAPH
 #include <boost/graph/adjacency_list.hpp>

@@ -1,4 +1,4 @@
-# Host tools, one folder per pipeline stage (docs/host-layout.md): common
+# Host tools, one folder per pipeline stage (docs/layout.md): common
 # values, ingest (netCDF-C and PROJ), model, plan, sim, outputs, cli. A stage
 # includes only itself and earlier stages (tests/host/layering_test.cpp).
 add_library(glidepath_host STATIC

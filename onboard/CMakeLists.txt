@@ -1,30 +1,34 @@
 # The onboard library: standard library and Eigen (fixed-size matrices,
 # EIGEN_NO_MALLOC) only, no heap after setup, no exceptions, no RTTI. Never
-# includes host headers.
+# includes host headers. Folders from the bottom up (each includes only its own
+# and those before it; docs/layout.md): base, tiles, ocean, flight, search,
+# replan.
 add_library(glidepath_onboard STATIC
-  commanded_displacement.cpp
-  dac_history.cpp
-  file_replacement.cpp
-  forecast_error_estimate.cpp
-  dive_profiles.cpp
-  glider_flight.cpp
-  gliderdos_files.cpp
-  held_track_bound.cpp
-  lattice_stencil.cpp
-  planner.cpp
-  planner_goal_bound.cpp
-  planner_smoothing.cpp
-  planning_space.cpp
-  replan_inputs.cpp
-  replanner.cpp
-  replan_window.cpp
-  text_lines.cpp
-  tile_current_model.cpp
-  tile_reader.cpp
-  tile_chunk_decoder.cpp
-  tile_update.cpp
-  transverse_mercator.cpp
-  travel_time.cpp
+  base/current_field.cpp
+  base/file_replacement.cpp
+  base/gliderdos_files.cpp
+  base/text_lines.cpp
+  base/transverse_mercator.cpp
+  tiles/tile_chunk_decoder.cpp
+  tiles/tile_reader.cpp
+  tiles/tile_update.cpp
+  ocean/dive_history.cpp
+  ocean/forecast_error_estimate.cpp
+  ocean/tile_current_model.cpp
+  flight/dive_profiles.cpp
+  flight/glider_flight.cpp
+  flight/travel_time.cpp
+  search/held_track_bound.cpp
+  search/lattice_stencil.cpp
+  search/planner.cpp
+  search/planner_goal_bound.cpp
+  search/planner_smoothing.cpp
+  search/planning_space.cpp
+  replan/commanded_displacement.cpp
+  replan/dac_history.cpp
+  replan/replan_inputs.cpp
+  replan/replan_window.cpp
+  replan/replanner.cpp
 )
 target_include_directories(glidepath_onboard PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Eigen is header-only and architecture-independent: the host's headers serve
@@ -35,6 +39,6 @@ target_link_libraries(glidepath_onboard PUBLIC glidepath_shared)
 target_compile_options(glidepath_onboard PRIVATE ${GLIDEPATH_ONBOARD_FLAGS})
 
 # The replanner binary a glider runs after each surfacing.
-add_executable(glidepath-onboard replanner_main.cpp)
+add_executable(glidepath-onboard replan/replanner_main.cpp)
 target_link_libraries(glidepath-onboard PRIVATE glidepath_onboard)
 target_compile_options(glidepath-onboard PRIVATE ${GLIDEPATH_ONBOARD_FLAGS})

@@ -8,19 +8,19 @@ set(GLIDEPATH_TEST_DEFINITIONS
 add_executable(onboard_tests
   test_main.cpp
   allocation_counter.cpp
-  onboard/bit_reader_test.cpp
-  onboard/commanded_displacement_test.cpp
-  onboard/dive_profiles_test.cpp
-  onboard/dac_history_test.cpp
-  onboard/forecast_error_estimate_test.cpp
-  onboard/glider_flight_test.cpp
-  onboard/held_track_bound_test.cpp
-  onboard/planner_test.cpp
-  onboard/replanner_test.cpp
-  onboard/tile_current_model_test.cpp
-  onboard/travel_time_test.cpp
-  onboard/tile_reader_test.cpp
-  onboard/transverse_mercator_test.cpp
+  onboard/tiles/bit_reader_test.cpp
+  onboard/replan/commanded_displacement_test.cpp
+  onboard/flight/dive_profiles_test.cpp
+  onboard/replan/dac_history_test.cpp
+  onboard/ocean/forecast_error_estimate_test.cpp
+  onboard/flight/glider_flight_test.cpp
+  onboard/search/held_track_bound_test.cpp
+  onboard/search/planner_test.cpp
+  onboard/replan/replanner_test.cpp
+  onboard/ocean/tile_current_model_test.cpp
+  onboard/flight/travel_time_test.cpp
+  onboard/tiles/tile_reader_test.cpp
+  onboard/base/transverse_mercator_test.cpp
   ${CMAKE_SOURCE_DIR}/fixtures/generator/analytic_flow.cpp
 )
 target_include_directories(onboard_tests PRIVATE ${GLIDEPATH_DOCTEST_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}
@@ -39,7 +39,7 @@ else()
 endif()
 
 # The replanner binary as a glider runs it (under qemu in cross builds).
-add_test(NAME replanner_cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/onboard/replanner_cli_test.sh
+add_test(NAME replanner_cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/onboard/replan/replanner_cli_test.sh
   ${CMAKE_SOURCE_DIR}/fixtures ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:glidepath-onboard>)
 
 if(NOT GLIDEPATH_ONBOARD_ONLY)

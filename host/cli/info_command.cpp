@@ -12,7 +12,7 @@
 #include "glidepath/tile_update_format.hpp"
 #include "ingest/tile_file.hpp"
 #include "ingest/tile_summary.hpp"
-#include "tile_update.hpp"
+#include "tiles/tile_update.hpp"
 
 namespace glidepath {
 

@@ -22,8 +22,8 @@
 #include "sim/truth_perturbation.hpp"
 #include "outputs/output_folder.hpp"
 #include "outputs/plan_outputs.hpp"
-#include "tile_current_model.hpp"
-#include "tile_frame.hpp"
+#include "ocean/tile_current_model.hpp"
+#include "tiles/tile_frame.hpp"
 
 namespace glidepath {
 

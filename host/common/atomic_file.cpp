@@ -5,7 +5,7 @@
 #include <fstream>
 #include <iterator>
 
-#include "file_replacement.hpp"
+#include "base/file_replacement.hpp"
 #include "common/input_error.hpp"
 
 namespace glidepath {

@@ -1,4 +1,4 @@
-// Writes a whole file or nothing (onboard/file_replacement.hpp does it, for host
+// Writes a whole file or nothing (onboard/base/file_replacement.hpp does it, for host
 // and glider alike); here failures become InputError messages.
 #pragma once
 

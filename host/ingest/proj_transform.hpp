@@ -2,7 +2,7 @@
 // centred on (lat0, lon0). The host's reference for the onboard projection.
 #pragma once
 
-#include "transverse_mercator.hpp"
+#include "base/transverse_mercator.hpp"
 
 struct PJconsts;
 struct pj_ctx;

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "glidepath/tile_format.hpp"
-#include "tile_current_model.hpp"
+#include "ocean/tile_current_model.hpp"
 
 namespace glidepath {
 

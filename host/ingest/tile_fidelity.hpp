@@ -6,7 +6,7 @@
 #include <cstddef>
 
 #include "ingest/tile_content.hpp"
-#include "tile_reader.hpp"
+#include "tiles/tile_reader.hpp"
 
 namespace glidepath {
 

@@ -4,7 +4,7 @@
 #include "common/input_error.hpp"
 #include "ingest/tile_content.hpp"
 
-#include "tile_storage.hpp"
+#include "tiles/tile_storage.hpp"
 
 namespace glidepath {
 

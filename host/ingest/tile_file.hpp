@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "tile_reader.hpp"
+#include "tiles/tile_reader.hpp"
 
 namespace glidepath {
 

@@ -9,8 +9,8 @@
 #include "glidepath/little_endian.hpp"
 #include "glidepath/tile_format.hpp"
 #include "ingest/cf_time.hpp"
-#include "transverse_mercator.hpp"
-#include "tile_frame.hpp"
+#include "base/transverse_mercator.hpp"
+#include "tiles/tile_frame.hpp"
 
 namespace glidepath {
 

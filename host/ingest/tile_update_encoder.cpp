@@ -12,7 +12,7 @@
 #include "glidepath/tile_update_format.hpp"
 #include "ingest/budgeted_tile_encoder.hpp"
 #include "ingest/tile_file.hpp"
-#include "tile_current_model.hpp"
+#include "ocean/tile_current_model.hpp"
 
 namespace glidepath {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "grid_index.hpp"
+#include "ocean/grid_index.hpp"
 
 #include "common/axis_interpolation.hpp"
 #include "common/cubic_convolution.hpp"

@@ -3,7 +3,7 @@
 // time. It interpolates a floating-point grid in the tile's frame, filled
 // either from a tile (dequantised) or straight from netCDF (resampled by the
 // converter, never quantised). Same edge rules as the onboard model
-// (onboard/tile_current_model.hpp); with bilinear/linear/linear on a tile it
+// (onboard/ocean/tile_current_model.hpp); with bilinear/linear/linear on a tile it
 // gives the onboard model's answers.
 #pragma once
 
@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "common/interpolation_methods.hpp"
-#include "current_field.hpp"
+#include "base/current_field.hpp"
 #include "ingest/gridded_currents.hpp"
 
 namespace glidepath {

@@ -13,7 +13,7 @@
 #include "common/utc_time.hpp"
 #include "common/input_error.hpp"
 #include "outputs/plan_map.hpp"
-#include "gliderdos_files.hpp"
+#include "base/gliderdos_files.hpp"
 #include "plan/onboard_mission_plan.hpp"
 
 namespace glidepath {
@@ -92,7 +92,7 @@ std::string plan_json(const PlannedMission& plan, const PlanContext& context) {
     straight["flown_travel_time_s"] = plan.straight_line_flown_s ? nlohmann::json(*plan.straight_line_flown_s) : nlohmann::json();
     const double ideal_arrival = plan.route.back().ideal_arrival_utc_s;
     nlohmann::json flight = {
-        {"model", "the glider's own rule (onboard/glider_flight.hpp): surfacing every surface_interval_h and at each "
+        {"model", "the glider's own rule (onboard/flight/glider_flight.hpp): surfacing every surface_interval_h and at each "
                   "list end for surface_time_min, drifting; steering by the last dive's depth-averaged current"},
         {"arrived", plan.flight.arrived()},
         {"end", flight_end_name(plan.flight.end)},

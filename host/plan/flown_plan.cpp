@@ -4,9 +4,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "commanded_displacement.hpp"
+#include "replan/commanded_displacement.hpp"
 #include "common/utc_time.hpp"
-#include "gliderdos_files.hpp"
+#include "base/gliderdos_files.hpp"
 #include "plan/route_lists.hpp"
 
 namespace glidepath {

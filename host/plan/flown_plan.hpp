@@ -1,13 +1,13 @@
 // The plan as the glider will fly it: its goto lists flown through the
-// forecast by the vehicle model (onboard/glider_flight.hpp), the current
+// forecast by the vehicle model (onboard/flight/glider_flight.hpp), the current
 // correction (or the straight line) chosen by what arrives sooner, and the
 // route's times set to the predicted passing times (docs/planning.md,
 // "Plans the glider can fly").
 #pragma once
 
-#include "glider_flight.hpp"
+#include "flight/glider_flight.hpp"
 #include "plan/mission_planner.hpp"
-#include "planning_space.hpp"
+#include "search/planning_space.hpp"
 
 namespace glidepath {
 

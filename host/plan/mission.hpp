@@ -10,10 +10,10 @@
 
 #include "common/geo_types.hpp"
 #include "common/interpolation_methods.hpp"
-#include "dive_profiles.hpp"
-#include "mission_defaults.hpp"
+#include "flight/dive_profiles.hpp"
+#include "base/mission_defaults.hpp"
 #include "ingest/forecast_loading.hpp"
-#include "planner.hpp"
+#include "search/planner.hpp"
 
 namespace glidepath {
 

@@ -10,11 +10,11 @@
 #include <sys/mman.h>
 
 #include "common/utc_time.hpp"
-#include "lattice_stencil.hpp"
+#include "search/lattice_stencil.hpp"
 #include "common/input_error.hpp"
 #include "plan/flown_plan.hpp"
 #include "plan/route_lists.hpp"
-#include "tile_frame.hpp"
+#include "tiles/tile_frame.hpp"
 
 namespace glidepath {
 

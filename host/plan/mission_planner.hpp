@@ -10,14 +10,14 @@
 #include <vector>
 
 #include "common/input_error.hpp"
-#include "current_field.hpp"
-#include "glider_flight.hpp"
+#include "base/current_field.hpp"
+#include "flight/glider_flight.hpp"
 #include "model/gridded_current_model.hpp"
 #include "plan/mission.hpp"
-#include "planner.hpp"
-#include "tile_current_model.hpp"
+#include "search/planner.hpp"
+#include "ocean/tile_current_model.hpp"
 #include "ingest/tile_file.hpp"
-#include "transverse_mercator.hpp"
+#include "base/transverse_mercator.hpp"
 
 namespace glidepath {
 
@@ -72,7 +72,7 @@ struct PlannedMission {
     bool current_correction = true;               // the u_use_current_correction the plan is flown with
     // The goto lists' list_when_wpt_dist: the mission's waypoint radius, or
     // wider where the glider's own steering flies the lists more surely so
-    // (onboard/glider_flight.hpp kWideListRadiiM). The goal's radius stays the mission's.
+    // (onboard/flight/glider_flight.hpp kWideListRadiiM). The goal's radius stays the mission's.
     double list_when_wpt_dist_m = 0.0;
     double switch_radius_m() const { return list_when_wpt_dist_m > 0.0 ? list_when_wpt_dist_m : mission.waypoint_radius_m; }
     // The plan also flown with the glider's own estimate errors (its dead

@@ -8,7 +8,7 @@
 namespace glidepath {
 
 namespace {
-constexpr double kMaxForecastHoldS = 365 * 86400.0;  // the plan file key's upper bound (onboard/replan_inputs.cpp)
+constexpr double kMaxForecastHoldS = 365 * 86400.0;  // the plan file key's upper bound (onboard/replan/replan_inputs.cpp)
 }  // namespace
 
 MissionPlanFile onboard_mission_plan(const PlannedMission& plan) {

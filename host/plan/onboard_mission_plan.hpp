@@ -1,11 +1,11 @@
 // What a planned mission hands the onboard replanner: the mission plan file
-// (mission_plan.gpm, onboard/replan_inputs.hpp) filled from the host plan.
+// (mission_plan.gpm, onboard/replan/replan_inputs.hpp) filled from the host plan.
 #pragma once
 
 #include <string>
 
 #include "plan/mission_planner.hpp"
-#include "replan_inputs.hpp"
+#include "replan/replan_inputs.hpp"
 
 namespace glidepath {
 

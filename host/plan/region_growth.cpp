@@ -6,7 +6,7 @@
 
 #include "common/geo_types.hpp"
 #include "glidepath/units.hpp"
-#include "region_margins.hpp"
+#include "search/region_margins.hpp"
 
 namespace glidepath {
 

@@ -26,7 +26,7 @@ struct GrownPlan {
 };
 
 // The margins tried after `margin_km` for a start-goal distance
-// (grown_region_margin, onboard/region_margins.hpp), each wider than the last.
+// (grown_region_margin, onboard/search/region_margins.hpp), each wider than the last.
 std::vector<double> grown_margins_km(double margin_km, double distance_km);
 
 // plan_mission over `tile`; where it finds no route and the mission names

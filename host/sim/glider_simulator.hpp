@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "current_field.hpp"
-#include "transverse_mercator.hpp"
+#include "base/current_field.hpp"
+#include "base/transverse_mercator.hpp"
 
 namespace glidepath {
 

@@ -10,8 +10,8 @@
 #include "common/input_error.hpp"
 #include "common/utc_time.hpp"
 #include "plan/onboard_mission_plan.hpp"
-#include "replanner.hpp"
-#include "tile_frame.hpp"
+#include "replan/replanner.hpp"
+#include "tiles/tile_frame.hpp"
 
 namespace glidepath {
 

@@ -10,7 +10,7 @@
 #include "common/text_helpers.hpp"
 #include "ingest/tile_content.hpp"
 #include "ingest/tile_encoder.hpp"
-#include "tile_current_model.hpp"
+#include "ocean/tile_current_model.hpp"
 
 namespace glidepath {
 

@@ -21,7 +21,7 @@
 #include <string>
 
 #include "ingest/tile_file.hpp"
-#include "transverse_mercator.hpp"
+#include "base/transverse_mercator.hpp"
 
 namespace glidepath {
 

@@ -15,13 +15,13 @@
 #include "common/atomic_file.hpp"
 #include "common/input_error.hpp"
 #include "common/utc_time.hpp"
-#include "glider_flight.hpp"
+#include "flight/glider_flight.hpp"
 #include "ingest/forecast_loading.hpp"
 #include "outputs/plan_outputs.hpp"
 #include "plan/flown_plan.hpp"
 #include "plan/mission.hpp"
 #include "plan/mission_planner.hpp"
-#include "tile_frame.hpp"
+#include "tiles/tile_frame.hpp"
 
 namespace glidepath {
 

@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "fuzz_check.hpp"
-#include "replan_inputs.hpp"
-#include "replanner.hpp"
+#include "replan/replan_inputs.hpp"
+#include "replan/replanner.hpp"
 
 using namespace glidepath;
 

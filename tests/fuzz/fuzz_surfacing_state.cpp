@@ -3,7 +3,7 @@
 #include <cstdint>
 
 #include "fuzz_check.hpp"
-#include "replan_inputs.hpp"
+#include "replan/replan_inputs.hpp"
 
 using namespace glidepath;
 

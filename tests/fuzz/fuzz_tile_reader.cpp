@@ -11,8 +11,8 @@
 #include "glidepath/crc32.hpp"
 #include "glidepath/little_endian.hpp"
 #include "glidepath/tile_format.hpp"
-#include "tile_current_model.hpp"
-#include "tile_reader.hpp"
+#include "ocean/tile_current_model.hpp"
+#include "tiles/tile_reader.hpp"
 #include "tile_test_support.hpp"
 
 namespace {

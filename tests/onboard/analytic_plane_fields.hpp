@@ -6,7 +6,7 @@
 #include <functional>
 #include <limits>
 
-#include "current_field.hpp"
+#include "base/current_field.hpp"
 #include "glidepath/units.hpp"
 
 namespace glidepath::test {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "analytic_flow.hpp"
-#include "tile_reader.hpp"
+#include "tiles/tile_reader.hpp"
 #include "tile_test_support.hpp"
 
 namespace glidepath::test {

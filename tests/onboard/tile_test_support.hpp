@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "tile_reader.hpp"
-#include "transverse_mercator.hpp"
-#include "tile_frame.hpp"
-#include "tile_storage.hpp"
+#include "tiles/tile_reader.hpp"
+#include "base/transverse_mercator.hpp"
+#include "tiles/tile_frame.hpp"
+#include "tiles/tile_storage.hpp"
 
 namespace glidepath::test {
 

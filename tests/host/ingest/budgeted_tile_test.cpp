@@ -15,9 +15,9 @@
 #include "ingest/tile_fidelity.hpp"
 #include "ingest/tile_update_encoder.hpp"
 #include "onboard/tile_test_support.hpp"
-#include "tile_current_model.hpp"
-#include "tile_storage.hpp"
-#include "tile_update.hpp"
+#include "ocean/tile_current_model.hpp"
+#include "tiles/tile_storage.hpp"
+#include "tiles/tile_update.hpp"
 
 using namespace glidepath;
 

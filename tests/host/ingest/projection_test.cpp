@@ -4,7 +4,7 @@
 #include <initializer_list>
 
 #include "ingest/proj_transform.hpp"
-#include "transverse_mercator.hpp"
+#include "base/transverse_mercator.hpp"
 
 using namespace glidepath;
 

@@ -8,8 +8,8 @@
 #include "model/gridded_current_model.hpp"
 #include "host/netcdf_builder.hpp"
 #include "onboard/synthetic_tile.hpp"
-#include "planner.hpp"
-#include "tile_current_model.hpp"
+#include "search/planner.hpp"
+#include "ocean/tile_current_model.hpp"
 
 using namespace glidepath;
 using namespace glidepath::test;

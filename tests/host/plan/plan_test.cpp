@@ -10,8 +10,8 @@
 #include <iterator>
 
 #include "common/utc_time.hpp"
-#include "gliderdos_files.hpp"
-#include "replan_inputs.hpp"
+#include "base/gliderdos_files.hpp"
+#include "replan/replan_inputs.hpp"
 #include "fixture_paths.hpp"
 #include "fixture_writer.hpp"
 #include "ingest/forecast_source.hpp"
@@ -21,7 +21,7 @@
 #include "plan/mission_planner.hpp"
 #include "plan/onboard_mission_plan.hpp"
 #include "host/netcdf_builder.hpp"
-#include "tile_frame.hpp"
+#include "tiles/tile_frame.hpp"
 #include "outputs/plan_outputs.hpp"
 #include "ingest/tile_builder.hpp"
 #include "ingest/tile_encoder.hpp"

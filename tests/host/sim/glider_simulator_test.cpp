@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "glidepath/units.hpp"
-#include "glider_flight.hpp"
+#include "flight/glider_flight.hpp"
 #include "sim/glider_simulator.hpp"
 #include "onboard/analytic_plane_fields.hpp"
 

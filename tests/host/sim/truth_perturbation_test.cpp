@@ -9,7 +9,7 @@
 #include "fixture_paths.hpp"
 #include "ingest/tile_file.hpp"
 #include "sim/truth_perturbation.hpp"
-#include "tile_current_model.hpp"
+#include "ocean/tile_current_model.hpp"
 
 using namespace glidepath;
 

@@ -1,0 +1,115 @@
+// What the glider's dives say about the forecast's error, estimated on board
+// from the dive history (dive_history.hpp), and the corrected field the replan
+// uses. No heap (fixed-size Eigen), no exceptions.
+//
+// Error model: the truth is the forecast with its features displaced by s,
+// stronger or weaker by A, late by `lag` (a tide late, or early if
+// negative; within half an M2 period), plus a uniform bias b:
+//   truth(x, t) ~ b + A F(x - s, t - lag).
+// The six parameters (b, A, lag, s) are fitted by Gauss-Newton (maximum a
+// posteriori, a prior of no error; steps limited, so that the lag is found
+// from a start of none within half a period) to the dives' innovations:
+// each DAC against the model averaged as the glider averaged the current, along the dive's track (dive start to fix), over the depths
+// of the yo flown and over the dive's underwater interval; older dives
+// weigh less (dac_memory_s). The newest dive is first checked against the
+// fit of the others: an innovation beyond dac_gate standard deviations (the
+// fit's uncertainty plus the DAC's noise) is rejected, unless the dive
+// before was rejected too (then the ocean changed, and both count). What
+// the model cannot explain (an eddy the forecast lacks) is left in the
+// newest dive's residual, spread around the fix as before
+// (dac_length_scale_m, dac_time_scale_s). A displacement within twice its
+// standard deviation (or under 500 m) and a residual within one DAC's noise
+// are not applied: neither is information.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+
+#include "base/current_field.hpp"
+#include "base/mission_defaults.hpp"
+#include "base/transverse_mercator.hpp"
+#include "glidepath/units.hpp"
+#include "ocean/dive_history.hpp"
+
+namespace glidepath {
+
+inline constexpr int kErrorParameters = 6;  // b_x, b_y, A, lag (h), s_x, s_y
+
+struct ForecastErrorEstimate {
+    double bias_x_m_s = 0.0, bias_y_m_s = 0.0;  // plane x/y
+    double amplitude = 1.0;                     // A
+    double lag_s = 0.0;                         // the truth is the forecast this much later
+    double shift_x_m = 0.0, shift_y_m = 0.0;    // features displaced by this
+    double sigma[kErrorParameters] = {};        // posterior standard deviations, same order
+    std::size_t dives_used = 0, dives_rejected = 0;
+    bool newest_rejected = false;
+    bool newest_track_known = false, newest_profile_known = false;
+    // The newest accepted dive's innovation left after the fit, and where
+    // and when it applies (the fix).
+    double residual_x_m_s = 0.0, residual_y_m_s = 0.0;
+    PlanePoint residual_at;
+    double residual_utc_s = 0.0;
+    // The newest dive's innovation against the forecast itself (no correction).
+    double innovation_x_m_s = 0.0, innovation_y_m_s = 0.0;
+
+    double bias_m_s() const { return std::hypot(bias_x_m_s, bias_y_m_s); }
+    double residual_m_s() const { return std::hypot(residual_x_m_s, residual_y_m_s); }
+};
+
+// What the estimate is told: whether to correct at all, the seabed margin
+// of the dives' yos, how fast a dive's weight fades, one DAC's noise and
+// the innovation gate (the mission plan's dac_* keys; replan/dac_history.hpp
+// reads them from it).
+struct EstimateSettings {
+    bool dac_correction = true;
+    double altitude_margin_m = defaults::kAltitudeMarginM;
+    double dac_memory_s = defaults::kDacMemoryS;
+    double dac_noise_m_s = defaults::kDacNoiseMS;
+    double dac_gate = defaults::kDacGate;
+};
+
+// The M2 angular frequency (rad/s).
+inline constexpr double kTideOmegaRadS = 2.0 * kPi / (12.4206 * 3600.0);
+
+// Estimates the error of `forecast` from `history` (its newest dive just
+// added; its `rejected` flag is set here). `frame` maps the history's
+// positions to the forecast's plane.
+ForecastErrorEstimate estimate_forecast_error(const CurrentField& forecast, const TransverseMercator& frame,
+                                              DacHistory& history, const EstimateSettings& settings, double now_utc_s);
+
+// The forecast as the estimate corrects it:
+//   A F(x - s, t - lag) + b + residual * exp(-|x - fix| / L - |t - t_fix| / T).
+// Where the displaced point has no current the forecast at x is used; land
+// and seabed stay the forecast's.
+class EstimatedField final : public CurrentField {
+public:
+    // `hold_until_utc_s`: the field's last time is at least this (the
+    // forecast's last currents held beyond its end).
+    EstimatedField(const CurrentField& forecast, const ForecastErrorEstimate& estimate, double length_scale_m,
+                   double time_scale_s, double hold_until_utc_s = -1e300);
+    CurrentSample sample(double x_m, double y_m, double depth_m, double t_utc_s) const override;
+    double seabed_depth_m(double x_m, double y_m) const override { return forecast_.seabed_depth_m(x_m, y_m); }
+    double speed_bound_m_s() const override { return amplitude_ * forecast_.speed_bound_m_s() + added_m_s_; }
+    double directional_bound_m_s(double ex, double ey) const override {
+        return amplitude_ * forecast_.directional_bound_m_s(ex, ey) + added_m_s_;
+    }
+    bool varies_with_depth() const override { return forecast_.varies_with_depth(); }
+    bool has_seabed_depths() const override { return forecast_.has_seabed_depths(); }
+    // The forecast's times and the same shifted by the lag: a fix at the
+    // forecast's first step is inside whichever way the lag goes (outside
+    // the shifted times the forecast's end steps are held).
+    double first_time_utc_s() const override { return std::fmin(forecast_.first_time_utc_s(), forecast_.first_time_utc_s() + lag_s_); }
+    double last_time_utc_s() const override {
+        return std::fmax(hold_until_utc_s_, std::fmax(forecast_.last_time_utc_s(), forecast_.last_time_utc_s() + lag_s_));
+    }
+
+private:
+    const CurrentField& forecast_;
+    ForecastErrorEstimate estimate_;
+    double amplitude_, lag_s_, added_m_s_;
+    bool shifted_;
+    double length_scale_m_, time_scale_s_;
+    double hold_until_utc_s_;
+};
+
+}  // namespace glidepath

@@ -1,0 +1,117 @@
+// The onboard current model: currents read straight from a decoded tile,
+// interpolated as the paper's Fig. 2 describes: in x/y on each depth layer
+// (nearest or bilinear), then in depth, then in time (nearest or linear).
+//
+// Rules at the edges of the data:
+// - before the first or after the last time step the current of that step is
+//   held, and the status says so;
+// - outside the tile, on land, or deeper than a cell's deepest valid level
+//   (when the cell has fewer valid levels than the tile) there is no current;
+// - shallower than the first level, or deeper than the last level of a cell
+//   that is valid at every level, the nearest level is held (the tile was cut
+//   there, the seabed is deeper); a one-level tile is uniform in depth;
+// - bilinear x/y uses only the neighbours valid at that level, weights
+//   renormalised, and needs the nearest cell to be valid.
+// No heap; the tile's storage must outlive the model.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "base/current_field.hpp"
+#include "tiles/tile_reader.hpp"
+
+namespace glidepath {
+
+enum class HorizontalInterpolation : std::uint8_t { nearest, bilinear };
+enum class AxisInterpolation : std::uint8_t { nearest, linear };
+
+struct InterpolationMethods {
+    HorizontalInterpolation horizontal = HorizontalInterpolation::bilinear;
+    AxisInterpolation depth = AxisInterpolation::linear;
+    AxisInterpolation time = AxisInterpolation::linear;
+};
+
+class TileCurrentModel final : public CurrentField {
+public:
+    // `max_speed_m_s`: the tile's largest current when the caller has it
+    // (max_speed_m_s() of the same tile); negative: scanned when first asked.
+    TileCurrentModel(const tile::Tile& tile, InterpolationMethods methods, double max_speed_m_s = -1.0);
+
+    CurrentSample sample(double x_m, double y_m, double depth_m, double t_utc_s) const override;
+    double seabed_depth_m(double x_m, double y_m) const override;
+    double first_time_utc_s() const override { return static_cast<double>(tile_.times_utc_s[0]); }
+    double last_time_utc_s() const override { return static_cast<double>(tile_.times_utc_s[nt_ - 1]); }
+
+    // Nearest, bilinear and linear weights are non-negative and sum to one,
+    // so no sample is faster than the tile's largest current.
+    double speed_bound_m_s() const override;
+    bool varies_with_depth() const override { return nz_ > 1; }
+    bool has_seabed_depths() const override { return nz_ > 1; }
+    // From the largest e_k . c over the tile for 16 directions e_k (scanned
+    // when first asked): e between e_k and e_k+1 is a e_k + b e_k+1 with
+    // a, b >= 0, so a M_k + b M_k+1 bounds it; the weights are convex.
+    double directional_bound_m_s(double ex, double ey) const override;
+
+    // From the cells whose values a sample inside the box can take (those
+    // around it, one cell beyond), at every level and time step: nearest
+    // and bilinear samples are convex combinations of them.
+    CurrentBounds bounds_within(double x0_m, double y0_m, double x1_m, double y1_m) const override;
+
+    // The largest current speed anywhere in the tile (scans it; for setup).
+    double max_speed_m_s() const;
+    const tile::Tile& tile() const { return tile_; }
+    // True once a sample fell outside a decoded window but inside its file
+    // (beyond the window's cells or steps): what the window left out was
+    // needed, and a result from it may differ from the whole tile's.
+    bool sampled_beyond_window() const { return sampled_beyond_window_; }
+    InterpolationMethods methods() const { return methods_; }
+
+private:
+    // Calls visit(u, v), in quanta, for every valid sample of the tile
+    // (every time step, level and wet cell): the scans behind the bounds.
+    template <typename Visit>
+    void for_each_valid_sample(Visit visit) const {
+        const std::size_t cells = nx_ * ny_;
+        for (std::size_t t = 0; t < nt_; ++t) {
+            for (std::size_t z = 0; z < nz_; ++z) {
+                const std::int16_t* plane = tile_.samples + t * time_stride_ + z * level_stride_;
+                for (std::size_t c = 0; c < cells; ++c) {
+                    if (tile_.valid_levels[c] > z) visit(static_cast<double>(plane[2 * c]), static_cast<double>(plane[2 * c + 1]));
+                }
+            }
+        }
+    }
+    // Fills directional_max_m_s_ (see directional_bound_m_s).
+    void scan_directional_maxima() const;
+    // Sets sampled_beyond_window_ when (fx, fy), outside the window, is in its file.
+    void note_if_beyond_window(double fx, double fy) const;
+    // Nearest cell to fractional position (fx, fy), or false outside.
+    bool nearest_cell(double fx, double fy, std::size_t& ix, std::size_t& iy) const;
+    // The cells and weights of one x/y interpolation, shared by every level
+    // and time step of a sample.
+    struct Stencil {
+        std::size_t cells[4];
+        double weights[4];
+        std::uint8_t levels[4];
+        std::uint8_t all_wet_levels;  // levels wet at every cell of the stencil
+        int count;             // 1 (nearest) or 4 (bilinear)
+        std::size_t nearest;   // index into cells of the nearest cell
+    };
+    Stencil stencil(double fx, double fy, std::size_t ix, std::size_t iy) const;
+    // x/y-interpolated (u, v), in quanta, on level z at time step t.
+    void horizontal(const Stencil& s, std::size_t t, std::size_t z, double& u, double& v) const;
+
+    const tile::Tile& tile_;
+    InterpolationMethods methods_;
+    std::size_t nx_, ny_, nz_, nt_;
+    std::size_t level_stride_;  // samples between consecutive levels
+    std::size_t time_stride_;   // samples between consecutive time steps
+    mutable double max_speed_cache_m_s_;  // negative until scanned
+    double bound_cos_[kBoundDirections / 2] = {}, bound_sin_[kBoundDirections / 2] = {};  // bound direction k's, for bounds_within
+    mutable double directional_max_m_s_[kBoundDirections] = {};
+    mutable bool directional_scanned_ = false;
+    mutable bool sampled_beyond_window_ = false;
+};
+
+}  // namespace glidepath

@@ -1,0 +1,173 @@
+#include "replan/replan_inputs.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+
+#include "base/text_buffer.hpp"
+#include "base/text_lines.hpp"
+
+namespace glidepath {
+
+namespace {
+
+// One mission plan key: its name, how it reads and writes the struct, and
+// the values it accepts. The parser and the writer both go through this
+// table, so the file always carries every key the replanner understands.
+struct PlanKey {
+    const char* name;
+    double (*get)(const MissionPlanFile&);
+    void (*set)(MissionPlanFile&, double);
+    double min, max;
+    bool integer;
+};
+
+constexpr double kAny = 1e300;
+
+const PlanKey kPlanKeys[] = {
+    {"speed_m_s", [](const MissionPlanFile& p) { return p.speed_m_s; }, [](MissionPlanFile& p, double v) { p.speed_m_s = v; }, -kAny, kAny, false},
+    {"min_depth_m", [](const MissionPlanFile& p) { return p.dive.min_depth_m; }, [](MissionPlanFile& p, double v) { p.dive.min_depth_m = v; }, -kAny, kAny, false},
+    {"max_depth_m", [](const MissionPlanFile& p) { return p.dive.max_depth_m; }, [](MissionPlanFile& p, double v) { p.dive.max_depth_m = v; }, -kAny, kAny, false},
+    {"max_climb_to_m", [](const MissionPlanFile& p) { return p.dive.max_climb_to_m; }, [](MissionPlanFile& p, double v) { p.dive.max_climb_to_m = v; }, -kAny, kAny, false},
+    {"min_amplitude_m", [](const MissionPlanFile& p) { return p.dive.min_amplitude_m; }, [](MissionPlanFile& p, double v) { p.dive.min_amplitude_m = v; }, -kAny, kAny, false},
+    {"climb_to_levels", [](const MissionPlanFile& p) { return static_cast<double>(p.dive.climb_to_levels); }, [](MissionPlanFile& p, double v) { p.dive.climb_to_levels = static_cast<std::uint8_t>(v); }, 1, 16, true},
+    {"dive_to_levels", [](const MissionPlanFile& p) { return static_cast<double>(p.dive.dive_to_levels); }, [](MissionPlanFile& p, double v) { p.dive.dive_to_levels = static_cast<std::uint8_t>(v); }, 1, 16, true},
+    {"altitude_margin_m", [](const MissionPlanFile& p) { return p.altitude_margin_m; }, [](MissionPlanFile& p, double v) { p.altitude_margin_m = v; }, -kAny, kAny, false},
+    {"min_dive_depth_m", [](const MissionPlanFile& p) { return p.min_dive_depth_m; }, [](MissionPlanFile& p, double v) { p.min_dive_depth_m = v; }, -kAny, kAny, false},
+    {"lattice_spacing_m", [](const MissionPlanFile& p) { return p.lattice_spacing_m; }, [](MissionPlanFile& p, double v) { p.lattice_spacing_m = v; }, -kAny, kAny, false},
+    {"stencil_radius", [](const MissionPlanFile& p) { return static_cast<double>(p.stencil_radius); }, [](MissionPlanFile& p, double v) { p.stencil_radius = static_cast<int>(v); }, 1, 5, true},
+    {"onboard_max_stencil_radius", [](const MissionPlanFile& p) { return static_cast<double>(p.onboard_max_stencil_radius); }, [](MissionPlanFile& p, double v) { p.onboard_max_stencil_radius = static_cast<int>(v); }, 1, 5, true},
+    {"max_waypoints", [](const MissionPlanFile& p) { return static_cast<double>(p.max_waypoints); }, [](MissionPlanFile& p, double v) { p.max_waypoints = static_cast<int>(v); }, 1, 64, true},
+    {"waypoint_radius_m", [](const MissionPlanFile& p) { return p.waypoint_radius_m; }, [](MissionPlanFile& p, double v) { p.waypoint_radius_m = v; }, -kAny, kAny, false},
+    {"vertical_speed_m_s", [](const MissionPlanFile& p) { return p.vertical_speed_m_s; }, [](MissionPlanFile& p, double v) { p.vertical_speed_m_s = v; }, 0.01, 1.0, false},
+    {"surface_interval_s", [](const MissionPlanFile& p) { return p.surface_interval_s; }, [](MissionPlanFile& p, double v) { p.surface_interval_s = v; }, 60.0, 48 * 3600.0, false},
+    {"surface_time_s", [](const MissionPlanFile& p) { return p.surface_time_s; }, [](MissionPlanFile& p, double v) { p.surface_time_s = v; }, 0.0, 4 * 3600.0, false},
+    {"current_correction", [](const MissionPlanFile& p) { return p.current_correction ? 1.0 : 0.0; }, [](MissionPlanFile& p, double v) { p.current_correction = v != 0.0; }, 0, 1, true},
+    {"target_close_m", [](const MissionPlanFile& p) { return p.target_close_m; }, [](MissionPlanFile& p, double v) { p.target_close_m = v; }, -kAny, kAny, false},
+    {"lateness_tolerance_s", [](const MissionPlanFile& p) { return p.lateness_tolerance_s; }, [](MissionPlanFile& p, double v) { p.lateness_tolerance_s = v; }, -kAny, kAny, false},
+    {"commanded_waypoints", [](const MissionPlanFile& p) { return p.commanded_waypoints ? 1.0 : 0.0; }, [](MissionPlanFile& p, double v) { p.commanded_waypoints = v != 0.0; }, 0, 1, true},
+    {"forecast_hold_s", [](const MissionPlanFile& p) { return p.forecast_hold_s; }, [](MissionPlanFile& p, double v) { p.forecast_hold_s = v; }, 0.0, 365 * 86400.0, false},
+    {"region_margin_m", [](const MissionPlanFile& p) { return p.region_margin_m; }, [](MissionPlanFile& p, double v) { p.region_margin_m = v; }, -kAny, kAny, false},
+    {"max_compute_s", [](const MissionPlanFile& p) { return p.max_compute_s; }, [](MissionPlanFile& p, double v) { p.max_compute_s = v; }, -kAny, kAny, false},
+    {"max_vertices", [](const MissionPlanFile& p) { return static_cast<double>(p.max_vertices); }, [](MissionPlanFile& p, double v) { p.max_vertices = static_cast<std::uint32_t>(v); }, 16, 4.0e6, true},
+    {"extra_time_s", [](const MissionPlanFile& p) { return p.extra_time_s; }, [](MissionPlanFile& p, double v) { p.extra_time_s = v; }, -kAny, kAny, false},
+    {"dac_correction", [](const MissionPlanFile& p) { return p.dac_correction ? 1.0 : 0.0; }, [](MissionPlanFile& p, double v) { p.dac_correction = v != 0.0; }, -kAny, kAny, false},
+    {"dac_length_scale_m", [](const MissionPlanFile& p) { return p.dac_length_scale_m; }, [](MissionPlanFile& p, double v) { p.dac_length_scale_m = v; }, -kAny, kAny, false},
+    {"dac_time_scale_s", [](const MissionPlanFile& p) { return p.dac_time_scale_s; }, [](MissionPlanFile& p, double v) { p.dac_time_scale_s = v; }, -kAny, kAny, false},
+    {"dac_history_dives", [](const MissionPlanFile& p) { return static_cast<double>(p.dac_history_dives); }, [](MissionPlanFile& p, double v) { p.dac_history_dives = static_cast<int>(v); }, 1, 64, true},
+    {"dac_memory_s", [](const MissionPlanFile& p) { return p.dac_memory_s; }, [](MissionPlanFile& p, double v) { p.dac_memory_s = v; }, 600.0, 365 * 86400.0, false},
+    {"dac_noise_m_s", [](const MissionPlanFile& p) { return p.dac_noise_m_s; }, [](MissionPlanFile& p, double v) { p.dac_noise_m_s = v; }, 0.001, 1.0, false},
+    {"dac_gate", [](const MissionPlanFile& p) { return p.dac_gate; }, [](MissionPlanFile& p, double v) { p.dac_gate = v; }, 1.0, 1000.0, false},
+};
+
+}  // namespace
+
+std::size_t format_mission_plan(const MissionPlanFile& plan, char* out, std::size_t capacity) {
+    TextBuffer text(out, capacity);
+    text.append("format glidepath-mission-plan-1\n# written by glidepath plan; keys documented in onboard/replan/replan_inputs.hpp\n");
+    for (const PlanKey& key : kPlanKeys) text.append("%s %.10g\n", key.name, key.get(plan));
+    for (std::size_t k = 0; k < plan.target_count; ++k) {
+        const MissionTarget& target = plan.targets[k];
+        text.append("target %.6f %.6f %.0f\n", target.lat_deg, target.lon_deg, target.planned_utc_s);
+    }
+    return text.overflowed() ? 0 : text.size();
+}
+
+ParseError parse_mission_plan(const char* text, std::size_t size, MissionPlanFile& plan) {
+    plan = MissionPlanFile{};
+    std::size_t pos = 0, line_number = 0;
+    bool have_format = false;
+    while (pos < size) {
+        const TextLine line = next_text_line(text, size, pos);
+        ++line_number;
+        if (line.count == 0) continue;
+        if (line.too_long) return ParseError{line_number, "line has too many or too long words"};
+        const char* key = line.words[0];
+        if (!have_format) {
+            if (!is_format_line(line, "glidepath-mission-plan-1")) {
+                return ParseError{line_number, "first line must be 'format glidepath-mission-plan-1'"};
+            }
+            have_format = true;
+            continue;
+        }
+        if (std::strcmp(key, "target") == 0) {
+            MissionTarget target;
+            if (line.count != 4 || !decimal_number(line.words[1], target.lat_deg) || !decimal_number(line.words[2], target.lon_deg) ||
+                !decimal_number(line.words[3], target.planned_utc_s) || std::fabs(target.lat_deg) > 90.0) {
+                return ParseError{line_number, "target needs LAT LON PLANNED_UTC_S (numbers, |LAT| <= 90)"};
+            }
+            if (plan.target_count == kMaxTargets) return ParseError{line_number, "more than 64 targets"};
+            plan.targets[plan.target_count++] = target;
+            continue;
+        }
+        double value = 0.0;
+        if (line.count != 2 || !decimal_number(line.words[1], value)) return ParseError{line_number, "expected 'key number'"};
+        const PlanKey* found = nullptr;
+        for (const PlanKey& k : kPlanKeys) {
+            if (std::strcmp(key, k.name) == 0) found = &k;
+        }
+        if (found == nullptr) return ParseError{line_number, "unknown key"};
+        if (!(value >= found->min && value <= found->max) || (found->integer && value != std::floor(value))) {
+            return ParseError{line_number, "value out of range"};
+        }
+        found->set(plan, value);
+    }
+    if (!have_format) return ParseError{line_number, "empty file (no format line)"};
+    if (plan.target_count == 0) return ParseError{line_number, "no target lines"};
+    if (!(plan.speed_m_s > 0.0) || !(plan.lattice_spacing_m > 0.0)) return ParseError{line_number, "speed and spacing must be positive"};
+    return ParseError{};
+}
+
+ParseError parse_surfacing_state(const char* text, std::size_t size, SurfacingState& state) {
+    state = SurfacingState{};
+    constexpr int kKeys = 11, kRequired = 5;
+    bool seen[kKeys] = {};
+    const char* keys[kKeys] = {"time_utc_s", "lat_deg", "lon_deg", "m_water_vx", "m_water_vy", "prev_time_utc_s",
+                               "prev_lat_deg", "prev_lon_deg", "m_dr_time", "climb_to_m", "dive_to_m"};
+    double* values[kKeys] = {&state.time_utc_s, &state.lat_deg, &state.lon_deg, &state.water_vx_m_s,
+                             &state.water_vy_m_s, &state.previous_time_utc_s, &state.previous_lat_deg,
+                             &state.previous_lon_deg, &state.dr_time_s, &state.climb_to_m, &state.dive_to_m};
+    std::size_t pos = 0, line_number = 0;
+    while (pos < size) {
+        const TextLine line = next_text_line(text, size, pos);
+        ++line_number;
+        if (line.count == 0) continue;
+        double value = 0.0;
+        if (line.too_long || line.count != 2 || !decimal_number(line.words[1], value)) {
+            return ParseError{line_number, "expected 'key number'"};
+        }
+        bool known = false;
+        for (int k = 0; k < kKeys; ++k) {
+            if (std::strcmp(line.words[0], keys[k]) == 0) {
+                if (seen[k]) return ParseError{line_number, "key given twice"};
+                *values[k] = value;
+                seen[k] = known = true;
+            }
+        }
+        if (!known) return ParseError{line_number, "unknown key"};
+    }
+    for (int k = 0; k < kRequired; ++k) {
+        if (!seen[k]) return ParseError{line_number, "missing one of time_utc_s, lat_deg, lon_deg, m_water_vx, m_water_vy"};
+    }
+    if (std::fabs(state.lat_deg) > 90.0 || std::fabs(state.water_vx_m_s) > 5.0 || std::fabs(state.water_vy_m_s) > 5.0) {
+        return ParseError{line_number, "latitude or depth-averaged current out of range"};
+    }
+    const int previous = static_cast<int>(seen[5]) + static_cast<int>(seen[6]) + static_cast<int>(seen[7]);
+    if (previous != 0 && previous != 3) return ParseError{line_number, "prev_time_utc_s, prev_lat_deg, prev_lon_deg: give all three or none"};
+    state.has_previous_fix = previous == 3;
+    if (state.has_previous_fix && (std::fabs(state.previous_lat_deg) > 90.0 || !(state.previous_time_utc_s < state.time_utc_s))) {
+        return ParseError{line_number, "prev_lat_deg out of range, or prev_time_utc_s not before time_utc_s"};
+    }
+    state.has_dr_time = seen[8];
+    if (state.has_dr_time && !(state.dr_time_s > 0.0 && state.dr_time_s < 30 * 86400.0)) {
+        return ParseError{line_number, "m_dr_time must be positive seconds (under 30 days)"};
+    }
+    if (seen[9] != seen[10]) return ParseError{line_number, "climb_to_m and dive_to_m: give both or neither"};
+    state.has_profile = seen[9];
+    if (state.has_profile && !(state.climb_to_m >= 0.0 && state.dive_to_m > state.climb_to_m && state.dive_to_m < 12000.0)) {
+        return ParseError{line_number, "climb_to_m must be at least 0 and shallower than dive_to_m"};
+    }
+    return ParseError{};
+}
+
+}  // namespace glidepath

@@ -1,0 +1,427 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "allocation_counter.hpp"
+#include "base/gliderdos_files.hpp"
+#include "glidepath/assert.hpp"
+#include "base/indexed_heap.hpp"
+#include "search/region_margins.hpp"
+#include "replan/replanner.hpp"
+#include "onboard/synthetic_tile.hpp"
+
+using namespace glidepath;
+using namespace glidepath::test;
+
+namespace {
+
+constexpr double kT0 = 1704067200.0;  // 2024-01-01T00:00:00Z
+const TransverseMercator kFrame(48.25, -51.0, 6378137.0, 298.257223563, 1.0);
+
+GeoPoint geo(double x, double y) { return kFrame.inverse(PlanePoint{x, y}); }
+
+// Targets every 30 km eastward along y = 0, planned at 0.3 m/s, the second
+// with 50 000 s of slack (a plan that expected help from the current there).
+std::string plan_text(const std::string& extra = "") {
+    std::string text = "format glidepath-mission-plan-1\nspeed_m_s 0.3\nlattice_spacing_m 2000\nstencil_radius 2\n"
+                       "max_vertices 20000\nmax_compute_s 0\n" + extra;
+    for (int k = 1; k <= 3; ++k) {
+        const GeoPoint g = geo(-60000.0 + 30000.0 * k, 0.0);
+        char line[128];
+        std::snprintf(line, sizeof line, "target %.7f %.7f %.0f\n", g.lat_deg, g.lon_deg,
+                      kT0 + 30000.0 * k / 0.3 + (k >= 2 ? 50000.0 : 0.0));
+        text += line;
+    }
+    return text;
+}
+
+std::string state_text(double t, double x, double y, double vx = 0.0, double vy = 0.0) {
+    const GeoPoint g = geo(x, y);
+    char text[256];
+    std::snprintf(text, sizeof text, "time_utc_s %.0f\nlat_deg %.7f\nlon_deg %.7f\nm_water_vx %.3f\nm_water_vy %.3f\n", t,
+                  g.lat_deg, g.lon_deg, vx, vy);
+    return text;
+}
+
+struct Setup {
+    MissionPlanFile plan;
+    std::vector<std::uint8_t> memory;
+    Replanner replanner;
+    explicit Setup(const std::string& text) {
+        REQUIRE(parse_mission_plan(text.data(), text.size(), plan).ok());
+        memory.resize(Replanner::required_bytes(plan));
+        REQUIRE(replanner.setup(memory.data(), memory.size(), plan) == Status::ok);
+    }
+    ReplanResult replan(const tile::Tile& t, const std::string& state) {
+        SurfacingState s;
+        REQUIRE(parse_surfacing_state(state.data(), state.size(), s).ok());
+        return replanner.replan(t, plan, s);
+    }
+};
+
+SyntheticTile still_water(double u = 0.0) {
+    return make_synthetic_tile(90, 50, 2000.0, {0, 50, 100, 200}, static_cast<std::int64_t>(kT0), 3600, 240,
+                               [u](double, double, double, double) { return PlaneCurrent{u, 0.0, true}; });
+}
+
+}  // namespace
+
+TEST_CASE("a replan from a fix off the planned track reaches the next target") {
+    const SyntheticTile s = still_water();
+    Setup setup(plan_text());
+    const ReplanResult r = setup.replan(s.tile, state_text(kT0 + 20000, -45000, 8000));
+    REQUIRE(r.status == ReplanStatus::planned);
+    CHECK(r.target_index == 0);  // the first target, 30 km east of the start
+    REQUIRE(r.waypoint_count >= 1);
+    const PlanWaypoint& end = r.waypoints[r.waypoint_count - 1];
+    CHECK(end.position.x_m == doctest::Approx(-30000).epsilon(1e-6));
+    CHECK(std::fabs(end.position.y_m) < 1.0);
+    // Straight across still water: the ideal ETA is distance / speed; as
+    // flown, the glider is there when within the waypoint radius, after a
+    // surfacing of 900 s every 4 h under way.
+    const double distance_m = std::hypot(15000, 8000);
+    CHECK(r.ideal_eta_utc_s - (kT0 + 20000) == doctest::Approx(distance_m / 0.3).epsilon(0.01));
+    REQUIRE(r.eta_flown);
+    const double under_way_s = (distance_m - 500.0) / 0.3;
+    CHECK(r.eta_utc_s - (kT0 + 20000) == doctest::Approx(under_way_s + std::floor(under_way_s / 14400.0) * 900.0).epsilon(0.005));
+}
+
+TEST_CASE("a fix behind schedule skips a target that can no longer be met") {
+    const SyntheticTile s = still_water();
+    Setup setup(plan_text("lateness_tolerance_s 3600\n"));
+    // Target 1 was due at t0 + 100000 s; from here it takes 50000 s at best.
+    // Target 2 (due t0 + 250000 s) is 150000 s away: it can still be met.
+    const ReplanResult late = setup.replan(s.tile, state_text(kT0 + 90000, -45000, 0));
+    REQUIRE(late.status == ReplanStatus::planned);
+    CHECK(late.target_index == 1);
+    const ReplanResult on_time = setup.replan(s.tile, state_text(kT0 + 10000, -45000, 0));
+    CHECK(on_time.target_index == 0);
+    // Passed targets are skipped too: east of target 1, aim at target 2.
+    const ReplanResult passed = setup.replan(s.tile, state_text(kT0 + 10000, -25000, 0));
+    CHECK(passed.target_index == 1);
+}
+
+TEST_CASE("with no reachable target the replanner fails safe") {
+    // A head current stronger than the glider over the whole area (and the
+    // glider measured it: a DAC of still water would correct it away).
+    const SyntheticTile s = still_water(-0.5);
+    Setup setup(plan_text());
+    const ReplanResult r = setup.replan(s.tile, state_text(kT0 + 1000, -55000, 0, -0.5));
+    CHECK(r.status == ReplanStatus::no_target_left);
+    CHECK(r.waypoint_count == 0);
+    // A fix outside the tile is a bad request.
+    CHECK(setup.replan(s.tile, state_text(kT0 + 1000, 200000, 0)).status == ReplanStatus::bad_request);
+}
+
+TEST_CASE("the measured depth-averaged current moves the plan toward the truth") {
+    // The forecast says still water; the truth (and the glider's DAC) has a
+    // 0.15 m/s eastward current near the fix.
+    const SyntheticTile forecast = still_water();
+    Setup corrected_setup(plan_text("dac_length_scale_m 40000\ndac_time_scale_s 86400\n"));
+    Setup plain_setup(plan_text("dac_correction 0\n"));
+    const std::string state = state_text(kT0 + 1000, -55000, 0, 0.15, 0.0);
+    const ReplanResult corrected = corrected_setup.replan(forecast.tile, state);
+    const ReplanResult plain = plain_setup.replan(forecast.tile, state);
+    REQUIRE(corrected.status == ReplanStatus::planned);
+    REQUIRE(plain.status == ReplanStatus::planned);
+    CHECK(corrected.dac_delta_u_m_s == doctest::Approx(0.15).epsilon(0.02));
+    // The truth's ETA for the same 25 km: 25000 / 0.45 s.
+    const double truth_s = 25000 / 0.45, corrected_s = corrected.eta_utc_s - (kT0 + 1000), plain_s = plain.eta_utc_s - (kT0 + 1000);
+    MESSAGE("ETA to the next target: forecast only " << plain_s << " s, corrected " << corrected_s << " s, truth " << truth_s << " s");
+    CHECK(corrected_s < plain_s);
+    CHECK(std::fabs(corrected_s - truth_s) < std::fabs(plain_s - truth_s));
+}
+
+TEST_CASE("replanning makes no heap allocation") {
+    const SyntheticTile s = still_water(0.05);
+    Setup setup(plan_text());
+    SurfacingState state;
+    const std::string text = state_text(kT0 + 20000, -45000, 5000, 0.1, 0.02);
+    REQUIRE(parse_surfacing_state(text.data(), text.size(), state).ok());
+    const AllocationScope scope;
+    const ReplanResult r = setup.replanner.replan(s.tile, setup.plan, state);
+    GotoWaypoint points[64];
+    for (std::size_t k = 0; k < r.waypoint_count; ++k) points[k].position = kFrame.inverse(r.waypoints[k].position);
+    char goto_text[8192], yo_text[2048];
+    const std::size_t goto_size = format_goto_list(points, r.waypoint_count, 500, "test", goto_text, sizeof goto_text);
+    const std::size_t yo_size = format_yo(r.climb_to_m, r.dive_to_m, 5, "test", yo_text, sizeof yo_text);
+    CHECK(scope.allocations() == 0);
+    CHECK(r.status == ReplanStatus::planned);
+    CHECK(goto_size > 0);
+    CHECK(yo_size > 0);
+    CHECK(std::strstr(goto_text, "num_waypoints(nodim)") != nullptr);
+    // The list's switching radius reads back (the replanner flies the list
+    // being flown with it); a list without one reads as 0.
+    CHECK(parse_goto_list_when_wpt_dist(goto_text, goto_size) == 500.0);
+    const std::size_t wide_size = format_goto_list(points, r.waypoint_count, 2000, "test", goto_text, sizeof goto_text);
+    CHECK(parse_goto_list_when_wpt_dist(goto_text, wide_size) == 2000.0);
+    const char none[] = "behavior_name=goto_list\n<start:waypoints>\n-5300.0 5400.0\n<end:waypoints>\n";
+    CHECK(parse_goto_list_when_wpt_dist(none, sizeof none - 1) == 0.0);
+}
+
+TEST_CASE("garbled state lines and mission plans are refused with the line") {
+    SurfacingState s;
+    const std::string missing = "time_utc_s 1\nlat_deg 48\nlon_deg -51\nm_water_vx 0\n";
+    CHECK_FALSE(parse_surfacing_state(missing.data(), missing.size(), s).ok());
+    const std::string garbled = "time_utc_s 1\nlat_deg 4x8\n";
+    const ParseError e = parse_surfacing_state(garbled.data(), garbled.size(), s);
+    CHECK(e.line == 2);
+    const std::string twice = "time_utc_s 1\ntime_utc_s 2\n";
+    CHECK(std::strcmp(parse_surfacing_state(twice.data(), twice.size(), s).what, "key given twice") == 0);
+    const std::string out_of_range = "time_utc_s 1\nlat_deg 95\nlon_deg 0\nm_water_vx 0\nm_water_vy 0\n";
+    CHECK_FALSE(parse_surfacing_state(out_of_range.data(), out_of_range.size(), s).ok());
+    MissionPlanFile p;
+    const std::string unknown = "format glidepath-mission-plan-1\nspeed 0.3\n";
+    CHECK(parse_mission_plan(unknown.data(), unknown.size(), p).line == 2);
+    const std::string no_format = "speed_m_s 0.3\n";
+    CHECK_FALSE(parse_mission_plan(no_format.data(), no_format.size(), p).ok());
+    const std::string no_targets = "format glidepath-mission-plan-1\n";
+    CHECK_FALSE(parse_mission_plan(no_targets.data(), no_targets.size(), p).ok());
+    const std::string good = plan_text();
+    CHECK(parse_mission_plan(good.data(), good.size(), p).ok());
+    CHECK(p.target_count == 3);
+}
+
+namespace {
+
+int g_recorded_asserts = 0;
+void record_assert(const char*, int, const char*) { ++g_recorded_asserts; }
+
+}  // namespace
+
+TEST_CASE("a broken invariant is reported through the assert hook and ends the replan cleanly") {
+    const SyntheticTile s = still_water(0.05);
+    Setup setup(plan_text());
+    const AssertHandler previous = set_assert_handler(record_assert);
+    g_recorded_asserts = 0;
+    const std::uint32_t failures_before = assert_failure_count();
+    // A plan with no targets cannot come from the parser; built by hand it
+    // is a bug in the caller, not bad input.
+    setup.plan.target_count = 0;
+    const ReplanResult r = setup.replan(s.tile, state_text(kT0 + 20000, -45000, 5000));
+    CHECK(r.status == ReplanStatus::internal_error);
+    CHECK(r.waypoint_count == 0);
+    CHECK(g_recorded_asserts == 1);
+    CHECK(assert_failure_count() == failures_before + 1);
+    // Too many waypoints for the result's list, likewise.
+    setup.plan.target_count = 3;
+    setup.plan.max_waypoints = 65;
+    CHECK(setup.replan(s.tile, state_text(kT0 + 20000, -45000, 5000)).status == ReplanStatus::internal_error);
+    CHECK(g_recorded_asserts == 2);
+    set_assert_handler(previous);
+    // And with a valid plan again, the same replanner plans.
+    setup.plan.max_waypoints = 8;
+    CHECK(setup.replan(s.tile, state_text(kT0 + 20000, -45000, 5000)).status == ReplanStatus::planned);
+}
+
+TEST_CASE("the heap refuses a vertex beyond its range through the assert hook") {
+    std::uint32_t heap_storage[4] = {}, positions[4] = {};
+    const double keys[4] = {3, 1, 2, 0};
+    IndexedHeap heap;
+    heap.setup(heap_storage, positions, 4);
+    const AssertHandler previous = set_assert_handler(record_assert);
+    g_recorded_asserts = 0;
+    CHECK_FALSE(heap.reset(keys, 5));  // more vertices than storage
+    REQUIRE(heap.reset(keys, 3));
+    CHECK(heap.push_or_decrease(2));
+    CHECK_FALSE(heap.push_or_decrease(3));  // outside the reset range
+    CHECK(g_recorded_asserts == 2);
+    set_assert_handler(previous);
+    CHECK(heap.pop() == 2);
+    CHECK(heap.empty());
+}
+
+TEST_CASE("state and plan numbers are decimal, with an exponent; hexadecimal, inf and nan are refused") {
+    SurfacingState state;
+    const std::string decimal = "time_utc_s 1.7040672e9\nlat_deg 48.1\nlon_deg -51.3\nm_water_vx 5e-2\nm_water_vy -0.01\n";
+    REQUIRE(parse_surfacing_state(decimal.data(), decimal.size(), state).ok());
+    CHECK(state.time_utc_s == 1704067200.0);
+    CHECK(state.water_vx_m_s == 0.05);
+    for (const char* bad : {"0x6596", "inf", "nan", "1,5"}) {
+        const std::string text = std::string("time_utc_s ") + bad + "\nlat_deg 48.1\nlon_deg -51.3\nm_water_vx 0\nm_water_vy 0\n";
+        const ParseError error = parse_surfacing_state(text.data(), text.size(), state);
+        CAPTURE(bad);
+        CHECK_FALSE(error.ok());
+        CHECK(error.line == 1);
+    }
+    MissionPlanFile plan;
+    const std::string hex_plan = "format glidepath-mission-plan-1\nspeed_m_s 0x1p-2\ntarget 48 -51 1704067200\n";
+    CHECK_FALSE(parse_mission_plan(hex_plan.data(), hex_plan.size(), plan).ok());
+}
+
+TEST_CASE("a fix past the forecast's end replans with its last currents held, within forecast_hold_s") {
+    // Six hourly steps of a 0.1 m/s eastward current; the fix is two days later.
+    const SyntheticTile s = make_synthetic_tile(90, 50, 2000.0, {0, 50, 100, 200}, static_cast<std::int64_t>(kT0), 3600, 6,
+                                                [](double, double, double, double) { return PlaneCurrent{0.1, 0.0, true}; });
+    const double now = kT0 + 2 * 86400.0;
+    Setup setup(plan_text("lateness_tolerance_s 1e7\nforecast_hold_s 864000\n"));
+    const ReplanResult held = setup.replan(s.tile, state_text(now, -45000, 0, 0.1, 0.0));
+    REQUIRE(held.status == ReplanStatus::planned);
+    CHECK(held.target_index == 0);
+    // Held, the current still helps: 15 km at 0.3 + 0.1 m/s.
+    CHECK(held.ideal_eta_utc_s - now == doctest::Approx(15000.0 / 0.4).epsilon(0.02));
+    CHECK(held.eta_flown);
+    // No hold (the default): no departure inside the usable forecast (the
+    // binary refuses such a tile as stale).
+    Setup short_hold(plan_text("lateness_tolerance_s 1e7\n"));  // the default: no hold
+    CHECK(short_hold.replan(s.tile, state_text(now, -45000, 0, 0.1, 0.0)).status == ReplanStatus::bad_request);
+}
+
+TEST_CASE("with commanded_waypoints, the goto points are displaced so that the glider's own steering meets the route") {
+    // 0.1 m/s north everywhere, but the glider's last DAC says no current,
+    // and it surfaces only once a day: for the dive to its target it steers
+    // and dead-reckons without the current and would be set north of it.
+    // Commanded points south of the route compensate, and the flight
+    // predicted through them arrives sooner.
+    const SyntheticTile s = make_synthetic_tile(90, 50, 2000.0, {0, 50, 100, 200}, static_cast<std::int64_t>(kT0), 3600, 240,
+                                                [](double, double, double, double) { return PlaneCurrent{0.0, 0.1, true}; });
+    const std::string state = state_text(kT0 + 20000, -45000, 0, 0.0, 0.0);
+    Setup route_points(plan_text("dac_correction 0\nsurface_interval_s 86400\n"));
+    const ReplanResult plain = route_points.replan(s.tile, state);
+    Setup displaced(plan_text("dac_correction 0\nsurface_interval_s 86400\ncommanded_waypoints 1\n"));
+    const ReplanResult moved = displaced.replan(s.tile, state);
+    REQUIRE(plain.eta_flown);
+    REQUIRE(moved.eta_flown);
+    CHECK(plain.displaced_count == 0);
+    for (std::size_t k = 0; k < plain.waypoint_count; ++k) {
+        CHECK(plain.commanded[k].x_m == plain.waypoints[k].position.x_m);
+        CHECK(plain.commanded[k].y_m == plain.waypoints[k].position.y_m);
+    }
+    REQUIRE(moved.displaced_count > 0);
+    MESSAGE("ETA with the route's points " << (plain.eta_utc_s - kT0) << " s, with commanded points " << (moved.eta_utc_s - kT0)
+                                           << " s; last commanded point y " << moved.commanded[moved.waypoint_count - 1].y_m << " m");
+    CHECK(moved.eta_utc_s < plain.eta_utc_s);
+    bool south = false;
+    for (std::size_t k = 0; k < moved.waypoint_count; ++k) south = south || moved.commanded[k].y_m < moved.waypoints[k].position.y_m - 100.0;
+    CHECK(south);  // against the current the estimate leaves out
+}
+
+namespace {
+
+// A band of southward current (v_m_s < 0) faster than the glider, centred
+// on x = 20 km, half_width_m either side; still water elsewhere.
+SyntheticTile southward_band(double v_m_s, double half_width_m) {
+    return make_synthetic_tile(90, 50, 2000.0, {0, 50, 100, 200}, static_cast<std::int64_t>(kT0), 3600, 240,
+                               [=](double x, double, double, double) {
+                                   return PlaneCurrent{0.0, std::fabs(x - 20000.0) < half_width_m ? v_m_s : 0.0, true};
+                               });
+}
+
+// One target, in the band's middle at y = 0, with time to spare.
+std::string band_plan_text() {
+    const GeoPoint g = geo(20000.0, 0.0);
+    char target[128];
+    std::snprintf(target, sizeof target, "target %.7f %.7f %.0f\n", g.lat_deg, g.lon_deg, kT0 + 400000.0);
+    return std::string("format glidepath-mission-plan-1\nspeed_m_s 0.3\nlattice_spacing_m 2000\nstencil_radius 2\n"
+                       "max_vertices 20000\nmax_compute_s 0\n") + target;
+}
+
+}  // namespace
+
+TEST_CASE("a target in a current faster than the glider is approached from upstream when no route flies") {
+    // 0.45 m/s south in a band 8 km wide; the glider comes from still water
+    // 50 km west with a DAC of nothing. Its estimate lags the band, so on
+    // the search's route and on the target alone it is set past the target
+    // and cannot stem the current back: neither arrives. Via the point
+    // kUpstreamLeadS upstream of the target it does (from this far, only
+    // with a lead of 6 h: the glider crosses 4 km of the band first).
+    const SyntheticTile s = southward_band(-0.45, 4000.0);
+    Setup setup(band_plan_text());
+    const ReplanResult r = setup.replan(s.tile, state_text(kT0, -30000, 0));
+    REQUIRE(r.status == ReplanStatus::planned);
+    CHECK(r.eta_flown);
+    REQUIRE(r.waypoint_count == 2);
+    const double v_m_s = -230.0 / 512.0;  // -0.45 as the tile quantises it
+    bool upstream = false;
+    for (const double lead_s : kUpstreamLeadS) {
+        upstream = upstream || (std::fabs(r.commanded[0].x_m - 20000.0) < 1.0 && std::fabs(r.commanded[0].y_m + lead_s * v_m_s) < 1.0);
+    }
+    MESSAGE("aim " << r.commanded[0].x_m << ", " << r.commanded[0].y_m << " m passed within " << r.list_when_wpt_dist_m << " m; ETA " << (r.eta_utc_s - kT0) / 3600.0
+                   << " h, ideal " << (r.ideal_eta_utc_s - kT0) / 3600.0 << " h");
+    CHECK(upstream);  // straight up the current from the target
+    CHECK(r.commanded[0].y_m > 4.0 * 3600.0 * -v_m_s + 1.0);  // beyond the shorter leads
+    CHECK(r.commanded[1].x_m == doctest::Approx(20000.0).epsilon(1e-6));
+    CHECK(std::fabs(r.commanded[1].y_m) < 1.0);
+    CHECK(r.eta_utc_s > r.ideal_eta_utc_s);  // the glider's own steering, not the search's ideal
+}
+
+TEST_CASE("where nothing is flown to the target, the list being flown is kept") {
+    // The band 16 km wide: no route, no single point and no upstream
+    // approach arrives with the glider's own steering.
+    const SyntheticTile s = southward_band(-0.45, 8000.0);
+    Setup setup(band_plan_text());
+    const std::string state = state_text(kT0, -5000, 0);
+    const ReplanResult fresh = setup.replan(s.tile, state);
+    REQUIRE(fresh.status == ReplanStatus::planned);  // no list given: the ideal route, and its ETA says so
+    CHECK_FALSE(fresh.eta_flown);
+    CHECK(fresh.eta_utc_s == fresh.ideal_eta_utc_s);
+    // Given the list being flown (the target itself), the glider keeps it:
+    // a new list would only be another guess, and its Iridium call is saved.
+    SurfacingState surfacing;
+    REQUIRE(parse_surfacing_state(state.data(), state.size(), surfacing).ok());
+    const PlanePoint flying[] = {{20000.0, 0.0}};
+    const CurrentGotoList current{flying, 1, 0.0, 100.0, 0.0};
+    DacHistory history;
+    const ReplanResult kept = setup.replanner.replan(s.tile, setup.plan, surfacing, history, &current);
+    CHECK(kept.status == ReplanStatus::kept);
+    CHECK_FALSE(kept.eta_flown);
+}
+
+TEST_CASE("a route no clearly earlier than the list being flown does not replace it") {
+    // Still water: the straight line to the first target is the route; the
+    // same line as the current list flies as soon.
+    const SyntheticTile s = still_water();
+    Setup setup(plan_text());
+    const std::string state = state_text(kT0, -45000, 0);
+    SurfacingState surfacing;
+    REQUIRE(parse_surfacing_state(state.data(), state.size(), surfacing).ok());
+    const PlanePoint flying[] = {{-30000.0, 0.0}};
+    const CurrentGotoList current{flying, 1, 0.0, 100.0, 0.0};
+    DacHistory history;
+    const ReplanResult r = setup.replanner.replan(s.tile, setup.plan, surfacing, history, &current);
+    CHECK(r.status == ReplanStatus::kept);
+    CHECK(r.eta_flown);
+    CHECK(r.kept_eta_utc_s > 0.0);
+    CHECK(r.eta_utc_s == r.kept_eta_utc_s);
+    // A list that goes round by a point not yet passed (the target is
+    // further from the fix than from it) is replaced: 25 km against 15.
+    const PlanePoint detour[] = {{-40000.0, 10000.0}, {-30000.0, 0.0}};
+    const CurrentGotoList roundabout{detour, 2, 0.0, 100.0, 0.0};
+    DacHistory history2;
+    const ReplanResult replaced = setup.replanner.replan(s.tile, setup.plan, surfacing, history2, &roundabout);
+    CHECK(replaced.status == ReplanStatus::planned);
+    CHECK(replaced.eta_utc_s < replaced.kept_eta_utc_s);
+}
+
+TEST_CASE("where the last target is impassable within the plan's margin, the area is grown before giving up") {
+    // Still water with a wall of land 4 km thick across the way to the last
+    // target (x = 30 km), reaching 12 km either side of the track. The plan's
+    // 4 km margin holds no way round; grown (grown_region_margin: 4x the
+    // margin, here 16 km) it does.
+    const SyntheticTile s = make_synthetic_tile(90, 50, 2000.0, {0, 50, 100, 200}, static_cast<std::int64_t>(kT0), 3600, 240,
+                                                [](double x, double y, double, double) {
+                                                    const bool wall = std::fabs(x - 20000.0) <= 2000.0 && std::fabs(y) <= 12000.0;
+                                                    return PlaneCurrent{0.0, 0.0, !wall};
+                                                });
+    Setup setup(plan_text("region_margin_m 4000\n"));
+    const ReplanResult r = setup.replan(s.tile, state_text(kT0 + 100000, 8000, 0));
+    REQUIRE(r.status == ReplanStatus::planned);
+    CHECK(r.target_index == 2);
+    CHECK(r.region_margin_m == doctest::Approx(grown_region_margin(4000.0, 22000.0, 0)));
+    CHECK(r.region_margin_m == doctest::Approx(16000.0));
+    CHECK(r.eta_flown);
+    double widest_m = 0.0;
+    for (std::size_t k = 0; k < r.waypoint_count; ++k) widest_m = std::fmax(widest_m, std::fabs(r.waypoints[k].position.y_m));
+    CHECK(widest_m > 12000.0);  // round the end of the wall
+    const PlanWaypoint& end = r.waypoints[r.waypoint_count - 1];
+    CHECK(end.position.x_m == doctest::Approx(30000).epsilon(1e-6));
+    // A wall across the whole tile: nothing is reached, however grown.
+    const SyntheticTile closed = make_synthetic_tile(90, 50, 2000.0, {0, 50, 100, 200}, static_cast<std::int64_t>(kT0), 3600, 240,
+                                                     [](double x, double, double, double) {
+                                                         return PlaneCurrent{0.0, 0.0, std::fabs(x - 20000.0) > 2000.0};
+                                                     });
+    CHECK(setup.replan(closed.tile, state_text(kT0 + 100000, 8000, 0)).status == ReplanStatus::no_target_left);
+}
