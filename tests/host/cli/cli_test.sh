@@ -8,6 +8,7 @@ mounts=()
 cleanup() { for m in "${mounts[@]}"; do umount "$m" 2>/dev/null; done; rm -rf "$work"; }
 trap cleanup EXIT
 failures=0
+skipped=0  # checks that need ../shared/data, skipped where it is missing outside CI
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
 expect() {  # expect CODE PATTERN -- command...
@@ -82,7 +83,11 @@ cp "$work/a.tile" "$work/keep.tile"
 before=$(md5sum <"$work/keep.tile")
 expect 2 "--region: south" -- "$glidepath" tiles "$work/tj.nc" --region 49,-52,47,-50 --out "$work/keep.tile"
 expect 2 "does not overlap" -- "$glidepath" tiles "$work/tj.nc" --region 10,10,11,11 --out "$work/keep.tile"
-expect 2 "Cs_r hc" -- "$glidepath" tiles "$data/doppio/ROMS3D_00_DOPPIO.nc" --out "$work/keep.tile"
+if [ -f "$data/doppio/ROMS3D_00_DOPPIO.nc" ] || [ "${CI:-}" = true ]; then
+  expect 2 "Cs_r hc" -- "$glidepath" tiles "$data/doppio/ROMS3D_00_DOPPIO.nc" --out "$work/keep.tile"
+else
+  echo "skipped (outside CI): $data/doppio/ROMS3D_00_DOPPIO.nc is missing"; skipped=$((skipped + 1))
+fi
 expect 2 "--time" -- "$glidepath" tiles "$work/tj.nc" --time 2030-01-01T00:00:00Z,2030-01-02T00:00:00Z --out "$work/keep.tile"
 expect 2 "cannot create" -- "$glidepath" tiles "$work/tj.nc" --spacing 5000 --out "$work/missing/dir/x.tile"
 [ "$(md5sum <"$work/keep.tile")" = "$before" ] || fail "a failed run changed an existing tile"
@@ -180,5 +185,5 @@ for f in track.csv surfacings.csv sim.svg summary.txt; do [ -s "$work/sim/$f" ] 
 xmllint --noout "$work/sim/sim.svg" || fail "sim.svg is not well-formed XML"
 expect 2 "must be a table\|unknown key" -- "$glidepath" sim --truth "$work/truth.nc" --forecast "$work/plan.nc" --mission "$work/bad.toml" --out "$work/sim"
 
-[ "$failures" -eq 0 ] && echo "cli tests passed"
+[ "$failures" -eq 0 ] && echo "cli tests passed ($skipped skipped: ../shared/data missing outside CI)"
 exit "$failures"

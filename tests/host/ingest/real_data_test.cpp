@@ -176,7 +176,7 @@ std::pair<double, double> check_tile(const ForecastSource& source, const Spec& s
 
 }  // namespace
 
-TEST_CASE("Copernicus GLO12 (uo/vo, scalar depth, NaN land, int64 days) converts on the Labrador shelf") {
+TEST_CASE("Copernicus GLO12 (uo/vo, scalar depth, NaN land, int64 days) converts on the Labrador shelf" * doctest::test_suite("shared_data")) {
     const ForecastSource source = open_forecast({data("cmems/cmems_mod_glo_phy-cur_anfc_0.083deg_P1D-m_2024-01_100W-020E_10N-65N.nc")}, {});
     CHECK(source.u.name == "uo");
     CHECK(source.depths_m.size() == 1);
@@ -189,7 +189,7 @@ TEST_CASE("Copernicus GLO12 (uo/vo, scalar depth, NaN land, int64 days) converts
     check_tile(source, spec, request, 60);
 }
 
-TEST_CASE("RTOFS (water_u/water_v without units attributes, 1.27e30 fill, 3-hourly) converts") {
+TEST_CASE("RTOFS (water_u/water_v without units attributes, 1.27e30 fill, 3-hourly) converts" * doctest::test_suite("shared_data")) {
     const ForecastSource source = open_forecast({data("rtofs/wa_RTOFS_global.nc")}, {});
     CHECK(source.u.name == "water_u");
     CHECK(source.times_utc_s.size() == 64);
@@ -199,7 +199,7 @@ TEST_CASE("RTOFS (water_u/water_v without units attributes, 1.27e30 fill, 3-hour
     check_tile(source, spec, TileRequest{}, 60);
 }
 
-TEST_CASE("ACCESS-OM2 (u and v in two files, noleap, longitudes near -247) converts") {
+TEST_CASE("ACCESS-OM2 (u and v in two files, noleap, longitudes near -247) converts" * doctest::test_suite("shared_data")) {
     const ForecastSource source =
         open_forecast({data("access-om2/access-om2-01_u.nc"), data("access-om2/access-om2-01_v.nc")}, {});
     CHECK(source.u.file != source.v.file);
@@ -215,7 +215,7 @@ TEST_CASE("ACCESS-OM2 (u and v in two files, noleap, longitudes near -247) conve
     CHECK(content.projection_lon0_deg == doctest::Approx(113.1).epsilon(1e-3));  // -246.9 wrapped
 }
 
-TEST_CASE("a single-point profile (50 levels, 6-hourly, 1x1 grid) converts to a one-cell tile") {
+TEST_CASE("a single-point profile (50 levels, 6-hourly, 1x1 grid) converts to a one-cell tile" * doctest::test_suite("shared_data")) {
     const ForecastSource source = open_forecast({data("cmems-profile/ship_uv.nc")}, {});
     CHECK(source.depths_m.size() == 50);
     TileRequest request;
@@ -239,7 +239,7 @@ TEST_CASE("a single-point profile (50 levels, 6-hourly, 1x1 grid) converts to a 
     CHECK(worst <= 0.5 * h.velocity_step_m_s + 1e-6);
 }
 
-TEST_CASE("NAVO PCTides (longitudes 0-360, meter/sec, no _FillValue, hourly reversing flow) converts") {
+TEST_CASE("NAVO PCTides (longitudes 0-360, meter/sec, no _FillValue, hourly reversing flow) converts" * doctest::test_suite("shared_data")) {
     const ForecastSource source = open_forecast({data("pctides/pctides-Ches_basin.nc")}, {});
     CHECK(source.times_utc_s.size() == 49);
     const Spec spec{{source.u.file, "water_u", read_nodes(*source.u.file, "lon", "lat")},
@@ -249,13 +249,13 @@ TEST_CASE("NAVO PCTides (longitudes 0-360, meter/sec, no _FillValue, hourly reve
     check_tile(source, spec, request, 60);
 }
 
-TEST_CASE("ROMS DOPPIO (sigma levels without their stretching variables) is refused, naming what is missing") {
+TEST_CASE("ROMS DOPPIO (sigma levels without their stretching variables) is refused, naming what is missing" * doctest::test_suite("shared_data")) {
     CHECK_THROWS_WITH_AS(open_forecast({data("doppio/ROMS3D_00_DOPPIO.nc")}, {}),
                          doctest::Contains("'s_rho' is a parametric (ocean_s_coordinate_g2) coordinate"), InputError);
     CHECK_THROWS_WITH_AS(open_forecast({data("doppio/ROMS3D_00_DOPPIO.nc")}, {}), doctest::Contains("Cs_r hc"), InputError);
 }
 
-TEST_CASE("WCOFS (ROMS C-grid, 2-D lat/lon, masks) is rotated from grid to east/north by its angle") {
+TEST_CASE("WCOFS (ROMS C-grid, 2-D lat/lon, masks) is rotated from grid to east/north by its angle" * doctest::test_suite("shared_data")) {
     const ForecastSource source = open_forecast({data("wcofs/WCOFS_subset.nc")}, {});
     REQUIRE(source.grid_relative);
     REQUIRE(source.angle.has_value());
@@ -277,7 +277,7 @@ TEST_CASE("WCOFS (ROMS C-grid, 2-D lat/lon, masks) is rotated from grid to east/
     CHECK(worst_unrotated > 20 * (worst + 0.001));
 }
 
-TEST_CASE("a grid's rotation derived from its 2-D lon/lat agrees with WCOFS's own angle") {
+TEST_CASE("a grid's rotation derived from its 2-D lon/lat agrees with WCOFS's own angle" * doctest::test_suite("shared_data")) {
     const NetcdfFile file(data("wcofs/WCOFS_subset.nc"));
     HorizontalGrid rho;
     rho.curvilinear = true;
@@ -298,7 +298,7 @@ TEST_CASE("a grid's rotation derived from its 2-D lon/lat agrees with WCOFS's ow
     CHECK(worst < 0.01 * 0.0174533);  // within a hundredth of a degree
 }
 
-TEST_CASE("ROMS Nordic-4km: 35 s-levels read at fixed depths, each column's depth mean close to the model's own ubar/vbar") {
+TEST_CASE("ROMS Nordic-4km: 35 s-levels read at fixed depths, each column's depth mean close to the model's own ubar/vbar" * doctest::test_suite("shared_data")) {
     const std::vector<std::string> days = {data("roms-nordic/Nordic_subset_day1.nc"), data("roms-nordic/Nordic_subset_day2.nc"),
                                            data("roms-nordic/Nordic_subset_day3.nc")};
     const ForecastSource source = open_forecast(days, {});

@@ -180,7 +180,7 @@ TEST_CASE("GliderDOS coordinates are degrees and decimal minutes, negative west 
     CHECK(format_duration(7 * 86400 + 4 * 3600 + 48 * 60 + 11) == "07:04:48:11");
 }
 
-TEST_CASE("a 210 km Labrador-shelf crossing on the Copernicus forecast: its goto files fly to the planned arrival within 0.5%") {
+TEST_CASE("a 210 km Labrador-shelf crossing on the Copernicus forecast: its goto files fly to the planned arrival within 0.5%" * doctest::test_suite("shared_data")) {
     const LoadedTile tile = labrador_shelf_tile();
     Mission mission;
     mission.start = GeoPosition{53.0, -55.0};
@@ -245,7 +245,7 @@ TEST_CASE("a 210 km Labrador-shelf crossing on the Copernicus forecast: its goto
     CHECK(noted);
 }
 
-TEST_CASE("in currents over 2.2x the glider's speed the default lattice is 0.5 km with 16 directions, 2 km in gentler water; given settings are kept") {
+TEST_CASE("in currents over 2.2x the glider's speed the default lattice is 0.5 km with 16 directions, 2 km in gentler water; given settings are kept" * doctest::test_suite("shared_data")) {
     const LoadedTile tile = labrador_shelf_tile();
     Mission mission;  // 60 km on the Labrador shelf, whose currents reach 0.9 m/s (3 V)
     mission.start = GeoPosition{53.6, -55.0};
@@ -295,7 +295,7 @@ TEST_CASE("in currents over 2.2x the glider's speed the default lattice is 0.5 k
     check_lattice(fast, 2000.0, 3);
 }
 
-TEST_CASE("in strong currents the weighted search's plan flies no later than the search's best") {
+TEST_CASE("in strong currents the weighted search's plan flies no later than the search's best" * doctest::test_suite("shared_data")) {
     // The closed-loop study's Labrador mission (bench/closed_loop_study.sh's
     // tile): the weighted search's track needs a slower glider there, so the
     // plan falls back to the unweighted track at the glider's own speed.

@@ -39,7 +39,7 @@ TEST_CASE("the grown margins: 4x the margin (at least half the distance), then 1
     CHECK(grown_margins_km(0, 0).empty());
 }
 
-TEST_CASE("a Gulf Stream crossing with no route in the default region plans in a grown one, and says so") {
+TEST_CASE("a Gulf Stream crossing with no route in the default region plans in a grown one, and says so" * doctest::test_suite("shared_data")) {
     REQUIRE_MESSAGE(std::filesystem::exists(cmems_file()), "missing " << cmems_file() << " (CI always has ../shared/data)");
     // 333 km north across the Stream at 60W: the jet (about 1.5 m/s at
     // 0.3 m/s of glider) carries the glider far east of the start-goal box.
@@ -62,7 +62,7 @@ TEST_CASE("a Gulf Stream crossing with no route in the default region plans in a
     CHECK(searched_s < plan.straight_line_no_current_s);
 }
 
-TEST_CASE("a goal walled off by restricted areas is reported as no route, naming the largest region tried") {
+TEST_CASE("a goal walled off by restricted areas is reported as no route, naming the largest region tried" * doctest::test_suite("shared_data")) {
     REQUIRE_MESSAGE(std::filesystem::exists(cmems_file()), "missing " << cmems_file() << " (CI always has ../shared/data)");
     Mission mission = crossing(GeoPosition{30.0, -60.0}, GeoPosition{30.5, -60.0});
     // Four thin walls around the goal: a box the glider cannot enter.
