@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <memory>
 
 #include "common/atomic_file.hpp"
@@ -111,7 +110,7 @@ void run_plan(const PlanOptions& options) {
     PlanContext context;
     context.forecast_name = options.inputs.front();
     context.command_line = options.command_line;
-    context.created_utc_s = static_cast<std::int64_t>(std::time(nullptr));
+    context.created_utc_s = file_creation_utc_s();
 
     // The studies share the loaded forecast and current model between runs.
     if (!options.depart_sweep.empty()) {

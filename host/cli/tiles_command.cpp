@@ -3,9 +3,9 @@
 
 #include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <memory>
 
+#include "common/utc_time.hpp"
 #include "common/atomic_file.hpp"
 #include "common/command_line_values.hpp"
 #include "cli/commands.hpp"
@@ -110,7 +110,7 @@ void run_tiles(const TilesOptions& options) {
     const std::size_t slash = label.find_last_of('/');
     if (slash != std::string::npos) label = label.substr(slash + 1);
     request.source_label = label;
-    request.created_utc_s = static_cast<std::int64_t>(std::time(nullptr));
+    request.created_utc_s = file_creation_utc_s();
 
     TileBuildReport report;
     const TileContent content = build_tile(source, request, report);

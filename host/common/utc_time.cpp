@@ -1,7 +1,10 @@
 #include "common/utc_time.hpp"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <ctime>
 
 #include "common/input_error.hpp"
 #include "common/text_helpers.hpp"
@@ -121,6 +124,17 @@ std::string format_duration(double seconds) {
     std::snprintf(text, sizeof text, "%02lld:%02lld:%02lld:%02lld", total / 86400, (total / 3600) % 24, (total / 60) % 60,
                   total % 60);
     return text;
+}
+
+std::int64_t file_creation_utc_s() {
+    const char* pinned = std::getenv("SOURCE_DATE_EPOCH");
+    if (pinned != nullptr && *pinned != '\0') {
+        char* end = nullptr;
+        errno = 0;
+        const long long value = std::strtoll(pinned, &end, 10);
+        if (errno == 0 && *end == '\0' && value >= 0) return static_cast<std::int64_t>(value);
+    }
+    return static_cast<std::int64_t>(std::time(nullptr));
 }
 
 }  // namespace glidepath

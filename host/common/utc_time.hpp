@@ -24,6 +24,11 @@ std::int64_t parse_iso8601_utc(const std::string& text, const std::string& field
 // Formats seconds since 1970 as "YYYY-MM-DDTHH:MM:SSZ".
 std::string format_iso8601_utc(std::int64_t utc_s);
 
+// The time a file records as the time of its making: SOURCE_DATE_EPOCH
+// (seconds since 1970, the reproducible-builds convention) when it is set to
+// a whole number, else the clock. Pinned, two runs write the same bytes.
+std::int64_t file_creation_utc_s();
+
 // A duration as "dd:hh:mm:ss" (days, then hours, minutes, seconds).
 std::string format_duration(double seconds);
 

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 
 #include "ingest/forecast_source.hpp"
 #include "glidepath/tile_format.hpp"
+#include "common/utc_time.hpp"
 #include "common/input_error.hpp"
 #include "ingest/remote_file.hpp"
 #include "ingest/tile_builder.hpp"
@@ -69,7 +69,7 @@ LoadedTile load_forecast(const std::vector<std::string>& named_inputs, const std
     std::string label = inputs.front();
     if (label.find_last_of('/') != std::string::npos) label = label.substr(label.find_last_of('/') + 1);
     request.source_label = label;
-    request.created_utc_s = static_cast<std::int64_t>(std::time(nullptr));
+    request.created_utc_s = file_creation_utc_s();
     TileBuildReport report;
     return load_tile_bytes(encode_tile(build_tile(source, request, report)), inputs.front() + " (converted)");
 }

@@ -22,6 +22,11 @@ expect() {  # expect CODE PATTERN -- command...
 "$fixture" --flow tidal_jet --hours 12 --out "$work/tj.nc" || fail "fixture generator"
 expect 0 "all CRCs verified" -- "$glidepath" tiles "$work/tj.nc" --spacing 5000 --depth 0,100 --out "$work/a.tile"
 expect 0 "times (13)" -- "$glidepath" info "$work/a.tile"
+# A pinned clock (SOURCE_DATE_EPOCH) makes two runs write the same bytes.
+SOURCE_DATE_EPOCH=1700000000 "$glidepath" tiles "$work/tj.nc" --spacing 5000 --depth 0,100 --quiet --out "$work/pinned1.tile" >/dev/null
+SOURCE_DATE_EPOCH=1700000000 "$glidepath" tiles "$work/tj.nc" --spacing 5000 --depth 0,100 --quiet --out "$work/pinned2.tile" >/dev/null
+cmp -s "$work/pinned1.tile" "$work/pinned2.tile" || fail "tiles: two runs with SOURCE_DATE_EPOCH pinned wrote different bytes"
+"$glidepath" info "$work/pinned1.tile" | grep -q "2023-11-14T22:13:20Z" || fail "info: the pinned creation time 2023-11-14T22:13:20Z is not shown"
 expect 0 "--region" -- "$glidepath" tiles --help
 # info's coverage from the whole boundary (a box's top edge is highest at the
 # central meridian) and in [-180, 180) across the seam.
