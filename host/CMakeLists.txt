@@ -32,6 +32,8 @@ add_library(glidepath_host STATIC
   ingest/tile_update_encoder.cpp
   ingest/tile_file.cpp
   ingest/tile_summary.cpp
+  ingest/lz4_blocks.cpp
+  ingest/slocum_data_file.cpp
   model/gridded_current_model.cpp
   ingest/forecast_loading.cpp
   plan/mission.cpp
@@ -59,11 +61,14 @@ find_library(UDUNITS2_LIBRARY udunits2 REQUIRED)
 # libcurl (libnetcdf-dev depends on a libcurl dev package): forecasts over HTTP.
 find_package(CURL REQUIRED)
 target_include_directories(glidepath_host SYSTEM PRIVATE ${UDUNITS2_INCLUDE_DIR} ${EIGEN3_INCLUDE_DIR})
+# liblz4 (Debian liblz4-dev): Slocum G3 compressed data files (ingest/lz4_blocks.hpp).
+find_path(LZ4_INCLUDE_DIR lz4.h REQUIRED)
+find_library(LZ4_LIBRARY lz4 REQUIRED)
 find_package(Threads REQUIRED)  # sim flies its scenarios side by side (std::async)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(glidepath_host PUBLIC glidepath_onboard netCDF::netcdf PROJ::proj Threads::Threads
-  tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ${UDUNITS2_LIBRARY} CURL::libcurl)
+  tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ${UDUNITS2_LIBRARY} ${LZ4_LIBRARY} CURL::libcurl)
 target_compile_options(glidepath_host PRIVATE -Wall -Wextra)
 
 add_executable(glidepath cli/main.cpp cli/tiles_command.cpp cli/info_command.cpp cli/plan_command.cpp cli/sim_command.cpp cli/study_command.cpp)

@@ -57,6 +57,7 @@ if(NOT GLIDEPATH_ONBOARD_ONLY)
     host/sim/truth_perturbation_test.cpp
     host/ingest/crc32_zlib_test.cpp
     host/ingest/forecast_source_test.cpp
+    host/ingest/slocum_data_file_test.cpp
     host/ingest/projection_test.cpp
     host/ingest/real_data_test.cpp
     host/ingest/tile_round_trip_test.cpp

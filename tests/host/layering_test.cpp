@@ -76,6 +76,7 @@ std::map<std::string, SourceFile> read_tree(const fs::path& top) {
 // The host library headers each stage may include, and the stages allowed.
 const std::map<std::string, std::set<std::string>> kLibraryStages = {
     {"netcdf.h", {"ingest"}},
+    {"lz4.h", {"ingest"}},
     {"proj.h", {"ingest", "outputs"}},
     {"toml++/toml.h", {"plan", "study"}},
     {"nlohmann/json.hpp", {"outputs", "study"}},
