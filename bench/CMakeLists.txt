@@ -22,3 +22,8 @@ if(NOT GLIDEPATH_ONBOARD_ONLY)
     target_include_directories(search_bench SYSTEM PRIVATE ${Boost_INCLUDE_DIRS})
   endif()
 endif()
+
+if(NOT GLIDEPATH_ONBOARD_ONLY)
+  add_executable(slocum_read_bench slocum_read_bench.cpp)
+  target_link_libraries(slocum_read_bench PRIVATE glidepath_host)
+endif()

@@ -13,7 +13,7 @@ cd "$top"
 seconds=${1:-60}
 shift || true
 names=("$@")
-[ ${#names[@]} -gt 0 ] || names=(tile_reader mission_plan surfacing_state mission_file)
+[ ${#names[@]} -gt 0 ] || names=(tile_reader mission_plan surfacing_state mission_file slocum_data_file)
 scripts/setup.sh all
 build=build/fuzz
 CC=clang-14 CXX=clang++-14 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLIDEPATH_FUZZ=ON >/dev/null

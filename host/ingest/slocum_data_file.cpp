@@ -7,7 +7,11 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <sstream>
+#include <utility>
 
 #include "common/input_error.hpp"
 #include "ingest/lz4_blocks.hpp"
@@ -82,23 +86,36 @@ struct ListedSensor {
     Sensor sensor;
 };
 
-// One "s: T|F INDEX INDEX_IN_FILE BYTES NAME UNITS" line.
+// One "s: T|F INDEX INDEX_IN_FILE BYTES NAME UNITS" line; its name and
+// units are kept only for a sensor in the file (T).
 ListedSensor parse_sensor_line(const std::string& line, const std::string& where) {
-    std::istringstream in(line);
-    std::string mark, used, name, units;
-    long index = 0, index_in_file = 0, bytes = 0;
-    if (!(in >> mark >> used >> index >> index_in_file >> bytes >> name) || mark != "s:" || (used != "T" && used != "F")) {
-        throw InputError(where + ": sensor line '" + line + "' is not 's: T|F INDEX INDEX_IN_FILE BYTES NAME UNITS'");
-    }
-    in >> units;
+    const auto refuse = [&]() {
+        return InputError(where + ": sensor line '" + line + "' is not 's: T|F INDEX INDEX_IN_FILE BYTES NAME UNITS'");
+    };
+    if (line.size() < 5 || line.compare(0, 3, "s: ") != 0 || (line[3] != 'T' && line[3] != 'F')) throw refuse();
     ListedSensor s;
-    s.in_file = used == "T";
-    s.index_in_file = index_in_file;
-    s.sensor.name = name;
-    s.sensor.units = units;
+    s.in_file = line[3] == 'T';
+    const char* at = line.c_str() + 4;
+    char* end = nullptr;
+    std::strtol(at, &end, 10);  // the glider's own index: not needed
+    if (end == at) throw refuse();
+    at = end;
+    s.index_in_file = std::strtol(at, &end, 10);
+    if (end == at) throw refuse();
+    at = end;
+    const long bytes = std::strtol(at, &end, 10);
+    if (end == at) throw refuse();
+    at = end;
+    while (*at == ' ' || *at == '\t') ++at;
+    const char* name_end = at;
+    while (*name_end != '\0' && *name_end != ' ' && *name_end != '\t') ++name_end;
+    if (name_end == at) throw refuse();
+    if (!s.in_file) return s;
+    s.sensor.name.assign(at, name_end);
+    s.sensor.units = trim(name_end);
     s.sensor.bytes = static_cast<int>(bytes);
-    if (s.in_file && bytes != 1 && bytes != 2 && bytes != 4 && bytes != 8) {
-        throw InputError(where + ": sensor " + name + " has " + std::to_string(bytes) + " bytes, expected 1, 2, 4 or 8");
+    if (bytes != 1 && bytes != 2 && bytes != 4 && bytes != 8) {
+        throw InputError(where + ": sensor " + s.sensor.name + " has " + std::to_string(bytes) + " bytes, expected 1, 2, 4 or 8");
     }
     return s;
 }
@@ -121,15 +138,37 @@ std::string find_cache(const std::string& crc, const std::vector<std::string>& f
     return "";
 }
 
-std::vector<ListedSensor> read_cache(const std::string& cache_path, const std::string& file_path) {
+std::vector<ListedSensor> parse_cache(const std::string& cache_path, const std::string& file_path) {
     std::vector<std::uint8_t> bytes = read_bytes(cache_path, "sensor list cache");
     if (extension_of(cache_path) == ".ccc") bytes = decompress_lz4_blocks(bytes, cache_path);
     std::vector<ListedSensor> listed;
     std::size_t at = 0;
     std::string line;
     while (next_line(bytes, at, line)) {
-        if (line.rfind("s:", 0) == 0) listed.push_back(parse_sensor_line(line, cache_path + " (for " + file_path + ")"));
+        if (line.rfind("s:", 0) != 0) continue;
+        ListedSensor s = parse_sensor_line(line, cache_path + " (for " + file_path + ")");
+        if (s.in_file) listed.push_back(std::move(s));
     }
+    return listed;
+}
+
+// A cache file's sensor list, parsed once per process while the file keeps
+// its size and modification time (a deployment's files share one or two).
+using SensorList = std::shared_ptr<const std::vector<ListedSensor>>;
+SensorList read_cache(const std::string& cache_path, const std::string& file_path) {
+    static std::mutex guard;
+    static std::map<std::string, std::pair<std::string, SensorList>> parsed;
+    std::error_code error;
+    const auto stamp = std::to_string(fs::file_size(cache_path, error)) + "@" +
+                       std::to_string(fs::last_write_time(cache_path, error).time_since_epoch().count());
+    {
+        const std::lock_guard<std::mutex> lock(guard);
+        const auto found = parsed.find(cache_path);
+        if (found != parsed.end() && found->second.first == stamp) return found->second.second;
+    }
+    SensorList listed = std::make_shared<const std::vector<ListedSensor>>(parse_cache(cache_path, file_path));
+    const std::lock_guard<std::mutex> lock(guard);
+    parsed[cache_path] = {stamp, listed};
     return listed;
 }
 
@@ -177,23 +216,24 @@ void read_tags(DataFile& file, const std::vector<std::uint8_t>& bytes, std::size
 
 // The sensors in the file, in cycle order, from `listed` (every sensor of
 // the glider).
-void choose_sensors(DataFile& file, std::vector<ListedSensor> listed, long per_cycle, const std::string& where) {
-    std::vector<ListedSensor> in_file;
-    for (ListedSensor& s : listed) {
-        if (s.in_file) in_file.push_back(std::move(s));
+void choose_sensors(DataFile& file, const std::vector<ListedSensor>& listed, long per_cycle, const std::string& where) {
+    file.sensors.reserve(static_cast<std::size_t>(per_cycle));
+    std::vector<const ListedSensor*> in_file;
+    for (const ListedSensor& s : listed) {
+        if (s.in_file) in_file.push_back(&s);
     }
     std::sort(in_file.begin(), in_file.end(),
-              [](const ListedSensor& a, const ListedSensor& b) { return a.index_in_file < b.index_in_file; });
+              [](const ListedSensor* a, const ListedSensor* b) { return a->index_in_file < b->index_in_file; });
     if (static_cast<long>(in_file.size()) != per_cycle) {
         throw InputError(file.path + ": the sensor list (" + where + ") marks " + std::to_string(in_file.size()) +
                          " sensors T, the header's sensors_per_cycle says " + std::to_string(per_cycle));
     }
     for (std::size_t k = 0; k < in_file.size(); ++k) {
-        if (in_file[k].index_in_file != static_cast<long>(k)) {
+        if (in_file[k]->index_in_file != static_cast<long>(k)) {
             throw InputError(file.path + ": the sensor list (" + where + ") has no sensor at position " +
                              std::to_string(k) + " of the cycle");
         }
-        file.sensors.push_back(in_file[k].sensor);
+        file.sensors.push_back(in_file[k]->sensor);
     }
 }
 
@@ -230,13 +270,17 @@ std::string where_in(const std::vector<std::size_t>& block_starts, std::size_t a
            std::to_string(at - block_starts[static_cast<std::size_t>(block)]) + " bytes into it)";
 }
 
-void read_cycles(DataFile& file, const std::vector<std::uint8_t>& bytes, std::size_t at, std::size_t state_bytes,
-                 const std::vector<std::size_t>& block_starts) {
+// One pass over the data cycles from `at`. Counting (kFill false), it
+// checks every cycle and counts each sensor's updates into `counts` (new
+// values, re-reports); filling, it stores them into `file.updates`,
+// reserved to those counts. Returns the number of cycles.
+template <bool kFill>
+std::uint32_t scan_cycles(DataFile& file, const std::vector<std::uint8_t>& bytes, std::size_t at, std::size_t state_bytes,
+                          const std::vector<std::size_t>& block_starts, std::vector<std::pair<std::size_t, std::size_t>>& counts) {
     const std::size_t n = file.sensors.size();
+    std::vector<std::uint8_t> widths(n);
+    for (std::size_t k = 0; k < n; ++k) widths[k] = static_cast<std::uint8_t>(file.sensors[k].bytes);
     const bool swap = file.big_endian != kHostBigEndian;
-    std::vector<int> sizes(n);
-    for (std::size_t k = 0; k < n; ++k) sizes[k] = file.sensors[k].bytes;
-    file.updates.assign(n, SensorUpdates{});
     std::vector<bool> has_value(n, false);
     std::uint32_t cycle = 0;
     const std::size_t size = bytes.size();
@@ -269,19 +313,30 @@ void read_cycles(DataFile& file, const std::vector<std::uint8_t>& bytes, std::si
                                                    std::to_string(n) + " in the file"
                                              : "sensor " + file.sensors[k].name + " the reserved state 3"));
                 }
-                SensorUpdates& u = file.updates[k];
                 if (state == 2) {
-                    const auto width = static_cast<std::size_t>(sizes[k]);
+                    const std::size_t width = widths[k];
                     if (size - at < width) {
                         throw InputError(file.path + ": cut short in cycle " + std::to_string(cycle) + "'s value of " +
                                          file.sensors[k].name);
                     }
-                    u.new_values.push_back(load_value(bytes.data() + at, sizes[k], swap));
+                    if constexpr (kFill) {
+                        SensorUpdates& u = file.updates[k];
+                        const std::size_t end = u.new_value_bytes.size();
+                        u.new_value_bytes.resize(end + width);
+                        std::memcpy(u.new_value_bytes.data() + end, bytes.data() + at, width);
+                        if (swap) std::reverse(u.new_value_bytes.begin() + static_cast<std::ptrdiff_t>(end), u.new_value_bytes.end());
+                        u.cycles.push_back(cycle);
+                    } else {
+                        ++counts[k].first;
+                    }
                     at += width;
-                    u.cycles.push_back(cycle);
                     has_value[k] = true;
                 } else if (has_value[k]) {
-                    u.cycles.push_back(cycle | SensorUpdates::kSameValue);
+                    if constexpr (kFill) {
+                        file.updates[k].cycles.push_back(cycle | SensorUpdates::kSameValue);
+                    } else {
+                        ++counts[k].second;
+                    }
                 }
                 // (A state 1 before any new value re-reports nothing known: dropped.)
             }
@@ -289,10 +344,31 @@ void read_cycles(DataFile& file, const std::vector<std::uint8_t>& bytes, std::si
         ++cycle;
         if (cycle >= SensorUpdates::kSameValue) throw InputError(file.path + ": more than 2^31 cycles");
     }
-    file.cycle_count = cycle;
+    return cycle;
+}
+
+// The data cycles from `at`: counted and checked first, then stored into
+// vectors of exactly their size (peak memory near the file's size).
+void read_cycles(DataFile& file, const std::vector<std::uint8_t>& bytes, std::size_t at, std::size_t state_bytes,
+                 const std::vector<std::size_t>& block_starts) {
+    const std::size_t n = file.sensors.size();
+    std::vector<std::pair<std::size_t, std::size_t>> counts(n, {0, 0});
+    file.cycle_count = scan_cycles<false>(file, bytes, at, state_bytes, block_starts, counts);
+    file.updates.assign(n, SensorUpdates{});
+    for (std::size_t k = 0; k < n; ++k) {
+        SensorUpdates& u = file.updates[k];
+        u.width = file.sensors[k].bytes;
+        u.cycles.reserve(counts[k].first + counts[k].second);
+        u.new_value_bytes.reserve(counts[k].first * static_cast<std::size_t>(u.width));
+    }
+    scan_cycles<true>(file, bytes, at, state_bytes, block_starts, counts);
 }
 
 }  // namespace
+
+double SensorUpdates::new_value(std::size_t i) const {
+    return load_value(new_value_bytes.data() + i * static_cast<std::size_t>(width), width, false);
+}
 
 int DataFile::find(const std::string& name) const {
     for (std::size_t k = 0; k < sensors.size(); ++k) {
@@ -314,7 +390,7 @@ std::vector<double> DataFile::column(const std::string& name) const {
     std::size_t next_new = 0;
     double last = kNaN;
     for (const std::uint32_t entry : u.cycles) {
-        if ((entry & SensorUpdates::kSameValue) == 0) last = u.new_values[next_new++];
+        if ((entry & SensorUpdates::kSameValue) == 0) last = u.new_value(next_new++);
         values[entry & ~SensorUpdates::kSameValue] = last;
     }
     return values;
@@ -327,7 +403,7 @@ std::vector<double> DataFile::new_value_column(const std::string& name) const {
     const SensorUpdates& u = updates[static_cast<std::size_t>(k)];
     std::size_t next_new = 0;
     for (const std::uint32_t entry : u.cycles) {
-        if ((entry & SensorUpdates::kSameValue) == 0) values[entry] = u.new_values[next_new++];
+        if ((entry & SensorUpdates::kSameValue) == 0) values[entry] = u.new_value(next_new++);
     }
     return values;
 }
@@ -348,13 +424,18 @@ double nmea_to_degrees(double nmea) {
 }
 
 DataFile read_data_file(const std::string& path, const std::vector<std::string>& cache_folders) {
+    return parse_data_file(read_bytes(path, "Slocum data file"), path, is_compressed_name(path), cache_folders);
+}
+
+DataFile parse_data_file(std::vector<std::uint8_t> bytes, const std::string& path, bool compressed,
+                         const std::vector<std::string>& cache_folders) {
     DataFile file;
     file.path = path;
-    file.compressed = is_compressed_name(path);
-    std::vector<std::uint8_t> bytes = read_bytes(path, "Slocum data file");
+    file.compressed = compressed;
     if (bytes.empty()) throw InputError(path + ": empty file (0 bytes), not a Slocum data file");
     std::vector<std::size_t> block_starts;
     if (file.compressed) bytes = decompress_lz4_blocks(bytes, path, &block_starts);
+    file.plain_bytes = bytes.size();
     static const char kLabel[] = "dbd_label:";
     if (bytes.size() < sizeof kLabel - 1 || std::memcmp(bytes.data(), kLabel, sizeof kLabel - 1) != 0) {
         throw InputError(path + ": not a Slocum data file (it does not begin with 'dbd_label:'" +
@@ -389,7 +470,7 @@ DataFile read_data_file(const std::string& path, const std::vector<std::string>&
                              "; add one with --cache DIR)");
         }
         file.sensor_list_from = cache;
-        choose_sensors(file, read_cache(cache, path), per_cycle, cache);
+        choose_sensors(file, *read_cache(cache, path), per_cycle, cache);
     } else {
         file.sensor_list_from = "file";
         std::vector<ListedSensor> listed;
@@ -399,9 +480,10 @@ DataFile read_data_file(const std::string& path, const std::vector<std::string>&
                 throw InputError(path + ": cut short in the sensor list (" + std::to_string(k) + " of " +
                                  std::to_string(total) + " lines)");
             }
-            listed.push_back(parse_sensor_line(line, path));
+            ListedSensor s = parse_sensor_line(line, path);
+            if (s.in_file) listed.push_back(std::move(s));
         }
-        choose_sensors(file, std::move(listed), per_cycle, "in the file");
+        choose_sensors(file, listed, per_cycle, "in the file");
     }
     read_known_bytes(file, bytes, at);
     read_cycles(file, bytes, at, static_cast<std::size_t>(state_bytes), block_starts);

@@ -36,8 +36,11 @@ struct Sensor {
 // the value of the new value before it.
 struct SensorUpdates {
     static constexpr std::uint32_t kSameValue = 0x80000000u;
-    std::vector<std::uint32_t> cycles;  // cycle index, | kSameValue for state 1
-    std::vector<double> new_values;     // one per state-2 update, in order
+    int width = 0;                             // the sensor's bytes per value
+    std::vector<std::uint32_t> cycles;         // cycle index, | kSameValue for state 1
+    std::vector<std::uint8_t> new_value_bytes; // one value per state-2 update, in order, host byte order
+    std::size_t new_value_count() const { return width == 0 ? 0 : new_value_bytes.size() / static_cast<std::size_t>(width); }
+    double new_value(std::size_t i) const;     // the i-th new value
 };
 
 class DataFile {
@@ -49,7 +52,8 @@ public:
     std::size_t cycle_count = 0;              // the first one repeats stale values
     bool big_endian = false;
     bool compressed = false;
-    bool has_end_tag = false;  // 'X' closed it (many files end after their last cycle without it)
+    bool has_end_tag = false;
+    std::size_t plain_bytes = 0;  // the file's size, decompressed when it is compressed  // 'X' closed it (many files end after their last cycle without it)
     std::string sensor_list_from;  // "file", or the cache file's path
 
     // The sensor's position in `sensors`, or -1.
@@ -72,6 +76,11 @@ public:
 // its CRC and the folders searched), a sensor list or cycle that does not
 // agree with the header.
 DataFile read_data_file(const std::string& path, const std::vector<std::string>& cache_folders);
+
+// The same from the file's bytes in memory (`path` names it in messages;
+// `compressed`: LZ4 blocks, as the extensions .?cd are).
+DataFile parse_data_file(std::vector<std::uint8_t> bytes, const std::string& path, bool compressed,
+                         const std::vector<std::string>& cache_folders);
 
 // Whether `path` names a Slocum data file by its extension (either case).
 bool is_data_file_name(const std::string& path);

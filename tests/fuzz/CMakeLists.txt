@@ -3,7 +3,7 @@
 # binary fuzz_NAME; in every other build each becomes replay_NAME, which
 # replays the seed corpus and the regression inputs as an ordinary test.
 set(GLIDEPATH_ONBOARD_FUZZ_TARGETS tile_reader mission_plan surfacing_state)
-set(GLIDEPATH_HOST_FUZZ_TARGETS mission_file)
+set(GLIDEPATH_HOST_FUZZ_TARGETS mission_file slocum_data_file)
 set(targets ${GLIDEPATH_ONBOARD_FUZZ_TARGETS})
 if(NOT GLIDEPATH_ONBOARD_ONLY)
   list(APPEND targets ${GLIDEPATH_HOST_FUZZ_TARGETS})
