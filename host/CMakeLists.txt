@@ -34,6 +34,7 @@ add_library(glidepath_host STATIC
   ingest/tile_summary.cpp
   ingest/lz4_blocks.cpp
   ingest/slocum_data_file.cpp
+  ingest/slocum_dives.cpp
   model/gridded_current_model.cpp
   ingest/forecast_loading.cpp
   plan/mission.cpp
@@ -49,6 +50,7 @@ add_library(glidepath_host STATIC
   outputs/plan_map.cpp
   outputs/plan_outputs.cpp
   outputs/sim_report.cpp
+  outputs/glider_outputs.cpp
   study/study_spec.cpp
   study/study_engine.cpp
   study/study_results.cpp
@@ -71,6 +73,7 @@ target_link_libraries(glidepath_host PUBLIC glidepath_onboard netCDF::netcdf PRO
   tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ${UDUNITS2_LIBRARY} ${LZ4_LIBRARY} CURL::libcurl)
 target_compile_options(glidepath_host PRIVATE -Wall -Wextra)
 
-add_executable(glidepath cli/main.cpp cli/tiles_command.cpp cli/info_command.cpp cli/plan_command.cpp cli/sim_command.cpp cli/study_command.cpp)
+add_executable(glidepath cli/main.cpp cli/tiles_command.cpp cli/info_command.cpp cli/plan_command.cpp cli/sim_command.cpp cli/study_command.cpp
+  cli/glider_command.cpp)
 target_link_libraries(glidepath PRIVATE glidepath_host CLI11::CLI11)
 target_compile_options(glidepath PRIVATE -Wall -Wextra)

@@ -58,6 +58,7 @@ if(NOT GLIDEPATH_ONBOARD_ONLY)
     host/ingest/crc32_zlib_test.cpp
     host/ingest/forecast_source_test.cpp
     host/ingest/slocum_data_file_test.cpp
+    host/ingest/slocum_dives_test.cpp
     host/ingest/projection_test.cpp
     host/ingest/real_data_test.cpp
     host/ingest/tile_round_trip_test.cpp

@@ -13,5 +13,6 @@ void add_info_command(CLI::App& app);
 void add_plan_command(CLI::App& app);
 void add_sim_command(CLI::App& app);
 void add_study_command(CLI::App& app);
+void add_glider_command(CLI::App& app);
 
 }  // namespace glidepath

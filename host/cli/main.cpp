@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
     glidepath::add_plan_command(app);
     glidepath::add_sim_command(app);
     glidepath::add_study_command(app);
+    glidepath::add_glider_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {

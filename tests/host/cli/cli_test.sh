@@ -190,5 +190,22 @@ for f in track.csv surfacings.csv sim.svg summary.txt; do [ -s "$work/sim/$f" ] 
 xmllint --noout "$work/sim/sim.svg" || fail "sim.svg is not well-formed XML"
 expect 2 "must be a table\|unknown key" -- "$glidepath" sim --truth "$work/truth.nc" --forecast "$work/plan.nc" --mission "$work/bad.toml" --out "$work/sim"
 
+# glidepath glider: a real deployment's dives; bad input leaves the earlier output alone.
+mkdir -p "$work/no_data"
+expect 2 "no Slocum data file" -- "$glidepath" glider "$work/no_data" --out "$work/glider"
+expect 2 "not a Slocum data file name" -- "$glidepath" glider "$work/a.tile" --out "$work/glider"
+if [ -d "$data/gliders/usf-sam-2019" ] || [ "${CI:-}" = true ]; then
+  expect 0 "usf-sam: .* 18 dives" -- "$glidepath" glider "$data/gliders/usf-sam-2019" --out "$work/glider"
+  for f in dives.csv dives.json state.txt replan.dac_history glider.toml; do [ -s "$work/glider/$f" ] || fail "glider wrote no $f"; done
+  grep -q "^# glidepath glider: usf-sam.*m_dr_time" "$work/glider/dives.csv" || fail "dives.csv does not name the missing sensors"
+  python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert len(d['dives']) == 18" "$work/glider/dives.json" ||
+    fail "dives.json does not hold 18 dives"
+  before=$(md5sum <"$work/glider/dives.csv")
+  expect 2 "no Slocum data file" -- "$glidepath" glider "$work/no_data" --out "$work/glider"
+  [ "$(md5sum <"$work/glider/dives.csv")" = "$before" ] || fail "a failed glider run changed the earlier output"
+else
+  echo "skipped (outside CI): $data/gliders/usf-sam-2019 is missing"; skipped=$((skipped + 1))
+fi
+
 [ "$failures" -eq 0 ] && echo "cli tests passed ($skipped skipped: ../shared/data missing outside CI)"
 exit "$failures"

@@ -1,0 +1,148 @@
+// glidepath glider: a deployment's dives from a Slocum's own data files
+// (dives.csv, dives.json), what the onboard replanner reads for the last
+// surfacing (state.txt, replan.dac_history) and the glider's measured keys
+// (glider.toml), written into an output folder replaced whole.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "common/atomic_file.hpp"
+#include "common/input_error.hpp"
+#include "ingest/slocum_data_file.hpp"
+#include "ingest/slocum_dives.hpp"
+#include "outputs/glider_outputs.hpp"
+#include "outputs/output_folder.hpp"
+
+namespace glidepath {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct GliderOptions {
+    std::vector<std::string> inputs, caches;
+    std::string out;
+};
+
+// The data files named, or inside the folders named (and their subfolders).
+std::vector<std::string> data_files(const std::vector<std::string>& inputs) {
+    std::vector<std::string> files;
+    for (const std::string& input : inputs) {
+        std::error_code error;
+        if (fs::is_directory(input, error)) {
+            std::vector<std::string> inside;
+            for (const auto& entry : fs::recursive_directory_iterator(input, error)) {
+                if (entry.is_regular_file(error) && slocum::is_data_file_name(entry.path().string())) {
+                    inside.push_back(entry.path().string());
+                }
+            }
+            if (inside.empty()) throw InputError(input + ": no Slocum data file (.dbd, .sbd, .dcd, ...) in this folder");
+            std::sort(inside.begin(), inside.end());
+            files.insert(files.end(), inside.begin(), inside.end());
+        } else if (fs::is_regular_file(input, error)) {
+            if (!slocum::is_data_file_name(input)) {
+                throw InputError(input + ": not a Slocum data file name (.dbd .ebd .sbd .tbd .mbd .nbd, or .dcd .ecd .scd .tcd .mcd .ncd)");
+            }
+            files.push_back(input);
+        } else {
+            throw InputError(input + ": no such file or folder");
+        }
+    }
+    return files;
+}
+
+// The folders a factored sensor list is looked for in: those given, then
+// beside each file (its folder, and cache/, cac/ or config/ in it, its
+// parent or the parent's parent).
+std::vector<std::string> cache_folders(const std::vector<std::string>& given, const std::vector<std::string>& files) {
+    std::vector<std::string> folders = given;
+    const auto add = [&](const fs::path& p) {
+        const std::string s = p.string();
+        if (std::find(folders.begin(), folders.end(), s) == folders.end()) folders.push_back(s);
+    };
+    for (const std::string& file : files) {
+        const fs::path folder = fs::path(file).parent_path().empty() ? fs::path(".") : fs::path(file).parent_path();
+        add(folder);
+        for (const fs::path& base : {folder, folder.parent_path(), folder.parent_path().parent_path()}) {
+            for (const char* name : {"cache", "cac", "config"}) {
+                std::error_code error;
+                if (fs::is_directory(base / name, error)) add(base / name);
+            }
+        }
+    }
+    return folders;
+}
+
+void run_glider(const GliderOptions& o) {
+    const std::vector<std::string> files = data_files(o.inputs);
+    const std::vector<std::string> caches = cache_folders(o.caches, files);
+    std::vector<slocum::DataFile> read;
+    std::size_t skipped = 0;
+    for (const std::string& path : files) {
+        try {
+            read.push_back(slocum::read_data_file(path, caches));
+        } catch (const InputError& error) {
+            std::fprintf(stderr, "note: skipped %s\n", error.what());
+            ++skipped;
+        }
+    }
+    const slocum::Deployment deployment = slocum::extract_dives(read);
+    if (deployment.dives.empty()) {
+        throw InputError("glider files: no dive between two GPS fixes in the " + std::to_string(deployment.files.size()) +
+                         " flight files read");
+    }
+    const GliderMeasures measures = measure_glider(deployment);
+    OutputFolder folder(o.out);
+    write_file_atomically(folder.path() + "/dives.csv", dives_csv(deployment));
+    write_file_atomically(folder.path() + "/dives.json", dives_json(deployment, measures));
+    write_file_atomically(folder.path() + "/state.txt", surfacing_state_text(deployment));
+    write_file_atomically(folder.path() + "/replan.dac_history", dac_history_text(deployment));
+    write_file_atomically(folder.path() + "/glider.toml", glider_toml(deployment, measures));
+    folder.commit();
+    std::printf("%s: %zu data files read (%zu skipped), %zu flight files, %zu dives (%zu clean)%s\n", deployment.glider.c_str(),
+                read.size(), skipped, deployment.files.size(), measures.dives, measures.clean_dives,
+                deployment.has_dr_state ? "" : ", bounded by fixes and depth (no x_dr_state)");
+    if (!deployment.missing_sensors.empty()) {
+        std::string missing;
+        for (const std::string& s : deployment.missing_sensors) missing += " " + s;
+        std::printf("sensors in none of the files (their fields left empty):%s\n", missing.c_str());
+    }
+    const auto show = [](const char* what, double value, const char* unit) {
+        if (value == value) std::printf("  %-44s %.4g %s\n", what, value, unit);
+    };
+    std::printf("median over the clean dives:\n");
+    show("m_speed underwater", measures.speed_m_s, "m/s");
+    show("time underwater per dive", measures.underwater_h, "h");
+    show("time at the surface", measures.surface_time_min, "min");
+    show("surface drift", measures.surface_drift_m_s, "m/s");
+    show("m_dist_to_wpt at a waypoint switch", measures.switch_distance_m, "m");
+    show("dead-reckoning error at the fix", measures.dr_error_m, "m");
+    show("DAC formula against the glider's own (rms)", measures.dac_formula_rms_m_s, "m/s");
+    show("  its best rotation onto the glider's DAC", measures.dac_rotation_deg, "degrees");
+    show("  rms after that rotation", measures.dac_formula_rotated_rms_m_s, "m/s");
+    show("  UTM grid convergence at the dives", measures.utm_convergence_deg, "degrees");
+    std::printf("outputs in %s/: dives.csv, dives.json, state.txt, replan.dac_history, glider.toml\n", o.out.c_str());
+}
+
+}  // namespace
+
+void add_glider_command(CLI::App& app) {
+    auto o = std::make_shared<GliderOptions>();
+    CLI::App* command = app.add_subcommand(
+        "glider", "A Slocum deployment's dives from its own data files (.dbd/.sbd/.dcd...): dives.csv/.json, the "
+                  "onboard replanner's state.txt and replan.dac_history, and the glider's measured keys (glider.toml)");
+    command->add_option("files", o->inputs, "data files, or folders holding them")->required();
+    command->add_option("--cache", o->caches,
+                        "a folder of sensor-list caches (CRC.cac); also searched: beside the files, and cache/, cac/, "
+                        "config/ in their folder or its parent")
+        ->take_all();
+    command->add_option("--out", o->out, "output folder (replaced whole, only when the dives are written)")->required();
+    command->callback([o] { run_glider(*o); });
+}
+
+}  // namespace glidepath

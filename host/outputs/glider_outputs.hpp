@@ -1,0 +1,52 @@
+// What `glidepath glider` writes of a deployment's dives: dives.csv and
+// dives.json (one row per dive), the onboard replanner's inputs for the last
+// surfacing (state.txt, replan.dac_history), and glider.toml, the glider's
+// keys measured from its clean dives. docs/glider-data.md, "Dives".
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include "ingest/slocum_dives.hpp"
+
+namespace glidepath {
+
+// Medians over the clean dives (NaN where no dive has the sensor).
+struct GliderMeasures {
+    std::size_t dives = 0, clean_dives = 0;
+    double speed_m_s = slocum::kUnknown;           // m_speed underwater
+    double underwater_h = slocum::kUnknown;        // time underwater per dive: the surfacing interval
+    double surface_time_min = slocum::kUnknown;    // at the surface between dives
+    double surface_drift_m_s = slocum::kUnknown;
+    double switch_distance_m = slocum::kUnknown;   // m_dist_to_wpt when it switched waypoints
+    double dr_error_m = slocum::kUnknown;          // its own dead reckoning at the fix
+    double current_correction = slocum::kUnknown;  // the value most dives flew with
+    double dac_formula_rms_m_s = slocum::kUnknown; // (fix - dead reckoning) / m_dr_time against its first DAC
+    // The rotation that best turns the formula's east/north into the glider's
+    // own DAC (least squares), the rms left after it, and the UTM grid
+    // convergence at the dives (the angle between UTM grid north and true north).
+    double dac_rotation_deg = slocum::kUnknown;
+    double dac_formula_rotated_rms_m_s = slocum::kUnknown;
+    double utm_convergence_deg = slocum::kUnknown;
+};
+
+GliderMeasures measure_glider(const slocum::Deployment& deployment);
+
+// The DAC the glider's own formula gives for `dive`: its fix less its
+// dead-reckoned position, east and north (m, on the local tangent plane),
+// over m_dr_time, plus the DAC it used when it flew with current
+// correction on; NaN where a term is unknown.
+void dac_from_formula(const slocum::Dive& dive, double& east_m_s, double& north_m_s);
+
+std::string dives_csv(const slocum::Deployment& deployment);
+std::string dives_json(const slocum::Deployment& deployment, const GliderMeasures& measures);
+// The newest dive with an end fix and a DAC as the onboard replanner's
+// surfacing state (onboard/replan/replan_inputs.hpp); throws InputError
+// when no dive has both.
+std::string surfacing_state_text(const slocum::Deployment& deployment);
+// The clean dives as replan.dac_history (onboard/replan/dac_history.hpp),
+// the newest the replanner remembers.
+std::string dac_history_text(const slocum::Deployment& deployment);
+std::string glider_toml(const slocum::Deployment& deployment, const GliderMeasures& measures);
+
+}  // namespace glidepath
