@@ -46,6 +46,7 @@ add_library(glidepath_host STATIC
   sim/glider_simulator.cpp
   sim/mission_simulation.cpp
   sim/truth_perturbation.cpp
+  sim/dive_replay.cpp
   outputs/output_folder.cpp
   outputs/plan_map.cpp
   outputs/plan_outputs.cpp

@@ -27,6 +27,7 @@ namespace fs = std::filesystem;
 struct GliderOptions {
     std::vector<std::string> inputs, caches;
     std::string out;
+    bool json = false;
 };
 
 // The data files named, or inside the folders named (and their subfolders).
@@ -78,11 +79,14 @@ std::vector<std::string> cache_folders(const std::vector<std::string>& given, co
     return folders;
 }
 
-void run_glider(const GliderOptions& o) {
-    const std::vector<std::string> files = data_files(o.inputs);
-    const std::vector<std::string> caches = cache_folders(o.caches, files);
+// The deployment in `inputs` (data files or folders); a file that cannot
+// be read is skipped with a note, and counted in `skipped`.
+slocum::Deployment read_deployment(const std::vector<std::string>& inputs, const std::vector<std::string>& given_caches,
+                                   std::size_t& files_read, std::size_t& skipped) {
+    const std::vector<std::string> files = data_files(inputs);
+    const std::vector<std::string> caches = cache_folders(given_caches, files);
     std::vector<slocum::DataFile> read;
-    std::size_t skipped = 0;
+    skipped = 0;
     for (const std::string& path : files) {
         try {
             read.push_back(slocum::read_data_file(path, caches));
@@ -91,11 +95,35 @@ void run_glider(const GliderOptions& o) {
             ++skipped;
         }
     }
-    const slocum::Deployment deployment = slocum::extract_dives(read);
+    files_read = read.size();
+    slocum::Deployment deployment = slocum::extract_dives(read);
     if (deployment.dives.empty()) {
         throw InputError("glider files: no dive between two GPS fixes in the " + std::to_string(deployment.files.size()) +
                          " flight files read");
     }
+    return deployment;
+}
+
+// glidepath glider check FILES_OR_DIRS...: the vehicle model and the DAC
+// estimate against the glider's dives; prints text, or JSON with --json.
+void run_check(const GliderOptions& o) {
+    std::vector<std::string> inputs(o.inputs.begin() + 1, o.inputs.end());
+    if (inputs.empty()) throw InputError("glider check: name the glider's data files or folders to check");
+    std::size_t files_read = 0, skipped = 0;
+    const slocum::Deployment deployment = read_deployment(inputs, o.caches, files_read, skipped);
+    const GliderCheck check = check_glider(deployment);
+    const GliderMeasures measures = measure_glider(deployment);
+    std::fputs((o.json ? check_json(check, measures) : check_text(check, measures)).c_str(), stdout);
+}
+
+void run_glider(const GliderOptions& o) {
+    if (!o.inputs.empty() && o.inputs.front() == "check") {
+        run_check(o);
+        return;
+    }
+    if (o.out.empty()) throw InputError("glider: --out DIR is required (the folder the dives are written to)");
+    std::size_t files_read = 0, skipped = 0;
+    const slocum::Deployment deployment = read_deployment(o.inputs, o.caches, files_read, skipped);
     const GliderMeasures measures = measure_glider(deployment);
     OutputFolder folder(o.out);
     write_file_atomically(folder.path() + "/dives.csv", dives_csv(deployment));
@@ -105,7 +133,7 @@ void run_glider(const GliderOptions& o) {
     write_file_atomically(folder.path() + "/glider.toml", glider_toml(deployment, measures));
     folder.commit();
     std::printf("%s: %zu data files read (%zu skipped), %zu flight files, %zu dives (%zu clean)%s\n", deployment.glider.c_str(),
-                read.size(), skipped, deployment.files.size(), measures.dives, measures.clean_dives,
+                files_read, skipped, deployment.files.size(), measures.dives, measures.clean_dives,
                 deployment.has_dr_state ? "" : ", bounded by fixes and depth (no x_dr_state)");
     if (!deployment.missing_sensors.empty()) {
         std::string missing;
@@ -136,12 +164,16 @@ void add_glider_command(CLI::App& app) {
     CLI::App* command = app.add_subcommand(
         "glider", "A Slocum deployment's dives from its own data files (.dbd/.sbd/.dcd...): dives.csv/.json, the "
                   "onboard replanner's state.txt and replan.dac_history, and the glider's measured keys (glider.toml)");
-    command->add_option("files", o->inputs, "data files, or folders holding them")->required();
+    command->add_option("files", o->inputs,
+                        "data files, or folders holding them; 'check' first: replay the clean dives with the vehicle "
+                        "model and the DAC estimate (glidepath glider check FILES_OR_DIRS... [--json])")
+        ->required();
     command->add_option("--cache", o->caches,
                         "a folder of sensor-list caches (CRC.cac); also searched: beside the files, and cache/, cac/, "
                         "config/ in their folder or its parent")
         ->take_all();
-    command->add_option("--out", o->out, "output folder (replaced whole, only when the dives are written)")->required();
+    command->add_option("--out", o->out, "output folder (replaced whole, only when the dives are written)");
+    command->add_flag("--json", o->json, "glider check: print one JSON object");
     command->callback([o] { run_glider(*o); });
 }
 

@@ -304,6 +304,75 @@ std::string dac_history_text(const Deployment& deployment) {
     return std::string(text.data(), size);
 }
 
+namespace {
+
+struct MissColumn {
+    const char* key;
+    const char* label;
+    double DiveReplay::*miss;
+};
+const MissColumn kMisses[] = {
+    {"forward", "forward (the DAC it used)", &DiveReplay::forward_miss_m},
+    {"hindsight", "hindsight (the DAC it reported)", &DiveReplay::hindsight_miss_m},
+    {"estimated", "estimated (the onboard estimate)", &DiveReplay::estimated_miss_m},
+    {"glider_dead_reckoning", "the glider's own dead reckoning", &DiveReplay::dead_reckoning_miss_m},
+};
+
+std::vector<double> misses(const GliderCheck& check, double DiveReplay::*miss) {
+    std::vector<double> out;
+    for (const DiveReplay& d : check.dives) out.push_back(d.*miss);
+    return out;
+}
+
+}  // namespace
+
+std::string check_json(const GliderCheck& check, const GliderMeasures& measures) {
+    nlohmann::json out = {{"glider", check.glider}, {"dives", check.dives.size()}, {"dives_skipped", check.dives_skipped},
+                          {"skipped_for_lack_of", check.skipped_for}};
+    for (const MissColumn& c : kMisses) {
+        const std::vector<double> values = misses(check, c.miss);
+        out[c.key] = {{"median_m", number(percentile(values, 0.5))}, {"p90_m", number(percentile(values, 0.9))}};
+    }
+    out["dac_formula_rms_m_s"] = number(measures.dac_formula_rms_m_s);
+    out["dac_formula_rotation_deg"] = number(measures.dac_rotation_deg);
+    out["dac_formula_rotated_rms_m_s"] = number(measures.dac_formula_rotated_rms_m_s);
+    out["dac_rms_m_s"] = {{"dives_predicted", check.dac.predicted},
+                          {"estimator", number(check.dac.estimator_rms_m_s)},
+                          {"persistence", number(check.dac.persistence_rms_m_s)},
+                          {"mean", number(check.dac.mean_rms_m_s)}};
+    return out.dump(2) + "\n";
+}
+
+std::string check_text(const GliderCheck& check, const GliderMeasures& measures) {
+    char line[256];
+    std::string text = check.glider + ": " + std::to_string(check.dives.size()) + " clean dives replayed with the vehicle model";
+    if (check.dives_skipped > 0) {
+        text += " (" + std::to_string(check.dives_skipped) + " clean dives not: the files lack " + check.skipped_for + ")";
+    }
+    text += "\n";
+    if (!check.dives.empty()) text += "distance from the predicted to the real surfacing fix:\n";
+    for (const MissColumn& c : kMisses) {
+        const std::vector<double> values = misses(check, c.miss);
+        const double median = percentile(values, 0.5), p90 = percentile(values, 0.9);
+        if (!known(median)) continue;
+        std::snprintf(line, sizeof line, "  %-36s median %6.0f m, 90th percentile %6.0f m\n", c.label, median, p90);
+        text += line;
+    }
+    if (known(measures.dac_formula_rms_m_s)) {
+        std::snprintf(line, sizeof line, "DAC formula against the glider's own: rms %.4f m/s (%.4f m/s turned by %.2f degrees)\n",
+                      measures.dac_formula_rms_m_s, measures.dac_formula_rotated_rms_m_s, measures.dac_rotation_deg);
+        text += line;
+    }
+    if (check.dac.predicted > 0) {
+        std::snprintf(line, sizeof line,
+                      "each DAC predicted from the dives before it (%zu dives), rms: estimator %.4f, persistence %.4f, "
+                      "mean %.4f m/s\n",
+                      check.dac.predicted, check.dac.estimator_rms_m_s, check.dac.persistence_rms_m_s, check.dac.mean_rms_m_s);
+        text += line;
+    }
+    return text;
+}
+
 std::string glider_toml(const Deployment& deployment, const GliderMeasures& m) {
     char line[256];
     std::string text = "# The glider's keys measured from its dives by glidepath glider: " + deployment.glider + ", " +

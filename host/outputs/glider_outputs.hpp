@@ -8,6 +8,7 @@
 #include <string>
 
 #include "ingest/slocum_dives.hpp"
+#include "sim/dive_replay.hpp"
 
 namespace glidepath {
 
@@ -47,6 +48,14 @@ std::string surfacing_state_text(const slocum::Deployment& deployment);
 // The clean dives as replan.dac_history (onboard/replan/dac_history.hpp),
 // the newest the replanner remembers.
 std::string dac_history_text(const slocum::Deployment& deployment);
+// `glidepath glider check --json`: one object with `dives` (replayed), for
+// each of forward, hindsight, estimated and glider_dead_reckoning the
+// median_m and p90_m of the miss, dac_formula_rms_m_s, and dac_rms_m_s
+// (estimator, persistence, mean).
+std::string check_json(const GliderCheck& check, const GliderMeasures& measures);
+// The same as text for a person.
+std::string check_text(const GliderCheck& check, const GliderMeasures& measures);
+
 std::string glider_toml(const slocum::Deployment& deployment, const GliderMeasures& measures);
 
 }  // namespace glidepath

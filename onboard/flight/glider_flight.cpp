@@ -117,6 +117,7 @@ FlightPrediction predict_flight(const CurrentField& field, const VehicleModel& v
         if (distance(g.position, goal) <= goal_radius_m) {
             out.end = FlightEnd::arrived;
             out.arrival_utc_s = g.t_utc_s;
+            out.final_position = g.position;
             return out;
         }
         const bool in_lists = list < list_count;
@@ -134,6 +135,7 @@ FlightPrediction predict_flight(const CurrentField& field, const VehicleModel& v
                 if (in_lists && passed_at != nullptr) passed_at[passed_index] = g.position;
                 out.end = FlightEnd::arrived;
                 out.arrival_utc_s = g.t_utc_s;
+                out.final_position = g.position;
                 return out;
             }
             if (!in_lists) {
@@ -174,6 +176,7 @@ FlightPrediction predict_flight(const CurrentField& field, const VehicleModel& v
         }
         if (!has_current(c.status)) {
             out.end = c.status == SampleStatus::outside_region ? FlightEnd::left_forecast : FlightEnd::aground;
+            out.final_position = g.position;
             return out;
         }
         // It flies the heading its compass gives (turned by the bias) and
@@ -192,6 +195,7 @@ FlightPrediction predict_flight(const CurrentField& field, const VehicleModel& v
         g.t_utc_s += dt;
     }
     out.end = FlightEnd::out_of_time;
+    out.final_position = g.position;
     return out;
 }
 

@@ -83,6 +83,7 @@ struct FlightPrediction {
     double under_way_s = 0.0;     // time diving (the rest is at the surface)
     std::size_t surfacings = 0;   // on the timer and at list ends
     double track_length_m = 0.0;  // over ground, surface drift included
+    PlanePoint final_position;    // where it truly was when the flight ended
     bool arrived() const { return end == FlightEnd::arrived; }
 };
 

@@ -200,6 +200,18 @@ if [ -d "$data/gliders/usf-sam-2019" ] || [ "${CI:-}" = true ]; then
   grep -q "^# glidepath glider: usf-sam.*m_dr_time" "$work/glider/dives.csv" || fail "dives.csv does not name the missing sensors"
   python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert len(d['dives']) == 18" "$work/glider/dives.json" ||
     fail "dives.json does not hold 18 dives"
+  "$glidepath" glider check "$data/gliders/modena-2015-gulf-of-mexico" --json >"$work/check.json" 2>/dev/null ||
+    fail "glider check on modena failed"
+  python3 -c "
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d['dives'] == 40, d['dives']
+for k in ('forward', 'hindsight', 'estimated', 'glider_dead_reckoning'):
+    assert d[k]['median_m'] > 0 and d[k]['p90_m'] >= d[k]['median_m'], k
+assert d['dac_formula_rms_m_s'] < 0.004
+assert set(d['dac_rms_m_s']) >= {'estimator', 'persistence', 'mean'}
+" "$work/check.json" || fail "glider check --json lacks a key or a figure is off"
+  expect 2 "name the glider's data files" -- "$glidepath" glider check
   before=$(md5sum <"$work/glider/dives.csv")
   expect 2 "no Slocum data file" -- "$glidepath" glider "$work/no_data" --out "$work/glider"
   [ "$(md5sum <"$work/glider/dives.csv")" = "$before" ] || fail "a failed glider run changed the earlier output"

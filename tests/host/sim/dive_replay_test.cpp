@@ -1,0 +1,66 @@
+// The vehicle model and the onboard DAC estimate against a real glider's
+// dives (host/sim/dive_replay.hpp, `glidepath glider check`).
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "common/input_error.hpp"
+#include "fixture_paths.hpp"
+#include "ingest/slocum_data_file.hpp"
+#include "ingest/slocum_dives.hpp"
+#include "sim/dive_replay.hpp"
+
+using namespace glidepath;
+using namespace glidepath::slocum;
+namespace fs = std::filesystem;
+
+namespace {
+
+Deployment deployment_of(const std::string& relative, const std::string& cache) {
+    const std::string dir = test::shared_data_dir() + "/gliders/" + relative;
+    REQUIRE_MESSAGE(fs::exists(dir), "missing shared data folder " << dir << " (CI always has ../shared/data)");
+    std::vector<DataFile> files;
+    for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+        if (entry.is_regular_file() && is_data_file_name(entry.path().string())) {
+            files.push_back(read_data_file(entry.path().string(), {test::shared_data_dir() + "/gliders/" + cache}));
+        }
+    }
+    return extract_dives(files);
+}
+
+}  // namespace
+
+TEST_CASE("the vehicle model flies modena's clean dives to their real surfacings (issue 36's targets)" *
+          doctest::test_suite("shared_data")) {
+    const Deployment d = deployment_of("modena-2015-gulf-of-mexico/binary", "modena-2015-gulf-of-mexico/cache");
+    const GliderCheck check = check_glider(d);
+    REQUIRE(check.dives.size() == 40);
+    std::vector<double> forward, hindsight, reckoning;
+    for (const DiveReplay& r : check.dives) {
+        forward.push_back(r.forward_miss_m);
+        hindsight.push_back(r.hindsight_miss_m);
+        reckoning.push_back(r.dead_reckoning_miss_m);
+    }
+    MESSAGE("hindsight " << percentile(hindsight, 0.5) << " / " << percentile(hindsight, 0.9) << " m, forward "
+                         << percentile(forward, 0.5) << " / " << percentile(forward, 0.9) << " m, dead reckoning "
+                         << percentile(reckoning, 0.5) << " m");
+    CHECK(percentile(hindsight, 0.5) <= 100.0);
+    CHECK(percentile(hindsight, 0.9) <= 250.0);
+    CHECK(percentile(forward, 0.5) <= 450.0);
+    CHECK(percentile(forward, 0.9) <= 1200.0);
+    // The model knows the current; the glider's own reckoning (correction off) does not.
+    CHECK(percentile(forward, 0.5) < percentile(reckoning, 0.5));
+    // Each DAC from the dives before it: the onboard estimate no worse than persistence here.
+    CHECK(check.dac.predicted == 39);
+    CHECK(check.dac.estimator_rms_m_s <= 1.05 * check.dac.persistence_rms_m_s);
+}
+
+TEST_CASE("percentiles: the median of an even count averages, the 90th is by nearest rank, NaN is left out") {
+    CHECK(percentile({3.0, 1.0, 2.0, 4.0}, 0.5) == 2.5);
+    CHECK(percentile({1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, 0.9) == 9.0);
+    CHECK(percentile({std::nan(""), 5.0}, 0.5) == 5.0);
+    CHECK(std::isnan(percentile({}, 0.5)));
+}
