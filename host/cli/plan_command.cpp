@@ -32,7 +32,7 @@ namespace {
 
 struct PlanOptions {
     std::vector<std::string> inputs;
-    std::string out, mission_file, start, goal, depart, region, method, depth_method, time_method, u_name, v_name;
+    std::string out, mission_file, glider_file, start_from_glider, start, goal, depart, region, method, depth_method, time_method, u_name, v_name;
     std::optional<std::size_t> realization;
     std::string depart_sweep, speed_sweep, algorithm;
     // Unset unless given; a given value is checked like any other.
@@ -44,6 +44,13 @@ struct PlanOptions {
 
 Mission mission_from(const PlanOptions& options) {
     Mission m = options.mission_file.empty() ? Mission{} : read_mission_file(options.mission_file);
+    if (options.mission_file.empty()) m.speed_source = "glidepath's default";
+    if (!options.glider_file.empty()) apply_glider_file(options.glider_file, m);
+    if (!options.start_from_glider.empty()) {
+        const GliderFix fix = last_glider_fix(options.start_from_glider);
+        m.start = GeoPosition{fix.lat_deg, fix.lon_deg};
+        m.depart_utc_s = static_cast<std::int64_t>(std::llround(fix.utc_s));
+    }
     if (!options.start.empty()) m.start = parse_position(options.start, "--start");
     if (!options.goal.empty()) m.goal = parse_position(options.goal, "--goal");
     if (!options.depart.empty()) m.depart_utc_s = parse_iso8601_utc(options.depart, "--depart");
@@ -52,6 +59,7 @@ Mission mission_from(const PlanOptions& options) {
     if (options.speed_m_s) {
         in_range("--speed", *options.speed_m_s, 0.05, 5.0, " m/s");
         m.speed_m_s = *options.speed_m_s;
+        m.speed_source = "--speed";
     }
     if (!options.region.empty()) m.region = parse_region(options.region, "--region");
     if (options.spacing_m) {
@@ -228,6 +236,13 @@ void add_plan_command(CLI::App& app) {
     c->add_option("forecast", o->inputs, "a tile file, or netCDF file(s) or URL(s) converted on the fly")->required()->check(file_or_url());
     c->add_option("--out,-o", o->out, "output folder (replaced whole, only when the plan succeeded)")->required();
     c->add_option("--mission,-m", o->mission_file, "mission file (TOML)")->check(CLI::ExistingFile);
+    c->add_option("--glider", o->glider_file,
+                  "glider file (glider.toml, measured from real dives by glidepath glider): its [glider] keys override "
+                  "the mission file's")
+        ->check(CLI::ExistingFile);
+    c->add_option("--start-from-glider", o->start_from_glider,
+                  "a glidepath glider output folder: start from its last fix (state.txt), departing at its time "
+                  "(--start and --depart still override)");
     c->add_option("--start", o->start, "start LAT,LON (decimal degrees)");
     c->add_option("--goal", o->goal, "goal LAT,LON (decimal degrees)");
     c->add_option("--depart", o->depart, "departure, ISO 8601 UTC");

@@ -31,7 +31,7 @@ namespace {
 
 struct SimOptions {
     std::vector<std::string> truth, forecast;
-    std::string mission_file, out, depart, perturb_truth;
+    std::string mission_file, glider_file, out, depart, perturb_truth;
     std::optional<double> surface_hours, drift_minutes, vertical_speed_m_s, speed_m_s;  // default: the mission file's
     double dt_s = 10.0, max_days = 30.0;
     // The harness glider's own estimate errors (host/sim/glider_simulator.hpp).
@@ -144,7 +144,8 @@ std::string sim_svg(const MissionSimulation& sim, const LoadedTile& truth, const
 
 void run_sim(const SimOptions& o) {
     Mission mission = read_mission_file(o.mission_file);
-    // Flags override the mission file, for the plans and the glider alike.
+    if (!o.glider_file.empty()) apply_glider_file(o.glider_file, mission);
+    // Flags override the mission (and glider) file, for the plans and the glider alike.
     if (!o.depart.empty()) mission.depart_utc_s = parse_iso8601_utc(o.depart, "--depart");
     // Numeric flags: a value outside its range is refused, never ignored.
     if (o.speed_m_s) {
@@ -227,6 +228,10 @@ void add_sim_command(CLI::App& app) {
                   "(host/sim/truth_perturbation.hpp)");
     c->add_option("--forecast", o->forecast, "the forecast the plans are made with")->required()->check(file_or_url());
     c->add_option("--mission,-m", o->mission_file, "mission file (TOML; start, goal, departure needed)")->required()->check(CLI::ExistingFile);
+    c->add_option("--glider", o->glider_file,
+                  "glider file (glider.toml, measured from real dives by glidepath glider): its [glider] keys override "
+                  "the mission file's, for the plans and the simulated glider")
+        ->check(CLI::ExistingFile);
     c->add_option("--out,-o", o->out, "output folder (replaced whole on success)")->required();
     c->add_option("--depart", o->depart, "departure, ISO 8601 UTC (default: the mission file's)");
     c->add_option("--speed", o->speed_m_s, "glider speed through the water, m/s (default: the mission file's)");

@@ -106,6 +106,8 @@ std::string plan_json(const PlannedMission& plan, const PlanContext& context) {
         {"surface_interval_h", m.surface_interval_h},
         {"surface_time_min", m.surface_time_min},
         {"vertical_speed_m_s", m.vertical_speed_m_s},
+        {"speed_m_s", m.speed_m_s},
+        {"speed_from", m.speed_source},
         {"with_estimate_errors",
          {{"model", "the same flight with the glider's own estimate errors: dead-reckoning speed +5% and compass "
                     "+2 degrees, then -5% and -2 degrees; a fifth of each surfacing's drift in its DAC"},
@@ -211,7 +213,8 @@ std::string goto_file(const GotoList& list, std::size_t index, std::size_t count
                                ", from " + context.forecast_name + ", written " +
                                iso(static_cast<double>(context.created_utc_s)) + "\nends at subordinate target planned for " +
                                iso(list.waypoints.back().plan.arrival_utc_s) +
-                               "\nassumes: u_use_current_correction " + (plan.current_correction ? "1 (on)" : "0 (off)") +
+                               "\nassumes: " + fixed(plan.mission.speed_m_s, 3) + " m/s through the water (from " +
+                               plan.mission.speed_source + "), u_use_current_correction " + (plan.current_correction ? "1 (on)" : "0 (off)") +
                                ", surfacing every " + fixed(plan.mission.surface_interval_h, 1) + " h (surfacNN.ma) and at the list end, " +
                                fixed(plan.mission.surface_time_min, 0) + " min at the surface" +
                                (index + 1 < count ? "\nat the list end the glider surfaces; load goto_l" + std::to_string(11 + index) +
@@ -243,7 +246,9 @@ std::string goto_file(const GotoList& list, std::size_t index, std::size_t count
 }
 
 std::string yo_file(const GotoList& list, std::size_t index, const PlannedMission& plan) {
-    const std::string comment = "glidepath dive profile for goto_l" + std::to_string(10 + index) + ".ma";
+    const std::string comment = "glidepath dive profile for goto_l" + std::to_string(10 + index) + ".ma; the plan assumes " +
+                                fixed(plan.mission.speed_m_s, 3) + " m/s through the water (from " + plan.mission.speed_source +
+                                "): set the pump and pitch for it";
     char text[2048];
     const std::size_t size =
         format_yo(list.climb_to_m, list.dive_to_m, plan.mission.altitude_margin_m, comment.c_str(), text, sizeof text);

@@ -1,5 +1,7 @@
 #include "plan/mission.hpp"
 
+#include "replan/replan_inputs.hpp"
+
 #include <toml++/toml.h>
 
 #include <cmath>
@@ -11,6 +13,7 @@
 #include "common/command_line_values.hpp"
 #include "common/input_error.hpp"
 #include "plan/toml_table_reader.hpp"
+#include "replan/replan_inputs.hpp"
 
 namespace glidepath {
 
@@ -198,6 +201,18 @@ void read_output_and_tiles(const toml::table& root, const std::string& path, Mis
     tiles.integer("onboard_max_bytes", m.onboard_tile_max_bytes, 1024, 1 << 30);
 }
 
+// TOML text parsed, a syntax error as FILE:LINE:COLUMN: what.
+toml::table parse_toml(const std::string& text, const std::string& path) {
+    try {
+        return toml::parse(text, path);
+    } catch (const toml::parse_error& error) {
+        std::ostringstream message;
+        message << path << ":" << error.source().begin.line << ":" << error.source().begin.column << ": "
+                << error.description();
+        throw InputError(message.str());
+    }
+}
+
 }  // namespace
 
 GeoPosition parse_position(const std::string& text, const std::string& option) {
@@ -216,15 +231,7 @@ Mission read_mission_file(const std::string& path) {
 }
 
 Mission parse_mission_text(const std::string& text, const std::string& path) {
-    toml::table root;
-    try {
-        root = toml::parse(text, path);
-    } catch (const toml::parse_error& error) {
-        std::ostringstream message;
-        message << path << ":" << error.source().begin.line << ":" << error.source().begin.column << ": "
-                << error.description();
-        throw InputError(message.str());
-    }
+    const toml::table root = parse_toml(text, path);
     Mission m;
     const TableReader top(root, path, "");
     top.only({"mission", "glider", "dive", "graph", "interpolation", "region", "restricted_areas", "output", "tiles"});
@@ -241,6 +248,34 @@ Mission parse_mission_text(const std::string& text, const std::string& path) {
     read_region_and_areas(root, path, m);
     read_output_and_tiles(root, path, m);
     return m;
+}
+
+GliderFix last_glider_fix(const std::string& folder) {
+    const std::string path = folder + "/state.txt";
+    std::ifstream file(path, std::ios::binary);
+    if (!file) throw InputError(path + ": cannot open the glider's surfacing state (write it with glidepath glider FILES --out " + folder + ")");
+    std::ostringstream text;
+    text << file.rdbuf();
+    const std::string content = text.str();
+    SurfacingState state;
+    const ParseError error = parse_surfacing_state(content.data(), content.size(), state);
+    if (!error.ok()) throw InputError(path + " line " + std::to_string(error.line) + ": " + error.what);
+    return GliderFix{state.time_utc_s, state.lat_deg, state.lon_deg};
+}
+
+void apply_glider_file(const std::string& path, Mission& m) {
+    std::ifstream file(path, std::ios::binary);
+    if (!file) throw InputError(path + ": cannot open the glider file");
+    std::ostringstream text;
+    text << file.rdbuf();
+    if (file.bad()) throw InputError(path + ": cannot read the glider file");
+    const toml::table root = parse_toml(text.str(), path);
+    const TableReader top(root, path, "");
+    top.only({"glider"});
+    if (!root.contains("glider")) throw InputError(path + ": a glider file holds a [glider] table; this one has none");
+    read_glider(root, path, m);
+    const auto* glider = root["glider"].as_table();
+    if (glider != nullptr && glider->contains("speed_m_s")) m.speed_source = "the glider file " + path;
 }
 
 ForecastArea forecast_area(const Mission& mission) {

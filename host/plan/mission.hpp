@@ -39,6 +39,10 @@ struct Mission {
     double surface_interval_h = defaults::kSurfaceIntervalS / 3600.0;  // the surfacing timer
     double surface_time_min = defaults::kSurfaceTimeS / 60.0;          // at the surface each time, drifting
     CurrentCorrection current_correction = CurrentCorrection::automatic;
+    // Where the glider's speed came from, for the goto and yo comments: the
+    // mission file (or the default), a glider file measured from real
+    // dives (`glidepath glider`), or --speed.
+    std::string speed_source = "the mission file";
     // [dive]
     DiveProfileParameters dive;
     double altitude_margin_m = defaults::kAltitudeMarginM;
@@ -83,6 +87,18 @@ ForecastArea forecast_area(const Mission& mission);
 Mission read_mission_file(const std::string& path);
 // Parses mission text (TOML); `path` names it in messages. Throws InputError.
 Mission parse_mission_text(const std::string& text, const std::string& path);
+// A glider's last fix, from a `glidepath glider` output folder's state.txt
+// (the onboard replanner's surfacing state). Throws InputError naming the
+// file and its line.
+struct GliderFix {
+    double utc_s = 0.0, lat_deg = 0.0, lon_deg = 0.0;
+};
+GliderFix last_glider_fix(const std::string& folder);
+
+// Applies a glider file (glider.toml, as `glidepath glider` measures it: a
+// [glider] table of mission-file keys) over `m`: its keys override the
+// mission file's. Throws InputError naming the file and the key.
+void apply_glider_file(const std::string& path, Mission& m);
 // Parses "LAT,LON" in decimal degrees; throws InputError naming `option`.
 GeoPosition parse_position(const std::string& text, const std::string& option);
 

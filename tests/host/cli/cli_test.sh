@@ -118,6 +118,29 @@ for f in route.kml route.gpx map.svg; do xmllint --noout "$work/out/$f" || fail 
 expect 0 "--depart-sweep" -- "$glidepath" plan --help
 expect 0 "best departure" -- "${plan[@]}" --depart-sweep 2024-01-01T00:00:00Z,2024-01-01T12:00:00Z,6 --out "$work/sweep"
 expect 0 "0.35 m/s" -- "${plan[@]}" --speed-sweep 0.25,0.35 --out "$work/sweep"
+# A glider file (as glidepath glider writes it) sets the speed, and the goto
+# and yo files say where it came from; a state.txt gives the start and departure.
+printf '[glider]\nspeed_m_s = 0.25\nsurface_time_min = 27.0\n' >"$work/glider.toml"
+plain=("$glidepath" plan "$work/plan.tile" --start 48.0,-51.5 --goal 48.3,-50.9 --depart 2024-01-01T00:00:00Z)
+expect 0 "smoothed path" -- "${plain[@]}" --glider "$work/glider.toml" --out "$work/gl"
+grep -q "assumes: 0.250 m/s through the water (from the glider file $work/glider.toml)" "$work/gl/goto_l10.ma" ||
+  fail "the goto file does not say the speed came from the glider file"
+grep -q "0.250 m/s through the water (from the glider file" "$work/gl/yo10.ma" || fail "the yo file does not say the speed assumed"
+grep -q '"speed_from": "the glider file' "$work/gl/plan.json" || fail "plan.json does not say where the speed came from"
+expect 0 "smoothed path" -- "${plain[@]}" --glider "$work/glider.toml" --speed 0.3 --out "$work/gl"
+grep -q "assumes: 0.300 m/s through the water (from --speed)" "$work/gl/goto_l10.ma" || fail "--speed does not override the glider file"
+printf '[glider]\nspeed = 0.25\n' >"$work/bad_glider.toml"
+expect 2 "bad_glider.toml: unknown key 'glider.speed'" -- "${plain[@]}" --glider "$work/bad_glider.toml" --out "$work/gl"
+printf '[mission]\nstart = [48.0, -51.5]\n' >"$work/not_glider.toml"
+expect 2 "unknown key 'mission'" -- "${plain[@]}" --glider "$work/not_glider.toml" --out "$work/gl"
+mkdir -p "$work/from_glider"
+printf 'time_utc_s 1704110400\nlat_deg 48.02\nlon_deg -51.48\nm_water_vx 0.01\nm_water_vy 0.0\n' >"$work/from_glider/state.txt"
+expect 0 "departure 2024-01-01T12:00:00Z" -- "$glidepath" plan "$work/plan.tile" --goal 48.3,-50.9 --speed 0.3 \
+  --start-from-glider "$work/from_glider" --out "$work/gl"
+python3 -c "import json,sys; d=json.load(open(sys.argv[1])); s=d['waypoints'][0]; assert abs(s['lat']-48.02)<1e-6 and abs(s['lon']+51.48)<1e-6, s" \
+  "$work/gl/plan.json" || fail "--start-from-glider did not start at the glider's fix"
+expect 2 "state.txt: cannot open the glider's surfacing state" -- "$glidepath" plan "$work/plan.tile" --goal 48.3,-50.9 \
+  --start-from-glider "$work/no_data" --out "$work/gl"
 touch "$work/out/marker"
 snapshot() { (cd "$work/out" && ls -l --time-style=+%s%N && md5sum ./*) ; }
 before=$(snapshot)
