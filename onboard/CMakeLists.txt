@@ -9,9 +9,11 @@ add_library(glidepath_onboard STATIC
   base/gliderdos_files.cpp
   base/text_lines.cpp
   base/transverse_mercator.cpp
+  base/whole_files.cpp
   tiles/tile_chunk_decoder.cpp
   tiles/tile_reader.cpp
   tiles/tile_update.cpp
+  tiles/tile_update_application.cpp
   ocean/dive_history.cpp
   ocean/forecast_error_estimate.cpp
   ocean/tile_current_model.cpp
@@ -29,6 +31,7 @@ add_library(glidepath_onboard STATIC
   replan/replan_inputs.cpp
   replan/replan_window.cpp
   replan/replanner.cpp
+  replan/replanner_folder.cpp
 )
 target_include_directories(glidepath_onboard PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Eigen is header-only and architecture-independent: the host's headers serve

@@ -50,39 +50,24 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "base/memory_carving.hpp"
-#include "replan/dac_history.hpp"
-#include "replan/replanner.hpp"
-#include "base/text_buffer.hpp"
-#include "tiles/tile_reader.hpp"
-#include "base/file_replacement.hpp"
 #include "base/gliderdos_files.hpp"
-#include "tiles/tile_frame.hpp"
-#include "tiles/tile_storage.hpp"
-#include "tiles/tile_update.hpp"
-#include "replan/replan_window.hpp"
-#include "glidepath/crc32.hpp"
+#include "base/memory_carving.hpp"
+#include "base/onboard_exit_codes.hpp"
+#include "base/text_buffer.hpp"
+#include "base/whole_files.hpp"
 #include "glidepath/little_endian.hpp"
+#include "replan/dac_history.hpp"
+#include "replan/replan_window.hpp"
+#include "replan/replanner.hpp"
+#include "replan/replanner_folder.hpp"
+#include "tiles/tile_frame.hpp"
+#include "tiles/tile_reader.hpp"
+#include "tiles/tile_storage.hpp"
+#include "tiles/tile_update_application.hpp"
 
 using namespace glidepath;
 
 namespace {
-
-enum ExitCode {
-    kOk = 0,
-    kUsage = 2,
-    kBadTile = 10,
-    kBadPlan = 11,
-    kBadState = 12,
-    kNoTarget = 13,
-    kCannotWrite = 14,
-    kBadRequest = 15,
-    kInternal = 16,
-    kBadUpdate = 20,
-    kWrongBase = 21,
-    kBadResult = 22,
-    kHelp = -1,  // --help printed: exit 0
-};
 
 char g_plan_text[64 * 1024];
 char g_state_text[4 * 1024];
@@ -102,7 +87,6 @@ Replanner g_replanner;
 GeoPoint g_current_geo[kMaxReplanWaypoints];
 double g_current_radius_m = 0.0;  // its list_when_wpt_dist (0: none read)
 PlanePoint g_current_plane[kMaxReplanWaypoints];
-constexpr const char* kHistoryName = "replan.dac_history";
 
 // The start-up memory block, released on every way out of main.
 struct Arena {
@@ -120,114 +104,12 @@ struct Options {
     bool whole_tile = false;  // --decode whole: the whole tile, not the replan's window
 };
 
-// Reads a whole file into buf (capacity bytes); returns its size or -1.
-long read_file(const char* path, char* buf, std::size_t capacity) {
-    const int fd = ::open(path, O_RDONLY);
-    if (fd < 0) return -1;
-    std::size_t used = 0;
-    for (;;) {
-        if (used == capacity) {
-            char probe = 0;
-            const ssize_t more = ::read(fd, &probe, 1);
-            ::close(fd);
-            return more == 0 ? static_cast<long>(used) : -1;  // exactly full, or larger than we accept
-        }
-        const ssize_t n = ::read(fd, buf + used, capacity - used);
-        if (n < 0 && errno == EINTR) continue;
-        if (n < 0) {
-            ::close(fd);
-            return -1;
-        }
-        if (n == 0) break;
-        used += static_cast<std::size_t>(n);
-    }
-    ::close(fd);
-    return static_cast<long>(used);
-}
-
-// Writes dir/name atomically (onboard/base/file_replacement.hpp).
-bool write_atomically(const char* dir, const char* name, const char* data, std::size_t size) {
-    char path[1024];
-    if (!TextBuffer(path, sizeof path).append("%s/%s", dir, name)) return false;
-    return replace_file_atomically(path, reinterpret_cast<const std::uint8_t*>(data), size).ok();
-}
-
-// A copy of the state of the last successful replan, kept as
-// DIR/replan.last_state, so that a state older than it is refused.
-constexpr const char* kLastStateName = "replan.last_state";
-char g_last_state_text[4 * 1024];
-
-// True and its fix time when DIR/replan.last_state exists and parses.
-bool read_last_fix(const char* dir, double& utc_s) {
-    char path[1024];
-    if (!TextBuffer(path, sizeof path).append("%s/%s", dir, kLastStateName)) return false;
-    const long size = read_file(path, g_last_state_text, sizeof g_last_state_text);
-    SurfacingState last;
-    if (size <= 0 || !parse_surfacing_state(g_last_state_text, static_cast<std::size_t>(size), last).ok()) return false;
-    utc_s = last.time_utc_s;
-    return true;
-}
-
-// DIR/replan.dac_history into g_history; `note` says what was wrong with it
-// (empty when it was read or did not exist yet).
-void read_history(const char* dir, char* note, std::size_t capacity) {
-    note[0] = '\0';
-    g_history.count = 0;
-    char path[1024];
-    if (!TextBuffer(path, sizeof path).append("%s/%s", dir, kHistoryName)) return;
-    if (::access(path, F_OK) != 0) return;
-    const long size = read_file(path, g_history_text, sizeof g_history_text);
-    if (size < 0) {
-        TextBuffer(note, capacity).append("unreadable or too large, started afresh");
-        return;
-    }
-    const ParseError e = parse_dac_history(g_history_text, static_cast<std::size_t>(size), g_history);
-    if (!e.ok()) {
-        g_history.count = 0;
-        TextBuffer(note, capacity).append("corrupt (line %zu: %s), started afresh", e.line, e.what);
-    }
-}
-
-// The list the glider is flying, DIR/GOTO, into g_current_geo; its count,
-// or 0 when there is none or it cannot be read.
-std::size_t read_current_goto(const Options& o) {
-    char path[1024];
-    if (!TextBuffer(path, sizeof path).append("%s/%s", o.out, o.goto_name)) return 0;
-    const long size = read_file(path, g_existing_goto, sizeof g_existing_goto);
-    if (size <= 0) return 0;
-    const long count = parse_goto_waypoints(g_existing_goto, static_cast<std::size_t>(size), g_current_geo, kMaxReplanWaypoints);
-    g_current_radius_m = parse_goto_list_when_wpt_dist(g_existing_goto, static_cast<std::size_t>(size));
-    return count > 0 ? static_cast<std::size_t>(count) : 0;
-}
-
-void iso_time(double utc_s, char* out, std::size_t capacity) {
-    const time_t t = static_cast<time_t>(utc_s);
-    struct tm parts {};
-    if (capacity > 0) out[0] = '\0';
-    if (gmtime_r(&t, &parts) != nullptr && strftime(out, capacity, "%Y-%m-%dT%H:%M:%SZ", &parts) == 0 && capacity > 0) {
-        out[0] = '\0';
-    }
-}
-
-// Appends one line to dir/replan.log (and echoes it on stderr).
-void log_line(const char* dir, const char* line) {
-    (void)std::fprintf(stderr, "%s\n", line);
-    if (dir == nullptr) return;
-    char path[1024];
-    if (!TextBuffer(path, sizeof path).append("%s/replan.log", dir)) return;
-    const int fd = ::open(path, O_WRONLY | O_CREAT | O_APPEND, 0644);
-    if (fd < 0) return;
-    const std::size_t length = std::strlen(line);
-    if (::write(fd, line, length) == static_cast<ssize_t>(length)) (void)::write(fd, "\n", 1);
-    ::close(fd);
-}
-
 // Logs a failure; `goto_file` says whether the goto file was left as it was.
 int fail(const Options& o, int code, const char* reason, const char* goto_file = "unchanged") {
     char line[600];
     TextBuffer(line, sizeof line)
         .append("glidepath-onboard status=failed exit=%d reason=\"%s\" goto=%s", code, reason, goto_file);
-    log_line(o.out, line);  // a reason too long for the line is cut short, never lost whole
+    append_log_line(o.out, line);  // a reason too long for the line is cut short, never lost whole
     return code;
 }
 
@@ -272,7 +154,7 @@ int parse_options(int argc, char** argv, Options& o) {
 // The mission plan and the surfacing state into g_plan and g_state (its
 // text kept in g_state_text, `state_size` bytes); kOk or the exit code.
 int read_plan_and_state(const Options& o, long& state_size) {
-    const long plan_size = read_file(o.plan, g_plan_text, sizeof g_plan_text);
+    const long plan_size = read_whole_file(o.plan, g_plan_text, sizeof g_plan_text);
     if (plan_size < 0) return fail(o, kBadPlan, "cannot read the mission plan file");
     const ParseError plan_error = parse_mission_plan(g_plan_text, static_cast<std::size_t>(plan_size), g_plan);
     if (!plan_error.ok()) {
@@ -280,7 +162,7 @@ int read_plan_and_state(const Options& o, long& state_size) {
         TextBuffer(reason, sizeof reason).append("mission plan line %zu: %s", plan_error.line, plan_error.what);
         return fail(o, kBadPlan, reason);
     }
-    state_size = read_file(o.state, g_state_text, sizeof g_state_text);
+    state_size = read_whole_file(o.state, g_state_text, sizeof g_state_text);
     if (state_size < 0) return fail(o, kBadState, "cannot read the surfacing state file");
     const ParseError state_error = parse_surfacing_state(g_state_text, static_cast<std::size_t>(state_size), g_state);
     if (!state_error.ok()) {
@@ -291,8 +173,8 @@ int read_plan_and_state(const Options& o, long& state_size) {
     double last_fix_utc_s = 0.0;
     if (read_last_fix(o.out, last_fix_utc_s) && g_state.time_utc_s < last_fix_utc_s) {
         char reason[200], last[32], now[32];
-        iso_time(last_fix_utc_s, last, sizeof last);
-        iso_time(g_state.time_utc_s, now, sizeof now);
+        format_utc_time(last_fix_utc_s, last, sizeof last);
+        format_utc_time(g_state.time_utc_s, now, sizeof now);
         TextBuffer(reason, sizeof reason)
             .append("state time_utc_s %s is earlier than the last replan's fix %s: time going backwards", now, last);
         return fail(o, kBadState, reason);
@@ -369,8 +251,8 @@ int load_window_and_replanner(const Options& o, const MappedFile& file, std::siz
     }
     if (g_state.time_utc_s < static_cast<double>(tile.times_utc_s[0])) {
         char reason[200], start[32], now[32];
-        iso_time(static_cast<double>(tile.times_utc_s[0]), start, sizeof start);
-        iso_time(g_state.time_utc_s, now, sizeof now);
+        format_utc_time(static_cast<double>(tile.times_utc_s[0]), start, sizeof start);
+        format_utc_time(g_state.time_utc_s, now, sizeof now);
         TextBuffer(reason, sizeof reason)
             .append("state time_utc_s %s is before the forecast's first time %s", now, start);
         return fail(o, kBadState, reason);
@@ -378,7 +260,7 @@ int load_window_and_replanner(const Options& o, const MappedFile& file, std::siz
     const double forecast_end_utc_s = static_cast<double>(tile.header.forecast_end_utc_s);
     if (g_state.time_utc_s > forecast_end_utc_s + g_plan.forecast_hold_s) {
         char reason[200], end[32];
-        iso_time(forecast_end_utc_s, end, sizeof end);
+        format_utc_time(forecast_end_utc_s, end, sizeof end);
         TextBuffer(reason, sizeof reason)
             .append("stale tile: its forecast ended at %s, more than forecast_hold_s %.0f s before the fix", end,
                     g_plan.forecast_hold_s);
@@ -422,8 +304,8 @@ int write_outputs(const Options& o, const ReplanResult& result, const tile::Tile
         }
     }
     char eta[32], fix_time[32], comment[200];
-    iso_time(result.eta_utc_s, eta, sizeof eta);
-    iso_time(g_state.time_utc_s, fix_time, sizeof fix_time);
+    format_utc_time(result.eta_utc_s, eta, sizeof eta);
+    format_utc_time(g_state.time_utc_s, fix_time, sizeof fix_time);
     TextBuffer(comment, sizeof comment)
         .append("glidepath-onboard replan at %s toward target %d, ETA %s", fix_time, result.target_index + 1, eta);
     const double radius_m = result.list_when_wpt_dist_m > 0.0 ? result.list_when_wpt_dist_m : g_plan.waypoint_radius_m;
@@ -438,22 +320,22 @@ int write_outputs(const Options& o, const ReplanResult& result, const tile::Tile
     if (history_size == 0) return fail(o, kInternal, "internal: the DAC history does not fit its buffer");
     // The fix is recorded first: a replan whose goto file was written is
     // never left unrecorded (a retry of the same surfacing is still accepted).
-    if (!write_atomically(o.out, kLastStateName, g_state_text, static_cast<std::size_t>(state_size))) {
+    if (!write_file_in(o.out, kLastStateFileName, g_state_text, static_cast<std::size_t>(state_size))) {
         return fail(o, kCannotWrite, "cannot record the fix in replan.last_state");
     }
-    if (!write_atomically(o.out, kHistoryName, g_history_text, history_size)) {
+    if (!write_file_in(o.out, kHistoryFileName, g_history_text, history_size)) {
         return fail(o, kCannotWrite, "cannot write replan.dac_history");
     }
-    if (!kept && !write_atomically(o.out, o.goto_name, g_goto_text, goto_size)) {
+    if (!kept && !write_file_in(o.out, o.goto_name, g_goto_text, goto_size)) {
         return fail(o, kCannotWrite, "cannot write the goto file");
     }
     char yo_path[1024];
     const long existing = TextBuffer(yo_path, sizeof yo_path).append("%s/%s", o.out, o.yo_name)
-                              ? read_file(yo_path, g_existing_yo, sizeof g_existing_yo)
+                              ? read_whole_file(yo_path, g_existing_yo, sizeof g_existing_yo)
                               : -1;
     const bool yo_changed =
         !kept && (existing != static_cast<long>(yo_size) || std::memcmp(g_existing_yo, g_yo_text, yo_size) != 0);
-    if (yo_changed && !write_atomically(o.out, o.yo_name, g_yo_text, yo_size)) {
+    if (yo_changed && !write_file_in(o.out, o.yo_name, g_yo_text, yo_size)) {
         return fail(o, kCannotWrite, "cannot write the yo file", "written");
     }
     struct rusage usage {};
@@ -485,12 +367,12 @@ int write_outputs(const Options& o, const ReplanResult& result, const tile::Tile
     if (result.eta_flown) {
         // The same list flown with the glider's own estimate errors both ways.
         char latest_eta[32];
-        iso_time(result.eta_latest_utc_s, latest_eta, sizeof latest_eta);
+        format_utc_time(result.eta_latest_utc_s, latest_eta, sizeof latest_eta);
         text.append(" error_flights_arrived=%zu/2 eta_latest=%s", result.error_flights_arrived, latest_eta);
     }
     if (result.kept_eta_utc_s > 0) {
         char kept_eta[32];
-        iso_time(result.kept_eta_utc_s, kept_eta, sizeof kept_eta);
+        format_utc_time(result.kept_eta_utc_s, kept_eta, sizeof kept_eta);
         text.append(" kept_list_eta=%s", kept_eta);
     }
     text.append(" tile=%s tile_id=%08x window=\"%s\"", tile.header.source_label, g_tile_crc, window_note);
@@ -500,70 +382,15 @@ int write_outputs(const Options& o, const ReplanResult& result, const tile::Tile
     }
     text.append(" expansions=%llu compute_s=%.3f arena_bytes=%zu peak_rss_kib=%ld",
                 static_cast<unsigned long long>(result.expansions), compute_s, arena_bytes, static_cast<long>(usage.ru_maxrss));
-    log_line(o.out, line);
+    append_log_line(o.out, line);
     return kOk;
 }
 
 }  // namespace
 
-// Reads a whole file into a new heap block of its size (start-up only).
-bool read_whole_file(const char* path, Arena& block, std::size_t& size) {
-    struct stat info {};
-    if (::stat(path, &info) != 0 || info.st_size <= 0 || info.st_size > (static_cast<off_t>(1) << 30)) return false;
-    size = static_cast<std::size_t>(info.st_size);
-    block.bytes = static_cast<std::uint8_t*>(std::malloc(size));
-    return block.bytes != nullptr && read_file(path, reinterpret_cast<char*>(block.bytes), size) == static_cast<long>(size);
-}
-
-// glidepath-onboard --apply-update UPDATE --tile FILE.
-int apply_update(const char* update_path, const char* tile_path) {
-    const auto refuse = [&](int code, const char* reason) {
-        (void)std::fprintf(stderr, "glidepath-onboard update=failed exit=%d tile=%s reason=\"%s\" (the tile is unchanged)\n", code,
-                           tile_path, reason);
-        return code;
-    };
-    Arena base, update;
-    std::size_t base_size = 0, update_size = 0;
-    if (!read_whole_file(tile_path, base, base_size)) return refuse(kBadTile, "cannot read the tile");
-    if (!read_whole_file(update_path, update, update_size)) return refuse(kBadUpdate, "cannot read the update");
-    std::size_t result_size = 0;
-    tile::TileHeader result_header;
-    if (!update_result_header(update.bytes, update_size, result_size, result_header)) {
-        return refuse(kBadUpdate, "not a valid tile update (header, sizes or CRC)");
-    }
-    Arena result, scratch;
-    const std::size_t scratch_size = tile::tile_scratch_bytes(result_header) + 16;
-    result.bytes = static_cast<std::uint8_t*>(std::malloc(result_size));
-    scratch.bytes = static_cast<std::uint8_t*>(std::malloc(scratch_size));
-    if (result.bytes == nullptr || scratch.bytes == nullptr) return refuse(kBadRequest, "cannot reserve memory for the new tile");
-    tile::TileStorage verify;
-    std::uint8_t* cursor = scratch.bytes;
-    verify.scratch = reinterpret_cast<std::uint8_t*>(carve<std::int64_t>(cursor, scratch.bytes + scratch_size, (scratch_size - 16) / 8));
-    verify.scratch_capacity = (scratch_size - 16) / 8 * 8;
-    const UpdateOutcome applied = apply_tile_update(base.bytes, base_size, update.bytes, update_size, result.bytes, result_size, verify);
-    if (!applied.ok()) {
-        char reason[240];
-        TextBuffer text(reason, sizeof reason);
-        text.append("%s: %s", update_status_name(applied.status), applied.what);
-        if (applied.status == UpdateStatus::bad_result && !applied.tile_error.ok()) {
-            text.append(" (%s in %s %u)", status_name(applied.tile_error.status), tile_section_name(applied.tile_error.section),
-                        applied.tile_error.block_index);
-        }
-        const int code = applied.status == UpdateStatus::wrong_base ? kWrongBase
-                         : applied.status == UpdateStatus::bad_result ? kBadResult
-                         : applied.status == UpdateStatus::capacity_too_small ? kBadRequest
-                                                                               : kBadUpdate;
-        return refuse(code, reason);
-    }
-    if (!replace_file_atomically(tile_path, result.bytes, result_size).ok()) return refuse(kCannotWrite, "cannot replace the tile");
-    (void)std::fprintf(stderr, "glidepath-onboard update=applied tile=%s crc=%08x->%08x bytes=%zu->%zu update_bytes=%zu\n", tile_path,
-                       crc32(base.bytes, base_size), crc32(result.bytes, result_size), base_size, result_size, update_size);
-    return kOk;
-}
-
 int main(int argc, char** argv) {
-    if (argc == 5 && !std::strcmp(argv[1], "--apply-update") && !std::strcmp(argv[3], "--tile")) return apply_update(argv[2], argv[4]);
-    if (argc == 5 && !std::strcmp(argv[1], "--tile") && !std::strcmp(argv[3], "--apply-update")) return apply_update(argv[4], argv[2]);
+    if (argc == 5 && !std::strcmp(argv[1], "--apply-update") && !std::strcmp(argv[3], "--tile")) return apply_update_to_tile_file(argv[2], argv[4]);
+    if (argc == 5 && !std::strcmp(argv[1], "--tile") && !std::strcmp(argv[3], "--apply-update")) return apply_update_to_tile_file(argv[4], argv[2]);
     Options o;
     int code = parse_options(argc, argv, o);
     if (code == kHelp) return kOk;
@@ -587,9 +414,10 @@ int main(int argc, char** argv) {
     }
 
     char history_note[160];
-    read_history(o.out, history_note, sizeof history_note);
+    read_history_file(o.out, g_history, g_history_text, sizeof g_history_text, history_note, sizeof history_note);
     const TransverseMercator frame = tile_frame(header);
-    const std::size_t current_count = read_current_goto(o);
+    const std::size_t current_count = read_flown_goto_list(o.out, o.goto_name, g_existing_goto, sizeof g_existing_goto,
+                                                           g_current_geo, kMaxReplanWaypoints, g_current_radius_m);
     for (std::size_t k = 0; k < current_count; ++k) g_current_plane[k] = frame.forward(g_current_geo[k]);
     // The yo being flown: the state's climb-to/dive-to, else the mission's range.
     const CurrentGotoList current{g_current_plane, current_count, g_state.has_profile ? g_state.climb_to_m : g_plan.dive.min_depth_m,
