@@ -19,6 +19,7 @@ add_library(glidepath_host STATIC
   ingest/netcdf_file.cpp
   ingest/proj_transform.cpp
   ingest/tile_builder.cpp
+  ingest/cell_sampling.cpp
   ingest/tile_encoder.cpp
   ingest/plane_coder.cpp
   ingest/budgeted_tile_encoder.cpp

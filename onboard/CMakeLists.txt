@@ -32,6 +32,7 @@ add_library(glidepath_onboard STATIC
   replan/replan_window.cpp
   replan/replanner.cpp
   replan/replanner_folder.cpp
+  replan/replanner_setup.cpp
 )
 target_include_directories(glidepath_onboard PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Eigen is header-only and architecture-independent: the host's headers serve
