@@ -140,20 +140,7 @@ void run_glider(const GliderOptions& o) {
         for (const std::string& s : deployment.missing_sensors) missing += " " + s;
         std::printf("sensors in none of the files (their fields left empty):%s\n", missing.c_str());
     }
-    const auto show = [](const char* what, double value, const char* unit) {
-        if (value == value) std::printf("  %-44s %.4g %s\n", what, value, unit);
-    };
-    std::printf("median over the clean dives:\n");
-    show("m_speed underwater", measures.speed_m_s, "m/s");
-    show("time underwater per dive", measures.underwater_h, "h");
-    show("time at the surface", measures.surface_time_min, "min");
-    show("surface drift", measures.surface_drift_m_s, "m/s");
-    show("m_dist_to_wpt at a waypoint switch", measures.switch_distance_m, "m");
-    show("dead-reckoning error at the fix", measures.dr_error_m, "m");
-    show("DAC formula against the glider's own (rms)", measures.dac_formula_rms_m_s, "m/s");
-    show("  its best rotation onto the glider's DAC", measures.dac_rotation_deg, "degrees");
-    show("  rms after that rotation", measures.dac_formula_rotated_rms_m_s, "m/s");
-    show("  UTM grid convergence at the dives", measures.utm_convergence_deg, "degrees");
+    std::fputs(measures_text(measures).c_str(), stdout);
     std::printf("outputs in %s/: dives.csv, dives.json, state.txt, replan.dac_history, glider.toml\n", o.out.c_str());
 }
 

@@ -382,7 +382,7 @@ std::string DataFile::tag(const std::string& key) const {
     return found == tags.end() ? std::string() : found->second;
 }
 
-std::vector<double> DataFile::column(const std::string& name) const {
+std::vector<double> DataFile::values_of(const std::string& name, bool with_re_reports) const {
     std::vector<double> values(cycle_count, kNaN);
     const int k = find(name);
     if (k < 0) return values;
@@ -390,20 +390,9 @@ std::vector<double> DataFile::column(const std::string& name) const {
     std::size_t next_new = 0;
     double last = kNaN;
     for (const std::uint32_t entry : u.cycles) {
-        if ((entry & SensorUpdates::kSameValue) == 0) last = u.new_value(next_new++);
-        values[entry & ~SensorUpdates::kSameValue] = last;
-    }
-    return values;
-}
-
-std::vector<double> DataFile::new_value_column(const std::string& name) const {
-    std::vector<double> values(cycle_count, kNaN);
-    const int k = find(name);
-    if (k < 0) return values;
-    const SensorUpdates& u = updates[static_cast<std::size_t>(k)];
-    std::size_t next_new = 0;
-    for (const std::uint32_t entry : u.cycles) {
-        if ((entry & SensorUpdates::kSameValue) == 0) values[entry] = u.new_value(next_new++);
+        const bool re_report = (entry & SensorUpdates::kSameValue) != 0;
+        if (!re_report) last = u.new_value(next_new++);
+        if (!re_report || with_re_reports) values[entry & ~SensorUpdates::kSameValue] = last;
     }
     return values;
 }

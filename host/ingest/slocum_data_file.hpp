@@ -61,11 +61,14 @@ public:
     // The value in each cycle: the new value (state 2) or the value
     // re-reported (state 1); NaN where the sensor was not updated, or is
     // not in the file.
-    std::vector<double> column(const std::string& name) const;
+    std::vector<double> column(const std::string& name) const { return values_of(name, true); }
     // The same with only new values (state 2); NaN elsewhere.
-    std::vector<double> new_value_column(const std::string& name) const;
+    std::vector<double> new_value_column(const std::string& name) const { return values_of(name, false); }
     // The header tag, or "" when the header lacks it.
     std::string tag(const std::string& key) const;
+
+private:
+    std::vector<double> values_of(const std::string& name, bool with_re_reports) const;
 };
 
 // Reads the file at `path` (plain or compressed, by its extension), with a

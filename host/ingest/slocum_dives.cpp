@@ -283,6 +283,24 @@ bool Dive::clean() const {
            underwater_s() >= kMinUnderwaterS;
 }
 
+DiveRecord dive_record(const Dive& d) {
+    DiveRecord r;
+    r.start_utc_s = d.dive_utc_s;
+    r.end_utc_s = known(d.dr_time_s) ? d.dive_utc_s + d.dr_time_s : d.surface_utc_s;
+    r.start_lat_deg = d.start.lat_deg;
+    r.start_lon_deg = d.start.lon_deg;
+    r.end_lat_deg = d.end.lat_deg;
+    r.end_lon_deg = d.end.lon_deg;
+    r.dac_east_m_s = d.dac_refined_east_m_s;
+    r.dac_north_m_s = d.dac_refined_north_m_s;
+    r.track_known = d.start.known();
+    const double climb_to = known(d.yo_min_depth_m) ? d.yo_min_depth_m : d.depth_min_m;
+    r.profile_known = known(climb_to) && known(d.depth_max_m);
+    r.climb_to_m = r.profile_known ? std::fmax(0.0, climb_to) : 0.0;
+    r.dive_to_m = r.profile_known ? d.depth_max_m : 0.0;
+    return r;
+}
+
 double surface_distance_m(double lat0_deg, double lon0_deg, double lat1_deg, double lon1_deg) {
     const double p0 = lat0_deg * kDegToRad, p1 = lat1_deg * kDegToRad;
     const double dp = p1 - p0, dl = (lon1_deg - lon0_deg) * kDegToRad;

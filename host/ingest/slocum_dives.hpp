@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ingest/slocum_data_file.hpp"
+#include "ocean/dive_history.hpp"
 
 namespace glidepath::slocum {
 
@@ -64,6 +65,12 @@ struct Deployment {
 // .dbd and .sbd of the same segment: the .dbd). Throws InputError when no
 // flight file is given or none carries m_present_time and GPS fixes.
 Deployment extract_dives(const std::vector<DataFile>& files);
+
+// The dive as the onboard forecast-error estimate remembers it
+// (ocean/dive_history.hpp): from leaving the surface for m_dr_time (else
+// until the surfacing), start and end fix, the refined DAC, the yo's
+// climb-to (else the shallowest depth) and dive-to depths when known.
+DiveRecord dive_record(const Dive& dive);
 
 // Great-circle distance (m) on the mean Earth sphere; enough for the
 // metres-to-kilometres distances between a glider's fixes.

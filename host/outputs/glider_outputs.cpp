@@ -282,21 +282,7 @@ std::string dac_history_text(const Deployment& deployment) {
     const std::size_t capacity = static_cast<std::size_t>(MissionPlanFile{}.dac_history_dives);
     for (const Dive& d : deployment.dives) {
         if (!d.clean() || !known(d.dac_refined_east_m_s)) continue;
-        DiveRecord r;
-        r.start_utc_s = d.dive_utc_s;
-        r.end_utc_s = known(d.dr_time_s) ? d.dive_utc_s + d.dr_time_s : d.surface_utc_s;
-        r.start_lat_deg = d.start.lat_deg;
-        r.start_lon_deg = d.start.lon_deg;
-        r.end_lat_deg = d.end.lat_deg;
-        r.end_lon_deg = d.end.lon_deg;
-        r.dac_east_m_s = d.dac_refined_east_m_s;
-        r.dac_north_m_s = d.dac_refined_north_m_s;
-        r.track_known = true;
-        const double climb_to = known(d.yo_min_depth_m) ? d.yo_min_depth_m : d.depth_min_m;
-        r.profile_known = known(climb_to) && known(d.depth_max_m);
-        r.climb_to_m = r.profile_known ? std::fmax(0.0, climb_to) : 0.0;
-        r.dive_to_m = r.profile_known ? d.depth_max_m : 0.0;
-        history.add(r, capacity);
+        history.add(slocum::dive_record(d), capacity);
     }
     std::vector<char> text(64 * 1024);
     const std::size_t size = format_dac_history(history, text.data(), text.size());
@@ -396,19 +382,34 @@ std::string glider_toml(const Deployment& deployment, const GliderMeasures& m) {
                       m.current_correction != 0 ? "on" : "off");
         text += line;
     }
-    text += "\n# Measured, not yet keys (docs/glider-data.md):\n";
-    const auto note = [&](const char* what, double value, const char* unit) {
+    // What is measured, keys or not yet (docs/glider-data.md), as comments.
+    text += "\n# Measured (docs/glider-data.md), a ";
+    for (const char c : measures_text(m)) {
+        text += c;
+        if (c == '\n') text += "#";
+    }
+    text.pop_back();
+    return text;
+}
+
+std::string measures_text(const GliderMeasures& m) {
+    std::string text = "median over the clean dives:\n";
+    const auto show = [&](const char* what, double value, const char* unit) {
         if (!known(value)) return;
-        std::snprintf(line, sizeof line, "#   %s %.4g %s\n", what, value, unit);
+        char line[160];
+        std::snprintf(line, sizeof line, "  %-44s %.4g %s\n", what, value, unit);
         text += line;
     };
-    note("median surface drift", m.surface_drift_m_s, "m/s");
-    note("median m_dist_to_wpt at a waypoint switch", m.switch_distance_m, "m (the goto lists' list_when_wpt_dist)");
-    note("median dead-reckoning error at the fix", m.dr_error_m, "m");
-    note("rms of (fix - dead reckoning) / m_dr_time against the glider's first DAC", m.dac_formula_rms_m_s, "m/s");
-    note("that formula's best rotation onto the glider's DAC", m.dac_rotation_deg, "degrees");
-    note("rms after that rotation", m.dac_formula_rotated_rms_m_s, "m/s");
-    note("UTM grid convergence at the dives", m.utm_convergence_deg, "degrees");
+    show("m_speed underwater", m.speed_m_s, "m/s");
+    show("time underwater per dive", m.underwater_h, "h");
+    show("time at the surface", m.surface_time_min, "min");
+    show("surface drift", m.surface_drift_m_s, "m/s");
+    show("m_dist_to_wpt at a waypoint switch", m.switch_distance_m, "m");
+    show("dead-reckoning error at the fix", m.dr_error_m, "m");
+    show("DAC formula against the glider's own (rms)", m.dac_formula_rms_m_s, "m/s");
+    show("  its best rotation onto the glider's DAC", m.dac_rotation_deg, "degrees");
+    show("  rms after that rotation", m.dac_formula_rotated_rms_m_s, "m/s");
+    show("  UTM grid convergence at the dives", m.utm_convergence_deg, "degrees");
     return text;
 }
 

@@ -57,5 +57,7 @@ std::string check_json(const GliderCheck& check, const GliderMeasures& measures)
 std::string check_text(const GliderCheck& check, const GliderMeasures& measures);
 
 std::string glider_toml(const slocum::Deployment& deployment, const GliderMeasures& measures);
+// The medians over the clean dives, a line each, for a person.
+std::string measures_text(const GliderMeasures& measures);
 
 }  // namespace glidepath

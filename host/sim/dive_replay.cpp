@@ -36,24 +36,6 @@ private:
     double u_, v_;
 };
 
-// The dive as the onboard estimate remembers it.
-DiveRecord record_of(const Dive& d) {
-    DiveRecord r;
-    r.start_utc_s = d.dive_utc_s;
-    r.end_utc_s = known(d.dr_time_s) ? d.dive_utc_s + d.dr_time_s : d.surface_utc_s;
-    r.start_lat_deg = d.start.lat_deg;
-    r.start_lon_deg = d.start.lon_deg;
-    r.end_lat_deg = d.end.lat_deg;
-    r.end_lon_deg = d.end.lon_deg;
-    r.dac_east_m_s = d.dac_refined_east_m_s;
-    r.dac_north_m_s = d.dac_refined_north_m_s;
-    r.track_known = true;
-    r.profile_known = known(d.depth_min_m) && known(d.depth_max_m);
-    r.climb_to_m = r.profile_known ? std::fmax(0.0, d.depth_min_m) : 0.0;
-    r.dive_to_m = r.profile_known ? d.depth_max_m : 100.0;
-    return r;
-}
-
 // The DAC the onboard estimate predicts for `dive` from `history` (the
 // dives before it) with no forecast: its estimated field averaged over the
 // dive's time at its start fix (east, north).
@@ -191,7 +173,7 @@ GliderCheck check_glider(const Deployment& deployment) {
             replay.dead_reckoning_miss_m = d.dr_error_m;
             check.dives.push_back(replay);
         }
-        before.add(record_of(d), kMaxHistoryDives);
+        before.add(slocum::dive_record(d), kMaxHistoryDives);
         sum_east += d.dac_refined_east_m_s;
         sum_north += d.dac_refined_north_m_s;
         ++dacs;

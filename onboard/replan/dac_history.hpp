@@ -27,13 +27,7 @@ DiveRecord dive_from_state(const SurfacingState& state, const MissionPlanFile& p
 
 // The estimate's settings as the mission plan gives them.
 inline EstimateSettings estimate_settings(const MissionPlanFile& plan) {
-    EstimateSettings settings;
-    settings.dac_correction = plan.dac_correction;
-    settings.altitude_margin_m = plan.altitude_margin_m;
-    settings.dac_memory_s = plan.dac_memory_s;
-    settings.dac_noise_m_s = plan.dac_noise_m_s;
-    settings.dac_gate = plan.dac_gate;
-    return settings;
+    return EstimateSettings{plan.dac_correction, plan.altitude_margin_m, plan.dac_memory_s, plan.dac_noise_m_s, plan.dac_gate};
 }
 
 [[nodiscard]] ParseError parse_dac_history(const char* text, std::size_t size, DacHistory& history);

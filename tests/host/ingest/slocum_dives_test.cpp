@@ -12,6 +12,7 @@
 
 #include "common/input_error.hpp"
 #include "fixture_paths.hpp"
+#include "host/glider_data.hpp"
 #include "ingest/slocum_data_file.hpp"
 #include "ingest/slocum_dives.hpp"
 #include "outputs/glider_outputs.hpp"
@@ -24,22 +25,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Every data file under `relative`, with its caches beside it.
-Deployment deployment_of(const std::string& relative, const std::string& cache) {
-    const std::string dir = test::shared_data_dir() + "/gliders/" + relative;
-    REQUIRE_MESSAGE(fs::exists(dir), "missing shared data folder " << dir << " (CI always has ../shared/data)");
-    std::vector<DataFile> files;
-    for (const auto& entry : fs::recursive_directory_iterator(dir)) {
-        if (!entry.is_regular_file() || !is_data_file_name(entry.path().string())) continue;
-        try {
-            files.push_back(read_data_file(entry.path().string(), {test::shared_data_dir() + "/gliders/" + cache}));
-        } catch (const InputError&) {
-            // (osu684's refused G3 science files: docs/glider-data.md)
-        }
-    }
-    return extract_dives(files);
-}
-
 bool known(double v) { return v == v; }
 
 }  // namespace
@@ -47,7 +32,7 @@ bool known(double v) { return v == v; }
 TEST_SUITE_BEGIN("shared_data");
 
 TEST_CASE("modena's full logs: dives bounded by x_dr_state, m_dr_time the time underwater, the DAC its own formula") {
-    const Deployment d = deployment_of("modena-2015-gulf-of-mexico/binary", "modena-2015-gulf-of-mexico/cache");
+    const Deployment d = test::glider_deployment("modena-2015-gulf-of-mexico/binary", "modena-2015-gulf-of-mexico/cache");
     CHECK(d.glider == "modena");
     CHECK(d.has_dr_state);
     CHECK(d.missing_sensors.empty());
@@ -85,7 +70,7 @@ TEST_CASE("modena's full logs: dives bounded by x_dr_state, m_dr_time the time u
 }
 
 TEST_CASE("osu684 flies with current correction on: the new DAC is the one used plus the dead reckoning's miss") {
-    const Deployment d = deployment_of("osu684-2025-philippine-sea/dbd_files", "osu684-2025-philippine-sea/dbd_files/cache");
+    const Deployment d = test::glider_deployment("osu684-2025-philippine-sea/dbd_files", "osu684-2025-philippine-sea/dbd_files/cache");
     const GliderMeasures m = measure_glider(d);
     CHECK(m.clean_dives == 8);
     CHECK(m.current_correction == 1.0);
@@ -96,7 +81,7 @@ TEST_CASE("osu684 flies with current correction on: the new DAC is the one used 
 }
 
 TEST_CASE("Iridium subsets: dives bounded by fixes and depth, the sensors they lack named and left empty") {
-    const Deployment sam = deployment_of("usf-sam-2019", "usf-sam-2019/config");
+    const Deployment sam = test::glider_deployment("usf-sam-2019", "usf-sam-2019/config");
     CHECK_FALSE(sam.has_dr_state);
     for (const char* sensor : {"m_dr_time", "x_dr_state", "m_speed"}) {
         CHECK(std::find(sam.missing_sensors.begin(), sam.missing_sensors.end(), sensor) != sam.missing_sensors.end());
@@ -107,13 +92,13 @@ TEST_CASE("Iridium subsets: dives bounded by fixes and depth, the sensors they l
         CHECK_FALSE(known(dive.mean_speed_m_s));
         if (dive.clean()) CHECK(dive.depth_max_m > 10.0);
     }
-    const Deployment maria = deployment_of("maria-2022-saanich/realtime_raw", "maria-2022-saanich/cac");
+    const Deployment maria = test::glider_deployment("maria-2022-saanich/realtime_raw", "maria-2022-saanich/cac");
     CHECK(maria.dives.size() >= 25);
     CHECK_FALSE(maria.has_dr_state);
 }
 
 TEST_CASE("what glidepath glider writes for the onboard replanner reads back with the onboard parsers") {
-    const Deployment d = deployment_of("modena-2015-gulf-of-mexico/binary", "modena-2015-gulf-of-mexico/cache");
+    const Deployment d = test::glider_deployment("modena-2015-gulf-of-mexico/binary", "modena-2015-gulf-of-mexico/cache");
     const std::string state_text = surfacing_state_text(d);
     SurfacingState state;
     REQUIRE(parse_surfacing_state(state_text.data(), state_text.size(), state).ok());

@@ -9,6 +9,7 @@
 
 #include "common/input_error.hpp"
 #include "fixture_paths.hpp"
+#include "host/glider_data.hpp"
 #include "ingest/slocum_data_file.hpp"
 #include "ingest/slocum_dives.hpp"
 #include "sim/dive_replay.hpp"
@@ -17,25 +18,10 @@ using namespace glidepath;
 using namespace glidepath::slocum;
 namespace fs = std::filesystem;
 
-namespace {
-
-Deployment deployment_of(const std::string& relative, const std::string& cache) {
-    const std::string dir = test::shared_data_dir() + "/gliders/" + relative;
-    REQUIRE_MESSAGE(fs::exists(dir), "missing shared data folder " << dir << " (CI always has ../shared/data)");
-    std::vector<DataFile> files;
-    for (const auto& entry : fs::recursive_directory_iterator(dir)) {
-        if (entry.is_regular_file() && is_data_file_name(entry.path().string())) {
-            files.push_back(read_data_file(entry.path().string(), {test::shared_data_dir() + "/gliders/" + cache}));
-        }
-    }
-    return extract_dives(files);
-}
-
-}  // namespace
 
 TEST_CASE("the vehicle model flies modena's clean dives to their real surfacings (issue 36's targets)" *
           doctest::test_suite("shared_data")) {
-    const Deployment d = deployment_of("modena-2015-gulf-of-mexico/binary", "modena-2015-gulf-of-mexico/cache");
+    const Deployment d = test::glider_deployment("modena-2015-gulf-of-mexico/binary", "modena-2015-gulf-of-mexico/cache");
     const GliderCheck check = check_glider(d);
     REQUIRE(check.dives.size() == 40);
     std::vector<double> forward, hindsight, reckoning;
