@@ -102,9 +102,9 @@ Mission mission_from(const PlanOptions& options) {
 }
 
 void print_row(const char* label, const PlannedMission& p) {
-    std::printf("%-28s %-13s %-13s %9.2f km %7.3f s\n", label,
+    std::printf("%-28s %-13s %-15s %9.2f km %7.3f s\n", label,
                 format_duration(p.route.back().plan.arrival_utc_s - p.request.depart_utc_s).c_str(),
-                p.straight_line_time_s ? format_duration(*p.straight_line_time_s).c_str() : "NaN", p.route_length_m / 1000,
+                p.straight_line_time_s ? format_duration(*p.straight_line_time_s).c_str() : "impassable", p.route_length_m / 1000,
                 p.compute_s);
 }
 

@@ -392,39 +392,39 @@ std::string plan_summary(const PlannedMission& plan) {
     const double depart = plan.request.depart_utc_s;
     out << "glidepath plan: " << plan_status_name(plan.search.status) << ", departure " << iso(depart) << ", arrival "
         << iso(plan.route.back().plan.arrival_utc_s) << "\n";
-    out << "                          travel time   path length   waypoints\n";
+    out << "                          travel time     path length   waypoints\n";
     char line[160];
-    std::snprintf(line, sizeof line, "planned, as flown         %-13s %8.2f km   %zu   (%zu surfacings, current correction %s)\n",
+    std::snprintf(line, sizeof line, "planned, as flown         %-15s %8.2f km   %zu   (%zu surfacings, current correction %s)\n",
                   format_duration(plan.route.back().plan.arrival_utc_s - depart).c_str(), plan.route_length_m / 1000.0,
                   plan.route.size(), plan.flight.surfacings, plan.current_correction ? "on" : "off");
     out << line;
-    std::snprintf(line, sizeof line, "smoothed, ideal steering  %-13s %8.2f km   %zu\n",
+    std::snprintf(line, sizeof line, "smoothed, ideal steering  %-15s %8.2f km   %zu\n",
                   format_duration(plan.route.back().ideal_arrival_utc_s - depart).c_str(), plan.route_length_m / 1000.0,
                   plan.route.size());
     out << line;
-    std::snprintf(line, sizeof line, "unsmoothed path           %-13s %8.2f km   %zu\n",
+    std::snprintf(line, sizeof line, "unsmoothed path           %-15s %8.2f km   %zu\n",
                   format_duration(plan.search.arrival_utc_s - depart).c_str(), plan.search.path_length_m / 1000.0,
                   plan.unsmoothed.size());
     out << line;
-    std::snprintf(line, sizeof line, "straight line, as flown   %-13s %8.2f km\n",
-                  plan.straight_line_flown_s ? format_duration(*plan.straight_line_flown_s).c_str() : "-",
+    std::snprintf(line, sizeof line, "straight line, as flown   %-15s %8.2f km\n",
+                  plan.straight_line_flown_s ? format_duration(*plan.straight_line_flown_s).c_str() : "does not arrive",
                   plan.straight_line_length_m / 1000.0);
     out << line;
-    std::snprintf(line, sizeof line, "straight line, ideal      %-13s %8.2f km\n",
-                  plan.straight_line_time_s ? format_duration(*plan.straight_line_time_s).c_str() : "NaN (impassable)",
+    std::snprintf(line, sizeof line, "straight line, ideal      %-15s %8.2f km\n",
+                  plan.straight_line_time_s ? format_duration(*plan.straight_line_time_s).c_str() : "impassable",
                   plan.straight_line_length_m / 1000.0);
     out << line;
-    std::snprintf(line, sizeof line, "straight line, no current %-13s %8.2f km\n",
+    std::snprintf(line, sizeof line, "straight line, no current %-15s %8.2f km\n",
                   format_duration(plan.straight_line_no_current_s).c_str(), plan.straight_line_length_m / 1000.0);
     out << line;
+    // A line of any length: the model's description is long (never cut).
     std::snprintf(line, sizeof line,
                   "computing time %.3f s (route %.3f s: %llu expansions, %llu edges, %llu with the strong-current fan); "
-                  "%zu goto lists; model %s\n",
+                  "%zu goto lists; model ",
                   plan.compute_s, plan.route_compute_s, static_cast<unsigned long long>(plan.search.expansions),
                   static_cast<unsigned long long>(plan.search.edges_evaluated),
-                  static_cast<unsigned long long>(plan.search.fan_vertices), plan.goto_lists.size(),
-                  plan.field_description.c_str());
-    out << line;
+                  static_cast<unsigned long long>(plan.search.fan_vertices), plan.goto_lists.size());
+    out << line << plan.field_description << "\n";
     for (const std::string& note : plan.notes) out << "note: " << note << "\n";
     return out.str();
 }

@@ -115,6 +115,10 @@ for f in plan.json goto_l10.ma yo10.ma route.geojson route.kml route.gpx route.c
   [ -s "$work/out/$f" ] || fail "plan wrote no $f"
 done
 for f in route.kml route.gpx map.svg; do xmllint --noout "$work/out/$f" || fail "$f is not well-formed XML"; done
+# What a person reads: no NaN, and the long computing-time line whole, before the notes.
+summary=$("${plan[@]}" --out "$work/out_summary" 2>/dev/null)
+echo "$summary" | grep -q "NaN" && fail "the plan's summary shows NaN to a person"
+echo "$summary" | grep -q "^computing time .* model .*)$" || fail "the computing-time line is cut short or runs on"
 expect 0 "--depart-sweep" -- "$glidepath" plan --help
 expect 0 "best departure" -- "${plan[@]}" --depart-sweep 2024-01-01T00:00:00Z,2024-01-01T12:00:00Z,6 --out "$work/sweep"
 expect 0 "0.35 m/s" -- "${plan[@]}" --speed-sweep 0.25,0.35 --out "$work/sweep"
