@@ -130,7 +130,7 @@ void run_glider(const GliderOptions& o) {
     write_file_atomically(folder.path() + "/dives.json", dives_json(deployment, measures));
     write_file_atomically(folder.path() + "/state.txt", surfacing_state_text(deployment));
     write_file_atomically(folder.path() + "/replan.dac_history", dac_history_text(deployment));
-    write_file_atomically(folder.path() + "/glider.toml", glider_toml(deployment, measures));
+    write_file_atomically(folder.path() + "/glider.toml", glider_toml(deployment, measures, check_glider(deployment)));
     folder.commit();
     std::printf("%s: %zu data files read (%zu skipped), %zu flight files, %zu dives (%zu clean)%s\n", deployment.glider.c_str(),
                 files_read, skipped, deployment.files.size(), measures.dives, measures.clean_dives,

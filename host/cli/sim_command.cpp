@@ -35,9 +35,7 @@ struct SimOptions {
     std::optional<double> surface_hours, drift_minutes, vertical_speed_m_s, speed_m_s;  // default: the mission file's
     double dt_s = 10.0, max_days = 30.0;
     // The harness glider's own estimate errors (host/sim/glider_simulator.hpp).
-    double dr_speed_error = GliderModel{}.dr_speed_error_fraction;
-    double compass_bias_deg = GliderModel{}.compass_bias_deg;
-    double drift_in_dac = GliderModel{}.surface_drift_in_dac_fraction;
+    std::optional<double> dr_speed_error, compass_bias_deg, drift_in_dac;  // default: the mission's (or glider file's)
 };
 
 std::string tracks_csv(const MissionSimulation& sim, const TransverseMercator& frame) {
@@ -181,9 +179,11 @@ void run_sim(const SimOptions& o) {
     model.surface_drift_s = mission.surface_time_min * 60.0;
     model.vertical_speed_m_s = mission.vertical_speed_m_s;
     model.dt_s = o.dt_s;
-    model.dr_speed_error_fraction = o.dr_speed_error;
-    model.compass_bias_deg = o.compass_bias_deg;
-    model.surface_drift_in_dac_fraction = o.drift_in_dac;
+    // The harness glider errs as the plans' error flights assume (the mission's
+    // or the glider file's measured errors), unless the flags say otherwise.
+    model.dr_speed_error_fraction = o.dr_speed_error.value_or(mission.estimate_errors.dr_speed_error_fraction);
+    model.compass_bias_deg = o.compass_bias_deg.value_or(mission.estimate_errors.compass_bias_deg);
+    model.surface_drift_in_dac_fraction = o.drift_in_dac.value_or(mission.estimate_errors.surface_drift_in_dac_fraction);
     if (terminal) std::fprintf(stderr, "glidepath sim: planning with the forecast and with the truth...\r");
     const SimulationProgress progress = [&](double flown_s, std::size_t replans) {
         if (!terminal) return;
@@ -241,13 +241,16 @@ void add_sim_command(CLI::App& app) {
     c->add_option("--dt", o->dt_s, "integration step, s")->capture_default_str();
     c->add_option("--max-days", o->max_days, "give up after this long")->capture_default_str();
     c->add_option("--dr-speed-error", o->dr_speed_error,
-                  "the simulated glider's dead reckoning takes its speed through the water this fraction too high")
-        ->capture_default_str()->check(CLI::Range(-0.5, 0.5));
-    c->add_option("--compass-bias-deg", o->compass_bias_deg, "the simulated glider's compass error, degrees")
-        ->capture_default_str()->check(CLI::Range(-30.0, 30.0));
+                  "the simulated glider's dead reckoning takes its speed through the water this fraction too high "
+                  "(default: [glider] dr_speed_error_fraction, 0.05)")
+        ->check(CLI::Range(-0.5, 0.5));
+    c->add_option("--compass-bias-deg", o->compass_bias_deg,
+                  "the simulated glider's compass error, degrees (default: [glider] compass_bias_deg, 2)")
+        ->check(CLI::Range(-30.0, 30.0));
     c->add_option("--drift-in-dac", o->drift_in_dac,
-                  "fraction of each surfacing's drift before the GPS fix, counted in the DAC (0 to 1)")
-        ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+                  "fraction of each surfacing's drift before the GPS fix, counted in the DAC (0 to 1; default: [glider] "
+                  "surface_drift_in_dac_fraction, 0.2)")
+        ->check(CLI::Range(0.0, 1.0));
     c->callback([o] { run_sim(*o); });
 }
 

@@ -319,6 +319,15 @@ std::string check_json(const GliderCheck& check, const GliderMeasures& measures)
         const std::vector<double> values = misses(check, c.miss);
         out[c.key] = {{"median_m", number(percentile(values, 0.5))}, {"p90_m", number(percentile(values, 0.9))}};
     }
+    const ErrorModelFit& fit = check.error_model;
+    out["error_model"] = {{"dives", fit.dives},
+                          {"dr_speed_error_fraction", fit.dives ? number(fit.errors.dr_speed_error_fraction) : nullptr},
+                          {"compass_bias_deg", fit.dives ? number(fit.errors.compass_bias_deg) : nullptr},
+                          {"surface_drift_in_dac_fraction", fit.dives ? number(fit.errors.surface_drift_in_dac_fraction) : nullptr},
+                          {"hindsight_along_bias_m", number(fit.hindsight_along_bias_m)},
+                          {"hindsight_across_bias_m", number(fit.hindsight_across_bias_m)},
+                          {"forward_along_rms_fraction", number(fit.forward_along_rms_fraction)},
+                          {"forward_across_rms_fraction", number(fit.forward_across_rms_fraction)}};
     out["dac_formula_rms_m_s"] = number(measures.dac_formula_rms_m_s);
     out["dac_formula_rotation_deg"] = number(measures.dac_rotation_deg);
     out["dac_formula_rotated_rms_m_s"] = number(measures.dac_formula_rotated_rms_m_s);
@@ -349,6 +358,17 @@ std::string check_text(const GliderCheck& check, const GliderMeasures& measures)
                       measures.dac_formula_rms_m_s, measures.dac_formula_rotated_rms_m_s, measures.dac_rotation_deg);
         text += line;
     }
+    const ErrorModelFit& fit = check.error_model;
+    if (fit.dives > 0) {
+        std::snprintf(line, sizeof line,
+                      "estimate errors fitted to the hindsight misses (%zu dives): dead-reckoning speed %.1f%%, compass "
+                      "%.2f degrees, %.0f%% of the surface drift before the fix; forward misses %.1f%% along, %.1f%% across "
+                      "of the run through the water\n",
+                      fit.dives, 100 * fit.errors.dr_speed_error_fraction, fit.errors.compass_bias_deg,
+                      100 * fit.errors.surface_drift_in_dac_fraction, 100 * fit.forward_along_rms_fraction,
+                      100 * fit.forward_across_rms_fraction);
+        text += line;
+    }
     if (check.dac.predicted > 0) {
         std::snprintf(line, sizeof line,
                       "each DAC predicted from the dives before it (%zu dives), rms: estimator %.4f, persistence %.4f, "
@@ -359,7 +379,7 @@ std::string check_text(const GliderCheck& check, const GliderMeasures& measures)
     return text;
 }
 
-std::string glider_toml(const Deployment& deployment, const GliderMeasures& m) {
+std::string glider_toml(const Deployment& deployment, const GliderMeasures& m, const GliderCheck& check) {
     char line[256];
     std::string text = "# The glider's keys measured from its dives by glidepath glider: " + deployment.glider + ", " +
                        std::to_string(m.clean_dives) + " clean dives of " + std::to_string(m.dives) + " (medians).\n";
@@ -380,6 +400,16 @@ std::string glider_toml(const Deployment& deployment, const GliderMeasures& m) {
     if (known(m.current_correction)) {
         std::snprintf(line, sizeof line, "current_correction = \"%s\"     # u_use_current_correction most dives flew with\n",
                       m.current_correction != 0 ? "on" : "off");
+        text += line;
+    }
+    const ErrorModelFit& fit = check.error_model;
+    if (fit.dives > 0) {
+        std::snprintf(line, sizeof line,
+                      "dr_speed_error_fraction = %.3f  # the estimate errors whose flights miss as %zu replayed dives do\n"
+                      "compass_bias_deg = %.2f          #   (glidepath glider check, docs/glider-data.md)\n"
+                      "surface_drift_in_dac_fraction = %.2f\n",
+                      fit.errors.dr_speed_error_fraction, fit.dives, fit.errors.compass_bias_deg,
+                      fit.errors.surface_drift_in_dac_fraction);
         text += line;
     }
     // What is measured, keys or not yet (docs/glider-data.md), as comments.

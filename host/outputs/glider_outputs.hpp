@@ -56,7 +56,8 @@ std::string check_json(const GliderCheck& check, const GliderMeasures& measures)
 // The same as text for a person.
 std::string check_text(const GliderCheck& check, const GliderMeasures& measures);
 
-std::string glider_toml(const slocum::Deployment& deployment, const GliderMeasures& measures);
+// With the estimate errors `check` fitted from the replays, when it did.
+std::string glider_toml(const slocum::Deployment& deployment, const GliderMeasures& measures, const GliderCheck& check);
 // The medians over the clean dives, a line each, for a person.
 std::string measures_text(const GliderMeasures& measures);
 

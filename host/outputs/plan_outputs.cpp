@@ -109,8 +109,17 @@ std::string plan_json(const PlannedMission& plan, const PlanContext& context) {
         {"speed_m_s", m.speed_m_s},
         {"speed_from", m.speed_source},
         {"with_estimate_errors",
-         {{"model", "the same flight with the glider's own estimate errors: dead-reckoning speed +5% and compass "
-                    "+2 degrees, then -5% and -2 degrees; a fifth of each surfacing's drift in its DAC"},
+         {{"model", "the same flight with the glider's own estimate errors: dead-reckoning speed +" +
+                        fixed(100 * m.estimate_errors.dr_speed_error_fraction, 1) + "% and compass +" +
+                        fixed(m.estimate_errors.compass_bias_deg, 1) + " degrees, then -" +
+                        fixed(100 * m.estimate_errors.dr_speed_error_fraction, 1) + "% and -" +
+                        fixed(m.estimate_errors.compass_bias_deg, 1) + " degrees; " +
+                        fixed(100 * m.estimate_errors.surface_drift_in_dac_fraction, 0) +
+                        "% of each surfacing's drift in its DAC"},
+          {"errors_from", m.estimate_errors_source},
+          {"dr_speed_error_fraction", m.estimate_errors.dr_speed_error_fraction},
+          {"compass_bias_deg", m.estimate_errors.compass_bias_deg},
+          {"surface_drift_in_dac_fraction", m.estimate_errors.surface_drift_in_dac_fraction},
           {"flights_arrived", plan.flight_spread.error_flights_arrived},
           {"flights", 2},
           {"travel_times_s", {error_travel_time(plan, 0), error_travel_time(plan, 1)}},

@@ -180,7 +180,7 @@ FlightCandidate fly_candidate(const PlannedMission& plan, const CurrentField& fi
     std::vector<std::vector<PlanePoint>> points;
     const std::vector<FlightList> lists = flight_lists(plan, frame, points);
     c.passed.assign(plan.route.size() > 0 ? plan.route.size() - 1 : 0, 0.0);
-    c.spread = predict_flight_spread(field, vehicle_model(plan.mission, current_correction), EstimateErrors{},
+    c.spread = predict_flight_spread(field, vehicle_model(plan.mission, current_correction), plan.mission.estimate_errors,
                                      plan.request.start, plan.request.depart_utc_s, plan.request.goal, lists.data(),
                                      lists.size(), flight_limit_s(plan), c.passed.data(), nullptr,
                                      incumbent != nullptr ? &incumbent->spread : nullptr);

@@ -56,7 +56,8 @@ std::optional<std::string> self_intersection(const std::vector<GeoPosition>& p) 
 // [glider]: speed, vertical speed, surfacing, current correction.
 void read_glider(const toml::table& root, const std::string& path, Mission& m) {
     const TableReader glider(subtable(root, "glider", path), path, "glider.");
-    glider.only({"speed_m_s", "vertical_speed_m_s", "surface_interval_h", "surface_time_min", "current_correction"});
+    glider.only({"speed_m_s", "vertical_speed_m_s", "surface_interval_h", "surface_time_min", "current_correction",
+                 "dr_speed_error_fraction", "compass_bias_deg", "surface_drift_in_dac_fraction"});
     glider.number("speed_m_s", m.speed_m_s);
     glider.number("vertical_speed_m_s", m.vertical_speed_m_s);
     glider.number("surface_interval_h", m.surface_interval_h);
@@ -69,6 +70,24 @@ void read_glider(const toml::table& root, const std::string& path, Mission& m) {
     }
     if (!(m.surface_time_min >= 0.0 && m.surface_time_min <= 240.0)) {
         throw InputError(glider.name("surface_time_min") + " must be between 0 and 240 minutes");
+    }
+    EstimateErrors& e = m.estimate_errors;
+    const EstimateErrors before = e;
+    glider.number("dr_speed_error_fraction", e.dr_speed_error_fraction);
+    glider.number("compass_bias_deg", e.compass_bias_deg);
+    glider.number("surface_drift_in_dac_fraction", e.surface_drift_in_dac_fraction);
+    if (!(e.dr_speed_error_fraction >= 0.0 && e.dr_speed_error_fraction <= 0.5)) {
+        throw InputError(glider.name("dr_speed_error_fraction") + " must be between 0 and 0.5");
+    }
+    if (!(e.compass_bias_deg >= 0.0 && e.compass_bias_deg <= 30.0)) {
+        throw InputError(glider.name("compass_bias_deg") + " must be between 0 and 30 degrees");
+    }
+    if (!(e.surface_drift_in_dac_fraction >= 0.0 && e.surface_drift_in_dac_fraction <= 1.0)) {
+        throw InputError(glider.name("surface_drift_in_dac_fraction") + " must be between 0 and 1");
+    }
+    if (e.dr_speed_error_fraction != before.dr_speed_error_fraction || e.compass_bias_deg != before.compass_bias_deg ||
+        e.surface_drift_in_dac_fraction != before.surface_drift_in_dac_fraction) {
+        m.estimate_errors_source = path;
     }
     if (auto correction = glider.text("current_correction")) {
         if (*correction == "auto") m.current_correction = CurrentCorrection::automatic;

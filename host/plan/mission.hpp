@@ -11,6 +11,7 @@
 #include "common/geo_types.hpp"
 #include "common/interpolation_methods.hpp"
 #include "flight/dive_profiles.hpp"
+#include "flight/glider_flight.hpp"
 #include "base/mission_defaults.hpp"
 #include "ingest/forecast_loading.hpp"
 #include "search/planner.hpp"
@@ -43,6 +44,11 @@ struct Mission {
     // mission file (or the default), a glider file measured from real
     // dives (`glidepath glider`), or --speed.
     std::string speed_source = "the mission file";
+    // The glider's own estimate errors its plans are also flown with (the
+    // error flights): measured from real dives by `glidepath glider check`
+    // (docs/glider-data.md), or these defaults.
+    EstimateErrors estimate_errors;
+    std::string estimate_errors_source = "glidepath's defaults";
     // [dive]
     DiveProfileParameters dive;
     double altitude_margin_m = defaults::kAltitudeMarginM;

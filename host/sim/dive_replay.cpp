@@ -5,6 +5,7 @@
 
 #include "base/current_field.hpp"
 #include "base/transverse_mercator.hpp"
+#include "glidepath/units.hpp"
 #include "flight/glider_flight.hpp"
 #include "ocean/dive_history.hpp"
 #include "ocean/forecast_error_estimate.hpp"
@@ -21,6 +22,7 @@ bool known(double v) { return v == v; }
 constexpr double kWgs84A = 6378137.0, kWgs84InvF = 298.257223563;
 constexpr double kDefaultSwitchM = 1000.0;  // when no dive of the deployment switched waypoints
 constexpr double kReplayStepS = 10.0;
+constexpr std::size_t kMinDivesForErrorModel = 10;  // fewer replayed dives: no fit (the defaults stay)
 
 // The same current everywhere, at every depth and time (plane x/y); no seabed.
 class UniformCurrent final : public CurrentField {
@@ -67,8 +69,9 @@ bool estimated_dac(const DacHistory& before, const Dive& dive, double& east, dou
 }
 
 // Flies `dive` again through the uniform current (east, north); the miss
-// of the predicted surfacing from the real end fix (m).
-double replay_miss(const Dive& dive, double speed_m_s, double switch_radius_m, double current_east, double current_north) {
+// of the predicted surfacing from the real end fix, along and across the
+// track from the start fix to the end fix.
+SurfacingMiss replay_miss(const Dive& dive, double speed_m_s, double switch_radius_m, double current_east, double current_north) {
     const TransverseMercator frame(dive.start.lat_deg, dive.start.lon_deg, kWgs84A, kWgs84InvF, 1.0);
     const GeoPoint start_geo{dive.start.lat_deg, dive.start.lon_deg};
     const EastNorthBasis basis = frame.east_north_basis(start_geo);
@@ -99,11 +102,54 @@ double replay_miss(const Dive& dive, double speed_m_s, double switch_radius_m, d
     const FlightPrediction flown =
         predict_flight(field, vehicle, start, dive.dive_utc_s, goal, &list, 1, dive.underwater_s());
     const GeoPoint surfaced = frame.inverse(flown.final_position);
-    return slocum::surface_distance_m(surfaced.lat_deg, surfaced.lon_deg, dive.end.lat_deg, dive.end.lon_deg);
+    SurfacingMiss miss;
+    miss.distance_m = slocum::surface_distance_m(surfaced.lat_deg, surfaced.lon_deg, dive.end.lat_deg, dive.end.lon_deg);
+    const PlanePoint end = frame.forward(GeoPoint{dive.end.lat_deg, dive.end.lon_deg});
+    const double tx = end.x_m - start.x_m, ty = end.y_m - start.y_m, track = std::hypot(tx, ty);
+    const double mx = flown.final_position.x_m - end.x_m, my = flown.final_position.y_m - end.y_m;
+    if (track > 1.0) {
+        miss.along_m = (mx * tx + my * ty) / track;
+        miss.across_m = (tx * my - ty * mx) / track;  // positive: left of the track
+    }
+    miss.water_run_m = speed_m_s * dive.underwater_s();
+    return miss;
 }
 
 double rms(double sum_squared, std::size_t count) {
     return count == 0 ? slocum::kUnknown : std::sqrt(sum_squared / (2.0 * static_cast<double>(count)));
+}
+
+// The estimate errors whose flights miss as the hindsight replays do: the
+// glider's own errors once the current is known (docs/glider-data.md).
+void fit_error_model(GliderCheck& check) {
+    // Shares of the run weighted by it (sums of squares over sums of
+    // squared runs): a long dive says more than a short one.
+    double along = 0, across = 0, runs = 0, sum_along = 0, sum_across = 0, forward_along = 0, forward_across = 0;
+    std::size_t n = 0;
+    std::vector<double> before_fix;
+    for (const DiveReplay& r : check.dives) {
+        before_fix.push_back(r.before_fix_fraction);
+        if (!known(r.hindsight.along_m) || !known(r.forward.along_m) || !(r.hindsight.water_run_m > 0)) continue;
+        along += r.hindsight.along_m * r.hindsight.along_m;
+        across += r.hindsight.across_m * r.hindsight.across_m;
+        forward_along += r.forward.along_m * r.forward.along_m;
+        forward_across += r.forward.across_m * r.forward.across_m;
+        runs += r.hindsight.water_run_m * r.hindsight.water_run_m;
+        sum_along += r.hindsight.along_m;
+        sum_across += r.hindsight.across_m;
+        ++n;
+    }
+    if (n < kMinDivesForErrorModel) return;
+    ErrorModelFit& fit = check.error_model;
+    fit.dives = n;
+    fit.hindsight_along_bias_m = sum_along / static_cast<double>(n);
+    fit.hindsight_across_bias_m = sum_across / static_cast<double>(n);
+    fit.errors.dr_speed_error_fraction = std::sqrt(along / runs);
+    fit.errors.compass_bias_deg = std::atan(std::sqrt(across / runs)) / kDegToRad;
+    const double share = percentile(before_fix, 0.5);
+    if (known(share)) fit.errors.surface_drift_in_dac_fraction = std::fmin(1.0, share);
+    fit.forward_along_rms_fraction = std::sqrt(forward_along / runs);
+    fit.forward_across_rms_fraction = std::sqrt(forward_across / runs);
 }
 
 }  // namespace
@@ -167,9 +213,15 @@ GliderCheck check_glider(const Deployment& deployment) {
         } else {
             DiveReplay replay;
             replay.dive = k + 1;
-            replay.forward_miss_m = replay_miss(d, speed, switch_radius_m, d.dac_used_east_m_s, d.dac_used_north_m_s);
-            replay.hindsight_miss_m = replay_miss(d, speed, switch_radius_m, d.dac_refined_east_m_s, d.dac_refined_north_m_s);
-            replay.estimated_miss_m = estimated ? replay_miss(d, speed, switch_radius_m, est_east, est_north) : replay.forward_miss_m;
+            replay.forward = replay_miss(d, speed, switch_radius_m, d.dac_used_east_m_s, d.dac_used_north_m_s);
+            replay.hindsight = replay_miss(d, speed, switch_radius_m, d.dac_refined_east_m_s, d.dac_refined_north_m_s);
+            replay.estimated = estimated ? replay_miss(d, speed, switch_radius_m, est_east, est_north) : replay.forward;
+            replay.forward_miss_m = replay.forward.distance_m;
+            replay.hindsight_miss_m = replay.hindsight.distance_m;
+            replay.estimated_miss_m = replay.estimated.distance_m;
+            if (known(d.surface_time_s) && d.surface_time_s > 0 && d.end.utc_s >= d.surface_utc_s) {
+                replay.before_fix_fraction = (d.end.utc_s - d.surface_utc_s) / d.surface_time_s;
+            }
             replay.dead_reckoning_miss_m = d.dr_error_m;
             check.dives.push_back(replay);
         }
@@ -178,6 +230,7 @@ GliderCheck check_glider(const Deployment& deployment) {
         sum_north += d.dac_refined_north_m_s;
         ++dacs;
     }
+    fit_error_model(check);
     check.dac.estimator_rms_m_s = rms(squared_estimator, check.dac.predicted);
     check.dac.persistence_rms_m_s = rms(squared_persistence, check.dac.predicted);
     check.dac.mean_rms_m_s = rms(squared_mean, check.dac.predicted);

@@ -50,3 +50,22 @@ TEST_CASE("percentiles: the median of an even count averages, the 90th is by nea
     CHECK(percentile({std::nan(""), 5.0}, 0.5) == 5.0);
     CHECK(std::isnan(percentile({}, 0.5)));
 }
+
+TEST_CASE("the estimate errors fitted to modena's hindsight misses: small, and no fit from fewer than 10 dives" *
+          doctest::test_suite("shared_data")) {
+    const GliderCheck modena = check_glider(test::glider_deployment("modena-2015-gulf-of-mexico/binary", "modena-2015-gulf-of-mexico/cache"));
+    const ErrorModelFit& fit = modena.error_model;
+    MESSAGE("speed " << fit.errors.dr_speed_error_fraction << ", compass " << fit.errors.compass_bias_deg << " deg, drift "
+                     << fit.errors.surface_drift_in_dac_fraction);
+    REQUIRE(fit.dives == 40);
+    CHECK(fit.errors.dr_speed_error_fraction > 0.01);
+    CHECK(fit.errors.dr_speed_error_fraction < 0.1);
+    CHECK(fit.errors.compass_bias_deg > 0.2);
+    CHECK(fit.errors.compass_bias_deg < 5.0);
+    CHECK(fit.errors.surface_drift_in_dac_fraction < 0.2);
+    // The forward flights miss more: the current changes from dive to dive.
+    CHECK(fit.forward_along_rms_fraction > fit.errors.dr_speed_error_fraction);
+    const GliderCheck osu = check_glider(test::glider_deployment("osu684-2025-philippine-sea/dbd_files", "osu684-2025-philippine-sea/dbd_files/cache"));
+    CHECK(osu.dives.size() == 8);
+    CHECK(osu.error_model.dives == 0);
+}
