@@ -7,11 +7,16 @@
 # the demo mission and the Copernicus Labrador crossing.
 # Run from the top folder after build/native is built; prints "bench ..." lines.
 # Usage: bench/flight_bench.sh WORK_DIR [SHARED_DATA_DIR]
+#   GLIDEPATH_BENCH_GLIDER=glider.toml bench/flight_bench.sh ...: every sim
+#   also takes --glider FILE (for example the estimate errors measured by
+#   glidepath glider check), so a run with it stands against one without.
 set -euo pipefail
 work=$1
 data=${2:-../shared/data}
 fixture=build/native/fixtures/generator/glidepath-fixture
 glidepath=build/native/host/glidepath
+glider=()
+[ -n "${GLIDEPATH_BENCH_GLIDER:-}" ] && glider=(--glider "$GLIDEPATH_BENCH_GLIDER")
 mkdir -p "$work"
 
 # NAME FIXTURE_ARGS START GOAL [EXTRA_TOML]: one case.
@@ -31,7 +36,7 @@ speed_m_s = 0.3
 max_depth_m = 200.0
 $extra
 TOML
-  $glidepath sim --truth "$work/$name.tile" --forecast "$work/$name.tile" --mission "$work/$name.toml" \
+  $glidepath sim "${glider[@]}" --truth "$work/$name.tile" --forecast "$work/$name.tile" --mission "$work/$name.toml" \
     --out "$work/$name.sim" >/dev/null
   report "$name" "$work/$name.sim/sim.json"
 }
@@ -66,7 +71,7 @@ run_case tidal_jet "--flow tidal_jet --speed 0.35" "48.25,-52.20" "48.25,-50.00"
 # The demo mission on its own forecast.
 $fixture --flow tidal_jet --speed 0.35 --hours 240 --step-hours 3 --out "$work/demo.nc" >/dev/null
 $glidepath tiles "$work/demo.nc" --region 47.6,-52.4,48.9,-49.6 --depth 0,200 --spacing 2000 --quiet --out "$work/demo.tile"
-$glidepath sim --truth "$work/demo.tile" --forecast "$work/demo.tile" --mission fixtures/demo/mission.toml \
+$glidepath sim "${glider[@]}" --truth "$work/demo.tile" --forecast "$work/demo.tile" --mission fixtures/demo/mission.toml \
   --out "$work/demo.sim" >/dev/null
 report demo "$work/demo.sim/sim.json"
 
@@ -80,7 +85,7 @@ start = [53.0, -55.0]
 goal = [54.5, -53.0]
 depart = "2024-01-01T00:00:00Z"
 TOML
-  $glidepath sim --truth "$work/cmems.tile" --forecast "$work/cmems.tile" --mission "$work/cmems.toml" \
+  $glidepath sim "${glider[@]}" --truth "$work/cmems.tile" --forecast "$work/cmems.tile" --mission "$work/cmems.toml" \
     --out "$work/cmems.sim" >/dev/null
   report cmems_labrador "$work/cmems.sim/sim.json"
 fi

@@ -398,7 +398,8 @@ std::string glider_toml(const Deployment& deployment, const GliderMeasures& m, c
         text += line;
     }
     if (known(m.current_correction)) {
-        std::snprintf(line, sizeof line, "current_correction = \"%s\"     # u_use_current_correction most dives flew with\n",
+        // A mission's choice (its .mi), not the vehicle's: a comment only.
+        std::snprintf(line, sizeof line, "# current_correction = \"%s\"   # u_use_current_correction most dives flew with\n",
                       m.current_correction != 0 ? "on" : "off");
         text += line;
     }
