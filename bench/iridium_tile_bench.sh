@@ -125,20 +125,8 @@ for mode in whole window; do
 done
 # The 50 km replan of bench/replan_bench.sh, and on a tile of twice the
 # days and twice the area (the same replan).
-cat >"$work/r.gpm" <<PLAN
-format glidepath-mission-plan-1
-speed_m_s 0.3
-climb_to_levels 4
-dive_to_levels 4
-max_climb_to_m 150
-lattice_spacing_m 1000
-stencil_radius 2
-region_margin_m 30000
-max_vertices 20000
-max_compute_s 0
-target 48.25 -50.663 1704240000
-PLAN
-printf 'time_utc_s 1704067200\nlat_deg 48.25\nlon_deg -51.337\nm_water_vx 0.05\nm_water_vy 0.0\n' >"$work/r_state.txt"
+cp bench/missions/replan_50km.gpm "$work/r.gpm"  # the 50 km replan's mission plan (shared with bench/replan_bench.sh)
+cp bench/missions/replan_50km_state.txt "$work/r_state.txt"
 $fixture --flow double_gyre --speed 0.25 --hours 72 --step-hours 1 --box 47.8,-51.67,48.7,-50.33 --resolution 0.02 --out "$work/r.nc" >/dev/null
 $g tiles "$work/r.nc" --spacing 2000 --depth 0,200 --quiet --out "$work/r.tile"
 # Twice the days and twice the area around the same centre: a tidal jet
