@@ -224,7 +224,8 @@ std::string goto_file(const GotoList& list, std::size_t index, std::size_t count
                                iso(list.waypoints.back().plan.arrival_utc_s) +
                                "\nassumes: " + fixed(plan.mission.speed_m_s, 3) + " m/s through the water (from " +
                                plan.mission.speed_source + "), u_use_current_correction " + (plan.current_correction ? "1 (on)" : "0 (off)") +
-                               ", surfacing every " + fixed(plan.mission.surface_interval_h, 1) + " h (surfacNN.ma) and at the list end, " +
+                               ", surfacing every " + fixed(plan.mission.surface_interval_h, 1) + " h (" + kSurfacingFileName +
+                               ", the stock mission's every-x-minutes surface behaviour) and at the list end, " +
                                fixed(plan.mission.surface_time_min, 0) + " min at the surface" +
                                (index + 1 < count ? "\nat the list end the glider surfaces; load goto_l" + std::to_string(11 + index) +
                                                         ".ma then (or let glidepath-onboard replan)"
@@ -252,6 +253,50 @@ std::string goto_file(const GotoList& list, std::size_t index, std::size_t count
                                               text.data(), text.size());
     if (size == 0) throw InternalError("the goto file text does not fit its buffer");
     return std::string(text.data(), size);
+}
+
+// The surfacing behaviour the plan was flown with (every surface_interval_h),
+// shaped as the stock mission's every-x-minutes file (surfac06.ma).
+std::string surfacing_file(const PlannedMission& plan) {
+    const double interval_s = plan.mission.surface_interval_h * 3600.0;
+    const double surface_s = plan.mission.surface_time_min * 60.0;
+    constexpr double kGpsWaitS = 300.0;  // the stock files' gps_wait_time
+    const double keystroke_s = std::fmax(60.0, surface_s - kGpsWaitS);
+    char text[2048];
+    std::snprintf(text, sizeof text,
+                  "behavior_name=surface\n"
+                  "# glidepath: come up every %.1f h, as the plan was flown (surface_interval_h); in the stock\n# mission (stock.mi)"
+                  " this is the every-x-minutes surfacing, loaded by\n"
+                  "#   behavior: surface\n#     b_arg: args_from_file(enum) 06 # read from mafiles/surfac06.ma\n"
+                  "# The plan assumes %.0f min at the surface each time: gps_wait_time plus keystroke_wait_time\n"
+                  "# below, and the Iridium call within them.\n"
+                  "<start:b_arg>\n"
+                  "    b_arg: start_when(enum)         9             # 9-every when_secs\n"
+                  "    b_arg: end_action(enum)         1             # 0-quit, 1 wait for ^C quit/resume, 2 resume\n"
+                  "    b_arg: when_secs(s)             %.0f          # how long between surfacings\n"
+                  "    b_arg: gps_wait_time(s)         %.0f           # how long to wait for gps\n"
+                  "    b_arg: keystroke_wait_time(sec) %.0f           # how long to wait for control-C\n"
+                  "    b_arg: c_use_pitch(enum)        3             # 3:servo\n"
+                  "    b_arg: c_pitch_value(X)         0.4538        # 26 deg\n"
+                  "    b_arg: printout_cycle_time(sec) 60.0          # how often to print dialog\n"
+                  "<end:b_arg>\n",
+                  plan.mission.surface_interval_h, plan.mission.surface_time_min, interval_s, kGpsWaitS, keystroke_s);
+    return text;
+}
+
+// What a pilot loads and must check on the glider: which mission line loads
+// each file, the current correction, the switching distance, the yo depths.
+std::string pilot_checklist(const PlannedMission& plan) {
+    std::string text = "load on the glider: ";
+    for (std::size_t k = 0; k < plan.goto_lists.size(); ++k) {
+        text += (k ? ", " : "") + std::string("goto_l") + std::to_string(10 + k) + ".ma and yo" + std::to_string(10 + k) + ".ma";
+    }
+    text += std::string(" (behavior goto_list and yo, b_arg args_from_file(enum) 10; the later lists replace goto_l10.ma and "
+                        "yo10.ma at the surfacing that ends each list), and ") +
+            kSurfacingFileName + " (behavior surface, args_from_file(enum) 06); check in the mission: u_use_current_correction " +
+            (plan.current_correction ? "1" : "0") + ", list_when_wpt_dist " + fixed(plan.switch_radius_m(), 0) +
+            " m, the yo depths, and a pump and pitch that give " + fixed(plan.mission.speed_m_s, 2) + " m/s through the water";
+    return text;
 }
 
 std::string yo_file(const GotoList& list, std::size_t index, const PlannedMission& plan) {
@@ -388,6 +433,7 @@ void write_plan_outputs(const std::string& folder, const PlannedMission& plan, c
                               goto_file(plan.goto_lists[k], k, plan.goto_lists.size(), plan, context));
         write_file_atomically(folder + "/yo" + std::to_string(10 + k) + ".ma", yo_file(plan.goto_lists[k], k, plan));
     }
+    write_file_atomically(folder + "/" + kSurfacingFileName, surfacing_file(plan));
     write_file_atomically(folder + "/mission_plan.gpm", onboard_mission_plan_text(plan));
     write_file_atomically(folder + "/route.geojson", geojson(plan));
     write_file_atomically(folder + "/route.kml", kml(plan));
@@ -435,6 +481,7 @@ std::string plan_summary(const PlannedMission& plan) {
                   static_cast<unsigned long long>(plan.search.fan_vertices), plan.goto_lists.size());
     out << line << plan.field_description << "\n";
     for (const std::string& note : plan.notes) out << "note: " << note << "\n";
+    out << "pilot: " << pilot_checklist(plan) << "\n";
     return out.str();
 }
 

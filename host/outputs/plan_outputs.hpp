@@ -24,6 +24,10 @@ double parse_gliderdos_coordinate(const std::string& text);
 // Reads the waypoints (lat, lon) of a goto_lNN.ma file; throws InputError.
 std::vector<GeoPosition> read_goto_file(const std::string& path);
 
+// The surfacing behaviour file written beside the goto lists: the plan's
+// surface_interval_h, shaped as the stock mission's every-x-minutes file.
+inline constexpr const char* kSurfacingFileName = "surfac06.ma";
+
 // Writes every output file of `plan` into `folder` (which must exist).
 void write_plan_outputs(const std::string& folder, const PlannedMission& plan, const LoadedTile& tile,
                         const MissionField& field, const PlanContext& context);

@@ -111,7 +111,7 @@ expect 2 "cannot open" -- "$glidepath" info "$work/nothing.tile"
 "$glidepath" tiles "$work/plan.nc" --spacing 3000 --depth 0,200 --quiet --out "$work/plan.tile" || fail "tiles for plan"
 plan=("$glidepath" plan "$work/plan.tile" --start 48.0,-51.5 --goal 48.3,-50.9 --depart 2024-01-01T00:00:00Z --speed 0.3)
 expect 0 "smoothed path" -- "${plan[@]}" --out "$work/out"
-for f in plan.json goto_l10.ma yo10.ma route.geojson route.kml route.gpx route.csv map.svg; do
+for f in plan.json goto_l10.ma yo10.ma surfac06.ma route.geojson route.kml route.gpx route.csv map.svg; do
   [ -s "$work/out/$f" ] || fail "plan wrote no $f"
 done
 for f in route.kml route.gpx map.svg; do xmllint --noout "$work/out/$f" || fail "$f is not well-formed XML"; done
@@ -119,6 +119,10 @@ for f in route.kml route.gpx map.svg; do xmllint --noout "$work/out/$f" || fail 
 summary=$("${plan[@]}" --out "$work/out_summary" 2>/dev/null)
 echo "$summary" | grep -q "NaN" && fail "the plan's summary shows NaN to a person"
 echo "$summary" | grep -q "^computing time .* model .*)$" || fail "the computing-time line is cut short or runs on"
+echo "$summary" | grep -q "^pilot: load on the glider: goto_l10.ma and yo10.ma.*surfac06.ma (behavior surface, args_from_file(enum) 06)" ||
+  fail "the summary does not tell the pilot which files to load"
+grep -q "b_arg: when_secs(s) *14400 " "$work/out/surfac06.ma" || fail "surfac06.ma does not surface every 4 h, as the plan was flown"
+grep -q "surfacing every 4.0 h (surfac06.ma" "$work/out/goto_l10.ma" || fail "the goto file does not name surfac06.ma"
 expect 0 "--depart-sweep" -- "$glidepath" plan --help
 expect 0 "best departure" -- "${plan[@]}" --depart-sweep 2024-01-01T00:00:00Z,2024-01-01T12:00:00Z,6 --out "$work/sweep"
 expect 0 "0.35 m/s" -- "${plan[@]}" --speed-sweep 0.25,0.35 --out "$work/sweep"
