@@ -58,3 +58,10 @@ cmake --build build/native -j "$(nproc)" --target glidepath-onboard glidepath gl
 bench/replan_bench.sh "$work"
 bench/sim_bench.sh "$work"
 bench/flight_bench.sh "$work/flight"
+
+# Real gliders' files (issue 36): the Slocum reader's decoding speed with a
+# warm cache and its peak heap against each file's size.
+cmake --build build/native -j "$(nproc)" --target slocum_read_bench
+for folder in modena-2015-gulf-of-mexico/binary osu684-2025-philippine-sea/dbd_files usf-bass-2016/rt/binary; do
+  build/native/bench/slocum_read_bench "$data/gliders/$folder" 5
+done
