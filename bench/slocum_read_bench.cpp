@@ -90,13 +90,14 @@ int main(int argc, char** argv) {
             ++refused;
         }
     }
+    const std::string name = (folder.parent_path().filename() / folder.filename()).string();
     std::printf("bench slocum_read folder=%s files=%zu refused=%zu cycles=%.0f input_mb=%.1f mb_per_s=%.1f\n",
-                folder.filename().string().c_str(), files.size(), refused, cycles, input_bytes / repeats / 1e6,
+                name.c_str(), files.size(), refused, cycles, input_bytes / repeats / 1e6,
                 input_bytes / 1e6 / seconds);
     std::sort(ratios.begin(), ratios.end());
     std::printf("bench slocum_read folder=%s files_of_64kib_or_more=%zu peak_heap_over_plain_size_median=%.2f "
                 "worst=%.2f worst_file=%s smaller_files_peak_heap_kib_worst=%.0f\n",
-                folder.filename().string().c_str(), ratios.size(), ratios.empty() ? 0.0 : ratios[ratios.size() / 2],
+                name.c_str(), ratios.size(), ratios.empty() ? 0.0 : ratios[ratios.size() / 2],
                 worst_ratio, worst.empty() ? "-" : fs::path(worst).filename().string().c_str(), worst_small_bytes / 1024);
     return 0;
 }
