@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
     const int repeats = argc > 2 ? std::atoi(argv[2]) : 5;
     const std::vector<std::string> caches = {folder.string(), (folder / "cache").string(),
                                              (folder.parent_path() / "cache").string(), (folder.parent_path() / "cac").string(),
-                                             (folder.parent_path() / "config").string()};
+                                             (folder.parent_path() / "config").string(), (folder.parent_path().parent_path() / "config").string()};
     std::vector<std::string> files;
     for (const auto& entry : fs::directory_iterator(folder)) {
         if (entry.is_regular_file() && glidepath::slocum::is_data_file_name(entry.path().string())) {
