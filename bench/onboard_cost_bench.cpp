@@ -18,6 +18,7 @@
 #include "flight/dive_profiles.hpp"
 #include "ocean/tile_current_model.hpp"
 #include "tiles/tile_reader.hpp"
+#include "tiles/tile_storage.hpp"
 #include "flight/travel_time.hpp"
 
 using namespace glidepath;
@@ -37,12 +38,12 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "%s: not a tile file\n", path.c_str());
         return 2;
     }
-    std::vector<std::int64_t> times(h.nt);
-    std::vector<float> depths(h.nz);
-    std::vector<std::uint8_t> levels(h.cell_count());
-    std::vector<std::int16_t> values(h.sample_count());
-    const tile::TileStorage storage{times.data(), times.size(), depths.data(), depths.size(),
-                                    levels.data(), levels.size(), values.data(), values.size()};
+    // The tile's storage carved as the replanner carves it (its decoding
+    // scratch included: without it the tile does not load).
+    std::vector<std::uint8_t> block(tile_storage_bytes(h));
+    std::uint8_t* cursor = block.data();
+    tile::TileStorage storage;
+    if (!carve_tile_storage(h, cursor, block.data() + block.size(), storage)) return 2;
     tile::Tile t;
     if (!tile::load_tile(bytes.data(), bytes.size(), storage, t).ok()) return 2;
     const TileCurrentModel model(t, InterpolationMethods{});
@@ -50,7 +51,7 @@ int main(int argc, char** argv) {
     // Random query points inside the tile, drawn before timing.
     std::mt19937 random(42);
     const double x0 = h.origin_x_m, y0 = h.origin_y_m, w = (h.nx - 1) * h.spacing_m, hgt = (h.ny - 1) * h.spacing_m;
-    const double t0 = static_cast<double>(times.front()), span = static_cast<double>(times.back() - times.front());
+    const double t0 = static_cast<double>(t.times_utc_s[0]), span = static_cast<double>(t.times_utc_s[t.header.nt - 1] - t.times_utc_s[0]);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     const std::size_t points = 4096;
     std::vector<double> px(points), py(points), pd(points), pt(points);
