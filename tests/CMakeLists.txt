@@ -25,7 +25,8 @@ add_executable(onboard_tests
 )
 target_include_directories(onboard_tests PRIVATE ${GLIDEPATH_DOCTEST_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_SOURCE_DIR}/fixtures/generator)
-target_link_libraries(onboard_tests PRIVATE glidepath_onboard)
+find_package(Threads REQUIRED)  # the column cache's per-thread test
+target_link_libraries(onboard_tests PRIVATE glidepath_onboard Threads::Threads)
 target_compile_definitions(onboard_tests PRIVATE ${GLIDEPATH_TEST_DEFINITIONS})
 target_compile_options(onboard_tests PRIVATE -Wall -Wextra -Werror)
 # Route malloc and friends through the allocation counter.

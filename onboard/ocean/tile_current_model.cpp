@@ -1,7 +1,9 @@
 #include "ocean/tile_current_model.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "glidepath/units.hpp"
@@ -11,7 +13,11 @@ namespace glidepath {
 
 namespace {
 
+std::atomic<std::uint64_t> next_model_id{1};
+
 }  // namespace
+
+thread_local TileCurrentModel::ColumnCache TileCurrentModel::column_cache_;
 
 TileCurrentModel::TileCurrentModel(const tile::Tile& tile, InterpolationMethods methods, double max_speed_m_s)
     : tile_(tile),
@@ -22,7 +28,8 @@ TileCurrentModel::TileCurrentModel(const tile::Tile& tile, InterpolationMethods 
       nt_(tile.header.nt),
       level_stride_(2 * nx_ * ny_),
       time_stride_(2 * nx_ * ny_ * nz_),
-      max_speed_cache_m_s_(max_speed_m_s) {
+      max_speed_cache_m_s_(max_speed_m_s),
+      id_(next_model_id.fetch_add(1, std::memory_order_relaxed)) {
     for (int k = 0; k < kBoundDirections / 2; ++k) {
         bound_cos_[k] = std::cos(2.0 * kPi * k / kBoundDirections);
         bound_sin_[k] = std::sin(2.0 * kPi * k / kBoundDirections);
@@ -116,18 +123,61 @@ void TileCurrentModel::horizontal(const Stencil& s, std::size_t t, std::size_t z
     }
 }
 
+TileCurrentModel::Column& TileCurrentModel::column_at(double x_m, double y_m) const {
+    ColumnCache& cache = column_cache_;
+    if (cache.last != nullptr && cache.last->model_id == id_ && cache.last->x_m == x_m && cache.last->y_m == y_m) {
+        return *cache.last;
+    }
+    std::uint64_t x_bits = 0, y_bits = 0;
+    std::memcpy(&x_bits, &x_m, sizeof x_bits);
+    std::memcpy(&y_bits, &y_m, sizeof y_bits);
+    const std::size_t set = static_cast<std::size_t>(((x_bits * 0x9E3779B97F4A7C15ULL) ^ (y_bits * 0xC2B2AE3D27D4EB4FULL)) >> 59);
+    static_assert(kColumnSets == 32, "the hash keeps 5 bits");
+    Column* ways = cache.entries[set];
+    for (int w = 0; w < kColumnWays; ++w) {
+        Column& c = ways[w];
+        if (c.model_id == id_ && c.x_m == x_m && c.y_m == y_m) {
+            cache.replace_next[set] = static_cast<std::uint8_t>((w + 1) % kColumnWays);  // keep the one just used
+            cache.last = &c;
+            return c;
+        }
+    }
+    Column& c = ways[cache.replace_next[set]];
+    cache.last = &c;
+    cache.replace_next[set] = static_cast<std::uint8_t>((cache.replace_next[set] + 1) % kColumnWays);
+    const tile::TileHeader& h = tile_.header;
+    c.model_id = id_;
+    c.x_m = x_m;
+    c.y_m = y_m;
+    c.inside = nearest_cell((x_m - h.origin_x_m) / h.spacing_m, (y_m - h.origin_y_m) / h.spacing_m, c.ix, c.iy);
+    c.has_stencil = false;
+    c.filled = 0;
+    return c;
+}
+
+const double* TileCurrentModel::fill_level_sums(Column& column, std::size_t z, double* scratch) const {
+    double* sums = z < static_cast<std::size_t>(kColumnLevels) ? column.sums[z] : scratch;
+    horizontal(column.st, column.t0, z, sums[0], sums[1]);
+    if (column.t1 != column.t0) {
+        horizontal(column.st, column.t1, z, sums[2], sums[3]);
+    } else {
+        sums[2] = sums[0];
+        sums[3] = sums[1];
+    }
+    if (z < static_cast<std::size_t>(kColumnLevels)) column.filled |= std::uint32_t{1} << z;
+    return sums;
+}
+
 CurrentSample TileCurrentModel::sample(double x_m, double y_m, double depth_m, double t_utc_s) const {
     const tile::TileHeader& h = tile_.header;
     CurrentSample result;
-    const double fx = (x_m - h.origin_x_m) / h.spacing_m;
-    const double fy = (y_m - h.origin_y_m) / h.spacing_m;
-    std::size_t ix = 0, iy = 0;
-    if (!nearest_cell(fx, fy, ix, iy)) {
-        note_if_beyond_window(fx, fy);
+    Column& column = column_at(x_m, y_m);
+    if (!column.inside) {
+        note_if_beyond_window((x_m - h.origin_x_m) / h.spacing_m, (y_m - h.origin_y_m) / h.spacing_m);
         result.status = SampleStatus::outside_region;
         return result;
     }
-    const std::size_t levels = tile_.valid_levels[iy * nx_ + ix];
+    const std::size_t levels = tile_.valid_levels[column.iy * nx_ + column.ix];
     if (levels == 0) {
         result.status = SampleStatus::land;
         return result;
@@ -175,13 +225,21 @@ CurrentSample TileCurrentModel::sample(double x_m, double y_m, double depth_m, d
             if (h.cut_after()) sampled_beyond_window_ = true;
         }
     } else {
-        std::size_t lo = 0, hi = nt_ - 1;  // times[lo] < t < times[hi]
-        while (hi - lo > 1) {
-            const std::size_t mid = (lo + hi) / 2;
-            (static_cast<double>(tile_.times_utc_s[mid]) <= t_utc_s ? lo : hi) = mid;
+        // times[lo] <= t < times[lo + 1]: the column's bracket when it holds
+        // (the profiles of a leg sample a point at nearly the same time).
+        std::size_t lo = column.interval;
+        if (!(lo + 1 < nt_ && static_cast<double>(tile_.times_utc_s[lo]) <= t_utc_s &&
+              t_utc_s < static_cast<double>(tile_.times_utc_s[lo + 1]))) {
+            lo = 0;
+            std::size_t hi = nt_ - 1;  // times[lo] < t < times[hi]
+            while (hi - lo > 1) {
+                const std::size_t mid = (lo + hi) / 2;
+                (static_cast<double>(tile_.times_utc_s[mid]) <= t_utc_s ? lo : hi) = mid;
+            }
         }
+        column.interval = lo;
         t0 = lo;
-        t1 = hi;
+        t1 = lo + 1;
         wt = (t_utc_s - static_cast<double>(tile_.times_utc_s[t0])) /
              static_cast<double>(tile_.times_utc_s[t1] - tile_.times_utc_s[t0]);
         if (methods_.time == AxisInterpolation::nearest) {
@@ -191,70 +249,42 @@ CurrentSample TileCurrentModel::sample(double x_m, double y_m, double depth_m, d
         }
     }
 
-    // x/y on each layer, then depth, then time. When both levels are wet at
-    // every stencil cell (nearly always), the three steps fold into one
-    // weighted sum over cells and (time, level) planes.
-    const Stencil st = stencil(fx, fy, ix, iy);
-    double u = 0.0, v = 0.0;
-    if (z1 < st.all_wet_levels) {
-        const std::size_t o00 = t0 * time_stride_ + z0 * level_stride_, o01 = t0 * time_stride_ + z1 * level_stride_;
-        const std::size_t o10 = t1 * time_stride_ + z0 * level_stride_, o11 = t1 * time_stride_ + z1 * level_stride_;
-        const double p00 = (1.0 - wt) * (1.0 - wz), p01 = (1.0 - wt) * wz, p10 = wt * (1.0 - wz), p11 = wt * wz;
-        double sum_u = 0.0, sum_v = 0.0;
-        // (One level, or one step, leaves terms of weight 0 out: the same sums.)
-        if (z1 != z0) {
-            for (int k = 0; k < st.count; ++k) {
-                const std::int16_t* cell = tile_.samples + 2 * st.cells[k];
-                const double w = st.weights[k];
-                sum_u += w * (p00 * cell[o00] + p01 * cell[o01] + p10 * cell[o10] + p11 * cell[o11]);
-                sum_v += w * (p00 * cell[o00 + 1] + p01 * cell[o01 + 1] + p10 * cell[o10 + 1] + p11 * cell[o11 + 1]);
-            }
-        } else if (t1 != t0) {
-            for (int k = 0; k < st.count; ++k) {
-                const std::int16_t* cell = tile_.samples + 2 * st.cells[k];
-                sum_u += st.weights[k] * (p00 * cell[o00] + p10 * cell[o10]);
-                sum_v += st.weights[k] * (p00 * cell[o00 + 1] + p10 * cell[o10 + 1]);
-            }
-        } else {
-            for (int k = 0; k < st.count; ++k) {
-                const std::int16_t* cell = tile_.samples + 2 * st.cells[k] + o00;
-                sum_u += st.weights[k] * (p00 * cell[0]);
-                sum_v += st.weights[k] * (p00 * cell[1]);
-            }
-        }
-        u = sum_u;
-        v = sum_v;
-    } else {
-        double u00 = 0, v00 = 0, u01 = 0, v01 = 0, u10 = 0, v10 = 0, u11 = 0, v11 = 0;
-        horizontal(st, t0, z0, u00, v00);
-        if (z1 != z0) horizontal(st, t0, z1, u01, v01);
-        const double ut0 = z1 != z0 ? u00 + wz * (u01 - u00) : u00;
-        const double vt0 = z1 != z0 ? v00 + wz * (v01 - v00) : v00;
-        u = ut0;
-        v = vt0;
-        if (t1 != t0) {
-            horizontal(st, t1, z0, u10, v10);
-            if (z1 != z0) horizontal(st, t1, z1, u11, v11);
-            const double ut1 = z1 != z0 ? u10 + wz * (u11 - u10) : u10;
-            const double vt1 = z1 != z0 ? v10 + wz * (v11 - v10) : v10;
-            u = ut0 + wt * (ut1 - ut0);
-            v = vt0 + wt * (vt1 - vt0);
-        }
+    // x/y on each of the two levels at each of the two steps (sums the
+    // column keeps), then depth, then time.
+    if (!column.has_stencil) {
+        column.st = stencil((x_m - h.origin_x_m) / h.spacing_m, (y_m - h.origin_y_m) / h.spacing_m, column.ix, column.iy);
+        column.has_stencil = true;
     }
+    if (column.t0 != t0 || column.t1 != t1) {
+        column.t0 = t0;
+        column.t1 = t1;
+        column.filled = 0;
+    }
+    double scratch0[4], scratch1[4];
+    const double* a = level_sums(column, z0, scratch0);
+    double ut0 = a[0], vt0 = a[1], ut1 = a[2], vt1 = a[3];
+    if (z1 != z0) {
+        const double* b = level_sums(column, z1, scratch1);
+        ut0 = a[0] + wz * (b[0] - a[0]);
+        vt0 = a[1] + wz * (b[1] - a[1]);
+        ut1 = a[2] + wz * (b[2] - a[2]);
+        vt1 = a[3] + wz * (b[3] - a[3]);
+    }
+    const double u = t1 != t0 ? ut0 + wt * (ut1 - ut0) : ut0;
+    const double v = t1 != t0 ? vt0 + wt * (vt1 - vt0) : vt0;
     result.u_m_s = u * h.velocity_step_m_s;
     result.v_m_s = v * h.velocity_step_m_s;
     return result;
 }
 
 double TileCurrentModel::seabed_depth_m(double x_m, double y_m) const {
-    const tile::TileHeader& h = tile_.header;
-    std::size_t ix = 0, iy = 0;
-    const double fx = (x_m - h.origin_x_m) / h.spacing_m, fy = (y_m - h.origin_y_m) / h.spacing_m;
-    if (!nearest_cell(fx, fy, ix, iy)) {
-        note_if_beyond_window(fx, fy);
+    const Column& column = column_at(x_m, y_m);
+    if (!column.inside) {
+        const tile::TileHeader& h = tile_.header;
+        note_if_beyond_window((x_m - h.origin_x_m) / h.spacing_m, (y_m - h.origin_y_m) / h.spacing_m);
         return -1.0;
     }
-    const std::size_t levels = tile_.valid_levels[iy * nx_ + ix];
+    const std::size_t levels = tile_.valid_levels[column.iy * nx_ + column.ix];
     if (levels == 0) return -1.0;
     if (levels == nz_) return std::numeric_limits<double>::infinity();
     return tile_.depths_m[levels - 1];
@@ -266,9 +296,29 @@ double TileCurrentModel::speed_bound_m_s() const {
 }
 
 void TileCurrentModel::scan_directional_maxima() const {
-    const double everywhere = std::numeric_limits<double>::infinity();
-    const CurrentBounds whole = bounds_within(-everywhere, -everywhere, everywhere, everywhere);
-    for (int k = 0; k < kBoundDirections; ++k) directional_max_m_s_[k] = whole.along_m_s[k];
+    // Over the whole tile, nearest and bilinear samples are convex
+    // combinations of the tile's own values, so their extremes are the
+    // values' own: bounds_within over everywhere, at a sixth of the cost.
+    constexpr int kHalf = kBoundDirections / 2;
+    double most[kHalf], least[kHalf];
+    for (int k = 0; k < kHalf; ++k) {
+        most[k] = -std::numeric_limits<double>::infinity();
+        least[k] = std::numeric_limits<double>::infinity();
+    }
+    bool water = false;
+    for_each_valid_sample([&](double u, double v) {
+        water = true;
+        for (int k = 0; k < kHalf; ++k) {
+            const double along = u * bound_cos_[k] + v * bound_sin_[k];
+            if (along > most[k]) most[k] = along;
+            if (along < least[k]) least[k] = along;
+        }
+    });
+    const double step = tile_.header.velocity_step_m_s;
+    for (int k = 0; k < kHalf; ++k) {
+        directional_max_m_s_[k] = water ? float_at_least(most[k] * step + 1e-9) : 0.0;
+        directional_max_m_s_[k + kHalf] = water ? float_at_least(-least[k] * step + 1e-9) : 0.0;
+    }
     directional_scanned_ = true;
 }
 

@@ -102,6 +102,44 @@ private:
     // x/y-interpolated (u, v), in quanta, on level z at time step t.
     void horizontal(const Stencil& s, std::size_t t, std::size_t z, double& u, double& v) const;
 
+    // What sample() learns at one point, kept for the next samples there:
+    // a leg's profiles sample the same points at other depths (and nearly
+    // the same times), and each level's x/y sums serve them all. Per thread
+    // (the host flies scenarios side by side through one field); entries
+    // are keyed by the model's id and the point's exact coordinates.
+    static constexpr int kColumnLevels = 16;   // levels cached; deeper ones are summed each time
+    static constexpr int kColumnSets = 32;     // points remembered per thread: sets of two, by a hash
+    static constexpr int kColumnWays = 2;      //   of the point (a search leg samples up to ~13 points)
+    struct Column {
+        std::uint64_t model_id = 0;            // 0: empty
+        double x_m = 0.0, y_m = 0.0;
+        bool inside = false;                   // nearest_cell found a cell
+        std::size_t ix = 0, iy = 0;
+        bool has_stencil = false;
+        Stencil st{};
+        std::size_t t0 = 0, t1 = 0;            // the steps the level sums below are for
+        std::size_t interval = 0;              // lo of the last times[lo] <= t < times[lo + 1] here
+        std::uint32_t filled = 0;              // bit z: level z's sums are set for (t0, t1)
+        double sums[kColumnLevels][4] = {};    // level z's u, v at t0, then u, v at t1
+    };
+    struct ColumnCache {
+        Column entries[kColumnSets][kColumnWays];
+        std::uint8_t replace_next[kColumnSets] = {};  // per set, the way replaced next
+        Column* last = nullptr;                // the entry found last (the seabed, then the sample)
+    };
+    static thread_local ColumnCache column_cache_;
+    // The entry for (x_m, y_m), found or filled (its stencil not yet).
+    Column& column_at(double x_m, double y_m) const;
+    // Level z's x/y-interpolated (u, v), in quanta, at steps t0 and t1 of
+    // the column (t1's left as t0's when equal), from the cache where it can.
+    // (Returns u, v at t0, then u, v at t1; `scratch` holds them for a level
+    // deeper than the cache keeps.)
+    const double* level_sums(Column& column, std::size_t z, double* scratch) const {
+        if (z < static_cast<std::size_t>(kColumnLevels) && (column.filled >> z & 1u)) return column.sums[z];
+        return fill_level_sums(column, z, scratch);
+    }
+    const double* fill_level_sums(Column& column, std::size_t z, double* scratch) const;
+
     const tile::Tile& tile_;
     InterpolationMethods methods_;
     std::size_t nx_, ny_, nz_, nt_;
@@ -112,6 +150,7 @@ private:
     mutable double directional_max_m_s_[kBoundDirections] = {};
     mutable bool directional_scanned_ = false;
     mutable bool sampled_beyond_window_ = false;
+    std::uint64_t id_;  // distinct for every model made in this process (the column cache's key)
 };
 
 }  // namespace glidepath

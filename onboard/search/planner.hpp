@@ -169,6 +169,7 @@ public:
     // The optional second pass (Table II marker V): removes waypoints while
     // the arrival at the goal gets later by no more than extra_time_s in
     // total, until at most max_waypoints remain (start and goal count).
+    // The waypoints must be as flown (simulate, smooth and refine leave them so).
     [[nodiscard]] std::size_t reduce(const PlanningSpace& space, PlanWaypoint* waypoints, std::size_t count,
                                      std::size_t max_waypoints, double extra_time_s);
 

@@ -141,12 +141,14 @@ std::size_t Planner::reduce(const PlanningSpace& space, PlanWaypoint* wp, std::s
         // Try removing each interior waypoint; keep the removal that costs least.
         double best_arrival = kInfinity;
         std::size_t best = 0;
+        // wp is flown, so each trial keeps the arrivals before k and flies on
+        // from k - 1, stopping once it cannot beat the best trial so far.
         for (std::size_t k = 1; k + 1 < n; ++k) {
             std::size_t m = 0;
             for (std::size_t i = 0; i < n; ++i) {
                 if (i != k) scratch_[m++] = wp[i];
             }
-            if (space.simulate(scratch_, m) && scratch_[m - 1].arrival_utc_s < best_arrival) {
+            if (space.simulate_from(scratch_, m, k, best_arrival)) {
                 best_arrival = scratch_[m - 1].arrival_utc_s;
                 best = k;
             }

@@ -207,4 +207,19 @@ bool PlanningSpace::simulate(PlanWaypoint* waypoints, std::size_t count) const {
     return true;
 }
 
+bool PlanningSpace::simulate_from(PlanWaypoint* waypoints, std::size_t count, std::size_t first,
+                                  double before_utc_s) const {
+    for (std::size_t k = first > 0 ? first : 1; k < count; ++k) {
+        const double t0 = waypoints[k - 1].arrival_utc_s;
+        // Leg times are never negative: once an arrival reaches the cut-off,
+        // every later one does too.
+        if (!(t0 < before_utc_s)) return false;
+        const LegTime step = leg(waypoints[k - 1].position, waypoints[k].position, t0, before_utc_s - t0);
+        if (!step.passable()) return false;
+        waypoints[k].arrival_utc_s = t0 + step.time_s;
+        waypoints[k].profile_index = static_cast<std::int16_t>(step.profile_index);
+    }
+    return count > 0 && waypoints[count - 1].arrival_utc_s < before_utc_s;
+}
+
 }  // namespace glidepath

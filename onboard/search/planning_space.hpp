@@ -79,6 +79,11 @@ public:
     // Flies a waypoint list from its first waypoint's time, rewriting every
     // arrival and profile; false if a leg is impassable.
     [[nodiscard]] bool simulate(PlanWaypoint* waypoints, std::size_t count) const;
+    // simulate from waypoint `first` on (the arrivals before it stand),
+    // giving up as soon as an arrival reaches `before_utc_s`: true only if
+    // every leg is passable and the last arrival is earlier than that.
+    [[nodiscard]] bool simulate_from(PlanWaypoint* waypoints, std::size_t count, std::size_t first,
+                                     double before_utc_s) const;
 
 private:
     void mark_area_boundaries();

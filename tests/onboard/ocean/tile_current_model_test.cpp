@@ -1,7 +1,11 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <random>
+#include <thread>
+#include <utility>
+#include <vector>
 
 #include "allocation_counter.hpp"
 #include "onboard/synthetic_tile.hpp"
@@ -226,4 +230,108 @@ TEST_CASE("regional bounds hold every sample inside their box, at every depth an
     const CurrentBounds shore = coast_model.bounds_within(-900.0, -2000.0, -100.0, 2000.0);
     CHECK(shore.water);
     CHECK(shore.along_m_s[0] == doctest::Approx(0.4).epsilon(0.01));
+}
+
+namespace {
+
+// The tile's own trilinear-in-(x, y, z)-then-linear-in-t interpolation, in
+// double precision from the stored quanta, for a tile wet everywhere: the
+// oracle for the model's cached path.
+CurrentSample direct_sample(const SyntheticTile& s, double x_m, double y_m, double depth_m, double t_utc_s) {
+    const tile::TileHeader& h = s.tile.header;
+    const auto axis = [](double f, std::size_t n, std::size_t& i0, std::size_t& i1, double& w) {
+        f = std::fmin(std::fmax(f, 0.0), static_cast<double>(n - 1));
+        i0 = static_cast<std::size_t>(std::floor(f));
+        i1 = std::min(i0 + 1, n - 1);
+        w = f - static_cast<double>(i0);
+    };
+    std::size_t x0, x1, y0, y1, z0 = 0, z1 = 0, t0 = 0, t1 = 0;
+    double wx, wy, wz = 0.0, wt = 0.0;
+    axis((x_m - h.origin_x_m) / h.spacing_m, h.nx, x0, x1, wx);
+    axis((y_m - h.origin_y_m) / h.spacing_m, h.ny, y0, y1, wy);
+    while (z0 + 1 < s.depths.size() && s.depths[z0 + 1] <= depth_m) ++z0;
+    z1 = std::min<std::size_t>(z0 + 1, s.depths.size() - 1);
+    if (z1 != z0) wz = std::fmin(std::fmax((depth_m - s.depths[z0]) / (s.depths[z1] - s.depths[z0]), 0.0), 1.0);
+    while (t0 + 1 < s.times.size() && static_cast<double>(s.times[t0 + 1]) <= t_utc_s) ++t0;
+    t1 = std::min<std::size_t>(t0 + 1, s.times.size() - 1);
+    if (t1 != t0) wt = (t_utc_s - static_cast<double>(s.times[t0])) / static_cast<double>(s.times[t1] - s.times[t0]);
+    CurrentSample out;
+    double uv[2] = {0.0, 0.0};
+    for (std::size_t c = 0; c < 2; ++c) {
+        for (const auto& [t, w_t] : {std::pair{t0, 1.0 - wt}, std::pair{t1, wt}}) {
+            for (const auto& [z, w_z] : {std::pair{z0, 1.0 - wz}, std::pair{z1, wz}}) {
+                for (const auto& [y, w_y] : {std::pair{y0, 1.0 - wy}, std::pair{y1, wy}}) {
+                    for (const auto& [x, w_x] : {std::pair{x0, 1.0 - wx}, std::pair{x1, wx}}) {
+                        uv[c] += w_t * w_z * w_y * w_x *
+                                 s.samples[tile::sample_index(t, z, y, x, c, h.nx, h.ny, h.nz)] * h.velocity_step_m_s;
+                    }
+                }
+            }
+        }
+    }
+    out.u_m_s = uv[0];
+    out.v_m_s = uv[1];
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("the column cache changes no sample: any order, repeats, other models and threads between") {
+    // Points sampled as a leg's profiles sample them (the same point at other
+    // depths and nearly the same times), shuffled, repeated, interleaved with
+    // a second model of another tile; each against the direct interpolation.
+    // Water everywhere, varying along every axis.
+    const auto varying = [](double scale) {
+        return [scale](double x, double y, double depth, double t) {
+            PlaneCurrent c;
+            c.u_m_s = scale * (0.3 * std::sin(x / 9000.0) * std::cos(t / 7000.0) + 0.1 * (1.0 - depth / 100.0));
+            c.v_m_s = scale * (0.2 * std::cos(y / 7000.0 + depth / 80.0) + 0.05 * std::sin(t / 5000.0));
+            return c;
+        };
+    };
+    const SyntheticTile s = make_synthetic_tile(40, 30, 2000.0, {0, 20, 50, 100, 150, 200}, 0, 3600, 6, varying(1.0));
+    const SyntheticTile other = make_synthetic_tile(40, 30, 2000.0, {0, 20, 50, 100, 150, 200}, 0, 3600, 6, varying(-0.7));
+    const TileCurrentModel model(s.tile, InterpolationMethods{});
+    const TileCurrentModel other_model(other.tile, InterpolationMethods{});
+    struct Query {
+        double x, y, depth, t;
+    };
+    std::vector<Query> queries;
+    std::mt19937 random(5);
+    std::uniform_real_distribution<double> along(-35000.0, 35000.0), depth(0.0, 200.0), time(0.0, 5 * 3600.0);
+    for (int p = 0; p < 200; ++p) {
+        const double x = along(random), y = 0.7 * along(random), t = time(random);
+        for (int k = 0; k < 10; ++k) queries.push_back({x, y, depth(random), t + 60.0 * k});
+    }
+    // Straddling a time step at one point: two brackets in turn.
+    for (int k = 0; k < 10; ++k) queries.push_back({1234.5, -678.9, 20.0 * k, 3600.0 + (k % 2 ? 30.0 : -30.0)});
+    std::vector<Query> shuffled = queries;
+    shuffled.insert(shuffled.end(), queries.begin(), queries.end());
+    std::shuffle(shuffled.begin() + static_cast<std::ptrdiff_t>(queries.size()), shuffled.end(), random);
+    const auto check_all = [&](const std::vector<Query>& list, double& worst_m_s) {
+        for (std::size_t i = 0; i < list.size(); ++i) {
+            const Query& q = list[i];
+            const CurrentSample got = model.sample(q.x, q.y, q.depth, q.t);
+            if (!has_current(got.status)) worst_m_s = 1.0;  // the oracle's tile is water everywhere
+            const CurrentSample want = direct_sample(s, q.x, q.y, q.depth, q.t);
+            worst_m_s = std::fmax(worst_m_s, std::hypot(got.u_m_s - want.u_m_s, got.v_m_s - want.v_m_s));
+            if (i % 7 == 0) {  // the other model, at the same point, in between
+                const CurrentSample other_got = other_model.sample(q.x, q.y, q.depth, q.t);
+                const CurrentSample other_want = direct_sample(other, q.x, q.y, q.depth, q.t);
+                worst_m_s = std::fmax(worst_m_s, std::hypot(other_got.u_m_s - other_want.u_m_s, other_got.v_m_s - other_want.v_m_s));
+            }
+        }
+    };
+    double worst_m_s = 0.0;
+    check_all(shuffled, worst_m_s);
+    CHECK(worst_m_s < 1e-12);
+    // Two threads through the one model, each in its own order.
+    double worst_a = 0.0, worst_b = 0.0;
+    std::vector<Query> reversed(shuffled.rbegin(), shuffled.rend());
+    std::thread a([&] { check_all(shuffled, worst_a); });
+    std::thread b([&] { check_all(reversed, worst_b); });
+    a.join();
+    b.join();
+    CHECK(worst_a < 1e-12);
+    CHECK(worst_b < 1e-12);
 }
