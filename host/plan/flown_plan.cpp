@@ -26,6 +26,32 @@ VehicleModel vehicle_model(const Mission& m, bool current_correction) {
 
 namespace {
 
+// The plan's own flights end once held (VehicleModel::held_window_s): two
+// days without a waypoint passed and with less than a tenth of the way the
+// glider's speed covers made good toward the one it steers for. Such a
+// flight counts as not arriving (it would have flown on, up to
+// flight_limit_s, weeks; almost every flight of a plan in a strong current
+// that fails was such a one, and cost most of the plan's compute).
+constexpr double kPlanFlightHeldWindowS = 2.0 * 86400.0;
+
+// The plan's flights step a minute at a time (the harness, and the
+// vehicle model's default, ten seconds): on the demo mission (188 h) and a
+// 100 km Gulf Stream plan (48 h) the predicted arrival is within 160 s and
+// 20 s of 2 s steps (docs/benchmarks.md, issue 38), at a sixth of the cost.
+constexpr double kPlanFlightStepS = 60.0;
+
+}  // namespace
+
+VehicleModel plan_flight_vehicle(const Mission& m, bool current_correction) {
+    VehicleModel v = vehicle_model(m, current_correction);
+    v.held_window_s = kPlanFlightHeldWindowS;
+    v.step_s = kPlanFlightStepS;
+    return v;
+}
+
+
+namespace {
+
 // The goto lists as the vehicle model flies them (views into `points`).
 // Each waypoint as its goto file carries it (rounded to 0.0001 minute):
 // where the route flies close to the edge of what the glider can do, that
@@ -109,7 +135,7 @@ bool displace_waypoints(PlannedMission& plan, const PlanningSpace& space, const 
     for (std::size_t k = 0; k < count; ++k) planned[k] = commanded[k] = plan.route[k + 1].plan.position;
     std::vector<double> trial_passed;
     bool improved = false;
-    const VehicleModel vehicle = vehicle_model(plan.mission, current_correction);
+    const VehicleModel vehicle = plan_flight_vehicle(plan.mission, current_correction);
     FlightPrediction trial = fly(plan, space.field(), frame, vehicle, trial_passed, &passed_at);
     for (int iteration = 0; iteration < kDisplacementIterations; ++iteration) {
         if (displace_step(space, planned.data(), passed_at.data(), count, trial.arrived(), commanded.data()).done()) break;
@@ -170,9 +196,12 @@ struct FlightCandidate {
 
 // `plan`'s lists as they stand, flown exactly and with estimate errors.
 // `incumbent` (if any): the best so far, against which the error flights
-// may be skipped (predict_flight_spread).
+// may be skipped or cut (predict_flight_spread); with `cut_exact`, the
+// exact flight too is flown no longer than a minute past a robust
+// incumbent's latest arrival (beyond it this candidate cannot be chosen;
+// not for a flight whose own time is reported, the straight line's).
 FlightCandidate fly_candidate(const PlannedMission& plan, const CurrentField& field, const TransverseMercator& frame,
-                              bool current_correction, const FlightCandidate* incumbent) {
+                              bool current_correction, const FlightCandidate* incumbent, bool cut_exact = true) {
     FlightCandidate c;
     c.current_correction = current_correction;
     c.list_when_wpt_dist_m = plan.list_when_wpt_dist_m;
@@ -180,9 +209,13 @@ FlightCandidate fly_candidate(const PlannedMission& plan, const CurrentField& fi
     std::vector<std::vector<PlanePoint>> points;
     const std::vector<FlightList> lists = flight_lists(plan, frame, points);
     c.passed.assign(plan.route.size() > 0 ? plan.route.size() - 1 : 0, 0.0);
-    c.spread = predict_flight_spread(field, vehicle_model(plan.mission, current_correction), plan.mission.estimate_errors,
+    double limit_s = flight_limit_s(plan);
+    if (cut_exact && incumbent != nullptr && incumbent->spread.arrives_robustly()) {
+        limit_s = std::min(limit_s, incumbent->spread.latest_arrival_utc_s - plan.request.depart_utc_s + kCutBeyondIncumbentS);
+    }
+    c.spread = predict_flight_spread(field, plan_flight_vehicle(plan.mission, current_correction), plan.mission.estimate_errors,
                                      plan.request.start, plan.request.depart_utc_s, plan.request.goal, lists.data(),
-                                     lists.size(), flight_limit_s(plan), c.passed.data(), nullptr,
+                                     lists.size(), limit_s, c.passed.data(), nullptr,
                                      incumbent != nullptr ? &incumbent->spread : nullptr);
     return c;
 }
@@ -258,7 +291,7 @@ void fly_plan(PlannedMission& plan, const PlanningSpace& space, const Transverse
         straight.route.push_back(w);
     }
     split_route(straight);
-    FlightCandidate straight_candidate = fly_candidate(straight, field, frame, true, &*chosen);
+    FlightCandidate straight_candidate = fly_candidate(straight, field, frame, true, &*chosen, /*cut_exact=*/false);
     const FlightPrediction& straight_flight = straight_candidate.spread.exact;
     if (straight_flight.arrived() && space.segment_block(plan.request.start, plan.request.goal) == NavigabilityBlock::none) plan.straight_line_flown_s = straight_flight.arrival_utc_s - plan.request.depart_utc_s;
     // Only a straight line clear of land, shallows and restricted areas.

@@ -14,6 +14,10 @@ namespace glidepath {
 // The vehicle a mission describes (speed, surfacing, radius), flown with or
 // without current correction: what the plan predicts the glider with.
 VehicleModel vehicle_model(const Mission& mission, bool current_correction);
+// vehicle_model as the plan's own predictions fly it (and a study's
+// cross-evaluation, so that a plan through its own member arrives when the
+// plan says): minute steps, and a flight held two days ends (flown_plan.cpp).
+VehicleModel plan_flight_vehicle(const Mission& mission, bool current_correction);
 
 // Flies `plan` through `space`'s field and rewrites its times, targets and
 // lists as flown; notes what it decided in plan.notes.

@@ -76,7 +76,7 @@ std::optional<double> fly_plan_folder(const std::string& folder, const nlohmann:
     const PlanePoint start = frame.forward(GeoPoint{mission.start->lat_deg, mission.start->lon_deg});
     const PlanePoint goal = frame.forward(GeoPoint{mission.goal->lat_deg, mission.goal->lon_deg});
     const double max_s = std::max(30.0 * 86400.0, 4.0 * plan_json.at("travel_time_s").get<double>());
-    const FlightPrediction flight = predict_flight(field.field(), vehicle_model(mission, correction), start, depart, goal,
+    const FlightPrediction flight = predict_flight(field.field(), plan_flight_vehicle(mission, correction), start, depart, goal,
                                                    lists.data(), lists.size(), max_s);
     if (!flight.arrived()) return std::nullopt;
     return flight.arrival_utc_s - depart;

@@ -13,6 +13,7 @@ const char* flight_end_name(FlightEnd end) {
         case FlightEnd::out_of_time: return "out_of_time";
         case FlightEnd::left_forecast: return "left_forecast";
         case FlightEnd::aground: return "aground";
+        case FlightEnd::held: return "held";
     }
     return "unknown";
 }
@@ -113,6 +114,10 @@ FlightPrediction predict_flight(const CurrentField& field, const VehicleModel& v
     };
 
     const double goal_radius_m = vehicle.goal_radius_m > 0.0 ? vehicle.goal_radius_m : vehicle.waypoint_radius_m;
+    // The watch on progress (held_window_s): the target and its distance
+    // when the window began.
+    double window_start_utc_s = depart_utc_s, window_start_distance_m = -1.0;
+    std::size_t window_list = 0, window_waypoint = 0;
     while (g.t_utc_s - depart_utc_s < max_duration_s) {
         if (distance(g.position, goal) <= goal_radius_m) {
             out.end = FlightEnd::arrived;
@@ -155,6 +160,24 @@ FlightPrediction predict_flight(const CurrentField& field, const VehicleModel& v
         if (g.t_utc_s - g.dive_start_utc_s >= vehicle.surface_interval_s) {
             surface();
             continue;
+        }
+        if (vehicle.held_window_s > 0.0) {
+            const double to_target_m = distance(g.position, target);
+            if (window_start_distance_m < 0.0 || list != window_list || waypoint != window_waypoint) {
+                window_start_utc_s = g.t_utc_s;
+                window_start_distance_m = to_target_m;
+                window_list = list;
+                window_waypoint = waypoint;
+            } else if (g.t_utc_s - window_start_utc_s >= vehicle.held_window_s) {
+                const double covered_m = vehicle.speed_m_s * (g.t_utc_s - window_start_utc_s);
+                if (window_start_distance_m - to_target_m < kHeldProgressFraction * covered_m) {
+                    out.end = FlightEnd::held;
+                    out.final_position = g.position;
+                    return out;
+                }
+                window_start_utc_s = g.t_utc_s;
+                window_start_distance_m = to_target_m;
+            }
         }
         const PlanePoint to_target{target.x_m - g.believed.x_m, target.y_m - g.believed.y_m};
         const PlanePoint steer_by = vehicle.current_correction ? g.estimate_m_s : PlanePoint{};
@@ -211,7 +234,13 @@ FlightSpread predict_flight_spread(const CurrentField& field, const VehicleModel
     if (incumbent != nullptr && incumbent->arrives_robustly() && spread.exact.arrival_utc_s > incumbent->latest_arrival_utc_s) {
         return spread;
     }
-    const double error_max_s = std::fmin(max_duration_s, 2.0 * (spread.exact.arrival_utc_s - depart_utc_s) + 86400.0);
+    double error_max_s = std::fmin(max_duration_s, 2.0 * (spread.exact.arrival_utc_s - depart_utc_s) + 86400.0);
+    // An error flight later than a robust incumbent's latest arrival makes
+    // this spread lose to it (flies_better) whether it arrives or not:
+    // flown no further than that (and a minute).
+    if (incumbent != nullptr && incumbent->arrives_robustly()) {
+        error_max_s = std::fmin(error_max_s, incumbent->latest_arrival_utc_s - depart_utc_s + kCutBeyondIncumbentS);
+    }
     for (std::size_t e = 0; e < 2; ++e) {
         const double sign = e == 0 ? 1.0 : -1.0;
         VehicleModel erring = vehicle;

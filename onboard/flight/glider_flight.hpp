@@ -55,7 +55,14 @@ struct VehicleModel {
     double dr_speed_error_fraction = 0.0;
     double compass_bias_rad = 0.0;
     double surface_drift_in_dac_fraction = 0.0;
+    // A flight ends as held when, over this long (0: never), it passed no
+    // waypoint and came closer to the one it steers for by less than
+    // kHeldProgressFraction of what its speed covers in that time: a
+    // prediction need not fly on for weeks against a current it cannot beat.
+    double held_window_s = 0.0;
 };
+
+inline constexpr double kHeldProgressFraction = 0.1;
 
 // One goto list as flown: its waypoints (plane metres), yo depths and the
 // distance at which it switches waypoints.
@@ -74,7 +81,8 @@ struct FlightList {
 // is still reached within the vehicle's own radius.
 inline constexpr double kWideListRadiiM[] = {2000.0, 5000.0};
 
-enum class FlightEnd : std::uint8_t { arrived, out_of_time, left_forecast, aground };
+// held: no progress over VehicleModel::held_window_s (see there).
+enum class FlightEnd : std::uint8_t { arrived, out_of_time, left_forecast, aground, held };
 const char* flight_end_name(FlightEnd end);
 
 struct FlightPrediction {
@@ -128,7 +136,11 @@ struct FlightSpread {
 // takes over twice the exact one's time (plus a day) counts as not
 // arriving. Given an `incumbent` that arrives robustly, the error flights
 // are skipped (none counted as arriving) when the exact arrival is already
-// later than the incumbent's latest: such a flight cannot be better.
+// later than the incumbent's latest: such a flight cannot be better; and
+// the error flights are flown no longer than to a minute past that latest
+// (kCutBeyondIncumbentS): one still under way there counts as not arriving,
+// which loses to the incumbent as arriving later would.
+inline constexpr double kCutBeyondIncumbentS = 60.0;
 FlightSpread predict_flight_spread(const CurrentField& field, const VehicleModel& vehicle, const EstimateErrors& errors,
                                    PlanePoint start, double depart_utc_s, PlanePoint goal, const FlightList* lists,
                                    std::size_t list_count, double max_duration_s, double* passed_utc_s = nullptr,

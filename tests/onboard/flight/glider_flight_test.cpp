@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <string>
 
 #include "flight/glider_flight.hpp"
 #include "onboard/analytic_plane_fields.hpp"
@@ -122,4 +123,36 @@ TEST_CASE("a goal radius of its own: a subordinate target counts as passed withi
     const FlightPrediction loose = predict_flight(field, model, PlanePoint{0, 0}, 0.0, target, &list, 1, reckoned_s + 600.0);
     REQUIRE(loose.arrived());
     CHECK(loose.arrival_utc_s == doctest::Approx(reckoned_s).epsilon(0.002));
+}
+
+TEST_CASE("the watch on progress: a flight against a current it cannot beat ends held after the window, others as before") {
+    // 0.35 m/s west against a 0.3 m/s glider heading east: it loses ground.
+    const PlaneFunctionField against(uniform_flow(-0.35, 0.0));
+    const PlanePoint points[] = {{40000, 0}};
+    const FlightList list{points, 1, 0.0, 100.0};
+    VehicleModel model;
+    model.held_window_s = 2.0 * 86400.0;
+    const FlightPrediction held = predict_flight(against, model, PlanePoint{0, 0}, 0.0, PlanePoint{40000, 0}, &list, 1, 30 * 86400.0);
+    CHECK(held.end == FlightEnd::held);
+    CHECK(std::string(flight_end_name(held.end)) == "held");
+    // Ended at the first check after the window (a step or a surfacing late),
+    // not at the 30-day limit.
+    CHECK(held.under_way_s < 2.0 * 86400.0 + 3600.0);
+    model.held_window_s = 0.0;
+    CHECK(predict_flight(against, model, PlanePoint{0, 0}, 0.0, PlanePoint{40000, 0}, &list, 1, 30 * 86400.0).end ==
+          FlightEnd::out_of_time);
+    // Slow but steady (0.25 m/s against, 5 cm/s made good: more than a tenth
+    // of 0.3 m/s) is not held, and arrives when it did without the watch.
+    const PlaneFunctionField slow(uniform_flow(-0.25, 0.0));
+    const FlightPrediction unwatched = predict_flight(slow, model, PlanePoint{0, 0}, 0.0, PlanePoint{40000, 0}, &list, 1, 30 * 86400.0);
+    model.held_window_s = 2.0 * 86400.0;
+    const FlightPrediction watched = predict_flight(slow, model, PlanePoint{0, 0}, 0.0, PlanePoint{40000, 0}, &list, 1, 30 * 86400.0);
+    REQUIRE(unwatched.arrived());
+    CHECK(watched.arrived());
+    CHECK(watched.arrival_utc_s == unwatched.arrival_utc_s);
+    // Just under the threshold: 0.28 m/s against makes good 2 cm/s under
+    // water and loses ground at each surfacing, less than a tenth of 0.3 m/s.
+    const PlaneFunctionField nearly(uniform_flow(-0.28, 0.0));
+    CHECK(predict_flight(nearly, model, PlanePoint{0, 0}, 0.0, PlanePoint{40000, 0}, &list, 1, 30 * 86400.0).end ==
+          FlightEnd::held);
 }
