@@ -146,6 +146,7 @@ std::string plan_json(const PlannedMission& plan, const PlanContext& context) {
         {"unsmoothed_travel_time_s", plan.search.arrival_utc_s - depart},
         {"unsmoothed_path_length_m", plan.search.path_length_m},
         {"used_forecast_beyond_its_end", plan.forecast_held_from_waypoint.has_value()},
+        {"forecast_one_step", plan.forecast_one_step},
         {"forecast_held_from_waypoint", plan.forecast_held_from_waypoint ? nlohmann::json(*plan.forecast_held_from_waypoint)
                                                                          : nlohmann::json()},
         {"waypoints", waypoints},

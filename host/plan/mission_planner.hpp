@@ -82,6 +82,7 @@ struct PlannedMission {
     std::vector<std::string> notes;               // decisions the pilot should know of
     std::optional<std::size_t> forecast_held_from_waypoint;  // route index past the forecast's end, if any
     double forecast_end_utc_s = 0.0;                         // the forecast's last time (held after it)
+    bool forecast_one_step = false;                          // a single time (a daily or monthly mean): steady, held throughout
     double straight_line_no_current_s = 0.0, straight_line_length_m = 0.0;
     double route_length_m = 0.0;
     double compute_s = 0.0;        // everything: search, smoothing, flights, fallbacks

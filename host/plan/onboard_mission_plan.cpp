@@ -26,7 +26,11 @@ MissionPlanFile onboard_mission_plan(const PlannedMission& plan) {
     file.surface_interval_s = m.surface_interval_h * 3600.0;
     file.surface_time_s = m.surface_time_min * 60.0;
     file.current_correction = plan.current_correction;
-    if (plan.forecast_held_from_waypoint && !plan.route.empty()) {
+    if (plan.forecast_one_step) {
+        // A steady forecast (one time step) is as good, or as bad, at any
+        // time: held for the whole mission.
+        file.forecast_hold_s = kMaxForecastHoldS;
+    } else if (plan.forecast_held_from_waypoint && !plan.route.empty()) {
         // The plan held the forecast's last currents past its end: the
         // replanner may hold them as long, and as long again (a glider late
         // on its plan), plus a day.

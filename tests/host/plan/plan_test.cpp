@@ -36,14 +36,15 @@ nlohmann::json read_json(const std::string& path) {
     return nlohmann::json::parse(stream);  // throws on malformed JSON
 }
 
-// The demo forecast (as scripts/demo.sh makes it), converted in memory.
-LoadedTile demo_tile(const std::string& folder) {
+// The demo forecast (as scripts/demo.sh makes it), converted in memory;
+// shorter than the demo's ten days with `duration_h`.
+LoadedTile demo_tile(const std::string& folder, double duration_h = 240) {
     fixtures::FlowParameters p;
     p.kind = fixtures::FlowKind::tidal_jet;
     p.speed_m_s = 0.35;
     const fixtures::AnalyticFlow flow(p, fixtures::FixtureBox{});
     fixtures::FixtureGrid grid;
-    grid.duration_h = 240;
+    grid.duration_h = duration_h;
     grid.step_h = 3;
     fixtures::write_fixture(folder + "/demo.nc", flow, grid, {}, "plan test");
     const ForecastSource source = open_forecast({folder + "/demo.nc"}, {});
@@ -231,17 +232,21 @@ TEST_CASE("a 210 km Labrador-shelf crossing on the Copernicus forecast: its goto
     const nlohmann::json json = read_json(folder.path("plan.json"));
     CHECK(json["used_forecast_beyond_its_end"] == true);
     CHECK(json["forecast_held_from_waypoint"] == 1);
-    // So the onboard replanner may hold it too: as long as the plan runs
-    // past the forecast's end, twice over, plus a day.
+    // One time step: a steady forecast, so the onboard replanner holds it
+    // for the whole mission too (forecast_hold_s at its largest), and the
+    // notes and plan.json say so.
+    CHECK(json["forecast_one_step"] == true);
     std::ifstream gpm(folder.path("mission_plan.gpm"));
     const std::string gpm_text((std::istreambuf_iterator<char>(gpm)), std::istreambuf_iterator<char>());
     MissionPlanFile plan_file;
     REQUIRE(parse_mission_plan(gpm_text.data(), gpm_text.size(), plan_file).ok());
-    const double held_s = plan.route.back().plan.arrival_utc_s - static_cast<double>(tile.tile.times_utc_s[0]);
-    CHECK(plan_file.forecast_hold_s == doctest::Approx(2.0 * held_s + 86400.0).epsilon(1e-6));
+    CHECK(plan_file.forecast_hold_s == 365 * 86400.0);
     CHECK(plan_file.waypoint_radius_m == plan.mission.waypoint_radius_m);
     bool noted = false;  // and the pilot is told where to find it
-    for (const std::string& note : plan.notes) noted = noted || note.find("forecast_hold_s in mission_plan.gpm") != std::string::npos;
+    for (const std::string& note : plan.notes) {
+        noted = noted || (note.find("one time step") != std::string::npos &&
+                          note.find("forecast_hold_s 31536000 in mission_plan.gpm") != std::string::npos);
+    }
     CHECK(noted);
 }
 
@@ -385,4 +390,27 @@ TEST_CASE("bad plans are refused with the reason: start on land, departure outsi
     Mission outside = mission;
     outside.goal = GeoPosition{52.0, -40.0};
     CHECK_THROWS_AS(plan_mission(tile, field, outside), InputError);
+}
+
+TEST_CASE("a forecast of several steps that the plan outlasts is held on board as long again, plus a day; not a steady one") {
+    // The demo mission (about 8 days) on the first 4 days of its forecast.
+    const test::TemporaryFolder folder;
+    const LoadedTile tile = demo_tile(folder.path(), 96);
+    const Mission mission = read_mission_file(test::fixtures_dir() + "/demo/mission.toml");
+    const MissionField field(tile, mission);
+    const PlannedMission plan = plan_mission(tile, field, mission);
+    REQUIRE(plan.search.status == PlanStatus::reached);
+    CHECK_FALSE(plan.forecast_one_step);
+    REQUIRE(plan.forecast_held_from_waypoint.has_value());
+    const double end_utc_s = static_cast<double>(tile.tile.times_utc_s[tile.tile.header.nt - 1]);
+    CHECK(plan.forecast_end_utc_s == end_utc_s);
+    const double held_s = plan.route.back().plan.arrival_utc_s - end_utc_s;
+    REQUIRE(held_s > 86400.0);
+    CHECK(onboard_mission_plan(plan).forecast_hold_s == doctest::Approx(2.0 * held_s + 86400.0).epsilon(1e-9));
+    bool noted = false;
+    for (const std::string& note : plan.notes) {
+        noted = noted || note.find("the plan outlasts the forecast") != std::string::npos;
+        CHECK(note.find("one time step") == std::string::npos);
+    }
+    CHECK(noted);
 }
