@@ -34,11 +34,13 @@ namespace {
 // that fails was such a one, and cost most of the plan's compute).
 constexpr double kPlanFlightHeldWindowS = 2.0 * 86400.0;
 
-// The plan's flights step a minute at a time (the harness, and the
-// vehicle model's default, ten seconds): on the demo mission (188 h) and a
-// 100 km Gulf Stream plan (48 h) the predicted arrival is within 160 s and
-// 20 s of 2 s steps (docs/benchmarks.md, issue 38), at a sixth of the cost.
-constexpr double kPlanFlightStepS = 60.0;
+// The plan's flights step 20 s at a time (the harness, and the vehicle
+// model's default, 10 s): the predicted arrival moves by 60 s on the demo
+// mission (188 h), 0 s on a 100 km Gulf Stream plan (48 h) and 80 s in the
+// flight bench's depth shear (5 days) against 10 s steps, at about half the
+// cost. 30 s steps were an hour early in the depth shear (each yo turns a
+// step past its depth), 60 s steps two (docs/benchmarks.md, issue 38).
+constexpr double kPlanFlightStepS = 20.0;
 
 }  // namespace
 

@@ -19,7 +19,9 @@ const char* flight_end_name(FlightEnd end) {
 }
 
 PlanePoint triangle_heading(PlanePoint to_target_m, double speed_m_s, PlanePoint estimate_m_s) {
-    const double range_m = std::hypot(to_target_m.x_m, to_target_m.y_m);
+    // (sqrt, not hypot: metres and m/s neither overflow nor underflow, and
+    // this runs at every step of every flight.)
+    const double range_m = std::sqrt(to_target_m.x_m * to_target_m.x_m + to_target_m.y_m * to_target_m.y_m);
     if (!(range_m > 0.0) || !(speed_m_s > 0.0)) return PlanePoint{1.0, 0.0};
     const PlanePoint along{to_target_m.x_m / range_m, to_target_m.y_m / range_m};
     const PlanePoint left{-along.y_m, along.x_m};
@@ -213,7 +215,7 @@ FlightPrediction predict_flight(const CurrentField& field, const VehicleModel& v
         g.water_track_m.y_m += believed_speed_m_s * heading.y_m * dt;
         g.believed.x_m += (believed_speed_m_s * heading.x_m + steer_by.x_m) * dt;
         g.believed.y_m += (believed_speed_m_s * heading.y_m + steer_by.y_m) * dt;
-        out.track_length_m += std::hypot(vx, vy) * dt;
+        out.track_length_m += std::sqrt(vx * vx + vy * vy) * dt;
         out.under_way_s += dt;
         g.t_utc_s += dt;
     }
