@@ -24,30 +24,16 @@ VehicleModel vehicle_model(const Mission& m, bool current_correction) {
     return v;
 }
 
-namespace {
-
-// The plan's own flights end once held (VehicleModel::held_window_s): two
-// days without a waypoint passed and with less than a tenth of the way the
-// glider's speed covers made good toward the one it steers for. Such a
-// flight counts as not arriving (it would have flown on, up to
-// flight_limit_s, weeks; almost every flight of a plan in a strong current
-// that fails was such a one, and cost most of the plan's compute).
-constexpr double kPlanFlightHeldWindowS = 2.0 * 86400.0;
-
-// The plan's flights step 20 s at a time (the harness, and the vehicle
-// model's default, 10 s): the predicted arrival moves by 60 s on the demo
-// mission (188 h), 0 s on a 100 km Gulf Stream plan (48 h) and 80 s in the
-// flight bench's depth shear (5 days) against 10 s steps, at about half the
-// cost. 30 s steps were an hour early in the depth shear (each yo turns a
-// step past its depth), 60 s steps two (docs/benchmarks.md, issue 38).
-constexpr double kPlanFlightStepS = 20.0;
-
-}  // namespace
-
+// The plan's own flights (defaults::kPrediction...): 20 s steps, and a
+// flight held two days (no waypoint passed, and less than a tenth of the way
+// the glider's speed covers made good toward the one it steers for) ends,
+// counted as not arriving: it would have flown on, up to flight_limit_s,
+// weeks; almost every flight of a plan in a strong current that failed
+// was such a one, and they cost most of its compute.
 VehicleModel plan_flight_vehicle(const Mission& m, bool current_correction) {
     VehicleModel v = vehicle_model(m, current_correction);
-    v.held_window_s = kPlanFlightHeldWindowS;
-    v.step_s = kPlanFlightStepS;
+    v.held_window_s = defaults::kPredictionHeldWindowS;
+    v.step_s = defaults::kPredictionStepS;
     return v;
 }
 

@@ -18,6 +18,13 @@ inline constexpr int kOnboardMaxStencilRadius = 2;
 inline constexpr double kVerticalSpeedMS = 0.15;     // dive and climb rate (unverified; 0.1-0.2 seen)
 inline constexpr double kSurfaceIntervalS = 4 * 3600.0;  // surfacing timer (coastal missions: 2-6 h)
 inline constexpr double kSurfaceTimeS = 15 * 60.0;   // GPS fix and Iridium call (10-20 min seen)
+// A plan's and a replan's predicted flights (the vehicle model; the
+// harness flies at 10 s): 20 s steps move the demo's 188 h arrival by 60 s
+// and the flight bench's depth shear's 5 days by 80 s against 10 s steps
+// (30 s: an hour early there, each yo turning a step past its depth); and a
+// prediction held two days ends (VehicleModel::held_window_s).
+inline constexpr double kPredictionStepS = 20.0;
+inline constexpr double kPredictionHeldWindowS = 2 * 86400.0;
 inline constexpr int kMaxWaypointsPerList = 8;       // stock GliderDOS goto list limit
 inline constexpr double kWaypointRadiusM = 500.0;    // list_when_wpt_dist
 inline constexpr double kRegionMarginKm = 50.0;      // host: start-goal box grown by this

@@ -50,6 +50,8 @@ VehicleModel plan_vehicle(const MissionPlanFile& plan, PlanePoint estimate_m_s, 
     vehicle.altitude_margin_m = plan.altitude_margin_m;
     vehicle.current_correction = plan.current_correction;
     vehicle.initial_estimate_m_s = estimate_m_s;
+    vehicle.step_s = defaults::kPredictionStepS;  // as the host plan predicts
+    vehicle.held_window_s = defaults::kPredictionHeldWindowS;
     return vehicle;
 }
 
