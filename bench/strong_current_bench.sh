@@ -47,7 +47,8 @@ for k in 1 2 3; do plan_case "gentle_100km_$k" 30.0,-60.0 30.9,-60.0; done
 # Crossings, default settings, then the reference.
 crossings="gs_65w_north:35.5,-65.0:41.0,-65.0 gs_65w_south:41.0,-65.0:35.5,-65.0
 gs_60w_north:36.0,-60.0:41.5,-60.0 gs_60w_south:41.5,-60.0:36.0,-60.0
-gs_70w_north:34.0,-70.0:39.5,-70.0 gs_70w_south:39.5,-70.0:34.0,-70.0"
+gs_70w_north:34.0,-70.0:39.5,-70.0 gs_70w_south:39.5,-70.0:34.0,-70.0
+gs_70w_36n:36.0,-70.0:40.6,-70.0"  # (issue 38's 70W crossing)
 for c in $crossings; do
   IFS=: read -r name start goal <<<"$c"
   plan_case "$name" "$start" "$goal"
@@ -72,17 +73,22 @@ done
 /usr/bin/python3 - "$work" $crossings <<'PY'
 import json, os, sys
 work = sys.argv[1]
-def best_route_s(names):
+def best_s(names, key):
     paths = [os.path.join(work, n, "plan.json") for n in names]
-    times = [json.load(open(p))["route_compute_time_s"] for p in paths if os.path.exists(p)]
+    times = [json.load(open(p))[key] for p in paths if os.path.exists(p)]
     return min(times) if times else None
-gentle = best_route_s([f"gentle_100km_{k}" for k in (1, 2, 3)])
+gentle_route = best_s([f"gentle_100km_{k}" for k in (1, 2, 3)], "route_compute_time_s")
+gentle_whole = best_s([f"gentle_100km_{k}" for k in (1, 2, 3)], "compute_time_s")
 for c in sys.argv[2:]:
     name = c.split(":")[0]
-    best = best_route_s([name, f"{name}_repeat2", f"{name}_repeat3"])
-    if best is None or gentle is None:
+    names = [name, f"{name}_repeat2", f"{name}_repeat3"]
+    route, whole = best_s(names, "route_compute_time_s"), best_s(names, "compute_time_s")
+    if route is None or gentle_route is None:
         print(f"bench strong_current_ratio case={name} status=failed")
         continue
-    print(f"bench strong_current_ratio case={name} best_route_compute_s={best:.3f} gentle_best_s={gentle:.3f} "
-          f"ratio={best / gentle:.1f} target_met={int(best / gentle <= 25.0)}")
+    # Route against the gentle route (issue 14); the whole plan against the
+    # gentle whole plan (issue 38: within 25x).
+    print(f"bench strong_current_ratio case={name} best_route_compute_s={route:.3f} gentle_best_s={gentle_route:.3f} "
+          f"ratio={route / gentle_route:.1f} best_compute_s={whole:.3f} gentle_best_compute_s={gentle_whole:.3f} "
+          f"whole_ratio={whole / gentle_whole:.1f} target_met={int(whole / gentle_whole <= 25.0)}")
 PY

@@ -106,7 +106,8 @@ private:
     // a leg's profiles sample the same points at other depths (and nearly
     // the same times), and each level's x/y sums serve them all. Per thread
     // (the host flies scenarios side by side through one field); entries
-    // are keyed by the model's id and the point's exact coordinates.
+    // are keyed by the model's id and the point's exact coordinates. Static
+    // thread-local storage, 44 KB a thread (no heap).
     static constexpr int kColumnLevels = 16;   // levels cached; deeper ones are summed each time
     static constexpr int kColumnSets = 32;     // points remembered per thread: sets of two, by a hash
     static constexpr int kColumnWays = 2;      //   of the point (a search leg samples up to ~13 points)
