@@ -27,3 +27,10 @@ if(NOT GLIDEPATH_ONBOARD_ONLY)
   add_executable(slocum_read_bench slocum_read_bench.cpp)
   target_link_libraries(slocum_read_bench PRIVATE glidepath_host)
 endif()
+
+# A QEMU plugin counting guest instructions (the ARM replan counts,
+# scripts/bench.sh): built for the machine that runs qemu, not the glider.
+if(NOT CMAKE_CROSSCOMPILING)
+  add_library(qemu_instruction_count MODULE qemu_instruction_count.cpp)
+  set_target_properties(qemu_instruction_count PROPERTIES PREFIX "lib")
+endif()

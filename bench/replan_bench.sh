@@ -25,13 +25,21 @@ rm -rf "$work/replan_out_callgrind"
 mkdir -p "$work/replan_out_callgrind"
 valgrind --tool=callgrind --callgrind-out-file="$work/replan.cg" build/native/onboard/glidepath-onboard --tile "$work/replan.tile" \
   --plan "$work/replan.gpm" --state "$work/replan_state.txt" --out "$work/replan_out_callgrind" 2>&1 | grep -E "refs" | sed 's/.*refs: */bench replan callgrind_instructions=/'
-# The replan's aarch64 instruction count is not taken: qemu -singlestep
-# logs about a million instructions a second, over an hour for this replan
-# (the per-sample and per-leg aarch64 counts, onboard_cost_aarch64 in
-# scripts/bench.sh, are: 0.83-0.85 of the x86-64 counts).
+# The same replan on aarch64 and armhf under qemu, its guest instructions
+# counted by bench/qemu_instruction_count.cpp (a plugin: qemu 7.2 runs
+# them, Debian ships none that counts), where those builds are there.
+plugin=build/native/bench/libqemu_instruction_count.so
 for arch in aarch64 armhf; do
   if [ -x "build/$arch/onboard/glidepath-onboard" ]; then
     echo "bench replan binary_${arch}_bytes=$(stat -c %s "build/$arch/onboard/glidepath-onboard")"
+    if [ -f "$plugin" ]; then
+      qemu=qemu-aarch64
+      [ "$arch" = armhf ] && qemu=qemu-arm
+      rm -rf "$work/replan_out_$arch" && mkdir -p "$work/replan_out_$arch"
+      $qemu -plugin "$plugin" "build/$arch/onboard/glidepath-onboard" --tile "$work/replan.tile" --plan "$work/replan.gpm" \
+        --state "$work/replan_state.txt" --out "$work/replan_out_$arch" 2>&1 | grep '^qemu_instructions=' |
+        sed "s/^qemu_instructions=/bench replan ${arch}_instructions=/"
+    fi
   fi
 done
 # The forecast-error estimate's cost (issue 16): the dives of a glider

@@ -54,7 +54,12 @@ build/native/bench/search_bench
 
 # The replanner (issue 6) and the 10-day simulation (issue 7): the command
 # line programs themselves, timed and counted by bench/*.sh.
-cmake --build build/native -j "$(nproc)" --target glidepath-onboard glidepath glidepath-fixture
+cmake --build build/native -j "$(nproc)" --target glidepath-onboard glidepath glidepath-fixture qemu_instruction_count
+# (The replan bench counts the replan's aarch64 and armhf instructions with
+# the qemu plugin where those builds are there.)
+cmake -S . -B build/armhf -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_TOOLCHAIN_FILE="$top/toolchains/arm-linux-gnueabihf.cmake" >/dev/null
+cmake --build build/aarch64 -j "$(nproc)" --target glidepath-onboard
+cmake --build build/armhf -j "$(nproc)" --target glidepath-onboard
 bench/replan_bench.sh "$work"
 bench/sim_bench.sh "$work"
 bench/flight_bench.sh "$work/flight"
