@@ -45,6 +45,7 @@ add_library(glidepath_host STATIC
   plan/onboard_mission_plan.cpp
   plan/route_lists.cpp
   sim/glider_simulator.cpp
+  sim/progress_watch.cpp
   sim/mission_simulation.cpp
   sim/truth_perturbation.cpp
   sim/dive_replay.cpp

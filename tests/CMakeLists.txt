@@ -57,6 +57,7 @@ if(NOT GLIDEPATH_ONBOARD_ONLY)
     host/sim/mission_simulation_test.cpp
     host/sim/truth_perturbation_test.cpp
     host/sim/dive_replay_test.cpp
+    host/sim/progress_watch_test.cpp
     host/ingest/crc32_zlib_test.cpp
     host/ingest/forecast_source_test.cpp
     host/ingest/slocum_data_file_test.cpp

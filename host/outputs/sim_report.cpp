@@ -26,6 +26,8 @@ std::string simulation_json(const MissionSimulation& simulation, const std::stri
             {"surfacings", o.surfacings},
             {"replans", o.replans},
             {"replan_compute_s", o.replan_compute_s},
+            {"max_replan_compute_s", o.max_replan_compute_s},
+            {"longest_held_s", o.longest_held_s},
             {"integration_s", o.integration_s}};
         if (o.arrived && s.planned_travel_s > 0) {
             entry["flown_over_planned"] = (o.arrival_utc_s - simulation.depart_utc_s) / s.planned_travel_s;

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include "glidepath/units.hpp"
+#include "sim/progress_watch.hpp"
 
 namespace glidepath {
 
@@ -94,6 +95,7 @@ SimulationOutcome simulate_glider(const CurrentField& truth, const GliderModel& 
             const std::optional<GotoPlan> fresh = replan(report, record.replan_note);
             record.replan_compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - replan_started).count();
             out.replan_compute_s += record.replan_compute_s;
+            out.max_replan_compute_s = std::fmax(out.max_replan_compute_s, record.replan_compute_s);
             if (fresh && !fresh->waypoints.empty()) {
                 queue.resize(list);
                 queue.push_back(*fresh);
@@ -186,6 +188,7 @@ SimulationOutcome simulate_glider(const CurrentField& truth, const GliderModel& 
         }
     }
     if (!out.arrived && out.stop_reason.empty()) out.stop_reason = "out of time";
+    out.longest_held_s = longest_held_s(out.track, goal, model.speed_m_s);
     out.integration_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() - out.replan_compute_s;
     return out;
 }

@@ -79,6 +79,8 @@ struct SimulationOutcome {
     double ground_track_m = 0.0;
     std::size_t surfacings = 0, replans = 0;
     double replan_compute_s = 0.0, integration_s = 0.0;
+    double max_replan_compute_s = 0.0;  // the longest single replan, wall
+    double longest_held_s = 0.0;        // sim/progress_watch.hpp, toward the goal
     std::vector<TrackPoint> track;  // one point per minute
     std::vector<SurfacingRecord> surfacing_log;
 };

@@ -170,19 +170,22 @@ MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile&
 
 std::string simulation_table(const MissionSimulation& simulation) {
     std::ostringstream out;
-    char line[256];
-    std::snprintf(line, sizeof line, "%-40s %-13s %-13s %10s %10s %7s %12s\n", "scenario", "travel time", "planned",
-                  "track km", "surfacings", "replans", "replan cpu s");
+    char line[400];
+    std::snprintf(line, sizeof line, "%-40s %-13s %-13s %10s %10s %7s %12s %11s %8s\n", "scenario", "travel time", "planned",
+                  "track km", "surfacings", "replans", "replan cpu s", "worst s", "held h");
     out << line;
     for (const ScenarioResult& s : simulation.scenarios) {
         const SimulationOutcome& o = s.outcome;
-        std::snprintf(line, sizeof line, "%-40s %-13s %-13s %10.2f %10zu %7zu %12.3f%s\n", s.name.c_str(),
+        std::snprintf(line, sizeof line, "%-40s %-13s %-13s %10.2f %10zu %7zu %12.3f %11.3f %8.1f%s\n", s.name.c_str(),
                       o.arrived ? format_duration(o.arrival_utc_s - simulation.depart_utc_s).c_str() : "not arrived",
                       s.planned_travel_s > 0 ? format_duration(s.planned_travel_s).c_str() : "-", o.ground_track_m / 1000.0,
-                      o.surfacings, o.replans, o.replan_compute_s, o.arrived ? "" : ("  (" + o.stop_reason + ")").c_str());
+                      o.surfacings, o.replans, o.replan_compute_s, o.max_replan_compute_s, o.longest_held_s / 3600.0,
+                      o.arrived ? "" : ("  (" + o.stop_reason + ")").c_str());
         out << line;
     }
-    std::snprintf(line, sizeof line, "host planning (both plans, side by side) %.3f s wall; flying the four scenarios %.3f s wall\n",
+    std::snprintf(line, sizeof line, "host planning (both plans, side by side) %.3f s wall; flying the four scenarios %.3f s wall "
+                                     "(worst s: the longest replan, wall; held h: the longest stretch every day of which made "
+                                     "good under a tenth of the glider's speed toward the goal)\n",
                   simulation.planning_s, simulation.scenarios_s);
     out << line;
     return out.str();

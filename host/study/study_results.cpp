@@ -226,7 +226,11 @@ StudyResults collect_study(const StudyFolder& folder) {
                 const std::optional<double> t = number_or_null(s, "travel_time_s");
                 if (which == "a") row.a_s = t;
                 if (which == "b") row.b_s = t;
-                if (which == "c") row.c_s = t;
+                if (which == "c") {
+                    row.c_s = t;
+                    row.c_longest_held_s = s.value("longest_held_s", 0.0);
+                    row.c_max_replan_s = s.value("max_replan_compute_s", 0.0);
+                }
                 if (which == "d") row.d_s = t;
             }
             row.compute_s = j.at("planning_s").get<double>() + j.at("scenarios_s").get<double>();
@@ -289,7 +293,7 @@ StudyResults collect_study(const StudyFolder& folder) {
     // results.csv and results.json (timing in compute_s only).
     std::ostringstream csv;
     csv << "case,command,mission,member,departure,speed_m_s,status,travel_time_s,ideal_travel_time_s,path_length_m,flight_arrived,"
-           "a_s,b_s,c_s,d_s,c_over_b,c_over_a,flown_percentile_s,compute_s\n";
+           "a_s,b_s,c_s,d_s,c_over_b,c_over_a,c_longest_held_s,c_max_replan_s,flown_percentile_s,compute_s\n";
     nlohmann::json rows = nlohmann::json::array();
     for (const StudyRow& row : r.rows) {
         const std::optional<double> c_over_b = row.c_s && row.b_s ? std::optional<double>(*row.c_s / *row.b_s) : std::nullopt;
@@ -299,6 +303,8 @@ StudyResults collect_study(const StudyFolder& folder) {
             << csv_number(row.path_length_m) << "," << (row.status == "done" && row.command == "plan" ? (row.flight_arrived ? "1" : "0") : "")
             << "," << csv_number(row.a_s) << "," << csv_number(row.b_s) << "," << csv_number(row.c_s) << ","
             << csv_number(row.d_s) << "," << csv_number(c_over_b) << "," << csv_number(c_over_a) << ","
+            << (row.command == "plan" ? "" : csv_number(row.c_longest_held_s)) << ","
+            << (row.command == "plan" ? "" : csv_number(row.c_max_replan_s)) << ","
             << csv_number(row.flown_percentile_s) << "," << csv_number(row.compute_s) << "\n";
         nlohmann::json through = nlohmann::json::array();
         for (const auto& t : row.flown_through_members_s) through.push_back(json_number(t));
@@ -320,6 +326,8 @@ StudyResults collect_study(const StudyFolder& folder) {
                         {"d_s", json_number(row.d_s)},
                         {"c_over_b", json_number(c_over_b)},
                         {"c_over_a", json_number(c_over_a)},
+                        {"c_longest_held_s", row.command == "plan" ? nlohmann::json() : nlohmann::json(row.c_longest_held_s)},
+                        {"c_max_replan_s", row.command == "plan" ? nlohmann::json() : nlohmann::json(row.c_max_replan_s)},
                         {"flown_through_members_s", through},
                         {"flown_percentile_s", json_number(row.flown_percentile_s)},
                         {"compute_s", row.compute_s}});

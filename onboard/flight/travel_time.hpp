@@ -90,7 +90,7 @@ LegTime travel_time_segment(const CurrentField& field, PlanePoint from, PlanePoi
 // depths and times), whose x/y interpolation the current model keeps
 // (TileCurrentModel's column cache). Steps beyond kMaxSteps are taken as
 // usual. recording: the next leg flown records its steps; else replays them.
-struct LegSteps {
+struct LegSteps {  // NOLINT(cppcoreguidelines-pro-type-member-init): step_m is read only below count
     static constexpr int kMaxSteps = 128;
     double step_m[kMaxSteps];
     int count = 0;
