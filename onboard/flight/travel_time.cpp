@@ -64,11 +64,9 @@ bool held(SampleStatus status) {
 }
 
 // travel_time_segment, for a field with (kSeabed) or without seabed depths.
-// (steps: the leg's shared steps, recorded or replayed; may be null.)
 template <bool kSeabed>
 LegTime segment_time(const CurrentField& field, PlanePoint from, PlanePoint to, double from_depth_m, double to_depth_m,
-                     double t_start_utc_s, const TravelSettings& settings, double speed_hint_m_s, double limit_s,
-                     LegSteps* steps) {
+                     double t_start_utc_s, const TravelSettings& settings, double speed_hint_m_s, double limit_s) {
     LegTime result;
     const double ex = to.x_m - from.x_m, ey = to.y_m - from.y_m;
     const double length_m = std::sqrt(ex * ex + ey * ey);  // (not hypot: see distance())
@@ -88,16 +86,8 @@ LegTime segment_time(const CurrentField& field, PlanePoint from, PlanePoint to, 
     while (s < length_m) {
         // Steps of at most step_m and of about step_s at the previous speed;
         // a last sliver is folded into the step before it.
-        double step_m = 0.0;
-        if (steps != nullptr && !steps->recording && steps->next < steps->count) {
-            step_m = std::fmin(steps->step_m[steps->next++], length_m - s);
-        } else {
-            step_m = std::fmin(step_limit_m, previous_speed_m_s * step_limit_s);
-            if (length_m - s < 1.5 * step_m) step_m = length_m - s;
-            if (steps != nullptr && steps->recording && steps->count < LegSteps::kMaxSteps) {
-                steps->step_m[steps->count++] = step_m;
-            }
-        }
+        double step_m = std::fmin(step_limit_m, previous_speed_m_s * step_limit_s);
+        if (length_m - s < 1.5 * step_m) step_m = length_m - s;
         // One sample per step, at its middle, at the time the glider gets
         // there if it keeps the previous step's speed.
         const double s_mid = s + 0.5 * step_m;
@@ -144,20 +134,16 @@ const char* leg_outcome_name(LegOutcome outcome) {
     return "unknown";
 }
 
-namespace {
-
-LegTime segment_with_steps(const CurrentField& field, PlanePoint from, PlanePoint to, double from_depth_m,
-                           double to_depth_m, double t_start_utc_s, const TravelSettings& settings,
-                           double speed_hint_m_s, double limit_s, LegSteps* steps) {
+LegTime travel_time_segment(const CurrentField& field, PlanePoint from, PlanePoint to, double from_depth_m,
+                            double to_depth_m, double t_start_utc_s, const TravelSettings& settings,
+                            double speed_hint_m_s, double limit_s) {
     return field.has_seabed_depths()
-               ? segment_time<true>(field, from, to, from_depth_m, to_depth_m, t_start_utc_s, settings, speed_hint_m_s,
-                                    limit_s, steps)
-               : segment_time<false>(field, from, to, from_depth_m, to_depth_m, t_start_utc_s, settings, speed_hint_m_s,
-                                     limit_s, steps);
+               ? segment_time<true>(field, from, to, from_depth_m, to_depth_m, t_start_utc_s, settings, speed_hint_m_s, limit_s)
+               : segment_time<false>(field, from, to, from_depth_m, to_depth_m, t_start_utc_s, settings, speed_hint_m_s, limit_s);
 }
 
-LegTime glider_with_steps(const CurrentField& field, PlanePoint from, PlanePoint to, const DiveProfile& profile,
-                          double t_start_utc_s, const TravelSettings& settings, double limit_s, LegSteps* steps) {
+LegTime travel_time_glider(const CurrentField& field, PlanePoint from, PlanePoint to, const DiveProfile& profile,
+                           double t_start_utc_s, const TravelSettings& settings, double limit_s) {
     const double h = settings.segment_fraction > 0.0 && settings.segment_fraction <= 1.0 ? settings.segment_fraction : 1.0;
     const long segments = static_cast<long>(std::ceil(1.0 / h - 1e-12));
     const double sx = (to.x_m - from.x_m) / static_cast<double>(segments);
@@ -167,8 +153,8 @@ LegTime glider_with_steps(const CurrentField& field, PlanePoint from, PlanePoint
     PlanePoint start = from;
     for (long i = 0; i < segments; ++i) {
         const PlanePoint end{start.x_m + sx, start.y_m + sy};
-        const LegTime segment = segment_with_steps(field, start, end, profile.climb_to_m, profile.dive_to_m, t, settings,
-                                                   result.end_speed_m_s, limit_s - (t - t_start_utc_s), steps);
+        const LegTime segment = travel_time_segment(field, start, end, profile.climb_to_m, profile.dive_to_m, t,
+                                                    settings, result.end_speed_m_s, limit_s - (t - t_start_utc_s));
         if (!segment.passable()) return segment;
         result.end_speed_m_s = segment.end_speed_m_s;
         result.used_held_forecast = result.used_held_forecast || segment.used_held_forecast;
@@ -177,21 +163,6 @@ LegTime glider_with_steps(const CurrentField& field, PlanePoint from, PlanePoint
     }
     result.time_s = t - t_start_utc_s;
     return result;
-}
-
-}  // namespace
-
-LegTime travel_time_segment(const CurrentField& field, PlanePoint from, PlanePoint to, double from_depth_m,
-                            double to_depth_m, double t_start_utc_s, const TravelSettings& settings,
-                            double speed_hint_m_s, double limit_s) {
-    return segment_with_steps(field, from, to, from_depth_m, to_depth_m, t_start_utc_s, settings, speed_hint_m_s,
-                              limit_s, nullptr);
-}
-
-LegTime travel_time_glider(const CurrentField& field, PlanePoint from, PlanePoint to, const DiveProfile& profile,
-                           double t_start_utc_s, const TravelSettings& settings, double limit_s, LegSteps* steps) {
-    if (steps != nullptr) steps->next = 0;
-    return glider_with_steps(field, from, to, profile, t_start_utc_s, settings, limit_s, steps);
 }
 
 LegTime choose_profile(const LegTime* times, const DiveProfileSet& profiles, const TravelSettings& settings) {
@@ -239,22 +210,12 @@ LegTime leg_travel_time(const CurrentField& field, PlanePoint from, PlanePoint t
     double bound_s = fastest ? limit_s : kNoTimeLimit;
     LegTime times[kMaxDiveProfiles];
     const bool same_for_every_profile = !field.varies_with_depth();
-    // The first profile's steps are every profile's (see LegSteps); it is
-    // flown in full, whatever the limit, so that they do not depend on it.
-    LegSteps steps;
     for (std::size_t i = 0; i < profiles.size(); ++i) {
         if (same_for_every_profile && i > 0) {
             times[i] = times[0];
             continue;
         }
-        if (i == 1) steps.recording = false;
-        const bool records = steps.recording && !same_for_every_profile;
-        times[i] = travel_time_glider(field, from, to, profiles[i], t_start_utc_s, settings,
-                                      records ? kNoTimeLimit : bound_s, &steps);
-        if (records && times[i].passable() && times[i].time_s > bound_s) {
-            times[i] = LegTime{};
-            times[i].outcome = LegOutcome::over_time_limit;
-        }
+        times[i] = travel_time_glider(field, from, to, profiles[i], t_start_utc_s, settings, bound_s);
         if (!times[i].passable()) continue;
         const double profile_bound_s = fastest ? times[i].time_s : times[i].time_s * (1.0 + settings.deep_margin_fraction);
         if (profile_bound_s < bound_s) bound_s = profile_bound_s;

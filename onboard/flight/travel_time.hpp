@@ -85,35 +85,18 @@ LegTime travel_time_segment(const CurrentField& field, PlanePoint from, PlanePoi
                             double to_depth_m, double t_start_utc_s, const TravelSettings& settings,
                             double speed_hint_m_s = 0.0, double limit_s = kNoTimeLimit);
 
-// The step lengths one profile took along a leg, for the leg's other
-// profiles to take too: they then sample the same points (at their own
-// depths and times), whose x/y interpolation the current model keeps
-// (TileCurrentModel's column cache). Steps beyond kMaxSteps are taken as
-// usual. recording: the next leg flown records its steps; else replays them.
-struct LegSteps {  // NOLINT(cppcoreguidelines-pro-type-member-init): step_m is read only below count
-    static constexpr int kMaxSteps = 128;
-    double step_m[kMaxSteps];
-    int count = 0;
-    int next = 0;
-    bool recording = true;
-};
-
 // TRAVELTIME-GLIDER (Table I): the leg as ceil(1/h) segments, each a dive from
 // the profile's climb-to to its dive-to depth, each starting when the previous
 // ended; impassable propagates, and so does over_time_limit (limit_s).
-// With `steps`, records its steps there or replays those recorded.
 LegTime travel_time_glider(const CurrentField& field, PlanePoint from, PlanePoint to, const DiveProfile& profile,
-                           double t_start_utc_s, const TravelSettings& settings, double limit_s = kNoTimeLimit,
-                           LegSteps* steps = nullptr);
+                           double t_start_utc_s, const TravelSettings& settings, double limit_s = kNoTimeLimit);
 
 // Chooses among per-profile results (`times[i]` for profiles[i]) as
 // settings.choice says; the result's profile_index names the choice.
 LegTime choose_profile(const LegTime* times, const DiveProfileSet& profiles, const TravelSettings& settings);
 
 // The leg's cost over all profiles (Section III.B), sequentially, as
-// choose_profile would pick it from every profile's full result, every
-// profile stepping as the first one did (LegSteps; in a field that varies
-// with depth, where the profiles differ). Profiles
+// choose_profile would pick it from every profile's full result. Profiles
 // that cannot be chosen are abandoned early (branch and bound): slower than
 // the fastest so far (or than its margin, for deepest_within_margin). With
 // limit_s, a caller that discards legs slower than limit_s gets

@@ -101,14 +101,16 @@ private:
     Stencil stencil(double fx, double fy, std::size_t ix, std::size_t iy) const;
     // x/y-interpolated (u, v), in quanta, on level z at time step t.
     void horizontal(const Stencil& s, std::size_t t, std::size_t z, double& u, double& v) const;
-
     // What sample() learns at one point, kept for the next samples there:
     // a leg's profiles sample the same points at other depths (and nearly
     // the same times), and each level's x/y sums serve them all. Per thread
     // (the host flies scenarios side by side through one field); entries
     // are keyed by the model's id and the point's exact coordinates. Static
-    // thread-local storage, 44 KB a thread (no heap).
-    static constexpr int kColumnLevels = 16;   // levels cached; deeper ones are summed each time
+    // thread-local storage, 44 KB a thread (no heap). A sample does the same
+    // arithmetic whether its sums were kept or are made now, so what the
+    // cache held before never changes an answer (a bounded leg costing
+    // still gives the unbounded one to the bit).
+    static constexpr int kColumnLevels = 16;  // levels cached; deeper ones are summed each time
     static constexpr int kColumnSets = 32;     // points remembered per thread: sets of two, by a hash
     static constexpr int kColumnWays = 2;      //   of the point (a search leg samples up to ~13 points)
     struct Column {

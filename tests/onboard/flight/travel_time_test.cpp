@@ -318,10 +318,8 @@ TEST_CASE("bounded leg costing gives the unbounded answer, or over_time_limit ex
             const double angle = 2.0 * kPi * k / 24.0;
             const PlanePoint from{-40000, 0}, to{-40000 + 15000 * std::cos(angle), 15000 * std::sin(angle)};
             LegTime every[kMaxDiveProfiles];
-            LegSteps steps;  // every profile in full, stepping as the first did
             for (std::size_t i = 0; i < profiles.size(); ++i) {
-                steps.recording = i == 0;
-                every[i] = travel_time_glider(model, from, to, profiles[i], 0, settings, kNoTimeLimit, &steps);
+                every[i] = travel_time_glider(model, from, to, profiles[i], 0, settings);
             }
             const LegTime oracle = choose_profile(every, profiles, settings);
             const LegTime unbounded = leg_travel_time(model, from, to, profiles, 0, settings);

@@ -334,4 +334,15 @@ TEST_CASE("the column cache changes no sample: any order, repeats, other models 
     b.join();
     CHECK(worst_a < 1e-12);
     CHECK(worst_b < 1e-12);
+    // To the bit, whatever came before: a fresh model sampling the list
+    // backwards gives each query exactly what this one gave it forwards.
+    std::vector<CurrentSample> forward;
+    for (const Query& q : shuffled) forward.push_back(model.sample(q.x, q.y, q.depth, q.t));
+    const TileCurrentModel fresh(s.tile, InterpolationMethods{});
+    std::size_t differing = 0;
+    for (std::size_t i = shuffled.size(); i-- > 0;) {
+        const CurrentSample c = fresh.sample(shuffled[i].x, shuffled[i].y, shuffled[i].depth, shuffled[i].t);
+        if (c.u_m_s != forward[i].u_m_s || c.v_m_s != forward[i].v_m_s) ++differing;
+    }
+    CHECK(differing == 0);
 }
