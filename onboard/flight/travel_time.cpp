@@ -209,17 +209,51 @@ LegTime leg_travel_time(const CurrentField& field, PlanePoint from, PlanePoint t
     const bool fastest = settings.choice == ProfileChoice::fastest;
     double bound_s = fastest ? limit_s : kNoTimeLimit;
     LegTime times[kMaxDiveProfiles];
-    const bool same_for_every_profile = !field.varies_with_depth();
-    for (std::size_t i = 0; i < profiles.size(); ++i) {
-        if (same_for_every_profile && i > 0) {
-            times[i] = times[0];
-            continue;
-        }
-        times[i] = travel_time_glider(field, from, to, profiles[i], t_start_utc_s, settings, bound_s);
-        if (!times[i].passable()) continue;
-        const double profile_bound_s = fastest ? times[i].time_s : times[i].time_s * (1.0 + settings.deep_margin_fraction);
-        if (profile_bound_s < bound_s) bound_s = profile_bound_s;
+    const std::size_t flown = field.varies_with_depth() ? profiles.size() : (profiles.size() > 0 ? 1 : 0);
+    // Segment by segment, every profile before the next segment (Table I's
+    // dives, as travel_time_glider flies them one profile at a time): the
+    // points a segment samples are then still in the current model's column
+    // cache when the next profile samples them at its depths, where a leg
+    // longer than the cache holds would have evicted them between profiles.
+    // Until the last segment no profile is done, so none can bound another;
+    // in the last, each finished profile bounds the ones after it. The
+    // answer is the one profile after profile gives.
+    const double h = settings.segment_fraction > 0.0 && settings.segment_fraction <= 1.0 ? settings.segment_fraction : 1.0;
+    const long segments = static_cast<long>(std::ceil(1.0 / h - 1e-12));
+    const double sx = (to.x_m - from.x_m) / static_cast<double>(segments);
+    const double sy = (to.y_m - from.y_m) / static_cast<double>(segments);
+    double t_s[kMaxDiveProfiles];
+    bool flying[kMaxDiveProfiles];
+    for (std::size_t i = 0; i < flown; ++i) {
+        times[i] = LegTime{};
+        t_s[i] = t_start_utc_s;
+        flying[i] = true;
     }
+    PlanePoint start = from;
+    for (long k = 0; k < segments; ++k) {
+        const PlanePoint end{start.x_m + sx, start.y_m + sy};
+        const bool last = k + 1 == segments;
+        for (std::size_t i = 0; i < flown; ++i) {
+            if (!flying[i]) continue;
+            const double elapsed_s = t_s[i] - t_start_utc_s;
+            const LegTime segment = travel_time_segment(field, start, end, profiles[i].climb_to_m, profiles[i].dive_to_m,
+                                                        t_s[i], settings, times[i].end_speed_m_s, bound_s - elapsed_s);
+            if (!segment.passable()) {
+                times[i] = segment;
+                flying[i] = false;
+                continue;
+            }
+            times[i].end_speed_m_s = segment.end_speed_m_s;
+            times[i].used_held_forecast = times[i].used_held_forecast || segment.used_held_forecast;
+            t_s[i] += segment.time_s;
+            if (!last) continue;
+            times[i].time_s = t_s[i] - t_start_utc_s;
+            const double profile_bound_s = fastest ? times[i].time_s : times[i].time_s * (1.0 + settings.deep_margin_fraction);
+            if (profile_bound_s < bound_s) bound_s = profile_bound_s;
+        }
+        start = end;
+    }
+    for (std::size_t i = flown; i < profiles.size(); ++i) times[i] = times[0];
     LegTime result = choose_profile(times, profiles, settings);
     if (result.passable() && result.time_s > limit_s) {
         result = LegTime{};

@@ -131,8 +131,8 @@ TileCurrentModel::Column& TileCurrentModel::column_at(double x_m, double y_m) co
     std::uint64_t x_bits = 0, y_bits = 0;
     std::memcpy(&x_bits, &x_m, sizeof x_bits);
     std::memcpy(&y_bits, &y_m, sizeof y_bits);
-    const std::size_t set = static_cast<std::size_t>(((x_bits * 0x9E3779B97F4A7C15ULL) ^ (y_bits * 0xC2B2AE3D27D4EB4FULL)) >> 59);
-    static_assert(kColumnSets == 32, "the hash keeps 5 bits");
+    const std::size_t set = static_cast<std::size_t>(((x_bits * 0x9E3779B97F4A7C15ULL) ^ (y_bits * 0xC2B2AE3D27D4EB4FULL)) >> 57);
+    static_assert(kColumnSets == 128, "the hash keeps 7 bits");
     Column* ways = cache.entries[set];
     for (int w = 0; w < kColumnWays; ++w) {
         Column& c = ways[w];

@@ -106,13 +106,13 @@ private:
     // the same times), and each level's x/y sums serve them all. Per thread
     // (the host flies scenarios side by side through one field); entries
     // are keyed by the model's id and the point's exact coordinates. Static
-    // thread-local storage, 44 KB a thread (no heap). A sample does the same
+    // thread-local storage, 176 KB a thread (no heap). A sample does the same
     // arithmetic whether its sums were kept or are made now, so what the
     // cache held before never changes an answer (a bounded leg costing
     // still gives the unbounded one to the bit).
     static constexpr int kColumnLevels = 16;  // levels cached; deeper ones are summed each time
-    static constexpr int kColumnSets = 32;     // points remembered per thread: sets of two, by a hash
-    static constexpr int kColumnWays = 2;      //   of the point (a search leg samples up to ~13 points)
+    static constexpr int kColumnSets = 128;    // points remembered per thread: sets of two, by a hash
+    static constexpr int kColumnWays = 2;      //   of the point (a refined leg samples a hundred and more)
     struct Column {
         std::uint64_t model_id = 0;            // 0: empty
         double x_m = 0.0, y_m = 0.0;
