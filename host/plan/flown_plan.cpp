@@ -157,25 +157,19 @@ void record_held_forecast(PlannedMission& plan, const CurrentField& field) {
     plan.forecast_end_utc_s = end_utc_s;
     plan.forecast_one_step = field.first_time_utc_s() == end_utc_s;
     plan.forecast_held_from_waypoint.reset();
+    for (std::size_t k = 0; k < plan.route.size(); ++k) {
+        if (plan.route[k].plan.arrival_utc_s > end_utc_s) {
+            plan.forecast_held_from_waypoint = k;
+            break;
+        }
+    }
     if (plan.forecast_one_step) {
         // One time step: the forecast is steady, held for the whole mission
         // here and (forecast_hold_s at its largest) on board.
         plan.notes.push_back("the forecast has one time step (" + format_iso8601_utc(static_cast<std::int64_t>(end_utc_s)) +
                              ", a daily or monthly mean): its currents are held for the whole mission, by the plan and by "
                              "the onboard replanner (forecast_hold_s 31536000 in mission_plan.gpm, its largest)");
-        for (std::size_t k = 0; k < plan.route.size(); ++k) {
-            if (plan.route[k].plan.arrival_utc_s > end_utc_s) {
-                plan.forecast_held_from_waypoint = k;
-                break;
-            }
-        }
         return;
-    }
-    for (std::size_t k = 0; k < plan.route.size(); ++k) {
-        if (plan.route[k].plan.arrival_utc_s > end_utc_s) {
-            plan.forecast_held_from_waypoint = k;
-            break;
-        }
     }
     if (plan.forecast_held_from_waypoint) {
         plan.notes.push_back("the plan outlasts the forecast, which ends at " +

@@ -16,7 +16,7 @@ namespace glidepath {
 VehicleModel vehicle_model(const Mission& mission, bool current_correction);
 // vehicle_model as the plan's own predictions fly it (and a study's
 // cross-evaluation, so that a plan through its own member arrives when the
-// plan says): minute steps, and a flight held two days ends (flown_plan.cpp).
+// plan says): 20 s steps, and a flight held two days ends (flown_plan.cpp).
 VehicleModel plan_flight_vehicle(const Mission& mission, bool current_correction);
 
 // Flies `plan` through `space`'s field and rewrites its times, targets and

@@ -59,6 +59,12 @@ LegTime blocked(const GroundSpeed& speed) {
     return result;
 }
 
+// Table I's ceil(1/h) segments (dives) of a leg.
+long segment_count(const TravelSettings& settings) {
+    const double h = settings.segment_fraction > 0.0 && settings.segment_fraction <= 1.0 ? settings.segment_fraction : 1.0;
+    return static_cast<long>(std::ceil(1.0 / h - 1e-12));
+}
+
 bool held(SampleStatus status) {
     return status == SampleStatus::held_first_step || status == SampleStatus::held_last_step;
 }
@@ -144,8 +150,7 @@ LegTime travel_time_segment(const CurrentField& field, PlanePoint from, PlanePoi
 
 LegTime travel_time_glider(const CurrentField& field, PlanePoint from, PlanePoint to, const DiveProfile& profile,
                            double t_start_utc_s, const TravelSettings& settings, double limit_s) {
-    const double h = settings.segment_fraction > 0.0 && settings.segment_fraction <= 1.0 ? settings.segment_fraction : 1.0;
-    const long segments = static_cast<long>(std::ceil(1.0 / h - 1e-12));
+    const long segments = segment_count(settings);
     const double sx = (to.x_m - from.x_m) / static_cast<double>(segments);
     const double sy = (to.y_m - from.y_m) / static_cast<double>(segments);
     LegTime result;
@@ -218,8 +223,7 @@ LegTime leg_travel_time(const CurrentField& field, PlanePoint from, PlanePoint t
     // Until the last segment no profile is done, so none can bound another;
     // in the last, each finished profile bounds the ones after it. The
     // answer is the one profile after profile gives.
-    const double h = settings.segment_fraction > 0.0 && settings.segment_fraction <= 1.0 ? settings.segment_fraction : 1.0;
-    const long segments = static_cast<long>(std::ceil(1.0 / h - 1e-12));
+    const long segments = segment_count(settings);
     const double sx = (to.x_m - from.x_m) / static_cast<double>(segments);
     const double sy = (to.y_m - from.y_m) / static_cast<double>(segments);
     double t_s[kMaxDiveProfiles];
