@@ -6,7 +6,9 @@ set -euo pipefail
 what=${1:-host}
 host_packages=(cmake make g++ pkg-config libnetcdf-dev netcdf-bin libproj-dev proj-data
   doctest-dev libeigen3-dev libudunits2-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev zlib1g-dev liblz4-dev libxml2-utils
-  slurm-wlm munge python3 lighttpd)  # slurm-wlm, munge: the study tests start a one-node Slurm; python3 reads their JSON; lighttpd serves forecasts to the HTTP tests
+  slurm-wlm munge python3 lighttpd gmt-gshhg-low gmt-gshhg-high gmt-gshhg-full)
+# slurm-wlm, munge: the study tests start a one-node Slurm; python3 reads their JSON; lighttpd serves
+# forecasts to the HTTP tests; gmt-gshhg-*: GSHHG coastlines (ingest/gshhg_coastline.hpp), 56 MB
 cross_packages=(g++-aarch64-linux-gnu g++-arm-linux-gnueabihf qemu-user binutils-aarch64-linux-gnu
   binutils-arm-linux-gnueabihf)
 check_packages=(clang-14 libclang-rt-14-dev clang-tidy-14)
