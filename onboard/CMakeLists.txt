@@ -20,6 +20,7 @@ add_library(glidepath_onboard STATIC
   flight/dive_profiles.cpp
   flight/glider_flight.cpp
   flight/travel_time.cpp
+  search/coastline_clearance.cpp
   search/held_track_bound.cpp
   search/lattice_stencil.cpp
   search/planner.cpp

@@ -15,6 +15,7 @@ add_executable(onboard_tests
   onboard/ocean/forecast_error_estimate_test.cpp
   onboard/flight/glider_flight_test.cpp
   onboard/search/held_track_bound_test.cpp
+  onboard/search/coastline_clearance_test.cpp
   onboard/search/planner_test.cpp
   onboard/replan/replanner_test.cpp
   onboard/ocean/tile_current_model_test.cpp
@@ -69,6 +70,7 @@ if(NOT GLIDEPATH_ONBOARD_ONLY)
     host/ingest/terrain_following_levels_test.cpp
     host/ingest/cf_grid_mapping_test.cpp
     host/ingest/fvcom_mesh_test.cpp
+    host/ingest/gshhg_coastline_test.cpp
     host/common/atomic_file_test.cpp
     host/layering_test.cpp
     host/temporary_folder.cpp

@@ -125,6 +125,7 @@ const char* navigability_block_name(NavigabilityBlock block) {
         case NavigabilityBlock::land: return "land";
         case NavigabilityBlock::shallow_water: return "shallow_water";
         case NavigabilityBlock::restricted_area: return "restricted_area";
+        case NavigabilityBlock::coastline: return "coastline";
     }
     return "unknown";
 }

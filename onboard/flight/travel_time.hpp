@@ -41,6 +41,7 @@ enum class NavigabilityBlock : std::uint8_t {
     land,             // no water
     shallow_water,    // water shallower than min_dive_depth_m
     restricted_area,  // inside or on the boundary of a restricted area
+    coastline,        // within the clearance of a coastline (land the forecast's grid misses)
 };
 const char* navigability_block_name(NavigabilityBlock block);
 

@@ -30,6 +30,7 @@
 
 #include "base/current_field.hpp"
 #include "flight/dive_profiles.hpp"
+#include "search/coastline_clearance.hpp"
 #include "search/held_track_bound.hpp"
 #include "base/bucket_queue.hpp"
 #include "base/indexed_heap.hpp"
@@ -109,6 +110,7 @@ struct PlanRequest {
     double min_dive_depth_m = defaults::kMinDiveDepthM;  // cells shallower than this are unusable
     const RestrictedArea* areas = nullptr;
     std::size_t area_count = 0;
+    const Coastline* coastline = nullptr;  // cells near it are blocked (coastline_clearance.hpp); null: none
     const DiveProfileSet* profiles = nullptr;
     TravelSettings travel;
     SearchAlgorithm algorithm = SearchAlgorithm::astar;

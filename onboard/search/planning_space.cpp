@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "base/memory_carving.hpp"
+#include "search/coastline_clearance.hpp"
 #include "search/planner.hpp"
 
 namespace glidepath {
@@ -32,6 +33,7 @@ SampleStatus sample_status_of(NavigabilityBlock block) {
         case NavigabilityBlock::shallow_water: return SampleStatus::below_seabed;
         case NavigabilityBlock::none: return SampleStatus::ok;
         case NavigabilityBlock::land:
+        case NavigabilityBlock::coastline:
         case NavigabilityBlock::restricted_area: return SampleStatus::land;
     }
     return SampleStatus::land;
@@ -106,6 +108,13 @@ SpaceStatus PlanningSpace::build(const CurrentField& field, const PlanRequest& r
         }
     }
     mark_area_boundaries();
+    if (request.coastline != nullptr) {
+        const CellGrid grid{mask_x0_m_, mask_y0_m_, mask_spacing_m_, mask_nx_, mask_ny_};
+        for_each_cell_near_coastline(*request.coastline, grid, [this](std::uint32_t i, std::uint32_t j) {
+            std::uint8_t& cell = mask_[static_cast<std::size_t>(j) * mask_nx_ + i];
+            if (cell == static_cast<std::uint8_t>(NavigabilityBlock::none)) cell = static_cast<std::uint8_t>(NavigabilityBlock::coastline);
+        });
+    }
     status_ = SpaceStatus::ready;
     return status_;
 }

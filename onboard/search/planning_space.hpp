@@ -9,7 +9,8 @@
 // spacing on every side), each navigable or blocked by what makes it so:
 // outside the tile, land, water shallower than min_dive_depth_m, or a
 // restricted area (cells an area's boundary passes through are blocked too,
-// so no edge slips through a corner). Memory: one block handed to setup().
+// so no edge slips through a corner), or within the request's coastline
+// clearance (coastline_clearance.hpp). Memory: one block handed to setup().
 #pragma once
 
 #include <cstddef>

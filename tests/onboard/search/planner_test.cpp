@@ -792,3 +792,43 @@ TEST_CASE("capacity exceeded, budget exhausted and bad requests give their statu
         CHECK(t.plan(model, late, path.data(), 1).problem == PlanProblem::bad_parameters);
     }
 }
+
+TEST_CASE("an island thinner than a lattice cell on the straight line: crossed without its coastline, gone around with it") {
+    // A sand bar 16 km long and 300 m wide across the track, the kind of
+    // island a forecast's 8 km cells miss: the field has no land there.
+    const PlaneFunctionField field(uniform_flow(0.05, 0));
+    const std::vector<PlanePoint> bar = {{-150, -8000}, {150, -8000}, {150, 8000}, {-150, 8000}, {-150, -8000}};
+    const std::uint32_t starts[] = {0, static_cast<std::uint32_t>(bar.size())};
+    const double clearance_m = 1000.0;
+    const Coastline coast{bar.data(), starts, 1, clearance_m};
+    const DiveProfileSet profiles = single_profile();
+    PlanRequest r = request_for(profiles, PlanePoint{-30000, 0}, PlanePoint{30000, 0}, 40000, 20000, 2000, 2);
+    TestPlanner t;
+    std::vector<PlanWaypoint> path(4096);
+    const auto nearest_to_bar = [&](std::size_t count) {
+        double nearest = 1e300;
+        for (std::size_t k = 1; k < count; ++k) {
+            for (std::size_t e = 0; e + 1 < bar.size(); ++e) {
+                // The leg sampled every 10 m against each edge of the bar.
+                const PlanePoint a = path[k - 1].position, b = path[k].position;
+                const int n = static_cast<int>(distance(a, b) / 10.0) + 1;
+                for (int s = 0; s <= n; ++s) {
+                    const PlanePoint p{a.x_m + (b.x_m - a.x_m) * s / n, a.y_m + (b.y_m - a.y_m) * s / n};
+                    nearest = std::fmin(nearest, segment_box_distance(bar[e], bar[e + 1], p.x_m, p.y_m, p.x_m, p.y_m));
+                }
+            }
+        }
+        return nearest;
+    };
+    const PlanResult without = t.plan(field, r, path.data(), path.size());
+    REQUIRE(without.status == PlanStatus::reached);
+    const std::size_t straight = t.smooth_and_refine(path.data(), without.waypoint_count);
+    CHECK(nearest_to_bar(straight) < 10.0);  // straight through it (within a sample of its shore)
+    r.coastline = &coast;
+    const PlanResult with = t.plan(field, r, path.data(), path.size());
+    REQUIRE(with.status == PlanStatus::reached);
+    const std::size_t around = t.smooth_and_refine(path.data(), with.waypoint_count);
+    CHECK(nearest_to_bar(around) >= clearance_m - 10.0);
+    CHECK(with.path_length_m > 60000.0);
+    CHECK(path[around - 1].arrival_utc_s > 60000.0 / 0.35);
+}
