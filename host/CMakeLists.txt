@@ -34,6 +34,7 @@ add_library(glidepath_host STATIC
   ingest/tile_file.cpp
   ingest/tile_summary.cpp
   ingest/lz4_blocks.cpp
+  ingest/gshhg_coastline.cpp
   ingest/slocum_data_file.cpp
   ingest/slocum_dives.cpp
   model/gridded_current_model.cpp

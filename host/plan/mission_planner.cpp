@@ -182,6 +182,7 @@ void throw_unless_reached(const PlannedMission& plan, const PlanningSpace& space
                 const std::string why = block == NavigabilityBlock::shallow_water
                                             ? "in water shallower than " + std::to_string(m.min_dive_depth_m) + " m"
                                         : block == NavigabilityBlock::restricted_area ? "in a restricted area"
+                                        : block == NavigabilityBlock::coastline ? "within the coastline clearance"
                                         : block == NavigabilityBlock::land            ? "on land"
                                                                                       : "outside the forecast";
                 throw InputError(std::string(start ? "--start " : "--goal ") + describe_position(start ? *m.start : *m.goal) +

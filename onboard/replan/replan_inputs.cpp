@@ -58,11 +58,51 @@ const PlanKey kPlanKeys[] = {
     {"dac_memory_s", [](const MissionPlanFile& p) { return p.dac_memory_s; }, [](MissionPlanFile& p, double v) { p.dac_memory_s = v; }, 600.0, 365 * 86400.0, false},
     {"dac_noise_m_s", [](const MissionPlanFile& p) { return p.dac_noise_m_s; }, [](MissionPlanFile& p, double v) { p.dac_noise_m_s = v; }, 0.001, 1.0, false},
     {"dac_gate", [](const MissionPlanFile& p) { return p.dac_gate; }, [](MissionPlanFile& p, double v) { p.dac_gate = v; }, 1.0, 1000.0, false},
+    {"coastline_clearance_m", [](const MissionPlanFile& p) { return p.coastline_clearance_m; }, [](MissionPlanFile& p, double v) { p.coastline_clearance_m = v; }, 0.0, 100000.0, false},
+    {"coastline_tolerance_m", [](const MissionPlanFile& p) { return p.coastline_tolerance_m; }, [](MissionPlanFile& p, double v) { p.coastline_tolerance_m = v; }, 0.0, 10000.0, false},
 };
+
+constexpr std::uint32_t kCoastlinePairsPerLine = 5;
+
+// One coastline_source, coastline_line or coastline line into `plan` (and `coast`).
+ParseError parse_coastline_line(const TextLine& line, std::size_t line_number, MissionPlanFile& plan, CoastlineLines* coast) {
+    const char* key = line.words[0];
+    if (std::strcmp(key, "coastline_source") == 0) {
+        if (line.count != 2) return ParseError{line_number, "coastline_source needs one word"};
+        std::memcpy(plan.coastline_source, line.words[1], sizeof plan.coastline_source);
+        return ParseError{};
+    }
+    if (std::strcmp(key, "coastline_line") == 0) {
+        if (line.count != 1) return ParseError{line_number, "coastline_line takes no values"};
+        if (coast != nullptr) {
+            if (coast->line_count == coast->line_capacity) return ParseError{line_number, "more coastline lines than the replanner holds"};
+            coast->line_starts[coast->line_count + 1] = static_cast<std::uint32_t>(coast->point_count);
+            ++coast->line_count;
+        }
+        ++plan.coastline_lines;
+        return ParseError{};
+    }
+    if (plan.coastline_lines == 0) return ParseError{line_number, "coastline points before any coastline_line"};
+    if (line.count < 3 || line.count % 2 == 0) return ParseError{line_number, "coastline needs LAT LON pairs"};
+    for (int w = 1; w + 1 < line.count; w += 2) {
+        GeoPoint p;
+        if (!decimal_number(line.words[w], p.lat_deg) || !decimal_number(line.words[w + 1], p.lon_deg) ||
+            std::fabs(p.lat_deg) > 90.0 || std::fabs(p.lon_deg) > 360.0) {
+            return ParseError{line_number, "coastline needs LAT LON pairs (numbers, |LAT| <= 90)"};
+        }
+        if (coast != nullptr) {
+            if (coast->point_count == coast->point_capacity) return ParseError{line_number, "more coastline points than the replanner holds"};
+            coast->points[coast->point_count++] = p;
+            coast->line_starts[coast->line_count] = static_cast<std::uint32_t>(coast->point_count);
+        }
+        ++plan.coastline_points;
+    }
+    return ParseError{};
+}
 
 }  // namespace
 
-std::size_t format_mission_plan(const MissionPlanFile& plan, char* out, std::size_t capacity) {
+std::size_t format_mission_plan(const MissionPlanFile& plan, char* out, std::size_t capacity, const CoastlineLines* coast) {
     TextBuffer text(out, capacity);
     text.append("format glidepath-mission-plan-1\n# written by glidepath plan; keys documented in onboard/replan/replan_inputs.hpp\n");
     for (const PlanKey& key : kPlanKeys) text.append("%s %.10g\n", key.name, key.get(plan));
@@ -70,11 +110,29 @@ std::size_t format_mission_plan(const MissionPlanFile& plan, char* out, std::siz
         const MissionTarget& target = plan.targets[k];
         text.append("target %.6f %.6f %.0f\n", target.lat_deg, target.lon_deg, target.planned_utc_s);
     }
+    if (coast != nullptr && coast->line_count > 0) {
+        text.append("coastline_source %s\n", plan.coastline_source[0] != '\0' ? plan.coastline_source : "unnamed");
+        for (std::size_t line = 0; line < coast->line_count; ++line) {
+            text.append("coastline_line\n");
+            const std::uint32_t end = coast->line_starts[line + 1];
+            for (std::uint32_t k = coast->line_starts[line]; k < end; k += kCoastlinePairsPerLine) {
+                text.append("coastline");
+                for (std::uint32_t i = k; i < end && i < k + kCoastlinePairsPerLine; ++i) {
+                    text.append(" %.5f %.5f", coast->points[i].lat_deg, coast->points[i].lon_deg);
+                }
+                text.append("\n");
+            }
+        }
+    }
     return text.overflowed() ? 0 : text.size();
 }
 
-ParseError parse_mission_plan(const char* text, std::size_t size, MissionPlanFile& plan) {
+ParseError parse_mission_plan(const char* text, std::size_t size, MissionPlanFile& plan, CoastlineLines* coast) {
     plan = MissionPlanFile{};
+    if (coast != nullptr) {
+        coast->point_count = coast->line_count = 0;
+        if (coast->line_starts != nullptr && coast->line_capacity > 0) coast->line_starts[0] = 0;
+    }
     std::size_t pos = 0, line_number = 0;
     bool have_format = false;
     while (pos < size) {
@@ -98,6 +156,12 @@ ParseError parse_mission_plan(const char* text, std::size_t size, MissionPlanFil
             }
             if (plan.target_count == kMaxTargets) return ParseError{line_number, "more than 64 targets"};
             plan.targets[plan.target_count++] = target;
+            continue;
+        }
+        if (std::strncmp(key, "coastline", 9) == 0 && (key[9] == '\0' || std::strcmp(key + 9, "_line") == 0 ||
+                                                       std::strcmp(key + 9, "_source") == 0)) {
+            const ParseError e = parse_coastline_line(line, line_number, plan, coast);
+            if (!e.ok()) return e;
             continue;
         }
         double value = 0.0;

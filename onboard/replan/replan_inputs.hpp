@@ -26,6 +26,13 @@
 //   dac_history_dives 24 | dac_memory_s 172800 | dac_noise_m_s 0.04 | dac_gate 5
 //                                          the forecast-error estimate (forecast_error_estimate.hpp)
 //   target LAT LON PLANNED_UTC_S           subordinate targets in order; the last is the goal
+//   coastline_clearance_m 1000             a replan keeps this far off the coastline below (0: none)
+//   coastline_tolerance_m 50               how far the lines below may be from the true shore
+//                                          (their simplification): cells within clearance plus
+//                                          this are blocked (search/coastline_clearance.hpp)
+//   coastline_source GSHHG-2.3.7-f         where the lines came from (one word, for the log)
+//   coastline_line                         starts a coastline polyline; then its points,
+//   coastline LAT LON [LAT LON ...]        up to 5 pairs a line, in order
 //
 // Numbers are decimal, optionally with an exponent (1.5e3); hexadecimal,
 // inf and nan are refused.
@@ -45,8 +52,10 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "flight/dive_profiles.hpp"
 #include "base/mission_defaults.hpp"
+#include "base/text_lines.hpp"
+#include "base/transverse_mercator.hpp"
+#include "flight/dive_profiles.hpp"
 
 namespace glidepath {
 
@@ -86,6 +95,9 @@ struct MissionPlanFile {
     double dac_gate = defaults::kDacGate;
     MissionTarget targets[kMaxTargets];
     std::size_t target_count = 0;
+    double coastline_clearance_m = 0.0, coastline_tolerance_m = 0.0;
+    char coastline_source[kMaxWordBytes] = "";
+    std::size_t coastline_points = 0, coastline_lines = 0;  // counted as read, stored or not
 
     // The stencil an onboard replan uses.
     int replan_stencil_radius() const {
@@ -106,6 +118,16 @@ struct SurfacingState {
     double climb_to_m = 0.0, dive_to_m = 0.0;
 };
 
+// The coastline a mission plan file carries, in memory the caller owns:
+// line k is points[line_starts[k] .. line_starts[k + 1]).
+struct CoastlineLines {
+    GeoPoint* points = nullptr;
+    std::size_t point_capacity = 0;
+    std::uint32_t* line_starts = nullptr;  // line_capacity + 1 entries
+    std::size_t line_capacity = 0;
+    std::size_t point_count = 0, line_count = 0;
+};
+
 // Where parsing failed: the 1-based line, and a static description.
 struct ParseError {
     std::size_t line = 0;
@@ -113,11 +135,16 @@ struct ParseError {
     bool ok() const { return what == nullptr; }
 };
 
-// Parses a mission plan file held in memory (need not be NUL-terminated).
-[[nodiscard]] ParseError parse_mission_plan(const char* text, std::size_t size, MissionPlanFile& plan);
+// Parses a mission plan file held in memory (need not be NUL-terminated);
+// its coastline into `coast` when given (refused if it does not fit),
+// otherwise only counted.
+[[nodiscard]] ParseError parse_mission_plan(const char* text, std::size_t size, MissionPlanFile& plan,
+                                            CoastlineLines* coast = nullptr);
 // Writes `plan` as mission plan text, every key of the table the parser
-// reads and then the targets; returns the length, or 0 if it does not fit.
-std::size_t format_mission_plan(const MissionPlanFile& plan, char* out, std::size_t capacity);
+// reads, the targets, then `coast` if given; returns the length, or 0 if
+// it does not fit.
+std::size_t format_mission_plan(const MissionPlanFile& plan, char* out, std::size_t capacity,
+                                const CoastlineLines* coast = nullptr);
 // Parses surfacing state lines: the first five keys required, the dive's
 // optional (a group all or none), none twice.
 [[nodiscard]] ParseError parse_surfacing_state(const char* text, std::size_t size, SurfacingState& state);

@@ -158,7 +158,13 @@ public:
     // The same with no history: the state's dive alone.
     [[nodiscard]] ReplanResult replan(const tile::Tile& tile, const MissionPlanFile& plan, const SurfacingState& state);
 
+    // The coastline every replan keeps its clearance from, in the tile's
+    // plane (the mission plan file's, converted; must outlive the replans);
+    // null: none.
+    void set_coastline(const Coastline* coastline) { coastline_ = coastline; }
+
 private:
+    const Coastline* coastline_ = nullptr;
     // replan() through the forecast model made from `tile`.
     ReplanResult replan_through(const tile::Tile& tile, const TileCurrentModel& forecast, const MissionPlanFile& plan,
                                 const SurfacingState& state, DacHistory& history, const CurrentGotoList* current);

@@ -69,7 +69,14 @@ using namespace glidepath;
 
 namespace {
 
-char g_plan_text[64 * 1024];
+// The mission plan with its coastline (about 20 bytes a point).
+char g_plan_text[1024 * 1024];
+constexpr std::size_t kMaxCoastlinePoints = 40000, kMaxCoastlineLines = 4000;
+GeoPoint g_coastline_geo[kMaxCoastlinePoints];
+PlanePoint g_coastline_plane[kMaxCoastlinePoints];
+std::uint32_t g_coastline_starts[kMaxCoastlineLines + 1];
+CoastlineLines g_coastline_lines{g_coastline_geo, kMaxCoastlinePoints, g_coastline_starts, kMaxCoastlineLines};
+Coastline g_coastline;
 char g_state_text[4 * 1024];
 char g_goto_text[8 * 1024];
 char g_yo_text[2 * 1024];
@@ -156,7 +163,8 @@ int parse_options(int argc, char** argv, Options& o) {
 int read_plan_and_state(const Options& o, long& state_size) {
     const long plan_size = read_whole_file(o.plan, g_plan_text, sizeof g_plan_text);
     if (plan_size < 0) return fail(o, kBadPlan, "cannot read the mission plan file");
-    const ParseError plan_error = parse_mission_plan(g_plan_text, static_cast<std::size_t>(plan_size), g_plan);
+    const ParseError plan_error =
+        parse_mission_plan(g_plan_text, static_cast<std::size_t>(plan_size), g_plan, &g_coastline_lines);
     if (!plan_error.ok()) {
         char reason[200];
         TextBuffer(reason, sizeof reason).append("mission plan line %zu: %s", plan_error.line, plan_error.what);
@@ -359,6 +367,10 @@ int write_outputs(const Options& o, const ReplanResult& result, const tile::Tile
                 e.newest_profile_known ? "flown" : "mission_range(state lacks climb_to_m/dive_to_m)");
     if (history_note[0] != '\0') text.append(" dac_history=\"%s\"", history_note);
     text.append(" displaced=%zu", result.displaced_count);
+    if (g_coastline_lines.line_count > 0) {
+        text.append(" coastline=%s:%zu_points,clear_m:%.0f", g_plan.coastline_source, g_coastline_lines.point_count,
+                    g_plan.coastline_clearance_m);
+    }
     if (result.list_when_wpt_dist_m > 0.0) text.append(" list_when_wpt_dist=%.0f", result.list_when_wpt_dist_m);
     if (result.region_margin_m > g_plan.region_margin_m) {
         // No route within the plan's margin: the area was grown.
@@ -419,6 +431,13 @@ int main(int argc, char** argv) {
     const std::size_t current_count = read_flown_goto_list(o.out, o.goto_name, g_existing_goto, sizeof g_existing_goto,
                                                            g_current_geo, kMaxReplanWaypoints, g_current_radius_m);
     for (std::size_t k = 0; k < current_count; ++k) g_current_plane[k] = frame.forward(g_current_geo[k]);
+    // The mission's coastline into the tile's plane: every replan keeps its clearance.
+    if (g_coastline_lines.line_count > 0) {
+        for (std::size_t k = 0; k < g_coastline_lines.point_count; ++k) g_coastline_plane[k] = frame.forward(g_coastline_geo[k]);
+        g_coastline = Coastline{g_coastline_plane, g_coastline_starts, g_coastline_lines.line_count,
+                                g_plan.coastline_clearance_m + g_plan.coastline_tolerance_m};
+        g_replanner.set_coastline(&g_coastline);
+    }
     // The yo being flown: the state's climb-to/dive-to, else the mission's range.
     const CurrentGotoList current{g_current_plane, current_count, g_state.has_profile ? g_state.climb_to_m : g_plan.dive.min_depth_m,
                                   g_state.has_profile ? g_state.dive_to_m : g_plan.dive.max_depth_m, g_current_radius_m};
@@ -448,7 +467,7 @@ int main(int argc, char** argv) {
     (void)clock_gettime(CLOCK_MONOTONIC, &ended);
     const double compute_s = static_cast<double>(ended.tv_sec - started.tv_sec) + 1e-9 * (ended.tv_nsec - started.tv_nsec);
     if (result.status == ReplanStatus::no_target_left) return fail(o, kNoTarget, "no reachable subordinate target left");
-    if (result.status == ReplanStatus::bad_request) return fail(o, kBadRequest, "the fix is outside the tile, on land or in too shallow water");
+    if (result.status == ReplanStatus::bad_request) return fail(o, kBadRequest, "the fix is outside the tile, on land, in too shallow water or within the coastline clearance");
     if (result.status == ReplanStatus::capacity_exceeded) return fail(o, kBadRequest, "the replanning area exceeds the configured capacity");
     if (result.status == ReplanStatus::internal_error) return fail(o, kInternal, "internal error: a broken invariant (see stderr)");
     char window_note[160];
