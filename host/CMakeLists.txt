@@ -42,11 +42,13 @@ add_library(glidepath_host STATIC
   plan/mission.cpp
   plan/flown_plan.cpp
   plan/mission_planner.cpp
+  plan/mission_coastline.cpp
   plan/region_growth.cpp
   plan/onboard_mission_plan.cpp
   plan/route_lists.cpp
   sim/glider_simulator.cpp
   sim/progress_watch.cpp
+  sim/coastline_grounding.cpp
   sim/mission_simulation.cpp
   sim/truth_perturbation.cpp
   sim/dive_replay.cpp

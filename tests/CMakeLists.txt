@@ -54,6 +54,7 @@ if(NOT GLIDEPATH_ONBOARD_ONLY)
     host/model/gridded_current_model_test.cpp
     host/plan/plan_test.cpp
     host/plan/region_growth_test.cpp
+    host/plan/coastline_plan_test.cpp
     host/sim/glider_simulator_test.cpp
     host/sim/mission_simulation_test.cpp
     host/sim/truth_perturbation_test.cpp

@@ -147,6 +147,19 @@ std::string plan_json(const PlannedMission& plan, const PlanContext& context) {
         {"unsmoothed_path_length_m", plan.search.path_length_m},
         {"used_forecast_beyond_its_end", plan.forecast_held_from_waypoint.has_value()},
         {"forecast_one_step", plan.forecast_one_step},
+        {"coastline",
+         plan.coastline.used
+             ? nlohmann::json{{"used", true},
+                              {"source", "GSHHG"},
+                              {"version", plan.coastline.version},
+                              {"resolution", std::string(1, plan.coastline.resolution)},
+                              {"file", plan.coastline.path},
+                              {"clearance_m", plan.coastline.clearance_m},
+                              {"simplified_to_m", plan.coastline.tolerance_m},
+                              {"lines", plan.coastline.line_count()},
+                              {"points", plan.coastline.plane_points.size()},
+                              {"points_read", plan.coastline.points_read}}
+             : nlohmann::json{{"used", false}, {"why", plan.coastline.description}}},
         {"forecast_held_from_waypoint", plan.forecast_held_from_waypoint ? nlohmann::json(*plan.forecast_held_from_waypoint)
                                                                          : nlohmann::json()},
         {"waypoints", waypoints},

@@ -253,7 +253,7 @@ Mission parse_mission_text(const std::string& text, const std::string& path) {
     const toml::table root = parse_toml(text, path);
     Mission m;
     const TableReader top(root, path, "");
-    top.only({"mission", "glider", "dive", "graph", "interpolation", "region", "restricted_areas", "output", "tiles"});
+    top.only({"mission", "glider", "dive", "graph", "interpolation", "region", "restricted_areas", "coastline", "output", "tiles"});
 
     const TableReader mission(subtable(root, "mission", path), path, "mission.");
     mission.only({"start", "goal", "depart"});
@@ -265,6 +265,16 @@ Mission parse_mission_text(const std::string& text, const std::string& path) {
     read_dive(root, path, m);
     read_graph_and_interpolation(root, path, m);
     read_region_and_areas(root, path, m);
+    const TableReader coastline(subtable(root, "coastline", path), path, "coastline.");
+    coastline.only({"source", "clearance_m"});
+    if (auto source = coastline.text("source")) {
+        if (source->empty()) throw InputError(coastline.name("source") + " is empty (give \"auto\", f, h, i, l, c, \"none\" or a file)");
+        m.coastline_source = *source;
+    }
+    coastline.number("clearance_m", m.coastline_clearance_m);
+    if (!(m.coastline_clearance_m >= 0.0 && m.coastline_clearance_m <= 50000.0)) {
+        throw InputError(coastline.name("clearance_m") + " must be between 0 and 50000 m");
+    }
     read_output_and_tiles(root, path, m);
     return m;
 }

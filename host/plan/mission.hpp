@@ -14,6 +14,7 @@
 #include "flight/glider_flight.hpp"
 #include "base/mission_defaults.hpp"
 #include "ingest/forecast_loading.hpp"
+#include "plan/mission_coastline.hpp"
 #include "search/planner.hpp"
 
 namespace glidepath {
@@ -75,6 +76,9 @@ struct Mission {
     double region_margin_km = defaults::kRegionMarginKm;
     // [[restricted_areas]]
     std::vector<NamedPolygon> restricted_areas;
+    // [coastline] (plan/mission_coastline.hpp): "auto", f/h/i/l/c, "none" or a GSHHG file
+    std::string coastline_source = "auto";
+    double coastline_clearance_m = kDefaultCoastlineClearanceM;
     // [output]
     double waypoint_radius_m = defaults::kWaypointRadiusM;
     double subordinate_target_spacing_km = defaults::kSubordinateTargetSpacingKm;

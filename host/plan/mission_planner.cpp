@@ -182,7 +182,7 @@ void throw_unless_reached(const PlannedMission& plan, const PlanningSpace& space
                 const std::string why = block == NavigabilityBlock::shallow_water
                                             ? "in water shallower than " + std::to_string(m.min_dive_depth_m) + " m"
                                         : block == NavigabilityBlock::restricted_area ? "in a restricted area"
-                                        : block == NavigabilityBlock::coastline ? "within the coastline clearance"
+                                        : block == NavigabilityBlock::coastline ? "within " + fixed_text(m.coastline_clearance_m, 0) + " m of the coastline ([coastline] clearance_m)"
                                         : block == NavigabilityBlock::land            ? "on land"
                                                                                       : "outside the forecast";
                 throw InputError(std::string(start ? "--start " : "--goal ") + describe_position(start ? *m.start : *m.goal) +
@@ -241,6 +241,8 @@ void relink(PlannedMission& plan) {
     plan.request.areas = plan.areas.data();
     plan.request.area_count = plan.areas.size();
     plan.request.profiles = &plan.profiles;
+    plan.coastline_view = plan.coastline.view();
+    plan.request.coastline = plan.coastline.used ? &plan.coastline_view : nullptr;
 }
 
 PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_field, const Mission& input) {
@@ -271,6 +273,20 @@ PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_
     r.depart_utc_s = static_cast<double>(*m.depart_utc_s);
 
     set_region(plan, frame, h);
+    // The coastline over the whole tile (a grown region, and the onboard
+    // replans, stay inside it).
+    plan.coastline = mission_coastline(m.coastline_source, m.coastline_clearance_m, frame, PlanePoint{h.origin_x_m, h.origin_y_m},
+                                       PlanePoint{h.origin_x_m + (h.nx - 1) * h.spacing_m, h.origin_y_m + (h.ny - 1) * h.spacing_m});
+    plan.coastline_view = plan.coastline.view();
+    r.coastline = plan.coastline.used ? &plan.coastline_view : nullptr;
+    if (plan.coastline.used) {
+        plan.notes.push_back("coastline: " + plan.coastline.description + ", " + std::to_string(plan.coastline.plane_points.size()) +
+                             " points over the tile (simplified to " + fixed_text(plan.coastline.tolerance_m, 0) +
+                             " m); every route keeps " + fixed_text(plan.coastline.clearance_m, 0) +
+                             " m off it ([coastline] clearance_m), in the plan and in every onboard replan");
+    } else {
+        plan.notes.push_back("coastline: " + plan.coastline.description);
+    }
 
     // Lattice: by default the forecast's own spacing (at least 1 km, at most
     // 5 km) and 32 directions; see docs/planning.md for the convergence study.

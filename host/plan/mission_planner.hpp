@@ -62,6 +62,8 @@ struct PlannedMission {
     DiveProfileSet profiles;
     std::vector<PlanePoint> area_vertices;    // restricted areas in plane metres (request.areas points here)
     std::vector<RestrictedArea> areas;
+    MissionCoastline coastline;   // GSHHG shoreline over the tile (coastline.used: any)
+    Coastline coastline_view;     // request.coastline points here when used
     PlanResult search;
     std::vector<RouteWaypoint> unsmoothed, route;
     std::vector<RouteWaypoint> subordinate_targets;

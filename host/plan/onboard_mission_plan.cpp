@@ -1,6 +1,7 @@
 #include "plan/onboard_mission_plan.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <vector>
 
 #include "common/input_error.hpp"
@@ -45,12 +46,26 @@ MissionPlanFile onboard_mission_plan(const PlannedMission& plan) {
     for (const RouteWaypoint& t : plan.subordinate_targets) {
         file.targets[file.target_count++] = MissionTarget{t.geo.lat_deg, t.geo.lon_deg, t.plan.arrival_utc_s};
     }
+    if (plan.coastline.used) {
+        file.coastline_clearance_m = plan.coastline.clearance_m;
+        file.coastline_tolerance_m = plan.coastline.tolerance_m;
+        std::snprintf(file.coastline_source, sizeof file.coastline_source, "%s", plan.coastline.source_word.c_str());
+        file.coastline_points = plan.coastline.plane_points.size();
+        file.coastline_lines = plan.coastline.line_count();
+    }
     return file;
 }
 
 std::string onboard_mission_plan_text(const PlannedMission& plan) {
-    std::vector<char> text(4096 + 64 * kMaxTargets);
-    const std::size_t size = format_mission_plan(onboard_mission_plan(plan), text.data(), text.size());
+    // The coastline goes with the plan: the replanner keeps the same clearance.
+    std::vector<GeoPoint> points;
+    for (const GeoPosition& g : plan.coastline.geo_points) points.push_back(GeoPoint{g.lat_deg, g.lon_deg});
+    std::vector<std::uint32_t> starts = plan.coastline.line_starts;
+    CoastlineLines coast{points.data(), points.size(), starts.data(), plan.coastline.line_count(), points.size(),
+                         plan.coastline.line_count()};
+    std::vector<char> text(4096 + 64 * kMaxTargets + 40 * points.size() + 32 * coast.line_count);
+    const std::size_t size = format_mission_plan(onboard_mission_plan(plan), text.data(), text.size(),
+                                                 plan.coastline.used ? &coast : nullptr);
     if (size == 0) throw InternalError("the mission plan text does not fit its buffer");
     return std::string(text.data(), size);
 }

@@ -11,6 +11,7 @@
 #include "common/utc_time.hpp"
 #include "plan/onboard_mission_plan.hpp"
 #include "replan/replanner.hpp"
+#include "sim/coastline_grounding.hpp"
 #include "tiles/tile_frame.hpp"
 
 namespace glidepath {
@@ -55,7 +56,9 @@ MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile&
     sim.planning_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     sim.depart_utc_s = forecast_plan.request.depart_utc_s;
     const PlanePoint start = forecast_plan.request.start, goal = forecast_plan.request.goal;
-    const CurrentField& ocean = truth_field.field();
+    // The truth runs aground on the coastline the plans keep clear of.
+    const CoastlineGroundedField grounded(truth_field.field(), forecast_plan.coastline_view);
+    const CurrentField& ocean = forecast_plan.coastline.used ? static_cast<const CurrentField&>(grounded) : truth_field.field();
 
     GliderModel glider = model;
     // The glider the mission describes (the plans assume the same).
@@ -73,12 +76,21 @@ MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile&
     // (c): the onboard replanner, fed what the binary is fed.
     const std::string plan_text = onboard_mission_plan_text(forecast_plan);
     MissionPlanFile plan_file;
-    const ParseError parsed = parse_mission_plan(plan_text.data(), plan_text.size(), plan_file);
+    std::vector<GeoPoint> coast_geo(forecast_plan.coastline.plane_points.size());
+    std::vector<std::uint32_t> coast_starts(forecast_plan.coastline.line_count() + 1);
+    CoastlineLines coast_lines{coast_geo.data(), coast_geo.size(), coast_starts.data(), forecast_plan.coastline.line_count()};
+    const ParseError parsed = parse_mission_plan(plan_text.data(), plan_text.size(), plan_file, &coast_lines);
     if (!parsed.ok()) throw InternalError(std::string("the mission plan text does not parse: ") + parsed.what);
     std::vector<std::uint8_t> memory(Replanner::required_bytes(plan_file));
     Replanner replanner;
     if (replanner.setup(memory.data(), memory.size(), plan_file) != Status::ok) throw InternalError("replanner set-up failed");
     const TransverseMercator frame = tile_frame(fh);
+    // As glidepath-onboard does: the plan file's coastline into the tile's plane.
+    std::vector<PlanePoint> coast_plane;
+    for (std::size_t k = 0; k < coast_lines.point_count; ++k) coast_plane.push_back(frame.forward(coast_geo[k]));
+    const Coastline replan_coast{coast_plane.data(), coast_starts.data(), coast_lines.line_count,
+                                 plan_file.coastline_clearance_m + plan_file.coastline_tolerance_m};
+    if (coast_lines.line_count > 0) replanner.set_coastline(&replan_coast);
     std::size_t replans_so_far = 0;
     DacHistory history;  // what glidepath-onboard keeps in replan.dac_history between surfacings
     const ReplanCallback replan = [&](const SurfacingReport& report, std::string& note) -> std::optional<GotoPlan> {
