@@ -34,7 +34,7 @@ struct PlanOptions {
     std::vector<std::string> inputs;
     std::string out, mission_file, glider_file, start_from_glider, start, goal, depart, region, method, depth_method, time_method, u_name, v_name;
     std::optional<std::size_t> realization;
-    std::string depart_sweep, speed_sweep, algorithm;
+    std::string depart_sweep, speed_sweep, algorithm, coastline;
     // Unset unless given; a given value is checked like any other.
     std::optional<double> speed_m_s, spacing_m, tile_spacing_m, extra_time_s, max_compute_s, search_weight;
     std::optional<int> stencil_radius, max_waypoints;
@@ -54,6 +54,7 @@ Mission mission_from(const PlanOptions& options) {
     if (!options.start.empty()) m.start = parse_position(options.start, "--start");
     if (!options.goal.empty()) m.goal = parse_position(options.goal, "--goal");
     if (!options.depart.empty()) m.depart_utc_s = parse_iso8601_utc(options.depart, "--depart");
+    if (!options.coastline.empty()) m.coastline_source = options.coastline;
     // Numeric flags: a value outside its range is refused, never ignored.
     const auto in_range = check_in_range;
     if (options.speed_m_s) {
@@ -246,6 +247,9 @@ void add_plan_command(CLI::App& app) {
     c->add_option("--start", o->start, "start LAT,LON (decimal degrees)");
     c->add_option("--goal", o->goal, "goal LAT,LON (decimal degrees)");
     c->add_option("--depart", o->depart, "departure, ISO 8601 UTC");
+    c->add_option("--coastline", o->coastline,
+                  "GSHHG coastline the route keeps [coastline] clearance_m off: auto (the finest installed), f, h, i, l, c, "
+                  "none, or a binned_GSHHS_?.nc file (default: the mission file's, auto)");
     c->add_option("--speed", o->speed_m_s, "glider speed through the water, m/s (default 0.3)");
     c->add_option("--realization", o->realization, "ensemble netCDF: the member to plan with (realization dimension, from 0)");
     c->add_option("--region", o->region, "S,W,N,E: the planning area (default: start-goal box + margin)");

@@ -33,6 +33,7 @@ struct SimOptions {
     std::vector<std::string> truth, forecast;
     std::string mission_file, glider_file, out, depart, perturb_truth;
     std::optional<double> surface_hours, drift_minutes, vertical_speed_m_s, speed_m_s;  // default: the mission file's
+    std::string coastline;  // default: the mission file's
     double dt_s = 10.0, max_days = 30.0;
     // The harness glider's own estimate errors (host/sim/glider_simulator.hpp).
     std::optional<double> dr_speed_error, compass_bias_deg, drift_in_dac;  // default: the mission's (or glider file's)
@@ -142,6 +143,7 @@ std::string sim_svg(const MissionSimulation& sim, const LoadedTile& truth, const
 
 void run_sim(const SimOptions& o) {
     Mission mission = read_mission_file(o.mission_file);
+    if (!o.coastline.empty()) mission.coastline_source = o.coastline;
     if (!o.glider_file.empty()) apply_glider_file(o.glider_file, mission);
     // Flags override the mission (and glider) file, for the plans and the glider alike.
     if (!o.depart.empty()) mission.depart_utc_s = parse_iso8601_utc(o.depart, "--depart");
@@ -235,6 +237,9 @@ void add_sim_command(CLI::App& app) {
     c->add_option("--out,-o", o->out, "output folder (replaced whole on success)")->required();
     c->add_option("--depart", o->depart, "departure, ISO 8601 UTC (default: the mission file's)");
     c->add_option("--speed", o->speed_m_s, "glider speed through the water, m/s (default: the mission file's)");
+    c->add_option("--coastline", o->coastline,
+                  "GSHHG coastline (auto, f, h, i, l, c, none or a file): the plans and replans keep clear of it and "
+                  "the truth runs aground on it (default: the mission file's, auto)");
     c->add_option("--surface-hours", o->surface_hours, "surfacing timer (default: [glider] surface_interval_h, 4)");
     c->add_option("--drift-minutes", o->drift_minutes, "time at the surface each surfacing (default: [glider] surface_time_min, 15)");
     c->add_option("--vertical-speed", o->vertical_speed_m_s, "dive and climb rate, m/s (default: [glider] vertical_speed_m_s, 0.15)");

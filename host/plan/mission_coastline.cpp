@@ -5,6 +5,7 @@
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <sys/stat.h>
 
 #include "common/input_error.hpp"
 #include "ingest/gshhg_coastline.hpp"
@@ -103,6 +104,11 @@ MissionCoastline load(const std::string& source, double clearance_m, const Trans
         path = *file;
     } else {
         path = source;
+        struct stat info {};
+        if (::stat(path.c_str(), &info) != 0 || !S_ISREG(info.st_mode)) {
+            throw InputError("coastline source \"" + source + "\" ([coastline] source or --coastline): no such file; give auto, f, "
+                             "h, i, l, c, none or a GSHHG binned_GSHHS_?.nc file");
+        }
     }
     if (!(clearance_m >= 0.0 && clearance_m <= 50000.0)) {
         throw InputError("[coastline] clearance_m " + std::to_string(clearance_m) + ": must be between 0 and 50000 m");

@@ -12,7 +12,11 @@ using namespace glidepath;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     static MissionPlanFile plan;  // large (64 targets): kept off the stack
-    const ParseError error = parse_mission_plan(reinterpret_cast<const char*>(data), size, plan);
+    // A small coastline store, so that its capacity limits are met too.
+    static GeoPoint points[64];
+    static std::uint32_t starts[9];
+    CoastlineLines coast{points, 64, starts, 8};
+    const ParseError error = parse_mission_plan(reinterpret_cast<const char*>(data), size, plan, &coast);
     if (!error.ok()) {
         FUZZ_CHECK(error.what != nullptr);  // line 0: the file had no line at all
         return 0;
@@ -23,6 +27,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (std::size_t k = 0; k < plan.target_count; ++k) {
         FUZZ_CHECK(std::fabs(plan.targets[k].lat_deg) <= 90.0 && std::isfinite(plan.targets[k].lon_deg));
     }
+    FUZZ_CHECK(coast.point_count <= 64 && coast.line_count <= 8 && coast.point_count == plan.coastline_points);
+    for (std::size_t line = 0; line < coast.line_count; ++line) {
+        FUZZ_CHECK(starts[line] <= starts[line + 1] && starts[line + 1] <= coast.point_count);
+    }
+    for (std::size_t k = 0; k < coast.point_count; ++k) FUZZ_CHECK(std::fabs(points[k].lat_deg) <= 90.0);
     const std::size_t bytes = Replanner::required_bytes(plan);
     if (bytes > (std::size_t{64} << 20)) return 0;  // the onboard binary would reserve it; the harness does not
     std::vector<std::uint8_t> memory(bytes);

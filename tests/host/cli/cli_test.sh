@@ -181,6 +181,16 @@ for flag in "--max-days 0:0.01 and 365 days" "--dt 0:0.1 and 600 s" "--surface-h
 done
 [ -e "$work/sim_out" ] && fail "a refused sim left an output folder"
 printf '[glider]\nsurface_interval_h = 0\n' >"$work/surf.toml"
+# Coastlines: a source that is nothing, a file that is not a shoreline, a clearance out of range.
+expect 2 'coastline source "nowhere.nc" ([coastline] source or --coastline): no such file' -- "${plan[@]}" --coastline nowhere.nc --out "$work/out"
+if [ -e /usr/share/gmt-gshhg/binned_border_l.nc ]; then
+  expect 2 "binned_border_l.nc: variable 'Embedded_node_levels_in_a_bin' missing: not a GSHHG binned shoreline file" -- \
+    "${plan[@]}" --coastline /usr/share/gmt-gshhg/binned_border_l.nc --out "$work/out"
+fi
+printf '[coastline]\nclearance_m = -5\n' >"$work/coast.toml"
+expect 2 "'coastline.clearance_m' must be between 0 and 50000 m" -- "${plan[@]}" --mission "$work/coast.toml" --out "$work/out"
+printf '[coastline]\nradius = 5\n' >"$work/coast.toml"
+expect 2 "unknown key 'coastline.radius'" -- "${plan[@]}" --mission "$work/coast.toml" --out "$work/out"
 expect 2 "'glider.surface_interval_h' must be above 0" -- "${plan[@]}" --mission "$work/surf.toml" --out "$work/out"
 [ "$(snapshot)" = "$before" ] || fail "a failed plan changed the earlier outputs"
 ls "$work" | grep -qE '\.(tmp|old)-' && fail "a temporary output folder was left behind"

@@ -185,6 +185,63 @@ TEST_CASE("garbled state lines and mission plans are refused with the line") {
     CHECK(p.target_count == 3);
 }
 
+TEST_CASE("a mission plan's coastline: written and read back, counted without storage, its bad lines refused with the line") {
+    const std::string base = plan_text();
+    MissionPlanFile p;
+    REQUIRE(parse_mission_plan(base.data(), base.size(), p).ok());
+    p.coastline_clearance_m = 800;
+    p.coastline_tolerance_m = 40;
+    std::snprintf(p.coastline_source, sizeof p.coastline_source, "GSHHG-2.3.7-f");
+    GeoPoint points[8] = {{43.9, -60.1}, {43.91, -60.0}, {43.92, -59.9}, {43.93, -59.8}, {43.94, -59.7},
+                          {43.95, -59.6}, {44.0, -59.0}, {44.1, -59.1}};
+    std::uint32_t starts[3] = {0, 6, 8};
+    const CoastlineLines written{points, 8, starts, 2, 8, 2};
+    char text[8192];
+    const std::size_t size = format_mission_plan(p, text, sizeof text, &written);
+    REQUIRE(size > 0);
+    GeoPoint back[8];
+    std::uint32_t back_starts[3];
+    CoastlineLines read{back, 8, back_starts, 2};
+    MissionPlanFile q;
+    REQUIRE(parse_mission_plan(text, size, q, &read).ok());
+    CHECK(q.coastline_clearance_m == 800);
+    CHECK(q.coastline_tolerance_m == 40);
+    CHECK(std::strcmp(q.coastline_source, "GSHHG-2.3.7-f") == 0);
+    REQUIRE(read.line_count == 2);
+    REQUIRE(read.point_count == 8);
+    CHECK(back_starts[0] == 0);
+    CHECK(back_starts[1] == 6);  // six points over two text lines of at most five
+    CHECK(back_starts[2] == 8);
+    for (int k = 0; k < 8; ++k) {
+        CHECK(back[k].lat_deg == doctest::Approx(points[k].lat_deg).epsilon(1e-9));
+        CHECK(back[k].lon_deg == doctest::Approx(points[k].lon_deg).epsilon(1e-9));
+    }
+    // Without storage the lines are only counted.
+    REQUIRE(parse_mission_plan(text, size, q).ok());
+    CHECK(q.coastline_points == 8);
+    CHECK(q.coastline_lines == 2);
+    // Too many for the storage given: refused, naming it.
+    GeoPoint small[4];
+    CoastlineLines too_small{small, 4, back_starts, 2};
+    const ParseError full = parse_mission_plan(text, size, q, &too_small);
+    CHECK(std::strcmp(full.what, "more coastline points than the replanner holds") == 0);
+    // Points before a line, an odd count, a latitude beyond 90.
+    const struct { const char* line; const char* what; } bad[] = {
+        {"coastline 43.9 -60.1\n", "coastline points before any coastline_line"},
+        {"coastline_line\ncoastline 43.9 -60.1 44.0\n", "coastline needs LAT LON pairs"},
+        {"coastline_line\ncoastline 93.9 -60.1\n", "coastline needs LAT LON pairs (numbers, |LAT| <= 90)"},
+        {"coastline_line 3\n", "coastline_line takes no values"},
+    };
+    for (const auto& b : bad) {
+        const std::string t = base + b.line;
+        const ParseError e = parse_mission_plan(t.data(), t.size(), q, &read);
+        INFO(b.line);
+        REQUIRE_FALSE(e.ok());
+        CHECK(std::strcmp(e.what, b.what) == 0);
+        CHECK(e.line > 1);
+    }
+}
+
 namespace {
 
 int g_recorded_asserts = 0;
