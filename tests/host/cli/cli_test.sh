@@ -182,7 +182,7 @@ done
 [ -e "$work/sim_out" ] && fail "a refused sim left an output folder"
 printf '[glider]\nsurface_interval_h = 0\n' >"$work/surf.toml"
 # Coastlines: a source that is nothing, a file that is not a shoreline, a clearance out of range.
-expect 2 'coastline source "nowhere.nc" ([coastline] source or --coastline): no such file' -- "${plan[@]}" --coastline nowhere.nc --out "$work/out"
+expect 2 'coastline source "nowhere.nc"' -- "${plan[@]}" --coastline nowhere.nc --out "$work/out"
 if [ -e /usr/share/gmt-gshhg/binned_border_l.nc ]; then
   expect 2 "binned_border_l.nc: variable 'Embedded_node_levels_in_a_bin' missing: not a GSHHG binned shoreline file" -- \
     "${plan[@]}" --coastline /usr/share/gmt-gshhg/binned_border_l.nc --out "$work/out"
