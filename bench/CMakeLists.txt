@@ -34,3 +34,8 @@ if(NOT CMAKE_CROSSCOMPILING)
   add_library(qemu_instruction_count MODULE qemu_instruction_count.cpp)
   set_target_properties(qemu_instruction_count PROPERTIES PREFIX "lib")
 endif()
+
+if(NOT GLIDEPATH_ONBOARD_ONLY)
+  add_executable(coastline_bench coastline_bench.cpp)
+  target_link_libraries(coastline_bench PRIVATE glidepath_host)
+endif()

@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "common/utc_time.hpp"
+#include "ingest/gshhg_coastline.hpp"
+#include "tiles/tile_frame.hpp"
 
 namespace glidepath {
 
@@ -72,6 +74,58 @@ void draw_land(std::ostringstream& svg, const MapFrame& m, const LoadedTile& til
     }
     svg << "</g>\n";
 
+}
+
+// The GSHHG coast the plan kept clear of, at the resolution the map's width
+// calls for (the plan's own file where that one is not installed): land
+// filled from the closed rings (even-odd), the shoreline drawn over it,
+// both clipped to the map. Returns the resolution drawn, or 0.
+char draw_coastline(std::ostringstream& svg, const MapFrame& m, const PlannedMission& plan, const TransverseMercator& frame) {
+    if (!plan.coastline.used) return 0;
+    const PlanRequest& r = m.r;
+    const double width_km = (r.region_max.x_m - r.region_min.x_m) / 1000.0;
+    const char wanted = gshhg_resolution_for_extent(width_km);
+    const std::string directory = plan.coastline.path.substr(0, plan.coastline.path.find_last_of('/'));
+    const std::string path = find_gshhg_file(wanted, directory).value_or(plan.coastline.path);
+    GeoBox box{90.0, 1e9, -90.0, -1e9};
+    for (int k = 0; k <= 16; ++k) {
+        const double f = k / 16.0;
+        const double x = r.region_min.x_m + f * (r.region_max.x_m - r.region_min.x_m);
+        const double y = r.region_min.y_m + f * (r.region_max.y_m - r.region_min.y_m);
+        for (const PlanePoint p : {PlanePoint{x, r.region_min.y_m}, PlanePoint{x, r.region_max.y_m},
+                                   PlanePoint{r.region_min.x_m, y}, PlanePoint{r.region_max.x_m, y}}) {
+            const GeoPoint g = frame.inverse(p);
+            box = GeoBox{std::min(box.south_deg, g.lat_deg), std::min(box.west_deg, g.lon_deg), std::max(box.north_deg, g.lat_deg),
+                         std::max(box.east_deg, g.lon_deg)};
+        }
+    }
+    box = GeoBox{box.south_deg - 0.05, box.west_deg - 0.05, box.north_deg + 0.05, box.east_deg + 0.05};
+    const GshhgCoastline coast = read_gshhg_coastline(path, box);
+    // Points closer than half a pixel to the last one drawn are dropped.
+    const auto path_of = [&](const std::vector<GeoPosition>& points, bool close) {
+        std::ostringstream d;
+        double last_x = 1e300, last_y = 1e300;
+        std::size_t drawn = 0;
+        for (std::size_t k = 0; k < points.size(); ++k) {
+            const PlanePoint p = frame.forward(GeoPoint{points[k].lat_deg, points[k].lon_deg});
+            const double x = m.sx(p.x_m), y = m.sy(p.y_m);
+            if (k + 1 < points.size() && k > 0 && std::hypot(x - last_x, y - last_y) < 0.5) continue;
+            d << (drawn == 0 ? "M" : "L") << f1(x) << " " << f1(y);
+            last_x = x;
+            last_y = y;
+            ++drawn;
+        }
+        if (close && drawn > 0) d << "Z";
+        return drawn >= 2 ? d.str() : std::string();
+    };
+    svg << "<defs><clipPath id=\"map-area\"><rect x=\"" << m.left << "\" y=\"" << m.top << "\" width=\"" << f1(m.map_w)
+        << "\" height=\"" << f1(m.map_h) << "\"/></clipPath></defs>\n";
+    svg << "<g clip-path=\"url(#map-area)\">\n<path fill=\"#d9cbb0\" fill-rule=\"evenodd\" stroke=\"none\" d=\"";
+    for (const auto& ring : coast.land_rings) svg << path_of(ring, true);
+    svg << "\"/>\n<path fill=\"none\" stroke=\"#5a4a32\" stroke-width=\"0.8\" d=\"";
+    for (const CoastlinePiece& piece : coast.pieces) svg << path_of(piece.points, piece.closed);
+    svg << "\"/>\n</g>\n";
+    return coast.resolution;
 }
 
 // Current arrows at departure, near the surface; returns the largest speed
@@ -172,7 +226,7 @@ void draw_legend(std::ostringstream& svg, const MapFrame& m, double max_speed) {
         << "\" stroke=\"black\" stroke-width=\"1.5\" stroke-dasharray=\"2 4\"/><text x=\"" << lx + 36 << "\" y=\""
         << ly + 40 << "\">straight line</text>\n";
     svg << "<rect x=\"" << lx + 220 << "\" y=\"" << ly - 6 << "\" width=\"14\" height=\"12\" fill=\"#c9b79c\"/><text x=\""
-        << lx + 240 << "\" y=\"" << ly + 4 << "\">land / no data</text>\n";
+        << lx + 240 << "\" y=\"" << ly + 4 << "\">forecast land / no data; GSHHG land</text>\n";
     svg << "<rect x=\"" << lx + 220 << "\" y=\"" << ly + 12 << "\" width=\"14\" height=\"12\" fill=\"#e34a33\" "
         << "fill-opacity=\"0.25\" stroke=\"#b30000\"/><text x=\"" << lx + 240 << "\" y=\"" << ly + 22
         << "\">restricted area</text>\n";
@@ -209,6 +263,11 @@ std::string plan_map_svg(const PlannedMission& plan, const LoadedTile& tile, con
     svg << "<rect x=\"" << m.left << "\" y=\"" << m.top << "\" width=\"" << f1(m.map_w) << "\" height=\"" << f1(m.map_h)
         << "\" fill=\"#eef4fa\" stroke=\"#888\"/>\n";
     draw_land(svg, m, tile);
+    const char coast_resolution = draw_coastline(svg, m, plan, tile_frame(tile.tile.header));
+    if (coast_resolution != 0) {
+        svg << "<text x=\"" << f1(m.left + m.map_w) << "\" y=\"40\" text-anchor=\"end\">coastline GSHHG " << plan.coastline.version
+            << " (" << coast_resolution << "); routes keep " << f1(plan.coastline.clearance_m / 1000.0) << " km off it</text>\n";
+    }
     const double max_speed = draw_currents(svg, m, mission_field.field());
     draw_route(svg, m, plan);
     draw_legend(svg, m, max_speed);
