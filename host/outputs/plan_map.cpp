@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "common/utc_time.hpp"
+#include "plan/flown_plan.hpp"
 #include "ingest/gshhg_coastline.hpp"
 #include "tiles/tile_frame.hpp"
 
@@ -38,6 +39,14 @@ struct MapFrame {
     const PlanRequest& r;
     double map_w = 900.0, scale = 1.0, map_h = 0.0, left = 20, top = 50, legend_h = 120;
     explicit MapFrame(const PlanRequest& request) : r(request) {
+        scale = map_w / (r.region_max.x_m - r.region_min.x_m);
+        map_h = (r.region_max.y_m - r.region_min.y_m) * scale;
+    }
+    // A smaller frame of the same region at (left, top), `width` pixels wide.
+    MapFrame(const PlanRequest& request, double left_px, double top_px, double width_px) : MapFrame(request) {
+        left = left_px;
+        top = top_px;
+        map_w = width_px;
         scale = map_w / (r.region_max.x_m - r.region_min.x_m);
         map_h = (r.region_max.y_m - r.region_min.y_m) * scale;
     }
@@ -76,17 +85,8 @@ void draw_land(std::ostringstream& svg, const MapFrame& m, const LoadedTile& til
 
 }
 
-// The GSHHG coast the plan kept clear of, at the resolution the map's width
-// calls for (the plan's own file where that one is not installed): land
-// filled from the closed rings (even-odd), the shoreline drawn over it,
-// both clipped to the map. Returns the resolution drawn, or 0.
-char draw_coastline(std::ostringstream& svg, const MapFrame& m, const PlannedMission& plan, const TransverseMercator& frame) {
-    if (!plan.coastline.used) return 0;
-    const PlanRequest& r = m.r;
-    const double width_km = (r.region_max.x_m - r.region_min.x_m) / 1000.0;
-    const char wanted = gshhg_resolution_for_extent(width_km);
-    const std::string directory = plan.coastline.path.substr(0, plan.coastline.path.find_last_of('/'));
-    const std::string path = find_gshhg_file(wanted, directory).value_or(plan.coastline.path);
+// The region's latitude and longitude range (its sides sampled).
+GeoBox region_geo_box(const PlanRequest& r, const TransverseMercator& frame) {
     GeoBox box{90.0, 1e9, -90.0, -1e9};
     for (int k = 0; k <= 16; ++k) {
         const double f = k / 16.0;
@@ -99,6 +99,81 @@ char draw_coastline(std::ostringstream& svg, const MapFrame& m, const PlannedMis
                          std::max(box.east_deg, g.lon_deg)};
         }
     }
+    return box;
+}
+
+// A round graticule step (degrees) giving about four to eight lines over `span_deg`.
+double graticule_step_deg(double span_deg) {
+    for (double step : {1.0 / 60, 2.0 / 60, 5.0 / 60, 10.0 / 60, 0.25, 0.5, 1.0, 2.0, 5.0, 10.0}) {
+        if (span_deg / step <= 8.0) return step;
+    }
+    return 20.0;
+}
+
+// "48°30'N", "52°W": degrees and whole minutes, the hemisphere after.
+std::string degrees_label(double value_deg, bool latitude) {
+    const char hemisphere = latitude ? (value_deg < 0 ? 'S' : 'N') : (value_deg < 0 ? 'W' : 'E');
+    const long minutes = std::lround(std::fabs(value_deg) * 60.0);
+    char text[32];
+    if (minutes % 60 == 0) std::snprintf(text, sizeof text, "%ld\u00b0%c", minutes / 60, hemisphere);
+    else std::snprintf(text, sizeof text, "%ld\u00b0%02ld'%c", minutes / 60, minutes % 60, hemisphere);
+    return text;
+}
+
+// Parallels and meridians over the map (curves in the plane), labelled
+// where they meet its left and bottom sides.
+void draw_graticule(std::ostringstream& svg, const MapFrame& m, const TransverseMercator& frame) {
+    const PlanRequest& r = m.r;
+    const GeoBox box = region_geo_box(r, frame);
+    const double lat_step = graticule_step_deg(box.north_deg - box.south_deg);
+    const double lon_step = graticule_step_deg(box.east_deg - box.west_deg);
+    const auto inside = [&](double x, double y) {
+        return x >= m.left - 0.01 && x <= m.left + m.map_w + 0.01 && y >= m.top - 0.01 && y <= m.top + m.map_h + 0.01;
+    };
+    svg << "<g stroke=\"#7a8a99\" stroke-width=\"0.6\" stroke-dasharray=\"3 3\" fill=\"none\" clip-path=\"url(#map-area)\">\n";
+    std::ostringstream labels;
+    labels << "<g font-size=\"10\" fill=\"#334\">\n";
+    for (int axis = 0; axis < 2; ++axis) {
+        const bool parallel = axis == 0;
+        const double step = parallel ? lat_step : lon_step;
+        const double from = parallel ? box.south_deg : box.west_deg, to = parallel ? box.north_deg : box.east_deg;
+        for (double v = std::ceil(from / step - 1e-9) * step; v <= to + 1e-9; v += step) {
+            svg << "<path d=\"";
+            bool first = true, labelled = false;
+            for (int k = 0; k <= 64; ++k) {
+                const double f = k / 64.0;
+                const GeoPoint g = parallel ? GeoPoint{v, box.west_deg + f * (box.east_deg - box.west_deg)}
+                                            : GeoPoint{box.south_deg + f * (box.north_deg - box.south_deg), v};
+                const PlanePoint p = frame.forward(g);
+                const double x = m.sx(p.x_m), y = m.sy(p.y_m);
+                svg << (first ? "M" : "L") << f1(x) << " " << f1(y);
+                first = false;
+                if (!labelled && inside(x, y)) {
+                    // The first point inside: at the left side (parallels, drawn west to east) or the bottom (meridians, south to north).
+                    if (parallel) labels << "<text x=\"" << f1(m.left + 3) << "\" y=\"" << f1(y - 2) << "\">" << degrees_label(v, true) << "</text>\n";
+                    else labels << "<text x=\"" << f1(x + 2) << "\" y=\"" << f1(m.top + m.map_h - 3) << "\">" << degrees_label(v, false) << "</text>\n";
+                    labelled = true;
+                }
+            }
+            svg << "\"/>\n";
+        }
+    }
+    labels << "</g>\n";
+    svg << "</g>\n" << labels.str();
+}
+
+// The GSHHG coast the plan kept clear of, at the resolution the map's width
+// calls for (the plan's own file where that one is not installed): land
+// filled from the closed rings (even-odd), the shoreline drawn over it,
+// both clipped to the map. Returns the resolution drawn, or 0.
+char draw_coastline(std::ostringstream& svg, const MapFrame& m, const PlannedMission& plan, const TransverseMercator& frame) {
+    if (!plan.coastline.used) return 0;
+    const PlanRequest& r = m.r;
+    const double width_km = (r.region_max.x_m - r.region_min.x_m) / 1000.0;
+    const char wanted = gshhg_resolution_for_extent(width_km);
+    const std::string directory = plan.coastline.path.substr(0, plan.coastline.path.find_last_of('/'));
+    const std::string path = find_gshhg_file(wanted, directory).value_or(plan.coastline.path);
+    GeoBox box = region_geo_box(r, frame);
     box = GeoBox{box.south_deg - 0.05, box.west_deg - 0.05, box.north_deg + 0.05, box.east_deg + 0.05};
     const GshhgCoastline coast = read_gshhg_coastline(path, box);
     // Points closer than half a pixel to the last one drawn are dropped.
@@ -118,34 +193,34 @@ char draw_coastline(std::ostringstream& svg, const MapFrame& m, const PlannedMis
         if (close && drawn > 0) d << "Z";
         return drawn >= 2 ? d.str() : std::string();
     };
-    svg << "<defs><clipPath id=\"map-area\"><rect x=\"" << m.left << "\" y=\"" << m.top << "\" width=\"" << f1(m.map_w)
-        << "\" height=\"" << f1(m.map_h) << "\"/></clipPath></defs>\n";
-    svg << "<g clip-path=\"url(#map-area)\">\n<path fill=\"#d9cbb0\" fill-rule=\"evenodd\" stroke=\"none\" d=\"";
+    svg << "<g clip-path=\"url(#map-area)\">\n<g id=\"coast\">\n<path fill=\"#d9cbb0\" fill-rule=\"evenodd\" stroke=\"none\" d=\"";
     for (const auto& ring : coast.land_rings) svg << path_of(ring, true);
     svg << "\"/>\n<path fill=\"none\" stroke=\"#5a4a32\" stroke-width=\"0.8\" d=\"";
     for (const CoastlinePiece& piece : coast.pieces) svg << path_of(piece.points, piece.closed);
-    svg << "\"/>\n</g>\n";
+    svg << "\"/>\n</g>\n</g>\n";
     return coast.resolution;
 }
 
 // Current arrows at departure, near the surface; returns the largest speed
 // shown (the colour scale's top).
-double draw_currents(std::ostringstream& svg, const MapFrame& m, const CurrentField& field) {
+double draw_currents(std::ostringstream& svg, const MapFrame& m, const CurrentField& field, double t_utc_s,
+                     double arrows_across = 36.0, double colour_top_m_s = 0.0) {
     const PlanRequest& r = m.r;
     const double width_m = r.region_max.x_m - r.region_min.x_m;
-    const double step_m = width_m / 36.0;
+    const double step_m = width_m / arrows_across;
     double max_speed = 0.05;
     for (double y = r.region_min.y_m + 0.5 * step_m; y < r.region_max.y_m; y += step_m) {
         for (double x = r.region_min.x_m + 0.5 * step_m; x < r.region_max.x_m; x += step_m) {
-            const CurrentSample c = field.sample(x, y, 0.0, r.depart_utc_s);
+            const CurrentSample c = field.sample(x, y, 0.0, t_utc_s);
             if (has_current(c.status)) max_speed = std::max(max_speed, std::hypot(c.u_m_s, c.v_m_s));
         }
     }
+    if (colour_top_m_s > 0.0) max_speed = colour_top_m_s;
     const double arrow_px_per_m_s = 0.9 * step_m * m.scale / max_speed;
     svg << "<g stroke-width=\"1.6\" fill=\"none\">\n";
     for (double y = r.region_min.y_m + 0.5 * step_m; y < r.region_max.y_m; y += step_m) {
         for (double x = r.region_min.x_m + 0.5 * step_m; x < r.region_max.x_m; x += step_m) {
-            const CurrentSample c = field.sample(x, y, 0.0, r.depart_utc_s);
+            const CurrentSample c = field.sample(x, y, 0.0, t_utc_s);
             if (!has_current(c.status)) continue;
             const double speed = std::hypot(c.u_m_s, c.v_m_s);
             if (speed < 1e-4) continue;
@@ -165,7 +240,41 @@ double draw_currents(std::ostringstream& svg, const MapFrame& m, const CurrentFi
     return max_speed;
 }
 
-// Restricted areas, the straight line, the lattice path, the route, its
+// Where the flown track puts the glider at `t_utc_s` (between its points,
+// linearly; before the start at the start, after the end at its end).
+PlanePoint position_at(const std::vector<FlownTrackPoint>& track, double t_utc_s) {
+    if (track.empty()) return PlanePoint{};
+    if (t_utc_s <= track.front().t_utc_s) return track.front().position;
+    for (std::size_t k = 1; k < track.size(); ++k) {
+        if (t_utc_s <= track[k].t_utc_s) {
+            const double span = track[k].t_utc_s - track[k - 1].t_utc_s;
+            const double f = span > 0 ? (t_utc_s - track[k - 1].t_utc_s) / span : 1.0;
+            const PlanePoint a = track[k - 1].position, b = track[k].position;
+            return PlanePoint{a.x_m + f * (b.x_m - a.x_m), a.y_m + f * (b.y_m - a.y_m)};
+        }
+    }
+    return track.back().position;
+}
+
+// The predicted track as flown (through its waypoint passings and
+// surfacings) and the surfacings on it.
+void draw_flown_track(std::ostringstream& svg, const MapFrame& m, const std::vector<FlownTrackPoint>& track, bool surfacings) {
+    svg << "<polyline fill=\"none\" stroke=\"#08519c\" stroke-width=\"1.2\" stroke-dasharray=\"1 2\" points=\"";
+    for (const FlownTrackPoint& p : track) svg << f1(m.sx(p.position.x_m)) << "," << f1(m.sy(p.position.y_m)) << " ";
+    svg << "\"/>\n";
+    if (!surfacings) return;
+    svg << "<g fill=\"white\" stroke=\"#08519c\" stroke-width=\"1\">\n";
+    for (const FlownTrackPoint& p : track) {
+        if (p.kind != FlownTrackPoint::Kind::surfacing) continue;
+        const double x = m.sx(p.position.x_m), y = m.sy(p.position.y_m);
+        svg << "<path d=\"M" << f1(x) << " " << f1(y - 4) << " L" << f1(x + 3.5) << " " << f1(y + 2.5) << " L" << f1(x - 3.5) << " "
+            << f1(y + 2.5) << " Z\"/>\n";
+    }
+    svg << "</g>\n";
+}
+
+// Restricted areas, the straight line, the lattice path, the route, the
+// points its goto lists command (each joined to its planned point), its
 // subordinate targets, the start and the goal.
 void draw_route(std::ostringstream& svg, const MapFrame& m, const PlannedMission& plan) {
     const PlanRequest& r = m.r;
@@ -186,6 +295,16 @@ void draw_route(std::ostringstream& svg, const MapFrame& m, const PlannedMission
         << "\" y2=\"" << f1(m.sy(r.goal.y_m)) << "\" stroke=\"black\" stroke-width=\"1.5\" stroke-dasharray=\"2 4\"/>\n";
     polyline(plan.unsmoothed, "stroke=\"#555\" stroke-width=\"1.5\" stroke-dasharray=\"6 3\"");
     polyline(plan.route, "stroke=\"#d7301f\" stroke-width=\"3\"");
+    // Commanded points: where the goto files aim so that the glider passes the planned ones.
+    svg << "<g stroke=\"#6a3d9a\" stroke-width=\"1.2\" fill=\"none\">\n";
+    for (const RouteWaypoint& w : plan.route) {
+        if (!w.commanded) continue;
+        const double px = m.sx(w.plan.position.x_m), py = m.sy(w.plan.position.y_m);
+        const double cx = m.sx(w.commanded_position.x_m), cy = m.sy(w.commanded_position.y_m);
+        svg << "<line x1=\"" << f1(px) << "\" y1=\"" << f1(py) << "\" x2=\"" << f1(cx) << "\" y2=\"" << f1(cy) << "\"/>"
+            << "<rect x=\"" << f1(cx - 3) << "\" y=\"" << f1(cy - 3) << "\" width=\"6\" height=\"6\"/>\n";
+    }
+    svg << "</g>\n";
     for (const RouteWaypoint& w : plan.route) {
         svg << "<circle cx=\"" << f1(m.sx(w.plan.position.x_m)) << "\" cy=\"" << f1(m.sy(w.plan.position.y_m))
             << "\" r=\"3\" fill=\"#d7301f\"/>\n";
@@ -225,6 +344,14 @@ void draw_legend(std::ostringstream& svg, const MapFrame& m, double max_speed) {
     svg << "<line x1=\"" << lx << "\" y1=\"" << ly + 36 << "\" x2=\"" << lx + 30 << "\" y2=\"" << ly + 36
         << "\" stroke=\"black\" stroke-width=\"1.5\" stroke-dasharray=\"2 4\"/><text x=\"" << lx + 36 << "\" y=\""
         << ly + 40 << "\">straight line</text>\n";
+    svg << "<line x1=\"" << lx << "\" y1=\"" << ly + 54 << "\" x2=\"" << lx + 30 << "\" y2=\"" << ly + 54
+        << "\" stroke=\"#08519c\" stroke-width=\"1.2\" stroke-dasharray=\"1 2\"/><path d=\"M" << lx + 15 << " " << ly + 50 << " l3.5 6.5 l-7 0 Z\" "
+        << "fill=\"white\" stroke=\"#08519c\"/><text x=\"" << lx + 36 << "\" y=\"" << ly + 58
+        << "\">track as flown (predicted), surfacings</text>\n";
+    svg << "<line x1=\"" << lx << "\" y1=\"" << ly + 72 << "\" x2=\"" << lx + 24 << "\" y2=\"" << ly + 72
+        << "\" stroke=\"#6a3d9a\" stroke-width=\"1.2\"/><rect x=\"" << lx + 24 << "\" y=\"" << ly + 69
+        << "\" width=\"6\" height=\"6\" fill=\"none\" stroke=\"#6a3d9a\"/><text x=\"" << lx + 36 << "\" y=\"" << ly + 76
+        << "\">commanded point (goto file), from its planned point</text>\n";
     svg << "<rect x=\"" << lx + 220 << "\" y=\"" << ly - 6 << "\" width=\"14\" height=\"12\" fill=\"#c9b79c\"/><text x=\""
         << lx + 240 << "\" y=\"" << ly + 4 << "\">forecast land / no data; GSHHG land</text>\n";
     svg << "<rect x=\"" << lx + 220 << "\" y=\"" << ly + 12 << "\" width=\"14\" height=\"12\" fill=\"#e34a33\" "
@@ -250,10 +377,17 @@ void draw_legend(std::ostringstream& svg, const MapFrame& m, double max_speed) {
 std::string plan_map_svg(const PlannedMission& plan, const LoadedTile& tile, const MissionField& mission_field) {
     const PlanRequest& r = plan.request;
     const MapFrame m(r);
+    const TransverseMercator frame = tile_frame(tile.tile.header);
+    const std::vector<FlownTrackPoint> track = flown_track(plan, mission_field.field(), frame);
+    // Four small maps of the currents along the way, under the legend.
+    constexpr int kPanels = 4;
+    const double gap = 12.0, panel_w = (m.map_w - (kPanels - 1) * gap) / kPanels;
+    const MapFrame panel0(r, m.left, m.top + m.map_h + m.legend_h + 22, panel_w);
+    const double panels_h = panel0.map_h + 40;
     std::ostringstream svg;
     svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-    svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << f1(m.map_w + 2 * m.left) << "\" height=\""
-        << f1(m.map_h + m.top + m.legend_h) << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
+    svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" width=\"" << f1(m.map_w + 2 * m.left)
+        << "\" height=\"" << f1(m.map_h + m.top + m.legend_h + panels_h) << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
     svg << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
     svg << "<text x=\"" << m.left << "\" y=\"22\" font-size=\"16\">glidepath plan: departure "
         << format_iso8601_utc(static_cast<std::int64_t>(r.depart_utc_s)) << ", arrival "
@@ -262,16 +396,50 @@ std::string plan_map_svg(const PlannedMission& plan, const LoadedTile& tile, con
         << plan.field_description << "</text>\n";
     svg << "<rect x=\"" << m.left << "\" y=\"" << m.top << "\" width=\"" << f1(m.map_w) << "\" height=\"" << f1(m.map_h)
         << "\" fill=\"#eef4fa\" stroke=\"#888\"/>\n";
+    svg << "<defs><clipPath id=\"map-area\"><rect x=\"" << m.left << "\" y=\"" << m.top << "\" width=\"" << f1(m.map_w)
+        << "\" height=\"" << f1(m.map_h) << "\"/></clipPath></defs>\n";
     draw_land(svg, m, tile);
-    const char coast_resolution = draw_coastline(svg, m, plan, tile_frame(tile.tile.header));
+    const char coast_resolution = draw_coastline(svg, m, plan, frame);
+    draw_graticule(svg, m, frame);
     if (coast_resolution != 0) {
         svg << "<text x=\"" << f1(m.left + m.map_w) << "\" y=\"40\" text-anchor=\"end\">coastline GSHHG " << plan.coastline.version
             << " (" << coast_resolution << "); routes keep " << f1(plan.coastline.clearance_m / 1000.0) << " km off it</text>\n";
     }
-    const double max_speed = draw_currents(svg, m, mission_field.field());
+    const double max_speed = draw_currents(svg, m, mission_field.field(), r.depart_utc_s);
     draw_route(svg, m, plan);
+    draw_flown_track(svg, m, track, true);
     draw_legend(svg, m, max_speed);
-    svg << "</g>\n</svg>\n";
+    svg << "</g>\n";
+
+    // Currents along the way: a quarter, half and three quarters of the way
+    // and at the arrival, where the flown track puts the glider then.
+    const double depart = r.depart_utc_s, arrive = track.empty() ? depart : track.back().t_utc_s;
+    svg << "<text x=\"" << m.left << "\" y=\"" << f1(panel0.top - 8) << "\" font-size=\"13\">currents along the way "
+        << "(same colours; the glider where the flown track puts it)</text>\n";
+    for (int k = 0; k < kPanels; ++k) {
+        const MapFrame p(r, m.left + k * (panel_w + gap), panel0.top, panel_w);
+        const double t = depart + (k + 1.0) / kPanels * (arrive - depart);
+        const std::string clip = "panel-" + std::to_string(k);
+        svg << "<defs><clipPath id=\"" << clip << "\"><rect x=\"" << f1(p.left) << "\" y=\"" << f1(p.top) << "\" width=\""
+            << f1(p.map_w) << "\" height=\"" << f1(p.map_h) << "\"/></clipPath></defs>\n";
+        svg << "<rect x=\"" << f1(p.left) << "\" y=\"" << f1(p.top) << "\" width=\"" << f1(p.map_w) << "\" height=\"" << f1(p.map_h)
+            << "\" fill=\"#eef4fa\" stroke=\"#888\"/>\n<g clip-path=\"url(#" << clip << ")\">\n";
+        if (coast_resolution != 0) {
+            // The main map's coast, scaled into the panel.
+            const double s = p.scale / m.scale;
+            svg << "<use xlink:href=\"#coast\" transform=\"translate(" << f1(p.left - m.left * s) << " "
+                << f1(p.top - m.top * s) << ") scale(" << s << ")\"/>\n";
+        }
+        (void)draw_currents(svg, p, mission_field.field(), t, 18.0, max_speed);
+        svg << "<polyline fill=\"none\" stroke=\"#d7301f\" stroke-width=\"1.5\" points=\"";
+        for (const RouteWaypoint& w : plan.route) svg << f1(p.sx(w.plan.position.x_m)) << "," << f1(p.sy(w.plan.position.y_m)) << " ";
+        svg << "\"/>\n";
+        const PlanePoint at = position_at(track, t);
+        svg << "<circle cx=\"" << f1(p.sx(at.x_m)) << "\" cy=\"" << f1(p.sy(at.y_m)) << "\" r=\"5\" fill=\"#ffd92f\" stroke=\"black\"/>\n</g>\n";
+        svg << "<text x=\"" << f1(p.left) << "\" y=\"" << f1(p.top + p.map_h + 14) << "\" font-size=\"11\">day "
+            << f1((t - depart) / 86400.0) << ": " << format_iso8601_utc(static_cast<std::int64_t>(t)) << "</text>\n";
+    }
+    svg << "</svg>\n";
     return svg.str();
 }
 

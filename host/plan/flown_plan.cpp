@@ -84,6 +84,34 @@ FlightPrediction fly(const PlannedMission& plan, const CurrentField& field, cons
                           passed_at != nullptr ? passed_at->data() : nullptr);
 }
 
+}  // namespace
+
+std::vector<FlownTrackPoint> flown_track(const PlannedMission& plan, const CurrentField& field, const TransverseMercator& frame) {
+    std::vector<std::vector<PlanePoint>> points;
+    const std::vector<FlightList> lists = flight_lists(plan, frame, points);
+    std::size_t waypoints = 0;
+    for (const FlightList& l : lists) waypoints += l.count;
+    std::vector<double> passed_utc_s(waypoints);
+    std::vector<PlanePoint> passed_at(waypoints);
+    const std::size_t capacity = 4096;
+    std::vector<PlanePoint> surfaced_at(capacity);
+    std::vector<double> surfaced_utc_s(capacity);
+    SurfacingTrace trace{surfaced_at.data(), surfaced_utc_s.data(), capacity};
+    const FlightPrediction flight =
+        predict_flight(field, plan_flight_vehicle(plan.mission, plan.current_correction), plan.request.start, plan.request.depart_utc_s,
+                       plan.request.goal, lists.data(), lists.size(), flight_limit_s(plan), passed_utc_s.data(), passed_at.data(), &trace);
+    std::vector<FlownTrackPoint> track{{plan.request.depart_utc_s, plan.request.start, FlownTrackPoint::Kind::start}};
+    for (std::size_t k = 0; k < waypoints; ++k) {
+        if (std::isfinite(passed_utc_s[k])) track.push_back({passed_utc_s[k], passed_at[k], FlownTrackPoint::Kind::waypoint});
+    }
+    for (std::size_t k = 0; k < trace.count; ++k) track.push_back({surfaced_utc_s[k], surfaced_at[k], FlownTrackPoint::Kind::surfacing});
+    if (flight.arrived()) track.push_back({flight.arrival_utc_s, flight.final_position, FlownTrackPoint::Kind::arrival});
+    std::stable_sort(track.begin(), track.end(), [](const FlownTrackPoint& a, const FlownTrackPoint& b) { return a.t_utc_s < b.t_utc_s; });
+    return track;
+}
+
+namespace {
+
 bool sooner(const FlightPrediction& a, const FlightPrediction& b) {
     return a.arrived() && (!b.arrived() || a.arrival_utc_s < b.arrival_utc_s);
 }

@@ -5,6 +5,8 @@
 // "Plans the glider can fly").
 #pragma once
 
+#include <vector>
+
 #include "flight/glider_flight.hpp"
 #include "plan/mission_planner.hpp"
 #include "search/planning_space.hpp"
@@ -22,6 +24,18 @@ VehicleModel plan_flight_vehicle(const Mission& mission, bool current_correction
 // Flies `plan` through `space`'s field and rewrites its times, targets and
 // lists as flown; notes what it decided in plan.notes.
 void fly_plan(PlannedMission& plan, const PlanningSpace& space, const TransverseMercator& frame);
+
+// The plan's own flight once more (its goto lists, the plan's vehicle,
+// through `field`), as points in time order: the start, every waypoint
+// passed and every surfacing, and the arrival. What the map and plan.html
+// show of where the glider will be when.
+struct FlownTrackPoint {
+    enum class Kind { start, waypoint, surfacing, arrival };
+    double t_utc_s = 0.0;
+    PlanePoint position;
+    Kind kind = Kind::start;
+};
+std::vector<FlownTrackPoint> flown_track(const PlannedMission& plan, const CurrentField& field, const TransverseMercator& frame);
 
 // Whether flown plan `a` is the better one to fly: it arrives with exact
 // estimates, then more of its flights with estimate errors arrive, then its

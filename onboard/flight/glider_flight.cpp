@@ -59,8 +59,10 @@ struct Glider {
 
 FlightPrediction predict_flight(const CurrentField& field, const VehicleModel& vehicle, PlanePoint start,
                                 double depart_utc_s, PlanePoint goal, const FlightList* lists, std::size_t list_count,
-                                double max_duration_s, double* passed_utc_s, PlanePoint* passed_at) {
+                                double max_duration_s, double* passed_utc_s, PlanePoint* passed_at,
+                                SurfacingTrace* surfacings) {
     FlightPrediction out;
+    if (surfacings != nullptr) surfacings->count = 0;
     std::size_t total = 0;
     for (std::size_t l = 0; l < list_count; ++l) total += lists[l].count;
     const double never = std::numeric_limits<double>::quiet_NaN();
@@ -95,6 +97,11 @@ FlightPrediction predict_flight(const CurrentField& field, const VehicleModel& v
                                         (g.position.y_m - g.dive_start.y_m - g.water_track_m.y_m) / under_s};
         };
         ++out.surfacings;
+        if (surfacings != nullptr && surfacings->count < surfacings->capacity) {
+            surfacings->surfaced_at[surfacings->count] = g.position;
+            surfacings->surfaced_utc_s[surfacings->count] = g.t_utc_s;
+            ++surfacings->count;
+        }
         // As many steps as the harness takes for the same time (s = 0, dt, ... < surface_time_s).
         for (long step = 0; step < surface_steps; ++step) {
             if (step == steps_before_fix) take_fix();

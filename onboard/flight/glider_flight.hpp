@@ -102,15 +102,25 @@ struct FlightPrediction {
 // heads straight at the target.
 PlanePoint triangle_heading(PlanePoint to_target_m, double speed_m_s, PlanePoint estimate_m_s);
 
+// Where and when a flight surfaced (before its drift), into caller memory:
+// the first `capacity` surfacings; `count` says how many were kept.
+struct SurfacingTrace {
+    PlanePoint* surfaced_at = nullptr;
+    double* surfaced_utc_s = nullptr;
+    std::size_t capacity = 0;
+    std::size_t count = 0;
+};
+
 // Flies `lists` in order from `start` at `depart_utc_s` through `field`
 // until within the waypoint radius of `goal` or `max_duration_s`. When
 // `passed_utc_s` is given it receives, for each waypoint of every list in
 // order, the time the glider switched past it (NaN if never); `passed_at`,
-// where it truly was then (its dead reckoning said: at the waypoint).
+// where it truly was then (its dead reckoning said: at the waypoint);
+// `surfacings`, where and when it surfaced.
 FlightPrediction predict_flight(const CurrentField& field, const VehicleModel& vehicle, PlanePoint start,
                                 double depart_utc_s, PlanePoint goal, const FlightList* lists, std::size_t list_count,
                                 double max_duration_s, double* passed_utc_s = nullptr,
-                                PlanePoint* passed_at = nullptr);
+                                PlanePoint* passed_at = nullptr, SurfacingTrace* surfacings = nullptr);
 
 // The glider's own estimate errors a flight is also predicted with, to see
 // that it does not rely on their absence (typical magnitudes, as the
