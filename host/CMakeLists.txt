@@ -54,6 +54,7 @@ add_library(glidepath_host STATIC
   sim/dive_replay.cpp
   outputs/output_folder.cpp
   outputs/plan_map.cpp
+  outputs/plan_page.cpp
   outputs/plan_outputs.cpp
   outputs/sim_report.cpp
   outputs/glider_outputs.cpp

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages glidepath needs, only those missing.
-# Usage: scripts/setup.sh [host|cross|check|all|bench]   (default: host)
-#   check: clang for the fuzz targets and clang-tidy; all: host, cross and check
+# Usage: scripts/setup.sh [host|cross|check|browser|all|bench]   (default: host)
+#   check: clang for the fuzz targets and clang-tidy; browser: Chromium for the
+#   plan.html test; all: host, cross, check and browser
 set -euo pipefail
 what=${1:-host}
 host_packages=(cmake make g++ pkg-config libnetcdf-dev netcdf-bin libproj-dev proj-data
@@ -12,14 +13,16 @@ host_packages=(cmake make g++ pkg-config libnetcdf-dev netcdf-bin libproj-dev pr
 cross_packages=(g++-aarch64-linux-gnu g++-arm-linux-gnueabihf qemu-user binutils-aarch64-linux-gnu
   binutils-arm-linux-gnueabihf)
 check_packages=(clang-14 libclang-rt-14-dev clang-tidy-14)
+browser_packages=(chromium)  # headless, for tests/host/outputs/plan_page_test.sh
 bench_packages=(libboost-graph-dev valgrind)
 case "$what" in
   host) wanted=("${host_packages[@]}") ;;
   cross) wanted=("${cross_packages[@]}") ;;
   check) wanted=("${check_packages[@]}") ;;
-  all) wanted=("${host_packages[@]}" "${cross_packages[@]}" "${check_packages[@]}") ;;
-  bench) wanted=("${host_packages[@]}" "${cross_packages[@]}" "${check_packages[@]}" "${bench_packages[@]}") ;;
-  *) echo "usage: $0 [host|cross|check|all|bench]" >&2; exit 2 ;;
+  browser) wanted=("${browser_packages[@]}") ;;
+  all) wanted=("${host_packages[@]}" "${cross_packages[@]}" "${check_packages[@]}" "${browser_packages[@]}") ;;
+  bench) wanted=("${host_packages[@]}" "${cross_packages[@]}" "${check_packages[@]}" "${browser_packages[@]}" "${bench_packages[@]}") ;;
+  *) echo "usage: $0 [host|cross|check|browser|all|bench]" >&2; exit 2 ;;
 esac
 missing=()
 for package in "${wanted[@]}"; do

@@ -90,6 +90,9 @@ if(NOT GLIDEPATH_ONBOARD_ONLY)
     $<TARGET_FILE:glidepath> $<TARGET_FILE:glidepath-fixture>)
   add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/host/cli/cli_test.sh
     $<TARGET_FILE:glidepath> $<TARGET_FILE:glidepath-fixture> ${GLIDEPATH_SHARED_DATA_DIR})
+  # plan.html in headless Chromium (scripts/setup.sh browser), loaded from disk.
+  add_test(NAME plan_page_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/host/outputs/plan_page_test.sh
+    $<TARGET_FILE:glidepath> $<TARGET_FILE:glidepath-fixture> ${CMAKE_CURRENT_SOURCE_DIR}/host/outputs/png_pixels.py)
   add_test(NAME iridium_tile_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/host/cli/iridium_tile_test.sh
     $<TARGET_FILE:glidepath> $<TARGET_FILE:glidepath-fixture> $<TARGET_FILE:glidepath-onboard>)
 endif()

@@ -218,7 +218,7 @@ void run_plan(const PlanOptions& options) {
     folder.commit();
     if (terminal) std::fprintf(stderr, "                                        \r");
     std::fputs(plan_summary(plan).c_str(), stdout);
-    std::printf("outputs in %s/: plan.json, %zu goto_lNN.ma + yoNN.ma, surfac06.ma, route.geojson/.kml/.gpx/.csv, map.svg%s\n",
+    std::printf("outputs in %s/: plan.json, %zu goto_lNN.ma + yoNN.ma, surfac06.ma, route.geojson/.kml/.gpx/.csv, map.svg, plan.html%s\n",
                 options.out.c_str(), plan.goto_lists.size(), onboard_note.c_str());
 }
 

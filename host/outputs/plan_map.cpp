@@ -167,15 +167,9 @@ void draw_graticule(std::ostringstream& svg, const MapFrame& m, const Transverse
 // filled from the closed rings (even-odd), the shoreline drawn over it,
 // both clipped to the map. Returns the resolution drawn, or 0.
 char draw_coastline(std::ostringstream& svg, const MapFrame& m, const PlannedMission& plan, const TransverseMercator& frame) {
-    if (!plan.coastline.used) return 0;
-    const PlanRequest& r = m.r;
-    const double width_km = (r.region_max.x_m - r.region_min.x_m) / 1000.0;
-    const char wanted = gshhg_resolution_for_extent(width_km);
-    const std::string directory = plan.coastline.path.substr(0, plan.coastline.path.find_last_of('/'));
-    const std::string path = find_gshhg_file(wanted, directory).value_or(plan.coastline.path);
-    GeoBox box = region_geo_box(r, frame);
-    box = GeoBox{box.south_deg - 0.05, box.west_deg - 0.05, box.north_deg + 0.05, box.east_deg + 0.05};
-    const GshhgCoastline coast = read_gshhg_coastline(path, box);
+    const std::optional<GshhgCoastline> read = map_coastline(plan, frame);
+    if (!read) return 0;
+    const GshhgCoastline& coast = *read;
     // Points closer than half a pixel to the last one drawn are dropped.
     const auto path_of = [&](const std::vector<GeoPosition>& points, bool close) {
         std::ostringstream d;
@@ -373,6 +367,18 @@ void draw_legend(std::ostringstream& svg, const MapFrame& m, double max_speed) {
 }
 
 }  // namespace
+
+std::optional<GshhgCoastline> map_coastline(const PlannedMission& plan, const TransverseMercator& frame) {
+    if (!plan.coastline.used) return std::nullopt;
+    const PlanRequest& r = plan.request;
+    const double width_km = (r.region_max.x_m - r.region_min.x_m) / 1000.0;
+    const char wanted = gshhg_resolution_for_extent(width_km);
+    const std::string directory = plan.coastline.path.substr(0, plan.coastline.path.find_last_of('/'));
+    const std::string path = find_gshhg_file(wanted, directory).value_or(plan.coastline.path);
+    GeoBox box = region_geo_box(r, frame);
+    box = GeoBox{box.south_deg - 0.05, box.west_deg - 0.05, box.north_deg + 0.05, box.east_deg + 0.05};
+    return read_gshhg_coastline(path, box);
+}
 
 std::string plan_map_svg(const PlannedMission& plan, const LoadedTile& tile, const MissionField& mission_field) {
     const PlanRequest& r = plan.request;

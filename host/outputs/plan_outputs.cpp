@@ -13,6 +13,7 @@
 #include "common/utc_time.hpp"
 #include "common/input_error.hpp"
 #include "outputs/plan_map.hpp"
+#include "outputs/plan_page.hpp"
 #include "base/gliderdos_files.hpp"
 #include "plan/onboard_mission_plan.hpp"
 
@@ -454,6 +455,7 @@ void write_plan_outputs(const std::string& folder, const PlannedMission& plan, c
     write_file_atomically(folder + "/route.gpx", gpx(plan));
     write_file_atomically(folder + "/route.csv", csv(plan));
     write_file_atomically(folder + "/map.svg", plan_map_svg(plan, tile, field));
+    write_file_atomically(folder + "/plan.html", plan_page_html(plan, tile, field));
 }
 
 std::string plan_summary(const PlannedMission& plan) {
