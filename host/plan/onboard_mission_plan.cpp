@@ -61,11 +61,20 @@ std::string onboard_mission_plan_text(const PlannedMission& plan) {
     std::vector<GeoPoint> points;
     for (const GeoPosition& g : plan.coastline.geo_points) points.push_back(GeoPoint{g.lat_deg, g.lon_deg});
     std::vector<std::uint32_t> starts = plan.coastline.line_starts;
-    CoastlineLines coast{points.data(), points.size(), starts.data(), plan.coastline.line_count(), points.size(),
+    GeoPolylines coast{points.data(), points.size(), starts.data(), plan.coastline.line_count(), points.size(),
                          plan.coastline.line_count()};
-    std::vector<char> text(4096 + 64 * kMaxTargets + 40 * points.size() + 32 * coast.line_count);
+    // So do the restricted areas: no replan routes through one.
+    std::vector<GeoPoint> area_points;
+    std::vector<std::uint32_t> area_starts{0};
+    for (const NamedPolygon& polygon : plan.mission.restricted_areas) {
+        for (const GeoPosition& g : polygon.vertices) area_points.push_back(GeoPoint{g.lat_deg, g.lon_deg});
+        area_starts.push_back(static_cast<std::uint32_t>(area_points.size()));
+    }
+    const GeoPolylines areas{area_points.data(), area_points.size(), area_starts.data(), area_starts.size() - 1,
+                             area_points.size(), area_starts.size() - 1};
+    std::vector<char> text(4096 + 64 * kMaxTargets + 40 * (points.size() + area_points.size()) + 32 * (coast.line_count + areas.line_count));
     const std::size_t size = format_mission_plan(onboard_mission_plan(plan), text.data(), text.size(),
-                                                 plan.coastline.used ? &coast : nullptr);
+                                                 plan.coastline.used ? &coast : nullptr, &areas);
     if (size == 0) throw InternalError("the mission plan text does not fit its buffer");
     return std::string(text.data(), size);
 }

@@ -78,8 +78,11 @@ MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile&
     MissionPlanFile plan_file;
     std::vector<GeoPoint> coast_geo(forecast_plan.coastline.plane_points.size());
     std::vector<std::uint32_t> coast_starts(forecast_plan.coastline.line_count() + 1);
-    CoastlineLines coast_lines{coast_geo.data(), coast_geo.size(), coast_starts.data(), forecast_plan.coastline.line_count()};
-    const ParseError parsed = parse_mission_plan(plan_text.data(), plan_text.size(), plan_file, &coast_lines);
+    GeoPolylines coast_lines{coast_geo.data(), coast_geo.size(), coast_starts.data(), forecast_plan.coastline.line_count()};
+    std::vector<GeoPoint> area_geo(plan_text.size() / 8 + 1);
+    std::vector<std::uint32_t> area_starts(forecast_plan.mission.restricted_areas.size() + 1);
+    GeoPolylines area_lines{area_geo.data(), area_geo.size(), area_starts.data(), forecast_plan.mission.restricted_areas.size()};
+    const ParseError parsed = parse_mission_plan(plan_text.data(), plan_text.size(), plan_file, &coast_lines, &area_lines);
     if (!parsed.ok()) throw InternalError(std::string("the mission plan text does not parse: ") + parsed.what);
     std::vector<std::uint8_t> memory(Replanner::required_bytes(plan_file));
     Replanner replanner;
@@ -91,6 +94,13 @@ MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile&
     const Coastline replan_coast{coast_plane.data(), coast_starts.data(), coast_lines.line_count,
                                  plan_file.coastline_clearance_m + plan_file.coastline_tolerance_m};
     if (coast_lines.line_count > 0) replanner.set_coastline(&replan_coast);
+    std::vector<PlanePoint> area_plane;
+    for (std::size_t k = 0; k < area_lines.point_count; ++k) area_plane.push_back(frame.forward(area_geo[k]));
+    std::vector<RestrictedArea> replan_areas;
+    for (std::size_t a = 0; a < area_lines.line_count; ++a) {
+        replan_areas.push_back(RestrictedArea{area_plane.data() + area_starts[a], area_starts[a + 1] - area_starts[a]});
+    }
+    replanner.set_restricted_areas(replan_areas.data(), replan_areas.size());
     std::size_t replans_so_far = 0;
     DacHistory history;  // what glidepath-onboard keeps in replan.dac_history between surfacings
     const ReplanCallback replan = [&](const SurfacingReport& report, std::string& note) -> std::optional<GotoPlan> {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <initializer_list>
 
 #include "base/text_buffer.hpp"
 #include "base/text_lines.hpp"
@@ -64,8 +65,51 @@ const PlanKey kPlanKeys[] = {
 
 constexpr std::uint32_t kCoastlinePairsPerLine = 5;
 
+// Starts a new line in `store` (when given); false if it holds no more.
+bool start_polyline(GeoPolylines* store) {
+    if (store == nullptr) return true;
+    if (store->line_count == store->line_capacity) return false;
+    store->line_starts[store->line_count + 1] = static_cast<std::uint32_t>(store->point_count);
+    ++store->line_count;
+    return true;
+}
+
+// The LAT LON pairs of `line` (after its key) onto the last line of `store`;
+// `count` counts them whether stored or not.
+ParseError add_pairs(const TextLine& line, std::size_t line_number, GeoPolylines* store, std::size_t& count, const char* name,
+                     const char* full) {
+    if (line.count < 3 || line.count % 2 == 0) return ParseError{line_number, name};
+    for (int w = 1; w + 1 < line.count; w += 2) {
+        GeoPoint p;
+        if (!decimal_number(line.words[w], p.lat_deg) || !decimal_number(line.words[w + 1], p.lon_deg) ||
+            std::fabs(p.lat_deg) > 90.0 || std::fabs(p.lon_deg) > 360.0) {
+            return ParseError{line_number, name};
+        }
+        if (store != nullptr) {
+            if (store->point_count == store->point_capacity) return ParseError{line_number, full};
+            store->points[store->point_count++] = p;
+            store->line_starts[store->line_count] = static_cast<std::uint32_t>(store->point_count);
+        }
+        ++count;
+    }
+    return ParseError{};
+}
+
+// A restricted_area or restricted line into `plan` (and `areas`).
+ParseError parse_restricted_line(const TextLine& line, std::size_t line_number, MissionPlanFile& plan, GeoPolylines* areas) {
+    if (std::strcmp(line.words[0], "restricted_area") == 0) {
+        if (line.count != 1) return ParseError{line_number, "restricted_area takes no values"};
+        if (!start_polyline(areas)) return ParseError{line_number, "more restricted areas than the replanner holds"};
+        ++plan.restricted_areas;
+        return ParseError{};
+    }
+    if (plan.restricted_areas == 0) return ParseError{line_number, "restricted points before any restricted_area"};
+    return add_pairs(line, line_number, areas, plan.restricted_points, "restricted needs LAT LON pairs (numbers, |LAT| <= 90)",
+                     "more restricted-area points than the replanner holds");
+}
+
 // One coastline_source, coastline_line or coastline line into `plan` (and `coast`).
-ParseError parse_coastline_line(const TextLine& line, std::size_t line_number, MissionPlanFile& plan, CoastlineLines* coast) {
+ParseError parse_coastline_line(const TextLine& line, std::size_t line_number, MissionPlanFile& plan, GeoPolylines* coast) {
     const char* key = line.words[0];
     if (std::strcmp(key, "coastline_source") == 0) {
         if (line.count != 2) return ParseError{line_number, "coastline_source needs one word"};
@@ -74,41 +118,38 @@ ParseError parse_coastline_line(const TextLine& line, std::size_t line_number, M
     }
     if (std::strcmp(key, "coastline_line") == 0) {
         if (line.count != 1) return ParseError{line_number, "coastline_line takes no values"};
-        if (coast != nullptr) {
-            if (coast->line_count == coast->line_capacity) return ParseError{line_number, "more coastline lines than the replanner holds"};
-            coast->line_starts[coast->line_count + 1] = static_cast<std::uint32_t>(coast->point_count);
-            ++coast->line_count;
-        }
+        if (!start_polyline(coast)) return ParseError{line_number, "more coastline lines than the replanner holds"};
         ++plan.coastline_lines;
         return ParseError{};
     }
     if (plan.coastline_lines == 0) return ParseError{line_number, "coastline points before any coastline_line"};
-    if (line.count < 3 || line.count % 2 == 0) return ParseError{line_number, "coastline needs LAT LON pairs"};
-    for (int w = 1; w + 1 < line.count; w += 2) {
-        GeoPoint p;
-        if (!decimal_number(line.words[w], p.lat_deg) || !decimal_number(line.words[w + 1], p.lon_deg) ||
-            std::fabs(p.lat_deg) > 90.0 || std::fabs(p.lon_deg) > 360.0) {
-            return ParseError{line_number, "coastline needs LAT LON pairs (numbers, |LAT| <= 90)"};
-        }
-        if (coast != nullptr) {
-            if (coast->point_count == coast->point_capacity) return ParseError{line_number, "more coastline points than the replanner holds"};
-            coast->points[coast->point_count++] = p;
-            coast->line_starts[coast->line_count] = static_cast<std::uint32_t>(coast->point_count);
-        }
-        ++plan.coastline_points;
-    }
-    return ParseError{};
+    return add_pairs(line, line_number, coast, plan.coastline_points, "coastline needs LAT LON pairs (numbers, |LAT| <= 90)",
+                     "more coastline points than the replanner holds");
 }
 
 }  // namespace
 
-std::size_t format_mission_plan(const MissionPlanFile& plan, char* out, std::size_t capacity, const CoastlineLines* coast) {
+std::size_t format_mission_plan(const MissionPlanFile& plan, char* out, std::size_t capacity, const GeoPolylines* coast,
+                                const GeoPolylines* areas) {
     TextBuffer text(out, capacity);
     text.append("format glidepath-mission-plan-1\n# written by glidepath plan; keys documented in onboard/replan/replan_inputs.hpp\n");
     for (const PlanKey& key : kPlanKeys) text.append("%s %.10g\n", key.name, key.get(plan));
     for (std::size_t k = 0; k < plan.target_count; ++k) {
         const MissionTarget& target = plan.targets[k];
         text.append("target %.6f %.6f %.0f\n", target.lat_deg, target.lon_deg, target.planned_utc_s);
+    }
+    if (areas != nullptr) {
+        for (std::size_t a = 0; a < areas->line_count; ++a) {
+            text.append("restricted_area\n");
+            const std::uint32_t end = areas->line_starts[a + 1];
+            for (std::uint32_t k = areas->line_starts[a]; k < end; k += kCoastlinePairsPerLine) {
+                text.append("restricted");
+                for (std::uint32_t i = k; i < end && i < k + kCoastlinePairsPerLine; ++i) {
+                    text.append(" %.6f %.6f", areas->points[i].lat_deg, areas->points[i].lon_deg);
+                }
+                text.append("\n");
+            }
+        }
     }
     if (coast != nullptr && coast->line_count > 0) {
         text.append("coastline_source %s\n", plan.coastline_source[0] != '\0' ? plan.coastline_source : "unnamed");
@@ -127,11 +168,13 @@ std::size_t format_mission_plan(const MissionPlanFile& plan, char* out, std::siz
     return text.overflowed() ? 0 : text.size();
 }
 
-ParseError parse_mission_plan(const char* text, std::size_t size, MissionPlanFile& plan, CoastlineLines* coast) {
+ParseError parse_mission_plan(const char* text, std::size_t size, MissionPlanFile& plan, GeoPolylines* coast,
+                              GeoPolylines* areas) {
     plan = MissionPlanFile{};
-    if (coast != nullptr) {
-        coast->point_count = coast->line_count = 0;
-        if (coast->line_starts != nullptr && coast->line_capacity > 0) coast->line_starts[0] = 0;
+    for (GeoPolylines* store : {coast, areas}) {
+        if (store == nullptr) continue;
+        store->point_count = store->line_count = 0;
+        if (store->line_starts != nullptr) store->line_starts[0] = 0;
     }
     std::size_t pos = 0, line_number = 0;
     bool have_format = false;
@@ -161,6 +204,11 @@ ParseError parse_mission_plan(const char* text, std::size_t size, MissionPlanFil
         if (std::strncmp(key, "coastline", 9) == 0 && (key[9] == '\0' || std::strcmp(key + 9, "_line") == 0 ||
                                                        std::strcmp(key + 9, "_source") == 0)) {
             const ParseError e = parse_coastline_line(line, line_number, plan, coast);
+            if (!e.ok()) return e;
+            continue;
+        }
+        if (std::strcmp(key, "restricted_area") == 0 || std::strcmp(key, "restricted") == 0) {
+            const ParseError e = parse_restricted_line(line, line_number, plan, areas);
             if (!e.ok()) return e;
             continue;
         }

@@ -33,6 +33,8 @@
 //   coastline_source GSHHG-2.3.7-f         where the lines came from (one word, for the log)
 //   coastline_line                         starts a coastline polyline; then its points,
 //   coastline LAT LON [LAT LON ...]        up to 5 pairs a line, in order
+//   restricted_area                        starts a restricted area (a polygon the host plan
+//   restricted LAT LON [LAT LON ...]       kept out of, as [[restricted_areas]]); its vertices
 //
 // Numbers are decimal, optionally with an exponent (1.5e3); hexadecimal,
 // inf and nan are refused.
@@ -98,6 +100,7 @@ struct MissionPlanFile {
     double coastline_clearance_m = 0.0, coastline_tolerance_m = 0.0;
     char coastline_source[kMaxWordBytes] = "";
     std::size_t coastline_points = 0, coastline_lines = 0;  // counted as read, stored or not
+    std::size_t restricted_points = 0, restricted_areas = 0;
 
     // The stencil an onboard replan uses.
     int replan_stencil_radius() const {
@@ -118,9 +121,10 @@ struct SurfacingState {
     double climb_to_m = 0.0, dive_to_m = 0.0;
 };
 
-// The coastline a mission plan file carries, in memory the caller owns:
-// line k is points[line_starts[k] .. line_starts[k + 1]).
-struct CoastlineLines {
+// Polylines a mission plan file carries (its coastline, its restricted
+// areas' outlines), in memory the caller owns: line k is
+// points[line_starts[k] .. line_starts[k + 1]).
+struct GeoPolylines {
     GeoPoint* points = nullptr;
     std::size_t point_capacity = 0;
     std::uint32_t* line_starts = nullptr;  // line_capacity + 1 entries
@@ -136,15 +140,15 @@ struct ParseError {
 };
 
 // Parses a mission plan file held in memory (need not be NUL-terminated);
-// its coastline into `coast` when given (refused if it does not fit),
-// otherwise only counted.
+// its coastline into `coast` and its restricted areas into `areas` when
+// given (refused if they do not fit), otherwise only counted.
 [[nodiscard]] ParseError parse_mission_plan(const char* text, std::size_t size, MissionPlanFile& plan,
-                                            CoastlineLines* coast = nullptr);
+                                            GeoPolylines* coast = nullptr, GeoPolylines* areas = nullptr);
 // Writes `plan` as mission plan text, every key of the table the parser
-// reads, the targets, then `coast` if given; returns the length, or 0 if
-// it does not fit.
+// reads, the targets, then `coast` and `areas` if given; returns the
+// length, or 0 if it does not fit.
 std::size_t format_mission_plan(const MissionPlanFile& plan, char* out, std::size_t capacity,
-                                const CoastlineLines* coast = nullptr);
+                                const GeoPolylines* coast = nullptr, const GeoPolylines* areas = nullptr);
 // Parses surfacing state lines: the first five keys required, the dive's
 // optional (a group all or none), none twice.
 [[nodiscard]] ParseError parse_surfacing_state(const char* text, std::size_t size, SurfacingState& state);

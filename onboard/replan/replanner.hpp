@@ -162,9 +162,17 @@ public:
     // plane (the mission plan file's, converted; must outlive the replans);
     // null: none.
     void set_coastline(const Coastline* coastline) { coastline_ = coastline; }
+    // The restricted areas every replan keeps out of (the mission plan
+    // file's, in the tile's plane; must outlive the replans).
+    void set_restricted_areas(const RestrictedArea* areas, std::size_t count) {
+        areas_ = areas;
+        area_count_ = count;
+    }
 
 private:
     const Coastline* coastline_ = nullptr;
+    const RestrictedArea* areas_ = nullptr;
+    std::size_t area_count_ = 0;
     // replan() through the forecast model made from `tile`.
     ReplanResult replan_through(const tile::Tile& tile, const TileCurrentModel& forecast, const MissionPlanFile& plan,
                                 const SurfacingState& state, DacHistory& history, const CurrentGotoList* current);

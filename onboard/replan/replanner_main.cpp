@@ -75,8 +75,15 @@ constexpr std::size_t kMaxCoastlinePoints = 40000, kMaxCoastlineLines = 4000;
 GeoPoint g_coastline_geo[kMaxCoastlinePoints];
 PlanePoint g_coastline_plane[kMaxCoastlinePoints];
 std::uint32_t g_coastline_starts[kMaxCoastlineLines + 1];
-CoastlineLines g_coastline_lines{g_coastline_geo, kMaxCoastlinePoints, g_coastline_starts, kMaxCoastlineLines};
+GeoPolylines g_coastline_lines{g_coastline_geo, kMaxCoastlinePoints, g_coastline_starts, kMaxCoastlineLines};
 Coastline g_coastline;
+// The mission's restricted areas.
+constexpr std::size_t kMaxAreaPoints = 4096, kMaxAreas = 64;
+GeoPoint g_area_geo[kMaxAreaPoints];
+PlanePoint g_area_plane[kMaxAreaPoints];
+std::uint32_t g_area_starts[kMaxAreas + 1];
+GeoPolylines g_area_lines{g_area_geo, kMaxAreaPoints, g_area_starts, kMaxAreas};
+RestrictedArea g_areas[kMaxAreas];
 char g_state_text[4 * 1024];
 char g_goto_text[8 * 1024];
 char g_yo_text[2 * 1024];
@@ -164,7 +171,7 @@ int read_plan_and_state(const Options& o, long& state_size) {
     const long plan_size = read_whole_file(o.plan, g_plan_text, sizeof g_plan_text);
     if (plan_size < 0) return fail(o, kBadPlan, "cannot read the mission plan file");
     const ParseError plan_error =
-        parse_mission_plan(g_plan_text, static_cast<std::size_t>(plan_size), g_plan, &g_coastline_lines);
+        parse_mission_plan(g_plan_text, static_cast<std::size_t>(plan_size), g_plan, &g_coastline_lines, &g_area_lines);
     if (!plan_error.ok()) {
         char reason[200];
         TextBuffer(reason, sizeof reason).append("mission plan line %zu: %s", plan_error.line, plan_error.what);
@@ -438,6 +445,12 @@ int main(int argc, char** argv) {
                                 g_plan.coastline_clearance_m + g_plan.coastline_tolerance_m};
         g_replanner.set_coastline(&g_coastline);
     }
+    // And its restricted areas: no replan routes through one.
+    for (std::size_t k = 0; k < g_area_lines.point_count; ++k) g_area_plane[k] = frame.forward(g_area_geo[k]);
+    for (std::size_t a = 0; a < g_area_lines.line_count; ++a) {
+        g_areas[a] = RestrictedArea{g_area_plane + g_area_starts[a], g_area_starts[a + 1] - g_area_starts[a]};
+    }
+    g_replanner.set_restricted_areas(g_areas, g_area_lines.line_count);
     // The yo being flown: the state's climb-to/dive-to, else the mission's range.
     const CurrentGotoList current{g_current_plane, current_count, g_state.has_profile ? g_state.climb_to_m : g_plan.dive.min_depth_m,
                                   g_state.has_profile ? g_state.dive_to_m : g_plan.dive.max_depth_m, g_current_radius_m};

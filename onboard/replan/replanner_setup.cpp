@@ -118,6 +118,8 @@ PlanRequest Replanner::replan_request(const tile::TileHeader& h, const MissionPl
     request.fan_radius = request.stencil_radius;
     request.min_dive_depth_m = plan.min_dive_depth_m;
     request.coastline = coastline_;
+    request.areas = areas_;
+    request.area_count = area_count_;
     request.profiles = &profiles_;
     request.travel.speed_m_s = plan.speed_m_s;
     request.travel.altitude_margin_m = plan.altitude_margin_m;

@@ -15,8 +15,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // A small coastline store, so that its capacity limits are met too.
     static GeoPoint points[64];
     static std::uint32_t starts[9];
-    CoastlineLines coast{points, 64, starts, 8};
-    const ParseError error = parse_mission_plan(reinterpret_cast<const char*>(data), size, plan, &coast);
+    GeoPolylines coast{points, 64, starts, 8};
+    static GeoPoint area_points[16];
+    static std::uint32_t area_starts[3];
+    GeoPolylines areas{area_points, 16, area_starts, 2};
+    const ParseError error = parse_mission_plan(reinterpret_cast<const char*>(data), size, plan, &coast, &areas);
     if (!error.ok()) {
         FUZZ_CHECK(error.what != nullptr);  // line 0: the file had no line at all
         return 0;
@@ -32,6 +35,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         FUZZ_CHECK(starts[line] <= starts[line + 1] && starts[line + 1] <= coast.point_count);
     }
     for (std::size_t k = 0; k < coast.point_count; ++k) FUZZ_CHECK(std::fabs(points[k].lat_deg) <= 90.0);
+    FUZZ_CHECK(areas.point_count <= 16 && areas.line_count <= 2 && areas.point_count == plan.restricted_points);
+    for (std::size_t line = 0; line < areas.line_count; ++line) {
+        FUZZ_CHECK(area_starts[line] <= area_starts[line + 1] && area_starts[line + 1] <= areas.point_count);
+    }
     const std::size_t bytes = Replanner::required_bytes(plan);
     if (bytes > (std::size_t{64} << 20)) return 0;  // the onboard binary would reserve it; the harness does not
     std::vector<std::uint8_t> memory(bytes);

@@ -133,7 +133,7 @@ TEST_CASE("Sable Island, one forecast cell: crossed without the coastline; the p
     const std::string text((std::istreambuf_iterator<char>(gpm)), std::istreambuf_iterator<char>());
     std::vector<GeoPoint> geo(50000);
     std::vector<std::uint32_t> starts(5001);
-    CoastlineLines lines{geo.data(), geo.size(), starts.data(), 5000};
+    GeoPolylines lines{geo.data(), geo.size(), starts.data(), 5000};
     MissionPlanFile plan_file;
     REQUIRE(parse_mission_plan(text.data(), text.size(), plan_file, &lines).ok());
     CHECK(plan_file.coastline_clearance_m == plan.coastline.clearance_m);

@@ -12,6 +12,7 @@
 #include "common/utc_time.hpp"
 #include "base/gliderdos_files.hpp"
 #include "replan/replan_inputs.hpp"
+#include "replan/replanner.hpp"
 #include "fixture_paths.hpp"
 #include "fixture_writer.hpp"
 #include "ingest/forecast_source.hpp"
@@ -413,4 +414,67 @@ TEST_CASE("a forecast of several steps that the plan outlasts is held on board a
         CHECK(note.find("one time step") == std::string::npos);
     }
     CHECK(noted);
+}
+
+TEST_CASE("the demo's restricted area goes to the onboard replanner with the mission plan: a replan beside it goes around, one without it crosses") {
+    const test::TemporaryFolder folder;
+    const LoadedTile tile = demo_tile(folder.path());
+    const Mission mission = read_mission_file(test::fixtures_dir() + "/demo/mission.toml");
+    REQUIRE(mission.restricted_areas.size() == 1);
+    const MissionField field(tile, mission);
+    const PlannedMission plan = plan_mission(tile, field, mission);
+    const std::string text = onboard_mission_plan_text(plan);
+    std::vector<GeoPoint> area_geo(64);
+    std::vector<std::uint32_t> area_starts(3);
+    GeoPolylines area_lines{area_geo.data(), area_geo.size(), area_starts.data(), 2};
+    MissionPlanFile plan_file;
+    REQUIRE(parse_mission_plan(text.data(), text.size(), plan_file, nullptr, &area_lines).ok());
+    REQUIRE(area_lines.line_count == 1);
+    REQUIRE(area_lines.point_count == mission.restricted_areas[0].vertices.size());
+    for (std::size_t k = 0; k < area_lines.point_count; ++k) {
+        CHECK(area_geo[k].lat_deg == doctest::Approx(mission.restricted_areas[0].vertices[k].lat_deg).epsilon(1e-8));
+        CHECK(area_geo[k].lon_deg == doctest::Approx(mission.restricted_areas[0].vertices[k].lon_deg).epsilon(1e-8));
+    }
+    const TransverseMercator frame = tile_frame(tile.tile.header);
+    std::vector<PlanePoint> polygon;
+    for (std::size_t k = 0; k < area_lines.point_count; ++k) polygon.push_back(frame.forward(area_geo[k]));
+    const RestrictedArea area{polygon.data(), polygon.size()};
+
+    // A fix west of the area (48.17 N, 51.25 W), the goal (the last target)
+    // due east beyond it: the straight way runs through the closure.
+    std::vector<std::uint8_t> memory(Replanner::required_bytes(plan_file));
+    Replanner replanner;
+    REQUIRE(replanner.setup(memory.data(), memory.size(), plan_file) == Status::ok);
+    plan_file.target_count = 1;
+    plan_file.targets[0] = MissionTarget{48.17, -50.60, *mission.depart_utc_s + 3 * 86400.0};
+    SurfacingState state;
+    state.time_utc_s = *mission.depart_utc_s + 86400.0;
+    state.lat_deg = 48.17;
+    state.lon_deg = -51.25;
+    const auto enters_area = [&](const ReplanResult& r) {
+        PlanePoint from = frame.forward(GeoPoint{state.lat_deg, state.lon_deg});
+        for (std::size_t k = 0; k < r.waypoint_count; ++k) {
+            const PlanePoint to = r.waypoints[k].position;
+            for (int s = 0; s <= 200; ++s) {
+                const PlanePoint p{from.x_m + (to.x_m - from.x_m) * s / 200.0, from.y_m + (to.y_m - from.y_m) * s / 200.0};
+                bool inside = false;
+                for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+                    if ((polygon[i].y_m > p.y_m) != (polygon[j].y_m > p.y_m) &&
+                        p.x_m < (polygon[j].x_m - polygon[i].x_m) * (p.y_m - polygon[i].y_m) / (polygon[j].y_m - polygon[i].y_m) + polygon[i].x_m) {
+                        inside = !inside;
+                    }
+                }
+                if (inside) return true;
+            }
+            from = to;
+        }
+        return false;
+    };
+    const ReplanResult blind = replanner.replan(tile.tile, plan_file, state);
+    REQUIRE((blind.status == ReplanStatus::planned || blind.status == ReplanStatus::partial));
+    CHECK(enters_area(blind));
+    replanner.set_restricted_areas(&area, 1);
+    const ReplanResult keeps_out = replanner.replan(tile.tile, plan_file, state);
+    REQUIRE((keeps_out.status == ReplanStatus::planned || keeps_out.status == ReplanStatus::partial));
+    CHECK_FALSE(enters_area(keeps_out));
 }

@@ -195,13 +195,13 @@ TEST_CASE("a mission plan's coastline: written and read back, counted without st
     GeoPoint points[8] = {{43.9, -60.1}, {43.91, -60.0}, {43.92, -59.9}, {43.93, -59.8}, {43.94, -59.7},
                           {43.95, -59.6}, {44.0, -59.0}, {44.1, -59.1}};
     std::uint32_t starts[3] = {0, 6, 8};
-    const CoastlineLines written{points, 8, starts, 2, 8, 2};
+    const GeoPolylines written{points, 8, starts, 2, 8, 2};
     char text[8192];
     const std::size_t size = format_mission_plan(p, text, sizeof text, &written);
     REQUIRE(size > 0);
     GeoPoint back[8];
     std::uint32_t back_starts[3];
-    CoastlineLines read{back, 8, back_starts, 2};
+    GeoPolylines read{back, 8, back_starts, 2};
     MissionPlanFile q;
     REQUIRE(parse_mission_plan(text, size, q, &read).ok());
     CHECK(q.coastline_clearance_m == 800);
@@ -222,19 +222,26 @@ TEST_CASE("a mission plan's coastline: written and read back, counted without st
     CHECK(q.coastline_lines == 2);
     // Too many for the storage given: refused, naming it.
     GeoPoint small[4];
-    CoastlineLines too_small{small, 4, back_starts, 2};
+    GeoPolylines too_small{small, 4, back_starts, 2};
     const ParseError full = parse_mission_plan(text, size, q, &too_small);
     CHECK(std::strcmp(full.what, "more coastline points than the replanner holds") == 0);
     // Points before a line, an odd count, a latitude beyond 90.
     const struct { const char* line; const char* what; } bad[] = {
         {"coastline 43.9 -60.1\n", "coastline points before any coastline_line"},
-        {"coastline_line\ncoastline 43.9 -60.1 44.0\n", "coastline needs LAT LON pairs"},
+        {"coastline_line\ncoastline 43.9 -60.1 44.0\n", "coastline needs LAT LON pairs (numbers, |LAT| <= 90)"},
         {"coastline_line\ncoastline 93.9 -60.1\n", "coastline needs LAT LON pairs (numbers, |LAT| <= 90)"},
         {"coastline_line 3\n", "coastline_line takes no values"},
+        {"restricted 48.1 -51.0\n", "restricted points before any restricted_area"},
+        {"restricted_area\nrestricted 48.1 -51.0 48.2\n", "restricted needs LAT LON pairs (numbers, |LAT| <= 90)"},
+        {"restricted_area x\n", "restricted_area takes no values"},
+        {"restricted_area\nrestricted_area\nrestricted_area\n", "more restricted areas than the replanner holds"},
     };
     for (const auto& b : bad) {
         const std::string t = base + b.line;
-        const ParseError e = parse_mission_plan(t.data(), t.size(), q, &read);
+        GeoPoint area_points[8];
+        std::uint32_t area_starts[3];
+        GeoPolylines areas{area_points, 8, area_starts, 2};
+        const ParseError e = parse_mission_plan(t.data(), t.size(), q, &read, &areas);
         INFO(b.line);
         REQUIRE_FALSE(e.ok());
         CHECK(std::strcmp(e.what, b.what) == 0);
