@@ -469,6 +469,17 @@ std::string plan_summary(const PlannedMission& plan) {
                   format_duration(plan.route.back().plan.arrival_utc_s - depart).c_str(), plan.route_length_m / 1000.0,
                   plan.route.size(), plan.flight.surfacings, plan.current_correction ? "on" : "off");
     out << line;
+    // Whether it survives the glider's own estimate errors (the error flights, both ways).
+    const FlightSpread& spread = plan.flight_spread;
+    const bool all_arrive = spread.exact.arrived() && spread.error_flights_arrived == 2;
+    if (all_arrive) {
+        std::snprintf(line, sizeof line, "  with estimate errors    %-15s                  (the later of its 2 error flights; both arrive)\n",
+                      format_duration(spread.latest_arrival_utc_s - depart).c_str());
+    } else {
+        std::snprintf(line, sizeof line, "  with estimate errors    does not arrive                  (%zu of its 2 error flights arrive)\n",
+                      spread.error_flights_arrived);
+    }
+    out << line;
     std::snprintf(line, sizeof line, "smoothed, ideal steering  %-15s %8.2f km   %zu\n",
                   format_duration(plan.route.back().ideal_arrival_utc_s - depart).c_str(), plan.route_length_m / 1000.0,
                   plan.route.size());
