@@ -85,41 +85,6 @@ void draw_land(std::ostringstream& svg, const MapFrame& m, const LoadedTile& til
 
 }
 
-// The region's latitude and longitude range (its sides sampled).
-GeoBox region_geo_box(const PlanRequest& r, const TransverseMercator& frame) {
-    GeoBox box{90.0, 1e9, -90.0, -1e9};
-    for (int k = 0; k <= 16; ++k) {
-        const double f = k / 16.0;
-        const double x = r.region_min.x_m + f * (r.region_max.x_m - r.region_min.x_m);
-        const double y = r.region_min.y_m + f * (r.region_max.y_m - r.region_min.y_m);
-        for (const PlanePoint p : {PlanePoint{x, r.region_min.y_m}, PlanePoint{x, r.region_max.y_m},
-                                   PlanePoint{r.region_min.x_m, y}, PlanePoint{r.region_max.x_m, y}}) {
-            const GeoPoint g = frame.inverse(p);
-            box = GeoBox{std::min(box.south_deg, g.lat_deg), std::min(box.west_deg, g.lon_deg), std::max(box.north_deg, g.lat_deg),
-                         std::max(box.east_deg, g.lon_deg)};
-        }
-    }
-    return box;
-}
-
-// A round graticule step (degrees) giving about four to eight lines over `span_deg`.
-double graticule_step_deg(double span_deg) {
-    for (double step : {1.0 / 60, 2.0 / 60, 5.0 / 60, 10.0 / 60, 0.25, 0.5, 1.0, 2.0, 5.0, 10.0}) {
-        if (span_deg / step <= 8.0) return step;
-    }
-    return 20.0;
-}
-
-// "48°30'N", "52°W": degrees and whole minutes, the hemisphere after.
-std::string degrees_label(double value_deg, bool latitude) {
-    const char hemisphere = latitude ? (value_deg < 0 ? 'S' : 'N') : (value_deg < 0 ? 'W' : 'E');
-    const long minutes = std::lround(std::fabs(value_deg) * 60.0);
-    char text[32];
-    if (minutes % 60 == 0) std::snprintf(text, sizeof text, "%ld\u00b0%c", minutes / 60, hemisphere);
-    else std::snprintf(text, sizeof text, "%ld\u00b0%02ld'%c", minutes / 60, minutes % 60, hemisphere);
-    return text;
-}
-
 // Parallels and meridians over the map (curves in the plane), labelled
 // where they meet its left and bottom sides.
 void draw_graticule(std::ostringstream& svg, const MapFrame& m, const TransverseMercator& frame) {
@@ -367,6 +332,41 @@ void draw_legend(std::ostringstream& svg, const MapFrame& m, double max_speed) {
 }
 
 }  // namespace
+
+// The region's latitude and longitude range (its sides sampled).
+GeoBox region_geo_box(const PlanRequest& r, const TransverseMercator& frame) {
+    GeoBox box{90.0, 1e9, -90.0, -1e9};
+    for (int k = 0; k <= 16; ++k) {
+        const double f = k / 16.0;
+        const double x = r.region_min.x_m + f * (r.region_max.x_m - r.region_min.x_m);
+        const double y = r.region_min.y_m + f * (r.region_max.y_m - r.region_min.y_m);
+        for (const PlanePoint p : {PlanePoint{x, r.region_min.y_m}, PlanePoint{x, r.region_max.y_m},
+                                   PlanePoint{r.region_min.x_m, y}, PlanePoint{r.region_max.x_m, y}}) {
+            const GeoPoint g = frame.inverse(p);
+            box = GeoBox{std::min(box.south_deg, g.lat_deg), std::min(box.west_deg, g.lon_deg), std::max(box.north_deg, g.lat_deg),
+                         std::max(box.east_deg, g.lon_deg)};
+        }
+    }
+    return box;
+}
+
+// A round graticule step (degrees) giving about four to eight lines over `span_deg`.
+double graticule_step_deg(double span_deg) {
+    for (double step : {1.0 / 60, 2.0 / 60, 5.0 / 60, 10.0 / 60, 0.25, 0.5, 1.0, 2.0, 5.0, 10.0}) {
+        if (span_deg / step <= 8.0) return step;
+    }
+    return 20.0;
+}
+
+// "48°30'N", "52°W": degrees and whole minutes, the hemisphere after.
+std::string degrees_label(double value_deg, bool latitude) {
+    const char hemisphere = latitude ? (value_deg < 0 ? 'S' : 'N') : (value_deg < 0 ? 'W' : 'E');
+    const long minutes = std::lround(std::fabs(value_deg) * 60.0);
+    char text[32];
+    if (minutes % 60 == 0) std::snprintf(text, sizeof text, "%ld\u00b0%c", minutes / 60, hemisphere);
+    else std::snprintf(text, sizeof text, "%ld\u00b0%02ld'%c", minutes / 60, minutes % 60, hemisphere);
+    return text;
+}
 
 std::optional<GshhgCoastline> map_coastline(const PlannedMission& plan, const TransverseMercator& frame) {
     if (!plan.coastline.used) return std::nullopt;

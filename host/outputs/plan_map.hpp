@@ -14,6 +14,13 @@
 
 namespace glidepath {
 
+// The latitude and longitude range of the request's region (its sides sampled).
+GeoBox region_geo_box(const PlanRequest& r, const TransverseMercator& frame);
+// A round graticule step (degrees) giving about four to eight lines over `span_deg`.
+double graticule_step_deg(double span_deg);
+// "48°30'N", "52°W": degrees and whole minutes, the hemisphere after.
+std::string degrees_label(double value_deg, bool latitude);
+
 // The GSHHG coast to draw over the plan's region: the plan's coastline at
 // the resolution the region's width calls for (gshhg_resolution_for_extent),
 // or the plan's own file where that is not installed; nullopt when the plan

@@ -86,38 +86,12 @@ nlohmann::json land_cells_json(const PlannedMission& plan, const LoadedTile& til
 // Parallels and meridians every round step, as km polylines with labels.
 nlohmann::json graticule_json(const PlannedMission& plan, const TransverseMercator& frame) {
     const PlanRequest& r = plan.request;
-    double south = 90, north = -90, west = 1e9, east = -1e9;
-    for (int k = 0; k <= 16; ++k) {
-        const double f = k / 16.0;
-        for (const PlanePoint p : {PlanePoint{r.region_min.x_m + f * (r.region_max.x_m - r.region_min.x_m), r.region_min.y_m},
-                                   PlanePoint{r.region_min.x_m + f * (r.region_max.x_m - r.region_min.x_m), r.region_max.y_m},
-                                   PlanePoint{r.region_min.x_m, r.region_min.y_m + f * (r.region_max.y_m - r.region_min.y_m)},
-                                   PlanePoint{r.region_max.x_m, r.region_min.y_m + f * (r.region_max.y_m - r.region_min.y_m)}}) {
-            const GeoPoint g = frame.inverse(p);
-            south = std::min(south, g.lat_deg);
-            north = std::max(north, g.lat_deg);
-            west = std::min(west, g.lon_deg);
-            east = std::max(east, g.lon_deg);
-        }
-    }
-    const auto step_for = [](double span) {
-        for (double step : {1.0 / 60, 2.0 / 60, 5.0 / 60, 10.0 / 60, 0.25, 0.5, 1.0, 2.0, 5.0, 10.0}) {
-            if (span / step <= 8.0) return step;
-        }
-        return 20.0;
-    };
-    const auto label = [](double v, bool lat) {
-        const char hemisphere = lat ? (v < 0 ? 'S' : 'N') : (v < 0 ? 'W' : 'E');
-        const long minutes = std::lround(std::fabs(v) * 60.0);
-        char text[32];
-        if (minutes % 60 == 0) std::snprintf(text, sizeof text, "%ld\u00b0%c", minutes / 60, hemisphere);
-        else std::snprintf(text, sizeof text, "%ld\u00b0%02ld'%c", minutes / 60, minutes % 60, hemisphere);
-        return std::string(text);
-    };
+    const GeoBox box = region_geo_box(r, frame);
+    const double south = box.south_deg, north = box.north_deg, west = box.west_deg, east = box.east_deg;
     nlohmann::json lines = nlohmann::json::array();
     for (int axis = 0; axis < 2; ++axis) {
         const bool parallel = axis == 0;
-        const double step = step_for(parallel ? north - south : east - west);
+        const double step = graticule_step_deg(parallel ? north - south : east - west);
         const double from = parallel ? south : west, to = parallel ? north : east;
         for (double v = std::ceil(from / step - 1e-9) * step; v <= to + 1e-9; v += step) {
             std::vector<GeoPosition> points;
@@ -125,7 +99,7 @@ nlohmann::json graticule_json(const PlannedMission& plan, const TransverseMercat
                 const double f = k / 48.0;
                 points.push_back(parallel ? GeoPosition{v, west + f * (east - west)} : GeoPosition{south + f * (north - south), v});
             }
-            lines.push_back({{"label", label(v, parallel)}, {"parallel", parallel}, {"points", plane_polyline(points, frame, r.region_min, 0.0)}});
+            lines.push_back({{"label", degrees_label(v, parallel)}, {"parallel", parallel}, {"points", plane_polyline(points, frame, r.region_min, 0.0)}});
         }
     }
     return lines;

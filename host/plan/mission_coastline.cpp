@@ -136,13 +136,7 @@ MissionCoastline load(const std::string& source, double clearance_m, const Trans
             if (piece.closed && !plane.empty()) plane.push_back(plane.front());
             out.points_read += piece.points.size();
             if (plane.size() < 2) continue;
-            std::vector<bool> keep(plane.size(), false);
-            keep.front() = keep.back() = true;
-            simplify_range(plane, 0, plane.size() - 1, tolerance, keep);
-            std::vector<PlanePoint> kept;
-            for (std::size_t k = 0; k < plane.size(); ++k) {
-                if (keep[k]) kept.push_back(plane[k]);
-            }
+            const std::vector<PlanePoint> kept = simplify_line(plane, tolerance);
             // Runs of edges near the box become lines.
             std::vector<PlanePoint> run;
             const auto flush = [&]() {

@@ -65,6 +65,23 @@ const PlanKey kPlanKeys[] = {
 
 constexpr std::uint32_t kCoastlinePairsPerLine = 5;
 
+// Each line of `lines` as a `start_key` line, then its points as
+// `point_key` lines of up to kCoastlinePairsPerLine LAT LON pairs.
+void append_polylines(const GeoPolylines& lines, const char* start_key, const char* point_key, const char* pair_format,
+                      TextBuffer& text) {
+    for (std::size_t line = 0; line < lines.line_count; ++line) {
+        text.append("%s\n", start_key);
+        const std::uint32_t end = lines.line_starts[line + 1];
+        for (std::uint32_t k = lines.line_starts[line]; k < end; k += kCoastlinePairsPerLine) {
+            text.append("%s", point_key);
+            for (std::uint32_t i = k; i < end && i < k + kCoastlinePairsPerLine; ++i) {
+                text.append(pair_format, lines.points[i].lat_deg, lines.points[i].lon_deg);
+            }
+            text.append("\n");
+        }
+    }
+}
+
 // Starts a new line in `store` (when given); false if it holds no more.
 bool start_polyline(GeoPolylines* store) {
     if (store == nullptr) return true;
@@ -138,32 +155,10 @@ std::size_t format_mission_plan(const MissionPlanFile& plan, char* out, std::siz
         const MissionTarget& target = plan.targets[k];
         text.append("target %.6f %.6f %.0f\n", target.lat_deg, target.lon_deg, target.planned_utc_s);
     }
-    if (areas != nullptr) {
-        for (std::size_t a = 0; a < areas->line_count; ++a) {
-            text.append("restricted_area\n");
-            const std::uint32_t end = areas->line_starts[a + 1];
-            for (std::uint32_t k = areas->line_starts[a]; k < end; k += kCoastlinePairsPerLine) {
-                text.append("restricted");
-                for (std::uint32_t i = k; i < end && i < k + kCoastlinePairsPerLine; ++i) {
-                    text.append(" %.6f %.6f", areas->points[i].lat_deg, areas->points[i].lon_deg);
-                }
-                text.append("\n");
-            }
-        }
-    }
+    if (areas != nullptr) append_polylines(*areas, "restricted_area", "restricted", " %.6f %.6f", text);
     if (coast != nullptr && coast->line_count > 0) {
         text.append("coastline_source %s\n", plan.coastline_source[0] != '\0' ? plan.coastline_source : "unnamed");
-        for (std::size_t line = 0; line < coast->line_count; ++line) {
-            text.append("coastline_line\n");
-            const std::uint32_t end = coast->line_starts[line + 1];
-            for (std::uint32_t k = coast->line_starts[line]; k < end; k += kCoastlinePairsPerLine) {
-                text.append("coastline");
-                for (std::uint32_t i = k; i < end && i < k + kCoastlinePairsPerLine; ++i) {
-                    text.append(" %.5f %.5f", coast->points[i].lat_deg, coast->points[i].lon_deg);
-                }
-                text.append("\n");
-            }
-        }
+        append_polylines(*coast, "coastline_line", "coastline", " %.5f %.5f", text);
     }
     return text.overflowed() ? 0 : text.size();
 }
