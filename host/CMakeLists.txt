@@ -43,6 +43,8 @@ add_library(glidepath_host STATIC
   plan/flown_plan.cpp
   plan/mission_planner.cpp
   plan/mission_coastline.cpp
+  plan/mission_legs.cpp
+  plan/pilot_goto_list.cpp
   plan/region_growth.cpp
   plan/onboard_mission_plan.cpp
   plan/route_lists.cpp

@@ -55,6 +55,7 @@ if(NOT GLIDEPATH_ONBOARD_ONLY)
     host/plan/plan_test.cpp
     host/plan/region_growth_test.cpp
     host/plan/coastline_plan_test.cpp
+    host/plan/pilot_goto_list_test.cpp
     host/sim/glider_simulator_test.cpp
     host/sim/mission_simulation_test.cpp
     host/sim/truth_perturbation_test.cpp

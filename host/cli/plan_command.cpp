@@ -34,7 +34,7 @@ struct PlanOptions {
     std::vector<std::string> inputs;
     std::string out, mission_file, glider_file, start_from_glider, start, goal, depart, region, method, depth_method, time_method, u_name, v_name;
     std::optional<std::size_t> realization;
-    std::string depart_sweep, speed_sweep, algorithm, coastline;
+    std::string depart_sweep, speed_sweep, algorithm, coastline, waypoints_from;
     // Unset unless given; a given value is checked like any other.
     std::optional<double> speed_m_s, spacing_m, tile_spacing_m, extra_time_s, max_compute_s, search_weight;
     std::optional<int> stencil_radius, max_waypoints;
@@ -55,6 +55,10 @@ Mission mission_from(const PlanOptions& options) {
     if (!options.goal.empty()) m.goal = parse_position(options.goal, "--goal");
     if (!options.depart.empty()) m.depart_utc_s = parse_iso8601_utc(options.depart, "--depart");
     if (!options.coastline.empty()) m.coastline_source = options.coastline;
+    if (!options.waypoints_from.empty()) {
+        if (!options.goal.empty()) throw InputError("--goal and --waypoints-from both give the goal: give one");
+        take_targets_from_goto_list(options.waypoints_from, m);
+    }
     // Numeric flags: a value outside its range is refused, never ignored.
     const auto in_range = check_in_range;
     if (options.speed_m_s) {
@@ -247,6 +251,10 @@ void add_plan_command(CLI::App& app) {
     c->add_option("--start", o->start, "start LAT,LON (decimal degrees)");
     c->add_option("--goal", o->goal, "goal LAT,LON (decimal degrees)");
     c->add_option("--depart", o->depart, "departure, ISO 8601 UTC");
+    c->add_option("--waypoints-from", o->waypoints_from,
+                  "a pilot's goto list (goto_lNN.ma): its waypoints are the mission's targets, passed in order from the "
+                  "start, the last the goal (a looping or closest-first list is read as one traverse from its first point)")
+        ->check(CLI::ExistingFile);
     c->add_option("--coastline", o->coastline,
                   "GSHHG coastline the route keeps [coastline] clearance_m off: auto (the finest installed), f, h, i, l, c, "
                   "none, or a binned_GSHHS_?.nc file (default: the mission file's, auto)");

@@ -34,6 +34,7 @@ struct SimOptions {
     std::string mission_file, glider_file, out, depart, perturb_truth;
     std::optional<double> surface_hours, drift_minutes, vertical_speed_m_s, speed_m_s;  // default: the mission file's
     std::string coastline;  // default: the mission file's
+    std::string waypoints_from;  // a pilot's goto list as the targets
     double dt_s = 10.0, max_days = 30.0;
     // The harness glider's own estimate errors (host/sim/glider_simulator.hpp).
     std::optional<double> dr_speed_error, compass_bias_deg, drift_in_dac;  // default: the mission's (or glider file's)
@@ -144,6 +145,7 @@ std::string sim_svg(const MissionSimulation& sim, const LoadedTile& truth, const
 void run_sim(const SimOptions& o) {
     Mission mission = read_mission_file(o.mission_file);
     if (!o.coastline.empty()) mission.coastline_source = o.coastline;
+    if (!o.waypoints_from.empty()) take_targets_from_goto_list(o.waypoints_from, mission);
     if (!o.glider_file.empty()) apply_glider_file(o.glider_file, mission);
     // Flags override the mission (and glider) file, for the plans and the glider alike.
     if (!o.depart.empty()) mission.depart_utc_s = parse_iso8601_utc(o.depart, "--depart");
@@ -237,6 +239,9 @@ void add_sim_command(CLI::App& app) {
     c->add_option("--out,-o", o->out, "output folder (replaced whole on success)")->required();
     c->add_option("--depart", o->depart, "departure, ISO 8601 UTC (default: the mission file's)");
     c->add_option("--speed", o->speed_m_s, "glider speed through the water, m/s (default: the mission file's)");
+    c->add_option("--waypoints-from", o->waypoints_from,
+                  "a pilot's goto list (goto_lNN.ma) as the mission's targets, in order, the last the goal")
+        ->check(CLI::ExistingFile);
     c->add_option("--coastline", o->coastline,
                   "GSHHG coastline (auto, f, h, i, l, c, none or a file): the plans and replans keep clear of it and "
                   "the truth runs aground on it (default: the mission file's, auto)");

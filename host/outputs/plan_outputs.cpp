@@ -14,6 +14,7 @@
 #include "common/input_error.hpp"
 #include "outputs/plan_map.hpp"
 #include "outputs/plan_page.hpp"
+#include "plan/pilot_goto_list.hpp"
 #include "base/gliderdos_files.hpp"
 #include "plan/onboard_mission_plan.hpp"
 
@@ -397,47 +398,7 @@ std::string gliderdos_coordinate(double degrees, bool longitude) {
     return text;
 }
 
-double parse_gliderdos_coordinate(const std::string& text) {
-    char* end = nullptr;
-    const double value = std::strtod(text.c_str(), &end);
-    if (end == text.c_str() || *end != '\0' || !std::isfinite(value)) {
-        throw InputError("'" + text + "' is not a GliderDOS coordinate (DDMM.MMMM)");
-    }
-    const double magnitude = std::fabs(value);
-    const double whole = std::floor(magnitude / 100.0);
-    const double degrees = whole + (magnitude - 100.0 * whole) / 60.0;
-    return value < 0 ? -degrees : degrees;
-}
-
-std::vector<GeoPosition> read_goto_file(const std::string& path) {
-    std::ifstream stream(path);
-    if (!stream) throw InputError(path + ": cannot open");
-    std::vector<GeoPosition> points;
-    bool in_waypoints = false;
-    long declared = -1;
-    for (std::string line; std::getline(stream, line);) {
-        const std::size_t hash = line.find('#');
-        if (hash != std::string::npos) line = line.substr(0, hash);
-        if (line.find("<start:waypoints>") != std::string::npos) { in_waypoints = true; continue; }
-        if (line.find("<end:waypoints>") != std::string::npos) { in_waypoints = false; continue; }
-        if (line.find("num_waypoints(nodim)") != std::string::npos) {
-            const std::string count = line.substr(line.find(')') + 1);
-            char* end = nullptr;
-            declared = std::strtol(count.c_str(), &end, 10);
-            if (end == count.c_str()) throw InputError(path + ": num_waypoints has no number: '" + line + "'");
-        }
-        if (!in_waypoints) continue;
-        std::istringstream fields(line);
-        std::string lon, lat;
-        if (!(fields >> lon >> lat)) continue;
-        points.push_back(GeoPosition{parse_gliderdos_coordinate(lat), parse_gliderdos_coordinate(lon)});
-    }
-    if (declared != static_cast<long>(points.size())) {
-        throw InputError(path + ": num_waypoints " + std::to_string(declared) + " does not match the " +
-                         std::to_string(points.size()) + " waypoint lines");
-    }
-    return points;
-}
+std::vector<GeoPosition> read_goto_file(const std::string& path) { return read_pilot_goto_list(path).waypoints; }
 
 
 void write_plan_outputs(const std::string& folder, const PlannedMission& plan, const LoadedTile& tile,

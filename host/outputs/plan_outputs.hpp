@@ -19,9 +19,9 @@ struct PlanContext {
 
 // "[-]DDDMM.MMMM" (longitude) or "[-]DDMM.MMMM" (latitude), negative west/south.
 std::string gliderdos_coordinate(double degrees, bool longitude);
-// Parses a GliderDOS coordinate back to degrees.
-double parse_gliderdos_coordinate(const std::string& text);
-// Reads the waypoints (lat, lon) of a goto_lNN.ma file; throws InputError.
+// Reads the waypoints (lat, lon) of a goto_lNN.ma file as a pilot's list is
+// read (plan/pilot_goto_list.hpp, which also parses one coordinate);
+// throws InputError.
 std::vector<GeoPosition> read_goto_file(const std::string& path);
 
 // The surfacing behaviour file written beside the goto lists: the plan's

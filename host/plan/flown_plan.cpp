@@ -247,6 +247,12 @@ FlightCandidate fly_candidate(const PlannedMission& plan, const CurrentField& fi
 
 }  // namespace
 
+void refly_whole_plan(PlannedMission& plan, const CurrentField& field, const TransverseMercator& frame) {
+    const FlightCandidate c = fly_candidate(plan, field, frame, plan.current_correction, nullptr, false);
+    plan.flight = c.spread.exact;
+    plan.flight_spread = c.spread;
+}
+
 void fly_plan(PlannedMission& plan, const PlanningSpace& space, const TransverseMercator& frame) {
     const CurrentField& field = space.field();
     const Mission& m = plan.mission;

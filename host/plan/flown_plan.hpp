@@ -37,6 +37,11 @@ struct FlownTrackPoint {
 };
 std::vector<FlownTrackPoint> flown_track(const PlannedMission& plan, const CurrentField& field, const TransverseMercator& frame);
 
+// The plan's goto lists (as they stand) flown from its start by the plan's
+// vehicle, with its estimate errors both ways: plan.flight and
+// plan.flight_spread (a plan joined from legs, plan/mission_legs.cpp).
+void refly_whole_plan(PlannedMission& plan, const CurrentField& field, const TransverseMercator& frame);
+
 // Whether flown plan `a` is the better one to fly: it arrives with exact
 // estimates, then more of its flights with estimate errors arrive, then its
 // latest arrival is sooner, then its exact one.

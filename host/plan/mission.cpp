@@ -1,5 +1,7 @@
 #include "plan/mission.hpp"
 
+#include "plan/pilot_goto_list.hpp"
+
 #include "replan/replan_inputs.hpp"
 
 #include <toml++/toml.h>
@@ -307,9 +309,31 @@ void apply_glider_file(const std::string& path, Mission& m) {
     if (glider != nullptr && glider->contains("speed_m_s")) m.speed_source = "the glider file " + path;
 }
 
+void take_targets_from_goto_list(const std::string& path, Mission& m) {
+    const PilotGotoList list = read_pilot_goto_list(path);
+    m.goal = list.waypoints.back();
+    m.via.assign(list.waypoints.begin(), list.waypoints.end() - 1);
+    m.targets_notes.push_back("targets: the " + std::to_string(list.waypoints.size()) + " waypoints of " + path +
+                              " in order, the last the goal");
+    if (const auto note = traverse_note(list)) m.targets_notes.push_back(*note);
+}
+
 ForecastArea forecast_area(const Mission& mission) {
     ForecastArea area;
     area.region = mission.region;
+    if (!area.region && !mission.via.empty() && mission.start && mission.goal) {
+        // Every target inside, with the margin (as load_forecast grows a start-goal box).
+        GeoBox box{mission.start->lat_deg, mission.start->lon_deg, mission.start->lat_deg, mission.start->lon_deg};
+        std::vector<GeoPosition> points = mission.via;
+        points.push_back(*mission.goal);
+        for (const GeoPosition& p : points) {
+            box = GeoBox{std::min(box.south_deg, p.lat_deg), std::min(box.west_deg, p.lon_deg), std::max(box.north_deg, p.lat_deg),
+                         std::max(box.east_deg, p.lon_deg)};
+        }
+        const double lat_margin = mission.region_margin_km / 111.2;
+        const double lon_margin = mission.region_margin_km / (111.2 * std::cos(box.centre_lat_deg() * M_PI / 180.0));
+        area.region = GeoBox{box.south_deg - lat_margin, box.west_deg - lon_margin, box.north_deg + lat_margin, box.east_deg + lon_margin};
+    }
     area.start = mission.start;
     area.goal = mission.goal;
     area.margin_km = mission.region_margin_km;

@@ -34,6 +34,10 @@ inline constexpr double kMaxSearchWeight = 4.0;
 struct Mission {
     // [mission]
     std::optional<GeoPosition> start, goal;
+    // Targets to pass in order before the goal (a pilot's goto list,
+    // --waypoints-from), and where they came from (for the notes).
+    std::vector<GeoPosition> via;
+    std::vector<std::string> targets_notes;
     std::optional<std::int64_t> depart_utc_s;
     // [glider]
     double speed_m_s = defaults::kSpeedMS;
@@ -109,6 +113,10 @@ GliderFix last_glider_fix(const std::string& folder);
 // [glider] table of mission-file keys) over `m`: its keys override the
 // mission file's. Throws InputError naming the file and the key.
 void apply_glider_file(const std::string& path, Mission& m);
+// Takes a pilot's goto list (plan/pilot_goto_list.hpp) as the mission's
+// targets: its last waypoint the goal, the others passed in order before
+// it, from the mission's start. Throws InputError naming the file.
+void take_targets_from_goto_list(const std::string& path, Mission& m);
 // Parses "LAT,LON" in decimal degrees; throws InputError naming `option`.
 GeoPosition parse_position(const std::string& text, const std::string& option);
 

@@ -245,7 +245,7 @@ void relink(PlannedMission& plan) {
     plan.request.coastline = plan.coastline.used ? &plan.coastline_view : nullptr;
 }
 
-PlannedMission plan_mission(const LoadedTile& tile, const MissionField& mission_field, const Mission& input) {
+PlannedMission plan_single_leg(const LoadedTile& tile, const MissionField& mission_field, const Mission& input) {
     const auto started = std::chrono::steady_clock::now();
     PlannedMission plan;
     plan.mission = input;

@@ -110,8 +110,12 @@ void relink(PlannedMission& plan);
 
 // Plans `mission` through `field` over `tile`; throws InputError for bad
 // requests (start on land, departure outside the forecast, ...) and
-// NoRouteError when no route exists in the region.
+// NoRouteError when no route exists in the region. With targets before the
+// goal (mission.via, from --waypoints-from) it plans one leg to each in
+// turn and joins them (plan/mission_legs.cpp).
 PlannedMission plan_mission(const LoadedTile& tile, const MissionField& field, const Mission& mission);
+// One leg: from mission.start to mission.goal, mission.via ignored.
+PlannedMission plan_single_leg(const LoadedTile& tile, const MissionField& field, const Mission& mission);
 
 
 

@@ -69,7 +69,10 @@ MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile&
     glider.surface_drift_s = mission.surface_time_min * 60.0;
     glider.vertical_speed_m_s = mission.vertical_speed_m_s;
     const std::vector<GotoPlan> planned = goto_plans(forecast_plan);
-    const GotoPlan straight{{goal}, planned.front().climb_to_m, planned.front().dive_to_m};
+    // The straight line: to each target in turn (a pilot's list), then the goal.
+    GotoPlan straight{{}, planned.front().climb_to_m, planned.front().dive_to_m};
+    for (const GeoPosition& g : mission.via) straight.waypoints.push_back(tile_frame(fh).forward(GeoPoint{g.lat_deg, g.lon_deg}));
+    straight.waypoints.push_back(goal);
     const double planned_s = forecast_plan.route.back().plan.arrival_utc_s - sim.depart_utc_s;
 
 

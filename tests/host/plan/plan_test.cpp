@@ -21,6 +21,7 @@
 #include "plan/flown_plan.hpp"
 #include "plan/mission_planner.hpp"
 #include "plan/onboard_mission_plan.hpp"
+#include "plan/pilot_goto_list.hpp"
 #include "host/netcdf_builder.hpp"
 #include "tiles/tile_frame.hpp"
 #include "outputs/plan_outputs.hpp"
