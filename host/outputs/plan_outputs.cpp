@@ -441,6 +441,11 @@ std::string plan_summary(const PlannedMission& plan) {
                       spread.error_flights_arrived);
     }
     out << line;
+    // Then the straight line as flown: what the plan is for.
+    std::snprintf(line, sizeof line, "straight line, as flown   %-15s %8.2f km\n",
+                  plan.straight_line_flown_s ? format_duration(*plan.straight_line_flown_s).c_str() : "does not arrive",
+                  plan.straight_line_length_m / 1000.0);
+    out << line;
     std::snprintf(line, sizeof line, "smoothed, ideal steering  %-15s %8.2f km   %zu\n",
                   format_duration(plan.route.back().ideal_arrival_utc_s - depart).c_str(), plan.route_length_m / 1000.0,
                   plan.route.size());
@@ -448,10 +453,6 @@ std::string plan_summary(const PlannedMission& plan) {
     std::snprintf(line, sizeof line, "unsmoothed path           %-15s %8.2f km   %zu\n",
                   format_duration(plan.search.arrival_utc_s - depart).c_str(), plan.search.path_length_m / 1000.0,
                   plan.unsmoothed.size());
-    out << line;
-    std::snprintf(line, sizeof line, "straight line, as flown   %-15s %8.2f km\n",
-                  plan.straight_line_flown_s ? format_duration(*plan.straight_line_flown_s).c_str() : "does not arrive",
-                  plan.straight_line_length_m / 1000.0);
     out << line;
     std::snprintf(line, sizeof line, "straight line, ideal      %-15s %8.2f km\n",
                   plan.straight_line_time_s ? format_duration(*plan.straight_line_time_s).c_str() : "impassable",
