@@ -117,7 +117,7 @@ TEST_CASE("GSHHG low: every piece and point of the file decoded, the world's sid
     }
 }
 
-TEST_CASE("GSHHG: Iceland's area from rings closed along 5-degree bin sides, and Newfoundland's capes within each resolution's accuracy") {
+TEST_CASE("GSHHG: Iceland's area from rings closed along 5-degree bin sides, and Newfoundland's capes within each resolution's accuracy (low to full)") {
     // Iceland (102 775 km^2 with its islands, lakes included in land) lies
     // across eight intermediate bins: any side closed wrongly adds or loses
     // a bin's share (tens of thousands of km^2).
@@ -130,7 +130,7 @@ TEST_CASE("GSHHG: Iceland's area from rings closed along 5-degree bin sides, and
 
     // Cape Spear (47.5236 N, 52.6195 W) and Cape Race (46.6583 N, 53.0731 W).
     const GeoBox avalon{46.0, -54.0, 48.0, -52.0};
-    for (char r : {'i', 'h', 'f'}) {
+    for (char r : {'l', 'i', 'h', 'f'}) {
         const GshhgCoastline c = read_gshhg_coastline(installed(r), avalon);
         INFO("resolution " << r);
         CHECK(c.corner_mismatches == 0);
