@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -168,6 +169,16 @@ MissionCoastline load(const std::string& source, double clearance_m, const Trans
 }
 
 }  // namespace
+
+std::string coastline_note(const MissionCoastline& coast) {
+    if (!coast.used) return "coastline: " + coast.description;
+    char figures[200];
+    std::snprintf(figures, sizeof figures,
+                  ", %zu points over the tile (simplified to %.0f m); every route keeps %.0f m off it ([coastline] clearance_m), "
+                  "in the plan and in every onboard replan",
+                  coast.plane_points.size(), coast.tolerance_m, coast.clearance_m);
+    return "coastline: " + coast.description + figures;
+}
 
 std::vector<PlanePoint> simplify_line(const std::vector<PlanePoint>& line, double tolerance_m) {
     if (line.size() < 3) return line;

@@ -54,6 +54,9 @@ struct MissionCoastline {
 MissionCoastline mission_coastline(const std::string& source, double clearance_m, const TransverseMercator& frame,
                                    PlanePoint min, PlanePoint max);
 
+// The plan's note on its coastline: which, how many points, the clearance; or why none.
+std::string coastline_note(const MissionCoastline& coast);
+
 // Douglas-Peucker: the points of `line` kept so that none removed is
 // farther than `tolerance_m` from the simplified line.
 std::vector<PlanePoint> simplify_line(const std::vector<PlanePoint>& line, double tolerance_m);

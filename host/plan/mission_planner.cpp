@@ -279,14 +279,7 @@ PlannedMission plan_single_leg(const LoadedTile& tile, const MissionField& missi
                                        PlanePoint{h.origin_x_m + (h.nx - 1) * h.spacing_m, h.origin_y_m + (h.ny - 1) * h.spacing_m});
     plan.coastline_view = plan.coastline.view();
     r.coastline = plan.coastline.used ? &plan.coastline_view : nullptr;
-    if (plan.coastline.used) {
-        plan.notes.push_back("coastline: " + plan.coastline.description + ", " + std::to_string(plan.coastline.plane_points.size()) +
-                             " points over the tile (simplified to " + fixed_text(plan.coastline.tolerance_m, 0) +
-                             " m); every route keeps " + fixed_text(plan.coastline.clearance_m, 0) +
-                             " m off it ([coastline] clearance_m), in the plan and in every onboard replan");
-    } else {
-        plan.notes.push_back("coastline: " + plan.coastline.description);
-    }
+    plan.notes.push_back(coastline_note(plan.coastline));
 
     // Lattice: by default the forecast's own spacing (at least 1 km, at most
     // 5 km) and 32 directions; see docs/planning.md for the convergence study.
