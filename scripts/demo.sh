@@ -20,4 +20,4 @@ echo
 build/native/host/glidepath plan "$out/newfoundland.tile" --mission fixtures/demo/mission.toml --out "$out/plan"
 echo
 echo "demo outputs in $out/: newfoundland_forecast.nc (CF netCDF forecast), newfoundland.tile (tile file),"
-echo "  plan/ (plan.json, goto_lNN.ma and yoNN.ma for the glider, route.geojson/.kml/.gpx/.csv, map.svg)"
+echo "  plan/ (plan.json, goto_lNN.ma and yoNN.ma for the glider, route.geojson/.kml/.gpx/.csv, map.svg, plan.html)"
