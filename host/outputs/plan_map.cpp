@@ -131,8 +131,7 @@ void draw_graticule(std::ostringstream& svg, const MapFrame& m, const Transverse
 // calls for (the plan's own file where that one is not installed): land
 // filled from the closed rings (even-odd), the shoreline drawn over it,
 // both clipped to the map. Returns the resolution drawn, or 0.
-char draw_coastline(std::ostringstream& svg, const MapFrame& m, const PlannedMission& plan, const TransverseMercator& frame) {
-    const std::optional<GshhgCoastline> read = map_coastline(plan, frame);
+char draw_coastline(std::ostringstream& svg, const MapFrame& m, const std::optional<GshhgCoastline>& read, const TransverseMercator& frame) {
     if (!read) return 0;
     const GshhgCoastline& coast = *read;
     // Points closer than half a pixel to the last one drawn are dropped.
@@ -335,19 +334,7 @@ void draw_legend(std::ostringstream& svg, const MapFrame& m, double max_speed) {
 
 // The region's latitude and longitude range (its sides sampled).
 GeoBox region_geo_box(const PlanRequest& r, const TransverseMercator& frame) {
-    GeoBox box{90.0, 1e9, -90.0, -1e9};
-    for (int k = 0; k <= 16; ++k) {
-        const double f = k / 16.0;
-        const double x = r.region_min.x_m + f * (r.region_max.x_m - r.region_min.x_m);
-        const double y = r.region_min.y_m + f * (r.region_max.y_m - r.region_min.y_m);
-        for (const PlanePoint p : {PlanePoint{x, r.region_min.y_m}, PlanePoint{x, r.region_max.y_m},
-                                   PlanePoint{r.region_min.x_m, y}, PlanePoint{r.region_max.x_m, y}}) {
-            const GeoPoint g = frame.inverse(p);
-            box = GeoBox{std::min(box.south_deg, g.lat_deg), std::min(box.west_deg, g.lon_deg), std::max(box.north_deg, g.lat_deg),
-                         std::max(box.east_deg, g.lon_deg)};
-        }
-    }
-    return box;
+    return geo_box_covering(frame, r.region_min, r.region_max);
 }
 
 // A round graticule step (degrees) giving about four to eight lines over `span_deg`.
@@ -380,11 +367,16 @@ std::optional<GshhgCoastline> map_coastline(const PlannedMission& plan, const Tr
     return read_gshhg_coastline(path, box);
 }
 
-std::string plan_map_svg(const PlannedMission& plan, const LoadedTile& tile, const MissionField& mission_field) {
+PlanPicture plan_picture(const PlannedMission& plan, const LoadedTile& tile, const MissionField& field) {
+    const TransverseMercator frame = tile_frame(tile.tile.header);
+    return PlanPicture{flown_track(plan, field.field(), frame), map_coastline(plan, frame)};
+}
+
+std::string plan_map_svg(const PlannedMission& plan, const LoadedTile& tile, const MissionField& mission_field, const PlanPicture& picture) {
     const PlanRequest& r = plan.request;
     const MapFrame m(r);
     const TransverseMercator frame = tile_frame(tile.tile.header);
-    const std::vector<FlownTrackPoint> track = flown_track(plan, mission_field.field(), frame);
+    const std::vector<FlownTrackPoint>& track = picture.track;
     // Four small maps of the currents along the way, under the legend.
     constexpr int kPanels = 4;
     const double gap = 12.0, panel_w = (m.map_w - (kPanels - 1) * gap) / kPanels;
@@ -405,7 +397,7 @@ std::string plan_map_svg(const PlannedMission& plan, const LoadedTile& tile, con
     svg << "<defs><clipPath id=\"map-area\"><rect x=\"" << m.left << "\" y=\"" << m.top << "\" width=\"" << f1(m.map_w)
         << "\" height=\"" << f1(m.map_h) << "\"/></clipPath></defs>\n";
     draw_land(svg, m, tile);
-    const char coast_resolution = draw_coastline(svg, m, plan, frame);
+    const char coast_resolution = draw_coastline(svg, m, picture.coast, frame);
     draw_graticule(svg, m, frame);
     if (coast_resolution != 0) {
         svg << "<text x=\"" << f1(m.left + m.map_w) << "\" y=\"40\" text-anchor=\"end\">coastline GSHHG " << plan.coastline.version

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "ingest/gshhg_coastline.hpp"
+#include "plan/flown_plan.hpp"
 #include "plan/mission_planner.hpp"
 
 namespace glidepath {
@@ -27,6 +28,14 @@ std::string degrees_label(double value_deg, bool latitude);
 // used none.
 std::optional<GshhgCoastline> map_coastline(const PlannedMission& plan, const TransverseMercator& frame);
 
-std::string plan_map_svg(const PlannedMission& plan, const LoadedTile& tile, const MissionField& field);
+// What both pictures of a plan draw (map.svg and plan.html), made once: the
+// plan's flight as flown (flown_track) and the coast at the map's scale.
+struct PlanPicture {
+    std::vector<FlownTrackPoint> track;
+    std::optional<GshhgCoastline> coast;
+};
+PlanPicture plan_picture(const PlannedMission& plan, const LoadedTile& tile, const MissionField& field);
+
+std::string plan_map_svg(const PlannedMission& plan, const LoadedTile& tile, const MissionField& field, const PlanPicture& picture);
 
 }  // namespace glidepath

@@ -415,8 +415,9 @@ void write_plan_outputs(const std::string& folder, const PlannedMission& plan, c
     write_file_atomically(folder + "/route.kml", kml(plan));
     write_file_atomically(folder + "/route.gpx", gpx(plan));
     write_file_atomically(folder + "/route.csv", csv(plan));
-    write_file_atomically(folder + "/map.svg", plan_map_svg(plan, tile, field));
-    write_file_atomically(folder + "/plan.html", plan_page_html(plan, tile, field));
+    const PlanPicture picture = plan_picture(plan, tile, field);  // the flight and the coast, once for both
+    write_file_atomically(folder + "/map.svg", plan_map_svg(plan, tile, field, picture));
+    write_file_atomically(folder + "/plan.html", plan_page_html(plan, tile, field, picture));
 }
 
 std::string plan_summary(const PlannedMission& plan) {

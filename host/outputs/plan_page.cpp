@@ -43,8 +43,8 @@ nlohmann::json plane_polyline(const std::vector<GeoPosition>& points, const Tran
     return flat;
 }
 
-nlohmann::json coast_json(const PlannedMission& plan, const TransverseMercator& frame, double min_step_km) {
-    const std::optional<GshhgCoastline> coast = map_coastline(plan, frame);
+nlohmann::json coast_json(const PlannedMission& plan, const std::optional<GshhgCoastline>& coast, const TransverseMercator& frame,
+                          double min_step_km) {
     if (!coast) return nullptr;
     const PlanePoint origin = plan.request.region_min;
     nlohmann::json rings = nlohmann::json::array(), lines = nlohmann::json::array();
@@ -140,10 +140,10 @@ nlohmann::json currents_json(const PlannedMission& plan, const CurrentField& fie
 }
 
 // The page's data: everything drawn and tabled.
-nlohmann::json page_data(const PlannedMission& plan, const LoadedTile& tile, const MissionField& mission_field) {
+nlohmann::json page_data(const PlannedMission& plan, const LoadedTile& tile, const MissionField& mission_field, const PlanPicture& picture) {
     const PlanRequest& r = plan.request;
     const TransverseMercator frame = tile_frame(tile.tile.header);
-    const std::vector<FlownTrackPoint> track = flown_track(plan, mission_field.field(), frame);
+    const std::vector<FlownTrackPoint>& track = picture.track;
     const double depart = r.depart_utc_s;
     const double arrive = track.empty() ? plan.route.back().plan.arrival_utc_s : track.back().t_utc_s;
     const PlanePoint o = r.region_min;
@@ -190,7 +190,7 @@ nlohmann::json page_data(const PlannedMission& plan, const LoadedTile& tile, con
             {"arrived", !track.empty() && track.back().kind == FlownTrackPoint::Kind::arrival},
             {"region_km", {width_km, (r.region_max.y_m - r.region_min.y_m) / 1000.0}},
             {"field", plan.field_description},
-            {"coast", coast_json(plan, frame, width_km / 3000.0)},
+            {"coast", coast_json(plan, picture.coast, frame, width_km / 3000.0)},
             {"land_cells", land_cells_json(plan, tile)},
             {"areas", areas},
             {"graticule", graticule_json(plan, frame)},
@@ -440,8 +440,8 @@ fromFragment();
 
 }  // namespace
 
-std::string plan_page_html(const PlannedMission& plan, const LoadedTile& tile, const MissionField& field) {
-    std::string data = page_data(plan, tile, field).dump();
+std::string plan_page_html(const PlannedMission& plan, const LoadedTile& tile, const MissionField& field, const PlanPicture& picture) {
+    std::string data = page_data(plan, tile, field, picture).dump();
     // Inside <script>, "</" would end it early.
     for (std::size_t at = data.find("</"); at != std::string::npos; at = data.find("</", at + 2)) data.replace(at, 2, "<\\/");
     return std::string(kPageHead) + data + kPageTail;

@@ -10,10 +10,11 @@
 
 #include <string>
 
+#include "outputs/plan_map.hpp"
 #include "plan/mission_planner.hpp"
 
 namespace glidepath {
 
-std::string plan_page_html(const PlannedMission& plan, const LoadedTile& tile, const MissionField& field);
+std::string plan_page_html(const PlannedMission& plan, const LoadedTile& tile, const MissionField& field, const PlanPicture& picture);
 
 }  // namespace glidepath

@@ -60,25 +60,6 @@ bool segment_near_box(PlanePoint a, PlanePoint b, PlanePoint min, PlanePoint max
     return segment_box_distance(a, b, min.x_m, min.y_m, max.x_m, max.y_m) <= reach;
 }
 
-// The lat/lon box covering the plane box (its sides sampled).
-GeoBox geo_box_of(const TransverseMercator& frame, PlanePoint min, PlanePoint max) {
-    GeoBox box{90.0, 1e9, -90.0, -1e9};
-    for (int k = 0; k <= 32; ++k) {
-        const double f = k / 32.0;
-        for (const PlanePoint p : {PlanePoint{min.x_m + f * (max.x_m - min.x_m), min.y_m}, PlanePoint{min.x_m + f * (max.x_m - min.x_m), max.y_m},
-                                   PlanePoint{min.x_m, min.y_m + f * (max.y_m - min.y_m)}, PlanePoint{max.x_m, min.y_m + f * (max.y_m - min.y_m)}}) {
-            const GeoPoint g = frame.inverse(p);
-            box.south_deg = std::min(box.south_deg, g.lat_deg);
-            box.north_deg = std::max(box.north_deg, g.lat_deg);
-            box.west_deg = std::min(box.west_deg, g.lon_deg);
-            box.east_deg = std::max(box.east_deg, g.lon_deg);
-        }
-    }
-    const double margin = 0.05;
-    return GeoBox{std::max(-90.0, box.south_deg - margin), box.west_deg - margin, std::min(90.0, box.north_deg + margin),
-                  box.east_deg + margin};
-}
-
 MissionCoastline load(const std::string& source, double clearance_m, const TransverseMercator& frame, PlanePoint min,
                       PlanePoint max) {
     MissionCoastline out;
@@ -114,7 +95,10 @@ MissionCoastline load(const std::string& source, double clearance_m, const Trans
     if (!(clearance_m >= 0.0 && clearance_m <= 50000.0)) {
         throw InputError("[coastline] clearance_m " + std::to_string(clearance_m) + ": must be between 0 and 50000 m");
     }
-    const GshhgCoastline coast = read_gshhg_coastline(path, geo_box_of(frame, min, max));
+    const GeoBox covering = geo_box_covering(frame, min, max);
+    const double margin = 0.05;
+    const GshhgCoastline coast = read_gshhg_coastline(path, GeoBox{std::max(-90.0, covering.south_deg - margin), covering.west_deg - margin,
+                                                                   std::min(90.0, covering.north_deg + margin), covering.east_deg + margin});
     out.used = true;
     out.path = path;
     out.version = coast.version;
@@ -169,6 +153,20 @@ MissionCoastline load(const std::string& source, double clearance_m, const Trans
 }
 
 }  // namespace
+
+GeoBox geo_box_covering(const TransverseMercator& frame, PlanePoint min, PlanePoint max) {
+    GeoBox box{90.0, 1e9, -90.0, -1e9};
+    for (int k = 0; k <= 32; ++k) {
+        const double f = k / 32.0;
+        for (const PlanePoint p : {PlanePoint{min.x_m + f * (max.x_m - min.x_m), min.y_m}, PlanePoint{min.x_m + f * (max.x_m - min.x_m), max.y_m},
+                                   PlanePoint{min.x_m, min.y_m + f * (max.y_m - min.y_m)}, PlanePoint{max.x_m, min.y_m + f * (max.y_m - min.y_m)}}) {
+            const GeoPoint g = frame.inverse(p);
+            box = GeoBox{std::min(box.south_deg, g.lat_deg), std::min(box.west_deg, g.lon_deg), std::max(box.north_deg, g.lat_deg),
+                         std::max(box.east_deg, g.lon_deg)};
+        }
+    }
+    return box;
+}
 
 std::string coastline_note(const MissionCoastline& coast) {
     if (!coast.used) return "coastline: " + coast.description;

@@ -54,6 +54,9 @@ struct MissionCoastline {
 MissionCoastline mission_coastline(const std::string& source, double clearance_m, const TransverseMercator& frame,
                                    PlanePoint min, PlanePoint max);
 
+// The latitude and longitude range of the plane box [min, max] (its sides sampled).
+GeoBox geo_box_covering(const TransverseMercator& frame, PlanePoint min, PlanePoint max);
+
 // The plan's note on its coastline: which, how many points, the clearance; or why none.
 std::string coastline_note(const MissionCoastline& coast);
 
