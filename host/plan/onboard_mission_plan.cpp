@@ -27,6 +27,7 @@ MissionPlanFile onboard_mission_plan(const PlannedMission& plan) {
     file.surface_interval_s = m.surface_interval_h * 3600.0;
     file.surface_time_s = m.surface_time_min * 60.0;
     file.current_correction = plan.current_correction;
+    file.estimate_errors = m.estimate_errors;  // the error flights on board fly what the plan's did
     if (plan.forecast_one_step) {
         // A steady forecast (one time step) is as good, or as bad, at any
         // time: held for the whole mission.

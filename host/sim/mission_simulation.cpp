@@ -140,15 +140,15 @@ MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile&
         const CurrentGotoList current{flying.data(), flying.size(), report.climb_to_m, report.dive_to_m, report.waypoint_radius_m};
         const ReplanResult r = replanner.replan(forecast.tile, plan_file, state, history, flying.empty() ? nullptr : &current);
         const ForecastErrorEstimate& e = r.estimate;
-        char line[400];
+        char line[480];
         std::snprintf(line, sizeof line,
-                      "%s target=%d eta_h=%.1f%s eta_latest_h=%.1f displaced=%zu list_when_wpt_dist=%.0f kept_eta_h=%.1f bias=%.3f,%.3f amplitude=%.2f lag_h=%.2f shift_km=%.1f,%.1f residual=%.3f,%.3f dives=%zu rejected=%zu%s",
+                      "%s target=%d eta_h=%.1f%s eta_latest_h=%.1f displaced=%zu list_when_wpt_dist=%.0f kept_eta_h=%.1f bias=%.3f,%.3f amplitude=%.2f lag_h=%.2f shift_km=%.1f,%.1f residual=%.3f,%.3f tide_m2=%.3f tide_k1=%.3f dives=%zu rejected=%zu%s",
                       replan_status_name(r.status), r.target_index + 1, (r.eta_utc_s - t) / 3600.0, r.eta_flown ? "" : "(ideal)",
                       r.eta_flown ? (r.eta_latest_utc_s - t) / 3600.0 : -1.0, r.displaced_count,
                       r.list_when_wpt_dist_m > 0.0 ? r.list_when_wpt_dist_m : plan_file.waypoint_radius_m,
                       r.kept_eta_utc_s > 0 ? (r.kept_eta_utc_s - t) / 3600.0 : -1.0, e.bias_x_m_s, e.bias_y_m_s, e.amplitude,
                       e.lag_s / 3600.0, e.shift_x_m / 1000.0, e.shift_y_m / 1000.0, e.residual_x_m_s, e.residual_y_m_s,
-                      e.dives_used, e.dives_rejected, e.newest_rejected ? " newest_dac=rejected" : "");
+                      e.tides[0].amplitude_bound_m_s(), e.tides[1].amplitude_bound_m_s(), e.dives_used, e.dives_rejected, e.newest_rejected ? " newest_dac=rejected" : "");
         note = line;
         if (r.region_margin_m > plan_file.region_margin_m) {
             note += " region_grown_km=" + std::to_string(static_cast<int>(std::lround(r.region_margin_m / 1000.0)));

@@ -123,8 +123,9 @@ FlightPrediction predict_flight(const CurrentField& field, const VehicleModel& v
                                 PlanePoint* passed_at = nullptr, SurfacingTrace* surfacings = nullptr);
 
 // The glider's own estimate errors a flight is also predicted with, to see
-// that it does not rely on their absence (typical magnitudes, as the
-// harness's glider has them: host/sim/glider_simulator.hpp).
+// that it does not rely on their absence. These defaults are typical
+// magnitudes; a glider's measured ones (`glidepath glider`, glider.toml)
+// reach the plan as [glider] keys and the replanner as mission plan keys.
 struct EstimateErrors {
     double dr_speed_error_fraction = 0.05;
     double compass_bias_deg = 2.0;

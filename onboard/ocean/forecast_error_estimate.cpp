@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include "base/cycle_cosine.hpp"
+
 namespace glidepath {
 
 namespace {
@@ -14,8 +16,16 @@ using Parameters = Eigen::Matrix<double, kErrorParameters, 1>;
 using Information = Eigen::Matrix<double, kErrorParameters, kErrorParameters>;
 using Jacobian = Eigen::Matrix<double, 2, kErrorParameters>;
 
-// Prior standard deviations: bias (m/s), amplitude, lag (h), shift (m).
-constexpr double kPriorSigma[kErrorParameters] = {0.10, 0.10, 0.5, 3.0, 10000.0, 10000.0};
+// Prior standard deviations: bias (m/s), amplitude, lag (h), shift (m),
+// then each tide's four amplitudes (m/s).
+constexpr double kTidePriorSigmaMS = 0.05;
+constexpr double kPriorSigma[kErrorParameters] = {0.10, 0.10, 0.5, 3.0, 10000.0, 10000.0, kTidePriorSigmaMS, kTidePriorSigmaMS,
+                                                  kTidePriorSigmaMS, kTidePriorSigmaMS, kTidePriorSigmaMS, kTidePriorSigmaMS,
+                                                  kTidePriorSigmaMS, kTidePriorSigmaMS};
+// A constituent is fitted once the dives used span this share of its period.
+constexpr double kTideSpanOfPeriod = 0.5;
+// A residual under this (m/s) is not spread: it changes no route, and costs a sample each.
+constexpr double kResidualFloorMS = 0.005;
 constexpr int kDiveTimes = 6, kDiveDepths = 4;  // samples along a dive and through its yo
 constexpr double kTimeStepS = 1800.0;           // dF/dt by central differences over +-this
 constexpr double kSpaceStepM = 2000.0;          // dF/dx, dF/dy likewise
@@ -58,24 +68,58 @@ Eigen::Vector2d at(const CurrentField& field, double x, double y, double z, doub
     return Eigen::Vector2d(c.u_m_s, c.v_m_s);
 }
 
+// Which tidal constituents are fitted (the dives used span half their period).
+struct TideTerms {
+    bool fitted[kTideConstituents] = {};
+};
+
+TideTerms tides_spanned(const Dive* dives, const bool* use, std::size_t count) {
+    TideTerms terms;
+    double first = 0.0, last = 0.0;
+    bool any = false;
+    for (std::size_t i = 0; i < count; ++i) {
+        if (!use[i]) continue;
+        first = any && first < dives[i].t0 ? first : dives[i].t0;
+        last = any && last > dives[i].t1 ? last : dives[i].t1;
+        any = true;
+    }
+    for (int k = 0; k < kTideConstituents; ++k) {
+        terms.fitted[k] = any && last - first >= kTideSpanOfPeriod * kTidePeriodS[k];
+    }
+    return terms;
+}
+
 // The model's dive average h(theta) and its Jacobian; false if no sample
-// along the dive has water. theta = (b_x, b_y, A, lag in hours, s_x, s_y):
-// the model is b + A F(x - s, t - lag).
+// along the dive has water. theta = (b_x, b_y, A, lag in hours, s_x, s_y,
+// tides): the model is b + T(t) + A F(x - s, t - lag), T's unfitted
+// constituents left out.
 bool dive_model(const CurrentField& forecast, const Dive& dive, const Parameters& theta, double altitude_margin_m,
-                Eigen::Vector2d& h, Jacobian& jacobian) {
+                const TideTerms& tides, Eigen::Vector2d& h, Jacobian& jacobian) {
     h.setZero();
     jacobian.setZero();
     int count = 0;
     const double amplitude = theta(2), lag_s = theta(3) * 3600.0;
     for (int k = 0; k < kDiveTimes; ++k) {
         const double f = (k + 0.5) / kDiveTimes;
-        const double t = dive.t0 + f * (dive.t1 - dive.t0) - lag_s;
+        const double t_true = dive.t0 + f * (dive.t1 - dive.t0);
+        const double t = t_true - lag_s;
         const double x = dive.start.x_m + f * (dive.end.x_m - dive.start.x_m);
         const double y = dive.start.y_m + f * (dive.end.y_m - dive.start.y_m);
         const double seabed = forecast.seabed_depth_m(x, y);
         if (seabed < 0.0) continue;
         double bottom = dive.bottom_m < seabed - altitude_margin_m ? dive.bottom_m : seabed - altitude_margin_m;
         if (bottom < dive.top_m) bottom = dive.top_m;
+        // The tide's terms at this time (the same at every depth).
+        Eigen::Vector2d tide = Eigen::Vector2d::Zero();
+        double tide_cos[kTideConstituents] = {}, tide_sin[kTideConstituents] = {};
+        for (int c = 0; c < kTideConstituents; ++c) {
+            if (!tides.fitted[c]) continue;
+            const int p = kFirstTideParameter + 4 * c;
+            const CosineSine phase = cycle_cosine_sine(t_true / kTidePeriodS[c]);
+            tide_cos[c] = phase.cos;
+            tide_sin[c] = phase.sin;
+            tide += tide_cos[c] * Eigen::Vector2d(theta(p), theta(p + 1)) + tide_sin[c] * Eigen::Vector2d(theta(p + 2), theta(p + 3));
+        }
         for (int j = 0; j < kDiveDepths; ++j) {
             const double z = dive.top_m + (j + 0.5) / kDiveDepths * (bottom - dive.top_m);
             double sx = x - theta(4), sy = y - theta(5);
@@ -98,9 +142,16 @@ bool dive_model(const CurrentField& forecast, const Dive& dive, const Parameters
             const Eigen::Vector2d south = at(forecast, sx, sy - kSpaceStepM, z, t, south_ok);
             const Eigen::Vector2d d_dx = east_ok && west_ok ? Eigen::Vector2d((east - west) / (2.0 * kSpaceStepM)) : Eigen::Vector2d::Zero();
             const Eigen::Vector2d d_dy = north_ok && south_ok ? Eigen::Vector2d((north - south) / (2.0 * kSpaceStepM)) : Eigen::Vector2d::Zero();
-            h += Eigen::Vector2d(theta(0), theta(1)) + amplitude * value;
+            h += Eigen::Vector2d(theta(0), theta(1)) + tide + amplitude * value;
             jacobian(0, 0) += 1.0;
             jacobian(1, 1) += 1.0;
+            for (int c = 0; c < kTideConstituents; ++c) {
+                const int p = kFirstTideParameter + 4 * c;
+                jacobian(0, p) += tide_cos[c];
+                jacobian(1, p + 1) += tide_cos[c];
+                jacobian(0, p + 2) += tide_sin[c];
+                jacobian(1, p + 3) += tide_sin[c];
+            }
             jacobian.col(2) += value;
             jacobian.col(3) -= amplitude * 3600.0 * d_dt;  // d F(t - lag) / d lag_h
             jacobian.col(4) -= amplitude * d_dx;           // d F(x - s) / d s_x = -dF/dx
@@ -123,7 +174,7 @@ Information prior_information() {
 // The maximum a posteriori fit over dives[0, count) (rejected ones left
 // out), from `theta`; `information` receives the posterior information.
 void fit(const CurrentField& forecast, const Dive* dives, const bool* use, std::size_t count, double altitude_margin_m,
-         Parameters& theta, Information& information, std::size_t& used) {
+         const TideTerms& tides, Parameters& theta, Information& information, std::size_t& used) {
     const Information prior = prior_information();
     const Parameters mean = prior_mean();
     for (int iteration = 0; iteration < kIterations; ++iteration) {
@@ -134,7 +185,7 @@ void fit(const CurrentField& forecast, const Dive* dives, const bool* use, std::
             if (!use[i]) continue;
             Eigen::Vector2d h;
             Jacobian jacobian;
-            if (!dive_model(forecast, dives[i], theta, altitude_margin_m, h, jacobian)) continue;
+            if (!dive_model(forecast, dives[i], theta, altitude_margin_m, tides, h, jacobian)) continue;
             information += dives[i].weight * jacobian.transpose() * jacobian;
             gradient += dives[i].weight * jacobian.transpose() * (dives[i].dac - h);
             ++used;
@@ -149,7 +200,8 @@ void fit(const CurrentField& forecast, const Dive* dives, const bool* use, std::
         if (std::fabs(theta(3)) > kMaxLagH) theta(3) = theta(3) > 0 ? kMaxLagH : -kMaxLagH;
         if (theta(2) < 0.0) theta(2) = 0.0;
         const bool settled = std::fabs(step(0)) + std::fabs(step(1)) < 1e-4 && std::fabs(step(2)) < 1e-3 &&
-                             std::fabs(step(3)) < 0.01 && shift_step < 10.0;
+                             std::fabs(step(3)) < 0.01 && shift_step < 10.0 &&
+                             step.segment<4 * kTideConstituents>(kFirstTideParameter).cwiseAbs().maxCoeff() < 1e-4;
         if (settled) break;
     }
 }
@@ -175,7 +227,8 @@ ForecastErrorEstimate estimate_forecast_error(const CurrentField& forecast, cons
     Eigen::Vector2d h;
     Jacobian jacobian;
     const Parameters mean = prior_mean();
-    if (!dive_model(forecast, last, mean, settings.altitude_margin_m, h, jacobian)) {
+    const TideTerms no_tides;
+    if (!dive_model(forecast, last, mean, settings.altitude_margin_m, no_tides, h, jacobian)) {
         newest.rejected = true;  // no water along it in the forecast: nothing to compare
         estimate.newest_rejected = true;
     } else {
@@ -189,8 +242,9 @@ ForecastErrorEstimate estimate_forecast_error(const CurrentField& forecast, cons
     Information information;
     std::size_t used = 0;
     use[n - 1] = false;
-    fit(forecast, dives, use, n - 1, settings.altitude_margin_m, theta, information, used);
-    if (!estimate.newest_rejected && dive_model(forecast, last, theta, settings.altitude_margin_m, h, jacobian)) {
+    TideTerms tides = tides_spanned(dives, use, n - 1);
+    fit(forecast, dives, use, n - 1, settings.altitude_margin_m, tides, theta, information, used);
+    if (!estimate.newest_rejected && dive_model(forecast, last, theta, settings.altitude_margin_m, tides, h, jacobian)) {
         const Eigen::Vector2d innovation = last.dac - h;
         const Eigen::Matrix2d spread = jacobian * information.ldlt().solve(jacobian.transpose()) +
                                        settings.dac_noise_m_s * settings.dac_noise_m_s * Eigen::Matrix2d::Identity();
@@ -208,24 +262,34 @@ ForecastErrorEstimate estimate_forecast_error(const CurrentField& forecast, cons
         estimate.newest_rejected = newest.rejected;
     }
     use[n - 1] = !newest.rejected;
-    if (!newest.rejected) fit(forecast, dives, use, n, settings.altitude_margin_m, theta, information, used);
+    if (!newest.rejected) {
+        tides = tides_spanned(dives, use, n);
+        fit(forecast, dives, use, n, settings.altitude_margin_m, tides, theta, information, used);
+    }
 
     estimate.bias_x_m_s = theta(0), estimate.bias_y_m_s = theta(1);
     estimate.amplitude = theta(2), estimate.lag_s = theta(3) * 3600.0;
     estimate.shift_x_m = theta(4), estimate.shift_y_m = theta(5);
+    for (int c = 0; c < kTideConstituents; ++c) {
+        const int p = kFirstTideParameter + 4 * c;
+        TideHarmonic& tide = estimate.tides[c];
+        tide.fitted = tides.fitted[c];
+        if (!tide.fitted) continue;
+        tide.cos_x_m_s = theta(p), tide.cos_y_m_s = theta(p + 1);
+        tide.sin_x_m_s = theta(p + 2), tide.sin_y_m_s = theta(p + 3);
+    }
     const Information covariance = information.ldlt().solve(Information::Identity());
     for (int k = 0; k < kErrorParameters; ++k) estimate.sigma[k] = std::sqrt(covariance(k, k) > 0 ? covariance(k, k) : 0.0);
     estimate.dives_used = used;
     for (std::size_t i = 0; i < n; ++i) estimate.dives_rejected += history.dives[i].rejected ? 1u : 0u;
     // A displacement component within twice its own uncertainty (or under 500 m, below
-    // a tile's resolution) is not applied; nor is a residual within one
-    // DAC's noise: neither is information, and both cost a sample each.
+    // a tile's resolution) is not applied: it is no information, and costs a sample each.
     if (std::fabs(estimate.shift_x_m) < 2.0 * estimate.sigma[4]) estimate.shift_x_m = 0.0;
     if (std::fabs(estimate.shift_y_m) < 2.0 * estimate.sigma[5]) estimate.shift_y_m = 0.0;
     if (std::hypot(estimate.shift_x_m, estimate.shift_y_m) < 500.0) estimate.shift_x_m = estimate.shift_y_m = 0.0;
-    if (!newest.rejected && dive_model(forecast, last, theta, settings.altitude_margin_m, h, jacobian)) {
+    if (!newest.rejected && dive_model(forecast, last, theta, settings.altitude_margin_m, tides, h, jacobian)) {
         const Eigen::Vector2d residual = last.dac - h;
-        if (residual.norm() > settings.dac_noise_m_s) {
+        if (residual.norm() > kResidualFloorMS) {
             estimate.residual_x_m_s = residual(0);
             estimate.residual_y_m_s = residual(1);
             estimate.residual_at = last.end;
@@ -235,14 +299,26 @@ ForecastErrorEstimate estimate_forecast_error(const CurrentField& forecast, cons
     return estimate;
 }
 
+void estimated_tide(const ForecastErrorEstimate& estimate, double t_utc_s, double& u_m_s, double& v_m_s) {
+    u_m_s = v_m_s = 0.0;
+    for (int c = 0; c < kTideConstituents; ++c) {
+        const TideHarmonic& tide = estimate.tides[c];
+        if (!tide.fitted) continue;
+        const CosineSine phase = cycle_cosine_sine(t_utc_s / kTidePeriodS[c]);
+        u_m_s += tide.cos_x_m_s * phase.cos + tide.sin_x_m_s * phase.sin;
+        v_m_s += tide.cos_y_m_s * phase.cos + tide.sin_y_m_s * phase.sin;
+    }
+}
+
 EstimatedField::EstimatedField(const CurrentField& forecast, const ForecastErrorEstimate& estimate, double length_scale_m,
                                double time_scale_s, double hold_until_utc_s)
     : forecast_(forecast),
       estimate_(estimate),
       amplitude_(estimate.amplitude),
       lag_s_(estimate.lag_s),
-      added_m_s_(estimate.bias_m_s() + estimate.residual_m_s()),
+      added_m_s_(estimate.bias_m_s() + estimate.residual_m_s() + estimate.tide_bound_m_s()),
       shifted_(estimate.shift_x_m != 0.0 || estimate.shift_y_m != 0.0),
+      tide_(estimate.has_tide()),
       length_scale_m_(length_scale_m > 0 ? length_scale_m : 1.0),
       time_scale_s_(time_scale_s > 0 ? time_scale_s : 1.0),
       hold_until_utc_s_(hold_until_utc_s) {}
@@ -263,6 +339,12 @@ CurrentSample EstimatedField::sample(double x_m, double y_m, double depth_m, dou
     if (!has_current(c.status)) return c;
     c.u_m_s = amplitude_ * c.u_m_s + estimate_.bias_x_m_s;
     c.v_m_s = amplitude_ * c.v_m_s + estimate_.bias_y_m_s;
+    if (tide_) {
+        double tide_u = 0.0, tide_v = 0.0;
+        estimated_tide(estimate_, t_utc_s, tide_u, tide_v);
+        c.u_m_s += tide_u;
+        c.v_m_s += tide_v;
+    }
     if (estimate_.residual_x_m_s != 0.0 || estimate_.residual_y_m_s != 0.0) {
         const double weight = std::exp(-std::hypot(x_m - estimate_.residual_at.x_m, y_m - estimate_.residual_at.y_m) / length_scale_m_ -
                                        std::fabs(t_utc_s - estimate_.residual_utc_s) / time_scale_s_);

@@ -6,9 +6,14 @@
 // stronger or weaker by A, late by `lag` (a tide late, or early if
 // negative; within half an M2 period), plus a uniform bias b:
 //   truth(x, t) ~ b + A F(x - s, t - lag).
-// The six parameters (b, A, lag, s) are fitted by Gauss-Newton (maximum a
-// posteriori, a prior of no error; steps limited, so that the lag is found
-// from a start of none within half a period) to the dives' innovations:
+// and a tide the forecast lacks, T(t): M2 and K1 harmonics (cosine and sine
+// per plane axis), as Merckelbach et al. 2016 fit a DAC series; each is fitted
+// only once the dives used span half its period (before that its terms stay
+// at the prior's zero):
+//   truth(x, t) ~ b + T(t) + A F(x - s, t - lag).
+// The fourteen parameters (b, A, lag, s, T) are fitted by Gauss-Newton
+// (maximum a posteriori, a prior of no error; steps limited, so that the lag
+// is found from a start of none within half a period) to the dives' innovations:
 // each DAC against the model averaged as the glider averaged the current, along the dive's track (dive start to fix), over the depths
 // of the yo flown and over the dive's underwater interval; older dives
 // weigh less (dac_memory_s). The newest dive is first checked against the
@@ -18,8 +23,9 @@
 // the model cannot explain (an eddy the forecast lacks) is left in the
 // newest dive's residual, spread around the fix as before
 // (dac_length_scale_m, dac_time_scale_s). A displacement within twice its
-// standard deviation (or under 500 m) and a residual within one DAC's noise
-// are not applied: neither is information.
+// standard deviation (or under 500 m) is not applied: it is no information.
+// With no forecast (a zero field) this is the DAC series' own model: a
+// fading mean, the tides and the newest residual (docs/glider-data.md).
 #pragma once
 
 #include <cmath>
@@ -33,13 +39,33 @@
 
 namespace glidepath {
 
-inline constexpr int kErrorParameters = 6;  // b_x, b_y, A, lag (h), s_x, s_y
+// b_x, b_y, A, lag (h), s_x, s_y, then per tide (M2, K1) its cosine and sine
+// amplitudes on x and y (m/s): cos_x, cos_y, sin_x, sin_y.
+inline constexpr int kErrorParameters = 14;
+inline constexpr int kTideConstituents = 2;  // M2, K1
+inline constexpr int kFirstTideParameter = 6;
+
+// The M2 and K1 periods (s), and M2's angular frequency (rad/s).
+inline constexpr double kTidePeriodS[kTideConstituents] = {12.4206 * 3600.0, 23.9345 * 3600.0};
+inline constexpr double kM2OmegaRadS = 2.0 * kPi / kTidePeriodS[0];
+
+// One tidal constituent's current (plane x/y) at t: cos(w t) * cos_* + sin(w t) * sin_*,
+// t in UTC seconds (cosine and sine from base/cycle_cosine.hpp's table).
+struct TideHarmonic {
+    double cos_x_m_s = 0.0, cos_y_m_s = 0.0, sin_x_m_s = 0.0, sin_y_m_s = 0.0;
+    bool fitted = false;  // the dives spanned half its period
+    // The largest speed it reaches (m/s).
+    double amplitude_bound_m_s() const {
+        return std::sqrt(cos_x_m_s * cos_x_m_s + sin_x_m_s * sin_x_m_s + cos_y_m_s * cos_y_m_s + sin_y_m_s * sin_y_m_s);
+    }
+};
 
 struct ForecastErrorEstimate {
     double bias_x_m_s = 0.0, bias_y_m_s = 0.0;  // plane x/y
     double amplitude = 1.0;                     // A
     double lag_s = 0.0;                         // the truth is the forecast this much later
     double shift_x_m = 0.0, shift_y_m = 0.0;    // features displaced by this
+    TideHarmonic tides[kTideConstituents];       // M2, K1: the tide the forecast lacks
     double sigma[kErrorParameters] = {};        // posterior standard deviations, same order
     std::size_t dives_used = 0, dives_rejected = 0;
     bool newest_rejected = false;
@@ -54,6 +80,8 @@ struct ForecastErrorEstimate {
 
     double bias_m_s() const { return std::hypot(bias_x_m_s, bias_y_m_s); }
     double residual_m_s() const { return std::hypot(residual_x_m_s, residual_y_m_s); }
+    double tide_bound_m_s() const { return tides[0].amplitude_bound_m_s() + tides[1].amplitude_bound_m_s(); }
+    bool has_tide() const { return tide_bound_m_s() > 0.0; }
 };
 
 // What the estimate is told: whether to correct at all, the seabed margin
@@ -68,17 +96,17 @@ struct EstimateSettings {
     double dac_gate = defaults::kDacGate;
 };
 
-// The M2 angular frequency (rad/s).
-inline constexpr double kTideOmegaRadS = 2.0 * kPi / (12.4206 * 3600.0);
-
 // Estimates the error of `forecast` from `history` (its newest dive just
 // added; its `rejected` flag is set here). `frame` maps the history's
 // positions to the forecast's plane.
 ForecastErrorEstimate estimate_forecast_error(const CurrentField& forecast, const TransverseMercator& frame,
                                               DacHistory& history, const EstimateSettings& settings, double now_utc_s);
 
+// The tide the estimate adds at t (plane x/y, m/s).
+void estimated_tide(const ForecastErrorEstimate& estimate, double t_utc_s, double& u_m_s, double& v_m_s);
+
 // The forecast as the estimate corrects it:
-//   A F(x - s, t - lag) + b + residual * exp(-|x - fix| / L - |t - t_fix| / T).
+//   A F(x - s, t - lag) + b + T(t) + residual * exp(-|x - fix| / L - |t - t_fix| / T).
 // Where the displaced point has no current the forecast at x is used; land
 // and seabed stay the forecast's.
 class EstimatedField final : public CurrentField {
@@ -107,7 +135,7 @@ private:
     const CurrentField& forecast_;
     ForecastErrorEstimate estimate_;
     double amplitude_, lag_s_, added_m_s_;
-    bool shifted_;
+    bool shifted_, tide_;
     double length_scale_m_, time_scale_s_;
     double hold_until_utc_s_;
 };

@@ -25,6 +25,9 @@
 //   dac_correction 1 | dac_length_scale_m 20000 | dac_time_scale_s 21600
 //   dac_history_dives 24 | dac_memory_s 172800 | dac_noise_m_s 0.04 | dac_gate 5
 //                                          the forecast-error estimate (forecast_error_estimate.hpp)
+//   dr_speed_error_fraction 0.05 | compass_bias_deg 2 | surface_drift_in_dac_fraction 0.2
+//                                          the glider's estimate errors its flights are also flown
+//                                          with (flight/glider_flight.hpp EstimateErrors)
 //   target LAT LON PLANNED_UTC_S           subordinate targets in order; the last is the goal
 //   coastline_clearance_m 1000             a replan keeps this far off the coastline below (0: none)
 //   coastline_tolerance_m 50               how far the lines below may be from the true shore
@@ -58,6 +61,7 @@
 #include "base/text_lines.hpp"
 #include "base/transverse_mercator.hpp"
 #include "flight/dive_profiles.hpp"
+#include "flight/glider_flight.hpp"
 
 namespace glidepath {
 
@@ -95,6 +99,9 @@ struct MissionPlanFile {
     double dac_memory_s = defaults::kDacMemoryS;
     double dac_noise_m_s = defaults::kDacNoiseMS;
     double dac_gate = defaults::kDacGate;
+    // The glider's own estimate errors the replan's flights are also flown
+    // with (the host's [glider] keys, measured by `glidepath glider` or the defaults).
+    EstimateErrors estimate_errors;
     MissionTarget targets[kMaxTargets];
     std::size_t target_count = 0;
     double coastline_clearance_m = 0.0, coastline_tolerance_m = 0.0;

@@ -82,7 +82,7 @@ FlightSpread Replanner::kept_flight(const CurrentField& field, const MissionPlan
     const FlightList list{current.waypoints + first, current.count - first, current.climb_to_m, current.dive_to_m,
                           current.waypoint_radius_m};
     const VehicleModel vehicle = plan_vehicle(plan, estimate_m_s, passed_target_radius_m(final_target, current.waypoint_radius_m));
-    return predict_flight_spread(field, vehicle, EstimateErrors{}, fix, now, target, &list, 1, max_duration_s);
+    return predict_flight_spread(field, vehicle, plan.estimate_errors, fix, now, target, &list, 1, max_duration_s);
 }
 
 FlightSpread Replanner::flown_eta(const CurrentField& field, const MissionPlanFile& plan, const ReplanResult& result,
@@ -92,7 +92,7 @@ FlightSpread Replanner::flown_eta(const CurrentField& field, const MissionPlanFi
     const FlightList list{result.commanded, result.waypoint_count, result.climb_to_m, result.dive_to_m,
                           result.list_when_wpt_dist_m};
     const double ideal_s = result.ideal_eta_utc_s - now;
-    return predict_flight_spread(field, plan_vehicle(plan, estimate_m_s, goal_radius_for(plan, result)), EstimateErrors{},
+    return predict_flight_spread(field, plan_vehicle(plan, estimate_m_s, goal_radius_for(plan, result)), plan.estimate_errors,
                                  fix, now, target, &list, 1, 4.0 * ideal_s + 86400.0);
 }
 
@@ -128,7 +128,7 @@ bool Replanner::displace_commanded(const CurrentField& field, const MissionPlanF
     for (int iteration = 0; iteration < kDisplacementIterations; ++iteration) {
         if (displace_step(space_, planned, passed_at, count, flight.arrived(), trial).done()) break;
         const FlightList list{trial, count, result.climb_to_m, result.dive_to_m, result.list_when_wpt_dist_m};
-        const FlightSpread candidate = predict_flight_spread(field, vehicle, EstimateErrors{}, fix, now, target, &list, 1,
+        const FlightSpread candidate = predict_flight_spread(field, vehicle, plan.estimate_errors, fix, now, target, &list, 1,
                                                              max_s, nullptr, passed_at, &spread);
         flight = candidate.exact;
         if (flies_better(candidate, spread)) {

@@ -365,10 +365,15 @@ int write_outputs(const Options& o, const ReplanResult& result, const tile::Tile
                 result.waypoint_count, result.climb_to_m, result.dive_to_m, kept ? "kept" : "written",
                 yo_changed ? "written" : "unchanged", result.dac_delta_u_m_s, result.dac_delta_v_m_s);
     // The forecast-error estimate and its standard deviations.
-    text.append(" estimate=bias:%.3f,%.3f+-%.3f,amplitude:%.2f+-%.2f,lag_h:%.2f,shift_km:%.1f,%.1f+-%.1f,residual:%.3f,%.3f"
-                " dives=%zu rejected=%zu%s dive_track=%s dive_profile=%s",
+    // The tides: each fitted constituent's largest speed, "-" while the dives span too little of its period.
+    char m2[16] = "-", k1[16] = "-";
+    if (e.tides[0].fitted) (void)std::snprintf(m2, sizeof m2, "%.3f", e.tides[0].amplitude_bound_m_s());
+    if (e.tides[1].fitted) (void)std::snprintf(k1, sizeof k1, "%.3f", e.tides[1].amplitude_bound_m_s());
+    text.append(" estimate=bias:%.3f,%.3f+-%.3f,amplitude:%.2f+-%.2f,lag_h:%.2f,shift_km:%.1f,%.1f+-%.1f,residual:%.3f,%.3f,"
+                "tide_m2:%s,tide_k1:%s dives=%zu rejected=%zu%s dive_track=%s dive_profile=%s",
                 e.bias_x_m_s, e.bias_y_m_s, e.sigma[0], e.amplitude, e.sigma[2], e.lag_s / 3600.0, e.shift_x_m / 1000.0,
-                e.shift_y_m / 1000.0, e.sigma[4] / 1000.0, e.residual_x_m_s, e.residual_y_m_s, e.dives_used, e.dives_rejected,
+                e.shift_y_m / 1000.0, e.sigma[4] / 1000.0, e.residual_x_m_s, e.residual_y_m_s, m2, k1, e.dives_used,
+                e.dives_rejected,
                 e.newest_rejected ? " newest_dac=rejected" : "",
                 e.newest_track_known ? "previous_fix" : "fix_only(state lacks prev_time_utc_s/prev_lat_deg/prev_lon_deg)",
                 e.newest_profile_known ? "flown" : "mission_range(state lacks climb_to_m/dive_to_m)");

@@ -106,6 +106,12 @@ TEST_CASE("the demo mission plans end to end and every output reads back") {
     CHECK(json["used_forecast_beyond_its_end"] == false);  // 7.8 days on a 10-day forecast
     CHECK(json["forecast_held_from_waypoint"].is_null());
     CHECK(onboard_mission_plan(plan).forecast_hold_s == 0.0);  // so the replanner refuses a stale tile
+    // The replanner's error flights fly the plan's estimate errors.
+    const MissionPlanFile onboard_file = onboard_mission_plan(plan);
+    CHECK(onboard_file.estimate_errors.dr_speed_error_fraction == plan.mission.estimate_errors.dr_speed_error_fraction);
+    CHECK(onboard_file.estimate_errors.compass_bias_deg == plan.mission.estimate_errors.compass_bias_deg);
+    CHECK(onboard_file.estimate_errors.surface_drift_in_dac_fraction ==
+          plan.mission.estimate_errors.surface_drift_in_dac_fraction);
     CHECK(json["flight"]["list_when_wpt_dist_m"] == plan.switch_radius_m());
     CHECK(json["projection"]["proj"].get<std::string>().find("+proj=tmerc") == 0);
     CHECK_FALSE(json["subordinate_targets"].empty());

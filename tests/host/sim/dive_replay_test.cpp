@@ -39,9 +39,36 @@ TEST_CASE("the vehicle model flies modena's clean dives to their real surfacings
     CHECK(percentile(forward, 0.9) <= 1200.0);
     // The model knows the current; the glider's own reckoning (correction off) does not.
     CHECK(percentile(forward, 0.5) < percentile(reckoning, 0.5));
+    // Through the onboard estimate's DAC (from the dives before): no worse than forward.
+    std::vector<double> estimated;
+    for (const DiveReplay& r : check.dives) estimated.push_back(r.estimated_miss_m);
+    MESSAGE("estimated " << percentile(estimated, 0.5) << " / " << percentile(estimated, 0.9) << " m");
+    CHECK(percentile(estimated, 0.5) <= percentile(forward, 0.5));
+    CHECK(percentile(estimated, 0.9) <= percentile(forward, 0.9));
     // Each DAC from the dives before it: the onboard estimate no worse than persistence here.
     CHECK(check.dac.predicted == 39);
     CHECK(check.dac.estimator_rms_m_s <= 1.05 * check.dac.persistence_rms_m_s);
+}
+
+TEST_CASE("with no forecast the onboard estimate predicts real DAC series: a mean and the tides (issue 36's DAC targets)" *
+          doctest::test_suite("shared_data")) {
+    struct Set {
+        const char* folder;
+        const char* cache;
+        double at_most_of_persistence;  // estimator rms / persistence rms
+    };
+    // usf-sam: 18 DACs in 43 h of a mean flow and a few cm/s of tide (a mean +
+    // M2 + K1 fit is 13% better than persistence there); maria: 36 dives.
+    for (const Set& set : {Set{"usf-sam-2019/rt", "usf-sam-2019/config", 0.90}, Set{"maria-2022-saanich/realtime_raw", "maria-2022-saanich/cac", 1.05}}) {
+        const std::string folder = set.folder;
+        CAPTURE(folder);
+        const GliderCheck check = check_glider(test::glider_deployment(set.folder, set.cache));
+        MESSAGE(folder << ": " << check.dac.predicted << " DACs predicted, rms estimator " << check.dac.estimator_rms_m_s
+                           << " persistence " << check.dac.persistence_rms_m_s << " mean " << check.dac.mean_rms_m_s);
+        CHECK(check.dac.predicted >= 15);
+        CHECK(check.dac.estimator_rms_m_s <= set.at_most_of_persistence * check.dac.persistence_rms_m_s);
+        CHECK(check.dac.estimator_rms_m_s < check.dac.mean_rms_m_s);
+    }
 }
 
 TEST_CASE("percentiles: the median of an even count averages, the 90th is by nearest rank, NaN is left out") {

@@ -22,7 +22,7 @@ namespace {
 constexpr double kT0 = 1704067200.0;
 constexpr double kDiveS = 4 * 3600.0;
 const TransverseMercator kFrame(48.25, -51.0, 6378137.0, 298.257223563, 1.0);
-constexpr double kOmega = kTideOmegaRadS;
+constexpr double kOmega = kM2OmegaRadS;
 
 using Flow = std::function<PlaneCurrent(double x, double y, double z, double t_s)>;
 
@@ -198,4 +198,64 @@ TEST_CASE("the estimate and the corrected field allocate nothing, and the field 
     CHECK(scope.allocations() == 0);
     MESSAGE("mean error over the next day: forecast " << forecast_error / 48 << " m/s, corrected " << corrected_error / 48);
     CHECK(corrected_error < 0.25 * forecast_error);
+}
+
+TEST_CASE("with no forecast, a DAC series' mean and M2 tide are recovered and predict the next dive better than the last DAC") {
+    // The forecast knows nothing (zero everywhere); the truth is a mean flow
+    // with an M2 tide the same everywhere (as a shelf DAC series holds).
+    const SyntheticTile forecast = tile_of([](double, double, double, double) { return PlaneCurrent{0.0, 0.0, true}; });
+    constexpr double kMeanX = 0.12, kMeanY = -0.04, kCosX = 0.10, kSinX = 0.03, kCosY = -0.02, kSinY = 0.07;
+    const auto truth_at = [&](double t) {
+        return PlaneCurrent{kMeanX + kCosX * std::cos(kOmega * t) + kSinX * std::sin(kOmega * t),
+                            kMeanY + kCosY * std::cos(kOmega * t) + kSinY * std::sin(kOmega * t), true};
+    };
+    // truth_at takes UTC seconds; the tile's flow is given seconds since its start.
+    const SyntheticTile truth = tile_of([&](double, double, double, double t) { return truth_at(kT0 + t); });
+
+    // One dive (4 h 15 min a cycle) spans less than half an M2 period: no tide yet.
+    DacHistory one = synthesise(truth.tile, PlanePoint{-60000, -20000}, PlanePoint{0.25, 0.08}, 1);
+    const ForecastErrorEstimate early = estimate(forecast.tile, one);
+    CHECK_FALSE(early.tides[0].fitted);
+    CHECK_FALSE(early.tides[1].fitted);
+    CHECK(early.tide_bound_m_s() == 0.0);
+
+    // 14 dives (2.5 days): M2 and K1 are both fitted; M2 comes out as made, K1 near none.
+    DacHistory history = synthesise(truth.tile, PlanePoint{-60000, -20000}, PlanePoint{0.25, 0.08}, 14);
+    const ForecastErrorEstimate e = estimate(forecast.tile, history);
+    const TideHarmonic& m2 = e.tides[0];
+    MESSAGE("mean " << e.bias_x_m_s << "," << e.bias_y_m_s << " M2 cos " << m2.cos_x_m_s << "," << m2.cos_y_m_s << " sin "
+                    << m2.sin_x_m_s << "," << m2.sin_y_m_s << " K1 bound " << e.tides[1].amplitude_bound_m_s());
+    REQUIRE(m2.fitted);
+    REQUIRE(e.tides[1].fitted);
+    // Dive averages over 4 h damp an M2 amplitude by sinc(w 2 h) = 0.89; the
+    // estimator samples along each dive, so it undoes that. Its prior (0.05 m/s
+    // per term against a DAC's 0.04 m/s noise) still shrinks the amplitudes by
+    // about a tenth after 14 dives: within 0.02 m/s (a fifth of the tide).
+    CHECK(std::fabs(e.bias_x_m_s - kMeanX) < 0.01);
+    CHECK(std::fabs(e.bias_y_m_s - kMeanY) < 0.01);
+    CHECK(std::fabs(m2.cos_x_m_s - kCosX) < 0.02);
+    CHECK(std::fabs(m2.sin_x_m_s - kSinX) < 0.02);
+    CHECK(std::fabs(m2.cos_y_m_s - kCosY) < 0.02);
+    CHECK(std::fabs(m2.sin_y_m_s - kSinY) < 0.02);
+    CHECK(e.tides[1].amplitude_bound_m_s() < 0.02);
+
+    // The corrected field over the next dive against the truth, and against persistence (the last DAC).
+    const TileCurrentModel model(forecast.tile, InterpolationMethods{});
+    const EstimatedField corrected(model, e, 20000.0, 6 * 3600.0);
+    const double t0 = history.newest().end_utc_s + 900.0;
+    double su = 0, sv = 0, tu = 0, tv = 0;
+    for (int k = 0; k < 40; ++k) {
+        const double t = t0 + (k + 0.5) / 40 * kDiveS;
+        const CurrentSample c = corrected.sample(0.0, 0.0, 50.0, t);
+        su += c.u_m_s / 40, sv += c.v_m_s / 40;
+        tu += truth_at(t).u_m_s / 40, tv += truth_at(t).v_m_s / 40;
+    }
+    const PlanePoint last = kFrame.east_north_basis(GeoPoint{history.newest().end_lat_deg, history.newest().end_lon_deg})
+                                .to_plane(history.newest().dac_east_m_s, history.newest().dac_north_m_s);
+    const double estimated_miss = std::hypot(su - tu, sv - tv), persistence_miss = std::hypot(last.x_m - tu, last.y_m - tv);
+    MESSAGE("next dive's DAC: estimated off by " << estimated_miss << " m/s, the last DAC by " << persistence_miss);
+    CHECK(estimated_miss < 0.02);
+    CHECK(estimated_miss < 0.25 * persistence_miss);
+    // The bound covers the tide.
+    CHECK(corrected.speed_bound_m_s() >= e.bias_m_s() + m2.amplitude_bound_m_s());
 }

@@ -185,6 +185,28 @@ TEST_CASE("garbled state lines and mission plans are refused with the line") {
     CHECK(p.target_count == 3);
 }
 
+TEST_CASE("a mission plan carries the glider's estimate errors to the replanner: written, read back, bounds refused") {
+    const std::string base = plan_text();
+    MissionPlanFile p;
+    REQUIRE(parse_mission_plan(base.data(), base.size(), p).ok());
+    CHECK(p.estimate_errors.dr_speed_error_fraction == EstimateErrors{}.dr_speed_error_fraction);  // absent: the defaults
+    p.estimate_errors = EstimateErrors{0.039, 1.38, 0.04};  // modena's, measured (docs/glider-data.md)
+    char text[8192];
+    const std::size_t size = format_mission_plan(p, text, sizeof text);
+    REQUIRE(size > 0);
+    MissionPlanFile q;
+    REQUIRE(parse_mission_plan(text, size, q).ok());
+    CHECK(q.estimate_errors.dr_speed_error_fraction == doctest::Approx(0.039).epsilon(1e-9));
+    CHECK(q.estimate_errors.compass_bias_deg == doctest::Approx(1.38).epsilon(1e-9));
+    CHECK(q.estimate_errors.surface_drift_in_dac_fraction == doctest::Approx(0.04).epsilon(1e-9));
+    for (const char* bad : {"compass_bias_deg 90\n", "dr_speed_error_fraction -0.1\n", "surface_drift_in_dac_fraction 2\n"}) {
+        const std::string t = base + bad;
+        const ParseError e = parse_mission_plan(t.data(), t.size(), q);
+        CAPTURE(std::string(bad));
+        CHECK_FALSE(e.ok());
+    }
+}
+
 TEST_CASE("a mission plan's coastline: written and read back, counted without storage, its bad lines refused with the line") {
     const std::string base = plan_text();
     MissionPlanFile p;
