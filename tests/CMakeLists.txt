@@ -51,6 +51,7 @@ if(NOT GLIDEPATH_ONBOARD_ONLY)
     test_main.cpp
     host/common/axis_interpolation_test.cpp
     host/common/geo_types_test.cpp
+    host/common/text_helpers_test.cpp
     host/ingest/cf_time_test.cpp
     host/model/gridded_current_model_test.cpp
     host/plan/plan_test.cpp

@@ -29,6 +29,15 @@ inline std::string number_text(double value, int significant = 6) {
     return text;
 }
 
+// `text` as one CSV cell (RFC 4180): quoted, its quotes doubled, when it
+// holds a comma, a quote or a line break; else as it is.
+inline std::string csv_cell(const std::string& text) {
+    if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+    std::string quoted = "\"";
+    for (const char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return quoted + "\"";
+}
+
 // True if `part` occurs in `text`.
 inline bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 

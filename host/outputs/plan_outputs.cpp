@@ -61,39 +61,12 @@ nlohmann::json error_travel_time(const PlannedMission& plan, std::size_t e) {
     return arrival > 0.0 ? nlohmann::json(arrival - plan.request.depart_utc_s) : nlohmann::json();
 }
 
-std::string plan_json(const PlannedMission& plan, const PlanContext& context) {
+// plan.json's "flight": the plan flown by the glider's own rule, exactly and with its estimate errors.
+nlohmann::json flight_json(const PlannedMission& plan) {
     const Mission& m = plan.mission;
     const double depart = plan.request.depart_utc_s;
-    nlohmann::json waypoints = nlohmann::json::array(), targets = nlohmann::json::array(), lists = nlohmann::json::array(),
-                   areas = nlohmann::json::array(), profiles = nlohmann::json::array();
-    for (const RouteWaypoint& w : plan.route) waypoints.push_back(waypoint_json(w, depart));
-    for (const RouteWaypoint& t : plan.subordinate_targets) {
-        targets.push_back({{"lat", t.geo.lat_deg}, {"lon", t.geo.lon_deg}, {"time", iso(t.plan.arrival_utc_s)},
-                           {"elapsed_s", t.plan.arrival_utc_s - depart}});
-    }
-    for (std::size_t k = 0; k < plan.goto_lists.size(); ++k) {
-        lists.push_back({{"file", "goto_l" + std::to_string(10 + k) + ".ma"},
-                         {"yo_file", "yo" + std::to_string(10 + k) + ".ma"},
-                         {"waypoints", plan.goto_lists[k].waypoints.size()},
-                         {"climb_to_m", plan.goto_lists[k].climb_to_m},
-                         {"dive_to_m", plan.goto_lists[k].dive_to_m}});
-    }
-    for (const NamedPolygon& area : m.restricted_areas) {
-        nlohmann::json vertices = nlohmann::json::array();
-        for (const GeoPosition& g : area.vertices) vertices.push_back({g.lat_deg, g.lon_deg});
-        areas.push_back({{"name", area.name}, {"polygon", vertices}});
-    }
-    for (std::size_t k = 0; k < plan.profiles.size(); ++k) {
-        profiles.push_back({{"climb_to_m", plan.profiles[k].climb_to_m}, {"dive_to_m", plan.profiles[k].dive_to_m}});
-    }
-    const double arrival = plan.route.back().plan.arrival_utc_s;
-    nlohmann::json straight = {{"travel_time_s", nullptr},
-                               {"travel_time_no_current_s", plan.straight_line_no_current_s},
-                               {"length_m", plan.straight_line_length_m}};
-    if (plan.straight_line_time_s) straight["travel_time_s"] = *plan.straight_line_time_s;
-    straight["flown_travel_time_s"] = plan.straight_line_flown_s ? nlohmann::json(*plan.straight_line_flown_s) : nlohmann::json();
     const double ideal_arrival = plan.route.back().ideal_arrival_utc_s;
-    nlohmann::json flight = {
+    return {
         {"model", "the glider's own rule (onboard/flight/glider_flight.hpp): surfacing every surface_interval_h and at each "
                   "list end for surface_time_min, drifting; steering by the last dive's depth-averaged current"},
         {"arrived", plan.flight.arrived()},
@@ -131,62 +104,22 @@ std::string plan_json(const PlannedMission& plan, const PlanContext& context) {
          std::count_if(plan.route.begin(), plan.route.end(), [](const RouteWaypoint& w) { return w.commanded.has_value(); })},
         {"ideal_travel_time_s", ideal_arrival - depart},
         {"ideal_travel_time", format_duration(ideal_arrival - depart)}};
-    nlohmann::json json = {
-        {"status", plan_status_name(plan.search.status)},
-        {"departure", iso(depart)},
-        {"arrival", iso(arrival)},
-        {"travel_time_s", arrival - depart},
-        {"travel_time", format_duration(arrival - depart)},
-        {"path_length_m", plan.route_length_m},
-        {"flight", flight},
-        {"notes", plan.notes},
-        {"compute_time_s", plan.compute_s},
-        {"route_compute_time_s", plan.route_compute_s},
-        {"route_at_speed_travel_time_s", plan.route_at_speed_s},
-        {"fan_vertices", plan.search.fan_vertices},
-        {"waypoints_unsmoothed", plan.unsmoothed.size()},
-        {"unsmoothed_travel_time_s", plan.search.arrival_utc_s - depart},
-        {"unsmoothed_path_length_m", plan.search.path_length_m},
-        {"used_forecast_beyond_its_end", plan.forecast_held_from_waypoint.has_value()},
-        {"forecast_one_step", plan.forecast_one_step},
-        {"coastline",
-         plan.coastline.used
-             ? nlohmann::json{{"used", true},
-                              {"source", "GSHHG"},
-                              {"version", plan.coastline.version},
-                              {"resolution", std::string(1, plan.coastline.resolution)},
-                              {"file", plan.coastline.path},
-                              {"clearance_m", plan.coastline.clearance_m},
-                              {"simplified_to_m", plan.coastline.tolerance_m},
-                              {"lines", plan.coastline.line_count()},
-                              {"points", plan.coastline.plane_points.size()},
-                              {"points_read", plan.coastline.points_read}}
-             : nlohmann::json{{"used", false}, {"why", plan.coastline.description}}},
-        {"forecast_held_from_waypoint", plan.forecast_held_from_waypoint ? nlohmann::json(*plan.forecast_held_from_waypoint)
-                                                                         : nlohmann::json()},
-        {"waypoints", waypoints},
-        {"straight_line", straight},
-        {"subordinate_targets", targets},
-        {"goto_lists", lists},
-        {"search",
-         {{"expansions", plan.search.expansions},
-          {"edges_evaluated", plan.search.edges_evaluated},
-          // The lattice bound on the time to the goal (strong currents):
-          // vertices its backward pass settled, edges it spared costing,
-          // and returns to settled vertices for the edges they deferred.
-          {"bound_vertices", plan.search.bound_expansions},
-          {"edges_bounded_out", plan.search.edges_bounded_out},
-          {"deferred_expansions", plan.search.deferred_expansions}}},
-        {"projection", {{"proj", plan.projection},
-                        {"lat0_deg", plan.frame_lat0_deg},
-                        {"lon0_deg", plan.frame_lon0_deg},
-                        {"ellipsoid", "WGS84"},
-                        {"x_y", "metres east and north of (lat0, lon0) in the transverse Mercator plane"}}},
-        {"forecast", context.forecast_name},
-        {"created", iso(static_cast<double>(context.created_utc_s))},
-        {"command", context.command_line},
-        {"settings",
-         {{"start", {m.start->lat_deg, m.start->lon_deg}},
+}
+
+// plan.json's "settings": what the plan was asked and planned with.
+nlohmann::json settings_json(const PlannedMission& plan) {
+    const Mission& m = plan.mission;
+    const double depart = plan.request.depart_utc_s;
+    nlohmann::json areas = nlohmann::json::array(), profiles = nlohmann::json::array();
+    for (const NamedPolygon& area : m.restricted_areas) {
+        nlohmann::json vertices = nlohmann::json::array();
+        for (const GeoPosition& g : area.vertices) vertices.push_back({g.lat_deg, g.lon_deg});
+        areas.push_back({{"name", area.name}, {"polygon", vertices}});
+    }
+    for (std::size_t k = 0; k < plan.profiles.size(); ++k) {
+        profiles.push_back({{"climb_to_m", plan.profiles[k].climb_to_m}, {"dive_to_m", plan.profiles[k].dive_to_m}});
+    }
+    return {{"start", {m.start->lat_deg, m.start->lon_deg}},
           {"goal", {m.goal->lat_deg, m.goal->lon_deg}},
           {"depart", iso(depart)},
           {"speed_m_s", m.speed_m_s},
@@ -228,7 +161,89 @@ std::string plan_json(const PlannedMission& plan, const PlanContext& context) {
            {{"waypoint_radius_m", m.waypoint_radius_m},
             {"subordinate_target_spacing_km", m.subordinate_target_spacing_km},
             {"max_waypoints_per_list", m.max_waypoints_per_list},
-            {"extra_time_for_fewer_waypoints_s", m.extra_time_for_fewer_waypoints_s}}}}}};
+            {"extra_time_for_fewer_waypoints_s", m.extra_time_for_fewer_waypoints_s}}}};
+}
+
+// plan.json's "coastline": which was used and how, or why none was.
+nlohmann::json coastline_json(const PlannedMission& plan) {
+    return plan.coastline.used
+             ? nlohmann::json{{"used", true},
+                              {"source", "GSHHG"},
+                              {"version", plan.coastline.version},
+                              {"resolution", std::string(1, plan.coastline.resolution)},
+                              {"file", plan.coastline.path},
+                              {"clearance_m", plan.coastline.clearance_m},
+                              {"simplified_to_m", plan.coastline.tolerance_m},
+                              {"lines", plan.coastline.line_count()},
+                              {"points", plan.coastline.plane_points.size()},
+                              {"points_read", plan.coastline.points_read}}
+             : nlohmann::json{{"used", false}, {"why", plan.coastline.description}};
+}
+
+std::string plan_json(const PlannedMission& plan, const PlanContext& context) {
+    const double depart = plan.request.depart_utc_s;
+    nlohmann::json waypoints = nlohmann::json::array(), targets = nlohmann::json::array(), lists = nlohmann::json::array();
+    for (const RouteWaypoint& w : plan.route) waypoints.push_back(waypoint_json(w, depart));
+    for (const RouteWaypoint& t : plan.subordinate_targets) {
+        targets.push_back({{"lat", t.geo.lat_deg}, {"lon", t.geo.lon_deg}, {"time", iso(t.plan.arrival_utc_s)},
+                           {"elapsed_s", t.plan.arrival_utc_s - depart}});
+    }
+    for (std::size_t k = 0; k < plan.goto_lists.size(); ++k) {
+        lists.push_back({{"file", "goto_l" + std::to_string(10 + k) + ".ma"},
+                         {"yo_file", "yo" + std::to_string(10 + k) + ".ma"},
+                         {"waypoints", plan.goto_lists[k].waypoints.size()},
+                         {"climb_to_m", plan.goto_lists[k].climb_to_m},
+                         {"dive_to_m", plan.goto_lists[k].dive_to_m}});
+    }
+    const double arrival = plan.route.back().plan.arrival_utc_s;
+    nlohmann::json straight = {{"travel_time_s", nullptr},
+                               {"travel_time_no_current_s", plan.straight_line_no_current_s},
+                               {"length_m", plan.straight_line_length_m}};
+    if (plan.straight_line_time_s) straight["travel_time_s"] = *plan.straight_line_time_s;
+    straight["flown_travel_time_s"] = plan.straight_line_flown_s ? nlohmann::json(*plan.straight_line_flown_s) : nlohmann::json();
+    nlohmann::json json = {
+        {"status", plan_status_name(plan.search.status)},
+        {"departure", iso(depart)},
+        {"arrival", iso(arrival)},
+        {"travel_time_s", arrival - depart},
+        {"travel_time", format_duration(arrival - depart)},
+        {"path_length_m", plan.route_length_m},
+        {"flight", flight_json(plan)},
+        {"notes", plan.notes},
+        {"compute_time_s", plan.compute_s},
+        {"route_compute_time_s", plan.route_compute_s},
+        {"route_at_speed_travel_time_s", plan.route_at_speed_s},
+        {"fan_vertices", plan.search.fan_vertices},
+        {"waypoints_unsmoothed", plan.unsmoothed.size()},
+        {"unsmoothed_travel_time_s", plan.search.arrival_utc_s - depart},
+        {"unsmoothed_path_length_m", plan.search.path_length_m},
+        {"used_forecast_beyond_its_end", plan.forecast_held_from_waypoint.has_value()},
+        {"forecast_one_step", plan.forecast_one_step},
+        {"coastline", coastline_json(plan)},
+        {"forecast_held_from_waypoint", plan.forecast_held_from_waypoint ? nlohmann::json(*plan.forecast_held_from_waypoint)
+                                                                         : nlohmann::json()},
+        {"waypoints", waypoints},
+        {"straight_line", straight},
+        {"subordinate_targets", targets},
+        {"goto_lists", lists},
+        {"search",
+         {{"expansions", plan.search.expansions},
+          {"edges_evaluated", plan.search.edges_evaluated},
+          // The lattice bound on the time to the goal (strong currents):
+          // vertices its backward pass settled, edges it spared costing,
+          // and returns to settled vertices for the edges they deferred.
+          {"bound_vertices", plan.search.bound_expansions},
+          {"edges_bounded_out", plan.search.edges_bounded_out},
+          {"deferred_expansions", plan.search.deferred_expansions}}},
+        {"projection", {{"proj", plan.projection},
+                        {"lat0_deg", plan.frame_lat0_deg},
+                        {"lon0_deg", plan.frame_lon0_deg},
+                        {"ellipsoid", "WGS84"},
+                        {"x_y", "metres east and north of (lat0, lon0) in the transverse Mercator plane"}}},
+        {"forecast", context.forecast_name},
+        {"created", iso(static_cast<double>(context.created_utc_s))},
+        {"command", context.command_line},
+        {"settings", settings_json(plan)}};
     return json.dump(2) + "\n";
 }
 

@@ -14,6 +14,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/input_error.hpp"
+#include "common/text_helpers.hpp"
 #include "common/utc_time.hpp"
 #include "flight/glider_flight.hpp"
 #include "ingest/forecast_loading.hpp"
@@ -180,126 +181,125 @@ std::string results_svg(const StudyManifest& m, const StudyResults& r) {
     return svg.str();
 }
 
-}  // namespace
-
-StudyResults collect_study(const StudyFolder& folder) {
-    const StudyManifest m = read_study_manifest(folder);
-    StudyResults r;
-    std::map<std::string, nlohmann::json> plans;  // done plan cases, by id
-    for (const StudyCase& c : m.cases) {
-        StudyRow row;
-        row.id = c.id;
-        row.command = c.command;
-        row.member = c.command == "plan" ? base_name(c.member) : c.member;
-        row.mission = base_name(c.mission);
-        row.departure = c.depart_utc_s ? format_iso8601_utc(*c.depart_utc_s) : "";
-        row.speed_m_s = c.speed_m_s.value_or(0.0);
-        row.log = folder.log(c);
-        if (!case_done(folder, c)) {
-            const int code = case_exit_code(folder, c);
-            row.status = code < 0 ? "not run" : "failed (exit " + std::to_string(code) + ")";
-            (code < 0 ? r.not_run : r.failed)++;
-            r.rows.push_back(row);
-            continue;
-        }
-        row.status = "done";
-        ++r.done;
-        std::ifstream file(folder.case_dir(c) + "/" + case_result_file(c));
-        nlohmann::json j;
-        try {
-            j = nlohmann::json::parse(file);
-        } catch (const nlohmann::json::exception& error) {
-            throw InputError(folder.case_dir(c) + "/" + case_result_file(c) + ": unreadable: " + error.what());
-        }
-        if (c.command == "plan") {
-            row.travel_time_s = number_or_null(j, "travel_time_s");
-            row.path_length_m = number_or_null(j, "path_length_m");
-            row.ideal_travel_time_s = number_or_null(j.at("flight"), "ideal_travel_time_s");
-            row.flight_arrived = j.at("flight").at("arrived").get<bool>();
-            row.compute_s = j.at("compute_time_s").get<double>();
-            if (row.departure.empty()) row.departure = j.at("departure").get<std::string>();
-            if (row.speed_m_s == 0.0) row.speed_m_s = j.at("settings").at("speed_m_s").get<double>();
-            plans[c.id] = j;
-        } else {
-            for (const auto& s : j.at("scenarios")) {
-                const std::string which = s.at("scenario").get<std::string>();
-                const std::optional<double> t = number_or_null(s, "travel_time_s");
-                if (which == "a") row.a_s = t;
-                if (which == "b") row.b_s = t;
-                if (which == "c") {
-                    row.c_s = t;
-                    row.c_longest_held_s = s.value("longest_held_s", 0.0);
-                    row.c_max_replan_s = s.value("max_replan_compute_s", 0.0);
-                }
-                if (which == "d") row.d_s = t;
-            }
-            row.compute_s = j.at("planning_s").get<double>() + j.at("scenarios_s").get<double>();
-            if (row.departure.empty()) row.departure = j.at("departure").get<std::string>();
-        }
-        r.rows.push_back(row);
+// One case's row: its status (r's counts updated) and, once done, what its
+// result file says; a done plan's plan.json goes into `plans` by id.
+StudyRow case_row(const StudyFolder& folder, const StudyCase& c, StudyResults& r, std::map<std::string, nlohmann::json>& plans) {
+    StudyRow row;
+    row.id = c.id;
+    row.command = c.command;
+    row.member = c.command == "plan" ? base_name(c.member) : c.member;
+    row.mission = base_name(c.mission);
+    row.departure = c.depart_utc_s ? format_iso8601_utc(*c.depart_utc_s) : "";
+    row.speed_m_s = c.speed_m_s.value_or(0.0);
+    row.log = folder.log(c);
+    if (!case_done(folder, c)) {
+        const int code = case_exit_code(folder, c);
+        row.status = code < 0 ? "not run" : "failed (exit " + std::to_string(code) + ")";
+        (code < 0 ? r.not_run : r.failed)++;
+        return row;
     }
-
-    if (m.spec.kind == StudyKind::ensemble && m.spec.cross_evaluation && !plans.empty()) {
-        for (std::size_t q = 0; q < m.spec.missions.size(); ++q) {
-            const Mission base = read_mission_file(m.spec.missions[q]);
-            // Each member once, over the mission's area (as its plans read
-            // it); one that cannot be read (its plans failed too) is left
-            // out of every plan's cross-evaluation, and named.
-            std::vector<std::unique_ptr<LoadedTile>> tiles;
-            std::vector<std::unique_ptr<MissionField>> fields;
-            for (std::size_t member_index = 0; member_index < m.spec.members.size(); ++member_index) {
-                const std::string& member = m.spec.members[member_index];
-                try {
-                    ForecastArea area = forecast_area(base);
-                    if (m.spec.member_realizations[member_index] >= 0) {
-                        area.realization = static_cast<std::size_t>(m.spec.member_realizations[member_index]);
-                    }
-                    auto tile = std::make_unique<LoadedTile>(load_forecast({member}, "", "", area));
-                    fields.push_back(std::make_unique<MissionField>(*tile, base));
-                    tiles.push_back(std::move(tile));
-                } catch (const InputError& error) {
-                    if (q == 0) r.unreadable_members.push_back(member + ": " + error.what());
-                }
-            }
-            std::optional<RobustChoice> choice;
-            for (std::size_t k = 0; k < r.rows.size(); ++k) {
-                StudyRow& row = r.rows[k];
-                const auto found = plans.find(row.id);
-                if (found == plans.end() || m.cases[k].mission_index != static_cast<int>(q)) continue;
-                Mission mission = base;
-                mission.speed_m_s = row.speed_m_s;
-                std::vector<double> times;
-                for (std::size_t member = 0; member < tiles.size(); ++member) {
-                    const std::optional<double> t = fly_plan_folder(folder.case_dir(m.cases[k]), found->second, mission,
-                                                                    *tiles[member], *fields[member]);
-                    row.flown_through_members_s.push_back(t);
-                    times.push_back(t ? *t : std::numeric_limits<double>::infinity());
-                }
-                if (times.empty()) continue;
-                const double p = percentile_of(times, m.spec.percentile);
-                if (std::isfinite(p)) row.flown_percentile_s = p;
-                if (row.flown_percentile_s && (!choice || p < choice->percentile_travel_time_s)) {
-                    choice = RobustChoice{base_name(m.spec.missions[q]), "", row.id, row.departure, row.member,
-                                          m.spec.percentile, p};
-                }
-            }
-            if (!choice) continue;
-            choice->dir = folder.dir + "/choice";
-            if (m.spec.missions.size() > 1) choice->dir += "/" + std::filesystem::path(m.spec.missions[q]).stem().string();
-            r.choices.push_back(*choice);
-        }
+    row.status = "done";
+    ++r.done;
+    std::ifstream file(folder.case_dir(c) + "/" + case_result_file(c));
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(file);
+    } catch (const nlohmann::json::exception& error) {
+        throw InputError(folder.case_dir(c) + "/" + case_result_file(c) + ": unreadable: " + error.what());
     }
+    if (c.command == "plan") {
+        row.travel_time_s = number_or_null(j, "travel_time_s");
+        row.path_length_m = number_or_null(j, "path_length_m");
+        row.ideal_travel_time_s = number_or_null(j.at("flight"), "ideal_travel_time_s");
+        row.flight_arrived = j.at("flight").at("arrived").get<bool>();
+        row.compute_s = j.at("compute_time_s").get<double>();
+        if (row.departure.empty()) row.departure = j.at("departure").get<std::string>();
+        if (row.speed_m_s == 0.0) row.speed_m_s = j.at("settings").at("speed_m_s").get<double>();
+        plans[c.id] = j;
+    } else {
+        for (const auto& s : j.at("scenarios")) {
+            const std::string which = s.at("scenario").get<std::string>();
+            const std::optional<double> t = number_or_null(s, "travel_time_s");
+            if (which == "a") row.a_s = t;
+            if (which == "b") row.b_s = t;
+            if (which == "c") {
+                row.c_s = t;
+                row.c_longest_held_s = s.value("longest_held_s", 0.0);
+                row.c_max_replan_s = s.value("max_replan_compute_s", 0.0);
+            }
+            if (which == "d") row.d_s = t;
+        }
+        row.compute_s = j.at("planning_s").get<double>() + j.at("scenarios_s").get<double>();
+        if (row.departure.empty()) row.departure = j.at("departure").get<std::string>();
+    }
+    return row;
+}
 
-    // results.csv and results.json (timing in compute_s only).
+// The ensemble's cross-evaluation: each done plan flown through every member
+// of its mission, its percentile time, and each mission's robust choice.
+void cross_evaluate(const StudyFolder& folder, const StudyManifest& m, const std::map<std::string, nlohmann::json>& plans,
+                    StudyResults& r) {
+    for (std::size_t q = 0; q < m.spec.missions.size(); ++q) {
+        const Mission base = read_mission_file(m.spec.missions[q]);
+        // Each member once, over the mission's area (as its plans read
+        // it); one that cannot be read (its plans failed too) is left
+        // out of every plan's cross-evaluation, and named.
+        std::vector<std::unique_ptr<LoadedTile>> tiles;
+        std::vector<std::unique_ptr<MissionField>> fields;
+        for (std::size_t member_index = 0; member_index < m.spec.members.size(); ++member_index) {
+            const std::string& member = m.spec.members[member_index];
+            try {
+                ForecastArea area = forecast_area(base);
+                if (m.spec.member_realizations[member_index] >= 0) {
+                    area.realization = static_cast<std::size_t>(m.spec.member_realizations[member_index]);
+                }
+                auto tile = std::make_unique<LoadedTile>(load_forecast({member}, "", "", area));
+                fields.push_back(std::make_unique<MissionField>(*tile, base));
+                tiles.push_back(std::move(tile));
+            } catch (const InputError& error) {
+                if (q == 0) r.unreadable_members.push_back(member + ": " + error.what());
+            }
+        }
+        std::optional<RobustChoice> choice;
+        for (std::size_t k = 0; k < r.rows.size(); ++k) {
+            StudyRow& row = r.rows[k];
+            const auto found = plans.find(row.id);
+            if (found == plans.end() || m.cases[k].mission_index != static_cast<int>(q)) continue;
+            Mission mission = base;
+            mission.speed_m_s = row.speed_m_s;
+            std::vector<double> times;
+            for (std::size_t member = 0; member < tiles.size(); ++member) {
+                const std::optional<double> t = fly_plan_folder(folder.case_dir(m.cases[k]), found->second, mission,
+                                                                *tiles[member], *fields[member]);
+                row.flown_through_members_s.push_back(t);
+                times.push_back(t ? *t : std::numeric_limits<double>::infinity());
+            }
+            if (times.empty()) continue;
+            const double p = percentile_of(times, m.spec.percentile);
+            if (std::isfinite(p)) row.flown_percentile_s = p;
+            if (row.flown_percentile_s && (!choice || p < choice->percentile_travel_time_s)) {
+                choice = RobustChoice{base_name(m.spec.missions[q]), "", row.id, row.departure, row.member,
+                                      m.spec.percentile, p};
+            }
+        }
+        if (!choice) continue;
+        choice->dir = folder.dir + "/choice";
+        if (m.spec.missions.size() > 1) choice->dir += "/" + std::filesystem::path(m.spec.missions[q]).stem().string();
+        r.choices.push_back(*choice);
+    }
+}
+
+// results.csv and results.json's rows (timing in compute_s only).
+void results_tables(const StudyResults& r, std::string& csv_text, nlohmann::json& rows) {
     std::ostringstream csv;
     csv << "case,command,mission,member,departure,speed_m_s,status,travel_time_s,ideal_travel_time_s,path_length_m,flight_arrived,"
            "a_s,b_s,c_s,d_s,c_over_b,c_over_a,c_longest_held_s,c_max_replan_s,flown_percentile_s,compute_s\n";
-    nlohmann::json rows = nlohmann::json::array();
+    rows = nlohmann::json::array();
     for (const StudyRow& row : r.rows) {
         const std::optional<double> c_over_b = row.c_s && row.b_s ? std::optional<double>(*row.c_s / *row.b_s) : std::nullopt;
         const std::optional<double> c_over_a = row.c_s && row.a_s ? std::optional<double>(*row.c_s / *row.a_s) : std::nullopt;
-        csv << row.id << "," << row.command << "," << row.mission << "," << row.member << "," << row.departure << "," << csv_number(row.speed_m_s)
-            << "," << row.status << "," << csv_number(row.travel_time_s) << "," << csv_number(row.ideal_travel_time_s) << ","
+        csv << csv_cell(row.id) << "," << row.command << "," << csv_cell(row.mission) << "," << csv_cell(row.member) << ","
+            << row.departure << "," << csv_number(row.speed_m_s) << "," << csv_cell(row.status) << "," << csv_number(row.travel_time_s) << "," << csv_number(row.ideal_travel_time_s) << ","
             << csv_number(row.path_length_m) << "," << (row.status == "done" && row.command == "plan" ? (row.flight_arrived ? "1" : "0") : "")
             << "," << csv_number(row.a_s) << "," << csv_number(row.b_s) << "," << csv_number(row.c_s) << ","
             << csv_number(row.d_s) << "," << csv_number(c_over_b) << "," << csv_number(c_over_a) << ","
@@ -332,15 +332,11 @@ StudyResults collect_study(const StudyFolder& folder) {
                         {"flown_percentile_s", json_number(row.flown_percentile_s)},
                         {"compute_s", row.compute_s}});
     }
-    nlohmann::json out = {{"kind", study_kind_name(m.spec.kind)},
-                          {"study_file", m.spec.path},
-                          {"cases", m.cases.size()},
-                          {"done", r.done},
-                          {"failed", r.failed},
-                          {"not_run", r.not_run},
-                          {"members_left_out_of_cross_evaluation", r.unreadable_members},
-                          {"rows", rows}};
-    // Each chosen plan's upload files.
+    csv_text = csv.str();
+}
+
+// Each chosen plan's upload files copied under folder/choice, and their json.
+nlohmann::json copy_robust_choices(const StudyFolder& folder, const StudyManifest& m, const StudyResults& r) {
     nlohmann::json choices = nlohmann::json::array();
     std::filesystem::remove_all(folder.dir + "/choice");
     for (const RobustChoice& choice : r.choices) {
@@ -362,8 +358,30 @@ StudyResults collect_study(const StudyFolder& folder) {
             }
         }
     }
-    out["robust_choices"] = choices;
-    write_file_atomically(folder.dir + "/results.csv", csv.str());
+    return choices;
+}
+
+}  // namespace
+
+StudyResults collect_study(const StudyFolder& folder) {
+    const StudyManifest m = read_study_manifest(folder);
+    StudyResults r;
+    std::map<std::string, nlohmann::json> plans;  // done plan cases, by id
+    for (const StudyCase& c : m.cases) r.rows.push_back(case_row(folder, c, r, plans));
+    if (m.spec.kind == StudyKind::ensemble && m.spec.cross_evaluation && !plans.empty()) cross_evaluate(folder, m, plans, r);
+    std::string csv;
+    nlohmann::json rows;
+    results_tables(r, csv, rows);
+    nlohmann::json out = {{"kind", study_kind_name(m.spec.kind)},
+                          {"study_file", m.spec.path},
+                          {"cases", m.cases.size()},
+                          {"done", r.done},
+                          {"failed", r.failed},
+                          {"not_run", r.not_run},
+                          {"members_left_out_of_cross_evaluation", r.unreadable_members},
+                          {"rows", rows}};
+    out["robust_choices"] = copy_robust_choices(folder, m, r);
+    write_file_atomically(folder.dir + "/results.csv", csv);
     write_file_atomically(folder.dir + "/results.json", out.dump(1) + "\n");
     write_file_atomically(folder.dir + "/results.svg", results_svg(m, r));
     if (m.spec.kind == StudyKind::closed_loop) {

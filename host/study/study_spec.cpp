@@ -153,25 +153,10 @@ std::string family_perturbation(const std::string& name, const std::string& fami
 
 const char* study_kind_name(StudyKind kind) { return kind == StudyKind::ensemble ? "ensemble" : "closed_loop"; }
 
-StudySpec read_study_file(const std::string& path) {
-    std::ifstream file(path, std::ios::binary);
-    if (!file) throw InputError(path + ": cannot open the study file");
-    std::ostringstream text;
-    text << file.rdbuf();
-    toml::table root;
-    try {
-        root = toml::parse(text.str(), path);
-    } catch (const toml::parse_error& error) {
-        std::ostringstream message;
-        message << path << ":" << error.source().begin.line << ":" << error.source().begin.column << ": "
-                << error.description();
-        throw InputError(message.str());
-    }
-    StudySpec spec;
-    spec.path = path;
-    TableReader top(root, path, "");
-    top.only({"study", "forecasts", "closed_loop", "closed_loop_family", "departures", "speeds", "cross_evaluation", "slurm"});
+namespace {
 
+// [study]: the kind and the mission files.
+void read_study_kind_and_missions(const toml::table& root, const std::string& path, StudySpec& spec) {
     const toml::table& study = subtable(root, "study", path);
     TableReader s(study, path, "study.");
     s.only({"kind", "mission", "missions"});
@@ -189,7 +174,10 @@ StudySpec read_study_file(const std::string& path) {
         throw InputError(path + ": 'study.mission' is missing: name the mission file (start, goal, glider), or "
                                 "several as missions = [...]");
     }
+}
 
+// [forecasts]: the members, as files or as realizations of one ensemble file.
+void read_forecasts(const toml::table& root, const std::string& path, StudySpec& spec) {
     const toml::table& forecasts = subtable(root, "forecasts", path);
     TableReader f(forecasts, path, "forecasts.");
     f.only({"members", "file", "realizations"});
@@ -213,6 +201,10 @@ StudySpec read_study_file(const std::string& path) {
     } else if (forecasts.get("realizations")) {
         throw InputError(f.name("realizations") + " needs 'forecasts.file', the ensemble file");
     }
+}
+
+// [[closed_loop]] and [[closed_loop_family]]: the truth/forecast pairs.
+void read_closed_loop_pairs(const toml::table& root, const std::string& path, StudySpec& spec) {
     for (const char* key : {"closed_loop", "closed_loop_family"}) {
         const toml::node* node = root.get(key);
         if (!node) continue;
@@ -229,6 +221,99 @@ StudySpec read_study_file(const std::string& path) {
             }
         }
     }
+}
+
+// [departures]: from, to, step_hours.
+void read_departures(const toml::table& root, const std::string& path, StudySpec& spec) {
+    const toml::table& departures = subtable(root, "departures", path);
+    TableReader d(departures, path, "departures.");
+    d.only({"from", "to", "step_hours"});
+    if (const auto from = d.text("from")) {
+        const std::int64_t start = parse_iso8601_utc(*from, path + ": 'departures.from'");
+        const std::int64_t end = parse_iso8601_utc(d.text("to").value_or(*from), path + ": 'departures.to'");
+        double step_h = 1.0;
+        d.number("step_hours", step_h);
+        if (!(step_h > 0)) throw InputError(d.name("step_hours") + " must be positive");
+        if (end < start) throw InputError(d.name("to") + " is before 'departures.from'");
+        const auto step_s = static_cast<std::int64_t>(step_h * 3600.0);
+        if ((end - start) / step_s > 100000) throw InputError(path + ": the departures give more than 100000 cases");
+        for (std::int64_t t = start; t <= end; t += step_s) spec.departures.push_back(t);
+    } else if (d.get("to") || d.get("step_hours")) {
+        throw InputError(path + ": 'departures.to' and 'step_hours' need 'departures.from'");
+    }
+}
+
+// [speeds]: values_m_s.
+void read_speeds(const toml::table& root, const std::string& path, StudySpec& spec) {
+    const toml::table& speeds = subtable(root, "speeds", path);
+    TableReader v(speeds, path, "speeds.");
+    v.only({"values_m_s"});
+    if (const toml::node* node = speeds.get("values_m_s")) {
+        const toml::array* array = node->as_array();
+        if (!array) throw InputError(v.name("values_m_s") + " must be a list of numbers");
+        for (const toml::node& item : *array) {
+            double speed = 0;
+            if (auto x = item.as_floating_point()) speed = x->get();
+            else if (auto i = item.as_integer()) speed = static_cast<double>(i->get());
+            else throw InputError(v.name("values_m_s") + " must be a list of numbers");
+            if (!(speed >= 0.05 && speed <= 5.0)) throw InputError(v.name("values_m_s") + ": each speed must be between 0.05 and 5 m/s");
+            spec.speeds_m_s.push_back(speed);
+        }
+    }
+}
+
+// [cross_evaluation]: enabled, percentile (ensemble studies only).
+void read_cross_evaluation(const toml::table& root, const std::string& path, StudySpec& spec) {
+    const toml::table& cross = subtable(root, "cross_evaluation", path);
+    TableReader c(cross, path, "cross_evaluation.");
+    c.only({"enabled", "percentile"});
+    if (const toml::node* node = cross.get("enabled")) {
+        const auto b = node->as_boolean();
+        if (!b) throw InputError(c.name("enabled") + " must be true or false");
+        spec.cross_evaluation = b->get();
+    }
+    c.number("percentile", spec.percentile);
+    if (!(spec.percentile > 0 && spec.percentile <= 100)) throw InputError(c.name("percentile") + " must be in (0, 100]");
+    if (spec.cross_evaluation && spec.kind != StudyKind::ensemble) {
+        throw InputError(c.name("enabled") + ": cross-evaluation is for ensemble studies");
+    }
+}
+
+// [slurm]: the batch job's sizes.
+void read_slurm(const toml::table& root, const std::string& path, StudySpec& spec) {
+    const toml::table& slurm = subtable(root, "slurm", path);
+    TableReader r(slurm, path, "slurm.");
+    r.only({"cases_per_task", "cpus_per_task", "memory_mb", "time_limit", "partition"});
+    r.integer("cases_per_task", spec.slurm.cases_per_task, 1, 100000);
+    r.integer("cpus_per_task", spec.slurm.cpus_per_task, 1, 1024);
+    r.integer("memory_mb", spec.slurm.memory_mb, 1, 10000000);
+    spec.slurm.time_limit = r.text("time_limit").value_or(spec.slurm.time_limit);
+    spec.slurm.partition = r.text("partition").value_or("");
+}
+}  // namespace
+
+StudySpec read_study_file(const std::string& path) {
+    std::ifstream file(path, std::ios::binary);
+    if (!file) throw InputError(path + ": cannot open the study file");
+    std::ostringstream text;
+    text << file.rdbuf();
+    toml::table root;
+    try {
+        root = toml::parse(text.str(), path);
+    } catch (const toml::parse_error& error) {
+        std::ostringstream message;
+        message << path << ":" << error.source().begin.line << ":" << error.source().begin.column << ": "
+                << error.description();
+        throw InputError(message.str());
+    }
+    StudySpec spec;
+    spec.path = path;
+    TableReader top(root, path, "");
+    top.only({"study", "forecasts", "closed_loop", "closed_loop_family", "departures", "speeds", "cross_evaluation", "slurm"});
+
+    read_study_kind_and_missions(root, path, spec);
+    read_forecasts(root, path, spec);
+    read_closed_loop_pairs(root, path, spec);
     // A pair's own mission joins the study's missions.
     for (const ClosedLoopPair& p : spec.pairs) {
         if (!p.mission.empty() && std::find(spec.missions.begin(), spec.missions.end(), p.mission) == spec.missions.end()) {
@@ -246,61 +331,10 @@ StudySpec read_study_file(const std::string& path) {
                                 "several as missions = [...], or one per pair");
     }
 
-    const toml::table& departures = subtable(root, "departures", path);
-    TableReader d(departures, path, "departures.");
-    d.only({"from", "to", "step_hours"});
-    if (const auto from = d.text("from")) {
-        const std::int64_t start = parse_iso8601_utc(*from, path + ": 'departures.from'");
-        const std::int64_t end = parse_iso8601_utc(d.text("to").value_or(*from), path + ": 'departures.to'");
-        double step_h = 1.0;
-        d.number("step_hours", step_h);
-        if (!(step_h > 0)) throw InputError(d.name("step_hours") + " must be positive");
-        if (end < start) throw InputError(d.name("to") + " is before 'departures.from'");
-        const auto step_s = static_cast<std::int64_t>(step_h * 3600.0);
-        if ((end - start) / step_s > 100000) throw InputError(path + ": the departures give more than 100000 cases");
-        for (std::int64_t t = start; t <= end; t += step_s) spec.departures.push_back(t);
-    } else if (d.get("to") || d.get("step_hours")) {
-        throw InputError(path + ": 'departures.to' and 'step_hours' need 'departures.from'");
-    }
-
-    const toml::table& speeds = subtable(root, "speeds", path);
-    TableReader v(speeds, path, "speeds.");
-    v.only({"values_m_s"});
-    if (const toml::node* node = speeds.get("values_m_s")) {
-        const toml::array* array = node->as_array();
-        if (!array) throw InputError(v.name("values_m_s") + " must be a list of numbers");
-        for (const toml::node& item : *array) {
-            double speed = 0;
-            if (auto x = item.as_floating_point()) speed = x->get();
-            else if (auto i = item.as_integer()) speed = static_cast<double>(i->get());
-            else throw InputError(v.name("values_m_s") + " must be a list of numbers");
-            if (!(speed >= 0.05 && speed <= 5.0)) throw InputError(v.name("values_m_s") + ": each speed must be between 0.05 and 5 m/s");
-            spec.speeds_m_s.push_back(speed);
-        }
-    }
-
-    const toml::table& cross = subtable(root, "cross_evaluation", path);
-    TableReader c(cross, path, "cross_evaluation.");
-    c.only({"enabled", "percentile"});
-    if (const toml::node* node = cross.get("enabled")) {
-        const auto b = node->as_boolean();
-        if (!b) throw InputError(c.name("enabled") + " must be true or false");
-        spec.cross_evaluation = b->get();
-    }
-    c.number("percentile", spec.percentile);
-    if (!(spec.percentile > 0 && spec.percentile <= 100)) throw InputError(c.name("percentile") + " must be in (0, 100]");
-    if (spec.cross_evaluation && spec.kind != StudyKind::ensemble) {
-        throw InputError(c.name("enabled") + ": cross-evaluation is for ensemble studies");
-    }
-
-    const toml::table& slurm = subtable(root, "slurm", path);
-    TableReader r(slurm, path, "slurm.");
-    r.only({"cases_per_task", "cpus_per_task", "memory_mb", "time_limit", "partition"});
-    r.integer("cases_per_task", spec.slurm.cases_per_task, 1, 100000);
-    r.integer("cpus_per_task", spec.slurm.cpus_per_task, 1, 1024);
-    r.integer("memory_mb", spec.slurm.memory_mb, 1, 10000000);
-    spec.slurm.time_limit = r.text("time_limit").value_or(spec.slurm.time_limit);
-    spec.slurm.partition = r.text("partition").value_or("");
+    read_departures(root, path, spec);
+    read_speeds(root, path, spec);
+    read_cross_evaluation(root, path, spec);
+    read_slurm(root, path, spec);
     return spec;
 }
 

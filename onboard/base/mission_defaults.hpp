@@ -31,6 +31,10 @@ inline constexpr double kRegionMarginKm = 50.0;      // host: start-goal box gro
 inline constexpr double kSubordinateTargetSpacingKm = 50.0;
 inline constexpr double kDacMemoryS = 2 * 86400.0;   // a dive's weight in the estimate falls by e over this age
 inline constexpr double kDacNoiseMS = 0.04;          // one DAC's error (per component) against the dive-averaged truth
+// The prior spread of each tidal term of the estimate (M2, K1; m/s): small,
+// so that a current the forecast has wrong along the track is not taken for a
+// tide; raise it (mission plan dac_tide_sigma_m_s) where tides are strong.
+inline constexpr double kDacTideSigmaMS = 0.02;
 inline constexpr double kDacGate = 5.0;              // innovations beyond this many standard deviations are rejected
 
 }  // namespace glidepath::defaults

@@ -16,16 +16,15 @@ using Parameters = Eigen::Matrix<double, kErrorParameters, 1>;
 using Information = Eigen::Matrix<double, kErrorParameters, kErrorParameters>;
 using Jacobian = Eigen::Matrix<double, 2, kErrorParameters>;
 
-// Prior standard deviations: bias (m/s), amplitude, lag (h), shift (m),
-// then each tide's four amplitudes (m/s).
-constexpr double kTidePriorSigmaMS = 0.05;
-constexpr double kPriorSigma[kErrorParameters] = {0.10, 0.10, 0.5, 3.0, 10000.0, 10000.0, kTidePriorSigmaMS, kTidePriorSigmaMS,
-                                                  kTidePriorSigmaMS, kTidePriorSigmaMS, kTidePriorSigmaMS, kTidePriorSigmaMS,
-                                                  kTidePriorSigmaMS, kTidePriorSigmaMS};
+// Prior standard deviations: bias (m/s), amplitude, lag (h), shift (m);
+// each tide's four amplitudes take EstimateSettings::tide_sigma_m_s.
+constexpr double kPriorSigma[kFirstTideParameter] = {0.10, 0.10, 0.5, 3.0, 10000.0, 10000.0};
 // A constituent is fitted once the dives used span this share of its period.
 constexpr double kTideSpanOfPeriod = 0.5;
 // A residual under this (m/s) is not spread: it changes no route, and costs a sample each.
 constexpr double kResidualFloorMS = 0.005;
+// The residual is spread this many length and time scales at most (its weight there: 1.2e-4).
+constexpr double kResidualCutoff = 9.0;
 constexpr int kDiveTimes = 6, kDiveDepths = 4;  // samples along a dive and through its yo
 constexpr double kTimeStepS = 1800.0;           // dF/dt by central differences over +-this
 constexpr double kSpaceStepM = 2000.0;          // dF/dx, dF/dy likewise
@@ -165,17 +164,20 @@ bool dive_model(const CurrentField& forecast, const Dive& dive, const Parameters
     return true;
 }
 
-Information prior_information() {
+Information prior_information(double tide_sigma_m_s) {
     Information a = Information::Zero();
-    for (int k = 0; k < kErrorParameters; ++k) a(k, k) = 1.0 / (kPriorSigma[k] * kPriorSigma[k]);
+    for (int k = 0; k < kErrorParameters; ++k) {
+        const double sigma = k < kFirstTideParameter ? kPriorSigma[k] : tide_sigma_m_s;
+        a(k, k) = 1.0 / (sigma * sigma);
+    }
     return a;
 }
 
 // The maximum a posteriori fit over dives[0, count) (rejected ones left
 // out), from `theta`; `information` receives the posterior information.
 void fit(const CurrentField& forecast, const Dive* dives, const bool* use, std::size_t count, double altitude_margin_m,
-         const TideTerms& tides, Parameters& theta, Information& information, std::size_t& used) {
-    const Information prior = prior_information();
+         const TideTerms& tides, double tide_sigma_m_s, Parameters& theta, Information& information, std::size_t& used) {
+    const Information prior = prior_information(tide_sigma_m_s);
     const Parameters mean = prior_mean();
     for (int iteration = 0; iteration < kIterations; ++iteration) {
         information = prior;
@@ -243,7 +245,7 @@ ForecastErrorEstimate estimate_forecast_error(const CurrentField& forecast, cons
     std::size_t used = 0;
     use[n - 1] = false;
     TideTerms tides = tides_spanned(dives, use, n - 1);
-    fit(forecast, dives, use, n - 1, settings.altitude_margin_m, tides, theta, information, used);
+    fit(forecast, dives, use, n - 1, settings.altitude_margin_m, tides, settings.tide_sigma_m_s, theta, information, used);
     if (!estimate.newest_rejected && dive_model(forecast, last, theta, settings.altitude_margin_m, tides, h, jacobian)) {
         const Eigen::Vector2d innovation = last.dac - h;
         const Eigen::Matrix2d spread = jacobian * information.ldlt().solve(jacobian.transpose()) +
@@ -264,7 +266,7 @@ ForecastErrorEstimate estimate_forecast_error(const CurrentField& forecast, cons
     use[n - 1] = !newest.rejected;
     if (!newest.rejected) {
         tides = tides_spanned(dives, use, n);
-        fit(forecast, dives, use, n, settings.altitude_margin_m, tides, theta, information, used);
+        fit(forecast, dives, use, n, settings.altitude_margin_m, tides, settings.tide_sigma_m_s, theta, information, used);
     }
 
     estimate.bias_x_m_s = theta(0), estimate.bias_y_m_s = theta(1);
@@ -346,10 +348,18 @@ CurrentSample EstimatedField::sample(double x_m, double y_m, double depth_m, dou
         c.v_m_s += tide_v;
     }
     if (estimate_.residual_x_m_s != 0.0 || estimate_.residual_y_m_s != 0.0) {
-        const double weight = std::exp(-std::hypot(x_m - estimate_.residual_at.x_m, y_m - estimate_.residual_at.y_m) / length_scale_m_ -
-                                       std::fabs(t_utc_s - estimate_.residual_utc_s) / time_scale_s_);
-        c.u_m_s += estimate_.residual_x_m_s * weight;
-        c.v_m_s += estimate_.residual_y_m_s * weight;
+        // Beyond kResidualCutoff scales (in time, then in all) the residual's weight is under
+        // exp(-9) = 1.2e-4: left out, without the distance and the exponential.
+        const double time_part = std::fabs(t_utc_s - estimate_.residual_utc_s) / time_scale_s_;
+        if (time_part < kResidualCutoff) {
+            const double exponent =
+                std::hypot(x_m - estimate_.residual_at.x_m, y_m - estimate_.residual_at.y_m) / length_scale_m_ + time_part;
+            if (exponent < kResidualCutoff) {
+                const double weight = std::exp(-exponent);
+                c.u_m_s += estimate_.residual_x_m_s * weight;
+                c.v_m_s += estimate_.residual_y_m_s * weight;
+            }
+        }
     }
     return c;
 }

@@ -94,6 +94,7 @@ struct EstimateSettings {
     double dac_memory_s = defaults::kDacMemoryS;
     double dac_noise_m_s = defaults::kDacNoiseMS;
     double dac_gate = defaults::kDacGate;
+    double tide_sigma_m_s = defaults::kDacTideSigmaMS;  // the tidal terms' prior spread
 };
 
 // Estimates the error of `forecast` from `history` (its newest dive just

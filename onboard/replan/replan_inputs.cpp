@@ -59,6 +59,7 @@ const PlanKey kPlanKeys[] = {
     {"dac_memory_s", [](const MissionPlanFile& p) { return p.dac_memory_s; }, [](MissionPlanFile& p, double v) { p.dac_memory_s = v; }, 600.0, 365 * 86400.0, false},
     {"dac_noise_m_s", [](const MissionPlanFile& p) { return p.dac_noise_m_s; }, [](MissionPlanFile& p, double v) { p.dac_noise_m_s = v; }, 0.001, 1.0, false},
     {"dac_gate", [](const MissionPlanFile& p) { return p.dac_gate; }, [](MissionPlanFile& p, double v) { p.dac_gate = v; }, 1.0, 1000.0, false},
+    {"dac_tide_sigma_m_s", [](const MissionPlanFile& p) { return p.dac_tide_sigma_m_s; }, [](MissionPlanFile& p, double v) { p.dac_tide_sigma_m_s = v; }, 0.001, 2.0, false},
     {"dr_speed_error_fraction", [](const MissionPlanFile& p) { return p.estimate_errors.dr_speed_error_fraction; }, [](MissionPlanFile& p, double v) { p.estimate_errors.dr_speed_error_fraction = v; }, 0.0, 0.5, false},
     {"compass_bias_deg", [](const MissionPlanFile& p) { return p.estimate_errors.compass_bias_deg; }, [](MissionPlanFile& p, double v) { p.estimate_errors.compass_bias_deg = v; }, 0.0, 45.0, false},
     {"surface_drift_in_dac_fraction", [](const MissionPlanFile& p) { return p.estimate_errors.surface_drift_in_dac_fraction; }, [](MissionPlanFile& p, double v) { p.estimate_errors.surface_drift_in_dac_fraction = v; }, 0.0, 1.0, false},

@@ -24,6 +24,8 @@
 //   max_compute_s 30 | max_vertices 40000 | extra_time_s 1800
 //   dac_correction 1 | dac_length_scale_m 20000 | dac_time_scale_s 21600
 //   dac_history_dives 24 | dac_memory_s 172800 | dac_noise_m_s 0.04 | dac_gate 5
+//   dac_tide_sigma_m_s 0.02                the prior spread of the estimate's tidal terms (raise
+//                                          it where tides are strong)
 //                                          the forecast-error estimate (forecast_error_estimate.hpp)
 //   dr_speed_error_fraction 0.05 | compass_bias_deg 2 | surface_drift_in_dac_fraction 0.2
 //                                          the glider's estimate errors its flights are also flown
@@ -99,6 +101,7 @@ struct MissionPlanFile {
     double dac_memory_s = defaults::kDacMemoryS;
     double dac_noise_m_s = defaults::kDacNoiseMS;
     double dac_gate = defaults::kDacGate;
+    double dac_tide_sigma_m_s = defaults::kDacTideSigmaMS;
     // The glider's own estimate errors the replan's flights are also flown
     // with (the host's [glider] keys, measured by `glidepath glider` or the defaults).
     EstimateErrors estimate_errors;

@@ -219,18 +219,22 @@ TEST_CASE("with no forecast, a DAC series' mean and M2 tide are recovered and pr
     CHECK_FALSE(early.tides[1].fitted);
     CHECK(early.tide_bound_m_s() == 0.0);
 
-    // 14 dives (2.5 days): M2 and K1 are both fitted; M2 comes out as made, K1 near none.
+    // 14 dives (2.5 days): M2 and K1 are both fitted; M2 comes out as made, K1
+    // near none. A tide this strong needs the tidal prior raised (the
+    // mission plan's dac_tide_sigma_m_s), as a pilot would in such waters.
     DacHistory history = synthesise(truth.tile, PlanePoint{-60000, -20000}, PlanePoint{0.25, 0.08}, 14);
-    const ForecastErrorEstimate e = estimate(forecast.tile, history);
+    const TileCurrentModel zero(forecast.tile, InterpolationMethods{});
+    EstimateSettings strong_tides = settings_for_estimate();
+    strong_tides.tide_sigma_m_s = 0.10;
+    const ForecastErrorEstimate e =
+        estimate_forecast_error(zero, kFrame, history, strong_tides, history.newest().end_utc_s + 900.0);
     const TideHarmonic& m2 = e.tides[0];
     MESSAGE("mean " << e.bias_x_m_s << "," << e.bias_y_m_s << " M2 cos " << m2.cos_x_m_s << "," << m2.cos_y_m_s << " sin "
                     << m2.sin_x_m_s << "," << m2.sin_y_m_s << " K1 bound " << e.tides[1].amplitude_bound_m_s());
     REQUIRE(m2.fitted);
     REQUIRE(e.tides[1].fitted);
     // Dive averages over 4 h damp an M2 amplitude by sinc(w 2 h) = 0.89; the
-    // estimator samples along each dive, so it undoes that. Its prior (0.05 m/s
-    // per term against a DAC's 0.04 m/s noise) still shrinks the amplitudes by
-    // about a tenth after 14 dives: within 0.02 m/s (a fifth of the tide).
+    // estimator samples along each dive, so it undoes that: within 0.02 m/s.
     CHECK(std::fabs(e.bias_x_m_s - kMeanX) < 0.01);
     CHECK(std::fabs(e.bias_y_m_s - kMeanY) < 0.01);
     CHECK(std::fabs(m2.cos_x_m_s - kCosX) < 0.02);
@@ -258,4 +262,20 @@ TEST_CASE("with no forecast, a DAC series' mean and M2 tide are recovered and pr
     CHECK(estimated_miss < 0.25 * persistence_miss);
     // The bound covers the tide.
     CHECK(corrected.speed_bound_m_s() >= e.bias_m_s() + m2.amplitude_bound_m_s());
+
+    // With the default prior (0.02 m/s a term) the tide is shrunk (a strong
+    // tide is taken for less than it is) but the estimate still beats persistence by half.
+    DacHistory again = synthesise(truth.tile, PlanePoint{-60000, -20000}, PlanePoint{0.25, 0.08}, 14);
+    const ForecastErrorEstimate shrunk = estimate(forecast.tile, again);
+    const EstimatedField shrunk_field(model, shrunk, 20000.0, 6 * 3600.0);
+    double du = 0, dv = 0;
+    for (int k = 0; k < 40; ++k) {
+        const double t = t0 + (k + 0.5) / 40 * kDiveS;
+        const CurrentSample c = shrunk_field.sample(0.0, 0.0, 50.0, t);
+        du += (c.u_m_s - truth_at(t).u_m_s) / 40, dv += (c.v_m_s - truth_at(t).v_m_s) / 40;
+    }
+    MESSAGE("default prior: M2 bound " << shrunk.tides[0].amplitude_bound_m_s() << " of " << m2.amplitude_bound_m_s()
+                                       << ", next dive off by " << std::hypot(du, dv));
+    CHECK(shrunk.tides[0].amplitude_bound_m_s() < m2.amplitude_bound_m_s());
+    CHECK(std::hypot(du, dv) < 0.5 * persistence_miss);
 }
