@@ -47,6 +47,7 @@ add_library(glidepath_host STATIC
   plan/pilot_goto_list.cpp
   plan/region_growth.cpp
   plan/onboard_mission_plan.cpp
+  plan/route_candidates.cpp
   plan/route_lists.cpp
   sim/glider_simulator.cpp
   sim/progress_watch.cpp

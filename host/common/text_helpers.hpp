@@ -22,6 +22,13 @@ inline std::string trim_blanks(const std::string& text) {
     return text.substr(first, last - first + 1);
 }
 
+// `value` with `decimals` digits after the point ("%.*f").
+inline std::string fixed_text(double value, int decimals) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.*f", decimals, value);
+    return text;
+}
+
 // `value` in the shortest of fixed and exponent form, to `significant` digits.
 inline std::string number_text(double value, int significant = 6) {
     char text[40];

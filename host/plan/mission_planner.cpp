@@ -12,15 +12,13 @@
 #include "common/utc_time.hpp"
 #include "search/lattice_stencil.hpp"
 #include "common/input_error.hpp"
+#include "common/text_helpers.hpp"
 #include "plan/flown_plan.hpp"
+#include "plan/route_candidates.hpp"
 #include "plan/route_lists.hpp"
 #include "tiles/tile_frame.hpp"
 
 namespace glidepath {
-
-// The ideal time a route with fewer waypoints may give up (Table II marker
-// V), as a fraction of the ideal travel time, when the mission sets none.
-constexpr double kFewerWaypointsExtraFraction = 0.01;
 
 namespace {
 
@@ -39,10 +37,6 @@ constexpr int kStrongCurrentCoarseFactor = 4;
 // smoothing and refinement take back nearly all of the difference (0.2% at
 // most on the Gulf Stream crossings, docs/benchmarks.md).
 constexpr double kStrongCurrentSearchWeight = 1.1;
-// The lattice the slower-glider fallbacks also try in strong currents: the
-// uniform 1 km lattice, whose routes keep farther from what the glider can
-// just hold (docs/benchmarks.md).
-constexpr double kStrongCurrentUniformSpacingM = 1000.0;
 // Regional current bounds for A* in strong currents (PlannerCapacity):
 // blocks of 4 x 4 lattice steps, 10 bytes a vertex; larger blocks bound the
 // time to the goal less tightly (docs/benchmarks.md).
@@ -109,12 +103,6 @@ struct SizedPlanner {
     PlanningSpace space;
     std::vector<PlanWaypoint> path;
 };
-
-std::string fixed_text(double value, int decimals) {
-    char text[64];
-    std::snprintf(text, sizeof text, "%.*f", decimals, value);
-    return text;
-}
 
 std::string describe_position(GeoPosition p) {
     char text[64];
@@ -206,6 +194,95 @@ void throw_unless_reached(const PlannedMission& plan, const PlanningSpace& space
     }
 }
 
+// The search lattice: by default the forecast's own spacing, coarsened for
+// a large region, and in strong currents the refined lattice, its stencil
+// and A*'s weight; what was chosen and why goes into the plan's notes.
+void choose_lattice(PlannedMission& plan, const CurrentField& field, const tile::TileHeader& h) {
+    Mission& m = plan.mission;
+    PlanRequest& r = plan.request;
+    // Lattice: by default the forecast's own spacing (at least 1 km, at most
+    // 5 km) and 32 directions; see docs/planning.md for the convergence study.
+    // In strong currents (where the fan starts at 32 directions, 2.2 V), a
+    // leg that holds its ground track follows a jet's flank only when it is
+    // short: there the search's default lattice is 0.5 km with 16 directions
+    // (the fan from 1.6 V) where the current may beat the glider, 2 km
+    // elsewhere, searched by a weighted A*, docs/benchmarks.md. The onboard
+    // plan keeps the forecast's spacing: the replanner sizes its own lattice.
+    const bool spacing_given = m.lattice_spacing_m.has_value(), stencil_given = m.stencil_radius.has_value();
+    const double strong_m_s = FanSelector::threshold_m_s(m.speed_m_s, defaults::kStencilRadius);
+    const bool strong = field.speed_bound_m_s() >= strong_m_s;
+    const bool strong_defaults = strong && !spacing_given && !stencil_given;
+    const auto coarsened = [&](double spacing_m, double max_vertices, const char* finer_than, bool noted) {
+        // A large region (an ocean crossing, a grown region) on a coarser
+        // lattice: at most max_vertices, so the search's cost follows the
+        // mission, not the square of its length.
+        const LatticeSize size = lattice_size(r.region_min, r.region_max, spacing_m);
+        if (size.vertices() <= max_vertices) return spacing_m;
+        const double area_m2 = (r.region_max.x_m - r.region_min.x_m) * (r.region_max.y_m - r.region_min.y_m);
+        const double coarser_m = std::ceil(std::sqrt(area_m2 / max_vertices) / 100.0) * 100.0;
+        if (!noted) return coarser_m;
+        plan.notes.push_back("the region (" + region_text(r.region_min, r.region_max) + ") is planned on a " +
+                             fixed_text(coarser_m / 1000.0, 1) + " km lattice, coarser than " + finer_than +
+                             ", to keep the search to about " + std::to_string(static_cast<long>(max_vertices)) +
+                             " vertices ([graph] spacing_m sets it)");
+        return coarser_m;
+    };
+    if (!spacing_given) m.lattice_spacing_m = coarsened(std::clamp(h.spacing_m, 1000.0, 5000.0), kMaxDefaultLatticeVertices, "the forecast's", !strong_defaults);
+    if (!(*m.lattice_spacing_m >= 100.0)) throw InputError("[graph] spacing_m must be at least 100 m");
+    r.lattice_spacing_m = *m.lattice_spacing_m;
+    r.stencil_radius = static_cast<std::uint8_t>(m.stencil_radius.value_or(defaults::kStencilRadius));
+    if (strong_defaults) {
+        // (Never coarser than the forecast's default: 4x its vertex cap.)
+        r.lattice_spacing_m = coarsened(kStrongCurrentSpacingM, kMaxStrongCurrentLatticeVertices, "0.5 km", true);
+        r.stencil_radius = static_cast<std::uint8_t>(kStrongCurrentStencilRadius);
+        r.coarse_factor = static_cast<std::uint8_t>(kStrongCurrentCoarseFactor);
+        r.search_weight = m.search_weight.value_or(kStrongCurrentSearchWeight);
+        plan.notes.push_back("currents up to " + fixed_text(field.speed_bound_m_s(), 2) + " m/s, over " +
+                             fixed_text(strong_m_s / m.speed_m_s, 1) +
+                             " times the glider's speed: searched on a " + fixed_text(r.lattice_spacing_m / 1000.0, 1) +
+                             " km lattice with " + std::to_string(fixed_stencil_directions(r.stencil_radius)) +
+                             " directions and the strong-current fan where the current may exceed the glider's " +
+                             fixed_text(m.speed_m_s, 2) + " m/s, and " +
+                             fixed_text(r.coarse_factor * r.lattice_spacing_m / 1000.0, 1) +
+                             " km elsewhere ([graph] spacing_m or stencil_radius sets a uniform lattice)" +
+                             (r.search_weight > 1.0 ? ", with A* weighted " + fixed_text(r.search_weight, 2) +
+                                                          " (a lattice path within that factor of its best; [graph] search_weight)"
+                                                    : std::string()));
+    }
+    if (!strong_defaults) r.search_weight = m.search_weight.value_or(1.0);
+}
+
+// The search's depth, algorithm, budget, dive profiles, travel costing and
+// restricted areas (into the plane) from the mission.
+void set_search_settings(PlannedMission& plan, const TransverseMercator& frame) {
+    const Mission& m = plan.mission;
+    PlanRequest& r = plan.request;
+    r.min_dive_depth_m = m.min_dive_depth_m;
+    r.algorithm = m.algorithm;
+    r.max_compute_s = m.max_compute_s;
+    if (plan.profiles.build(m.dive) != Status::ok) {
+        throw InputError("[dive]: these depths give no valid dive profile (need max_depth_m >= min_depth_m + "
+                         "min_amplitude_m, max_climb_to_m >= min_depth_m, at most 64 profiles)");
+    }
+    r.profiles = &plan.profiles;
+    r.travel.speed_m_s = m.speed_m_s;
+    r.travel.altitude_margin_m = m.altitude_margin_m;
+    r.travel.choice = m.profile_choice;
+    r.travel.deep_margin_fraction = m.deep_margin_fraction;
+
+    // Restricted areas into the plane.
+    for (const NamedPolygon& polygon : m.restricted_areas) {
+        for (const GeoPosition& g : polygon.vertices) plan.area_vertices.push_back(frame.forward(GeoPoint{g.lat_deg, g.lon_deg}));
+    }
+    std::size_t offset = 0;
+    for (const NamedPolygon& polygon : m.restricted_areas) {
+        plan.areas.push_back(RestrictedArea{plan.area_vertices.data() + offset, polygon.vertices.size()});
+        offset += polygon.vertices.size();
+    }
+    r.areas = plan.areas.data();
+    r.area_count = plan.areas.size();
+}
+
 }  // namespace
 
 MissionField::MissionField(const LoadedTile& tile, const Mission& mission) {
@@ -281,80 +358,8 @@ PlannedMission plan_single_leg(const LoadedTile& tile, const MissionField& missi
     r.coastline = plan.coastline.used ? &plan.coastline_view : nullptr;
     plan.notes.push_back(coastline_note(plan.coastline));
 
-    // Lattice: by default the forecast's own spacing (at least 1 km, at most
-    // 5 km) and 32 directions; see docs/planning.md for the convergence study.
-    // In strong currents (where the fan starts at 32 directions, 2.2 V), a
-    // leg that holds its ground track follows a jet's flank only when it is
-    // short: there the search's default lattice is 0.5 km with 16 directions
-    // (the fan from 1.6 V) where the current may beat the glider, 2 km
-    // elsewhere, searched by a weighted A*, docs/benchmarks.md. The onboard
-    // plan keeps the forecast's spacing: the replanner sizes its own lattice.
-    const bool spacing_given = m.lattice_spacing_m.has_value(), stencil_given = m.stencil_radius.has_value();
-    const double strong_m_s = FanSelector::threshold_m_s(m.speed_m_s, defaults::kStencilRadius);
-    const bool strong = field.speed_bound_m_s() >= strong_m_s;
-    const bool strong_defaults = strong && !spacing_given && !stencil_given;
-    const auto coarsened = [&](double spacing_m, double max_vertices, const char* finer_than, bool noted) {
-        // A large region (an ocean crossing, a grown region) on a coarser
-        // lattice: at most max_vertices, so the search's cost follows the
-        // mission, not the square of its length.
-        const LatticeSize size = lattice_size(r.region_min, r.region_max, spacing_m);
-        if (size.vertices() <= max_vertices) return spacing_m;
-        const double area_m2 = (r.region_max.x_m - r.region_min.x_m) * (r.region_max.y_m - r.region_min.y_m);
-        const double coarser_m = std::ceil(std::sqrt(area_m2 / max_vertices) / 100.0) * 100.0;
-        if (!noted) return coarser_m;
-        plan.notes.push_back("the region (" + region_text(r.region_min, r.region_max) + ") is planned on a " +
-                             fixed_text(coarser_m / 1000.0, 1) + " km lattice, coarser than " + finer_than +
-                             ", to keep the search to about " + std::to_string(static_cast<long>(max_vertices)) +
-                             " vertices ([graph] spacing_m sets it)");
-        return coarser_m;
-    };
-    if (!spacing_given) m.lattice_spacing_m = coarsened(std::clamp(h.spacing_m, 1000.0, 5000.0), kMaxDefaultLatticeVertices, "the forecast's", !strong_defaults);
-    if (!(*m.lattice_spacing_m >= 100.0)) throw InputError("[graph] spacing_m must be at least 100 m");
-    r.lattice_spacing_m = *m.lattice_spacing_m;
-    r.stencil_radius = static_cast<std::uint8_t>(m.stencil_radius.value_or(defaults::kStencilRadius));
-    if (strong_defaults) {
-        // (Never coarser than the forecast's default: 4x its vertex cap.)
-        r.lattice_spacing_m = coarsened(kStrongCurrentSpacingM, kMaxStrongCurrentLatticeVertices, "0.5 km", true);
-        r.stencil_radius = static_cast<std::uint8_t>(kStrongCurrentStencilRadius);
-        r.coarse_factor = static_cast<std::uint8_t>(kStrongCurrentCoarseFactor);
-        r.search_weight = m.search_weight.value_or(kStrongCurrentSearchWeight);
-        plan.notes.push_back("currents up to " + fixed_text(field.speed_bound_m_s(), 2) + " m/s, over " +
-                             fixed_text(strong_m_s / m.speed_m_s, 1) +
-                             " times the glider's speed: searched on a " + fixed_text(r.lattice_spacing_m / 1000.0, 1) +
-                             " km lattice with " + std::to_string(fixed_stencil_directions(r.stencil_radius)) +
-                             " directions and the strong-current fan where the current may exceed the glider's " +
-                             fixed_text(m.speed_m_s, 2) + " m/s, and " +
-                             fixed_text(r.coarse_factor * r.lattice_spacing_m / 1000.0, 1) +
-                             " km elsewhere ([graph] spacing_m or stencil_radius sets a uniform lattice)" +
-                             (r.search_weight > 1.0 ? ", with A* weighted " + fixed_text(r.search_weight, 2) +
-                                                          " (a lattice path within that factor of its best; [graph] search_weight)"
-                                                    : std::string()));
-    }
-    if (!strong_defaults) r.search_weight = m.search_weight.value_or(1.0);
-    r.min_dive_depth_m = m.min_dive_depth_m;
-    r.algorithm = m.algorithm;
-    r.max_compute_s = m.max_compute_s;
-    if (plan.profiles.build(m.dive) != Status::ok) {
-        throw InputError("[dive]: these depths give no valid dive profile (need max_depth_m >= min_depth_m + "
-                         "min_amplitude_m, max_climb_to_m >= min_depth_m, at most 64 profiles)");
-    }
-    r.profiles = &plan.profiles;
-    r.travel.speed_m_s = m.speed_m_s;
-    r.travel.altitude_margin_m = m.altitude_margin_m;
-    r.travel.choice = m.profile_choice;
-    r.travel.deep_margin_fraction = m.deep_margin_fraction;
-
-    // Restricted areas into the plane.
-    for (const NamedPolygon& polygon : m.restricted_areas) {
-        for (const GeoPosition& g : polygon.vertices) plan.area_vertices.push_back(frame.forward(GeoPoint{g.lat_deg, g.lon_deg}));
-    }
-    std::size_t offset = 0;
-    for (const NamedPolygon& polygon : m.restricted_areas) {
-        plan.areas.push_back(RestrictedArea{plan.area_vertices.data() + offset, polygon.vertices.size()});
-        offset += polygon.vertices.size();
-    }
-    r.areas = plan.areas.data();
-    r.area_count = plan.areas.size();
+    choose_lattice(plan, field, h);
+    set_search_settings(plan, frame);
 
     SizedPlanner sized(r, 0);
     Planner& planner = sized.planner;
@@ -389,107 +394,8 @@ PlannedMission plan_single_leg(const LoadedTile& tile, const MissionField& missi
 
     const std::vector<std::string> planning_notes = plan.notes;  // before any flight's
     fly_plan(plan, space, frame);
-    // The route as Table II smoothing left it, before refinement moved its
-    // waypoints off the lattice: refined tracks can run closer to what the
-    // glider can just hold, which its lagging estimate may not. The one
-    // the glider's own steering brings in sooner is the plan.
-    const auto route_candidate = [&](const std::vector<PlanWaypoint>& route_path) {
-        PlannedMission candidate = plan;
-        relink(candidate);
-        candidate.notes = planning_notes;
-        set_route(candidate, frame, route_path, route_path);
-        split_route(candidate);
-        fly_plan(candidate, space, frame);
-        candidate.unsmoothed = plan.unsmoothed;
-        return candidate;
-    };
-    if (m.extra_time_for_fewer_waypoints_s <= 0.0) {
-        // Fewer, longer legs: the glider switches waypoints by dead
-        // reckoning, so each one it passes is where its estimate's error
-        // can set it off the track; giving up a little of the ideal time
-        // for fewer waypoints often flies sooner (docs/planning.md).
-        std::vector<PlanWaypoint> fewer(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(count));
-        const double ideal_s = fewer.back().arrival_utc_s - r.depart_utc_s;
-        fewer.resize(planner.reduce(space, fewer.data(), fewer.size(), 2, kFewerWaypointsExtraFraction * ideal_s));
-        const std::vector<PlanWaypoint>& reduced = fewer;
-        for (const std::vector<PlanWaypoint>* other : {&unrefined, &reduced}) {
-            if (other == &reduced && reduced.size() == count) continue;  // nothing removed
-            PlannedMission candidate = route_candidate(*other);
-            if (flies_better(candidate, plan)) {
-                plan = std::move(candidate);
-                relink(plan);
-            }
-        }
-    }
-    // A track the glider cannot fly by its own steering (a strong current
-    // and an estimate that lags it): plan again as for a slower glider,
-    // which keeps clear of currents close to its speed, and fly that,
-    // refined or, failing that, as smoothed.
-    // In strong currents each slower glider is planned on the refined
-    // lattice and, if that does not fly robustly, on the uniform 1 km one.
-    // plan_again(factor, uniform): planned for factor x the glider's speed
-    // (1: its own, after a weighted track), kept if it flies sooner.
-    const auto plan_again = [&](double factor, bool uniform) {
-        PlanRequest slower = r;
-        slower.travel.speed_m_s = m.speed_m_s * factor;
-        // The search's best (unless the mission gave a weight): which route
-        // the glider's own steering can fly turns on small differences, and
-        // the exact one was flown more often on the Gulf Stream crossings.
-        slower.search_weight = m.search_weight.value_or(1.0);
-        if (uniform) {
-            // (Never finer than the refined lattice: it fits the same memory.)
-            slower.lattice_spacing_m = std::max(kStrongCurrentUniformSpacingM, r.lattice_spacing_m);
-            slower.coarse_factor = 1;
-        }
-        if (sized.space.build(field, slower) != SpaceStatus::ready) return;
-        const PlanResult found = planner.plan(space, path.data(), path.size());
-        if (found.status != PlanStatus::reached) return;
-        const std::size_t found_count = planner.smooth(space, path.data(), found.waypoint_count);
-        const std::vector<PlanWaypoint> smoothed(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(found_count));
-        planner.refine(space, path.data(), found_count);
-        const std::vector<PlanWaypoint> refined(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(found_count));
-        PlannedMission candidate = route_candidate(refined);
-        if (!flies_robustly(candidate)) {
-            PlannedMission as_smoothed = route_candidate(smoothed);
-            if (flies_better(as_smoothed, candidate)) candidate = std::move(as_smoothed);
-        }
-        if (factor == 1.0 && m.extra_time_for_fewer_waypoints_s <= 0.0) {
-            // At the glider's own speed, also with fewer waypoints, as the
-            // first track was.
-            std::vector<PlanWaypoint> fewer = refined;
-            const double ideal_s = fewer.back().arrival_utc_s - r.depart_utc_s;
-            fewer.resize(planner.reduce(space, fewer.data(), fewer.size(), 2, kFewerWaypointsExtraFraction * ideal_s));
-            if (fewer.size() < refined.size()) {
-                PlannedMission reduced = route_candidate(fewer);
-                if (flies_better(reduced, candidate)) candidate = std::move(reduced);
-            }
-        }
-        if (!flies_better(candidate, plan)) return;
-        if (factor == 1.0) {
-            candidate.notes.push_back("the track the weighted search found (search_weight " + fixed_text(r.search_weight, 2) +
-                                      ") cannot be flown robustly by the glider's own steering; the search's best track "
-                                      "(unweighted) is planned instead");
-        } else {
-            candidate.notes.push_back("the track planned for " + fixed_text(m.speed_m_s, 2) +
-                                      " m/s cannot be flown by the glider's own steering (or fails with its estimate "
-                                      "errors); planned as for " +
-                                      fixed_text(slower.travel.speed_m_s, 2) + " m/s (ideal times are for that speed" +
-                                      (uniform ? ", on a uniform " + fixed_text(slower.lattice_spacing_m / 1000.0, 1) + " km lattice)" : ")"));
-        }
-        plan = std::move(candidate);
-        relink(plan);
-    };
-    // A weighted search's track that does not fly robustly is set against
-    // the search's best one at the glider's own speed and the first slower
-    // glider, whichever flies sooner (on the Labrador shelf the best track
-    // flies as planned; at 60W north the slower glider's is sooner).
-    const bool weighted_failed = !flies_robustly(plan) && r.search_weight > 1.0 && !m.search_weight;
-    if (weighted_failed) plan_again(1.0, false);
-    for (const double factor : {0.8, 0.65, 0.5}) {
-        if (flies_robustly(plan) && !(weighted_failed && factor == 0.8)) break;
-        plan_again(factor, false);
-        if (!flies_robustly(plan) && r.coarse_factor > 1) plan_again(factor, true);
-    }
+    RouteCandidateSearch candidates{field, planner, sized.space, path, frame, planning_notes};
+    fly_route_candidates(plan, candidates, unrefined, count);
     plan.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     relink(plan);
     return plan;

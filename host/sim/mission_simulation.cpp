@@ -33,6 +33,140 @@ std::vector<GotoPlan> goto_plans(const PlannedMission& plan) {
     return lists;
 }
 
+// The glider the mission describes (the plans assume the same), with `model`'s errors and steps.
+GliderModel harness_glider(const GliderModel& model, const Mission& mission) {
+    GliderModel glider = model;
+    glider.speed_m_s = mission.speed_m_s;
+    glider.waypoint_radius_m = mission.waypoint_radius_m;
+    glider.goal_radius_m = mission.waypoint_radius_m;
+    glider.surface_interval_s = mission.surface_interval_h * 3600.0;
+    glider.surface_drift_s = mission.surface_time_min * 60.0;
+    glider.vertical_speed_m_s = mission.vertical_speed_m_s;
+    return glider;
+}
+
+// A surfacing as a science computer reports it to glidepath-onboard (state.txt).
+SurfacingState surfacing_state(const SurfacingReport& report, const TransverseMercator& frame) {
+    const double t = report.t_utc_s;
+    SurfacingState state;
+    state.time_utc_s = t;
+    const GeoPoint g = frame.inverse(report.fix);
+    state.lat_deg = g.lat_deg;
+    state.lon_deg = g.lon_deg;
+    // Plane components back to east/north (the replanner rotates them again).
+    const EastNorth dac = frame.east_north_basis(g).to_east_north(report.dac_u_m_s, report.dac_v_m_s);
+    state.water_vx_m_s = dac.east;
+    state.water_vy_m_s = dac.north;
+    // The dive, as a science computer reports it.
+    const GeoPoint previous = frame.inverse(report.previous_fix);
+    state.has_previous_fix = report.previous_fix_utc_s < t;
+    state.previous_time_utc_s = report.previous_fix_utc_s;
+    state.previous_lat_deg = previous.lat_deg;
+    state.previous_lon_deg = previous.lon_deg;
+    state.has_dr_time = report.underwater_s > 0.0;
+    state.dr_time_s = report.underwater_s;
+    state.has_profile = report.dive_to_m > report.climb_to_m;
+    state.climb_to_m = report.climb_to_m;
+    state.dive_to_m = report.dive_to_m;
+    return state;
+}
+
+// The replan's line in surfacings.csv: its status, ETA and estimate.
+std::string replan_note(const ReplanResult& r, double t, const MissionPlanFile& plan_file) {
+    const ForecastErrorEstimate& e = r.estimate;
+    char line[480];
+    std::snprintf(line, sizeof line,
+                  "%s target=%d eta_h=%.1f%s eta_latest_h=%.1f displaced=%zu list_when_wpt_dist=%.0f kept_eta_h=%.1f bias=%.3f,%.3f amplitude=%.2f lag_h=%.2f shift_km=%.1f,%.1f residual=%.3f,%.3f tide_m2=%.3f tide_k1=%.3f dives=%zu rejected=%zu%s",
+                  replan_status_name(r.status), r.target_index + 1, (r.eta_utc_s - t) / 3600.0, r.eta_flown ? "" : "(ideal)",
+                  r.eta_flown ? (r.eta_latest_utc_s - t) / 3600.0 : -1.0, r.displaced_count,
+                  r.list_when_wpt_dist_m > 0.0 ? r.list_when_wpt_dist_m : plan_file.waypoint_radius_m,
+                  r.kept_eta_utc_s > 0 ? (r.kept_eta_utc_s - t) / 3600.0 : -1.0, e.bias_x_m_s, e.bias_y_m_s, e.amplitude,
+                  e.lag_s / 3600.0, e.shift_x_m / 1000.0, e.shift_y_m / 1000.0, e.residual_x_m_s, e.residual_y_m_s,
+                  e.tides[0].amplitude_bound_m_s(), e.tides[1].amplitude_bound_m_s(), e.dives_used, e.dives_rejected, e.newest_rejected ? " newest_dac=rejected" : "");
+    std::string note = line;
+    if (r.region_margin_m > plan_file.region_margin_m) {
+        note += " region_grown_km=" + std::to_string(static_cast<int>(std::lround(r.region_margin_m / 1000.0)));
+    }
+    // No target: the replan's ETA fields mean nothing (as the binary, which
+    // reports only that no reachable target is left).
+    if (r.status == ReplanStatus::no_target_left) note = "no_target_left: no reachable subordinate target left";
+    return note;
+}
+
+// (c)'s replanner, fed what glidepath-onboard is fed: the plan's mission plan
+// text (its coastline and restricted areas too), each surfacing's state and
+// the dive history it keeps between surfacings.
+class HarnessReplanner {
+public:
+    HarnessReplanner(const LoadedTile& forecast, const PlannedMission& forecast_plan);
+    // The new list after `report`'s surfacing (nullopt: keep flying the old one); `note` says why.
+    std::optional<GotoPlan> replan(const SurfacingReport& report, PlanePoint goal, std::string& note);
+
+private:
+    const LoadedTile& forecast_;
+    const TransverseMercator frame_;
+    MissionPlanFile plan_file_;
+    std::vector<GeoPoint> coast_geo_, area_geo_;
+    std::vector<std::uint32_t> coast_starts_, area_starts_;
+    std::vector<std::uint8_t> memory_;
+    Replanner replanner_;
+    std::vector<PlanePoint> coast_plane_, area_plane_;
+    Coastline replan_coast_{};
+    std::vector<RestrictedArea> replan_areas_;
+    DacHistory history_;  // what glidepath-onboard keeps in replan.dac_history between surfacings
+};
+
+HarnessReplanner::HarnessReplanner(const LoadedTile& forecast, const PlannedMission& forecast_plan)
+    : forecast_(forecast), frame_(tile_frame(forecast.tile.header)) {
+    const std::string plan_text = onboard_mission_plan_text(forecast_plan);
+    coast_geo_.resize(forecast_plan.coastline.plane_points.size());
+    coast_starts_.resize(forecast_plan.coastline.line_count() + 1);
+    GeoPolylines coast_lines{coast_geo_.data(), coast_geo_.size(), coast_starts_.data(), forecast_plan.coastline.line_count()};
+    area_geo_.resize(plan_text.size() / 8 + 1);
+    area_starts_.resize(forecast_plan.mission.restricted_areas.size() + 1);
+    GeoPolylines area_lines{area_geo_.data(), area_geo_.size(), area_starts_.data(), forecast_plan.mission.restricted_areas.size()};
+    const ParseError parsed = parse_mission_plan(plan_text.data(), plan_text.size(), plan_file_, &coast_lines, &area_lines);
+    if (!parsed.ok()) throw InternalError(std::string("the mission plan text does not parse: ") + parsed.what);
+    memory_.resize(Replanner::required_bytes(plan_file_));
+    if (replanner_.setup(memory_.data(), memory_.size(), plan_file_) != Status::ok) throw InternalError("replanner set-up failed");
+    // As glidepath-onboard does: the plan file's coastline into the tile's plane.
+    for (std::size_t k = 0; k < coast_lines.point_count; ++k) coast_plane_.push_back(frame_.forward(coast_geo_[k]));
+    replan_coast_ = Coastline{coast_plane_.data(), coast_starts_.data(), coast_lines.line_count,
+                              plan_file_.coastline_clearance_m + plan_file_.coastline_tolerance_m};
+    if (coast_lines.line_count > 0) replanner_.set_coastline(&replan_coast_);
+    for (std::size_t k = 0; k < area_lines.point_count; ++k) area_plane_.push_back(frame_.forward(area_geo_[k]));
+    for (std::size_t a = 0; a < area_lines.line_count; ++a) {
+        replan_areas_.push_back(RestrictedArea{area_plane_.data() + area_starts_[a], area_starts_[a + 1] - area_starts_[a]});
+    }
+    replanner_.set_restricted_areas(replan_areas_.data(), replan_areas_.size());
+}
+
+std::optional<GotoPlan> HarnessReplanner::replan(const SurfacingReport& report, PlanePoint goal, std::string& note) {
+    const double t = report.t_utc_s;
+    const tile::TileHeader& fh = forecast_.tile.header;
+    const SurfacingState state = surfacing_state(report, frame_);
+    if (t > static_cast<double>(forecast_.tile.times_utc_s[fh.nt - 1]) + plan_file_.forecast_hold_s) {
+        note = "stale tile: not replanned";
+        return std::nullopt;  // as the binary refuses it: keep flying the old list
+    }
+    std::vector<PlanePoint> flying;  // the rest of what the glider would fly without a new list
+    for (const PlanePoint& w : report.remaining_waypoints) {
+        if (flying.size() < kMaxReplanWaypoints) flying.push_back(w);
+    }
+    const CurrentGotoList current{flying.data(), flying.size(), report.climb_to_m, report.dive_to_m, report.waypoint_radius_m};
+    const ReplanResult r = replanner_.replan(forecast_.tile, plan_file_, state, history_, flying.empty() ? nullptr : &current);
+    note = replan_note(r, t, plan_file_);
+    if (r.status != ReplanStatus::planned && r.status != ReplanStatus::partial) return std::nullopt;  // kept, or none
+    GotoPlan fresh;
+    for (std::size_t k = 0; k < r.waypoint_count; ++k) fresh.waypoints.push_back(r.commanded[k]);
+    fresh.climb_to_m = r.climb_to_m;
+    fresh.dive_to_m = r.dive_to_m;
+    fresh.waypoint_radius_m = r.list_when_wpt_dist_m;
+    // After the list, head for the goal (the next surfacing replans).
+    if (r.target_index + 1 < static_cast<int>(plan_file_.target_count)) fresh.waypoints.push_back(goal);
+    return fresh;
+}
+
 }  // namespace
 
 MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile& truth, const Mission& mission,
@@ -60,14 +194,7 @@ MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile&
     const CoastlineGroundedField grounded(truth_field.field(), forecast_plan.coastline_view);
     const CurrentField& ocean = forecast_plan.coastline.used ? static_cast<const CurrentField&>(grounded) : truth_field.field();
 
-    GliderModel glider = model;
-    // The glider the mission describes (the plans assume the same).
-    glider.speed_m_s = mission.speed_m_s;
-    glider.waypoint_radius_m = mission.waypoint_radius_m;
-    glider.goal_radius_m = mission.waypoint_radius_m;
-    glider.surface_interval_s = mission.surface_interval_h * 3600.0;
-    glider.surface_drift_s = mission.surface_time_min * 60.0;
-    glider.vertical_speed_m_s = mission.vertical_speed_m_s;
+    const GliderModel glider = harness_glider(model, mission);
     const std::vector<GotoPlan> planned = goto_plans(forecast_plan);
     // The straight line: to each target in turn (a pilot's list), then the goal.
     GotoPlan straight{{}, planned.front().climb_to_m, planned.front().dive_to_m};
@@ -75,96 +202,12 @@ MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile&
     straight.waypoints.push_back(goal);
     const double planned_s = forecast_plan.route.back().plan.arrival_utc_s - sim.depart_utc_s;
 
-
     // (c): the onboard replanner, fed what the binary is fed.
-    const std::string plan_text = onboard_mission_plan_text(forecast_plan);
-    MissionPlanFile plan_file;
-    std::vector<GeoPoint> coast_geo(forecast_plan.coastline.plane_points.size());
-    std::vector<std::uint32_t> coast_starts(forecast_plan.coastline.line_count() + 1);
-    GeoPolylines coast_lines{coast_geo.data(), coast_geo.size(), coast_starts.data(), forecast_plan.coastline.line_count()};
-    std::vector<GeoPoint> area_geo(plan_text.size() / 8 + 1);
-    std::vector<std::uint32_t> area_starts(forecast_plan.mission.restricted_areas.size() + 1);
-    GeoPolylines area_lines{area_geo.data(), area_geo.size(), area_starts.data(), forecast_plan.mission.restricted_areas.size()};
-    const ParseError parsed = parse_mission_plan(plan_text.data(), plan_text.size(), plan_file, &coast_lines, &area_lines);
-    if (!parsed.ok()) throw InternalError(std::string("the mission plan text does not parse: ") + parsed.what);
-    std::vector<std::uint8_t> memory(Replanner::required_bytes(plan_file));
-    Replanner replanner;
-    if (replanner.setup(memory.data(), memory.size(), plan_file) != Status::ok) throw InternalError("replanner set-up failed");
-    const TransverseMercator frame = tile_frame(fh);
-    // As glidepath-onboard does: the plan file's coastline into the tile's plane.
-    std::vector<PlanePoint> coast_plane;
-    for (std::size_t k = 0; k < coast_lines.point_count; ++k) coast_plane.push_back(frame.forward(coast_geo[k]));
-    const Coastline replan_coast{coast_plane.data(), coast_starts.data(), coast_lines.line_count,
-                                 plan_file.coastline_clearance_m + plan_file.coastline_tolerance_m};
-    if (coast_lines.line_count > 0) replanner.set_coastline(&replan_coast);
-    std::vector<PlanePoint> area_plane;
-    for (std::size_t k = 0; k < area_lines.point_count; ++k) area_plane.push_back(frame.forward(area_geo[k]));
-    std::vector<RestrictedArea> replan_areas;
-    for (std::size_t a = 0; a < area_lines.line_count; ++a) {
-        replan_areas.push_back(RestrictedArea{area_plane.data() + area_starts[a], area_starts[a + 1] - area_starts[a]});
-    }
-    replanner.set_restricted_areas(replan_areas.data(), replan_areas.size());
+    HarnessReplanner harness(forecast, forecast_plan);
     std::size_t replans_so_far = 0;
-    DacHistory history;  // what glidepath-onboard keeps in replan.dac_history between surfacings
     const ReplanCallback replan = [&](const SurfacingReport& report, std::string& note) -> std::optional<GotoPlan> {
-        const double t = report.t_utc_s;
-        if (progress) progress(t - sim.depart_utc_s, replans_so_far++);
-        SurfacingState state;
-        state.time_utc_s = t;
-        const GeoPoint g = frame.inverse(report.fix);
-        state.lat_deg = g.lat_deg;
-        state.lon_deg = g.lon_deg;
-        // Plane components back to east/north (the replanner rotates them again).
-        const EastNorth dac = frame.east_north_basis(g).to_east_north(report.dac_u_m_s, report.dac_v_m_s);
-        state.water_vx_m_s = dac.east;
-        state.water_vy_m_s = dac.north;
-        // The dive, as a science computer reports it.
-        const GeoPoint previous = frame.inverse(report.previous_fix);
-        state.has_previous_fix = report.previous_fix_utc_s < t;
-        state.previous_time_utc_s = report.previous_fix_utc_s;
-        state.previous_lat_deg = previous.lat_deg;
-        state.previous_lon_deg = previous.lon_deg;
-        state.has_dr_time = report.underwater_s > 0.0;
-        state.dr_time_s = report.underwater_s;
-        state.has_profile = report.dive_to_m > report.climb_to_m;
-        state.climb_to_m = report.climb_to_m;
-        state.dive_to_m = report.dive_to_m;
-        if (t > static_cast<double>(forecast.tile.times_utc_s[fh.nt - 1]) + plan_file.forecast_hold_s) {
-            note = "stale tile: not replanned";
-            return std::nullopt;  // as the binary refuses it: keep flying the old list
-        }
-        std::vector<PlanePoint> flying;  // the rest of what the glider would fly without a new list
-        for (const PlanePoint& w : report.remaining_waypoints) {
-            if (flying.size() < kMaxReplanWaypoints) flying.push_back(w);
-        }
-        const CurrentGotoList current{flying.data(), flying.size(), report.climb_to_m, report.dive_to_m, report.waypoint_radius_m};
-        const ReplanResult r = replanner.replan(forecast.tile, plan_file, state, history, flying.empty() ? nullptr : &current);
-        const ForecastErrorEstimate& e = r.estimate;
-        char line[480];
-        std::snprintf(line, sizeof line,
-                      "%s target=%d eta_h=%.1f%s eta_latest_h=%.1f displaced=%zu list_when_wpt_dist=%.0f kept_eta_h=%.1f bias=%.3f,%.3f amplitude=%.2f lag_h=%.2f shift_km=%.1f,%.1f residual=%.3f,%.3f tide_m2=%.3f tide_k1=%.3f dives=%zu rejected=%zu%s",
-                      replan_status_name(r.status), r.target_index + 1, (r.eta_utc_s - t) / 3600.0, r.eta_flown ? "" : "(ideal)",
-                      r.eta_flown ? (r.eta_latest_utc_s - t) / 3600.0 : -1.0, r.displaced_count,
-                      r.list_when_wpt_dist_m > 0.0 ? r.list_when_wpt_dist_m : plan_file.waypoint_radius_m,
-                      r.kept_eta_utc_s > 0 ? (r.kept_eta_utc_s - t) / 3600.0 : -1.0, e.bias_x_m_s, e.bias_y_m_s, e.amplitude,
-                      e.lag_s / 3600.0, e.shift_x_m / 1000.0, e.shift_y_m / 1000.0, e.residual_x_m_s, e.residual_y_m_s,
-                      e.tides[0].amplitude_bound_m_s(), e.tides[1].amplitude_bound_m_s(), e.dives_used, e.dives_rejected, e.newest_rejected ? " newest_dac=rejected" : "");
-        note = line;
-        if (r.region_margin_m > plan_file.region_margin_m) {
-            note += " region_grown_km=" + std::to_string(static_cast<int>(std::lround(r.region_margin_m / 1000.0)));
-        }
-        // No target: the replan's ETA fields mean nothing (as the binary, which
-        // reports only that no reachable target is left).
-        if (r.status == ReplanStatus::no_target_left) note = "no_target_left: no reachable subordinate target left";
-        if (r.status != ReplanStatus::planned && r.status != ReplanStatus::partial) return std::nullopt;  // kept, or none
-        GotoPlan fresh;
-        for (std::size_t k = 0; k < r.waypoint_count; ++k) fresh.waypoints.push_back(r.commanded[k]);
-        fresh.climb_to_m = r.climb_to_m;
-        fresh.dive_to_m = r.dive_to_m;
-        fresh.waypoint_radius_m = r.list_when_wpt_dist_m;
-        // After the list, head for the goal (the next surfacing replans).
-        if (r.target_index + 1 < static_cast<int>(plan_file.target_count)) fresh.waypoints.push_back(goal);
-        return fresh;
+        if (progress) progress(report.t_utc_s - sim.depart_utc_s, replans_so_far++);
+        return harness.replan(report, goal, note);
     };
     // Each plan is flown with the current correction it says to set; the
     // straight line with correction on, as a pilot would fly it.
