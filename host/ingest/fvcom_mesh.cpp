@@ -37,26 +37,24 @@ bool inside_triangle(double px, double py, const double* ax, const double* ay) {
     return !(negative && positive);
 }
 
-}  // namespace
-
-void open_fvcom_forecast(ForecastSource& source, const NetcdfFile& file, const std::vector<double>& fixed_depths_m) {
-    const std::string where = file.path() + ": FVCOM mesh";
-    auto mesh = std::make_shared<FvcomMesh>();
-    if (!file.has_variable("lon") || !file.has_variable("lat")) {
-        throw InputError(where + ": no node longitudes and latitudes ('lon', 'lat'): a Cartesian FVCOM mesh (x, y in metres) "
-                         "is not converted; give the spherical output");
-    }
+// The mesh's nodes ('lon', 'lat', 1-D); returns the node dimension's name.
+std::string read_mesh_nodes(const NetcdfFile& file, const std::string& where, FvcomMesh& mesh) {
     const std::vector<NetcdfDimension> lon_dims = file.dimensions("lon");
     if (lon_dims.size() != 1) throw InputError(where + ": 'lon' must be 1-D, one value per node");
     const std::string node_dim = lon_dims[0].name;
-    mesh->nodes = lon_dims[0].length;
-    mesh->node_lon_deg = node_values(file, "lon", node_dim, mesh->nodes);
-    mesh->node_lat_deg = node_values(file, "lat", node_dim, mesh->nodes);
-    for (std::size_t n = 0; n < mesh->nodes; ++n) {
-        if (!std::isfinite(mesh->node_lon_deg[n]) || !std::isfinite(mesh->node_lat_deg[n]) || std::fabs(mesh->node_lat_deg[n]) > 90.0) {
+    mesh.nodes = lon_dims[0].length;
+    mesh.node_lon_deg = node_values(file, "lon", node_dim, mesh.nodes);
+    mesh.node_lat_deg = node_values(file, "lat", node_dim, mesh.nodes);
+    for (std::size_t n = 0; n < mesh.nodes; ++n) {
+        if (!std::isfinite(mesh.node_lon_deg[n]) || !std::isfinite(mesh.node_lat_deg[n]) || std::fabs(mesh.node_lat_deg[n]) > 90.0) {
             throw InputError(where + ": node " + std::to_string(n) + " has no valid longitude and latitude");
         }
     }
+    return node_dim;
+}
+
+// The triangles ('nv', nodes counted from 1); returns the element dimension's name.
+std::string read_mesh_triangles(const NetcdfFile& file, const std::string& where, FvcomMesh& mesh) {
     // The triangles: nv (three, nele) or (nele, three), nodes counted from 1.
     if (!file.has_variable("nv")) throw InputError(where + ": no triangles ('nv')");
     const std::vector<NetcdfDimension> nv_dims = file.dimensions("nv");
@@ -65,43 +63,56 @@ void open_fvcom_forecast(ForecastSource& source, const NetcdfFile& file, const s
     }
     const bool three_first = nv_dims[0].length == 3;
     const std::string element_dim = three_first ? nv_dims[1].name : nv_dims[0].name;
-    mesh->elements = three_first ? nv_dims[1].length : nv_dims[0].length;
+    mesh.elements = three_first ? nv_dims[1].length : nv_dims[0].length;
     const std::vector<double> nv = file.read_all("nv");
-    mesh->triangles.resize(3 * mesh->elements);
-    for (std::size_t e = 0; e < mesh->elements; ++e) {
+    mesh.triangles.resize(3 * mesh.elements);
+    for (std::size_t e = 0; e < mesh.elements; ++e) {
         for (std::size_t c = 0; c < 3; ++c) {
-            const double node = three_first ? nv[c * mesh->elements + e] : nv[e * 3 + c];
-            if (!(node >= 1.0 && node <= static_cast<double>(mesh->nodes))) {
+            const double node = three_first ? nv[c * mesh.elements + e] : nv[e * 3 + c];
+            if (!(node >= 1.0 && node <= static_cast<double>(mesh.nodes))) {
                 throw InputError(where + ": 'nv' names node " + number_text(node) + " for element " + std::to_string(e + 1) +
-                                 " (nodes are 1 to " + std::to_string(mesh->nodes) + ")");
+                                 " (nodes are 1 to " + std::to_string(mesh.nodes) + ")");
             }
-            mesh->triangles[3 * e + c] = static_cast<std::int32_t>(node) - 1;
+            mesh.triangles[3 * e + c] = static_cast<std::int32_t>(node) - 1;
         }
     }
+    return element_dim;
+}
+
+// The seabed ('h'), the sigma layers and the free surface ('zeta', if any);
+// returns the sigma layers' dimensions and sets `deepest_m`.
+std::vector<NetcdfDimension> read_mesh_depths(const NetcdfFile& file, const std::string& where, const std::string& node_dim,
+                                              FvcomMesh& mesh, double& deepest_m) {
     // Depths: h and zeta at the nodes, sigma layers.
     if (!file.has_variable("h")) throw InputError(where + ": no seabed depth ('h') at the nodes");
-    mesh->seabed_m = node_values(file, "h", node_dim, mesh->nodes);
+    mesh.seabed_m = node_values(file, "h", node_dim, mesh.nodes);
     if (!file.has_variable("siglay")) throw InputError(where + ": no sigma layers ('siglay')");
     const std::vector<NetcdfDimension> sigma_dims = file.dimensions("siglay");
-    mesh->layers = sigma_dims.empty() ? 0 : sigma_dims[0].length;
-    mesh->sigma_per_node = sigma_dims.size() == 2;
-    if (mesh->layers == 0 || sigma_dims.size() > 2 || (mesh->sigma_per_node && sigma_dims[1].length != mesh->nodes)) {
+    mesh.layers = sigma_dims.empty() ? 0 : sigma_dims[0].length;
+    mesh.sigma_per_node = sigma_dims.size() == 2;
+    if (mesh.layers == 0 || sigma_dims.size() > 2 || (mesh.sigma_per_node && sigma_dims[1].length != mesh.nodes)) {
         throw InputError(where + ": 'siglay' must be (siglay, node) or (siglay)");
     }
-    mesh->sigma = read_scaled(file, "siglay");
-    for (double s : mesh->sigma) {
+    mesh.sigma = read_scaled(file, "siglay");
+    for (double s : mesh.sigma) {
         if (!(s >= -1.0 - 1e-6 && s <= 1e-6)) throw InputError(where + ": 'siglay' holds " + number_text(s) + "; sigma lies in [-1, 0]");
     }
     if (file.has_variable("zeta")) {
         const std::vector<NetcdfDimension> d = file.dimensions("zeta");
         if (d.size() != 2 || d[1].name != node_dim) throw InputError(where + ": 'zeta' must be (time, node)");
-        mesh->surface_variable = "zeta";
+        mesh.surface_variable = "zeta";
     }
     double deepest = 0.0;
-    for (double h : mesh->seabed_m) deepest = std::isfinite(h) ? std::max(deepest, h) : deepest;
+    for (double h : mesh.seabed_m) deepest = std::isfinite(h) ? std::max(deepest, h) : deepest;
+    deepest_m = deepest;
     if (!(deepest > 0.0)) throw InputError(where + ": 'h' has no positive seabed depth");
 
-    // The velocity pair: (time, siglay, nele).
+    return sigma_dims;
+}
+
+// The velocity pair u, v must be (time, siglay, nele).
+void check_mesh_velocities(const NetcdfFile& file, const std::string& where, const std::string& element_dim,
+                           const std::vector<NetcdfDimension>& sigma_dims) {
     const std::string u_name = "u", v_name = "v";
     for (const std::string& name : {u_name, v_name}) {
         if (!file.has_variable(name)) throw InputError(where + ": no velocity '" + name + "' at the elements");
@@ -111,31 +122,36 @@ void open_fvcom_forecast(ForecastSource& source, const NetcdfFile& file, const s
         }
     }
 
+}
+
+// The lattice the mesh is read onto (about half the median element's size,
+// at most kMaxLatticeNodes) and each lattice node's element.
+HorizontalGrid mesh_lattice(const std::string& where, FvcomMesh& mesh) {
     // The lattice: about half the median element's size.
-    const double lat0 = 0.5 * (*std::min_element(mesh->node_lat_deg.begin(), mesh->node_lat_deg.end()) +
-                               *std::max_element(mesh->node_lat_deg.begin(), mesh->node_lat_deg.end()));
+    const double lat0 = 0.5 * (*std::min_element(mesh.node_lat_deg.begin(), mesh.node_lat_deg.end()) +
+                               *std::max_element(mesh.node_lat_deg.begin(), mesh.node_lat_deg.end()));
     const double coslat = std::cos(lat0 * kDegToRad);
-    const double lon0 = mesh->node_lon_deg[0];
-    std::vector<double> x(mesh->nodes), y(mesh->nodes);  // local metres
-    for (std::size_t n = 0; n < mesh->nodes; ++n) {
-        x[n] = (unwrap_longitude(mesh->node_lon_deg[n], lon0) - lon0) * kMetresPerDegreeLat * coslat;
-        y[n] = (mesh->node_lat_deg[n] - lat0) * kMetresPerDegreeLat;
+    const double lon0 = mesh.node_lon_deg[0];
+    std::vector<double> x(mesh.nodes), y(mesh.nodes);  // local metres
+    for (std::size_t n = 0; n < mesh.nodes; ++n) {
+        x[n] = (unwrap_longitude(mesh.node_lon_deg[n], lon0) - lon0) * kMetresPerDegreeLat * coslat;
+        y[n] = (mesh.node_lat_deg[n] - lat0) * kMetresPerDegreeLat;
     }
-    std::vector<double> sizes(mesh->elements);
-    for (std::size_t e = 0; e < mesh->elements; ++e) {
-        const std::int32_t* t = &mesh->triangles[3 * e];
+    std::vector<double> sizes(mesh.elements);
+    for (std::size_t e = 0; e < mesh.elements; ++e) {
+        const std::int32_t* t = &mesh.triangles[3 * e];
         const double area = 0.5 * std::fabs((x[t[1]] - x[t[0]]) * (y[t[2]] - y[t[0]]) - (x[t[2]] - x[t[0]]) * (y[t[1]] - y[t[0]]));
         sizes[e] = std::sqrt(area);
     }
     std::nth_element(sizes.begin(), sizes.begin() + static_cast<std::ptrdiff_t>(sizes.size() / 2), sizes.end());
-    mesh->element_size_m = sizes[sizes.size() / 2];
-    if (!(mesh->element_size_m > 0.0)) throw InputError(where + ": its elements have no area");
+    mesh.element_size_m = sizes[sizes.size() / 2];
+    if (!(mesh.element_size_m > 0.0)) throw InputError(where + ": its elements have no area");
     const double x_min = *std::min_element(x.begin(), x.end()), x_max = *std::max_element(x.begin(), x.end());
     const double y_min = *std::min_element(y.begin(), y.end()), y_max = *std::max_element(y.begin(), y.end());
-    double spacing = 0.5 * mesh->element_size_m;
+    double spacing = 0.5 * mesh.element_size_m;
     const double area_nodes = ((x_max - x_min) / spacing + 1.0) * ((y_max - y_min) / spacing + 1.0);
     if (area_nodes > kMaxLatticeNodes) spacing *= std::sqrt(area_nodes / kMaxLatticeNodes);
-    mesh->lattice_spacing_m = spacing;
+    mesh.lattice_spacing_m = spacing;
     const std::size_t nx = static_cast<std::size_t>(std::floor((x_max - x_min) / spacing)) + 1;
     const std::size_t ny = static_cast<std::size_t>(std::floor((y_max - y_min) / spacing)) + 1;
     HorizontalGrid lattice;
@@ -148,9 +164,9 @@ void open_fvcom_forecast(ForecastSource& source, const NetcdfFile& file, const s
     for (std::size_t j = 0; j < ny; ++j) lattice.lat_deg.push_back(lat0 + (y_min + spacing * j) / kMetresPerDegreeLat);
     // Each lattice node's element: the triangles' bounding boxes, then the
     // point-in-triangle test.
-    mesh->element_at.assign(nx * ny, -1);
-    for (std::size_t e = 0; e < mesh->elements; ++e) {
-        const std::int32_t* t = &mesh->triangles[3 * e];
+    mesh.element_at.assign(nx * ny, -1);
+    for (std::size_t e = 0; e < mesh.elements; ++e) {
+        const std::int32_t* t = &mesh.triangles[3 * e];
         const double tx[3] = {x[t[0]], x[t[1]], x[t[2]]}, ty[3] = {y[t[0]], y[t[1]], y[t[2]]};
         const long i0 = static_cast<long>(std::ceil((std::min({tx[0], tx[1], tx[2]}) - x_min) / spacing));
         const long i1 = static_cast<long>(std::floor((std::max({tx[0], tx[1], tx[2]}) - x_min) / spacing));
@@ -158,11 +174,32 @@ void open_fvcom_forecast(ForecastSource& source, const NetcdfFile& file, const s
         const long j1 = static_cast<long>(std::floor((std::max({ty[0], ty[1], ty[2]}) - y_min) / spacing));
         for (long j = std::max(0L, j0); j <= std::min(j1, static_cast<long>(ny) - 1); ++j) {
             for (long i = std::max(0L, i0); i <= std::min(i1, static_cast<long>(nx) - 1); ++i) {
-                std::int32_t& at = mesh->element_at[static_cast<std::size_t>(j) * nx + static_cast<std::size_t>(i)];
+                std::int32_t& at = mesh.element_at[static_cast<std::size_t>(j) * nx + static_cast<std::size_t>(i)];
                 if (at < 0 && inside_triangle(x_min + spacing * i, y_min + spacing * j, tx, ty)) at = static_cast<std::int32_t>(e);
             }
         }
     }
+    return lattice;
+}
+
+}  // namespace
+
+void open_fvcom_forecast(ForecastSource& source, const NetcdfFile& file, const std::vector<double>& fixed_depths_m) {
+    const std::string where = file.path() + ": FVCOM mesh";
+    auto mesh = std::make_shared<FvcomMesh>();
+    if (!file.has_variable("lon") || !file.has_variable("lat")) {
+        throw InputError(where + ": no node longitudes and latitudes ('lon', 'lat'): a Cartesian FVCOM mesh (x, y in metres) "
+                         "is not converted; give the spherical output");
+    }
+    const std::string node_dim = read_mesh_nodes(file, where, *mesh);
+    const std::string element_dim = read_mesh_triangles(file, where, *mesh);
+    double deepest = 0.0;
+    const std::vector<NetcdfDimension> sigma_dims = read_mesh_depths(file, where, node_dim, *mesh, deepest);
+    check_mesh_velocities(file, where, element_dim, sigma_dims);
+    const std::string u_name = "u", v_name = "v";
+    const HorizontalGrid lattice = mesh_lattice(where, *mesh);
+    const std::size_t nx = lattice.nx, ny = lattice.ny;
+    const double spacing = mesh->lattice_spacing_m;
     mesh->depths_m = fixed_depths_m.empty() ? standard_depth_levels_m(deepest) : fixed_depths_m;
     mesh->u_variable = u_name;
 

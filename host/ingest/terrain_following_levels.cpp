@@ -101,6 +101,136 @@ std::string TerrainFollowingLevels::description() const {
     return text + " m";
 }
 
+namespace {
+
+// The coordinate's formula_terms, each looked up by its key (a missing one refused, naming the coordinate's form).
+struct FormulaTerms {
+    const std::map<std::string, std::string>& terms;
+    const std::string& formula;
+    const std::string& label;
+    const std::string& refused;
+    const std::string& operator()(const char* key) const {
+        const auto found = terms.find(key);
+        if (found == terms.end()) {
+            throw InputError(refused + ": formula_terms '" + formula + "' has no '" + key + "' term, which " + label + " needs");
+        }
+        return found->second;
+    }
+};
+
+// The stretching (s, C(s), the transform, the critical depth) for `standard`,
+// checked against `var`'s levels.
+void read_stretching(const NetcdfFile& file, const std::string& coordinate, const std::string& standard, const std::string& where,
+                     const FormulaTerms& term, const GriddedVariable& var, TerrainFollowingLevels& levels) {
+    TerrainStretching& stretching = levels.stretching;
+    const std::string& refused = term.refused;
+    const std::string& label = term.label;
+    const std::map<std::string, std::string>& terms = term.terms;
+    if (standard == "ocean_sigma_coordinate") {
+        stretching.transform = TerrainTransform::g2;  // z = eta + (eta + depth) sigma
+        stretching.s = read_scaled(file, term("sigma"));
+        stretching.c = stretching.s;
+        stretching.critical_depth_m = 0.0;
+        levels.standard_name = standard;
+    } else if (standard == "ocean_s_coordinate_g1" || standard == "ocean_s_coordinate_g2" ||
+               (standard.empty() && terms.count("C") && terms.count("depth_c"))) {
+        TerrainTransform transform = standard == "ocean_s_coordinate_g1" ? TerrainTransform::g1 : TerrainTransform::g2;
+        if (file.has_variable("Vtransform")) {
+            const double vtransform = scalar_value(file, "Vtransform");
+            if (vtransform != 1.0 && vtransform != 2.0) {
+                throw InputError(file.path() + ": Vtransform is " + number(vtransform) + "; ROMS defines only 1 and 2");
+            }
+            const TerrainTransform said = vtransform == 1.0 ? TerrainTransform::g1 : TerrainTransform::g2;
+            if (!standard.empty() && said != transform) {
+                throw InputError(where + ": standard_name " + standard + " contradicts Vtransform = " + number(vtransform) +
+                                 " (ocean_s_coordinate_g1 is Vtransform 1, _g2 is 2)");
+            }
+            transform = said;
+        } else if (standard.empty()) {
+            throw InputError(refused + ": neither a standard_name nor a Vtransform variable says which transform (1 or 2)");
+        }
+        stretching.transform = transform;
+        stretching.s = read_scaled(file, term("s"));
+        stretching.c = read_scaled(file, term("C"));
+        stretching.critical_depth_m = scalar_value(file, term("depth_c"));
+        levels.standard_name = transform == TerrainTransform::g1 ? "ocean_s_coordinate_g1, Vtransform 1"
+                                                                   : "ocean_s_coordinate_g2, Vtransform 2";
+    } else {
+        throw InputError(refused + ": the " + label +
+                         " form is not supported (supported: ocean_s_coordinate_g1 and _g2, as ROMS writes them, and "
+                         "ocean_sigma_coordinate); subset the model to z levels");
+    }
+    const std::size_t n = stretching.s.size();
+    if (n == 0 || stretching.c.size() != n) {
+        throw InputError(refused + ": its s and C(s) variables have " + std::to_string(n) + " and " +
+                         std::to_string(stretching.c.size()) + " values");
+    }
+    if (var.depth_dim < 0 || var.dims[static_cast<std::size_t>(var.depth_dim)].length != n) {
+        throw InputError(var.where() + ": its vertical dimension does not have the " + std::to_string(n) + " levels of '" +
+                         coordinate + "'");
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+        if (!std::isfinite(stretching.s[k]) || !std::isfinite(stretching.c[k]) || stretching.s[k] < -1.0 - 1e-9 ||
+            stretching.s[k] > 1e-9 || stretching.c[k] < -1.0 - 1e-6 || stretching.c[k] > 1e-6) {
+            throw InputError(refused + ": level " + std::to_string(k) + " has s = " + number(stretching.s[k]) +
+                             " and C = " + number(stretching.c[k]) + "; both must lie in [-1, 0]");
+        }
+    }
+    if (!std::isfinite(stretching.critical_depth_m) || stretching.critical_depth_m < 0.0) {
+        throw InputError(refused + ": critical depth (depth_c) " + number(stretching.critical_depth_m) + " m is not a depth");
+    }
+}
+
+// The seabed (on the RHO grid, where `var` lies on it) and the free surface;
+// returns the deepest seabed.
+double read_seabed_and_surface(const NetcdfFile& file, const std::string& coordinate, const FormulaTerms& term,
+                               const GriddedVariable& var, TerrainFollowingLevels& levels) {
+    const std::map<std::string, std::string>& terms = term.terms;
+    // The seabed, on the RHO grid, and where the variable's points lie on it.
+    levels.seabed_variable = term("depth");
+    const std::vector<NetcdfDimension> rho_dims = file.dimensions(levels.seabed_variable);
+    if (rho_dims.size() != 2) {
+        throw InputError(file.path() + ": " + levels.seabed_variable + " (the seabed depth of '" + coordinate +
+                         "') must be 2-D, on the horizontal grid");
+    }
+    const std::optional<StaggerOnRho> stagger = stagger_on_rho(var.dims, rho_dims);
+    if (!stagger) {
+        throw InputError(var.where() + ": its horizontal dimensions (" + var.dims[var.dims.size() - 2].name + ", " +
+                         var.dims.back().name + ") do not say where it lies on the grid of " + levels.seabed_variable +
+                         " (" + rho_dims[0].name + ", " + rho_dims[1].name + ")");
+    }
+    levels.stagger = *stagger;
+    levels.seabed_m = read_scaled(file, levels.seabed_variable);
+    double deepest = 0.0;
+    for (double& h : levels.seabed_m) {
+        if (!std::isfinite(h)) continue;
+        if (h <= 0.0) h = std::nan("");  // dry (land) in the model's own bathymetry
+        else deepest = std::max(deepest, h);
+    }
+    if (!(deepest > 0.0)) throw InputError(file.path() + ": " + levels.seabed_variable + ": no positive seabed depth anywhere");
+
+    // The free surface, on the same grid, per time step (or fixed).
+    const auto eta = terms.find("eta");
+    if (eta != terms.end()) {
+        const std::string& zeta = eta->second;
+        const std::vector<NetcdfDimension> dims = file.dimensions(zeta);
+        const bool with_time = dims.size() == 3;
+        if (!(dims.size() == 2 || with_time) || dims[dims.size() - 2].name != rho_dims[0].name ||
+            dims.back().name != rho_dims[1].name) {
+            throw InputError(file.path() + ": " + zeta + " (the free surface of '" + coordinate + "') is not on the grid of " +
+                             levels.seabed_variable);
+        }
+        if (with_time && (var.time_dim < 0 || dims[0].name != var.dims[static_cast<std::size_t>(var.time_dim)].name)) {
+            throw InputError(file.path() + ": " + zeta + ": its time dimension '" + dims[0].name + "' is not that of " + var.name);
+        }
+        levels.surface_variable = zeta;
+        levels.surface_has_time = with_time;
+    }
+    return deepest;
+}
+
+}  // namespace
+
 std::shared_ptr<const TerrainFollowingLevels> establish_terrain_following(const NetcdfFile& file, const std::string& coordinate,
                                                                           const GriddedVariable& var,
                                                                           const std::vector<double>& fixed_depths_m) {
@@ -128,112 +258,16 @@ std::shared_ptr<const TerrainFollowingLevels> establish_terrain_following(const 
 
     auto levels = std::make_shared<TerrainFollowingLevels>();
     levels->coordinate = coordinate;
-    TerrainStretching& stretching = levels->stretching;
-    const auto term = [&](const char* key) -> const std::string& {
-        const auto found = terms.find(key);
-        if (found == terms.end()) {
-            throw InputError(refused + ": formula_terms '" + *formula + "' has no '" + key + "' term, which " + label + " needs");
-        }
-        return found->second;
-    };
-    if (standard == "ocean_sigma_coordinate") {
-        stretching.transform = TerrainTransform::g2;  // z = eta + (eta + depth) sigma
-        stretching.s = read_scaled(file, term("sigma"));
-        stretching.c = stretching.s;
-        stretching.critical_depth_m = 0.0;
-        levels->standard_name = standard;
-    } else if (standard == "ocean_s_coordinate_g1" || standard == "ocean_s_coordinate_g2" ||
-               (standard.empty() && terms.count("C") && terms.count("depth_c"))) {
-        TerrainTransform transform = standard == "ocean_s_coordinate_g1" ? TerrainTransform::g1 : TerrainTransform::g2;
-        if (file.has_variable("Vtransform")) {
-            const double vtransform = scalar_value(file, "Vtransform");
-            if (vtransform != 1.0 && vtransform != 2.0) {
-                throw InputError(file.path() + ": Vtransform is " + number(vtransform) + "; ROMS defines only 1 and 2");
-            }
-            const TerrainTransform said = vtransform == 1.0 ? TerrainTransform::g1 : TerrainTransform::g2;
-            if (!standard.empty() && said != transform) {
-                throw InputError(where + ": standard_name " + standard + " contradicts Vtransform = " + number(vtransform) +
-                                 " (ocean_s_coordinate_g1 is Vtransform 1, _g2 is 2)");
-            }
-            transform = said;
-        } else if (standard.empty()) {
-            throw InputError(refused + ": neither a standard_name nor a Vtransform variable says which transform (1 or 2)");
-        }
-        stretching.transform = transform;
-        stretching.s = read_scaled(file, term("s"));
-        stretching.c = read_scaled(file, term("C"));
-        stretching.critical_depth_m = scalar_value(file, term("depth_c"));
-        levels->standard_name = transform == TerrainTransform::g1 ? "ocean_s_coordinate_g1, Vtransform 1"
-                                                                   : "ocean_s_coordinate_g2, Vtransform 2";
-    } else {
-        throw InputError(refused + ": the " + label +
-                         " form is not supported (supported: ocean_s_coordinate_g1 and _g2, as ROMS writes them, and "
-                         "ocean_sigma_coordinate); subset the model to z levels");
-    }
+    const FormulaTerms term{terms, *formula, label, refused};
+    read_stretching(file, coordinate, standard, where, term, var, *levels);
+    const TerrainStretching& stretching = levels->stretching;
     const std::size_t n = stretching.s.size();
-    if (n == 0 || stretching.c.size() != n) {
-        throw InputError(refused + ": its s and C(s) variables have " + std::to_string(n) + " and " +
-                         std::to_string(stretching.c.size()) + " values");
-    }
-    if (var.depth_dim < 0 || var.dims[static_cast<std::size_t>(var.depth_dim)].length != n) {
-        throw InputError(var.where() + ": its vertical dimension does not have the " + std::to_string(n) + " levels of '" +
-                         coordinate + "'");
-    }
-    for (std::size_t k = 0; k < n; ++k) {
-        if (!std::isfinite(stretching.s[k]) || !std::isfinite(stretching.c[k]) || stretching.s[k] < -1.0 - 1e-9 ||
-            stretching.s[k] > 1e-9 || stretching.c[k] < -1.0 - 1e-6 || stretching.c[k] > 1e-6) {
-            throw InputError(refused + ": level " + std::to_string(k) + " has s = " + number(stretching.s[k]) +
-                             " and C = " + number(stretching.c[k]) + "; both must lie in [-1, 0]");
-        }
-    }
-    if (!std::isfinite(stretching.critical_depth_m) || stretching.critical_depth_m < 0.0) {
-        throw InputError(refused + ": critical depth (depth_c) " + number(stretching.critical_depth_m) + " m is not a depth");
-    }
     levels->surface_first.resize(n);
     std::iota(levels->surface_first.begin(), levels->surface_first.end(), std::size_t{0});
     std::stable_sort(levels->surface_first.begin(), levels->surface_first.end(),
                      [&](std::size_t a, std::size_t b) { return stretching.s[a] > stretching.s[b]; });
 
-    // The seabed, on the RHO grid, and where the variable's points lie on it.
-    levels->seabed_variable = term("depth");
-    const std::vector<NetcdfDimension> rho_dims = file.dimensions(levels->seabed_variable);
-    if (rho_dims.size() != 2) {
-        throw InputError(file.path() + ": " + levels->seabed_variable + " (the seabed depth of '" + coordinate +
-                         "') must be 2-D, on the horizontal grid");
-    }
-    const std::optional<StaggerOnRho> stagger = stagger_on_rho(var.dims, rho_dims);
-    if (!stagger) {
-        throw InputError(var.where() + ": its horizontal dimensions (" + var.dims[var.dims.size() - 2].name + ", " +
-                         var.dims.back().name + ") do not say where it lies on the grid of " + levels->seabed_variable +
-                         " (" + rho_dims[0].name + ", " + rho_dims[1].name + ")");
-    }
-    levels->stagger = *stagger;
-    levels->seabed_m = read_scaled(file, levels->seabed_variable);
-    double deepest = 0.0;
-    for (double& h : levels->seabed_m) {
-        if (!std::isfinite(h)) continue;
-        if (h <= 0.0) h = std::nan("");  // dry (land) in the model's own bathymetry
-        else deepest = std::max(deepest, h);
-    }
-    if (!(deepest > 0.0)) throw InputError(file.path() + ": " + levels->seabed_variable + ": no positive seabed depth anywhere");
-
-    // The free surface, on the same grid, per time step (or fixed).
-    const auto eta = terms.find("eta");
-    if (eta != terms.end()) {
-        const std::string& zeta = eta->second;
-        const std::vector<NetcdfDimension> dims = file.dimensions(zeta);
-        const bool with_time = dims.size() == 3;
-        if (!(dims.size() == 2 || with_time) || dims[dims.size() - 2].name != rho_dims[0].name ||
-            dims.back().name != rho_dims[1].name) {
-            throw InputError(file.path() + ": " + zeta + " (the free surface of '" + coordinate + "') is not on the grid of " +
-                             levels->seabed_variable);
-        }
-        if (with_time && (var.time_dim < 0 || dims[0].name != var.dims[static_cast<std::size_t>(var.time_dim)].name)) {
-            throw InputError(file.path() + ": " + zeta + ": its time dimension '" + dims[0].name + "' is not that of " + var.name);
-        }
-        levels->surface_variable = zeta;
-        levels->surface_has_time = with_time;
-    }
+    const double deepest = read_seabed_and_surface(file, coordinate, term, var, *levels);
     levels->depths_m = fixed_depths_m.empty() ? standard_depth_levels_m(deepest) : fixed_depths_m;
     return levels;
 }

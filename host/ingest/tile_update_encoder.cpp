@@ -105,6 +105,54 @@ std::vector<std::uint8_t> assemble(const std::vector<std::uint8_t>& newer, const
     return out;
 }
 
+// The update file: header, the result's prefix, the chunk sources, the
+// payload (the chunks sent), CRC; counts the chunks sent.
+void write_update_file(TileUpdate& update, const std::vector<std::uint32_t>& sources, const tile::TileHeader& nh,
+                       const std::vector<std::uint8_t>& base_bytes) {
+    const std::size_t prefix = nh.directory_offset + nh.directory_size;
+    std::vector<std::uint8_t> body(update.result.begin(), update.result.begin() + static_cast<std::ptrdiff_t>(prefix));
+    std::vector<std::uint8_t> payload;
+    for (std::size_t i = 0; i < sources.size(); ++i) {
+        std::uint8_t word[4];
+        le::store_u32(word, sources[i]);
+        body.insert(body.end(), word, word + 4);
+        if (sources[i] != tile_update::kChunkInUpdate) continue;
+        ++update.chunks_sent;
+        const Chunk c = chunk_at(update.result, nh, i);
+        payload.insert(payload.end(), update.result.begin() + c.offset, update.result.begin() + c.offset + c.size);
+    }
+    body.insert(body.end(), payload.begin(), payload.end());
+    std::vector<std::uint8_t>& out = update.bytes;
+    out.assign(tile_update::kUpdateHeaderBytes, 0);
+    std::copy(std::begin(tile_update::kMagic), std::end(tile_update::kMagic), out.begin());
+    le::store_u16(out.data() + tile_update::offset::format_version, tile_update::kFormatVersion);
+    le::store_u32(out.data() + tile_update::offset::base_size, static_cast<std::uint32_t>(base_bytes.size()));
+    le::store_u32(out.data() + tile_update::offset::base_crc, crc32(base_bytes.data(), base_bytes.size()));
+    le::store_u32(out.data() + tile_update::offset::result_size, static_cast<std::uint32_t>(update.result.size()));
+    le::store_u32(out.data() + tile_update::offset::result_crc, crc32(update.result.data(), update.result.size()));
+    le::store_u32(out.data() + tile_update::offset::prefix_size, static_cast<std::uint32_t>(prefix));
+    le::store_u32(out.data() + tile_update::offset::chunk_count, static_cast<std::uint32_t>(sources.size()));
+    le::store_u32(out.data() + tile_update::offset::payload_size, static_cast<std::uint32_t>(payload.size()));
+    le::store_u32(out.data() + tile_update::offset::header_crc, crc32(out.data(), tile_update::kUpdateHeaderCrcOffset));
+    out.insert(out.end(), body.begin(), body.end());
+    std::uint8_t crc[4];
+    le::store_u32(crc, crc32(body.data(), body.size()));
+    out.insert(out.end(), crc, crc + 4);
+}
+
+// The newer forecast's fit must lie on the base tile's grid, levels and projection.
+void check_same_grid(const BudgetedFit& fit, const LoadedTile& base) {
+    const tile::TileHeader& bh = base.tile.header;
+    if (fit.coarse.nx != bh.nx || fit.coarse.ny != bh.ny || std::fabs(fit.coarse.origin_x_m - bh.origin_x_m) > 1e-3 ||
+        std::fabs(fit.coarse.origin_y_m - bh.origin_y_m) > 1e-3 || std::fabs(fit.coarse.spacing_m - bh.spacing_m) > 1e-6 ||
+        fit.coarse.nz() != bh.nz || fit.coarse.projection_lat0_deg != bh.projection_lat0_deg ||
+        fit.coarse.projection_lon0_deg != bh.projection_lon0_deg ||
+        !std::equal(fit.coarse.valid_levels.begin(), fit.coarse.valid_levels.end(), base.tile.valid_levels)) {
+        throw InputError("--update-from: the newer forecast's grid, levels or projection differ from the base tile's "
+                         "(use the same --region, --depth and --spacing as for the base)");
+    }
+}
+
 }  // namespace
 
 TileUpdate make_tile_update(const std::vector<std::uint8_t>& base_bytes, const TileContent& newer_full, std::size_t max_bytes) {
@@ -114,14 +162,7 @@ TileUpdate make_tile_update(const std::vector<std::uint8_t>& base_bytes, const T
     std::vector<float> modes;
     const BudgetedRepresentation r = representation_of(base, modes);
     BudgetedFit fit = fit_budgeted(newer_full, r, &modes);
-    if (fit.coarse.nx != bh.nx || fit.coarse.ny != bh.ny || std::fabs(fit.coarse.origin_x_m - bh.origin_x_m) > 1e-3 ||
-        std::fabs(fit.coarse.origin_y_m - bh.origin_y_m) > 1e-3 || std::fabs(fit.coarse.spacing_m - bh.spacing_m) > 1e-6 ||
-        fit.coarse.nz() != bh.nz || fit.coarse.projection_lat0_deg != bh.projection_lat0_deg ||
-        fit.coarse.projection_lon0_deg != bh.projection_lon0_deg ||
-        !std::equal(fit.coarse.valid_levels.begin(), fit.coarse.valid_levels.end(), base.tile.valid_levels)) {
-        throw InputError("--update-from: the newer forecast's grid, levels or projection differ from the base tile's "
-                         "(use the same --region, --depth and --spacing as for the base)");
-    }
+    check_same_grid(fit, base);
     const std::vector<std::uint8_t> newer = encode_budgeted(fit, r.coefficient_step_m_s);
     const LoadedTile newer_tile = load_tile_bytes(newer, "the newer tile");
     const tile::TileHeader& nh = newer_tile.tile.header;
@@ -206,36 +247,7 @@ TileUpdate make_tile_update(const std::vector<std::uint8_t>& base_bytes, const T
     update.stale_fidelity = measure_fidelity(newer_full, base.tile);
     record_budgeted_errors(update.result, update.result_fidelity.max_error_m_s, update.result_fidelity.rms_error_m_s);
 
-    // The update file: header, the result's prefix, sources, payload, CRC.
-    const std::size_t prefix = nh.directory_offset + nh.directory_size;
-    std::vector<std::uint8_t> body(update.result.begin(), update.result.begin() + static_cast<std::ptrdiff_t>(prefix));
-    std::vector<std::uint8_t> payload;
-    for (std::size_t i = 0; i < sources.size(); ++i) {
-        std::uint8_t word[4];
-        le::store_u32(word, sources[i]);
-        body.insert(body.end(), word, word + 4);
-        if (sources[i] != tile_update::kChunkInUpdate) continue;
-        ++update.chunks_sent;
-        const Chunk c = chunk_at(update.result, nh, i);
-        payload.insert(payload.end(), update.result.begin() + c.offset, update.result.begin() + c.offset + c.size);
-    }
-    body.insert(body.end(), payload.begin(), payload.end());
-    std::vector<std::uint8_t>& out = update.bytes;
-    out.assign(tile_update::kUpdateHeaderBytes, 0);
-    std::copy(std::begin(tile_update::kMagic), std::end(tile_update::kMagic), out.begin());
-    le::store_u16(out.data() + tile_update::offset::format_version, tile_update::kFormatVersion);
-    le::store_u32(out.data() + tile_update::offset::base_size, static_cast<std::uint32_t>(base_bytes.size()));
-    le::store_u32(out.data() + tile_update::offset::base_crc, crc32(base_bytes.data(), base_bytes.size()));
-    le::store_u32(out.data() + tile_update::offset::result_size, static_cast<std::uint32_t>(update.result.size()));
-    le::store_u32(out.data() + tile_update::offset::result_crc, crc32(update.result.data(), update.result.size()));
-    le::store_u32(out.data() + tile_update::offset::prefix_size, static_cast<std::uint32_t>(prefix));
-    le::store_u32(out.data() + tile_update::offset::chunk_count, static_cast<std::uint32_t>(sources.size()));
-    le::store_u32(out.data() + tile_update::offset::payload_size, static_cast<std::uint32_t>(payload.size()));
-    le::store_u32(out.data() + tile_update::offset::header_crc, crc32(out.data(), tile_update::kUpdateHeaderCrcOffset));
-    out.insert(out.end(), body.begin(), body.end());
-    std::uint8_t crc[4];
-    le::store_u32(crc, crc32(body.data(), body.size()));
-    out.insert(out.end(), crc, crc + 4);
+    write_update_file(update, sources, nh, base_bytes);
     return update;
 }
 
