@@ -21,8 +21,8 @@ using Jacobian = Eigen::Matrix<double, 2, kErrorParameters>;
 constexpr double kPriorSigma[kFirstTideParameter] = {0.10, 0.10, 0.5, 3.0, 10000.0, 10000.0};
 // A constituent is fitted once the dives used span this share of its period.
 constexpr double kTideSpanOfPeriod = 0.5;
-// A residual under this (m/s) is not spread: it changes no route, and costs a sample each.
-constexpr double kResidualFloorMS = 0.005;
+// A residual or a tide under this (m/s) is not applied: it changes no route, and costs every sample.
+constexpr double kCorrectionFloorMS = 0.005;
 // The residual is spread this many length and time scales at most (its weight there: 1.2e-4).
 constexpr double kResidualCutoff = 9.0;
 constexpr int kDiveTimes = 6, kDiveDepths = 4;  // samples along a dive and through its yo
@@ -279,6 +279,7 @@ ForecastErrorEstimate estimate_forecast_error(const CurrentField& forecast, cons
         if (!tide.fitted) continue;
         tide.cos_x_m_s = theta(p), tide.cos_y_m_s = theta(p + 1);
         tide.sin_x_m_s = theta(p + 2), tide.sin_y_m_s = theta(p + 3);
+        if (tide.amplitude_bound_m_s() < kCorrectionFloorMS) tide.cos_x_m_s = tide.cos_y_m_s = tide.sin_x_m_s = tide.sin_y_m_s = 0.0;
     }
     const Information covariance = information.ldlt().solve(Information::Identity());
     for (int k = 0; k < kErrorParameters; ++k) estimate.sigma[k] = std::sqrt(covariance(k, k) > 0 ? covariance(k, k) : 0.0);
@@ -291,7 +292,7 @@ ForecastErrorEstimate estimate_forecast_error(const CurrentField& forecast, cons
     if (std::hypot(estimate.shift_x_m, estimate.shift_y_m) < 500.0) estimate.shift_x_m = estimate.shift_y_m = 0.0;
     if (!newest.rejected && dive_model(forecast, last, theta, settings.altitude_margin_m, tides, h, jacobian)) {
         const Eigen::Vector2d residual = last.dac - h;
-        if (residual.norm() > kResidualFloorMS) {
+        if (residual.norm() > kCorrectionFloorMS) {
             estimate.residual_x_m_s = residual(0);
             estimate.residual_y_m_s = residual(1);
             estimate.residual_at = last.end;

@@ -299,25 +299,13 @@ void TileCurrentModel::scan_directional_maxima() const {
     // Over the whole tile, nearest and bilinear samples are convex
     // combinations of the tile's own values, so their extremes are the
     // values' own: bounds_within over everywhere, at a sixth of the cost.
-    constexpr int kHalf = kBoundDirections / 2;
-    double most[kHalf], least[kHalf];
-    for (int k = 0; k < kHalf; ++k) {
-        most[k] = -std::numeric_limits<double>::infinity();
-        least[k] = std::numeric_limits<double>::infinity();
-    }
-    bool water = false;
-    for_each_valid_sample([&](double u, double v) {
-        water = true;
-        for (int k = 0; k < kHalf; ++k) {
-            const double along = u * bound_cos_[k] + v * bound_sin_[k];
-            if (along > most[k]) most[k] = along;
-            if (along < least[k]) least[k] = along;
-        }
-    });
+    constexpr int kHalf = DirectionalExtremes::kHalf;
+    DirectionalExtremes extremes(bound_cos_, bound_sin_);
+    for_each_valid_sample([&](double u, double v) { extremes.visit_along(u, v); });
     const double step = tile_.header.velocity_step_m_s;
     for (int k = 0; k < kHalf; ++k) {
-        directional_max_m_s_[k] = water ? float_at_least(most[k] * step + 1e-9) : 0.0;
-        directional_max_m_s_[k + kHalf] = water ? float_at_least(-least[k] * step + 1e-9) : 0.0;
+        directional_max_m_s_[k] = extremes.water ? float_at_least(extremes.most[k] * step + 1e-9) : 0.0;
+        directional_max_m_s_[k + kHalf] = extremes.water ? float_at_least(-extremes.least[k] * step + 1e-9) : 0.0;
     }
     directional_scanned_ = true;
 }
@@ -332,28 +320,7 @@ double TileCurrentModel::directional_bound_m_s(double ex, double ey) const {
 
 CurrentBounds TileCurrentModel::bounds_within(double x0_m, double y0_m, double x1_m, double y1_m) const {
     const tile::TileHeader& h = tile_.header;
-    constexpr int kHalf = kBoundDirections / 2;
-    const double* const cos_k = bound_cos_;
-    const double* const sin_k = bound_sin_;
-    double most[kHalf], least[kHalf];
-    for (int k = 0; k < kHalf; ++k) {
-        most[k] = -std::numeric_limits<double>::infinity();
-        least[k] = std::numeric_limits<double>::infinity();
-    }
-    double max_squared = 0.0;
-    bool water = false;
-    // (Plain comparisons, not fmax / fmin: the samples are finite, and this
-    // runs for every block of the planner's bound.)
-    const auto visit = [&](double u, double v) {
-        water = true;
-        const double squared = u * u + v * v;
-        if (squared > max_squared) max_squared = squared;
-        for (int k = 0; k < kHalf; ++k) {
-            const double along = u * cos_k[k] + v * sin_k[k];
-            if (along > most[k]) most[k] = along;
-            if (along < least[k]) least[k] = along;
-        }
-    };
+    DirectionalExtremes extremes(bound_cos_, bound_sin_);
     // The box in fractional cell coordinates, clamped to the cells (beyond
     // them the edge's values are held).
     const auto fractional = [](double lo_m, double hi_m, double origin_m, double spacing_m, std::size_t n, double& lo,
@@ -366,90 +333,98 @@ CurrentBounds TileCurrentModel::bounds_within(double x0_m, double y0_m, double x
     fractional(x0_m, x1_m, h.origin_x_m, h.spacing_m, nx_, fx0, fx1);
     fractional(y0_m, y1_m, h.origin_y_m, h.spacing_m, ny_, fy0, fy1);
     if (methods_.horizontal == HorizontalInterpolation::nearest) {
-        // The nearest cells of the box's points, each at every level and step.
-        const auto first = [](double f) { return static_cast<std::size_t>(std::floor(f + 0.5)); };
-        for (std::size_t t = 0; t < nt_; ++t) {
-            for (std::size_t z = 0; z < nz_; ++z) {
-                const std::int16_t* plane = tile_.samples + t * time_stride_ + z * level_stride_;
-                for (std::size_t iy = first(fy0); iy <= first(fy1); ++iy) {
-                    for (std::size_t ix = first(fx0); ix <= first(fx1); ++ix) {
-                        const std::size_t c = iy * nx_ + ix;
-                        if (tile_.valid_levels[c] > z) visit(plane[2 * c], plane[2 * c + 1]);
-                    }
-                }
-            }
-        }
+        visit_nearest_within(fx0, fx1, fy0, fy1, extremes);
     } else {
-        // Bilinear: within a cell whose four corners are wet, e . c and |c|
-        // take their extremes over a rectangle at its corners (affine, or
-        // convex, along each axis); a cell with a dry corner renormalises
-        // over the wet ones, a convex combination of their values.
-        // Cells [i, i + 1] meeting [lo, hi] (within 0 .. n - 1): from the
-        // one holding lo to the one holding hi, the last cell n - 2.
-        const auto cells = [](double lo, double hi, std::size_t n, std::size_t& first, std::size_t& last) {
-            const double top_cell = n >= 2 ? static_cast<double>(n - 2) : 0.0;
-            first = static_cast<std::size_t>(std::fmin(std::floor(lo), top_cell));
-            last = static_cast<std::size_t>(std::fmax(std::fmin(std::ceil(hi) - 1.0, top_cell), static_cast<double>(first)));
-        };
-        std::size_t cx0 = 0, cx1 = 0, cy0 = 0, cy1 = 0;
-        cells(fx0, fx1, nx_, cx0, cx1);
-        cells(fy0, fy1, ny_, cy0, cy1);
-        // A cell all of whose corners are wet at level z.
-        const auto all_wet_at = [this](std::size_t cx, std::size_t cy, std::size_t z) {
-            const std::size_t xb = std::min(cx + 1, nx_ - 1), yb = std::min(cy + 1, ny_ - 1);
-            return tile_.valid_levels[cy * nx_ + cx] > z && tile_.valid_levels[cy * nx_ + xb] > z &&
-                   tile_.valid_levels[yb * nx_ + cx] > z && tile_.valid_levels[yb * nx_ + xb] > z;
-        };
-        for (std::size_t cy = cy0; cy <= cy1; ++cy) {
-            for (std::size_t cx = cx0; cx <= cx1; ++cx) {
-                const std::size_t xb = std::min(cx + 1, nx_ - 1), yb = std::min(cy + 1, ny_ - 1);
-                const std::size_t corner[4] = {cy * nx_ + cx, cy * nx_ + xb, yb * nx_ + cx, yb * nx_ + xb};
-                // The box's part of this cell, as weights along x and y.
-                const double tx[2] = {std::fmax(fx0 - cx, 0.0), std::fmin(fx1 - cx, 1.0)};
-                const double ty[2] = {std::fmax(fy0 - cy, 0.0), std::fmin(fy1 - cy, 1.0)};
-                for (std::size_t t = 0; t < nt_; ++t) {
-                    for (std::size_t z = 0; z < nz_; ++z) {
-                        const std::int16_t* plane = tile_.samples + t * time_stride_ + z * level_stride_;
-                        if (!all_wet_at(cx, cy, z)) {
-                            for (const std::size_t c : corner) {
-                                if (tile_.valid_levels[c] > z) visit(plane[2 * c], plane[2 * c + 1]);
-                            }
-                            continue;
-                        }
-                        // The box's corners in this cell, less those on its left
-                        // or lower line that the wet cell there has visited
-                        // (the same values: bilinear agrees along a shared line).
-                        const int first_x = cx > cx0 && all_wet_at(cx - 1, cy, z) ? 1 : 0;
-                        const int first_y = cy > cy0 && all_wet_at(cx, cy - 1, z) ? 1 : 0;
-                        for (int iy = first_y; iy < 2; ++iy) {
-                            const double wy = ty[iy];
-                            for (int ix = first_x; ix < 2; ++ix) {
-                                const double wx = tx[ix];
-                                const double w[4] = {(1 - wx) * (1 - wy), wx * (1 - wy), (1 - wx) * wy, wx * wy};
-                                double u = 0.0, v = 0.0;
-                                for (int k = 0; k < 4; ++k) {
-                                    u += w[k] * plane[2 * corner[k]];
-                                    v += w[k] * plane[2 * corner[k] + 1];
-                                }
-                                visit(u, v);
-                            }
-                        }
-                    }
-                }
-            }
-        }
+        visit_bilinear_within(fx0, fx1, fy0, fy1, extremes);
     }
     CurrentBounds bounds;
-    bounds.water = water;
-    if (!water) return bounds;  // no sample here has a current: zero bounds
+    bounds.water = extremes.water;
+    if (!extremes.water) return bounds;  // no sample here has a current: zero bounds
     // (Rounding: a margin well above the sums' error, in quanta of ~1e-4.)
     const double step = h.velocity_step_m_s;
-    for (int k = 0; k < kHalf; ++k) {
-        bounds.along_m_s[k] = float_at_least(most[k] * step + 1e-9);
-        bounds.along_m_s[k + kHalf] = float_at_least(-least[k] * step + 1e-9);
+    for (int k = 0; k < DirectionalExtremes::kHalf; ++k) {
+        bounds.along_m_s[k] = float_at_least(extremes.most[k] * step + 1e-9);
+        bounds.along_m_s[k + DirectionalExtremes::kHalf] = float_at_least(-extremes.least[k] * step + 1e-9);
     }
-    bounds.speed_m_s = float_at_least(std::sqrt(max_squared) * step + 1e-9);
+    bounds.speed_m_s = float_at_least(std::sqrt(extremes.max_squared) * step + 1e-9);
     return bounds;
+}
+
+void TileCurrentModel::visit_nearest_within(double fx0, double fx1, double fy0, double fy1, DirectionalExtremes& extremes) const {
+    // The nearest cells of the box's points, each at every level and step.
+    const auto first = [](double f) { return static_cast<std::size_t>(std::floor(f + 0.5)); };
+    for (std::size_t t = 0; t < nt_; ++t) {
+        for (std::size_t z = 0; z < nz_; ++z) {
+            const std::int16_t* plane = tile_.samples + t * time_stride_ + z * level_stride_;
+            for (std::size_t iy = first(fy0); iy <= first(fy1); ++iy) {
+                for (std::size_t ix = first(fx0); ix <= first(fx1); ++ix) {
+                    const std::size_t c = iy * nx_ + ix;
+                    if (tile_.valid_levels[c] > z) extremes.visit(plane[2 * c], plane[2 * c + 1]);
+                }
+            }
+        }
+    }
+}
+
+void TileCurrentModel::visit_bilinear_within(double fx0, double fx1, double fy0, double fy1, DirectionalExtremes& extremes) const {
+    // Bilinear: within a cell whose four corners are wet, e . c and |c|
+    // take their extremes over a rectangle at its corners (affine, or
+    // convex, along each axis); a cell with a dry corner renormalises
+    // over the wet ones, a convex combination of their values.
+    // Cells [i, i + 1] meeting [lo, hi] (within 0 .. n - 1): from the
+    // one holding lo to the one holding hi, the last cell n - 2.
+    const auto cells = [](double lo, double hi, std::size_t n, std::size_t& first, std::size_t& last) {
+        const double top_cell = n >= 2 ? static_cast<double>(n - 2) : 0.0;
+        first = static_cast<std::size_t>(std::fmin(std::floor(lo), top_cell));
+        last = static_cast<std::size_t>(std::fmax(std::fmin(std::ceil(hi) - 1.0, top_cell), static_cast<double>(first)));
+    };
+    std::size_t cx0 = 0, cx1 = 0, cy0 = 0, cy1 = 0;
+    cells(fx0, fx1, nx_, cx0, cx1);
+    cells(fy0, fy1, ny_, cy0, cy1);
+    // A cell all of whose corners are wet at level z.
+    const auto all_wet_at = [this](std::size_t cx, std::size_t cy, std::size_t z) {
+        const std::size_t xb = std::min(cx + 1, nx_ - 1), yb = std::min(cy + 1, ny_ - 1);
+        return tile_.valid_levels[cy * nx_ + cx] > z && tile_.valid_levels[cy * nx_ + xb] > z &&
+               tile_.valid_levels[yb * nx_ + cx] > z && tile_.valid_levels[yb * nx_ + xb] > z;
+    };
+    for (std::size_t cy = cy0; cy <= cy1; ++cy) {
+        for (std::size_t cx = cx0; cx <= cx1; ++cx) {
+            const std::size_t xb = std::min(cx + 1, nx_ - 1), yb = std::min(cy + 1, ny_ - 1);
+            const std::size_t corner[4] = {cy * nx_ + cx, cy * nx_ + xb, yb * nx_ + cx, yb * nx_ + xb};
+            // The box's part of this cell, as weights along x and y.
+            const double tx[2] = {std::fmax(fx0 - cx, 0.0), std::fmin(fx1 - cx, 1.0)};
+            const double ty[2] = {std::fmax(fy0 - cy, 0.0), std::fmin(fy1 - cy, 1.0)};
+            for (std::size_t t = 0; t < nt_; ++t) {
+                for (std::size_t z = 0; z < nz_; ++z) {
+                    const std::int16_t* plane = tile_.samples + t * time_stride_ + z * level_stride_;
+                    if (!all_wet_at(cx, cy, z)) {
+                        for (const std::size_t c : corner) {
+                            if (tile_.valid_levels[c] > z) extremes.visit(plane[2 * c], plane[2 * c + 1]);
+                        }
+                        continue;
+                    }
+                    // The box's corners in this cell, less those on its left
+                    // or lower line that the wet cell there has visited
+                    // (the same values: bilinear agrees along a shared line).
+                    const int first_x = cx > cx0 && all_wet_at(cx - 1, cy, z) ? 1 : 0;
+                    const int first_y = cy > cy0 && all_wet_at(cx, cy - 1, z) ? 1 : 0;
+                    for (int iy = first_y; iy < 2; ++iy) {
+                        const double wy = ty[iy];
+                        for (int ix = first_x; ix < 2; ++ix) {
+                            const double wx = tx[ix];
+                            const double w[4] = {(1 - wx) * (1 - wy), wx * (1 - wy), (1 - wx) * wy, wx * wy};
+                            double u = 0.0, v = 0.0;
+                            for (int k = 0; k < 4; ++k) {
+                                u += w[k] * plane[2 * corner[k]];
+                                v += w[k] * plane[2 * corner[k] + 1];
+                            }
+                            extremes.visit(u, v);
+                        }
+                    }
+                }
+            }
+        }
+    }
 }
 
 double TileCurrentModel::max_speed_m_s() const {

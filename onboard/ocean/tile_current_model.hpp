@@ -16,6 +16,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <cstdint>
 
 #include "base/current_field.hpp"
@@ -30,6 +31,41 @@ struct InterpolationMethods {
     HorizontalInterpolation horizontal = HorizontalInterpolation::bilinear;
     AxisInterpolation depth = AxisInterpolation::linear;
     AxisInterpolation time = AxisInterpolation::linear;
+};
+
+// The extremes of e_k . c over the bound's half-directions k (and of |c|^2),
+// in quanta, over the samples visited: what the directional bounds are made
+// of. (Plain comparisons, not fmax / fmin: the samples are finite, and this
+// runs for every block of the planner's bound.)
+struct DirectionalExtremes {
+    static constexpr int kHalf = kBoundDirections / 2;
+    const double* cos_k;
+    const double* sin_k;
+    double most[kHalf], least[kHalf];
+    double max_squared = 0.0;
+    bool water = false;
+
+    DirectionalExtremes(const double* cos_values, const double* sin_values) : cos_k(cos_values), sin_k(sin_values) {
+        for (int k = 0; k < kHalf; ++k) {
+            most[k] = -std::numeric_limits<double>::infinity();
+            least[k] = std::numeric_limits<double>::infinity();
+        }
+    }
+    // One sample (u, v): its speed and its components along each direction.
+    void visit(double u, double v) {
+        const double squared = u * u + v * v;
+        if (squared > max_squared) max_squared = squared;
+        visit_along(u, v);
+    }
+    // The components along each direction only.
+    void visit_along(double u, double v) {
+        water = true;
+        for (int k = 0; k < kHalf; ++k) {
+            const double along = u * cos_k[k] + v * sin_k[k];
+            if (along > most[k]) most[k] = along;
+            if (along < least[k]) least[k] = along;
+        }
+    }
 };
 
 class TileCurrentModel final : public CurrentField {
@@ -68,6 +104,11 @@ public:
     InterpolationMethods methods() const { return methods_; }
 
 private:
+    // bounds_within's two interpolations: every sample value the box's
+    // nearest cells, or its bilinear corners, can give, into `extremes`
+    // (fractional cell coordinates, clamped).
+    void visit_nearest_within(double fx0, double fx1, double fy0, double fy1, DirectionalExtremes& extremes) const;
+    void visit_bilinear_within(double fx0, double fx1, double fy0, double fy1, DirectionalExtremes& extremes) const;
     // Calls visit(u, v), in quanta, for every valid sample of the tile
     // (every time step, level and wet cell): the scans behind the bounds.
     template <typename Visit>

@@ -318,94 +318,110 @@ ReplanResult Replanner::replan_through(const tile::Tile& tile, const TileCurrent
         const FlightSpread& first_spread = search.first_spread;
         if (!search.have_route) continue;  // impassable: try the next target
         if (!result.eta_flown) {
-            const std::uint64_t expansions = result.expansions;  // all attempts count
-            result = first_try;
-            result_spread = first_spread;
-            result.expansions = expansions;
-            // No route is flown to the target by the glider's own steering:
-            // the target itself as the list (a pilot's goto), if that flight
-            // arrives.
-            // `candidate` flown; taken as the result if that flight arrives.
-            const auto take_if_flown = [&](const ReplanResult& candidate) {
-                const FlightSpread spread = flown_eta(corrected, plan, candidate, fix, now, targets[k], measured);
-                if (!spread.exact.arrived()) return false;
-                result = candidate;
-                result_spread = spread;
-                take_flight(spread, plan.targets[k].planned_utc_s, result);
-                return true;
-            };
-            ReplanResult direct = result;
-            direct.waypoint_count = 1;
-            direct.waypoints[0] = PlanWaypoint{targets[k], result.ideal_eta_utc_s, result.waypoints[0].profile_index};
-            direct.commanded[0] = targets[k];
-            direct.displaced_count = 0;
-            (void)take_if_flown(direct);
-            // Neither: the route, then the target, with the list switching
-            // wider, so that a point missed in the current is passed on
-            // rather than steered back to.
-            for (const double radius_m : kWideListRadiiM) {
-                if (result.eta_flown || radius_m <= plan.waypoint_radius_m) continue;
-                const ReplanResult* const lists[] = {&first_try, &direct};
-                for (const ReplanResult* candidate : lists) {
-                    ReplanResult wide = *candidate;
-                    wide.list_when_wpt_dist_m = radius_m;
-                    wide.expansions = expansions;
-                    if (take_if_flown(wide)) break;
-                }
-            }
-            // Still none, where the target lies in a current the glider
-            // cannot stem: approach it from upstream, as a pilot aims off, by
-            // a point the current then carries it from onto the target.
-            const double depth_m = 0.5 * (direct.climb_to_m + direct.dive_to_m);
-            const CurrentSample at_target = corrected.sample(targets[k].x_m, targets[k].y_m, depth_m, direct.ideal_eta_utc_s);
-            for (const double lead_s : kUpstreamLeadS) {
-                if (result.eta_flown || !has_current(at_target.status)) break;
-                const PlanePoint aim{targets[k].x_m - lead_s * at_target.u_m_s, targets[k].y_m - lead_s * at_target.v_m_s};
-                if (distance(aim, targets[k]) <= plan.waypoint_radius_m) break;  // no current to speak of there
-                if (space_.segment_block(fix, aim) != NavigabilityBlock::none ||
-                    space_.segment_block(aim, targets[k]) != NavigabilityBlock::none) {
-                    continue;
-                }
-                ReplanResult upstream = direct;
-                upstream.waypoint_count = 2;
-                upstream.waypoints[1] = direct.waypoints[0];
-                upstream.waypoints[0] = PlanWaypoint{aim, now + 0.5 * (direct.ideal_eta_utc_s - now), direct.waypoints[0].profile_index};
-                upstream.commanded[0] = aim;
-                upstream.commanded[1] = targets[k];
-                for (const double aim_radius_m : kUpstreamAimRadiiM) {
-                    upstream.list_when_wpt_dist_m = aim_radius_m;
-                    if (take_if_flown(upstream)) break;
-                }
-            }
+            fly_fallback_lists(corrected, plan, fix, now, targets[k], plan.targets[k].planned_utc_s, measured, first_try,
+                               first_spread, result, result_spread);
         }
         // Re-tasked at every surfacing (as GENIoS was), the commanded points
         // can lead the glider's own steering onto the route.
         if (plan.commanded_waypoints && result.eta_flown) (void)displace_commanded(corrected, plan, fix, now, targets[k], measured, result, result_spread);
         // Keep the list being flown unless the new route is clearly earlier.
-        if (current != nullptr && current->count > 0) {
-            const double horizon_s = result.eta_flown ? 2.0 * (result.eta_utc_s - now) + 86400.0 : 4.0 * (result.ideal_eta_utc_s - now) + 86400.0;
-            const FlightSpread kept = kept_flight(corrected, plan, *current, fix, now, targets[k], measured, horizon_s, k == last);
-            if (kept.exact.arrived()) {
-                result.kept_eta_utc_s = kept.exact.arrival_utc_s;
-                // Replaced only by a route that flies better with the glider's
-                // estimate errors too, its latest arrival earlier by the margin.
-                const double margin_s = std::fmax(kReplaceMarginS, kReplaceMarginFraction * (kept.exact.arrival_utc_s - now));
-                if (!result.eta_flown || !flies_better(result_spread, kept, margin_s)) {
-                    result.status = ReplanStatus::kept;
-                    take_flight(kept, plan.targets[k].planned_utc_s, result);
-                }
-            } else if (!result.eta_flown) {
-                // Neither the list being flown nor a new route is flown to the
-                // target by the vehicle model: a new list would only be a
-                // different guess, so the glider keeps its list (and the
-                // Iridium call is saved).
-                result.status = ReplanStatus::kept;
-            }
-        }
+        keep_current_unless_beaten(corrected, plan, current, fix, now, targets[k], plan.targets[k].planned_utc_s, k == last,
+                                   measured, result_spread, result);
         return result;
     }
     result.status = ReplanStatus::no_target_left;
     return result;
+}
+
+void Replanner::fly_fallback_lists(const CurrentField& corrected, const MissionPlanFile& plan, PlanePoint fix, double now,
+                                   PlanePoint target, double target_planned_utc_s, PlanePoint measured,
+                                   const ReplanResult& first_try, const FlightSpread& first_spread, ReplanResult& result,
+                                   FlightSpread& result_spread) const {
+    const std::uint64_t expansions = result.expansions;  // all attempts count
+    result = first_try;
+    result_spread = first_spread;
+    result.expansions = expansions;
+    // No route is flown to the target by the glider's own steering:
+    // the target itself as the list (a pilot's goto), if that flight
+    // arrives.
+    // `candidate` flown; taken as the result if that flight arrives.
+    const auto take_if_flown = [&](const ReplanResult& candidate) {
+        const FlightSpread spread = flown_eta(corrected, plan, candidate, fix, now, target, measured);
+        if (!spread.exact.arrived()) return false;
+        result = candidate;
+        result_spread = spread;
+        take_flight(spread, target_planned_utc_s, result);
+        return true;
+    };
+    ReplanResult direct = result;
+    direct.waypoint_count = 1;
+    direct.waypoints[0] = PlanWaypoint{target, result.ideal_eta_utc_s, result.waypoints[0].profile_index};
+    direct.commanded[0] = target;
+    direct.displaced_count = 0;
+    (void)take_if_flown(direct);
+    // Neither: the route, then the target, with the list switching
+    // wider, so that a point missed in the current is passed on
+    // rather than steered back to.
+    for (const double radius_m : kWideListRadiiM) {
+        if (result.eta_flown || radius_m <= plan.waypoint_radius_m) continue;
+        const ReplanResult* const lists[] = {&first_try, &direct};
+        for (const ReplanResult* candidate : lists) {
+            ReplanResult wide = *candidate;
+            wide.list_when_wpt_dist_m = radius_m;
+            wide.expansions = expansions;
+            if (take_if_flown(wide)) break;
+        }
+    }
+    // Still none, where the target lies in a current the glider
+    // cannot stem: approach it from upstream, as a pilot aims off, by
+    // a point the current then carries it from onto the target.
+    const double depth_m = 0.5 * (direct.climb_to_m + direct.dive_to_m);
+    const CurrentSample at_target = corrected.sample(target.x_m, target.y_m, depth_m, direct.ideal_eta_utc_s);
+    for (const double lead_s : kUpstreamLeadS) {
+        if (result.eta_flown || !has_current(at_target.status)) break;
+        const PlanePoint aim{target.x_m - lead_s * at_target.u_m_s, target.y_m - lead_s * at_target.v_m_s};
+        if (distance(aim, target) <= plan.waypoint_radius_m) break;  // no current to speak of there
+        if (space_.segment_block(fix, aim) != NavigabilityBlock::none ||
+            space_.segment_block(aim, target) != NavigabilityBlock::none) {
+            continue;
+        }
+        ReplanResult upstream = direct;
+        upstream.waypoint_count = 2;
+        upstream.waypoints[1] = direct.waypoints[0];
+        upstream.waypoints[0] = PlanWaypoint{aim, now + 0.5 * (direct.ideal_eta_utc_s - now), direct.waypoints[0].profile_index};
+        upstream.commanded[0] = aim;
+        upstream.commanded[1] = target;
+        for (const double aim_radius_m : kUpstreamAimRadiiM) {
+            upstream.list_when_wpt_dist_m = aim_radius_m;
+            if (take_if_flown(upstream)) break;
+        }
+    }
+}
+
+void Replanner::keep_current_unless_beaten(const CurrentField& corrected, const MissionPlanFile& plan, const CurrentGotoList* current,
+                                           PlanePoint fix, double now, PlanePoint target, double target_planned_utc_s,
+                                           bool final_target, PlanePoint measured, const FlightSpread& result_spread,
+                                           ReplanResult& result) {
+    if (current != nullptr && current->count > 0) {
+        const double horizon_s = result.eta_flown ? 2.0 * (result.eta_utc_s - now) + 86400.0 : 4.0 * (result.ideal_eta_utc_s - now) + 86400.0;
+        const FlightSpread kept = kept_flight(corrected, plan, *current, fix, now, target, measured, horizon_s, final_target);
+        if (kept.exact.arrived()) {
+            result.kept_eta_utc_s = kept.exact.arrival_utc_s;
+            // Replaced only by a route that flies better with the glider's
+            // estimate errors too, its latest arrival earlier by the margin.
+            const double margin_s = std::fmax(kReplaceMarginS, kReplaceMarginFraction * (kept.exact.arrival_utc_s - now));
+            if (!result.eta_flown || !flies_better(result_spread, kept, margin_s)) {
+                result.status = ReplanStatus::kept;
+                take_flight(kept, target_planned_utc_s, result);
+            }
+        } else if (!result.eta_flown) {
+            // Neither the list being flown nor a new route is flown to the
+            // target by the vehicle model: a new list would only be a
+            // different guess, so the glider keeps its list (and the
+            // Iridium call is saved).
+            result.status = ReplanStatus::kept;
+        }
+    }
 }
 
 }  // namespace glidepath

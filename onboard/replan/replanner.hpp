@@ -217,6 +217,20 @@ private:
     // Flown exactly and with the glider's estimate errors both ways.
     static FlightSpread flown_eta(const CurrentField& field, const MissionPlanFile& plan, const ReplanResult& result,
                                   PlanePoint fix, double now, PlanePoint target, PlanePoint estimate_m_s);
+    // No route toward `target` is flown there by the glider's own steering
+    // (`result` holds the ideal one, `first_try`): the target itself as the
+    // list, then the route or the target with the list switching wider, then
+    // the target approached from upstream; the first that arrives is taken.
+    void fly_fallback_lists(const CurrentField& corrected, const MissionPlanFile& plan, PlanePoint fix, double now,
+                            PlanePoint target, double target_planned_utc_s, PlanePoint measured, const ReplanResult& first_try,
+                            const FlightSpread& first_spread, ReplanResult& result, FlightSpread& result_spread) const;
+    // The list being flown (`current`, if any) is kept unless `result` flies
+    // better with the estimate errors too, its latest arrival earlier by the
+    // margin; or when neither flies to the target (status kept).
+    static void keep_current_unless_beaten(const CurrentField& corrected, const MissionPlanFile& plan,
+                                           const CurrentGotoList* current, PlanePoint fix, double now, PlanePoint target,
+                                           double target_planned_utc_s, bool final_target, PlanePoint measured,
+                                           const FlightSpread& result_spread, ReplanResult& result);
     // `current`, from its first waypoint not yet passed, flown on from the
     // fix to `target` (the mission's last when `final_target`) by the
     // vehicle model, exactly and with the errors.

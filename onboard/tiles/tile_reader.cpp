@@ -134,24 +134,8 @@ TileError decode_block_steps(const TileHeader& header, const std::uint8_t* valid
     return {};
 }
 
-}  // namespace
-
-TileError parse_tile_header(const std::uint8_t* bytes, std::size_t size_bytes, TileHeader& header) {
-    if (bytes == nullptr || size_bytes < kHeaderSizeBytes) return fail(Status::tile_truncated, TileSection::header);
-    for (std::size_t i = 0; i < sizeof kMagic; ++i) {
-        if (bytes[offset::magic + i] != kMagic[i]) return fail(Status::tile_bad_magic, TileSection::header);
-    }
-    header.format_version = le::load_u16(bytes + offset::format_version);
-    if (header.format_version != kFormatVersion && header.format_version != kBudgetedFormatVersion) {
-        return fail(Status::tile_unsupported_version, TileSection::header);
-    }
-    if (crc32(bytes, kHeaderCrcOffset) != le::load_u32(bytes + offset::header_crc)) {
-        return fail(Status::tile_crc_mismatch, TileSection::header);
-    }
-    if (le::load_u16(bytes + offset::header_size) != kHeaderSizeBytes || le::load_u32(bytes + offset::flags) != 0u) {
-        return fail(Status::tile_inconsistent_sizes, TileSection::header);
-    }
-
+// The header's fields, little-endian at their offsets; returns the projection kind as stored.
+std::uint32_t load_header_fields(const std::uint8_t* bytes, TileHeader& header) {
     header.nx = le::load_u32(bytes + offset::nx);
     header.ny = le::load_u32(bytes + offset::ny);
     header.nz = le::load_u16(bytes + offset::nz);
@@ -160,7 +144,6 @@ TileError parse_tile_header(const std::uint8_t* bytes, std::size_t size_bytes, T
     header.origin_x_m = le::load_f64(bytes + offset::origin_x_m);
     header.origin_y_m = le::load_f64(bytes + offset::origin_y_m);
     header.spacing_m = le::load_f64(bytes + offset::spacing_m);
-    const std::uint32_t kind = le::load_u32(bytes + offset::projection_kind);
     header.projection_lat0_deg = le::load_f64(bytes + offset::projection_lat0_deg);
     header.projection_lon0_deg = le::load_f64(bytes + offset::projection_lon0_deg);
     header.ellipsoid_a_m = le::load_f64(bytes + offset::ellipsoid_a_m);
@@ -185,6 +168,11 @@ TileError parse_tile_header(const std::uint8_t* bytes, std::size_t size_bytes, T
         header.source_label[i] = (c >= 0x20 && c < 0x7F) ? static_cast<char>(c) : '\0';
     }
     header.source_label[kSourceLabelBytes] = '\0';
+    return le::load_u32(bytes + offset::projection_kind);
+}
+
+// A budgeted (version 2) header's basis fields, or a version 1 header's reserved bytes (zero).
+TileError check_basis_fields(const std::uint8_t* bytes, TileHeader& header) {
     if (header.budgeted()) {
         header.basis_offset = le::load_u32(bytes + offset::basis_offset);
         header.basis_size = le::load_u32(bytes + offset::basis_size);
@@ -211,20 +199,12 @@ TileError parse_tile_header(const std::uint8_t* bytes, std::size_t size_bytes, T
             if (bytes[i] != 0) return fail(Status::tile_inconsistent_sizes, TileSection::header);
         }
     }
+    return {};
+}
 
-    const bool grid_ok = header.nx >= 1 && header.nx <= kMaxCellsPerAxis && header.ny >= 1 &&
-                         header.ny <= kMaxCellsPerAxis && header.nz >= 1 && header.nz <= kMaxDepthLevels &&
-                         header.nt >= 1 && header.block_cells >= 1 && header.block_cells <= kMaxBlockCells;
-    const bool geometry_ok = std::isfinite(header.origin_x_m) && std::isfinite(header.origin_y_m) &&
-                             finite_positive(header.spacing_m) && kind == static_cast<std::uint32_t>(
-                                                                             ProjectionKind::transverse_mercator) &&
-                             std::fabs(header.projection_lat0_deg) <= 89.0 &&
-                             std::fabs(header.projection_lon0_deg) <= 180.0 && finite_positive(header.ellipsoid_a_m) &&
-                             std::isfinite(header.ellipsoid_inv_f) && header.ellipsoid_inv_f > 1.0 &&
-                             finite_positive(header.projection_k0) && finite_positive(header.velocity_step_m_s);
-    if (!grid_ok || !geometry_ok) return fail(Status::tile_inconsistent_sizes, TileSection::header);
-    header.projection_kind = ProjectionKind::transverse_mercator;
-
+// The sections' sizes against the grid, and each inside the declared file,
+// which must be what was given (a shorter one is named by the first section it cuts).
+TileError check_header_sections(std::size_t size_bytes, const TileHeader& header) {
     const std::uint64_t cells = header.cell_count();
     if (header.axes_size != header.nt * 8u + header.nz * 4u) return fail(Status::tile_inconsistent_sizes, TileSection::axes);
     // Run-length pairs: at least one, at most one per cell, each 2..6 bytes.
@@ -259,6 +239,42 @@ TileError parse_tile_header(const std::uint8_t* bytes, std::size_t size_bytes, T
     }
     if (size_bytes > header.file_size) return fail(Status::tile_inconsistent_sizes, TileSection::header);
     return {};
+}
+
+}  // namespace
+
+TileError parse_tile_header(const std::uint8_t* bytes, std::size_t size_bytes, TileHeader& header) {
+    if (bytes == nullptr || size_bytes < kHeaderSizeBytes) return fail(Status::tile_truncated, TileSection::header);
+    for (std::size_t i = 0; i < sizeof kMagic; ++i) {
+        if (bytes[offset::magic + i] != kMagic[i]) return fail(Status::tile_bad_magic, TileSection::header);
+    }
+    header.format_version = le::load_u16(bytes + offset::format_version);
+    if (header.format_version != kFormatVersion && header.format_version != kBudgetedFormatVersion) {
+        return fail(Status::tile_unsupported_version, TileSection::header);
+    }
+    if (crc32(bytes, kHeaderCrcOffset) != le::load_u32(bytes + offset::header_crc)) {
+        return fail(Status::tile_crc_mismatch, TileSection::header);
+    }
+    if (le::load_u16(bytes + offset::header_size) != kHeaderSizeBytes || le::load_u32(bytes + offset::flags) != 0u) {
+        return fail(Status::tile_inconsistent_sizes, TileSection::header);
+    }
+
+    const std::uint32_t kind = load_header_fields(bytes, header);
+    if (const TileError basis = check_basis_fields(bytes, header); !basis.ok()) return basis;
+    const bool grid_ok = header.nx >= 1 && header.nx <= kMaxCellsPerAxis && header.ny >= 1 &&
+                         header.ny <= kMaxCellsPerAxis && header.nz >= 1 && header.nz <= kMaxDepthLevels &&
+                         header.nt >= 1 && header.block_cells >= 1 && header.block_cells <= kMaxBlockCells;
+    const bool geometry_ok = std::isfinite(header.origin_x_m) && std::isfinite(header.origin_y_m) &&
+                             finite_positive(header.spacing_m) && kind == static_cast<std::uint32_t>(
+                                                                             ProjectionKind::transverse_mercator) &&
+                             std::fabs(header.projection_lat0_deg) <= 89.0 &&
+                             std::fabs(header.projection_lon0_deg) <= 180.0 && finite_positive(header.ellipsoid_a_m) &&
+                             std::isfinite(header.ellipsoid_inv_f) && header.ellipsoid_inv_f > 1.0 &&
+                             finite_positive(header.projection_k0) && finite_positive(header.velocity_step_m_s);
+    if (!grid_ok || !geometry_ok) return fail(Status::tile_inconsistent_sizes, TileSection::header);
+    header.projection_kind = ProjectionKind::transverse_mercator;
+
+    return check_header_sections(size_bytes, header);
 }
 
 TileWindow whole_tile_window(const TileHeader& header) {
