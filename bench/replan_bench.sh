@@ -47,17 +47,7 @@ done
 # DACs carry the harness's DAC errors) become the history; the same 50 km
 # replan from there, with no correction and with the estimate over that
 # history; callgrind instruction counts and their ratio.
-cat >"$work/replan_mission.toml" <<TOML
-[mission]
-start = [48.05, -51.55]
-goal = [48.25, -51.337]
-depart = "2024-01-01T00:00:00Z"
-[glider]
-speed_m_s = 0.3
-surface_interval_h = 2.0
-[dive]
-max_depth_m = 150.0
-TOML
+cp bench/missions/replan_50km_history.toml "$work/replan_mission.toml"
 build/native/host/glidepath sim --forecast "$work/replan.tile" --mission "$work/replan_mission.toml" --out "$work/replan_sim" >/dev/null
 /usr/bin/python3 - "$work/replan_sim/surfacings.csv" "$work/replan_history" "$work/replan_state_day.txt" <<'PY'
 import csv, sys, datetime

@@ -10,16 +10,7 @@ work=$1
 build/native/fixtures/generator/glidepath-fixture --flow tidal_jet --speed 0.35 --hours 336 --step-hours 3 --out "$work/sim_forecast.nc"
 build/native/fixtures/generator/glidepath-fixture --flow tidal_jet --speed 0.35 --hours 336 --step-hours 3 --shift-hours 3 \
   --scale 1.3 --eddy 0.5,0.45,0.25 --eddy-radius-km 20 --out "$work/sim_truth.nc"
-cat >"$work/sim.toml" <<TOML
-[mission]
-start = [48.60, -49.90]
-goal = [47.90, -52.20]
-depart = "2024-01-01T00:00:00Z"
-[glider]
-speed_m_s = 0.25
-[tiles]
-depth_max_m = 200.0
-TOML
+cp bench/missions/sim_tidal_10day.toml "$work/sim.toml"
 # The forecasts become tiles first (what a glider carries; timed apart),
 # then the simulation runs on the tiles.
 start=$(date +%s.%N)
