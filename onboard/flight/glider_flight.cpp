@@ -55,6 +55,121 @@ struct Glider {
     PlanePoint estimate_m_s;        // the last dive's average: what it steers by
 };
 
+// What a surfacing takes, fixed for the flight: its steps, and the step
+// at which the fix is taken (the drift before it counted in the DAC).
+struct SurfacingSteps {
+    double dt_s = 10.0;
+    long steps = 0, before_fix = 0;
+};
+
+// At the surface: the dive's average becomes the estimate, then the glider
+// drifts with the surface current while it is up. The DAC: (fix -
+// dead-reckoned position) over the time under water, with the part of the
+// drift before the fix in it. The surfacing is recorded in `trace` if given.
+void surface_glider(const CurrentField& field, const SurfacingSteps& surfacing, Glider& g, FlightPrediction& out,
+                    SurfacingTrace* trace) {
+    const double dt = surfacing.dt_s;
+    const double under_s = g.t_utc_s - g.dive_start_utc_s;
+    const auto take_fix = [&]() {
+        if (!(under_s > 60.0)) return;
+        g.estimate_m_s = PlanePoint{(g.position.x_m - g.dive_start.x_m - g.water_track_m.x_m) / under_s,
+                                    (g.position.y_m - g.dive_start.y_m - g.water_track_m.y_m) / under_s};
+    };
+    ++out.surfacings;
+    if (trace != nullptr && trace->count < trace->capacity) {
+        trace->surfaced_at[trace->count] = g.position;
+        trace->surfaced_utc_s[trace->count] = g.t_utc_s;
+        ++trace->count;
+    }
+    // As many steps as the harness takes for the same time (s = 0, dt, ... < surface_time_s).
+    for (long step = 0; step < surfacing.steps; ++step) {
+        if (step == surfacing.before_fix) take_fix();
+        const CurrentSample c = field.sample(g.position.x_m, g.position.y_m, 0.0, g.t_utc_s);
+        if (has_current(c.status)) {
+            g.position.x_m += c.u_m_s * dt;
+            g.position.y_m += c.v_m_s * dt;
+            out.track_length_m += std::hypot(c.u_m_s, c.v_m_s) * dt;
+        }
+        g.t_utc_s += dt;
+    }
+    if (surfacing.before_fix >= surfacing.steps) take_fix();
+    g.water_track_m = PlanePoint{};
+    g.dive_start = g.position;
+    g.believed = g.position;  // the GPS fix
+    g.dive_start_utc_s = g.t_utc_s;
+    g.depth_m = 0.0;
+    g.descending = true;
+}
+
+// The watch on progress (VehicleModel::held_window_s): the target and its
+// distance when the window began; held when a whole window made good less
+// than kHeldProgressFraction of what the glider's speed covers in it.
+struct ProgressWatch {
+    double start_utc_s = 0.0, start_distance_m = -1.0;
+    std::size_t list = 0, waypoint = 0;
+
+    // True when held; a new target or a window that made progress starts the next window.
+    bool held(double t_utc_s, double to_target_m, std::size_t at_list, std::size_t at_waypoint, const VehicleModel& vehicle) {
+        if (start_distance_m < 0.0 || at_list != list || at_waypoint != waypoint) {
+            start_utc_s = t_utc_s;
+            start_distance_m = to_target_m;
+            list = at_list;
+            waypoint = at_waypoint;
+        } else if (t_utc_s - start_utc_s >= vehicle.held_window_s) {
+            const double covered_m = vehicle.speed_m_s * (t_utc_s - start_utc_s);
+            if (start_distance_m - to_target_m < kHeldProgressFraction * covered_m) return true;
+            start_utc_s = t_utc_s;
+            start_distance_m = to_target_m;
+        }
+        return false;
+    }
+};
+
+// One step under water toward `target` between `climb_to_m` and `dive_to_m`
+// (the saw-tooth, above the seabed): steered by the current triangle with
+// the estimate, flown on the compass heading (turned by its bias), dead-
+// reckoned at the believed speed. False, with out.end set, where the glider
+// meets no current (land, or outside the forecast).
+bool fly_step(const CurrentField& field, const VehicleModel& vehicle, double dt, double bias_cos, double bias_sin,
+              double believed_speed_m_s, PlanePoint target, double climb_to_m, double dive_to_m, Glider& g,
+              FlightPrediction& out) {
+    const PlanePoint to_target{target.x_m - g.believed.x_m, target.y_m - g.believed.y_m};
+    const PlanePoint steer_by = vehicle.current_correction ? g.estimate_m_s : PlanePoint{};
+    const PlanePoint heading = triangle_heading(to_target, vehicle.speed_m_s, steer_by);
+    g.depth_m += (g.descending ? 1.0 : -1.0) * vehicle.vertical_speed_m_s * dt;
+    const double bottom_m = std::fmin(dive_to_m, field.seabed_depth_m(g.position.x_m, g.position.y_m) - vehicle.altitude_margin_m);
+    if (g.descending && g.depth_m >= bottom_m) g.descending = false;
+    if (!g.descending && g.depth_m <= climb_to_m) g.descending = true;
+    if (g.depth_m < 0.0) g.depth_m = 0.0;
+    CurrentSample c = field.sample(g.position.x_m, g.position.y_m, g.depth_m, g.t_utc_s);
+    if (c.status == SampleStatus::below_seabed) {
+        // The seabed rose under it: its altimeter turns it up above the bottom.
+        g.depth_m = std::fmax(0.0, field.seabed_depth_m(g.position.x_m, g.position.y_m) - vehicle.altitude_margin_m);
+        g.descending = false;
+        c = field.sample(g.position.x_m, g.position.y_m, g.depth_m, g.t_utc_s);
+    }
+    if (!has_current(c.status)) {
+        out.end = c.status == SampleStatus::outside_region ? FlightEnd::left_forecast : FlightEnd::aground;
+        out.final_position = g.position;
+        return false;
+    }
+    // It flies the heading its compass gives (turned by the bias) and
+    // dead-reckons the one it meant at the speed it believes, plus the
+    // estimate where it navigates by it.
+    const PlanePoint flown{bias_cos * heading.x_m - bias_sin * heading.y_m, bias_sin * heading.x_m + bias_cos * heading.y_m};
+    const double vx = vehicle.speed_m_s * flown.x_m + c.u_m_s, vy = vehicle.speed_m_s * flown.y_m + c.v_m_s;
+    g.position.x_m += vx * dt;
+    g.position.y_m += vy * dt;
+    g.water_track_m.x_m += believed_speed_m_s * heading.x_m * dt;
+    g.water_track_m.y_m += believed_speed_m_s * heading.y_m * dt;
+    g.believed.x_m += (believed_speed_m_s * heading.x_m + steer_by.x_m) * dt;
+    g.believed.y_m += (believed_speed_m_s * heading.y_m + steer_by.y_m) * dt;
+    out.track_length_m += std::sqrt(vx * vx + vy * vy) * dt;
+    out.under_way_s += dt;
+    g.t_utc_s += dt;
+    return true;
+}
+
 }  // namespace
 
 FlightPrediction predict_flight(const CurrentField& field, const VehicleModel& vehicle, PlanePoint start,
@@ -79,61 +194,29 @@ FlightPrediction predict_flight(const CurrentField& field, const VehicleModel& v
     g.estimate_m_s = vehicle.initial_estimate_m_s;
     const double dt = vehicle.step_s > 0.0 ? vehicle.step_s : 10.0;
     std::size_t list = 0, waypoint = 0, passed_index = 0;
-
-    // At the surface: the dive's average becomes the estimate, then the
-    // glider drifts with the surface current while it is up.
-    // The DAC: (fix - dead-reckoned position) over the time under water,
-    // with the part of the drift before the fix in it.
-    const long surface_steps = static_cast<long>(std::ceil(vehicle.surface_time_s / dt));
+    SurfacingSteps surfacing;
+    surfacing.dt_s = dt;
+    surfacing.steps = static_cast<long>(std::ceil(vehicle.surface_time_s / dt));
+    surfacing.before_fix = static_cast<long>(std::ceil(vehicle.surface_drift_in_dac_fraction * vehicle.surface_time_s / dt));
     // Its compass error and the speed its dead reckoning assumes, fixed for the flight.
     const double bias_cos = std::cos(vehicle.compass_bias_rad), bias_sin = std::sin(vehicle.compass_bias_rad);
     const double believed_speed_m_s = vehicle.speed_m_s * (1.0 + vehicle.dr_speed_error_fraction);
-    const long steps_before_fix = static_cast<long>(std::ceil(vehicle.surface_drift_in_dac_fraction * vehicle.surface_time_s / dt));
-    const auto surface = [&]() {
-        const double under_s = g.t_utc_s - g.dive_start_utc_s;
-        const auto take_fix = [&]() {
-            if (!(under_s > 60.0)) return;
-            g.estimate_m_s = PlanePoint{(g.position.x_m - g.dive_start.x_m - g.water_track_m.x_m) / under_s,
-                                        (g.position.y_m - g.dive_start.y_m - g.water_track_m.y_m) / under_s};
-        };
-        ++out.surfacings;
-        if (surfacings != nullptr && surfacings->count < surfacings->capacity) {
-            surfacings->surfaced_at[surfacings->count] = g.position;
-            surfacings->surfaced_utc_s[surfacings->count] = g.t_utc_s;
-            ++surfacings->count;
-        }
-        // As many steps as the harness takes for the same time (s = 0, dt, ... < surface_time_s).
-        for (long step = 0; step < surface_steps; ++step) {
-            if (step == steps_before_fix) take_fix();
-            const CurrentSample c = field.sample(g.position.x_m, g.position.y_m, 0.0, g.t_utc_s);
-            if (has_current(c.status)) {
-                g.position.x_m += c.u_m_s * dt;
-                g.position.y_m += c.v_m_s * dt;
-                out.track_length_m += std::hypot(c.u_m_s, c.v_m_s) * dt;
-            }
-            g.t_utc_s += dt;
-        }
-        if (steps_before_fix >= surface_steps) take_fix();
-        g.water_track_m = PlanePoint{};
-        g.dive_start = g.position;
-        g.believed = g.position;  // the GPS fix
-        g.dive_start_utc_s = g.t_utc_s;
-        g.depth_m = 0.0;
-        g.descending = true;
+    const auto passed = [&](std::size_t index) {
+        if (passed_utc_s != nullptr) passed_utc_s[index] = g.t_utc_s;
+        if (passed_at != nullptr) passed_at[index] = g.position;
+    };
+    const auto end = [&](FlightEnd how) {
+        out.end = how;
+        if (how == FlightEnd::arrived) out.arrival_utc_s = g.t_utc_s;
+        out.final_position = g.position;
+        return out;
     };
 
     const double goal_radius_m = vehicle.goal_radius_m > 0.0 ? vehicle.goal_radius_m : vehicle.waypoint_radius_m;
-    // The watch on progress (held_window_s): the target and its distance
-    // when the window began.
-    double window_start_utc_s = depart_utc_s, window_start_distance_m = -1.0;
-    std::size_t window_list = 0, window_waypoint = 0;
+    ProgressWatch watch;
+    watch.start_utc_s = depart_utc_s;
     while (g.t_utc_s - depart_utc_s < max_duration_s) {
-        if (distance(g.position, goal) <= goal_radius_m) {
-            out.end = FlightEnd::arrived;
-            out.arrival_utc_s = g.t_utc_s;
-            out.final_position = g.position;
-            return out;
-        }
+        if (distance(g.position, goal) <= goal_radius_m) return end(FlightEnd::arrived);
         const bool in_lists = list < list_count;
         const PlanePoint target = in_lists ? lists[list].waypoints[waypoint] : goal;
         // Underwater it knows only its dead-reckoned position: it switches
@@ -145,90 +228,35 @@ FlightPrediction predict_flight(const CurrentField& field, const VehicleModel& v
             // and it counts as arrived if it truly is within twice the radius.
             const bool at_goal = distance(target, goal) <= 1.0 && (!in_lists || (list + 1 == list_count && waypoint + 1 == lists[list].count));
             if (at_goal && distance(g.position, goal) <= kGoalReachedByReckoningFactor * goal_radius_m) {
-                if (in_lists && passed_utc_s != nullptr) passed_utc_s[passed_index] = g.t_utc_s;
-                if (in_lists && passed_at != nullptr) passed_at[passed_index] = g.position;
-                out.end = FlightEnd::arrived;
-                out.arrival_utc_s = g.t_utc_s;
-                out.final_position = g.position;
-                return out;
+                if (in_lists) passed(passed_index);
+                return end(FlightEnd::arrived);
             }
             if (!in_lists) {
-                surface();  // thinks it is at the goal and is not: a fix, then on toward it
+                surface_glider(field, surfacing, g, out, surfacings);  // thinks it is at the goal and is not: a fix, then on toward it
                 continue;
             }
-            if (passed_utc_s != nullptr) passed_utc_s[passed_index] = g.t_utc_s;
-            if (passed_at != nullptr) passed_at[passed_index] = g.position;
+            passed(passed_index);
             ++passed_index;
             if (++waypoint >= lists[list].count) {
                 ++list;
                 waypoint = 0;
-                surface();
+                surface_glider(field, surfacing, g, out, surfacings);
             }
             continue;
         }
         if (g.t_utc_s - g.dive_start_utc_s >= vehicle.surface_interval_s) {
-            surface();
+            surface_glider(field, surfacing, g, out, surfacings);
             continue;
         }
-        if (vehicle.held_window_s > 0.0) {
-            const double to_target_m = distance(g.position, target);
-            if (window_start_distance_m < 0.0 || list != window_list || waypoint != window_waypoint) {
-                window_start_utc_s = g.t_utc_s;
-                window_start_distance_m = to_target_m;
-                window_list = list;
-                window_waypoint = waypoint;
-            } else if (g.t_utc_s - window_start_utc_s >= vehicle.held_window_s) {
-                const double covered_m = vehicle.speed_m_s * (g.t_utc_s - window_start_utc_s);
-                if (window_start_distance_m - to_target_m < kHeldProgressFraction * covered_m) {
-                    out.end = FlightEnd::held;
-                    out.final_position = g.position;
-                    return out;
-                }
-                window_start_utc_s = g.t_utc_s;
-                window_start_distance_m = to_target_m;
-            }
+        if (vehicle.held_window_s > 0.0 && watch.held(g.t_utc_s, distance(g.position, target), list, waypoint, vehicle)) {
+            return end(FlightEnd::held);
         }
-        const PlanePoint to_target{target.x_m - g.believed.x_m, target.y_m - g.believed.y_m};
-        const PlanePoint steer_by = vehicle.current_correction ? g.estimate_m_s : PlanePoint{};
-        const PlanePoint heading = triangle_heading(to_target, vehicle.speed_m_s, steer_by);
         // The saw-tooth between the list's depths, above the seabed.
         const double climb_to_m = in_lists ? lists[list].climb_to_m : 0.0;  // toward the goal: from the surface
         const double dive_to_m = in_lists ? lists[list].dive_to_m : (list_count ? lists[list_count - 1].dive_to_m : 100.0);
-        g.depth_m += (g.descending ? 1.0 : -1.0) * vehicle.vertical_speed_m_s * dt;
-        const double bottom_m = std::fmin(dive_to_m, field.seabed_depth_m(g.position.x_m, g.position.y_m) - vehicle.altitude_margin_m);
-        if (g.descending && g.depth_m >= bottom_m) g.descending = false;
-        if (!g.descending && g.depth_m <= climb_to_m) g.descending = true;
-        if (g.depth_m < 0.0) g.depth_m = 0.0;
-        CurrentSample c = field.sample(g.position.x_m, g.position.y_m, g.depth_m, g.t_utc_s);
-        if (c.status == SampleStatus::below_seabed) {
-            // The seabed rose under it: its altimeter turns it up above the bottom.
-            g.depth_m = std::fmax(0.0, field.seabed_depth_m(g.position.x_m, g.position.y_m) - vehicle.altitude_margin_m);
-            g.descending = false;
-            c = field.sample(g.position.x_m, g.position.y_m, g.depth_m, g.t_utc_s);
-        }
-        if (!has_current(c.status)) {
-            out.end = c.status == SampleStatus::outside_region ? FlightEnd::left_forecast : FlightEnd::aground;
-            out.final_position = g.position;
-            return out;
-        }
-        // It flies the heading its compass gives (turned by the bias) and
-        // dead-reckons the one it meant at the speed it believes, plus the
-        // estimate where it navigates by it.
-        const PlanePoint flown{bias_cos * heading.x_m - bias_sin * heading.y_m, bias_sin * heading.x_m + bias_cos * heading.y_m};
-        const double vx = vehicle.speed_m_s * flown.x_m + c.u_m_s, vy = vehicle.speed_m_s * flown.y_m + c.v_m_s;
-        g.position.x_m += vx * dt;
-        g.position.y_m += vy * dt;
-        g.water_track_m.x_m += believed_speed_m_s * heading.x_m * dt;
-        g.water_track_m.y_m += believed_speed_m_s * heading.y_m * dt;
-        g.believed.x_m += (believed_speed_m_s * heading.x_m + steer_by.x_m) * dt;
-        g.believed.y_m += (believed_speed_m_s * heading.y_m + steer_by.y_m) * dt;
-        out.track_length_m += std::sqrt(vx * vx + vy * vy) * dt;
-        out.under_way_s += dt;
-        g.t_utc_s += dt;
+        if (!fly_step(field, vehicle, dt, bias_cos, bias_sin, believed_speed_m_s, target, climb_to_m, dive_to_m, g, out)) return out;
     }
-    out.end = FlightEnd::out_of_time;
-    out.final_position = g.position;
-    return out;
+    return end(FlightEnd::out_of_time);
 }
 
 FlightSpread predict_flight_spread(const CurrentField& field, const VehicleModel& vehicle, const EstimateErrors& errors,
