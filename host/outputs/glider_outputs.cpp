@@ -328,6 +328,19 @@ std::string check_json(const GliderCheck& check, const GliderMeasures& measures)
                           {"hindsight_across_bias_m", number(fit.hindsight_across_bias_m)},
                           {"forward_along_rms_fraction", number(fit.forward_along_rms_fraction)},
                           {"forward_across_rms_fraction", number(fit.forward_across_rms_fraction)}};
+    // Each replayed dive's misses, to find the ones behind a percentile.
+    nlohmann::json per_dive = nlohmann::json::array();
+    for (const DiveReplay& r : check.dives) {
+        const auto miss = [](const SurfacingMiss& m) {
+            return nlohmann::json{{"distance_m", number(m.distance_m)}, {"along_m", number(m.along_m)}, {"across_m", number(m.across_m)}};
+        };
+        per_dive.push_back({{"dive", r.dive},
+                            {"forward", miss(r.forward)},
+                            {"hindsight", miss(r.hindsight)},
+                            {"estimated", miss(r.estimated)},
+                            {"glider_dead_reckoning_m", number(r.dead_reckoning_miss_m)}});
+    }
+    out["per_dive"] = per_dive;
     out["dac_formula_rms_m_s"] = number(measures.dac_formula_rms_m_s);
     out["dac_formula_rotation_deg"] = number(measures.dac_rotation_deg);
     out["dac_formula_rotated_rms_m_s"] = number(measures.dac_formula_rotated_rms_m_s);

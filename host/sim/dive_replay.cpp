@@ -20,7 +20,7 @@ using slocum::Dive;
 bool known(double v) { return v == v; }
 
 constexpr double kWgs84A = 6378137.0, kWgs84InvF = 298.257223563;
-constexpr double kDefaultSwitchM = 1000.0;  // when no dive of the deployment switched waypoints
+constexpr double kDefaultSwitchM = 1000.0;  // when no dive of the deployment switched waypoints (or under 1 m)
 constexpr double kReplayStepS = 10.0;
 constexpr std::size_t kMinDivesForErrorModel = 10;  // fewer replayed dives: no fit (the defaults stay)
 
@@ -174,7 +174,7 @@ GliderCheck check_glider(const Deployment& deployment) {
         for (const slocum::CommandedWaypoint& w : d.waypoints) switches.push_back(w.distance_at_switch_m);
     }
     const double median_switch = percentile(switches, 0.5);
-    const double switch_radius_m = known(median_switch) && median_switch > 10.0 ? median_switch : kDefaultSwitchM;
+    const double switch_radius_m = known(median_switch) && median_switch > 1.0 ? median_switch : kDefaultSwitchM;
     DacHistory before;
     double squared_estimator = 0, squared_persistence = 0, squared_mean = 0, sum_east = 0, sum_north = 0;
     std::size_t dacs = 0;

@@ -95,4 +95,12 @@ TEST_CASE("the estimate errors fitted to modena's hindsight misses: small, and n
     const GliderCheck osu = check_glider(test::glider_deployment("osu684-2025-philippine-sea/dbd_files", "osu684-2025-philippine-sea/dbd_files/cache"));
     CHECK(osu.dives.size() == 8);
     CHECK(osu.error_model.dives == 0);
+    // osu684 switches waypoints within 9 m (m_dist_to_wpt): its first dive
+    // flies 1 km to its first waypoint and turns back. The replay switches
+    // at the deployment's own distance, so it does too (at 1 km it turned at
+    // once and missed by 2.9 km).
+    REQUIRE(osu.dives.front().dive == 1);
+    MESSAGE("osu684 dive 1: hindsight " << osu.dives.front().hindsight_miss_m << " m, forward " << osu.dives.front().forward_miss_m);
+    CHECK(osu.dives.front().hindsight_miss_m < 1000.0);
+    CHECK(osu.dives.front().forward_miss_m < 1500.0);
 }
