@@ -176,6 +176,8 @@ public:
                                      std::size_t max_waypoints, double extra_time_s);
 
 private:
+    // One plan()'s forward search (planner.cpp).
+    struct ForwardSearch;
     // The path ending at vertex `last`, written into waypoints; `result` with
     // the count, arrival and length filled in (or capacity_exceeded).
     PlanResult write_path(const PlanningSpace& space, std::uint32_t last, PlanWaypoint* waypoints,
