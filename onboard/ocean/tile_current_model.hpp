@@ -41,7 +41,7 @@ struct DirectionalExtremes {
     static constexpr int kHalf = kBoundDirections / 2;
     const double* cos_k;
     const double* sin_k;
-    double most[kHalf], least[kHalf];
+    double most[kHalf] = {}, least[kHalf] = {};
     double max_squared = 0.0;
     bool water = false;
 
