@@ -4,12 +4,11 @@
 //
 // Error model: the truth is the forecast with its features displaced by s,
 // stronger or weaker by A, late by `lag` (a tide late, or early if
-// negative; within half an M2 period), plus a uniform bias b:
-//   truth(x, t) ~ b + A F(x - s, t - lag).
-// and a tide the forecast lacks, T(t): M2 and K1 harmonics (cosine and sine
-// per plane axis), as Merckelbach et al. 2016 fit a DAC series; each is fitted
+// negative; within half an M2 period), plus a uniform bias b and a tide the
+// forecast lacks, T(t): M2 and K1 harmonics (a cosine and a sine amplitude
+// per plane axis), as Merckelbach et al. 2016 fit a DAC series, each fitted
 // only once the dives used span half its period (before that its terms stay
-// at the prior's zero):
+// at the prior's zero; their prior spread is tide_sigma_m_s):
 //   truth(x, t) ~ b + T(t) + A F(x - s, t - lag).
 // The fourteen parameters (b, A, lag, s, T) are fitted by Gauss-Newton
 // (maximum a posteriori, a prior of no error; steps limited, so that the lag
@@ -23,7 +22,8 @@
 // the model cannot explain (an eddy the forecast lacks) is left in the
 // newest dive's residual, spread around the fix as before
 // (dac_length_scale_m, dac_time_scale_s). A displacement within twice its
-// standard deviation (or under 500 m) is not applied: it is no information.
+// standard deviation (or under 500 m) is not applied: it is no information;
+// nor is a residual or a tide under 5 mm/s.
 // With no forecast (a zero field) this is the DAC series' own model: a
 // fading mean, the tides and the newest residual (docs/glider-data.md).
 #pragma once
