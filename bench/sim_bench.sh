@@ -22,4 +22,4 @@ start=$(date +%s.%N)
 build/native/host/glidepath sim --truth "$work/sim_truth.tile" --forecast "$work/sim_forecast.tile" --mission "$work/sim.toml" \
   --out "$work/sim_out" | tee "$work/sim_stdout.txt"
 end=$(date +%s.%N)
-echo "bench sim wall_s=$(echo "$end - $start" | bc) $(sed -n 's/^host planning.* \([0-9.]*\) s wall; flying the four scenarios \([0-9.]*\) s wall/host_planning_s=\1 scenarios_s=\2/p' "$work/sim_stdout.txt") $(sed -n 's/^glider integration \([0-9.]*\) s, onboard replanning \([0-9.]*\) s.*/integration_s=\1 replanning_s=\2/p' "$work/sim_stdout.txt")"
+echo "bench sim wall_s=$(echo "$end - $start" | bc) $(sed -n 's/^host planning.* \([0-9.]*\) s wall; flying the four scenarios \([0-9.]*\) s wall.*/host_planning_s=\1 scenarios_s=\2/p' "$work/sim_stdout.txt") $(sed -n 's/^glider integration \([0-9.]*\) s, onboard replanning \([0-9.]*\) s.*/integration_s=\1 replanning_s=\2/p' "$work/sim_stdout.txt")"
