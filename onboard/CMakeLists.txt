@@ -12,6 +12,7 @@ add_library(glidepath_onboard STATIC
   base/whole_files.cpp
   tiles/tile_chunk_decoder.cpp
   tiles/tile_reader.cpp
+  tiles/tile_header_parse.cpp
   tiles/tile_update.cpp
   tiles/tile_update_application.cpp
   ocean/dive_history.cpp
@@ -25,6 +26,7 @@ add_library(glidepath_onboard STATIC
   search/lattice_stencil.cpp
   search/planner.cpp
   search/planner_goal_bound.cpp
+  search/plan_result_names.cpp
   search/planner_smoothing.cpp
   search/planning_space.cpp
   replan/commanded_displacement.cpp

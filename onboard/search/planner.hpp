@@ -178,6 +178,8 @@ public:
 private:
     // One plan()'s forward search (planner.cpp).
     struct ForwardSearch;
+    // One bound_times_to_goal() pass (planner_goal_bound.cpp).
+    struct GoalBoundPass;
     // The path ending at vertex `last`, written into waypoints; `result` with
     // the count, arrival and length filled in (or capacity_exceeded).
     PlanResult write_path(const PlanningSpace& space, std::uint32_t last, PlanWaypoint* waypoints,

@@ -6,7 +6,8 @@
 // is split by concept (base, tiles, ocean, flight, search, replan), its files
 // include only their own folder and earlier ones, with no cycle of includes;
 // onboard/ and shared/ include nothing of the host. docs/layout.md
-// describes the stages and folders.
+// describes the stages and folders. And no source file of host/ or
+// onboard/ runs past 500 lines (a newcomer reads one in a sitting).
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -41,6 +42,7 @@ struct SourceFile {
     std::string folder;                 // onboard: its concept folder (the key's first part)
     std::vector<std::string> quoted;    // #include "..." targets as written
     std::vector<std::string> angled;    // #include <...> targets
+    std::size_t line_count = 0;
 };
 
 // Every .hpp/.cpp under host/, onboard/ and shared/, keyed by the path an
@@ -61,6 +63,7 @@ std::map<std::string, SourceFile> read_tree(const fs::path& top) {
             std::string line;
             std::smatch match;
             while (std::getline(in, line)) {
+                ++file.line_count;
                 if (!std::regex_search(line, match, include_line)) continue;
                 (match[1] == "\"" ? file.quoted : file.angled).push_back(match[2]);
             }
@@ -258,4 +261,15 @@ TEST_CASE("netCDF and PROJ wrappers are not reached through later stages' header
     }
     // The bound is real: the tile builder does reach the netCDF wrapper.
     CHECK(closure("ingest/tile_builder.hpp").count("ingest/netcdf_file.hpp") == 1);
+}
+
+TEST_CASE("no source file of host/ or onboard/ is over 500 lines") {
+    const auto files = read_tree(fs::path(GLIDEPATH_SOURCE_DIR));
+    std::vector<std::string> long_files;
+    for (const auto& [key, file] : files) {
+        if (file.stage != "shared" && file.line_count > 500) long_files.push_back(key + " (" + std::to_string(file.line_count) + " lines)");
+    }
+    CHECK(files.size() > 100);
+    for (const std::string& name : long_files) MESSAGE(name);
+    CHECK(long_files.empty());
 }
