@@ -9,6 +9,7 @@ add_library(glidepath_onboard STATIC
   base/gliderdos_files.cpp
   base/text_lines.cpp
   base/transverse_mercator.cpp
+  base/glider_frame.cpp
   base/whole_files.cpp
   tiles/tile_chunk_decoder.cpp
   tiles/tile_reader.cpp

@@ -23,6 +23,7 @@ add_executable(onboard_tests
   onboard/tiles/tile_reader_test.cpp
   onboard/base/transverse_mercator_test.cpp
   onboard/base/cycle_cosine_test.cpp
+  onboard/base/glider_frame_test.cpp
   ${CMAKE_SOURCE_DIR}/fixtures/generator/analytic_flow.cpp
 )
 target_include_directories(onboard_tests PRIVATE ${GLIDEPATH_DOCTEST_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}

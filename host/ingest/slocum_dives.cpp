@@ -33,6 +33,7 @@ struct Cycle {
     double latest_wpt_lat = kUnknown, latest_wpt_lon = kUnknown;
     double latest_lat = kUnknown, latest_lon = kUnknown;  // m_lat/m_lon, dead reckoned underwater
     double latest_correction = kUnknown;
+    double latest_mag_var_rad = kUnknown;  // m_gps_mag_var
     double latest_dist_to_wpt_m = kUnknown;
     double latest_depth_m = kUnknown, latest_depth_utc_s = kUnknown;
     bool has_fix() const { return known(fix_lat_deg) && known(fix_lon_deg); }
@@ -83,6 +84,7 @@ void append_cycles(const DataFile& f, std::vector<Cycle>& cycles) {
     const std::vector<double> wpt_lat = f.column("c_wpt_lat"), wpt_lon = f.column("c_wpt_lon");
     const std::vector<double> lat = f.column("m_lat"), lon = f.column("m_lon");
     const std::vector<double> correction = f.column("u_use_current_correction");
+    const std::vector<double> mag_var = f.column("m_gps_mag_var");
     const std::vector<double> dist_to_wpt = f.column("m_dist_to_wpt");
     const bool status_known = f.find("m_gps_status") >= 0;
     // What is carried from cycle to cycle (and file to file): the latest
@@ -97,6 +99,7 @@ void append_cycles(const DataFile& f, std::vector<Cycle>& cycles) {
         carried.latest_lat = last.latest_lat;
         carried.latest_lon = last.latest_lon;
         carried.latest_correction = last.latest_correction;
+        carried.latest_mag_var_rad = last.latest_mag_var_rad;
         carried.latest_dist_to_wpt_m = last.latest_dist_to_wpt_m;
         carried.latest_depth_m = last.latest_depth_m;
         carried.latest_depth_utc_s = last.latest_depth_utc_s;
@@ -114,6 +117,7 @@ void append_cycles(const DataFile& f, std::vector<Cycle>& cycles) {
         carry(carried.latest_lat, nmea_to_degrees(lat[k]));
         carry(carried.latest_lon, nmea_to_degrees(lon[k]));
         carry(carried.latest_correction, correction[k]);
+        carry(carried.latest_mag_var_rad, mag_var[k]);
         carry(carried.latest_dist_to_wpt_m, dist_to_wpt[k]);
         if (known(depth[k])) {
             carried.latest_depth_m = depth[k];
@@ -247,6 +251,7 @@ private:
         if (!d.end.known()) {
             if (c.has_fix()) {
                 d.end = Fix{c.utc_s, c.fix_lat_deg, c.fix_lon_deg};
+                d.gps_mag_var_rad = c.latest_mag_var_rad;
                 const Cycle& dr = before != nullptr ? *before : c;
                 d.dead_reckoned = Fix{dr.utc_s, dr.latest_lat, dr.latest_lon};
                 if (known(dr.latest_lat) && known(dr.latest_lon)) {
@@ -278,6 +283,14 @@ private:
 
 }  // namespace
 
+EastNorth Dive::used_dac_east_north() const {
+    return glider_axes_to_east_north(start.lat_deg, start.lon_deg, gps_mag_var_or_zero(), dac_used_east_m_s, dac_used_north_m_s);
+}
+
+EastNorth Dive::refined_dac_east_north() const {
+    return glider_axes_to_east_north(end.lat_deg, end.lon_deg, gps_mag_var_or_zero(), dac_refined_east_m_s, dac_refined_north_m_s);
+}
+
 bool Dive::clean() const {
     return start.known() && end.known() && !mid_dive_fix && known(dac_first_east_m_s) && known(surface_utc_s) &&
            underwater_s() >= kMinUnderwaterS;
@@ -291,8 +304,9 @@ DiveRecord dive_record(const Dive& d) {
     r.start_lon_deg = d.start.lon_deg;
     r.end_lat_deg = d.end.lat_deg;
     r.end_lon_deg = d.end.lon_deg;
-    r.dac_east_m_s = d.dac_refined_east_m_s;
-    r.dac_north_m_s = d.dac_refined_north_m_s;
+    const EastNorth dac = d.refined_dac_east_north();  // (the history keeps true east/north)
+    r.dac_east_m_s = dac.east;
+    r.dac_north_m_s = dac.north;
     r.track_known = d.start.known();
     const double climb_to = known(d.yo_min_depth_m) ? d.yo_min_depth_m : d.depth_min_m;
     r.profile_known = known(climb_to) && known(d.depth_max_m);
@@ -316,7 +330,8 @@ Deployment extract_dives(const std::vector<DataFile>& files) {
     }
     static const char* const kNavigation[] = {"m_present_time", "m_gps_lat", "m_gps_lon", "m_gps_status", "m_lat", "m_lon",
                                               "m_depth", "m_water_vx", "m_water_vy", "m_dr_time", "x_dr_state",
-                                              "m_speed", "c_wpt_lat", "c_wpt_lon", "u_use_current_correction"};
+                                              "m_speed", "c_wpt_lat", "c_wpt_lon", "u_use_current_correction",
+                                              "m_gps_mag_var"};
     for (const char* sensor : kNavigation) {
         const bool carried = std::any_of(flight.begin(), flight.end(), [&](const DataFile* f) { return f->find(sensor) >= 0; });
         if (!carried) deployment.missing_sensors.emplace_back(sensor);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "base/glider_frame.hpp"
 #include "ingest/slocum_data_file.hpp"
 #include "ocean/dive_history.hpp"
 
@@ -47,10 +48,16 @@ struct Dive {
     double dr_error_m = kUnknown;          // the glider's dead-reckoning error at the end fix
     bool mid_dive_fix = false;             // a fix while x_dr_state stayed underwater (DR reset)
     double yo_min_depth_m = kUnknown;      // shallowest inflection underwater (the climb-to depth)
+    double gps_mag_var_rad = kUnknown;     // m_gps_mag_var at the end fix (the glider's axes turn by it)
 
     // A dive the vehicle model may be checked on: both fixes, the DACs, no fix in its middle.
     bool clean() const;
     double underwater_s() const { return surface_utc_s - dive_utc_s; }
+    double gps_mag_var_or_zero() const { return gps_mag_var_rad == gps_mag_var_rad ? gps_mag_var_rad : 0.0; }
+    // The DAC it used and the one it reported, as true east/north: the
+    // glider's m_water_vx/vy lie along its own axes (onboard/base/glider_frame.hpp).
+    EastNorth used_dac_east_north() const;
+    EastNorth refined_dac_east_north() const;
 };
 
 struct Deployment {

@@ -11,6 +11,7 @@
 #include "common/input_error.hpp"
 #include "common/utc_time.hpp"
 #include "glidepath/units.hpp"
+#include "ingest/proj_transform.hpp"
 #include "replan/dac_history.hpp"
 #include "replan/replan_inputs.hpp"
 
@@ -66,11 +67,16 @@ void dac_from_formula(const Dive& d, double& east_m_s, double& north_m_s) {
         d.dr_time_s <= 0) {
         return;
     }
-    const double north_m = (d.end.lat_deg - d.dead_reckoned.lat_deg) * kDegToRad * kEarthRadiusM;
-    const double east_m = (d.end.lon_deg - d.dead_reckoned.lon_deg) * kDegToRad * kEarthRadiusM *
-                          std::cos(0.5 * (d.end.lat_deg + d.dead_reckoned.lat_deg) * kDegToRad);
-    east_m_s = east_m / d.dr_time_s;
-    north_m_s = north_m / d.dr_time_s;
+    // The miss on the UTM grid of the fix's zone, turned onto the glider's
+    // axes by its GPS's magnetic variation (base/glider_frame.hpp).
+    const TransverseMercator utm(0.0, utm_central_meridian_deg(d.end.lon_deg), kWgs84SemiMajorAxisM, kWgs84InverseFlattening,
+                                 kUtmScaleFactor);
+    const PlanePoint fix = utm.forward(GeoPoint{d.end.lat_deg, d.end.lon_deg});
+    const PlanePoint reckoned = utm.forward(GeoPoint{d.dead_reckoned.lat_deg, d.dead_reckoned.lon_deg});
+    const double turn_rad = -d.gps_mag_var_or_zero();
+    const double grid_x_m_s = (fix.x_m - reckoned.x_m) / d.dr_time_s, grid_y_m_s = (fix.y_m - reckoned.y_m) / d.dr_time_s;
+    east_m_s = std::cos(turn_rad) * grid_x_m_s - std::sin(turn_rad) * grid_y_m_s;
+    north_m_s = std::sin(turn_rad) * grid_x_m_s + std::cos(turn_rad) * grid_y_m_s;
     // With current correction on, the dead reckoning already drifted with the
     // DAC it used: the new DAC is that one plus what it still missed.
     if (d.current_correction == 1.0) {
@@ -83,12 +89,32 @@ void dac_from_formula(const Dive& d, double& east_m_s, double& north_m_s) {
     }
 }
 
+namespace {
+
+// The same miss as true east/north on the fix's tangent plane (what the
+// files' DACs were taken for before the glider's axes were found).
+void dac_from_tangent_formula(const Dive& d, double& east_m_s, double& north_m_s) {
+    east_m_s = north_m_s = slocum::kUnknown;
+    if (!d.end.known() || !known(d.dead_reckoned.lat_deg) || !known(d.dead_reckoned.lon_deg) || !known(d.dr_time_s) ||
+        d.dr_time_s <= 0 || (d.current_correction == 1.0 && !known(d.dac_used_east_m_s))) {
+        return;
+    }
+    const double north_m = (d.end.lat_deg - d.dead_reckoned.lat_deg) * kDegToRad * kEarthRadiusM;
+    const double east_m = (d.end.lon_deg - d.dead_reckoned.lon_deg) * kDegToRad * kEarthRadiusM *
+                          std::cos(0.5 * (d.end.lat_deg + d.dead_reckoned.lat_deg) * kDegToRad);
+    const bool correcting = d.current_correction == 1.0;
+    east_m_s = east_m / d.dr_time_s + (correcting ? d.dac_used_east_m_s : 0.0);
+    north_m_s = north_m / d.dr_time_s + (correcting ? d.dac_used_north_m_s : 0.0);
+}
+
+}  // namespace
+
 GliderMeasures measure_glider(const Deployment& deployment) {
     GliderMeasures m;
     m.dives = deployment.dives.size();
     std::vector<double> speed, underwater, surface, drift, switching, dr_error;
     std::map<double, std::size_t> correction;
-    double squared = 0.0, dot = 0.0, cross = 0.0, lat_sum = 0.0, lon_sum = 0.0;
+    double squared = 0.0, tangent_squared = 0.0, dot = 0.0, cross = 0.0, lat_sum = 0.0, lon_sum = 0.0;
     std::size_t formula_dives = 0;
     struct Pair {
         double fe, fn, ge, gn;  // the formula's and the glider's DAC, less the DAC used when correcting
@@ -108,11 +134,14 @@ GliderMeasures measure_glider(const Deployment& deployment) {
         for (const slocum::CommandedWaypoint& w : d.waypoints) switching.push_back(w.distance_at_switch_m);
         dr_error.push_back(d.dr_error_m);
         if (known(d.current_correction)) ++correction[d.current_correction];
-        double east = 0, north = 0;
+        double east = 0, north = 0, tangent_east = 0, tangent_north = 0;
         dac_from_formula(d, east, north);
+        dac_from_tangent_formula(d, tangent_east, tangent_north);
         if (known(east) && known(d.dac_first_east_m_s)) {
             squared += (east - d.dac_first_east_m_s) * (east - d.dac_first_east_m_s) +
                        (north - d.dac_first_north_m_s) * (north - d.dac_first_north_m_s);
+            tangent_squared += (tangent_east - d.dac_first_east_m_s) * (tangent_east - d.dac_first_east_m_s) +
+                               (tangent_north - d.dac_first_north_m_s) * (tangent_north - d.dac_first_north_m_s);
             ++formula_dives;
             const double ue = d.current_correction == 1.0 ? d.dac_used_east_m_s : 0.0;
             const double un = d.current_correction == 1.0 ? d.dac_used_north_m_s : 0.0;
@@ -140,6 +169,7 @@ GliderMeasures measure_glider(const Deployment& deployment) {
     if (formula_dives > 0) {
         const double n = static_cast<double>(formula_dives);
         m.dac_formula_rms_m_s = std::sqrt(squared / (2.0 * n));
+        m.dac_formula_tangent_rms_m_s = std::sqrt(tangent_squared / (2.0 * n));
         const double theta = std::atan2(cross, dot);  // minimises the sum of |R(theta) f - g|^2
         double rotated = 0.0;
         for (const Pair& p : pairs) {
@@ -242,6 +272,7 @@ std::string dives_json(const Deployment& deployment, const GliderMeasures& m) {
                       {"median_dr_error_m", number(m.dr_error_m)},
                       {"u_use_current_correction", number(m.current_correction)},
                       {"dac_formula_rms_m_s", number(m.dac_formula_rms_m_s)},
+                      {"dac_formula_tangent_rms_m_s", number(m.dac_formula_tangent_rms_m_s)},
                       {"dac_formula_rotation_deg", number(m.dac_rotation_deg)},
                       {"dac_formula_rotated_rms_m_s", number(m.dac_formula_rotated_rms_m_s)},
                       {"utm_grid_convergence_deg", number(m.utm_convergence_deg)}}},
@@ -265,6 +296,10 @@ std::string surfacing_state_text(const Deployment& deployment) {
         }
         if (known(d->dr_time_s)) {
             std::snprintf(line, sizeof line, "m_dr_time %.1f\n", d->dr_time_s);
+            text += line;
+        }
+        if (known(d->gps_mag_var_rad)) {
+            std::snprintf(line, sizeof line, "m_gps_mag_var %.6f\n", d->gps_mag_var_rad);
             text += line;
         }
         const double climb_to = known(d->yo_min_depth_m) ? d->yo_min_depth_m : d->depth_min_m;
@@ -342,6 +377,7 @@ std::string check_json(const GliderCheck& check, const GliderMeasures& measures)
     }
     out["per_dive"] = per_dive;
     out["dac_formula_rms_m_s"] = number(measures.dac_formula_rms_m_s);
+    out["dac_formula_tangent_rms_m_s"] = number(measures.dac_formula_tangent_rms_m_s);
     out["dac_formula_rotation_deg"] = number(measures.dac_rotation_deg);
     out["dac_formula_rotated_rms_m_s"] = number(measures.dac_formula_rotated_rms_m_s);
     out["dac_rms_m_s"] = {{"dives_predicted", check.dac.predicted},
@@ -367,8 +403,9 @@ std::string check_text(const GliderCheck& check, const GliderMeasures& measures)
         text += line;
     }
     if (known(measures.dac_formula_rms_m_s)) {
-        std::snprintf(line, sizeof line, "DAC formula against the glider's own: rms %.4f m/s (%.4f m/s turned by %.2f degrees)\n",
-                      measures.dac_formula_rms_m_s, measures.dac_formula_rotated_rms_m_s, measures.dac_rotation_deg);
+        std::snprintf(line, sizeof line,
+                      "DAC formula against the glider's own: rms %.5f m/s along its axes (%.4f m/s taken as east/north)\n",
+                      measures.dac_formula_rms_m_s, measures.dac_formula_tangent_rms_m_s);
         text += line;
     }
     const ErrorModelFit& fit = check.error_model;
@@ -451,7 +488,8 @@ std::string measures_text(const GliderMeasures& m) {
     show("m_dist_to_wpt at a waypoint switch", m.switch_distance_m, "m");
     show("dead-reckoning error at the fix", m.dr_error_m, "m");
     show("DAC formula against the glider's own (rms)", m.dac_formula_rms_m_s, "m/s");
-    show("  its best rotation onto the glider's DAC", m.dac_rotation_deg, "degrees");
+    show("  taken as true east/north instead", m.dac_formula_tangent_rms_m_s, "m/s");
+    show("  a rotation left onto the glider's DAC", m.dac_rotation_deg, "degrees");
     show("  rms after that rotation", m.dac_formula_rotated_rms_m_s, "m/s");
     show("  UTM grid convergence at the dives", m.utm_convergence_deg, "degrees");
     return text;

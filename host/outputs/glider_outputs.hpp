@@ -22,10 +22,15 @@ struct GliderMeasures {
     double switch_distance_m = slocum::kUnknown;   // m_dist_to_wpt when it switched waypoints
     double dr_error_m = slocum::kUnknown;          // its own dead reckoning at the fix
     double current_correction = slocum::kUnknown;  // the value most dives flew with
-    double dac_formula_rms_m_s = slocum::kUnknown; // (fix - dead reckoning) / m_dr_time against its first DAC
-    // The rotation that best turns the formula's east/north into the glider's
-    // own DAC (least squares), the rms left after it, and the UTM grid
-    // convergence at the dives (the angle between UTM grid north and true north).
+    // (fix - dead reckoning) / m_dr_time along the glider's axes
+    // (base/glider_frame.hpp) against its first DAC; the same taken as true
+    // east/north on the fix's tangent plane.
+    double dac_formula_rms_m_s = slocum::kUnknown;
+    double dac_formula_tangent_rms_m_s = slocum::kUnknown;
+    // The rotation that best turns the formula's DAC into the glider's own
+    // (least squares; near zero once the axes are the glider's), the rms
+    // left after it, and the UTM grid convergence at the dives (the angle
+    // between UTM grid north and true north).
     double dac_rotation_deg = slocum::kUnknown;
     double dac_formula_rotated_rms_m_s = slocum::kUnknown;
     double utm_convergence_deg = slocum::kUnknown;
@@ -34,9 +39,9 @@ struct GliderMeasures {
 GliderMeasures measure_glider(const slocum::Deployment& deployment);
 
 // The DAC the glider's own formula gives for `dive`: its fix less its
-// dead-reckoned position, east and north (m, on the local tangent plane),
-// over m_dr_time, plus the DAC it used when it flew with current
-// correction on; NaN where a term is unknown.
+// dead-reckoned position on the UTM grid, turned by m_gps_mag_var onto the
+// glider's axes (base/glider_frame.hpp), over m_dr_time, plus the DAC it
+// used when it flew with current correction on; NaN where a term is unknown.
 void dac_from_formula(const slocum::Dive& dive, double& east_m_s, double& north_m_s);
 
 std::string dives_csv(const slocum::Deployment& deployment);

@@ -87,6 +87,10 @@ SurfacingMiss replay_miss(const Dive& dive, double speed_m_s, double switch_radi
     vehicle.goal_radius_m = 1.0;
     vehicle.step_s = kReplayStepS;
     vehicle.current_correction = dive.current_correction == 1.0;
+    // Correcting, the glider drifts its dead reckoning by its m_water_vx/vy
+    // numbers as if east/north (of three readings tried on modena and
+    // osu684, docs/glider-data.md, the one that turns only the currents
+    // flown to true east/north misses least).
     vehicle.initial_estimate_m_s = basis.to_plane(dive.dac_used_east_m_s, dive.dac_used_north_m_s);
     FlightList list;
     list.waypoints = waypoints.data();
@@ -184,14 +188,15 @@ GliderCheck check_glider(const Deployment& deployment) {
         const Dive* prior = previous;
         previous = &d;
         if (!d.clean() || !known(d.dac_refined_east_m_s)) continue;
+        // (DACs as true east/north: the files' lie along the glider's axes.)
+        const EastNorth reported = d.refined_dac_east_north();
         double est_east = slocum::kUnknown, est_north = slocum::kUnknown;
         const bool estimated = estimated_dac(before, d, est_east, est_north);
         if (dacs > 0) {
             const double pe = before.newest().dac_east_m_s, pn = before.newest().dac_north_m_s;
             const double me = sum_east / static_cast<double>(dacs), mn = sum_north / static_cast<double>(dacs);
             const auto sq = [&](double e, double n) {
-                return (e - d.dac_refined_east_m_s) * (e - d.dac_refined_east_m_s) +
-                       (n - d.dac_refined_north_m_s) * (n - d.dac_refined_north_m_s);
+                return (e - reported.east) * (e - reported.east) + (n - reported.north) * (n - reported.north);
             };
             squared_persistence += sq(pe, pn);
             squared_mean += sq(me, mn);
@@ -213,8 +218,9 @@ GliderCheck check_glider(const Deployment& deployment) {
         } else {
             DiveReplay replay;
             replay.dive = k + 1;
-            replay.forward = replay_miss(d, speed, switch_radius_m, d.dac_used_east_m_s, d.dac_used_north_m_s);
-            replay.hindsight = replay_miss(d, speed, switch_radius_m, d.dac_refined_east_m_s, d.dac_refined_north_m_s);
+            const EastNorth used = d.used_dac_east_north();
+            replay.forward = replay_miss(d, speed, switch_radius_m, used.east, used.north);
+            replay.hindsight = replay_miss(d, speed, switch_radius_m, reported.east, reported.north);
             replay.estimated = estimated ? replay_miss(d, speed, switch_radius_m, est_east, est_north) : replay.forward;
             replay.forward_miss_m = replay.forward.distance_m;
             replay.hindsight_miss_m = replay.hindsight.distance_m;
@@ -226,8 +232,8 @@ GliderCheck check_glider(const Deployment& deployment) {
             check.dives.push_back(replay);
         }
         before.add(slocum::dive_record(d), kMaxHistoryDives);
-        sum_east += d.dac_refined_east_m_s;
-        sum_north += d.dac_refined_north_m_s;
+        sum_east += reported.east;
+        sum_north += reported.north;
         ++dacs;
     }
     fit_error_model(check);

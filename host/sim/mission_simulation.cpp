@@ -53,10 +53,13 @@ SurfacingState surfacing_state(const SurfacingReport& report, const TransverseMe
     const GeoPoint g = frame.inverse(report.fix);
     state.lat_deg = g.lat_deg;
     state.lon_deg = g.lon_deg;
-    // Plane components back to east/north (the replanner rotates them again).
+    // Plane components back to east/north, then along the glider's own axes
+    // as a Slocum reports them (its GPS's magnetic variation 0 here); the
+    // replanner turns them back.
     const EastNorth dac = frame.east_north_basis(g).to_east_north(report.dac_u_m_s, report.dac_v_m_s);
-    state.water_vx_m_s = dac.east;
-    state.water_vy_m_s = dac.north;
+    const EastNorth along_axes = east_north_to_glider_axes(g.lat_deg, g.lon_deg, 0.0, dac.east, dac.north);
+    state.water_vx_m_s = along_axes.east;
+    state.water_vy_m_s = along_axes.north;
     // The dive, as a science computer reports it.
     const GeoPoint previous = frame.inverse(report.previous_fix);
     state.has_previous_fix = report.previous_fix_utc_s < t;

@@ -13,8 +13,9 @@ DiveRecord dive_from_state(const SurfacingState& state, const MissionPlanFile& p
     dive.end_utc_s = state.time_utc_s;
     dive.end_lat_deg = state.lat_deg;
     dive.end_lon_deg = state.lon_deg;
-    dive.dac_east_m_s = state.water_vx_m_s;
-    dive.dac_north_m_s = state.water_vy_m_s;
+    const EastNorth dac = surfacing_dac_east_north(state);  // (the history keeps true east/north)
+    dive.dac_east_m_s = dac.east;
+    dive.dac_north_m_s = dac.north;
     dive.track_known = state.has_previous_fix;
     dive.start_lat_deg = state.has_previous_fix ? state.previous_lat_deg : state.lat_deg;
     dive.start_lon_deg = state.has_previous_fix ? state.previous_lon_deg : state.lon_deg;

@@ -231,13 +231,14 @@ ParseError parse_mission_plan(const char* text, std::size_t size, MissionPlanFil
 
 ParseError parse_surfacing_state(const char* text, std::size_t size, SurfacingState& state) {
     state = SurfacingState{};
-    constexpr int kKeys = 11, kRequired = 5;
+    constexpr int kKeys = 12, kRequired = 5;
     bool seen[kKeys] = {};
     const char* keys[kKeys] = {"time_utc_s", "lat_deg", "lon_deg", "m_water_vx", "m_water_vy", "prev_time_utc_s",
-                               "prev_lat_deg", "prev_lon_deg", "m_dr_time", "climb_to_m", "dive_to_m"};
+                               "prev_lat_deg", "prev_lon_deg", "m_dr_time", "climb_to_m", "dive_to_m", "m_gps_mag_var"};
     double* values[kKeys] = {&state.time_utc_s, &state.lat_deg, &state.lon_deg, &state.water_vx_m_s,
                              &state.water_vy_m_s, &state.previous_time_utc_s, &state.previous_lat_deg,
-                             &state.previous_lon_deg, &state.dr_time_s, &state.climb_to_m, &state.dive_to_m};
+                             &state.previous_lon_deg, &state.dr_time_s, &state.climb_to_m, &state.dive_to_m,
+                             &state.gps_mag_var_rad};
     std::size_t pos = 0, line_number = 0;
     while (pos < size) {
         const TextLine line = next_text_line(text, size, pos);
@@ -263,6 +264,7 @@ ParseError parse_surfacing_state(const char* text, std::size_t size, SurfacingSt
     if (std::fabs(state.lat_deg) > 90.0 || std::fabs(state.water_vx_m_s) > 5.0 || std::fabs(state.water_vy_m_s) > 5.0) {
         return ParseError{line_number, "latitude or depth-averaged current out of range"};
     }
+    if (!(std::fabs(state.gps_mag_var_rad) <= 1.0)) return ParseError{line_number, "m_gps_mag_var must be radians, within 1"};
     const int previous = static_cast<int>(seen[5]) + static_cast<int>(seen[6]) + static_cast<int>(seen[7]);
     if (previous != 0 && previous != 3) return ParseError{line_number, "prev_time_utc_s, prev_lat_deg, prev_lon_deg: give all three or none"};
     state.has_previous_fix = previous == 3;

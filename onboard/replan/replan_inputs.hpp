@@ -47,13 +47,15 @@
 // The surfacing state, as a science-bay script writes it:
 //   time_utc_s 1704103200                  UTC seconds of the GPS fix
 //   lat_deg 48.1 | lon_deg -51.3           the fix, decimal degrees
-//   m_water_vx 0.05 | m_water_vy -0.01     depth-averaged current of the last dive, m/s east/north
+//   m_water_vx 0.05 | m_water_vy -0.01     depth-averaged current of the last dive, m/s, as the
+//                                          glider reports it: along its own axes (base/glider_frame.hpp)
 // and, optional (older state files lack them; the replan says what it
 // assumed instead):
 //   prev_time_utc_s 1704088800             the previous fix, where and when the dive began
 //   prev_lat_deg 48.0 | prev_lon_deg -51.4 (all three or none)
 //   m_dr_time 13500                        seconds underwater the DAC averaged (Slocum m_dr_time)
 //   climb_to_m 0 | dive_to_m 180           the yo flown (both or none)
+//   m_gps_mag_var 0.054                    the GPS's magnetic variation, radians (0 if not given)
 #pragma once
 
 #include <cstddef>
@@ -61,6 +63,7 @@
 
 #include "base/mission_defaults.hpp"
 #include "base/text_lines.hpp"
+#include "base/glider_frame.hpp"
 #include "base/transverse_mercator.hpp"
 #include "flight/dive_profiles.hpp"
 #include "flight/glider_flight.hpp"
@@ -121,7 +124,8 @@ struct MissionPlanFile {
 struct SurfacingState {
     double time_utc_s = 0.0;
     double lat_deg = 0.0, lon_deg = 0.0;
-    double water_vx_m_s = 0.0, water_vy_m_s = 0.0;
+    double water_vx_m_s = 0.0, water_vy_m_s = 0.0;  // along the glider's axes
+    double gps_mag_var_rad = 0.0;
     // Optional: the dive the DAC was measured over.
     bool has_previous_fix = false;
     double previous_time_utc_s = 0.0, previous_lat_deg = 0.0, previous_lon_deg = 0.0;
@@ -162,5 +166,10 @@ std::size_t format_mission_plan(const MissionPlanFile& plan, char* out, std::siz
 // Parses surfacing state lines: the first five keys required, the dive's
 // optional (a group all or none), none twice.
 [[nodiscard]] ParseError parse_surfacing_state(const char* text, std::size_t size, SurfacingState& state);
+
+// The state's DAC as true east/north, m/s.
+inline EastNorth surfacing_dac_east_north(const SurfacingState& state) {
+    return glider_axes_to_east_north(state.lat_deg, state.lon_deg, state.gps_mag_var_rad, state.water_vx_m_s, state.water_vy_m_s);
+}
 
 }  // namespace glidepath

@@ -283,9 +283,10 @@ ReplanResult Replanner::replan_through(const tile::Tile& tile, const TileCurrent
         result.status = ReplanStatus::bad_request;
         return result;
     }
-    // The measured DAC is east/north; the tile's components are along x/y.
+    // The measured DAC is along the glider's axes; the tile's components are along x/y.
+    const EastNorth measured_dac = surfacing_dac_east_north(state);
     const PlanePoint measured =
-        frame.east_north_basis(GeoPoint{state.lat_deg, state.lon_deg}).to_plane(state.water_vx_m_s, state.water_vy_m_s);
+        frame.east_north_basis(GeoPoint{state.lat_deg, state.lon_deg}).to_plane(measured_dac.east, measured_dac.north);
     history.add(dive_from_state(state, plan), static_cast<std::size_t>(plan.dac_history_dives));
     result.estimate = estimate_forecast_error(forecast, frame, history, estimate_settings(plan), now);
     result.dac_delta_u_m_s = result.estimate.innovation_x_m_s;

@@ -4,6 +4,8 @@
 // writes for the onboard replanner read back by the onboard parsers.
 #include <doctest/doctest.h>
 
+#include "glidepath/units.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -61,12 +63,15 @@ TEST_CASE("modena's full logs: dives bounded by x_dr_state, m_dr_time the time u
     CHECK(flagged >= 5);
     CHECK(m.speed_m_s == doctest::Approx(0.23).epsilon(0.05));
     CHECK(m.switch_distance_m == doctest::Approx(1000.0).epsilon(0.01));
-    // The formula matches the glider's DAC to 0.2 mm/s once turned by the
-    // UTM grid convergence, about; east/north as the files give them are
-    // the glider's grid axes (docs/glider-data.md).
-    CHECK(m.dac_formula_rms_m_s < 0.004);
-    CHECK(m.dac_formula_rotated_rms_m_s < 0.0005);
-    CHECK(std::fabs(m.dac_rotation_deg - m.utm_convergence_deg) < 0.3);
+    // The formula on the glider's axes (the UTM grid turned back by
+    // m_gps_mag_var) gives the glider's own DAC to float rounding; taken as
+    // true east/north it misses by 2.7 mm/s (docs/glider-data.md).
+    CHECK(m.dac_formula_rms_m_s < 1e-6);
+    CHECK(m.dac_formula_tangent_rms_m_s > 0.002);
+    CHECK(std::fabs(m.dac_rotation_deg) < 0.001);
+    for (const Dive& dive : d.dives) {
+        if (dive.clean()) CHECK(dive.gps_mag_var_rad == doctest::Approx(-0.1 * kDegToRad).epsilon(1e-3));
+    }
 }
 
 TEST_CASE("osu684 flies with current correction on: the new DAC is the one used plus the dead reckoning's miss") {
@@ -77,7 +82,10 @@ TEST_CASE("osu684 flies with current correction on: the new DAC is the one used 
     for (const Dive& dive : d.dives) {
         if (dive.clean()) CHECK(known(dive.dac_used_east_m_s));
     }
-    CHECK(m.dac_formula_rotated_rms_m_s < 0.0005);
+    // Correcting, the new DAC is the one used plus the miss on its axes
+    // (here turned by 0.31 - 3.10 degrees: its GPS's variation is 3.1).
+    CHECK(m.dac_formula_rms_m_s < 1e-6);
+    CHECK(m.dac_formula_tangent_rms_m_s > 0.002);
 }
 
 TEST_CASE("Iridium subsets: dives bounded by fixes and depth, the sensors they lack named and left empty") {

@@ -62,6 +62,28 @@ TEST_CASE("a surfacing state carries the dive it measured; old states are still 
     }
 }
 
+TEST_CASE("the state's DAC lies along the glider's axes; the history keeps it as true east/north") {
+    ParseError error;
+    // 48.1N 51.3W: UTM zone 22 (51W), grid convergence -0.22 degrees; the
+    // GPS's variation 0.3 rad turns the axes far, to be seen.
+    const SurfacingState state = parsed_state(std::string(kBase) + "m_gps_mag_var 0.3\n", error);
+    REQUIRE(error.ok());
+    CHECK(state.gps_mag_var_rad == 0.3);
+    const EastNorth dac = surfacing_dac_east_north(state);
+    const double turn = utm_grid_convergence_rad(48.1, -51.3) - 0.3;
+    CHECK(dac.east == doctest::Approx(std::cos(turn) * 0.05 + std::sin(turn) * -0.01));
+    CHECK(dac.north == doctest::Approx(-std::sin(turn) * 0.05 + std::cos(turn) * -0.01));
+    const DiveRecord dive = dive_from_state(state, MissionPlanFile{});
+    CHECK(dive.dac_east_m_s == dac.east);
+    CHECK(dive.dac_north_m_s == dac.north);
+    // Without the key, only the grid's convergence turns it.
+    const SurfacingState plain = parsed_state(kBase, error);
+    CHECK(plain.gps_mag_var_rad == 0.0);
+    CHECK(surfacing_dac_east_north(plain).north == doctest::Approx(-0.01 * std::cos(turn + 0.3) - 0.05 * std::sin(turn + 0.3)));
+    (void)parsed_state(std::string(kBase) + "m_gps_mag_var 3.1\n", error);  // degrees, not radians
+    CHECK_FALSE(error.ok());
+}
+
 TEST_CASE("the DAC history round-trips, stays bounded, and a retry replaces its dive") {
     DacHistory history;
     for (int k = 0; k < 30; ++k) {
