@@ -36,6 +36,8 @@ add_library(glidepath_host STATIC
   ingest/lz4_blocks.cpp
   ingest/gshhg_coastline.cpp
   ingest/slocum_data_file.cpp
+  ingest/slocum_sensor_list.cpp
+  ingest/slocum_text.cpp
   ingest/slocum_dives.cpp
   model/gridded_current_model.cpp
   ingest/forecast_loading.cpp

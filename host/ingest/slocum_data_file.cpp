@@ -1,71 +1,25 @@
 #include "ingest/slocum_data_file.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <limits>
-#include <map>
-#include <memory>
-#include <mutex>
-#include <sstream>
-#include <utility>
 
 #include "common/input_error.hpp"
 #include "ingest/lz4_blocks.hpp"
+#include "ingest/slocum_text.hpp"
 
 namespace glidepath::slocum {
 
 namespace {
 
-namespace fs = std::filesystem;
-
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr int kSupportedEncoding = 5;
-
-std::string lower(std::string text) {
-    for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return text;
-}
-
-std::string extension_of(const std::string& path) { return lower(fs::path(path).extension().string()); }
 
 bool is_compressed_name(const std::string& path) {
     const std::string ext = extension_of(path);
     return ext.size() == 4 && ext[2] == 'c' && ext[3] == 'd';
-}
-
-std::vector<std::uint8_t> read_bytes(const std::string& path, const std::string& what) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path + ": cannot open the " + what);
-    in.seekg(0, std::ios::end);
-    const std::streamoff size = in.tellg();
-    in.seekg(0, std::ios::beg);
-    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size < 0 ? 0 : size));
-    if (!bytes.empty() && !in.read(reinterpret_cast<char*>(bytes.data()), size)) {
-        throw InputError(path + ": cannot read the " + what);
-    }
-    return bytes;
-}
-
-// The next line of `bytes` from `at` (no newline), or false at the end.
-bool next_line(const std::vector<std::uint8_t>& bytes, std::size_t& at, std::string& line) {
-    if (at >= bytes.size()) return false;
-    const auto* begin = bytes.data() + at;
-    const auto* end = static_cast<const std::uint8_t*>(std::memchr(begin, '\n', bytes.size() - at));
-    if (end == nullptr) return false;
-    line.assign(reinterpret_cast<const char*>(begin), static_cast<std::size_t>(end - begin));
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    at += static_cast<std::size_t>(end - begin) + 1;
-    return true;
-}
-
-std::string trim(const std::string& text) {
-    const std::size_t first = text.find_first_not_of(" \t");
-    if (first == std::string::npos) return "";
-    return text.substr(first, text.find_last_not_of(" \t") + 1 - first);
 }
 
 long whole_tag(const DataFile& file, const std::string& key, long least, long most) {
@@ -78,98 +32,6 @@ long whole_tag(const DataFile& file, const std::string& key, long least, long mo
                          std::to_string(least) + ".." + std::to_string(most));
     }
     return value;
-}
-
-struct ListedSensor {
-    bool in_file = false;
-    long index_in_file = -1;
-    Sensor sensor;
-};
-
-// One "s: T|F INDEX INDEX_IN_FILE BYTES NAME UNITS" line; its name and
-// units are kept only for a sensor in the file (T).
-ListedSensor parse_sensor_line(const std::string& line, const std::string& where) {
-    const auto refuse = [&]() {
-        return InputError(where + ": sensor line '" + line + "' is not 's: T|F INDEX INDEX_IN_FILE BYTES NAME UNITS'");
-    };
-    if (line.size() < 5 || line.compare(0, 3, "s: ") != 0 || (line[3] != 'T' && line[3] != 'F')) throw refuse();
-    ListedSensor s;
-    s.in_file = line[3] == 'T';
-    const char* at = line.c_str() + 4;
-    char* end = nullptr;
-    std::strtol(at, &end, 10);  // the glider's own index: not needed
-    if (end == at) throw refuse();
-    at = end;
-    s.index_in_file = std::strtol(at, &end, 10);
-    if (end == at) throw refuse();
-    at = end;
-    const long bytes = std::strtol(at, &end, 10);
-    if (end == at) throw refuse();
-    at = end;
-    while (*at == ' ' || *at == '\t') ++at;
-    const char* name_end = at;
-    while (*name_end != '\0' && *name_end != ' ' && *name_end != '\t') ++name_end;
-    if (name_end == at) throw refuse();
-    if (!s.in_file) return s;
-    s.sensor.name.assign(at, name_end);
-    s.sensor.units = trim(name_end);
-    s.sensor.bytes = static_cast<int>(bytes);
-    if (bytes != 1 && bytes != 2 && bytes != 4 && bytes != 8) {
-        throw InputError(where + ": sensor " + s.sensor.name + " has " + std::to_string(bytes) + " bytes, expected 1, 2, 4 or 8");
-    }
-    return s;
-}
-
-// The cache file for `crc` in `folders`: SENSOR_LIST_CRC.cac, else .ccc
-// (compressed), the name's case ignored; "" when none has it.
-std::string find_cache(const std::string& crc, const std::vector<std::string>& folders) {
-    for (const char* suffix : {".cac", ".ccc"}) {
-        const std::string wanted = lower(crc) + suffix;
-        for (const std::string& folder : folders) {
-            std::error_code error;
-            if (!fs::is_directory(folder, error)) continue;
-            for (const auto& entry : fs::directory_iterator(folder, error)) {
-                if (lower(entry.path().filename().string()) == wanted && entry.is_regular_file(error)) {
-                    return entry.path().string();
-                }
-            }
-        }
-    }
-    return "";
-}
-
-std::vector<ListedSensor> parse_cache(const std::string& cache_path, const std::string& file_path) {
-    std::vector<std::uint8_t> bytes = read_bytes(cache_path, "sensor list cache");
-    if (extension_of(cache_path) == ".ccc") bytes = decompress_lz4_blocks(bytes, cache_path);
-    std::vector<ListedSensor> listed;
-    std::size_t at = 0;
-    std::string line;
-    while (next_line(bytes, at, line)) {
-        if (line.rfind("s:", 0) != 0) continue;
-        ListedSensor s = parse_sensor_line(line, cache_path + " (for " + file_path + ")");
-        if (s.in_file) listed.push_back(std::move(s));
-    }
-    return listed;
-}
-
-// A cache file's sensor list, parsed once per process while the file keeps
-// its size and modification time (a deployment's files share one or two).
-using SensorList = std::shared_ptr<const std::vector<ListedSensor>>;
-SensorList read_cache(const std::string& cache_path, const std::string& file_path) {
-    static std::mutex guard;
-    static std::map<std::string, std::pair<std::string, SensorList>> parsed;
-    std::error_code error;
-    const auto stamp = std::to_string(fs::file_size(cache_path, error)) + "@" +
-                       std::to_string(fs::last_write_time(cache_path, error).time_since_epoch().count());
-    {
-        const std::lock_guard<std::mutex> lock(guard);
-        const auto found = parsed.find(cache_path);
-        if (found != parsed.end() && found->second.first == stamp) return found->second.second;
-    }
-    SensorList listed = std::make_shared<const std::vector<ListedSensor>>(parse_cache(cache_path, file_path));
-    const std::lock_guard<std::mutex> lock(guard);
-    parsed[cache_path] = {stamp, listed};
-    return listed;
 }
 
 template <typename T>
@@ -214,27 +76,17 @@ void read_tags(DataFile& file, const std::vector<std::uint8_t>& bytes, std::size
     }
 }
 
-// The sensors in the file, in cycle order, from `listed` (every sensor of
-// the glider).
-void choose_sensors(DataFile& file, const std::vector<ListedSensor>& listed, long per_cycle, const std::string& where) {
-    file.sensors.reserve(static_cast<std::size_t>(per_cycle));
-    std::vector<const ListedSensor*> in_file;
-    for (const ListedSensor& s : listed) {
-        if (s.in_file) in_file.push_back(&s);
-    }
-    std::sort(in_file.begin(), in_file.end(),
-              [](const ListedSensor* a, const ListedSensor* b) { return a->index_in_file < b->index_in_file; });
-    if (static_cast<long>(in_file.size()) != per_cycle) {
-        throw InputError(file.path + ": the sensor list (" + where + ") marks " + std::to_string(in_file.size()) +
+// The file's sensors from `listed`, checked against the header.
+void choose_sensors(DataFile& file, const CycleSensors& listed, long per_cycle, const std::string& where) {
+    if (static_cast<long>(listed.sensors->sensors.size()) != per_cycle) {
+        throw InputError(file.path + ": the sensor list (" + where + ") marks " + std::to_string(listed.sensors->sensors.size()) +
                          " sensors T, the header's sensors_per_cycle says " + std::to_string(per_cycle));
     }
-    for (std::size_t k = 0; k < in_file.size(); ++k) {
-        if (in_file[k]->index_in_file != static_cast<long>(k)) {
-            throw InputError(file.path + ": the sensor list (" + where + ") has no sensor at position " +
-                             std::to_string(k) + " of the cycle");
-        }
-        file.sensors.push_back(in_file[k]->sensor);
+    if (listed.first_gap >= 0) {
+        throw InputError(file.path + ": the sensor list (" + where + ") has no sensor at position " +
+                         std::to_string(listed.first_gap) + " of the cycle");
     }
+    file.sensor_list = listed.sensors;
 }
 
 // The known-bytes cycle at `at`: sets the byte order.
@@ -270,23 +122,22 @@ std::string where_in(const std::vector<std::size_t>& block_starts, std::size_t a
            std::to_string(at - block_starts[static_cast<std::size_t>(block)]) + " bytes into it)";
 }
 
-// One pass over the data cycles from `at`. Counting (kFill false), it
-// checks every cycle and counts each sensor's updates into `counts` (new
-// values, re-reports); filling, it stores them into `file.updates`,
-// reserved to those counts. Returns the number of cycles.
-template <bool kFill>
-std::uint32_t scan_cycles(DataFile& file, const std::vector<std::uint8_t>& bytes, std::size_t at, std::size_t state_bytes,
-                          const std::vector<std::size_t>& block_starts, std::vector<std::pair<std::size_t, std::size_t>>& counts) {
-    const std::size_t n = file.sensors.size();
+// The data cycles from `at`, checked, each sensor's new values counted
+// into `new_values`; sets has_end_tag; returns the number of cycles.
+std::size_t count_cycles(DataFile& file, const std::vector<std::uint8_t>& bytes, std::size_t at,
+                         const std::vector<std::size_t>& block_starts, std::vector<std::size_t>& new_values) {
+    const std::vector<Sensor>& sensors = file.sensors();
+    const std::size_t n = sensors.size(), state_bytes = file.state_bytes_per_cycle;
     std::vector<std::uint8_t> widths(n);
-    for (std::size_t k = 0; k < n; ++k) widths[k] = static_cast<std::uint8_t>(file.sensors[k].bytes);
-    const bool swap = file.big_endian != kHostBigEndian;
-    std::vector<bool> has_value(n, false);
-    std::uint32_t cycle = 0;
+    for (std::size_t k = 0; k < n; ++k) widths[k] = static_cast<std::uint8_t>(sensors[k].bytes);
+    std::size_t* const counts = new_values.data();
+    const std::uint8_t* const width_of = widths.data();
+    const std::uint8_t* const data = bytes.data();
+    std::size_t cycle = 0;
     const std::size_t size = bytes.size();
     for (;;) {
         if (at >= size) break;  // many gliders' files end after a whole cycle, without 'X'
-        const std::uint8_t tag = bytes[at++];
+        const std::uint8_t tag = data[at++];
         if (tag == 'X') {
             file.has_end_tag = true;
             break;
@@ -297,7 +148,7 @@ std::uint32_t scan_cycles(DataFile& file, const std::vector<std::uint8_t>& bytes
         }
         const std::size_t cycle_start = at - 1;
         if (size - at < state_bytes) throw InputError(file.path + ": cut short in cycle " + std::to_string(cycle) + "'s states");
-        const std::uint8_t* states = bytes.data() + at;
+        const std::uint8_t* states = data + at;
         at += state_bytes;
         for (std::size_t byte = 0; byte < state_bytes; ++byte) {
             const unsigned packed = states[byte];
@@ -311,68 +162,87 @@ std::uint32_t scan_cycles(DataFile& file, const std::vector<std::uint8_t>& bytes
                                      where_in(block_starts, cycle_start) + ") gives " +
                                      (k >= n ? "a state to sensor position " + std::to_string(k) + " beyond the " +
                                                    std::to_string(n) + " in the file"
-                                             : "sensor " + file.sensors[k].name + " the reserved state 3"));
+                                             : "sensor " + std::string(sensors[k].name) + " the reserved state 3"));
                 }
-                if (state == 2) {
-                    const std::size_t width = widths[k];
-                    if (size - at < width) {
-                        throw InputError(file.path + ": cut short in cycle " + std::to_string(cycle) + "'s value of " +
-                                         file.sensors[k].name);
-                    }
-                    if constexpr (kFill) {
-                        SensorUpdates& u = file.updates[k];
-                        const std::size_t end = u.new_value_bytes.size();
-                        u.new_value_bytes.resize(end + width);
-                        std::memcpy(u.new_value_bytes.data() + end, bytes.data() + at, width);
-                        if (swap) std::reverse(u.new_value_bytes.begin() + static_cast<std::ptrdiff_t>(end), u.new_value_bytes.end());
-                        u.cycles.push_back(cycle);
-                    } else {
-                        ++counts[k].first;
-                    }
-                    at += width;
-                    has_value[k] = true;
-                } else if (has_value[k]) {
-                    if constexpr (kFill) {
-                        file.updates[k].cycles.push_back(cycle | SensorUpdates::kSameValue);
-                    } else {
-                        ++counts[k].second;
-                    }
+                if (state != 2) continue;  // (a re-report: its state says all)
+                const std::size_t width = width_of[k];
+                if (size - at < width) {
+                    throw InputError(file.path + ": cut short in cycle " + std::to_string(cycle) + "'s value of " +
+                                     std::string(sensors[k].name));
                 }
-                // (A state 1 before any new value re-reports nothing known: dropped.)
+                ++counts[k];
+                at += width;
             }
         }
         ++cycle;
-        if (cycle >= SensorUpdates::kSameValue) throw InputError(file.path + ": more than 2^31 cycles");
     }
     return cycle;
 }
 
-// The data cycles from `at`: counted and checked first, then stored into
-// vectors of exactly their size (peak memory near the file's size).
-void read_cycles(DataFile& file, const std::vector<std::uint8_t>& bytes, std::size_t at, std::size_t state_bytes,
-                 const std::vector<std::size_t>& block_starts) {
-    const std::size_t n = file.sensors.size();
-    std::vector<std::pair<std::size_t, std::size_t>> counts(n, {0, 0});
-    file.cycle_count = scan_cycles<false>(file, bytes, at, state_bytes, block_starts, counts);
-    file.updates.assign(n, SensorUpdates{});
-    for (std::size_t k = 0; k < n; ++k) {
-        SensorUpdates& u = file.updates[k];
-        u.width = file.sensors[k].bytes;
-        u.cycles.reserve(counts[k].first + counts[k].second);
-        u.new_value_bytes.reserve(counts[k].first * static_cast<std::size_t>(u.width));
+// The same cycles again, as count_cycles found them good: each cycle's
+// states into file.states, each new value to its sensor's next place in
+// file.values (`next_value`), in host byte order.
+void fill_cycles(DataFile& file, const std::vector<std::uint8_t>& bytes, std::size_t at, std::vector<std::size_t>& next_value) {
+    const std::vector<Sensor>& sensors = file.sensors();
+    const std::size_t n = sensors.size(), state_bytes = file.state_bytes_per_cycle;
+    std::vector<std::uint8_t> widths(n);
+    for (std::size_t k = 0; k < n; ++k) widths[k] = static_cast<std::uint8_t>(sensors[k].bytes);
+    // (Locals: the byte stores below may alias anything the compiler cannot see is apart.)
+    const bool swap = file.big_endian != kHostBigEndian;
+    const std::uint8_t* const data = bytes.data();
+    const std::uint8_t* const width_of = widths.data();
+    std::uint8_t* const values = file.values.data();
+    std::uint8_t* states_out = file.states.data();
+    std::size_t* const next = next_value.data();
+    const std::size_t cycles = file.cycle_count;
+    for (std::size_t cycle = 0; cycle < cycles; ++cycle, states_out += state_bytes) {
+        ++at;  // 'd'
+        const std::uint8_t* states = data + at;
+        std::memcpy(states_out, states, state_bytes);
+        at += state_bytes;
+        for (std::size_t byte = 0; byte < state_bytes; ++byte) {
+            const unsigned packed = states[byte];
+            if ((packed & 0xAAu) == 0) continue;  // (no state 2 in this byte)
+            for (unsigned q = 0; q < 4; ++q) {
+                if (((packed >> (6 - 2 * q)) & 3u) != 2u) continue;
+                const std::size_t k = 4 * byte + q;
+                const std::size_t width = width_of[k];
+                std::uint8_t* into = values + next[k];
+                std::memcpy(into, data + at, width);
+                if (swap) std::reverse(into, into + width);
+                next[k] += width;
+                at += width;
+            }
+        }
     }
-    scan_cycles<true>(file, bytes, at, state_bytes, block_starts, counts);
+}
+
+// The data cycles from `at`: counted and checked first, then stored into
+// arrays of exactly their size (peak memory near twice the file's size:
+// the file's bytes and the copy).
+void read_cycles(DataFile& file, const std::vector<std::uint8_t>& bytes, std::size_t at,
+                 const std::vector<std::size_t>& block_starts) {
+    const std::vector<Sensor>& sensors = file.sensors();
+    const std::size_t n = sensors.size();
+    std::vector<std::size_t> new_values(n, 0), next_value;
+    file.cycle_count = count_cycles(file, bytes, at, block_starts, new_values);
+    file.value_starts.assign(n + 1, 0);
+    for (std::size_t k = 0; k < n; ++k) {
+        file.value_starts[k + 1] = file.value_starts[k] + new_values[k] * static_cast<std::size_t>(sensors[k].bytes);
+    }
+    std::vector<std::size_t>().swap(new_values);
+    next_value.assign(file.value_starts.begin(), file.value_starts.end() - 1);
+    file.values.resize(file.value_starts[n]);
+    file.states.resize(file.cycle_count * file.state_bytes_per_cycle);
+    fill_cycles(file, bytes, at, next_value);
 }
 
 }  // namespace
 
-double SensorUpdates::new_value(std::size_t i) const {
-    return load_value(new_value_bytes.data() + i * static_cast<std::size_t>(width), width, false);
-}
-
-int DataFile::find(const std::string& name) const {
-    for (std::size_t k = 0; k < sensors.size(); ++k) {
-        if (sensors[k].name == name) return static_cast<int>(k);
+int DataFile::find(std::string_view name) const {
+    const std::vector<Sensor>& list = sensors();
+    for (std::size_t k = 0; k < list.size(); ++k) {
+        if (list[k].name == name) return static_cast<int>(k);
     }
     return -1;
 }
@@ -382,19 +252,27 @@ std::string DataFile::tag(const std::string& key) const {
     return found == tags.end() ? std::string() : found->second;
 }
 
-std::vector<double> DataFile::values_of(const std::string& name, bool with_re_reports) const {
-    std::vector<double> values(cycle_count, kNaN);
-    const int k = find(name);
-    if (k < 0) return values;
-    const SensorUpdates& u = updates[static_cast<std::size_t>(k)];
-    std::size_t next_new = 0;
-    double last = kNaN;
-    for (const std::uint32_t entry : u.cycles) {
-        const bool re_report = (entry & SensorUpdates::kSameValue) != 0;
-        if (!re_report) last = u.new_value(next_new++);
-        if (!re_report || with_re_reports) values[entry & ~SensorUpdates::kSameValue] = last;
+std::vector<double> DataFile::values_of(std::string_view name, bool with_re_reports) const {
+    std::vector<double> column_values(cycle_count, kNaN);
+    const int found = find(name);
+    if (found < 0) return column_values;
+    const auto k = static_cast<std::size_t>(found);
+    const int width = sensors()[k].bytes;
+    const std::uint8_t* state = states.data() + k / 4;
+    const unsigned shift = 6 - 2 * static_cast<unsigned>(k % 4);
+    const std::uint8_t* next = values.data() + value_starts[k];
+    double last = kNaN;  // (a re-report before any new value re-reports nothing known)
+    for (std::size_t c = 0; c < cycle_count; ++c, state += state_bytes_per_cycle) {
+        const unsigned s = (*state >> shift) & 3u;
+        if (s == 2) {
+            last = load_value(next, width, false);
+            next += width;
+            column_values[c] = last;
+        } else if (s == 1 && with_re_reports) {
+            column_values[c] = last;
+        }
     }
-    return values;
+    return column_values;
 }
 
 bool is_data_file_name(const std::string& path) {
@@ -450,7 +328,7 @@ DataFile parse_data_file(std::vector<std::uint8_t> bytes, const std::string& pat
     const long factored = whole_tag(file, "sensor_list_factored", 0, 1);
     const std::string crc = file.tag("sensor_list_crc");
     if (factored == 1) {
-        const std::string cache = find_cache(crc, cache_folders);
+        const std::string cache = find_sensor_cache(crc, cache_folders);
         if (cache.empty()) {
             std::string searched;
             for (const std::string& folder : cache_folders) searched += (searched.empty() ? "" : ", ") + folder;
@@ -459,23 +337,14 @@ DataFile parse_data_file(std::vector<std::uint8_t> bytes, const std::string& pat
                              "; add one with --cache DIR)");
         }
         file.sensor_list_from = cache;
-        choose_sensors(file, *read_cache(cache, path), per_cycle, cache);
+        choose_sensors(file, read_sensor_cache(cache, path), per_cycle, cache);
     } else {
         file.sensor_list_from = "file";
-        std::vector<ListedSensor> listed;
-        std::string line;
-        for (long k = 0; k < total; ++k) {
-            if (!next_line(bytes, at, line)) {
-                throw InputError(path + ": cut short in the sensor list (" + std::to_string(k) + " of " +
-                                 std::to_string(total) + " lines)");
-            }
-            ListedSensor s = parse_sensor_line(line, path);
-            if (s.in_file) listed.push_back(std::move(s));
-        }
-        choose_sensors(file, listed, per_cycle, "in the file");
+        choose_sensors(file, read_listed_sensors(bytes, at, total, per_cycle, path), per_cycle, "in the file");
     }
     read_known_bytes(file, bytes, at);
-    read_cycles(file, bytes, at, static_cast<std::size_t>(state_bytes), block_starts);
+    file.state_bytes_per_cycle = static_cast<std::size_t>(state_bytes);
+    read_cycles(file, bytes, at, block_starts);
     return file;
 }
 

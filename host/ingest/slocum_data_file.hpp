@@ -21,54 +21,57 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include "ingest/slocum_sensor_list.hpp"
 
 namespace glidepath::slocum {
 
-struct Sensor {
-    std::string name, units;
-    int bytes = 0;  // 1, 2, 4 or 8
-};
-
-// One sensor's updates in cycle order. A cycle where the sensor was updated
-// with its previous value (state 1) is listed with kSameValue set and takes
-// the value of the new value before it.
-struct SensorUpdates {
-    static constexpr std::uint32_t kSameValue = 0x80000000u;
-    int width = 0;                             // the sensor's bytes per value
-    std::vector<std::uint32_t> cycles;         // cycle index, | kSameValue for state 1
-    std::vector<std::uint8_t> new_value_bytes; // one value per state-2 update, in order, host byte order
-    std::size_t new_value_count() const { return width == 0 ? 0 : new_value_bytes.size() / static_cast<std::size_t>(width); }
-    double new_value(std::size_t i) const;     // the i-th new value
-};
-
+// A file read whole. Its cycles are kept as the file holds them, 2 bits of
+// state per sensor per cycle (0 not updated, 1 the previous value again, 2
+// a new value), with each sensor's new values gathered after each other:
+// about the file's own size, whatever the mix of states.
 class DataFile {
 public:
     std::string path;                         // as given
     std::map<std::string, std::string> tags;  // the ASCII header
-    std::vector<Sensor> sensors;              // those in the file, in cycle order
-    std::vector<SensorUpdates> updates;       // per sensor
     std::size_t cycle_count = 0;              // the first one repeats stale values
     bool big_endian = false;
     bool compressed = false;
-    bool has_end_tag = false;
-    std::size_t plain_bytes = 0;  // the file's size, decompressed when it is compressed  // 'X' closed it (many files end after their last cycle without it)
+    bool has_end_tag = false;      // 'X' closed it (many files end after their last cycle without it)
+    std::size_t plain_bytes = 0;   // the file's size, decompressed when it is compressed
     std::string sensor_list_from;  // "file", or the cache file's path
 
-    // The sensor's position in `sensors`, or -1.
-    int find(const std::string& name) const;
+    // The sensors in the file, in cycle order (one list shared by the files
+    // whose sensor list is the same cache).
+    const std::vector<Sensor>& sensors() const { return sensor_list->sensors; }
+    // The sensor's position in sensors(), or -1.
+    int find(std::string_view name) const;
+    // How many new values (state 2) sensor k has.
+    std::size_t new_value_count(std::size_t k) const {
+        return (value_starts[k + 1] - value_starts[k]) / static_cast<std::size_t>(sensors()[k].bytes);
+    }
     // The value in each cycle: the new value (state 2) or the value
     // re-reported (state 1); NaN where the sensor was not updated, or is
     // not in the file.
-    std::vector<double> column(const std::string& name) const { return values_of(name, true); }
+    std::vector<double> column(std::string_view name) const { return values_of(name, true); }
     // The same with only new values (state 2); NaN elsewhere.
-    std::vector<double> new_value_column(const std::string& name) const { return values_of(name, false); }
+    std::vector<double> new_value_column(std::string_view name) const { return values_of(name, false); }
     // The header tag, or "" when the header lacks it.
     std::string tag(const std::string& key) const;
 
+    // What the reader fills in.
+    std::shared_ptr<const SensorList> sensor_list;
+    std::size_t state_bytes_per_cycle = 0;
+    std::vector<std::uint8_t> states;       // cycle_count x state_bytes_per_cycle, the first sensor in the high bits
+    std::vector<std::uint8_t> values;       // each sensor's new values in order, sensor after sensor, host byte order
+    std::vector<std::size_t> value_starts;  // sensor k's: values[value_starts[k] .. value_starts[k + 1])
+
 private:
-    std::vector<double> values_of(const std::string& name, bool with_re_reports) const;
+    std::vector<double> values_of(std::string_view name, bool with_re_reports) const;
 };
 
 // Reads the file at `path` (plain or compressed, by its extension), with a

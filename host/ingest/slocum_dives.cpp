@@ -340,7 +340,7 @@ Deployment extract_dives(const std::vector<DataFile>& files) {
     // (a subset may list x_dr_state and never send it).
     deployment.has_dr_state = std::any_of(flight.begin(), flight.end(), [](const DataFile* f) {
         const int k = f->find("x_dr_state");
-        return k >= 0 && f->updates[static_cast<std::size_t>(k)].new_value_count() > 1;
+        return k >= 0 && f->new_value_count(static_cast<std::size_t>(k)) > 1;
     });
     if (std::find(deployment.missing_sensors.begin(), deployment.missing_sensors.end(), "m_gps_lat") !=
         deployment.missing_sensors.end()) {

@@ -98,7 +98,7 @@ std::size_t compare_with_dbd2asc(const DataFile& file, const AsciiTable& table, 
         const std::vector<double> values = file.column(table.names[c]);
         for (std::size_t r = 0; r < rows.size(); ++r) {
             const std::string& expected = table.rows[rows[r]][c];
-            const std::string got = dbd2asc_text(values[r], file.sensors[static_cast<std::size_t>(k)].bytes);
+            const std::string got = dbd2asc_text(values[r], file.sensors()[static_cast<std::size_t>(k)].bytes);
             if (got != expected) {
                 FAIL_CHECK(file.path << " cycle " << r << " " << table.names[c] << ": read " << got << ", dbd2asc "
                                      << expected);
@@ -148,14 +148,14 @@ TEST_CASE("every value of usf-bass-2016's .sbd and .tbd files equals Teledyne's 
 
 // Every sensor's every cycle equal between two readings.
 void check_same_values(const DataFile& a, const DataFile& b) {
-    REQUIRE(a.sensors.size() == b.sensors.size());
+    REQUIRE(a.sensors().size() == b.sensors().size());
     REQUIRE(a.cycle_count == b.cycle_count);
-    for (std::size_t k = 0; k < a.sensors.size(); ++k) {
-        REQUIRE(a.sensors[k].name == b.sensors[k].name);
-        const std::vector<double> x = a.column(a.sensors[k].name), y = b.column(b.sensors[k].name);
+    for (std::size_t k = 0; k < a.sensors().size(); ++k) {
+        REQUIRE(a.sensors()[k].name == b.sensors()[k].name);
+        const std::vector<double> x = a.column(a.sensors()[k].name), y = b.column(b.sensors()[k].name);
         for (std::size_t c = 0; c < x.size(); ++c) {
             if (!(x[c] == y[c] || (std::isnan(x[c]) && std::isnan(y[c])))) {
-                FAIL_CHECK(a.path << " and " << b.path << " differ at cycle " << c << " " << a.sensors[k].name);
+                FAIL_CHECK(a.path << " and " << b.path << " differ at cycle " << c << " " << a.sensors()[k].name);
                 return;
             }
         }
@@ -204,7 +204,7 @@ TEST_CASE("dbdreader's dbd2asc text of amadeus-2014-204-05-000.dbd equals the re
     std::getline(in, line);
     REQUIRE(line.find("m_till_wpt") != std::string::npos);
     const std::vector<double> time = dbd.column("m_present_time"), till = dbd.column("m_time_til_wpt");
-    const int till_bytes = dbd.sensors[static_cast<std::size_t>(dbd.find("m_time_til_wpt"))].bytes;
+    const int till_bytes = dbd.sensors()[static_cast<std::size_t>(dbd.find("m_time_til_wpt"))].bytes;
     std::size_t row = 0, numbers = 0;
     while (std::getline(in, line)) {
         const std::vector<std::string> w = words(line);
@@ -228,7 +228,7 @@ TEST_CASE("dbd2netcdf's CSV of 00300000.dcd equals the reader's values, every se
     std::getline(in, line);
     std::vector<std::string> names;
     for (std::stringstream s(line); std::getline(s, line, ',');) names.push_back(line);
-    REQUIRE(names.size() == dcd.sensors.size());
+    REQUIRE(names.size() == dcd.sensors().size());
     std::vector<std::vector<double>> columns;
     for (const std::string& name : names) {
         REQUIRE_MESSAGE(dcd.find(name) >= 0, name);
@@ -323,7 +323,7 @@ TEST_CASE("every Slocum file in ../shared/data/gliders is read, or refused namin
         try {
             const DataFile f = read_data_file(p.string(), caches);
             CHECK_MESSAGE(refused.count(name) == 0, "expected a refusal");
-            CHECK(f.sensors.size() > 0);
+            CHECK(f.sensors().size() > 0);
             ++read;
         } catch (const InputError& e) {
             const std::string message = e.what();
