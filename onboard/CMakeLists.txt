@@ -32,9 +32,11 @@ add_library(glidepath_onboard STATIC
   search/planning_space.cpp
   replan/commanded_displacement.cpp
   replan/dac_history.cpp
+  replan/progress_watch.cpp
   replan/replan_inputs.cpp
   replan/replan_window.cpp
   replan/replanner.cpp
+  replan/replanner_held.cpp
   replan/replanner_folder.cpp
   replan/replanner_setup.cpp
 )

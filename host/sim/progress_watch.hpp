@@ -5,12 +5,12 @@
 
 #include <vector>
 
+#include "replan/progress_watch.hpp"
 #include "sim/glider_simulator.hpp"
 
 namespace glidepath {
 
-inline constexpr double kHeldWindowS = 86400.0;  // the watch's window: a day
-
+// (kHeldWindowS: the onboard watch's window, replan/progress_watch.hpp.)
 // The longest stretch of `track` (time-ordered) over every kHeldWindowS
 // window of which the glider's distance to `goal` shrank by less than
 // kHeldProgressFraction (onboard flight/glider_flight.hpp) of speed_m_s x the

@@ -47,6 +47,7 @@ const PlanKey kPlanKeys[] = {
     {"target_close_m", [](const MissionPlanFile& p) { return p.target_close_m; }, [](MissionPlanFile& p, double v) { p.target_close_m = v; }, -kAny, kAny, false},
     {"lateness_tolerance_s", [](const MissionPlanFile& p) { return p.lateness_tolerance_s; }, [](MissionPlanFile& p, double v) { p.lateness_tolerance_s = v; }, -kAny, kAny, false},
     {"commanded_waypoints", [](const MissionPlanFile& p) { return p.commanded_waypoints ? 1.0 : 0.0; }, [](MissionPlanFile& p, double v) { p.commanded_waypoints = v != 0.0; }, 0, 1, true},
+    {"held_response", [](const MissionPlanFile& p) { return static_cast<double>(p.held_response); }, [](MissionPlanFile& p, double v) { p.held_response = static_cast<int>(v); }, 0, 2, true},
     {"forecast_hold_s", [](const MissionPlanFile& p) { return p.forecast_hold_s; }, [](MissionPlanFile& p, double v) { p.forecast_hold_s = v; }, 0.0, 365 * 86400.0, false},
     {"region_margin_m", [](const MissionPlanFile& p) { return p.region_margin_m; }, [](MissionPlanFile& p, double v) { p.region_margin_m = v; }, -kAny, kAny, false},
     {"max_compute_s", [](const MissionPlanFile& p) { return p.max_compute_s; }, [](MissionPlanFile& p, double v) { p.max_compute_s = v; }, -kAny, kAny, false},

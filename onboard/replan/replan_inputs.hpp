@@ -17,6 +17,11 @@
 //   commanded_waypoints 0                  1: the goto list commands displaced points (GENIoS-style)
 //                                          where the vehicle model flies them better (0: the route's
 //                                          own points; docs/planning.md says why off)
+//   held_response 0                        held for a day (progress_watch.hpp): 0 the usual replan
+//                                          (logged); 1 on to the next subordinate target where that
+//                                          flies; 2 that, else the DACs' residual trusted farther and
+//                                          longer (0: the closed-loop study found 1 and 2 later;
+//                                          docs/planning.md)
 //   forecast_hold_s 0                      a fix past the forecast's end replans with its last
 //                                          currents held (persistence) this long; beyond, the tile is
 //                                          stale and refused (0: at once; docs/planning.md says why)
@@ -91,6 +96,7 @@ struct MissionPlanFile {
     double surface_time_s = defaults::kSurfaceTimeS;
     bool current_correction = true;  // u_use_current_correction the goto lists are flown with
     bool commanded_waypoints = false;  // displaced goto points where they fly better (off: the route's own)
+    int held_response = 0;             // held: 0 the usual replan, 1 the next target, 2 that or the DACs trusted (above)
     double target_close_m = 5000.0;
     double lateness_tolerance_s = 6 * 3600.0;
     double forecast_hold_s = 0.0;  // past the forecast's end, its last currents are held this long (0: refused)

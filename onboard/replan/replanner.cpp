@@ -325,7 +325,12 @@ ReplanResult Replanner::replan_through(const tile::Tile& tile, const TileCurrent
         // Re-tasked at every surfacing (as GENIoS was), the commanded points
         // can lead the glider's own steering onto the route.
         if (plan.commanded_waypoints && result.eta_flown) (void)displace_commanded(corrected, plan, fix, now, targets[k], measured, result, result_spread);
-        // Keep the list being flown unless the new route is clearly earlier.
+        // Held for a day: what else gets there; else, keep the list being
+        // flown unless the new route is clearly earlier.
+        result.progress = check_progress(history, frame, fix, now, targets[k], plan.speed_m_s);
+        if (result.progress.held && respond_to_hold(h, forecast, corrected, forecast_end, plan, fix, now, targets, k, measured, result)) {
+            return result;
+        }
         keep_current_unless_beaten(corrected, plan, current, fix, now, targets[k], plan.targets[k].planned_utc_s, k == last,
                                    measured, result_spread, result);
         return result;

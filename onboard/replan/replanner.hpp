@@ -40,6 +40,7 @@
 #include "ocean/forecast_error_estimate.hpp"
 #include "flight/glider_flight.hpp"
 #include "search/planner.hpp"
+#include "replan/progress_watch.hpp"
 #include "replan/replan_inputs.hpp"
 #include "ocean/tile_current_model.hpp"
 
@@ -135,6 +136,10 @@ struct ReplanResult {
     ForecastErrorEstimate estimate;                        // what the replan corrected the forecast with
     std::uint64_t expansions = 0;
     bool sampled_beyond_window = false;  // the tile was a window and the replan needed more of the file
+    // The watch on progress toward the target chosen first, and what the
+    // replan did about a hold.
+    ProgressCheck progress;
+    HeldAction held_action = HeldAction::none;
 };
 
 class Replanner {
@@ -191,6 +196,15 @@ private:
     bool search_target(const tile::TileHeader& h, const CurrentField& corrected, const MissionPlanFile& plan, PlanePoint fix,
                        double now, PlanePoint target, std::size_t k, bool final_target, PlanePoint measured,
                        ReplanResult& result, TargetSearch& search);
+    // Held (result.progress), as the plan's held_response asks: routes
+    // `result` (toward target `k`) to the next subordinate target through
+    // `corrected` (1, 2), else through `forecast` corrected with the
+    // estimate trusted kHeldTrustScale times farther and longer (2),
+    // whichever first is flown there; says which in result.held_action.
+    // True when it took one (the list being flown is then not kept).
+    bool respond_to_hold(const tile::TileHeader& h, const TileCurrentModel& forecast, const CurrentField& corrected,
+                         double forecast_end_utc_s, const MissionPlanFile& plan, PlanePoint fix, double now,
+                         const PlanePoint* targets, std::size_t k, PlanePoint measured, ReplanResult& result);
     // True when `h` is a decoded window that holds less of the search area
     // (the box of `fix` and `target` plus `margin_m`) than its file does.
     static bool window_cuts_area(const tile::TileHeader& h, double margin_m, PlanePoint fix, PlanePoint target);

@@ -379,6 +379,8 @@ int write_outputs(const Options& o, const ReplanResult& result, const tile::Tile
                 e.newest_profile_known ? "flown" : "mission_range(state lacks climb_to_m/dive_to_m)");
     if (history_note[0] != '\0') text.append(" dac_history=\"%s\"", history_note);
     text.append(" displaced=%zu", result.displaced_count);
+    // The watch on progress: km nearer the target over the last day, of what its speed covers; and what a hold made it do.
+    if (result.progress.known) text.append(" progress_km=%.1f/%.1f held=%s", result.progress.progress_m / 1000.0, result.progress.expected_m / 1000.0, result.progress.held ? held_action_name(result.held_action) : "no");
     if (g_coastline_lines.line_count > 0) {
         text.append(" coastline=%s:%zu_points,clear_m:%.0f", g_plan.coastline_source, g_coastline_lines.point_count,
                     g_plan.coastline_clearance_m);

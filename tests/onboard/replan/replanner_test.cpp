@@ -511,3 +511,89 @@ TEST_CASE("where the last target is impassable within the plan's margin, the are
                                                      });
     CHECK(setup.replan(closed.tile, state_text(kT0 + 100000, 8000, 0)).status == ReplanStatus::no_target_left);
 }
+
+namespace {
+
+// Seven 5-hour dives along y = 0 from x0_m, 500 m each: held a day (the
+// forecast says still water). Their DACs: 0.2 m/s westward, or with
+// `newest_only` 0.05 m/s but the last two 0.25 m/s (a current come lately,
+// which the estimate's bias does not take up whole).
+DacHistory held_dives(double x0_m, bool newest_only = false) {
+    DacHistory history;
+    constexpr double kDiveS = 5.0 * 3600.0;
+    for (int k = 0; k < 7; ++k) {
+        DiveRecord d;
+        d.start_utc_s = kT0 + k * kDiveS;
+        d.end_utc_s = d.start_utc_s + kDiveS - 900.0;
+        const GeoPoint a = geo(x0_m + 500.0 * k, 0.0), b = geo(x0_m + 500.0 * (k + 1), 0.0);
+        d.start_lat_deg = a.lat_deg, d.start_lon_deg = a.lon_deg, d.end_lat_deg = b.lat_deg, d.end_lon_deg = b.lon_deg;
+        d.dac_east_m_s = !newest_only ? -0.2 : k >= 5 ? -0.25 : -0.05;
+        d.track_known = true;
+        history.add(d, 24);
+    }
+    return history;
+}
+
+SurfacingState parsed(const std::string& text) {
+    SurfacingState s;
+    REQUIRE(parse_surfacing_state(text.data(), text.size(), s).ok());
+    return s;
+}
+
+}  // namespace
+
+TEST_CASE("held for a day short of a subordinate target, a replan so set goes on to the next one; by default it only says so") {
+    const SyntheticTile forecast = still_water();
+    Setup setup(plan_text("held_response 1\n"));
+    const SurfacingState s = parsed(state_text(kT0 + 7 * 5.0 * 3600.0, -54500.0, 0.0, -0.2, 0.0));
+    DacHistory history = held_dives(-58000.0);
+    const ReplanResult r = setup.replanner.replan(forecast.tile, setup.plan, s, history);
+    REQUIRE(r.progress.known);
+    CHECK(r.progress.held);
+    // Back to the newest fix a day old: dive 3's start (t0 + 10 h, 25 h back), at -57 km.
+    CHECK(r.progress.window_s == doctest::Approx(25.0 * 3600.0));
+    CHECK(r.progress.progress_m == doctest::Approx(2500.0).epsilon(0.01));
+    CHECK(r.held_action == HeldAction::next_target);
+    // (The first target, due at t0 + 100 000 s, can no longer be met: the
+    // second is the one held short of; the third the next.)
+    CHECK(r.target_index == 2);
+    CHECK(r.status == ReplanStatus::planned);
+    CHECK(r.eta_flown);
+    // The same surfacing with no history: no watch, the first target.
+    DacHistory fresh;
+    const ReplanResult unheld = setup.replanner.replan(forecast.tile, setup.plan, s, fresh);
+    CHECK_FALSE(unheld.progress.known);
+    CHECK(unheld.held_action == HeldAction::none);
+    CHECK(unheld.target_index == 1);
+    // By default the hold is only watched and said: the usual replan.
+    Setup by_default(plan_text());
+    DacHistory default_history = held_dives(-58000.0);
+    const ReplanResult usual = by_default.replanner.replan(forecast.tile, by_default.plan, s, default_history);
+    CHECK(usual.progress.held);
+    CHECK(usual.held_action == HeldAction::not_asked);
+    CHECK(usual.target_index == 1);
+}
+
+TEST_CASE("held for a day short of the last target, a replan set to trust the DACs routes with them along the way") {
+    const SyntheticTile forecast = still_water();
+    // The same hold 60 km on: the last target (x = 30 km) is the one left.
+    const SurfacingState s = parsed(state_text(kT0 + 7 * 5.0 * 3600.0, 5500.0, 0.0, -0.25, 0.0));
+    Setup trusting(plan_text("held_response 2\n"));
+    DacHistory history = held_dives(2000.0, true);
+    const ReplanResult held = trusting.replanner.replan(forecast.tile, trusting.plan, s, history);
+    CHECK(held.progress.held);
+    REQUIRE(held.held_action == HeldAction::trusted_dacs);
+    CHECK(held.target_index == 2);
+    CHECK(held.eta_flown);
+    // Set only to go on to the next target, with none left: the usual replan stands, and says so.
+    Setup plain(plan_text("held_response 1\n"));
+    DacHistory plain_history = held_dives(2000.0, true);
+    const ReplanResult usual = plain.replanner.replan(forecast.tile, plain.plan, s, plain_history);
+    CHECK(usual.progress.held);
+    CHECK(usual.held_action == HeldAction::nothing_better);
+    REQUIRE(usual.eta_flown);
+    // Trusted along the way, the head current is predicted to last.
+    MESSAGE("ETA to the last target, 24.5 km on: trusting the DACs " << (held.eta_utc_s - s.time_utc_s) / 3600.0
+                                                                  << " h, as usual " << (usual.eta_utc_s - s.time_utc_s) / 3600.0 << " h");
+    CHECK(held.eta_utc_s > usual.eta_utc_s + 6 * 3600.0);
+}
