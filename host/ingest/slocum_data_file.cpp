@@ -122,14 +122,20 @@ std::string where_in(const std::vector<std::size_t>& block_starts, std::size_t a
            std::to_string(at - block_starts[static_cast<std::size_t>(block)]) + " bytes into it)";
 }
 
+// Each sensor's bytes per value, packed for the cycle loops.
+std::vector<std::uint8_t> value_widths(const std::vector<Sensor>& sensors) {
+    std::vector<std::uint8_t> widths(sensors.size());
+    for (std::size_t k = 0; k < sensors.size(); ++k) widths[k] = static_cast<std::uint8_t>(sensors[k].bytes);
+    return widths;
+}
+
 // The data cycles from `at`, checked, each sensor's new values counted
 // into `new_values`; sets has_end_tag; returns the number of cycles.
 std::size_t count_cycles(DataFile& file, const std::vector<std::uint8_t>& bytes, std::size_t at,
                          const std::vector<std::size_t>& block_starts, std::vector<std::size_t>& new_values) {
     const std::vector<Sensor>& sensors = file.sensors();
     const std::size_t n = sensors.size(), state_bytes = file.state_bytes_per_cycle;
-    std::vector<std::uint8_t> widths(n);
-    for (std::size_t k = 0; k < n; ++k) widths[k] = static_cast<std::uint8_t>(sensors[k].bytes);
+    const std::vector<std::uint8_t> widths = value_widths(sensors);
     std::size_t* const counts = new_values.data();
     const std::uint8_t* const width_of = widths.data();
     const std::uint8_t* const data = bytes.data();
@@ -183,10 +189,8 @@ std::size_t count_cycles(DataFile& file, const std::vector<std::uint8_t>& bytes,
 // states into file.states, each new value to its sensor's next place in
 // file.values (`next_value`), in host byte order.
 void fill_cycles(DataFile& file, const std::vector<std::uint8_t>& bytes, std::size_t at, std::vector<std::size_t>& next_value) {
-    const std::vector<Sensor>& sensors = file.sensors();
-    const std::size_t n = sensors.size(), state_bytes = file.state_bytes_per_cycle;
-    std::vector<std::uint8_t> widths(n);
-    for (std::size_t k = 0; k < n; ++k) widths[k] = static_cast<std::uint8_t>(sensors[k].bytes);
+    const std::size_t state_bytes = file.state_bytes_per_cycle;
+    const std::vector<std::uint8_t> widths = value_widths(file.sensors());
     // (Locals: the byte stores below may alias anything the compiler cannot see is apart.)
     const bool swap = file.big_endian != kHostBigEndian;
     const std::uint8_t* const data = bytes.data();

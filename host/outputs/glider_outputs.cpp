@@ -59,14 +59,17 @@ const char* kCsvColumns[] = {
     "u_use_current_correction", "waypoints", "switches", "mean_m_speed_m_s", "surface_time_s", "surface_drift_m_s",
     "dead_reckoned_lat_deg", "dead_reckoned_lon_deg", "dr_error_m"};
 
+// The fix, the dead-reckoned position before it and m_dr_time: what the glider's DAC formula needs.
+bool formula_inputs_known(const Dive& d) {
+    return d.end.known() && known(d.dead_reckoned.lat_deg) && known(d.dead_reckoned.lon_deg) && known(d.dr_time_s) &&
+           d.dr_time_s > 0;
+}
+
 }  // namespace
 
 void dac_from_formula(const Dive& d, double& east_m_s, double& north_m_s) {
     east_m_s = north_m_s = slocum::kUnknown;
-    if (!d.end.known() || !known(d.dead_reckoned.lat_deg) || !known(d.dead_reckoned.lon_deg) || !known(d.dr_time_s) ||
-        d.dr_time_s <= 0) {
-        return;
-    }
+    if (!formula_inputs_known(d)) return;
     // The miss on the UTM grid of the fix's zone, turned onto the glider's
     // axes by its GPS's magnetic variation (base/glider_frame.hpp).
     const TransverseMercator utm(0.0, utm_central_meridian_deg(d.end.lon_deg), kWgs84SemiMajorAxisM, kWgs84InverseFlattening,
@@ -95,10 +98,7 @@ namespace {
 // files' DACs were taken for before the glider's axes were found).
 void dac_from_tangent_formula(const Dive& d, double& east_m_s, double& north_m_s) {
     east_m_s = north_m_s = slocum::kUnknown;
-    if (!d.end.known() || !known(d.dead_reckoned.lat_deg) || !known(d.dead_reckoned.lon_deg) || !known(d.dr_time_s) ||
-        d.dr_time_s <= 0 || (d.current_correction == 1.0 && !known(d.dac_used_east_m_s))) {
-        return;
-    }
+    if (!formula_inputs_known(d) || (d.current_correction == 1.0 && !known(d.dac_used_east_m_s))) return;
     const double north_m = (d.end.lat_deg - d.dead_reckoned.lat_deg) * kDegToRad * kEarthRadiusM;
     const double east_m = (d.end.lon_deg - d.dead_reckoned.lon_deg) * kDegToRad * kEarthRadiusM *
                           std::cos(0.5 * (d.end.lat_deg + d.dead_reckoned.lat_deg) * kDegToRad);
