@@ -68,6 +68,13 @@ struct CurrentSample {
     SampleStatus status = SampleStatus::ok;
 };
 
+// What a glider finds at a point: the current it flies in, or why it
+// cannot be there (`water` false; status land, outside_region or below_seabed).
+struct WaterSample {
+    CurrentSample current;
+    bool water = true;
+};
+
 class CurrentField {
 public:
     virtual ~CurrentField() = default;
@@ -77,6 +84,28 @@ public:
     // there is no water (land or outside); +infinity where the forecast
     // shows no seabed (every level valid).
     virtual double seabed_depth_m(double x_m, double y_m) const = 0;
+    // The current a glider meets at (x, y, t) flying at nominal_depth_m, or
+    // at the seabed less altitude_margin_m where that is shallower; no water
+    // where the seabed is shallower than the margin, or there is none. (The
+    // seabed and the sample as one question: a field that finds both in one
+    // look-up answers it so.)
+    virtual WaterSample sample_in_water(double x_m, double y_m, double nominal_depth_m, double altitude_margin_m,
+                                        double t_utc_s) const {
+        WaterSample result;
+        const double seabed_m = seabed_depth_m(x_m, y_m);
+        const double allowed_m = seabed_m - altitude_margin_m;
+        if (seabed_m < 0.0 || allowed_m < 0.0) {
+            result.water = false;
+            // No water here: the field says whether that is land or beyond it.
+            const SampleStatus why = seabed_m < 0.0 ? sample(x_m, y_m, 0.0, t_utc_s).status : SampleStatus::below_seabed;
+            result.current.status = why == SampleStatus::outside_region ? SampleStatus::outside_region
+                                    : seabed_m < 0.0                    ? SampleStatus::land
+                                                                        : SampleStatus::below_seabed;
+            return result;
+        }
+        result.current = sample(x_m, y_m, nominal_depth_m < allowed_m ? nominal_depth_m : allowed_m, t_utc_s);
+        return result;
+    }
     // An upper bound on the speed of every sample this field gives (m/s), as
     // its interpolation makes them (A*'s admissible bound); +infinity when
     // unknown, which makes A* search as Dijkstra does.

@@ -22,19 +22,18 @@ template <bool kSeabed>
 GroundSpeed ground_speed(const CurrentField& field, double x, double y, double nominal_depth_m, double t,
                          double dx, double dy, const TravelSettings& settings) {
     GroundSpeed result;
-    const double seabed_m = kSeabed ? field.seabed_depth_m(x, y) : std::numeric_limits<double>::infinity();
-    const double allowed_m = seabed_m - settings.altitude_margin_m;
-    if (seabed_m < 0.0 || allowed_m < 0.0) {
-        result.outcome = LegOutcome::not_navigable;
-        // No water here: the field says whether that is land or beyond it.
-        const SampleStatus why = seabed_m < 0.0 ? field.sample(x, y, 0.0, t).status : SampleStatus::below_seabed;
-        result.status = why == SampleStatus::outside_region ? SampleStatus::outside_region
-                        : seabed_m < 0.0                    ? SampleStatus::land
-                                                            : SampleStatus::below_seabed;
-        return result;
+    CurrentSample c;
+    if (kSeabed) {
+        const WaterSample water = field.sample_in_water(x, y, nominal_depth_m, settings.altitude_margin_m, t);
+        c = water.current;
+        if (!water.water) {
+            result.outcome = LegOutcome::not_navigable;
+            result.status = c.status;
+            return result;
+        }
+    } else {
+        c = field.sample(x, y, nominal_depth_m, t);
     }
-    const double depth_m = nominal_depth_m < allowed_m ? nominal_depth_m : allowed_m;
-    const CurrentSample c = field.sample(x, y, depth_m, t);
     result.status = c.status;
     if (!has_current(c.status)) {
         result.outcome = LegOutcome::not_navigable;
@@ -92,7 +91,9 @@ LegTime segment_time(const CurrentField& field, PlanePoint from, PlanePoint to, 
     while (s < length_m) {
         // Steps of at most step_m and of about step_s at the previous speed;
         // a last sliver is folded into the step before it.
-        double step_m = std::fmin(step_limit_m, previous_speed_m_s * step_limit_s);
+        // (Both positive and finite: a plain comparison, not fmin's call.)
+        const double step_by_time_m = previous_speed_m_s * step_limit_s;
+        double step_m = step_limit_m < step_by_time_m ? step_limit_m : step_by_time_m;
         if (length_m - s < 1.5 * step_m) step_m = length_m - s;
         // One sample per step, at its middle, at the time the glider gets
         // there if it keeps the previous step's speed.

@@ -340,6 +340,21 @@ CurrentSample EstimatedField::sample(double x_m, double y_m, double depth_m, dou
         c = forecast_.sample(x_m, y_m, depth_m, t);
     }
     if (!has_current(c.status)) return c;
+    correct(c, x_m, y_m, t_utc_s);
+    return c;
+}
+
+WaterSample EstimatedField::sample_in_water(double x_m, double y_m, double nominal_depth_m, double altitude_margin_m,
+                                            double t_utc_s) const {
+    // Navigability never depends on time, so the forecast's at the lagged
+    // time is the forecast's; displaced, sample() takes the current elsewhere.
+    if (shifted_) return CurrentField::sample_in_water(x_m, y_m, nominal_depth_m, altitude_margin_m, t_utc_s);
+    WaterSample result = forecast_.sample_in_water(x_m, y_m, nominal_depth_m, altitude_margin_m, t_utc_s - lag_s_);
+    if (result.water && has_current(result.current.status)) correct(result.current, x_m, y_m, t_utc_s);
+    return result;
+}
+
+void EstimatedField::correct(CurrentSample& c, double x_m, double y_m, double t_utc_s) const {
     c.u_m_s = amplitude_ * c.u_m_s + estimate_.bias_x_m_s;
     c.v_m_s = amplitude_ * c.v_m_s + estimate_.bias_y_m_s;
     if (tide_) {
@@ -362,7 +377,6 @@ CurrentSample EstimatedField::sample(double x_m, double y_m, double depth_m, dou
             }
         }
     }
-    return c;
 }
 
 }  // namespace glidepath

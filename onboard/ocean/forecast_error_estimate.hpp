@@ -118,6 +118,9 @@ public:
                    double time_scale_s, double hold_until_utc_s = -1e300);
     CurrentSample sample(double x_m, double y_m, double depth_m, double t_utc_s) const override;
     double seabed_depth_m(double x_m, double y_m) const override { return forecast_.seabed_depth_m(x_m, y_m); }
+    // Unshifted, the forecast's own answer at the lagged time, corrected.
+    WaterSample sample_in_water(double x_m, double y_m, double nominal_depth_m, double altitude_margin_m,
+                                double t_utc_s) const override;
     double speed_bound_m_s() const override { return amplitude_ * forecast_.speed_bound_m_s() + added_m_s_; }
     double directional_bound_m_s(double ex, double ey) const override {
         return amplitude_ * forecast_.directional_bound_m_s(ex, ey) + added_m_s_;
@@ -133,6 +136,9 @@ public:
     }
 
 private:
+    // The corrections after the amplitude: bias, tide and the newest residual.
+    void correct(CurrentSample& c, double x_m, double y_m, double t_utc_s) const;
+
     const CurrentField& forecast_;
     ForecastErrorEstimate estimate_;
     double amplitude_, lag_s_, added_m_s_;

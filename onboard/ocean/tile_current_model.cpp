@@ -34,6 +34,14 @@ TileCurrentModel::TileCurrentModel(const tile::Tile& tile, InterpolationMethods 
         bound_cos_[k] = std::cos(2.0 * kPi * k / kBoundDirections);
         bound_sin_[k] = std::sin(2.0 * kPi * k / kBoundDirections);
     }
+    const double span_m = nz_ > 1 ? static_cast<double>(tile_.depths_m[nz_ - 1] - tile_.depths_m[0]) : 0.0;
+    depth_bins_per_m_ = span_m > 0.0 ? static_cast<double>(kDepthBins) / span_m : 0.0;
+    for (std::size_t b = 0; b < kDepthBins; ++b) {
+        const double start_m = static_cast<double>(tile_.depths_m[0]) + (span_m > 0.0 ? static_cast<double>(b) / depth_bins_per_m_ : 0.0);
+        std::size_t z = 0;
+        while (z + 1 < nz_ && tile_.depths_m[z + 1] <= start_m) ++z;
+        first_level_of_bin_[b] = static_cast<std::uint8_t>(z);
+    }
 }
 
 void TileCurrentModel::note_if_beyond_window(double fx, double fy) const {
@@ -182,7 +190,42 @@ CurrentSample TileCurrentModel::sample(double x_m, double y_m, double depth_m, d
         result.status = SampleStatus::land;
         return result;
     }
+    return sample_column(column, levels, x_m, y_m, depth_m, t_utc_s);
+}
 
+WaterSample TileCurrentModel::sample_in_water(double x_m, double y_m, double nominal_depth_m, double altitude_margin_m,
+                                              double t_utc_s) const {
+    WaterSample result;
+    Column& column = column_at(x_m, y_m);
+    if (!column.inside) {
+        const tile::TileHeader& h = tile_.header;
+        note_if_beyond_window((x_m - h.origin_x_m) / h.spacing_m, (y_m - h.origin_y_m) / h.spacing_m);
+        result.water = false;
+        result.current.status = SampleStatus::outside_region;
+        return result;
+    }
+    const std::size_t levels = tile_.valid_levels[column.iy * nx_ + column.ix];
+    if (levels == 0) {
+        result.water = false;
+        result.current.status = SampleStatus::land;
+        return result;
+    }
+    // As seabed_depth_m, then the sample (CurrentField::sample_in_water).
+    const double seabed_m = levels == nz_ ? std::numeric_limits<double>::infinity() : static_cast<double>(tile_.depths_m[levels - 1]);
+    const double allowed_m = seabed_m - altitude_margin_m;
+    if (allowed_m < 0.0) {
+        result.water = false;
+        result.current.status = SampleStatus::below_seabed;
+        return result;
+    }
+    result.current = sample_column(column, levels, x_m, y_m, nominal_depth_m < allowed_m ? nominal_depth_m : allowed_m, t_utc_s);
+    return result;
+}
+
+CurrentSample TileCurrentModel::sample_column(Column& column, std::size_t levels, double x_m, double y_m, double depth_m,
+                                              double t_utc_s) const {
+    const tile::TileHeader& h = tile_.header;
+    CurrentSample result;
     // Depth: bracketing levels within the cell's valid ones.
     std::size_t z0 = 0, z1 = 0;
     double wz = 0.0;
@@ -197,7 +240,7 @@ CurrentSample TileCurrentModel::sample(double x_m, double y_m, double depth_m, d
         } else if (depth_m >= deepest_m) {
             z0 = z1 = levels - 1;
         } else {
-            while (z0 + 1 < levels && tile_.depths_m[z0 + 1] <= depth_m) ++z0;
+            z0 = level_above(depth_m, levels);
             z1 = z0 + 1;
             wz = (depth_m - tile_.depths_m[z0]) / (tile_.depths_m[z1] - tile_.depths_m[z0]);
             if (methods_.depth == AxisInterpolation::nearest) {

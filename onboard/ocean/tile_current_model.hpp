@@ -76,6 +76,9 @@ public:
 
     CurrentSample sample(double x_m, double y_m, double depth_m, double t_utc_s) const override;
     double seabed_depth_m(double x_m, double y_m) const override;
+    // The seabed and the sample from one look-up of the point's column.
+    WaterSample sample_in_water(double x_m, double y_m, double nominal_depth_m, double altitude_margin_m,
+                                double t_utc_s) const override;
     double first_time_utc_s() const override { return static_cast<double>(tile_.times_utc_s[0]); }
     double last_time_utc_s() const override { return static_cast<double>(tile_.times_utc_s[nt_ - 1]); }
 
@@ -183,6 +186,20 @@ private:
         return fill_level_sums(column, z, scratch);
     }
     const double* fill_level_sums(Column& column, std::size_t z, double* scratch) const;
+    // sample() at a column inside the tile with `levels` (> 0) valid levels.
+    CurrentSample sample_column(Column& column, std::size_t levels, double x_m, double y_m, double depth_m,
+                                double t_utc_s) const;
+    // The deepest level z < levels with depths[z] <= depth_m, for depths_m[0] < depth_m
+    // < depths_m[levels - 1]: from a table of where each of kDepthBins equal bins
+    // of the tile's depths starts, then level by level (a few steps at most).
+    std::size_t level_above(double depth_m, std::size_t levels) const {
+        const double bin = (depth_m - tile_.depths_m[0]) * depth_bins_per_m_;
+        std::size_t z = first_level_of_bin_[bin < static_cast<double>(kDepthBins - 1) ? static_cast<std::size_t>(bin) : kDepthBins - 1];
+        while (z > 0 && tile_.depths_m[z] > depth_m) --z;
+        while (z + 1 < levels && tile_.depths_m[z + 1] <= depth_m) ++z;
+        return z;
+    }
+    static constexpr std::size_t kDepthBins = 64;
 
     const tile::Tile& tile_;
     InterpolationMethods methods_;
@@ -194,6 +211,8 @@ private:
     mutable double directional_max_m_s_[kBoundDirections] = {};
     mutable bool directional_scanned_ = false;
     mutable bool sampled_beyond_window_ = false;
+    double depth_bins_per_m_ = 0.0;                // kDepthBins over depths_m[0] .. depths_m[nz - 1]
+    std::uint8_t first_level_of_bin_[kDepthBins] = {};  // the deepest level at or above each bin's start
     std::uint64_t id_;  // distinct for every model made in this process (the column cache's key)
 };
 

@@ -1,5 +1,6 @@
 // Table II path smoothing and the waypoint-count reduction of Planner
 // (planner.hpp), over the same planning space as the search.
+#include <cmath>
 #include <limits>
 
 #include "search/planner.hpp"
@@ -137,26 +138,68 @@ std::size_t Planner::reduce(const PlanningSpace& space, PlanWaypoint* wp, std::s
                             double extra_time_s) {
     if (n > capacity_.max_waypoints || n < 3) return n;
     const double original_arrival = wp[n - 1].arrival_utc_s;
+    // best_at[j]: the best trial's arrival at wp[j] (for j past its removal);
+    // first_at[k]: trial k's arrival at wp[k + 1], by its first leg
+    // (infinity once tried, or where that leg is impassable).
+    double* best_at = scratch_times_;
+    double* first_at = scratch_times_ + capacity_.max_waypoints;
     while (n > max_waypoints && n > 2) {
-        // Try removing each interior waypoint; keep the removal that costs least.
+        // Remove the interior waypoint whose removal costs least (the lowest
+        // k among equals), as trying each k in turn would choose: each trial
+        // keeps the arrivals before k and flies on from k - 1. Trials go in
+        // the order of their first leg's delay at k + 1, the likely best
+        // first, and each stops once it cannot win: at or after the best
+        // arrival so far, or, from a waypoint both fly on through, no earlier
+        // there than the best trial was (legs first-in first-out: what
+        // leaves later arrives no earlier).
+        for (std::size_t k = 1; k + 1 < n; ++k) {
+            const LegTime first = space.leg(wp[k - 1].position, wp[k + 1].position, wp[k - 1].arrival_utc_s);
+            first_at[k] = first.passable() ? wp[k - 1].arrival_utc_s + first.time_s : kInfinity;
+        }
         double best_arrival = kInfinity;
         std::size_t best = 0;
-        // wp is flown, so each trial keeps the arrivals before k and flies on
-        // from k - 1, stopping once it cannot beat the best trial so far.
-        for (std::size_t k = 1; k + 1 < n; ++k) {
+        for (;;) {
+            std::size_t k = 0;
+            double least_delay_s = kInfinity;
+            for (std::size_t c = 1; c + 1 < n; ++c) {
+                const double delay_s = first_at[c] - wp[c + 1].arrival_utc_s;
+                if (first_at[c] < kInfinity && (k == 0 || delay_s < least_delay_s)) {
+                    k = c;
+                    least_delay_s = delay_s;
+                }
+            }
+            if (k == 0) break;
+            // Beaten by an equal arrival only from a lower k.
+            const double cut_off = best == 0 || k < best ? std::nextafter(best_arrival, kInfinity) : best_arrival;
+            // scratch_[i] is wp[i + 1] from i = k on; both trials fly wp[j] on
+            // for j > max(k, best), scratch_ index j - 1. (The profiles in
+            // scratch_ are not kept: the chosen removal is flown again below.)
+            const std::size_t shared_from = best > k ? best : k;
+            const auto beaten_at = [&](std::size_t i) {
+                const double here = scratch_[i].arrival_utc_s;
+                if (!(here < cut_off)) return true;
+                if (best == 0 || i < shared_from) return false;
+                return here > best_at[i + 1] || (here == best_at[i + 1] && k > best);
+            };
             std::size_t m = 0;
             for (std::size_t i = 0; i < n; ++i) {
                 if (i != k) scratch_[m++] = wp[i];
             }
-            if (space.simulate_from(scratch_, m, k, best_arrival)) {
-                best_arrival = scratch_[m - 1].arrival_utc_s;
-                best = k;
+            scratch_[k].arrival_utc_s = first_at[k];
+            first_at[k] = kInfinity;
+            bool beaten = beaten_at(k);
+            for (std::size_t i = k + 1; i < m && !beaten; ++i) {
+                beaten = !space.simulate_from(scratch_, i + 1, i, cut_off) || beaten_at(i);
             }
+            if (beaten) continue;
+            best_arrival = scratch_[m - 1].arrival_utc_s;
+            best = k;
+            for (std::size_t i = k; i < m; ++i) best_at[i + 1] = scratch_[i].arrival_utc_s;
         }
         if (best == 0 || best_arrival - original_arrival > extra_time_s) break;
         for (std::size_t i = best; i + 1 < n; ++i) wp[i] = wp[i + 1];
         --n;
-        (void)space.simulate(wp, n);  // the removal was flown above: passable
+        (void)space.simulate_from(wp, n, best, kInfinity);  // the removal was flown above: passable
     }
     return n;
 }

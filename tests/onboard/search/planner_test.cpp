@@ -729,6 +729,77 @@ TEST_CASE("a restricted area on the straight line is avoided") {
     CHECK(result.path_length_m > 60000.0);
 }
 
+// The second pass as its contract states it, naively: every removal tried
+// in turn on a copy flown from the start, the earliest arrival kept (the
+// lowest k among equals). The oracle for reduce()'s ordered, cut-off trials.
+std::size_t reduce_by_trying_each(const PlanningSpace& space, std::vector<PlanWaypoint>& path, std::size_t n,
+                                  std::size_t max_waypoints, double extra_time_s) {
+    const double original = path[n - 1].arrival_utc_s;
+    while (n > max_waypoints && n > 2) {
+        double best_arrival = std::numeric_limits<double>::infinity();
+        std::size_t best = 0;
+        for (std::size_t k = 1; k + 1 < n; ++k) {
+            std::vector<PlanWaypoint> trial;
+            for (std::size_t i = 0; i < n; ++i) {
+                if (i != k) trial.push_back(path[i]);
+            }
+            if (space.simulate(trial.data(), trial.size()) && trial.back().arrival_utc_s < best_arrival) {
+                best_arrival = trial.back().arrival_utc_s;
+                best = k;
+            }
+        }
+        if (best == 0 || best_arrival - original > extra_time_s) break;
+        path.erase(path.begin() + static_cast<long>(best));
+        --n;
+        REQUIRE(space.simulate(path.data(), n));
+    }
+    return n;
+}
+
+TEST_CASE("the second pass removes what trying every removal in turn would, to the second") {
+    // Time-varying double gyres (strong enough that removals cost unequal
+    // time), ten dive profiles over four levels; long smoothed paths cut to
+    // few waypoints, so that many rounds and trials run.
+    std::size_t removed = 0;
+    for (const double strength : {0.15, 0.25}) {
+        const fixtures::FlowParameters p{fixtures::FlowKind::double_gyre, strength};
+        const SyntheticTile s = make_synthetic_tile(60, 40, 2000.0, {0, 50, 100, 200}, 0, 3600, 72,
+                                                    plane_field_of(fixtures::AnalyticFlow(p, fixtures::FixtureBox{})));
+        const TileCurrentModel model(s.tile, InterpolationMethods{});
+        DiveProfileSet profiles;
+        REQUIRE(profiles.build(DiveProfileParameters{}) == Status::ok);
+        for (const PlanePoint goal : {PlanePoint{50000, 10000}, PlanePoint{40000, -30000}}) {
+            PlanRequest r = request_for(profiles, PlanePoint{-50000, -10000}, goal, 58000, 38000, 2000, 2);
+            TestPlanner t;
+            std::vector<PlanWaypoint> found(4096);
+            const PlanResult result = t.plan(model, r, found.data(), found.size());
+            REQUIRE(result.status == PlanStatus::reached);
+            const std::size_t smoothed = t.smooth(found.data(), result.waypoint_count);
+            for (const std::size_t max_waypoints : {std::size_t{2}, std::size_t{3}, std::size_t{5}}) {
+                for (const double extra_s : {1800.0, 1e9}) {
+                    CAPTURE(strength);
+                    CAPTURE(goal.x_m);
+                    CAPTURE(max_waypoints);
+                    CAPTURE(extra_s);
+                    std::vector<PlanWaypoint> fast(found.begin(), found.begin() + static_cast<long>(smoothed));
+                    std::vector<PlanWaypoint> naive = fast;
+                    const std::size_t fast_count = t.reduce(fast.data(), smoothed, max_waypoints, extra_s);
+                    const std::size_t naive_count = reduce_by_trying_each(t.space, naive, smoothed, max_waypoints, extra_s);
+                    REQUIRE(fast_count == naive_count);
+                    for (std::size_t i = 0; i < fast_count; ++i) {
+                        CHECK(fast[i].position.x_m == naive[i].position.x_m);
+                        CHECK(fast[i].position.y_m == naive[i].position.y_m);
+                        CHECK(fast[i].arrival_utc_s == naive[i].arrival_utc_s);
+                        CHECK(fast[i].profile_index == naive[i].profile_index);
+                    }
+                    removed += smoothed - fast_count;
+                }
+            }
+        }
+    }
+    CHECK(removed >= 200);  // many rounds were compared, not a path left as it was
+}
+
 TEST_CASE("planning and smoothing make no heap allocation") {
     const fixtures::FlowParameters p{fixtures::FlowKind::double_gyre, 0.25};
     const SyntheticTile s = make_synthetic_tile(60, 40, 2000.0, {0, 50, 100, 200}, 0, 3600, 72,
