@@ -344,7 +344,7 @@ void TileCurrentModel::scan_directional_maxima() const {
     // values' own: bounds_within over everywhere, at a sixth of the cost.
     constexpr int kHalf = DirectionalExtremes::kHalf;
     DirectionalExtremes extremes(bound_cos_, bound_sin_);
-    for_each_valid_sample([&](double u, double v) { extremes.visit_along(u, v); });
+    for_each_hull_sample([&](double u, double v) { extremes.visit_along(u, v); });
     const double step = tile_.header.velocity_step_m_s;
     for (int k = 0; k < kHalf; ++k) {
         directional_max_m_s_[k] = extremes.water ? float_at_least(extremes.most[k] * step + 1e-9) : 0.0;
@@ -472,7 +472,7 @@ void TileCurrentModel::visit_bilinear_within(double fx0, double fx1, double fy0,
 
 double TileCurrentModel::max_speed_m_s() const {
     double max_squared = 0.0;
-    for_each_valid_sample([&](double u, double v) { max_squared = std::fmax(max_squared, u * u + v * v); });
+    for_each_hull_sample([&](double u, double v) { max_squared = std::fmax(max_squared, u * u + v * v); });
     return std::sqrt(max_squared) * tile_.header.velocity_step_m_s;
 }
 

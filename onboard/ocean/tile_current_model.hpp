@@ -126,6 +126,54 @@ private:
             }
         }
     }
+    // Calls visit(u, v), in quanta, for samples enough to give the same
+    // extremes of e . c (any e) and of |c| as every valid sample does: for
+    // each u the tile holds, its least and greatest v (e . c and |c| are
+    // monotone in v at fixed u, in floating point too); every valid sample
+    // where the u values span more than kHullColumns.
+    static constexpr int kHullColumns = 8192;  // 32 KB of stack
+    template <typename Visit>
+    void for_each_hull_sample(Visit visit) const {
+        int u_least = 32767, u_most = -32768;
+        for_each_valid_quantum([&](int u, int) {
+            u_least = u < u_least ? u : u_least;
+            u_most = u > u_most ? u : u_most;
+        });
+        if (u_least > u_most) return;  // no water
+        if (u_most - u_least >= kHullColumns) {
+            for_each_valid_sample(visit);
+            return;
+        }
+        std::int16_t v_least[kHullColumns], v_most[kHullColumns];
+        const int columns = u_most - u_least + 1;
+        for (int i = 0; i < columns; ++i) {
+            v_least[i] = 32767;
+            v_most[i] = -32768;
+        }
+        for_each_valid_quantum([&](int u, int v) {
+            const int i = u - u_least;
+            v_least[i] = static_cast<std::int16_t>(v < v_least[i] ? v : v_least[i]);
+            v_most[i] = static_cast<std::int16_t>(v > v_most[i] ? v : v_most[i]);
+        });
+        for (int i = 0; i < columns; ++i) {
+            if (v_least[i] > v_most[i]) continue;  // no sample with this u
+            visit(static_cast<double>(u_least + i), static_cast<double>(v_least[i]));
+            if (v_most[i] != v_least[i]) visit(static_cast<double>(u_least + i), static_cast<double>(v_most[i]));
+        }
+    }
+    // for_each_valid_sample's quanta as integers.
+    template <typename Visit>
+    void for_each_valid_quantum(Visit visit) const {
+        const std::size_t cells = nx_ * ny_;
+        for (std::size_t t = 0; t < nt_; ++t) {
+            for (std::size_t z = 0; z < nz_; ++z) {
+                const std::int16_t* plane = tile_.samples + t * time_stride_ + z * level_stride_;
+                for (std::size_t c = 0; c < cells; ++c) {
+                    if (tile_.valid_levels[c] > z) visit(plane[2 * c], plane[2 * c + 1]);
+                }
+            }
+        }
+    }
     // Fills directional_max_m_s_ (see directional_bound_m_s).
     void scan_directional_maxima() const;
     // Sets sampled_beyond_window_ when (fx, fy), outside the window, is in its file.

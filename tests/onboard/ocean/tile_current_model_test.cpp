@@ -346,3 +346,49 @@ TEST_CASE("the column cache changes no sample: any order, repeats, other models 
     }
     CHECK(differing == 0);
 }
+
+TEST_CASE("the tile's speed and directional bounds are those of every valid sample, scanned or not") {
+    // Currents of no pattern (a hash of the point), land in one corner and a
+    // seabed that shoals westward, in a narrow span of u quanta (the scan by
+    // each u's least and greatest v) and a wide one (every sample).
+    for (const double amplitude_quanta : {1500.0, 20000.0}) {
+        CAPTURE(amplitude_quanta);
+        const auto noise = [](double x, double y, double depth, double t, double salt) {
+            const double h = std::sin(x * 12.9898e-3 + y * 78.233e-3 + depth * 0.37 + t * 1.1e-3 + salt) * 43758.5453;
+            return 2.0 * (h - std::floor(h)) - 1.0;
+        };
+        const PlaneField field = [&](double x, double y, double depth, double t) {
+            PlaneCurrent c;
+            c.water = !(x < -10000.0 && y < 0.0) && depth <= 100.0 + 0.004 * (x + 30000.0);
+            c.u_m_s = amplitude_quanta * kStep * noise(x, y, depth, t, 0.0);
+            c.v_m_s = amplitude_quanta * kStep * noise(x, y, depth, t, 1.7);
+            return c;
+        };
+        const SyntheticTile s = make_synthetic_tile(30, 20, 2000.0, {0, 50, 100, 200}, 0, 3600, 6, field);
+        const TileCurrentModel model(s.tile, InterpolationMethods{});
+        const tile::TileHeader& h = s.tile.header;
+        double most[kBoundDirections], max_squared = 0.0;
+        for (double& m : most) m = -1e300;
+        for (std::size_t t = 0; t < h.nt; ++t) {
+            for (std::size_t z = 0; z < h.nz; ++z) {
+                for (std::size_t c = 0; c < std::size_t{h.nx} * h.ny; ++c) {
+                    if (s.levels[c] <= z) continue;
+                    const double u = s.samples[tile::sample_index(t, z, c / h.nx, c % h.nx, 0, h.nx, h.ny, h.nz)];
+                    const double v = s.samples[tile::sample_index(t, z, c / h.nx, c % h.nx, 1, h.nx, h.ny, h.nz)];
+                    max_squared = std::max(max_squared, u * u + v * v);
+                    for (int k = 0; k < kBoundDirections; ++k) {
+                        const double a = 2.0 * kPi * k / kBoundDirections;
+                        most[k] = std::max(most[k], u * std::cos(a) + v * std::sin(a));
+                    }
+                }
+            }
+        }
+        CHECK(model.max_speed_m_s() == doctest::Approx(std::sqrt(max_squared) * kStep).epsilon(1e-12));
+        for (int k = 0; k < kBoundDirections; ++k) {
+            CAPTURE(k);
+            const double a = 2.0 * kPi * k / kBoundDirections;
+            // Within rounding of the float the bound is kept in: a quantum apart would fail.
+            CHECK(model.directional_bound_m_s(std::cos(a), std::sin(a)) == doctest::Approx(most[k] * kStep).epsilon(1e-6));
+        }
+    }
+}
