@@ -17,6 +17,7 @@ add_library(glidepath_onboard STATIC
   tiles/tile_update.cpp
   tiles/tile_update_application.cpp
   ocean/dive_history.cpp
+  ocean/dive_residual_field.cpp
   ocean/forecast_error_estimate.cpp
   ocean/tile_current_model.cpp
   flight/dive_profiles.cpp

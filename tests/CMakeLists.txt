@@ -13,6 +13,7 @@ add_executable(onboard_tests
   onboard/flight/dive_profiles_test.cpp
   onboard/replan/dac_history_test.cpp
   onboard/replan/progress_watch_test.cpp
+  onboard/ocean/dive_residual_field_test.cpp
   onboard/ocean/forecast_error_estimate_test.cpp
   onboard/flight/glider_flight_test.cpp
   onboard/search/held_track_bound_test.cpp

@@ -214,6 +214,7 @@ void fit(const CurrentField& forecast, const Dive* dives, const bool* use, std::
 ForecastErrorEstimate estimate_forecast_error(const CurrentField& forecast, const TransverseMercator& frame,
                                               DacHistory& history, const EstimateSettings& settings, double now_utc_s) {
     ForecastErrorEstimate estimate;
+    estimate.made_utc_s = now_utc_s;
     if (history.count == 0) return estimate;
     Dive dives[kMaxHistoryDives];
     bool use[kMaxHistoryDives];
@@ -290,6 +291,15 @@ ForecastErrorEstimate estimate_forecast_error(const CurrentField& forecast, cons
     if (std::fabs(estimate.shift_x_m) < 2.0 * estimate.sigma[4]) estimate.shift_x_m = 0.0;
     if (std::fabs(estimate.shift_y_m) < 2.0 * estimate.sigma[5]) estimate.shift_y_m = 0.0;
     if (std::hypot(estimate.shift_x_m, estimate.shift_y_m) < 500.0) estimate.shift_x_m = estimate.shift_y_m = 0.0;
+    // Every accepted dive's residual, for the correction field.
+    for (std::size_t i = 0; i < n && settings.dive_residuals; ++i) {
+        if (!use[i] || !dive_model(forecast, dives[i], theta, settings.altitude_margin_m, tides, h, jacobian)) continue;
+        DiveResidual& r = estimate.dive_residuals[estimate.dive_residual_count++];
+        r.at = PlanePoint{0.5 * (dives[i].start.x_m + dives[i].end.x_m), 0.5 * (dives[i].start.y_m + dives[i].end.y_m)};
+        r.utc_s = 0.5 * (dives[i].t0 + dives[i].t1);
+        r.x_m_s = dives[i].dac(0) - h(0);
+        r.y_m_s = dives[i].dac(1) - h(1);
+    }
     if (!newest.rejected && dive_model(forecast, last, theta, settings.altitude_margin_m, tides, h, jacobian)) {
         const Eigen::Vector2d residual = last.dac - h;
         if (residual.norm() > kCorrectionFloorMS) {
@@ -314,7 +324,7 @@ void estimated_tide(const ForecastErrorEstimate& estimate, double t_utc_s, doubl
 }
 
 EstimatedField::EstimatedField(const CurrentField& forecast, const ForecastErrorEstimate& estimate, double length_scale_m,
-                               double time_scale_s, double hold_until_utc_s)
+                               double time_scale_s, double hold_until_utc_s, const ResidualFieldScales* field_scales)
     : forecast_(forecast),
       estimate_(estimate),
       amplitude_(estimate.amplitude),
@@ -324,7 +334,14 @@ EstimatedField::EstimatedField(const CurrentField& forecast, const ForecastError
       tide_(estimate.has_tide()),
       length_scale_m_(length_scale_m > 0 ? length_scale_m : 1.0),
       time_scale_s_(time_scale_s > 0 ? time_scale_s : 1.0),
-      hold_until_utc_s_(hold_until_utc_s) {}
+      hold_until_utc_s_(hold_until_utc_s),
+      newest_residual_(estimate.residual_x_m_s != 0.0 || estimate.residual_y_m_s != 0.0) {
+    if (field_scales == nullptr || estimate.dive_residual_count == 0) return;
+    residual_field_.build(estimate.dive_residuals, estimate.dive_residual_count, *field_scales, estimate.made_utc_s);
+    if (residual_field_.empty()) return;
+    newest_residual_ = false;
+    added_m_s_ = estimate.bias_m_s() + residual_field_.bound_m_s() + estimate.tide_bound_m_s();
+}
 
 CurrentSample EstimatedField::sample(double x_m, double y_m, double depth_m, double t_utc_s) const {
     const double t = t_utc_s - lag_s_;
@@ -363,7 +380,8 @@ void EstimatedField::correct(CurrentSample& c, double x_m, double y_m, double t_
         c.u_m_s += tide_u;
         c.v_m_s += tide_v;
     }
-    if (estimate_.residual_x_m_s != 0.0 || estimate_.residual_y_m_s != 0.0) {
+    if (!residual_field_.empty()) residual_field_.add_to(x_m, y_m, t_utc_s, c.u_m_s, c.v_m_s);
+    if (newest_residual_) {
         // Beyond kResidualCutoff scales (in time, then in all) the residual's weight is under
         // exp(-9) = 1.2e-4: left out, without the distance and the exponential.
         const double time_part = std::fabs(t_utc_s - estimate_.residual_utc_s) / time_scale_s_;

@@ -36,6 +36,7 @@
 #include "base/transverse_mercator.hpp"
 #include "glidepath/units.hpp"
 #include "ocean/dive_history.hpp"
+#include "ocean/dive_residual_field.hpp"
 
 namespace glidepath {
 
@@ -77,6 +78,11 @@ struct ForecastErrorEstimate {
     double residual_utc_s = 0.0;
     // The newest dive's innovation against the forecast itself (no correction).
     double innovation_x_m_s = 0.0, innovation_y_m_s = 0.0;
+    // Every accepted dive's residual after the fit, oldest first: what the
+    // correction field (dive_residual_field.hpp) spreads.
+    DiveResidual dive_residuals[kMaxHistoryDives];
+    std::size_t dive_residual_count = 0;
+    double made_utc_s = 0.0;  // the estimate's present
 
     double bias_m_s() const { return std::hypot(bias_x_m_s, bias_y_m_s); }
     double residual_m_s() const { return std::hypot(residual_x_m_s, residual_y_m_s); }
@@ -95,6 +101,7 @@ struct EstimateSettings {
     double dac_noise_m_s = defaults::kDacNoiseMS;
     double dac_gate = defaults::kDacGate;
     double tide_sigma_m_s = defaults::kDacTideSigmaMS;  // the tidal terms' prior spread
+    bool dive_residuals = false;  // keep every accepted dive's residual (for the correction field)
 };
 
 // Estimates the error of `forecast` from `history` (its newest dive just
@@ -114,8 +121,10 @@ class EstimatedField final : public CurrentField {
 public:
     // `hold_until_utc_s`: the field's last time is at least this (the
     // forecast's last currents held beyond its end).
+    // `field_scales`: when given, the dives' residuals are spread by the
+    // correction field (dive_residual_field.hpp) in place of the newest's.
     EstimatedField(const CurrentField& forecast, const ForecastErrorEstimate& estimate, double length_scale_m,
-                   double time_scale_s, double hold_until_utc_s = -1e300);
+                   double time_scale_s, double hold_until_utc_s = -1e300, const ResidualFieldScales* field_scales = nullptr);
     CurrentSample sample(double x_m, double y_m, double depth_m, double t_utc_s) const override;
     double seabed_depth_m(double x_m, double y_m) const override { return forecast_.seabed_depth_m(x_m, y_m); }
     // Unshifted, the forecast's own answer at the lagged time, corrected.
@@ -145,6 +154,8 @@ private:
     bool shifted_, tide_;
     double length_scale_m_, time_scale_s_;
     double hold_until_utc_s_;
+    bool newest_residual_;        // the newest residual spread around the fix
+    DiveResidualField residual_field_;  // or every dive's, when built
 };
 
 }  // namespace glidepath

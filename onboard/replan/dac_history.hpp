@@ -28,7 +28,12 @@ DiveRecord dive_from_state(const SurfacingState& state, const MissionPlanFile& p
 // The estimate's settings as the mission plan gives them.
 inline EstimateSettings estimate_settings(const MissionPlanFile& plan) {
     return EstimateSettings{plan.dac_correction, plan.altitude_margin_m, plan.dac_memory_s, plan.dac_noise_m_s, plan.dac_gate,
-                            plan.dac_tide_sigma_m_s};
+                            plan.dac_tide_sigma_m_s, plan.dac_field};
+}
+
+// The correction field's scales as the mission plan gives them.
+inline ResidualFieldScales residual_field_scales(const MissionPlanFile& plan) {
+    return ResidualFieldScales{plan.dac_field_length_m, plan.dac_field_time_s, plan.dac_field_signal_m_s, plan.dac_noise_m_s};
 }
 
 [[nodiscard]] ParseError parse_dac_history(const char* text, std::size_t size, DacHistory& history);

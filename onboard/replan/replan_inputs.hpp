@@ -111,6 +111,10 @@ struct MissionPlanFile {
     double dac_noise_m_s = defaults::kDacNoiseMS;
     double dac_gate = defaults::kDacGate;
     double dac_tide_sigma_m_s = defaults::kDacTideSigmaMS;
+    // The correction field (ocean/dive_residual_field.hpp): every accepted
+    // dive's residual spread by objective analysis, in place of the newest's.
+    bool dac_field = false;
+    double dac_field_length_m = 20000.0, dac_field_time_s = 2 * 86400.0, dac_field_signal_m_s = 0.1;
     // The glider's own estimate errors the replan's flights are also flown
     // with (the host's [glider] keys, measured by `glidepath glider` or the defaults).
     EstimateErrors estimate_errors;

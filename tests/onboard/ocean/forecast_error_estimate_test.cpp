@@ -279,3 +279,55 @@ TEST_CASE("with no forecast, a DAC series' mean and M2 tide are recovered and pr
     CHECK(shrunk.tides[0].amplitude_bound_m_s() < m2.amplitude_bound_m_s());
     CHECK(std::hypot(du, dv) < 0.5 * persistence_miss);
 }
+
+TEST_CASE("an eddy the forecast lacks: the correction field keeps what every dive across it said, the newest residual only its own") {
+    // Truth: the tidal forecast plus a Gaussian eddy (0.2 m/s at 12 km) on
+    // the track of 16 dives; the global terms cannot hold it.
+    const SyntheticTile forecast = tile_of(tide);
+    const PlanePoint centre{-30000.0, -12000.0};
+    const auto eddy = [centre](double x, double y, double& u, double& v) {
+        const double dx = x - centre.x_m, dy = y - centre.y_m, r2 = dx * dx + dy * dy, radius = 12000.0;
+        const double gain = 0.2 / radius * std::exp(0.5 * (1.0 - r2 / (radius * radius)));
+        u = -gain * dy;
+        v = gain * dx;
+    };
+    const SyntheticTile truth = tile_of([&](double x, double y, double z, double t) {
+        PlaneCurrent f = tide(x, y, z, t);
+        double u = 0.0, v = 0.0;
+        eddy(x, y, u, v);
+        f.u_m_s += u;
+        f.v_m_s += v;
+        return f;
+    });
+    DacHistory history = synthesise(truth.tile, PlanePoint{-60000, -20000}, PlanePoint{0.25, 0.08}, 16);
+    const TileCurrentModel model(forecast.tile, InterpolationMethods{});
+    EstimateSettings settings = settings_for_estimate();
+    settings.dive_residuals = true;
+    const double now = history.newest().end_utc_s + 900.0;
+    const AllocationScope scope;
+    const ForecastErrorEstimate e = estimate_forecast_error(model, kFrame, history, settings, now);
+    ResidualFieldScales scales;
+    scales.length_m = 10000.0;
+    const EstimatedField with_field(model, e, 20000.0, 6 * 3600.0, -1e300, &scales);
+    const EstimatedField newest_only(model, e, 20000.0, 6 * 3600.0);
+    CHECK(scope.allocations() == 0);
+    CHECK(e.dive_residual_count == e.dives_used);
+    // Along the track the glider flew (through the eddy), now: the eddy's
+    // error left by each.
+    double field_error = 0.0, newest_error = 0.0, eddy_size = 0.0;
+    for (int k = 0; k < 40; ++k) {
+        const double f = k / 39.0, x = -60000.0 + f * 0.25 * kDiveS * 14, y = -20000.0 + f * 0.08 * kDiveS * 14;
+        double u = 0.0, v = 0.0;
+        eddy(x, y, u, v);
+        const CurrentSample b = model.sample(x, y, 50, now);
+        const CurrentSample a = with_field.sample(x, y, 50, now), c = newest_only.sample(x, y, 50, now);
+        field_error += std::hypot(a.u_m_s - b.u_m_s - u, a.v_m_s - b.v_m_s - v);
+        newest_error += std::hypot(c.u_m_s - b.u_m_s - u, c.v_m_s - b.v_m_s - v);
+        eddy_size += std::hypot(u, v);
+        CHECK(std::hypot(a.u_m_s, a.v_m_s) <= with_field.speed_bound_m_s());
+    }
+    MESSAGE("mean eddy error along the track: field " << field_error / 40 << " m/s, newest residual " << newest_error / 40
+                                                      << ", the eddy " << eddy_size / 40);
+    CHECK(field_error < 0.6 * newest_error);
+    CHECK(field_error < 0.6 * eddy_size);
+}
