@@ -138,20 +138,24 @@ std::size_t Planner::reduce(const PlanningSpace& space, PlanWaypoint* wp, std::s
                             double extra_time_s) {
     if (n > capacity_.max_waypoints || n < 3) return n;
     const double original_arrival = wp[n - 1].arrival_utc_s;
-    // best_at[j]: the best trial's arrival at wp[j] (for j past its removal);
     // first_at[k]: trial k's arrival at wp[k + 1], by its first leg
-    // (infinity once tried, or where that leg is impassable).
-    double* best_at = scratch_times_;
+    // (infinity once tried, or where that leg is impassable); at_least_s[j]:
+    // no flight from wp[j] through the rest takes less (each leg at the
+    // glider's speed plus the field's largest current, a hair under).
+    double* at_least_s = scratch_times_;
     double* first_at = scratch_times_ + capacity_.max_waypoints;
+    const double fastest_m_s = (space.request().travel.speed_m_s + space.field().speed_bound_m_s()) * (1.0 + 1e-9);
     while (n > max_waypoints && n > 2) {
         // Remove the interior waypoint whose removal costs least (the lowest
         // k among equals), as trying each k in turn would choose: each trial
         // keeps the arrivals before k and flies on from k - 1. Trials go in
         // the order of their first leg's delay at k + 1, the likely best
-        // first, and each stops once it cannot win: at or after the best
-        // arrival so far, or, from a waypoint both fly on through, no earlier
-        // there than the best trial was (legs first-in first-out: what
-        // leaves later arrives no earlier).
+        // first, and each stops once it cannot win: once its arrival
+        // somewhere, plus the least the rest can take, is at or after the
+        // best arrival so far. (No first-in first-out shortcut: in tidal
+        // currents a later start can arrive earlier.)
+        at_least_s[n - 1] = 0.0;
+        for (std::size_t j = n - 1; j-- > 0;) at_least_s[j] = at_least_s[j + 1] + distance(wp[j].position, wp[j + 1].position) / fastest_m_s;
         for (std::size_t k = 1; k + 1 < n; ++k) {
             const LegTime first = space.leg(wp[k - 1].position, wp[k + 1].position, wp[k - 1].arrival_utc_s);
             first_at[k] = first.passable() ? wp[k - 1].arrival_utc_s + first.time_s : kInfinity;
@@ -171,16 +175,9 @@ std::size_t Planner::reduce(const PlanningSpace& space, PlanWaypoint* wp, std::s
             if (k == 0) break;
             // Beaten by an equal arrival only from a lower k.
             const double cut_off = best == 0 || k < best ? std::nextafter(best_arrival, kInfinity) : best_arrival;
-            // scratch_[i] is wp[i + 1] from i = k on; both trials fly wp[j] on
-            // for j > max(k, best), scratch_ index j - 1. (The profiles in
-            // scratch_ are not kept: the chosen removal is flown again below.)
-            const std::size_t shared_from = best > k ? best : k;
-            const auto beaten_at = [&](std::size_t i) {
-                const double here = scratch_[i].arrival_utc_s;
-                if (!(here < cut_off)) return true;
-                if (best == 0 || i < shared_from) return false;
-                return here > best_at[i + 1] || (here == best_at[i + 1] && k > best);
-            };
+            // scratch_[i] is wp[i + 1] from i = k on. (Its profiles are not
+            // kept: the chosen removal is flown again below.)
+            const auto beaten_at = [&](std::size_t i) { return !(scratch_[i].arrival_utc_s + at_least_s[i + 1] < cut_off); };
             std::size_t m = 0;
             for (std::size_t i = 0; i < n; ++i) {
                 if (i != k) scratch_[m++] = wp[i];
@@ -194,7 +191,6 @@ std::size_t Planner::reduce(const PlanningSpace& space, PlanWaypoint* wp, std::s
             if (beaten) continue;
             best_arrival = scratch_[m - 1].arrival_utc_s;
             best = k;
-            for (std::size_t i = k; i < m; ++i) best_at[i + 1] = scratch_[i].arrival_utc_s;
         }
         if (best == 0 || best_arrival - original_arrival > extra_time_s) break;
         for (std::size_t i = best; i + 1 < n; ++i) wp[i] = wp[i + 1];
