@@ -117,6 +117,51 @@ LegTime segment_time(const CurrentField& field, PlanePoint from, PlanePoint to, 
     return result;
 }
 
+// start_speeds' answer: which profiles can start (the rest's times are
+// their blocked results).
+struct StartSpeeds {
+    bool passable[kMaxDiveProfiles] = {};
+};
+
+template <bool kSeabed>
+StartSpeeds start_speeds_in(const CurrentField& field, PlanePoint from, PlanePoint to, const DiveProfileSet& profiles,
+                            std::size_t flown, double t_utc_s, const TravelSettings& settings, double* speed_m_s,
+                            LegTime* times) {
+    StartSpeeds result;
+    // The direction exactly as segment_time finds it.
+    const double ex = to.x_m - from.x_m, ey = to.y_m - from.y_m;
+    const double length_m = std::sqrt(ex * ex + ey * ey);
+    if (length_m <= 0.0) {  // no segment: segment_time returns at once
+        for (std::size_t i = 0; i < flown; ++i) {
+            result.passable[i] = true;
+            speed_m_s[i] = 0.0;
+        }
+        return result;
+    }
+    const double dx = ex / length_m, dy = ey / length_m;
+    GroundSpeed speeds[kMaxDiveProfiles];
+    for (std::size_t i = 0; i < flown; ++i) {
+        const double depth_m = profiles[i].climb_to_m;
+        std::size_t same = 0;
+        while (same < i && profiles[same].climb_to_m != depth_m) ++same;
+        speeds[i] = same < i ? speeds[same] : ground_speed<kSeabed>(field, from.x_m, from.y_m, depth_m, t_utc_s, dx, dy, settings);
+        result.passable[i] = speeds[i].outcome == LegOutcome::passable;
+        speed_m_s[i] = speeds[i].speed_m_s;
+        if (!result.passable[i]) times[i] = blocked(speeds[i]);
+    }
+    return result;
+}
+
+// The start speed of each of the first `flown` profiles over the segment
+// from-to at t (into speed_m_s), or its blocked time (into times).
+StartSpeeds start_speeds(const CurrentField& field, PlanePoint from, PlanePoint to, const DiveProfileSet& profiles,
+                         std::size_t flown, double t_utc_s, const TravelSettings& settings, double* speed_m_s,
+                         LegTime* times) {
+    return field.has_seabed_depths()
+               ? start_speeds_in<true>(field, from, to, profiles, flown, t_utc_s, settings, speed_m_s, times)
+               : start_speeds_in<false>(field, from, to, profiles, flown, t_utc_s, settings, speed_m_s, times);
+}
+
 }  // namespace
 
 const char* navigability_block_name(NavigabilityBlock block) {
@@ -236,14 +281,24 @@ LegTime leg_travel_time(const CurrentField& field, PlanePoint from, PlanePoint t
         flying[i] = true;
     }
     PlanePoint start = from;
+    // The first segment's start speed, one sample per climb depth: profiles
+    // that climb to the same depth sample the same point (what the segment
+    // would sample itself, given no hint, to the bit).
+    double start_speed_m_s[kMaxDiveProfiles];
+    if (segments > 0) {
+        const StartSpeeds first = start_speeds(field, from, PlanePoint{from.x_m + sx, from.y_m + sy}, profiles, flown,
+                                               t_start_utc_s, settings, start_speed_m_s, times);
+        for (std::size_t i = 0; i < flown; ++i) flying[i] = first.passable[i];
+    }
     for (long k = 0; k < segments; ++k) {
         const PlanePoint end{start.x_m + sx, start.y_m + sy};
         const bool last = k + 1 == segments;
         for (std::size_t i = 0; i < flown; ++i) {
             if (!flying[i]) continue;
             const double elapsed_s = t_s[i] - t_start_utc_s;
+            const double hint_m_s = k == 0 ? start_speed_m_s[i] : times[i].end_speed_m_s;
             const LegTime segment = travel_time_segment(field, start, end, profiles[i].climb_to_m, profiles[i].dive_to_m,
-                                                        t_s[i], settings, times[i].end_speed_m_s, bound_s - elapsed_s);
+                                                        t_s[i], settings, hint_m_s, bound_s - elapsed_s);
             if (!segment.passable()) {
                 times[i] = segment;
                 flying[i] = false;

@@ -371,9 +371,7 @@ WaterSample EstimatedField::sample_in_water(double x_m, double y_m, double nomin
     return result;
 }
 
-void EstimatedField::correct(CurrentSample& c, double x_m, double y_m, double t_utc_s) const {
-    c.u_m_s = amplitude_ * c.u_m_s + estimate_.bias_x_m_s;
-    c.v_m_s = amplitude_ * c.v_m_s + estimate_.bias_y_m_s;
+void EstimatedField::add_terms(CurrentSample& c, double x_m, double y_m, double t_utc_s) const {
     if (tide_) {
         double tide_u = 0.0, tide_v = 0.0;
         estimated_tide(estimate_, t_utc_s, tide_u, tide_v);

@@ -145,8 +145,14 @@ public:
     }
 
 private:
-    // The corrections after the amplitude: bias, tide and the newest residual.
-    void correct(CurrentSample& c, double x_m, double y_m, double t_utc_s) const;
+    // The corrections: amplitude and bias here, then (when there are any)
+    // the tide and the residuals.
+    void correct(CurrentSample& c, double x_m, double y_m, double t_utc_s) const {
+        c.u_m_s = amplitude_ * c.u_m_s + estimate_.bias_x_m_s;
+        c.v_m_s = amplitude_ * c.v_m_s + estimate_.bias_y_m_s;
+        if (tide_ || newest_residual_ || !residual_field_.empty()) add_terms(c, x_m, y_m, t_utc_s);
+    }
+    void add_terms(CurrentSample& c, double x_m, double y_m, double t_utc_s) const;
 
     const CurrentField& forecast_;
     ForecastErrorEstimate estimate_;
