@@ -101,7 +101,17 @@ TileCurrentModel::Stencil TileCurrentModel::stencil(double fx, double fy, std::s
 
 void TileCurrentModel::horizontal(const Stencil& s, std::size_t t, std::size_t z, double& u, double& v) const {
     const std::int16_t* plane = tile_.samples + t * time_stride_ + z * level_stride_;
-    if (z < s.all_wet_levels) {  // the common case: every cell wet, weights sum to 1
+    if (z < s.all_wet_levels && s.count == 4) {  // the common case: bilinear, every cell wet, weights sum to 1
+        // (Unrolled, the same sums in the same order as the loop below.)
+        const std::int16_t* a = plane + 2 * s.cells[0];
+        const std::int16_t* b = plane + 2 * s.cells[1];
+        const std::int16_t* c = plane + 2 * s.cells[2];
+        const std::int16_t* d = plane + 2 * s.cells[3];
+        u = 0.0 + s.weights[0] * a[0] + s.weights[1] * b[0] + s.weights[2] * c[0] + s.weights[3] * d[0];
+        v = 0.0 + s.weights[0] * a[1] + s.weights[1] * b[1] + s.weights[2] * c[1] + s.weights[3] * d[1];
+        return;
+    }
+    if (z < s.all_wet_levels) {  // every cell wet: weights sum to 1
         double sum_u = 0.0, sum_v = 0.0;
         for (int k = 0; k < s.count; ++k) {
             const std::int16_t* cell = plane + 2 * s.cells[k];
