@@ -10,6 +10,12 @@ top=$(cd "$(dirname "$0")/.." && pwd)
 cd "$top"
 scripts/setup.sh all
 jobs=$(nproc)
+stage_start=$SECONDS
+stage_done() {  # NAME: how long the stage took (CI's budget is 25 min on 2 cores)
+  echo "=== $1: $((SECONDS - stage_start)) s (total $SECONDS s)"
+  stage_start=$SECONDS
+}
+echo "=== setup: $SECONDS s"
 
 run_build() {  # name, cmake arguments...
   local name=$1; shift
@@ -18,6 +24,7 @@ run_build() {  # name, cmake arguments...
   cmake --build "build/$name" -j "$jobs"
   echo "=== $name: test"
   (cd "build/$name" && ctest --output-on-failure -j "$jobs")
+  stage_done "$name"
 }
 
 run_build native
@@ -26,8 +33,11 @@ run_build armhf -DCMAKE_TOOLCHAIN_FILE="$top/toolchains/arm-linux-gnueabihf.cmak
 run_build sanitize -DGLIDEPATH_SANITIZE=ON
 echo "=== onboard binaries: static, host-free, identical plans across architectures"
 tests/onboard/onboard_binaries_test.sh "$top/build" "$top/fixtures"
+stage_done "onboard binaries"
 echo "=== clang-tidy: onboard/ and shared/"
 scripts/tidy.sh
+stage_done clang-tidy
 echo "=== fuzzing: each target 40 s (a longer run: scripts/fuzz.sh SECONDS)"
 scripts/fuzz.sh 40
+stage_done fuzzing
 echo "=== all tests passed"

@@ -32,6 +32,10 @@
 //   dac_tide_sigma_m_s 0.02                the prior spread of the estimate's tidal terms (raise
 //                                          it where tides are strong)
 //                                          the forecast-error estimate (forecast_error_estimate.hpp)
+//   dac_field 0 | dac_field_length_m 20000 | dac_field_time_s 172800 | dac_field_signal_m_s 0.1
+//                                          1: every accepted dive's residual spread by objective
+//                                          analysis (ocean/dive_residual_field.hpp) in place of
+//                                          the newest's; off until the closed-loop study says
 //   dr_speed_error_fraction 0.05 | compass_bias_deg 2 | surface_drift_in_dac_fraction 0.2
 //                                          the glider's estimate errors its flights are also flown
 //                                          with (flight/glider_flight.hpp EstimateErrors)

@@ -133,6 +133,21 @@ TEST_CASE("the measured depth-averaged current moves the plan toward the truth")
     MESSAGE("ETA to the next target: forecast only " << plain_s << " s, corrected " << corrected_s << " s, truth " << truth_s << " s");
     CHECK(corrected_s < plain_s);
     CHECK(std::fabs(corrected_s - truth_s) < std::fabs(plain_s - truth_s));
+    // The same through the dives' correction field (one dive here: its
+    // residual spread with the field's scales), and with no heap.
+    Setup field_setup(plan_text("dac_field 1\ndac_field_length_m 40000\ndac_field_time_s 86400\n"));
+    SurfacingState parsed;
+    REQUIRE(parse_surfacing_state(state.data(), state.size(), parsed).ok());
+    DacHistory history;
+    const AllocationScope scope;
+    const ReplanResult with_field = field_setup.replanner.replan(forecast.tile, field_setup.plan, parsed, history);
+    CHECK(scope.allocations() == 0);
+    REQUIRE(with_field.status == ReplanStatus::planned);
+    CHECK(with_field.estimate.dive_residual_count == 1);
+    const double field_s = with_field.eta_utc_s - (kT0 + 1000);
+    MESSAGE("with the correction field " << field_s << " s");
+    CHECK(field_s < plain_s);
+    CHECK(std::fabs(field_s - truth_s) < std::fabs(plain_s - truth_s));
 }
 
 TEST_CASE("replanning makes no heap allocation") {
@@ -183,6 +198,34 @@ TEST_CASE("garbled state lines and mission plans are refused with the line") {
     const std::string good = plan_text();
     CHECK(parse_mission_plan(good.data(), good.size(), p).ok());
     CHECK(p.target_count == 3);
+}
+
+TEST_CASE("a mission plan's correction field keys: off by default, written, read back, bounds refused") {
+    const std::string base = plan_text();
+    MissionPlanFile p;
+    REQUIRE(parse_mission_plan(base.data(), base.size(), p).ok());
+    CHECK_FALSE(p.dac_field);
+    const std::string on = base + "dac_field 1\ndac_field_length_m 12000\ndac_field_time_s 86400\ndac_field_signal_m_s 0.2\n";
+    REQUIRE(parse_mission_plan(on.data(), on.size(), p).ok());
+    CHECK(p.dac_field);
+    char text[8192];
+    const std::size_t size = format_mission_plan(p, text, sizeof text);
+    REQUIRE(size > 0);
+    MissionPlanFile q;
+    REQUIRE(parse_mission_plan(text, size, q).ok());
+    CHECK(q.dac_field);
+    CHECK(q.dac_field_length_m == 12000.0);
+    CHECK(q.dac_field_time_s == 86400.0);
+    CHECK(q.dac_field_signal_m_s == doctest::Approx(0.2));
+    const ResidualFieldScales scales = residual_field_scales(q);
+    CHECK(scales.length_m == 12000.0);
+    CHECK(scales.noise_m_s == q.dac_noise_m_s);
+    CHECK(estimate_settings(q).dive_residuals);
+    for (const char* bad : {"dac_field 2\n", "dac_field_length_m 10\n", "dac_field_time_s 0\n", "dac_field_signal_m_s 5\n"}) {
+        const std::string t = base + bad;
+        CAPTURE(std::string(bad));
+        CHECK_FALSE(parse_mission_plan(t.data(), t.size(), q).ok());
+    }
 }
 
 TEST_CASE("a mission plan carries the glider's estimate errors to the replanner: written, read back, bounds refused") {
