@@ -37,6 +37,7 @@ struct ResidualFieldScales {
     double noise_m_s = 0.04;      // n: one DAC's error (dac_noise_m_s)
 };
 
+// NOLINTNEXTLINE(cppcoreguidelines-pro-type-member-init): the grids are set by build() before any read
 class DiveResidualField {
 public:
     static constexpr int kGridNodes = 48;  // per side
@@ -60,9 +61,11 @@ private:
     double x0_m_ = 0.0, y0_m_ = 0.0, spacing_m_ = 1.0;
     double now_utc_s_ = 0.0, time_s_ = 1.0, signal_m_s_ = 0.0;
     double bound_m_s_ = 0.0;
-    float u_m_s_[kGridNodes][kGridNodes] = {};
-    float v_m_s_[kGridNodes][kGridNodes] = {};
-    float spread_m_s_[kGridNodes][kGridNodes] = {};
+    // (Left unset until build() fills them: a field never built, as when
+    // the plan leaves it off, costs no stores and touches no pages.)
+    float u_m_s_[kGridNodes][kGridNodes];
+    float v_m_s_[kGridNodes][kGridNodes];
+    float spread_m_s_[kGridNodes][kGridNodes];
 };
 
 }  // namespace glidepath

@@ -324,7 +324,7 @@ void estimated_tide(const ForecastErrorEstimate& estimate, double t_utc_s, doubl
 }
 
 EstimatedField::EstimatedField(const CurrentField& forecast, const ForecastErrorEstimate& estimate, double length_scale_m,
-                               double time_scale_s, double hold_until_utc_s, const ResidualFieldScales* field_scales)
+                               double time_scale_s, double hold_until_utc_s, const DiveResidualField* residual_field)
     : forecast_(forecast),
       estimate_(estimate),
       amplitude_(estimate.amplitude),
@@ -335,12 +335,11 @@ EstimatedField::EstimatedField(const CurrentField& forecast, const ForecastError
       length_scale_m_(length_scale_m > 0 ? length_scale_m : 1.0),
       time_scale_s_(time_scale_s > 0 ? time_scale_s : 1.0),
       hold_until_utc_s_(hold_until_utc_s),
-      newest_residual_(estimate.residual_x_m_s != 0.0 || estimate.residual_y_m_s != 0.0) {
-    if (field_scales == nullptr || estimate.dive_residual_count == 0) return;
-    residual_field_.build(estimate.dive_residuals, estimate.dive_residual_count, *field_scales, estimate.made_utc_s);
-    if (residual_field_.empty()) return;
+      newest_residual_(estimate.residual_x_m_s != 0.0 || estimate.residual_y_m_s != 0.0),
+      residual_field_(residual_field != nullptr && !residual_field->empty() ? residual_field : nullptr) {
+    if (residual_field_ == nullptr) return;
     newest_residual_ = false;
-    added_m_s_ = estimate.bias_m_s() + residual_field_.bound_m_s() + estimate.tide_bound_m_s();
+    added_m_s_ = estimate.bias_m_s() + residual_field_->bound_m_s() + estimate.tide_bound_m_s();
 }
 
 CurrentSample EstimatedField::sample(double x_m, double y_m, double depth_m, double t_utc_s) const {
@@ -378,7 +377,7 @@ void EstimatedField::add_terms(CurrentSample& c, double x_m, double y_m, double 
         c.u_m_s += tide_u;
         c.v_m_s += tide_v;
     }
-    if (!residual_field_.empty()) residual_field_.add_to(x_m, y_m, t_utc_s, c.u_m_s, c.v_m_s);
+    if (residual_field_ != nullptr) residual_field_->add_to(x_m, y_m, t_utc_s, c.u_m_s, c.v_m_s);
     if (newest_residual_) {
         // Beyond kResidualCutoff scales (in time, then in all) the residual's weight is under
         // exp(-9) = 1.2e-4: left out, without the distance and the exponential.

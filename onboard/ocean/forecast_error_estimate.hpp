@@ -121,10 +121,11 @@ class EstimatedField final : public CurrentField {
 public:
     // `hold_until_utc_s`: the field's last time is at least this (the
     // forecast's last currents held beyond its end).
-    // `field_scales`: when given, the dives' residuals are spread by the
-    // correction field (dive_residual_field.hpp) in place of the newest's.
+    // `residual_field`: when given (built, not empty; it must outlive this),
+    // the dives' correction field (dive_residual_field.hpp) in place of the
+    // newest residual.
     EstimatedField(const CurrentField& forecast, const ForecastErrorEstimate& estimate, double length_scale_m,
-                   double time_scale_s, double hold_until_utc_s = -1e300, const ResidualFieldScales* field_scales = nullptr);
+                   double time_scale_s, double hold_until_utc_s = -1e300, const DiveResidualField* residual_field = nullptr);
     CurrentSample sample(double x_m, double y_m, double depth_m, double t_utc_s) const override;
     double seabed_depth_m(double x_m, double y_m) const override { return forecast_.seabed_depth_m(x_m, y_m); }
     // Unshifted, the forecast's own answer at the lagged time, corrected.
@@ -150,7 +151,7 @@ private:
     void correct(CurrentSample& c, double x_m, double y_m, double t_utc_s) const {
         c.u_m_s = amplitude_ * c.u_m_s + estimate_.bias_x_m_s;
         c.v_m_s = amplitude_ * c.v_m_s + estimate_.bias_y_m_s;
-        if (tide_ || newest_residual_ || !residual_field_.empty()) add_terms(c, x_m, y_m, t_utc_s);
+        if (tide_ || newest_residual_ || residual_field_ != nullptr) add_terms(c, x_m, y_m, t_utc_s);
     }
     void add_terms(CurrentSample& c, double x_m, double y_m, double t_utc_s) const;
 
@@ -160,8 +161,8 @@ private:
     bool shifted_, tide_;
     double length_scale_m_, time_scale_s_;
     double hold_until_utc_s_;
-    bool newest_residual_;        // the newest residual spread around the fix
-    DiveResidualField residual_field_;  // or every dive's, when built
+    bool newest_residual_;                   // the newest residual spread around the fix
+    const DiveResidualField* residual_field_;  // or every dive's (null: not)
 };
 
 }  // namespace glidepath

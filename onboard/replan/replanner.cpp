@@ -294,9 +294,12 @@ ReplanResult Replanner::replan_through(const tile::Tile& tile, const TileCurrent
     // The file's end, not a decoded window's; past it, the last currents held.
     const double forecast_end = usable_forecast_end_utc_s(
         h.forecast_end_utc_s > 0 ? static_cast<double>(h.forecast_end_utc_s) : forecast.last_time_utc_s(), now, plan);
-    const ResidualFieldScales field_scales = residual_field_scales(plan);
-    const EstimatedField corrected(forecast, result.estimate, plan.dac_length_scale_m, plan.dac_time_scale_s, forecast_end,
-                                   plan.dac_field ? &field_scales : nullptr);
+    const DiveResidualField* field = nullptr;
+    if (plan.dac_field && residual_field_ != nullptr) {
+        residual_field_->build(result.estimate.dive_residuals, result.estimate.dive_residual_count, residual_field_scales(plan), now);
+        if (!residual_field_->empty()) field = residual_field_;
+    }
+    const EstimatedField corrected(forecast, result.estimate, plan.dac_length_scale_m, plan.dac_time_scale_s, forecast_end, field);
     const double bound_speed = plan.speed_m_s + corrected.speed_bound_m_s();
 
     PlanePoint targets[kMaxTargets];

@@ -261,6 +261,7 @@ private:
     PlanWaypoint* path_ = nullptr;
     std::size_t path_capacity_ = 0;
     DiveProfileSet profiles_;
+    DiveResidualField* residual_field_ = nullptr;  // in the block, when the set-up plan's dac_field is 1
 };
 
 }  // namespace glidepath

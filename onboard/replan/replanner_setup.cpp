@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <new>
 
 #include "base/memory_carving.hpp"
 
@@ -40,7 +41,8 @@ PlannerCapacity Replanner::capacity_for(const MissionPlanFile& plan) {
 
 std::size_t Replanner::required_bytes(const MissionPlanFile& plan) {
     return Planner::required_bytes(capacity_for(plan)) + PlanningSpace::required_bytes(mask_cells_for(plan.max_vertices)) +
-           (static_cast<std::size_t>(plan.max_vertices) + 2) * sizeof(PlanWaypoint) + 64;
+           (static_cast<std::size_t>(plan.max_vertices) + 2) * sizeof(PlanWaypoint) + 64 +
+           (plan.dac_field ? sizeof(DiveResidualField) + alignof(DiveResidualField) : 0);
 }
 
 Status Replanner::setup(void* memory, std::size_t bytes, const MissionPlanFile& plan) {
@@ -61,6 +63,13 @@ Status Replanner::setup(void* memory, std::size_t bytes, const MissionPlanFile& 
     path_capacity_ = static_cast<std::size_t>(plan.max_vertices) + 2;
     path_ = carve<PlanWaypoint>(cursor, end, path_capacity_);
     if (path_ == nullptr) return Status::invalid_parameters;
+    // The dives' correction field, where the plan asks for it (27 KB).
+    residual_field_ = nullptr;
+    if (plan.dac_field) {
+        void* field = carve<DiveResidualField>(cursor, end, 1);
+        if (field == nullptr) return Status::invalid_parameters;
+        residual_field_ = new (field) DiveResidualField();
+    }
     return profiles_.build(plan.dive);
 }
 
