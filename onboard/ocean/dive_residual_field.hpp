@@ -31,8 +31,8 @@ struct DiveResidual {
 
 // The analysis' scales (the mission plan's dac_field_* keys).
 struct ResidualFieldScales {
-    double length_m = 20000.0;    // L
-    double time_s = 2 * 86400.0;  // T
+    double length_m = 10000.0;    // L
+    double time_s = 6 * 3600.0;   // T
     double signal_m_s = 0.1;      // s: how large a missed current is expected to be
     double noise_m_s = 0.04;      // n: one DAC's error (dac_noise_m_s)
 };

@@ -32,10 +32,10 @@
 //   dac_tide_sigma_m_s 0.02                the prior spread of the estimate's tidal terms (raise
 //                                          it where tides are strong)
 //                                          the forecast-error estimate (forecast_error_estimate.hpp)
-//   dac_field 0 | dac_field_length_m 20000 | dac_field_time_s 172800 | dac_field_signal_m_s 0.1
-//                                          1: every accepted dive's residual spread by objective
+//   dac_field 1 | dac_field_length_m 10000 | dac_field_time_s 21600 | dac_field_signal_m_s 0.1
+//                                          every accepted dive's residual spread by objective
 //                                          analysis (ocean/dive_residual_field.hpp) in place of
-//                                          the newest's; off until the closed-loop study says
+//                                          the newest's (0: the newest's alone, as before 2026-12-25)
 //   dr_speed_error_fraction 0.05 | compass_bias_deg 2 | surface_drift_in_dac_fraction 0.2
 //                                          the glider's estimate errors its flights are also flown
 //                                          with (flight/glider_flight.hpp EstimateErrors)
@@ -116,9 +116,10 @@ struct MissionPlanFile {
     double dac_gate = defaults::kDacGate;
     double dac_tide_sigma_m_s = defaults::kDacTideSigmaMS;
     // The correction field (ocean/dive_residual_field.hpp): every accepted
-    // dive's residual spread by objective analysis, in place of the newest's.
-    bool dac_field = false;
-    double dac_field_length_m = 20000.0, dac_field_time_s = 2 * 86400.0, dac_field_signal_m_s = 0.1;
+    // dive's residual spread by objective analysis, in place of the newest's
+    // (scales chosen by the closed-loop study, docs/studies.md).
+    bool dac_field = true;
+    double dac_field_length_m = 10000.0, dac_field_time_s = 6 * 3600.0, dac_field_signal_m_s = 0.1;
     // The glider's own estimate errors the replan's flights are also flown
     // with (the host's [glider] keys, measured by `glidepath glider` or the defaults).
     EstimateErrors estimate_errors;

@@ -22,6 +22,8 @@ constexpr double kDiveS = 5 * 3600.0;
 
 TEST_CASE("one dive: the correction is its residual times the signal's share, fading with distance and time") {
     ResidualFieldScales scales;  // L 20 km, T 2 days, s 0.1, n 0.04
+    scales.length_m = 20000.0;
+    scales.time_s = 2 * 86400.0;
     DiveResidual one;
     one.at = PlanePoint{1000.0, -2000.0};
     one.utc_s = kNow;
@@ -87,6 +89,7 @@ TEST_CASE("an along-track jet the forecast lacks is kept along the track, and fa
         dives.push_back(d);
     }
     ResidualFieldScales scales;
+    scales.length_m = 20000.0;
     scales.time_s = 60 * 86400.0;
     DiveResidualField field;
     const AllocationScope scope;
@@ -128,7 +131,9 @@ TEST_CASE("the field at its grid's nodes is the analysis itself, solved in doubl
         d.y_m_s = 0.2 * unit(random);
         dives.push_back(d);
     }
-    const ResidualFieldScales scales;
+    ResidualFieldScales scales;
+    scales.length_m = 20000.0;
+    scales.time_s = 2 * 86400.0;
     DiveResidualField field;
     field.build(dives.data(), dives.size(), scales, kNow);
     REQUIRE(!field.empty());

@@ -308,6 +308,7 @@ TEST_CASE("an eddy the forecast lacks: the correction field keeps what every div
     const ForecastErrorEstimate e = estimate_forecast_error(model, kFrame, history, settings, now);
     ResidualFieldScales scales;
     scales.length_m = 10000.0;
+    scales.time_s = 2 * 86400.0;
     DiveResidualField field;
     field.build(e.dive_residuals, e.dive_residual_count, scales, now);
     const EstimatedField with_field(model, e, 20000.0, 6 * 3600.0, -1e300, &field);

@@ -200,11 +200,17 @@ TEST_CASE("garbled state lines and mission plans are refused with the line") {
     CHECK(p.target_count == 3);
 }
 
-TEST_CASE("a mission plan's correction field keys: off by default, written, read back, bounds refused") {
+TEST_CASE("a mission plan's correction field keys: on by default, written, read back, bounds refused") {
     const std::string base = plan_text();
     MissionPlanFile p;
     REQUIRE(parse_mission_plan(base.data(), base.size(), p).ok());
-    CHECK_FALSE(p.dac_field);
+    CHECK(p.dac_field);
+    CHECK(p.dac_field_length_m == 10000.0);
+    const std::string off = base + "dac_field 0\n";
+    MissionPlanFile o;
+    REQUIRE(parse_mission_plan(off.data(), off.size(), o).ok());
+    CHECK_FALSE(o.dac_field);
+    CHECK_FALSE(estimate_settings(o).dive_residuals);
     const std::string on = base + "dac_field 1\ndac_field_length_m 12000\ndac_field_time_s 86400\ndac_field_signal_m_s 0.2\n";
     REQUIRE(parse_mission_plan(on.data(), on.size(), p).ok());
     CHECK(p.dac_field);
