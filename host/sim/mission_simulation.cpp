@@ -90,6 +90,8 @@ std::string replan_note(const ReplanResult& r, double t, const MissionPlanFile& 
     if (r.region_margin_m > plan_file.region_margin_m) {
         note += " region_grown_km=" + std::to_string(static_cast<int>(std::lround(r.region_margin_m / 1000.0)));
     }
+    note += " expansions=" + std::to_string(r.expansions);
+    if (r.work_cut) note += " work_cut=yes";
     if (r.progress.held) note += std::string(" held=") + held_action_name(r.held_action);
     // No target: the replan's ETA fields mean nothing (as the binary, which
     // reports only that no reachable target is left).

@@ -51,6 +51,7 @@ const PlanKey kPlanKeys[] = {
     {"forecast_hold_s", [](const MissionPlanFile& p) { return p.forecast_hold_s; }, [](MissionPlanFile& p, double v) { p.forecast_hold_s = v; }, 0.0, 365 * 86400.0, false},
     {"region_margin_m", [](const MissionPlanFile& p) { return p.region_margin_m; }, [](MissionPlanFile& p, double v) { p.region_margin_m = v; }, -kAny, kAny, false},
     {"max_compute_s", [](const MissionPlanFile& p) { return p.max_compute_s; }, [](MissionPlanFile& p, double v) { p.max_compute_s = v; }, -kAny, kAny, false},
+    {"max_replan_expansions", [](const MissionPlanFile& p) { return static_cast<double>(p.max_replan_expansions); }, [](MissionPlanFile& p, double v) { p.max_replan_expansions = static_cast<std::uint32_t>(v); }, 0, 4.0e9, true},
     {"max_vertices", [](const MissionPlanFile& p) { return static_cast<double>(p.max_vertices); }, [](MissionPlanFile& p, double v) { p.max_vertices = static_cast<std::uint32_t>(v); }, 16, 4.0e6, true},
     {"extra_time_s", [](const MissionPlanFile& p) { return p.extra_time_s; }, [](MissionPlanFile& p, double v) { p.extra_time_s = v; }, -kAny, kAny, false},
     {"dac_correction", [](const MissionPlanFile& p) { return p.dac_correction ? 1.0 : 0.0; }, [](MissionPlanFile& p, double v) { p.dac_correction = v != 0.0; }, -kAny, kAny, false},

@@ -27,6 +27,8 @@
 //                                          stale and refused (0: at once; docs/planning.md says why)
 //   region_margin_m 30000                  replanning area: fix-target box + margin
 //   max_compute_s 30 | max_vertices 40000 | extra_time_s 1800
+//   max_replan_expansions 20000            all of a replan's searches together (0: unlimited);
+//                                          the log says work_cut=yes where it ran out
 //   dac_correction 1 | dac_length_scale_m 20000 | dac_time_scale_s 21600
 //   dac_history_dives 24 | dac_memory_s 172800 | dac_noise_m_s 0.04 | dac_gate 5
 //   dac_tide_sigma_m_s 0.02                the prior spread of the estimate's tidal terms (raise
@@ -106,6 +108,10 @@ struct MissionPlanFile {
     double forecast_hold_s = 0.0;  // past the forecast's end, its last currents are held this long (0: refused)
     double region_margin_m = 30000.0;
     double max_compute_s = 30.0;
+    // A replan's work, whatever the machine's load: the vertices all its
+    // searches may expand together (0: unlimited); past it the search under
+    // way keeps its best partial route and no other starts.
+    std::uint32_t max_replan_expansions = 20000;
     std::uint32_t max_vertices = 40000;
     double extra_time_s = 1800.0;
     bool dac_correction = true;

@@ -190,6 +190,9 @@ ReplanResult Replanner::replan(const tile::Tile& tile, const MissionPlanFile& pl
     const TileCurrentModel forecast(tile, InterpolationMethods{}, max_current_m_s(tile));
     ReplanResult result = replan_through(tile, forecast, plan, state, history, current);
     result.sampled_beyond_window = forecast.sampled_beyond_window();
+    // (The fallbacks' results are copies of earlier tries: the count, which
+    // every copy keeps, says whether the bound ran out.)
+    result.work_cut = result.work_cut || (plan.max_replan_expansions > 0 && result.expansions >= plan.max_replan_expansions);
     return result;
 }
 
@@ -225,6 +228,14 @@ bool Replanner::search_target(const tile::TileHeader& h, const CurrentField& cor
         for (std::size_t attempt = 0; attempt < kPlanningSpeedAttempts; ++attempt) {
             PlanRequest request = area_request;
             request.travel.speed_m_s = plan.speed_m_s * kPlanningSpeedFactors[attempt];
+            // The replan's work bound: what the searches before left of it.
+            if (plan.max_replan_expansions > 0) {
+                if (result.expansions >= plan.max_replan_expansions) {
+                    result.work_cut = true;
+                    return true;
+                }
+                request.max_expansions = plan.max_replan_expansions - result.expansions;
+            }
             const SpaceStatus space_status = space_.build(corrected, request);
             if (space_status == SpaceStatus::capacity_exceeded) {
                 result.status = ReplanStatus::capacity_exceeded;
@@ -233,6 +244,10 @@ bool Replanner::search_target(const tile::TileHeader& h, const CurrentField& cor
             const PlanResult found = planner_.plan(space_, path_, path_capacity_);
             result.expansions += found.expansions;
             result.plan_status = found.status;
+            if (found.status == PlanStatus::budget_exhausted && plan.max_replan_expansions > 0 &&
+                result.expansions >= plan.max_replan_expansions) {
+                result.work_cut = true;
+            }
             if (found.status == PlanStatus::invalid_request) {
                 result.status = ReplanStatus::bad_request;
                 return false;

@@ -135,6 +135,7 @@ struct ReplanResult {
     double dac_delta_u_m_s = 0.0, dac_delta_v_m_s = 0.0;  // the newest DAC minus the forecast's dive average (plane x/y)
     ForecastErrorEstimate estimate;                        // what the replan corrected the forecast with
     std::uint64_t expansions = 0;
+    bool work_cut = false;  // the plan's max_replan_expansions ran out: the searches were cut short
     bool sampled_beyond_window = false;  // the tile was a window and the replan needed more of the file
     // The watch on progress toward the target chosen first, and what the
     // replan did about a hold.

@@ -390,6 +390,7 @@ int write_outputs(const Options& o, const ReplanResult& result, const tile::Tile
         // No route within the plan's margin: the area was grown.
         text.append(" region_grown_km=%.0f", result.region_margin_m / 1000.0);
     }
+    if (result.work_cut) text.append(" work_cut=yes");  // max_replan_expansions ran out
     if (result.eta_flown) {
         // The same list flown with the glider's own estimate errors both ways.
         char latest_eta[32];

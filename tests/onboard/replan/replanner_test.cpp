@@ -89,6 +89,34 @@ TEST_CASE("a replan from a fix off the planned track reaches the next target") {
     CHECK(r.eta_utc_s - (kT0 + 20000) == doctest::Approx(under_way_s + std::floor(under_way_s / 14400.0) * 900.0).epsilon(0.005));
 }
 
+TEST_CASE("a replan's work is bounded by the vertices its searches expand together, whatever the clock") {
+    // A head current the glider measured (its DAC agrees): A*'s bound is
+    // loose against it, and the search expands hundreds of vertices.
+    const SyntheticTile s = still_water(-0.2);
+    const std::string state = state_text(kT0 + 20000, -45000, 8000, -0.2, 0.0);
+    Setup free_setup(plan_text("max_replan_expansions 0\n"));
+    const ReplanResult free = free_setup.replan(s.tile, state);
+    REQUIRE(free.status == ReplanStatus::planned);
+    CHECK_FALSE(free.work_cut);
+    REQUIRE(free.expansions > 100);
+    // A bound under that: cut, the best partial route kept, and the
+    // expansions never beyond the bound; the same bound gives the same cut.
+    const std::string bound = "max_replan_expansions " + std::to_string(free.expansions / 3) + "\n";
+    Setup cut_setup(plan_text(bound));
+    const ReplanResult cut = cut_setup.replan(s.tile, state);
+    CHECK(cut.work_cut);
+    CHECK(cut.status == ReplanStatus::partial);
+    CHECK(cut.expansions <= free.expansions / 3);
+    CHECK(cut.waypoint_count >= 1);
+    const ReplanResult again = cut_setup.replan(s.tile, state);
+    CHECK(again.expansions == cut.expansions);
+    // The default bound leaves this replan alone.
+    Setup default_setup(plan_text());
+    const ReplanResult by_default = default_setup.replan(s.tile, state);
+    CHECK_FALSE(by_default.work_cut);
+    CHECK(by_default.expansions == free.expansions);
+}
+
 TEST_CASE("a fix behind schedule skips a target that can no longer be met") {
     const SyntheticTile s = still_water();
     Setup setup(plan_text("lateness_tolerance_s 3600\n"));
