@@ -10,8 +10,8 @@ namespace {
 constexpr double kMinGroundSpeedM_s = 1e-6;
 
 struct GroundSpeed {
-    LegOutcome outcome = LegOutcome::passable;
     double speed_m_s = 0.0;
+    LegOutcome outcome = LegOutcome::passable;
     SampleStatus status = SampleStatus::ok;
 };
 
