@@ -116,15 +116,7 @@ private:
     // (every time step, level and wet cell): the scans behind the bounds.
     template <typename Visit>
     void for_each_valid_sample(Visit visit) const {
-        const std::size_t cells = nx_ * ny_;
-        for (std::size_t t = 0; t < nt_; ++t) {
-            for (std::size_t z = 0; z < nz_; ++z) {
-                const std::int16_t* plane = tile_.samples + t * time_stride_ + z * level_stride_;
-                for (std::size_t c = 0; c < cells; ++c) {
-                    if (tile_.valid_levels[c] > z) visit(static_cast<double>(plane[2 * c]), static_cast<double>(plane[2 * c + 1]));
-                }
-            }
-        }
+        for_each_valid_quantum([&](int u, int v) { visit(static_cast<double>(u), static_cast<double>(v)); });
     }
     // Calls visit(u, v), in quanta, for samples enough to give the same
     // extremes of e . c (any e) and of |c| as every valid sample does: for
@@ -161,7 +153,7 @@ private:
             if (v_most[i] != v_least[i]) visit(static_cast<double>(u_least + i), static_cast<double>(v_most[i]));
         }
     }
-    // for_each_valid_sample's quanta as integers.
+    // The same samples' quanta as integers (for_each_valid_sample converts them).
     template <typename Visit>
     void for_each_valid_quantum(Visit visit) const {
         const std::size_t cells = nx_ * ny_;
