@@ -66,6 +66,7 @@ if(NOT GLIDEPATH_ONBOARD_ONLY)
     host/sim/truth_perturbation_test.cpp
     host/sim/dive_replay_test.cpp
     host/sim/progress_watch_test.cpp
+    host/study/closed_loop_summary_test.cpp
     host/ingest/crc32_zlib_test.cpp
     host/ingest/forecast_source_test.cpp
     host/ingest/slocum_data_file_test.cpp

@@ -23,6 +23,13 @@ struct ClosedLoopSummary {
     std::size_t d_within_best_2pct = 0;      // d <= 1.02 min(a, b, c)
     std::vector<double> c_over_b, c_over_a, d_over_c;  // every case where both arrived
     std::vector<double> gap_recovered;       // per gap case
+    std::size_t d_arrived = 0;               // (d) arrived
+    std::size_t c_arrived_where_d = 0;       // (c) arrived where (d) did
+    std::size_t held_over_a_day_where_d = 0; // (c) held over 24 h where (d) arrived
+    // Real pairs (a recorded (d)): (c) / recorded (d), infinity where (c)
+    // did not arrive, and its median (infinity when half did not arrive).
+    std::vector<double> c_over_recorded_d;
+    double median_c_over_recorded_d = 0.0;
 };
 
 ClosedLoopSummary summarise_closed_loop(const std::vector<StudyRow>& rows);

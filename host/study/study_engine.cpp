@@ -90,8 +90,10 @@ void write_study_manifest(const StudyFolder& folder, const StudySpec& spec, cons
     j["member_realizations"] = spec.member_realizations;
     nlohmann::json pairs = nlohmann::json::array();
     for (const ClosedLoopPair& p : spec.pairs) {
-        pairs.push_back({{"name", p.name}, {"truth", p.truth}, {"forecast", p.forecast}, {"perturb", p.perturbation},
-                         {"mission", p.mission}});
+        nlohmann::json pair = {{"name", p.name}, {"truth", p.truth}, {"forecast", p.forecast}, {"perturb", p.perturbation},
+                               {"mission", p.mission}};
+        if (p.recorded_d_s) pair["recorded_d_s"] = *p.recorded_d_s;
+        pairs.push_back(pair);
     }
     j["closed_loop"] = pairs;
     j["departures_utc_s"] = spec.departures;
@@ -120,9 +122,14 @@ StudyManifest read_study_manifest(const StudyFolder& folder) {
         m.spec.members = j.at("members").get<std::vector<std::string>>();
         m.spec.member_realizations = j.at("member_realizations").get<std::vector<int>>();
         for (const auto& p : j.at("closed_loop")) {
-            m.spec.pairs.push_back({p.at("name").get<std::string>(), p.at("truth").get<std::string>(),
-                                    p.at("forecast").get<std::string>(), p.value("perturb", std::string()),
-                                    p.value("mission", std::string())});
+            ClosedLoopPair pair;
+            pair.name = p.at("name").get<std::string>();
+            pair.truth = p.at("truth").get<std::string>();
+            pair.forecast = p.at("forecast").get<std::string>();
+            pair.perturbation = p.value("perturb", std::string());
+            pair.mission = p.value("mission", std::string());
+            if (p.contains("recorded_d_s")) pair.recorded_d_s = p.at("recorded_d_s").get<double>();
+            m.spec.pairs.push_back(pair);
         }
         m.spec.departures = j.at("departures_utc_s").get<std::vector<std::int64_t>>();
         m.spec.speeds_m_s = j.at("speeds_m_s").get<std::vector<double>>();

@@ -183,8 +183,12 @@ std::string results_svg(const StudyManifest& m, const StudyResults& r) {
 
 // One case's row: its status (r's counts updated) and, once done, what its
 // result file says; a done plan's plan.json goes into `plans` by id.
-StudyRow case_row(const StudyFolder& folder, const StudyCase& c, StudyResults& r, std::map<std::string, nlohmann::json>& plans) {
+StudyRow case_row(const StudyFolder& folder, const StudyManifest& m, const StudyCase& c, StudyResults& r,
+                  std::map<std::string, nlohmann::json>& plans) {
     StudyRow row;
+    if (c.command == "sim" && c.member_index >= 0 && static_cast<std::size_t>(c.member_index) < m.spec.pairs.size()) {
+        row.recorded_d_s = m.spec.pairs[static_cast<std::size_t>(c.member_index)].recorded_d_s;
+    }
     row.id = c.id;
     row.command = c.command;
     row.member = c.command == "plan" ? base_name(c.member) : c.member;
@@ -293,7 +297,7 @@ void cross_evaluate(const StudyFolder& folder, const StudyManifest& m, const std
 void results_tables(const StudyResults& r, std::string& csv_text, nlohmann::json& rows) {
     std::ostringstream csv;
     csv << "case,command,mission,member,departure,speed_m_s,status,travel_time_s,ideal_travel_time_s,path_length_m,flight_arrived,"
-           "a_s,b_s,c_s,d_s,c_over_b,c_over_a,c_longest_held_s,c_max_replan_s,flown_percentile_s,compute_s\n";
+           "a_s,b_s,c_s,d_s,c_over_b,c_over_a,c_longest_held_s,c_max_replan_s,recorded_d_s,flown_percentile_s,compute_s\n";
     rows = nlohmann::json::array();
     for (const StudyRow& row : r.rows) {
         const std::optional<double> c_over_b = row.c_s && row.b_s ? std::optional<double>(*row.c_s / *row.b_s) : std::nullopt;
@@ -304,7 +308,7 @@ void results_tables(const StudyResults& r, std::string& csv_text, nlohmann::json
             << "," << csv_number(row.a_s) << "," << csv_number(row.b_s) << "," << csv_number(row.c_s) << ","
             << csv_number(row.d_s) << "," << csv_number(c_over_b) << "," << csv_number(c_over_a) << ","
             << (row.command == "plan" ? "" : csv_number(row.c_longest_held_s)) << ","
-            << (row.command == "plan" ? "" : csv_number(row.c_max_replan_s)) << ","
+            << (row.command == "plan" ? "" : csv_number(row.c_max_replan_s)) << "," << csv_number(row.recorded_d_s) << ","
             << csv_number(row.flown_percentile_s) << "," << csv_number(row.compute_s) << "\n";
         nlohmann::json through = nlohmann::json::array();
         for (const auto& t : row.flown_through_members_s) through.push_back(json_number(t));
@@ -324,6 +328,7 @@ void results_tables(const StudyResults& r, std::string& csv_text, nlohmann::json
                         {"b_s", json_number(row.b_s)},
                         {"c_s", json_number(row.c_s)},
                         {"d_s", json_number(row.d_s)},
+                        {"recorded_d_s", json_number(row.recorded_d_s)},
                         {"c_over_b", json_number(c_over_b)},
                         {"c_over_a", json_number(c_over_a)},
                         {"c_longest_held_s", row.command == "plan" ? nlohmann::json() : nlohmann::json(row.c_longest_held_s)},
@@ -367,7 +372,7 @@ StudyResults collect_study(const StudyFolder& folder) {
     const StudyManifest m = read_study_manifest(folder);
     StudyResults r;
     std::map<std::string, nlohmann::json> plans;  // done plan cases, by id
-    for (const StudyCase& c : m.cases) r.rows.push_back(case_row(folder, c, r, plans));
+    for (const StudyCase& c : m.cases) r.rows.push_back(case_row(folder, m, c, r, plans));
     if (m.spec.kind == StudyKind::ensemble && m.spec.cross_evaluation && !plans.empty()) cross_evaluate(folder, m, plans, r);
     std::string csv;
     nlohmann::json rows;

@@ -28,6 +28,7 @@ struct StudyRow {
     // sim cases: the four scenarios' travel times (nullopt: did not arrive)
     std::optional<double> a_s, b_s, c_s, d_s;
     double c_longest_held_s = 0.0, c_max_replan_s = 0.0;  // closed loop: (c)'s (sim.json)
+    std::optional<double> recorded_d_s;  // closed loop: the pair's (d) as committed (real pairs)
     // cross-evaluation: this plan flown through every member (nullopt: not arrived)
     std::vector<std::optional<double>> flown_through_members_s;
     std::optional<double> flown_percentile_s;

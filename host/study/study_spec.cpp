@@ -65,7 +65,7 @@ double uniform(std::uint64_t& state) { return static_cast<double>(split_mix(stat
 // One [[closed_loop]] table: a truth/forecast pair.
 ClosedLoopPair read_pair(const toml::table& table, const std::string& path, std::size_t index) {
     TableReader pair(table, path, "closed_loop.");
-    pair.only({"name", "truth", "forecast", "perturb", "mission"});
+    pair.only({"name", "truth", "forecast", "perturb", "mission", "recorded_d_days"});
     ClosedLoopPair p;
     p.name = pair.text("name").value_or("pair " + std::to_string(index + 1));
     const auto truth = pair.text("truth"), forecast = pair.text("forecast");
@@ -78,6 +78,12 @@ ClosedLoopPair read_pair(const toml::table& table, const std::string& path, std:
     p.forecast = existing_file(path, "closed_loop.forecast", *forecast);
     p.truth = truth ? existing_file(path, "closed_loop.truth", *truth) : "";
     if (const auto mission = pair.text("mission")) p.mission = existing_file(path, "closed_loop.mission", *mission);
+    std::optional<double> recorded_d_days;
+    pair.optional_number("recorded_d_days", recorded_d_days);
+    if (recorded_d_days) {
+        if (!(*recorded_d_days > 0.0)) throw InputError(pair.name("recorded_d_days") + " must be a positive number of days");
+        p.recorded_d_s = *recorded_d_days * 86400.0;
+    }
     return p;
 }
 

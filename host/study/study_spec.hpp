@@ -18,6 +18,7 @@
 //   forecast = "forecast.tile"
 //   perturb = "shift_h=3"        # (optional, sim/truth_perturbation.hpp)
 //   mission = "a.toml"           # optional: fly this pair for this mission only
+//   recorded_d_days = 14.2       # optional: (d) as committed; (c) is judged against it
 //   [[closed_loop_family]]       # closed_loop: `seeds` pairs drawn from a family
 //   name = "jet"
 //   family = "displaced"         # displaced (km), scaled (factor), tide_shift (h),
@@ -56,6 +57,10 @@ struct ClosedLoopPair {
     std::string name, truth, forecast;  // paths absolute (resolved against the study file)
     std::string perturbation;           // the truth is perturbed by this spec (empty: as it is)
     std::string mission;                // fly for this mission only (empty: every mission)
+    // The truth's own plan (d) as recorded when the case was committed: the
+    // real pairs' (c)/(d) is judged against it, so that a later change to the
+    // host planner cannot move the ratio (docs/studies.md).
+    std::optional<double> recorded_d_s;
 };
 
 // The perturbation spec drawn for seed `seed` of a family (above):
