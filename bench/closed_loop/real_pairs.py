@@ -51,16 +51,31 @@ def degradations(index):
     """The two forecasts of mission `index`: box means alternate 0.5 / 1
     degree; the second is a Gaussian or a displacement, alternating."""
     first = BOX_HALF if index % 2 == 0 else BOX_ONE
-    if (index // 2) % 2 == 0:
-        dx_dy = DISPLACEMENTS[index // 2]
+    if (index // 2) % 2 == 0:  # missions 0, 1, 4, 5, 8, 9: a displacement each
+        dx_dy = DISPLACEMENTS[(index // 4) * 2 + index % 2]
         second = ("displaced" + dx_dy.replace(",", "_").replace("-", "m"), "displace", dx_dy)
     else:
         second = SMOOTH
     return [first, second]
 
 
-# (d) in days per (mission, forecast tag), recorded at commit (see above).
-RECORDED_D_DAYS = {}
+# (d) in days per mission (the truth's plan flown in the truth does not
+# depend on the forecast), recorded at commit 0816318's host planner with
+# this script's first run (2026-12-25), before any method work on these cases.
+RECORDED_D_DAYS = {
+    "labrador_north": 14.697,
+    "labrador_south": 17.844,
+    "labrador_slope": 3.570,
+    "flemish_pass": 17.093,
+    "grand_banks_east": 13.444,
+    "grand_banks_tail": 8.808,
+    "scotian_shelf": 8.483,
+    "slope_sea": 13.891,
+    "gulf_stream_rings": 4.909,
+    "open_subtropical": 16.519,
+    "open_north_atlantic": 7.726,
+    "sargasso": 8.808,
+}
 
 
 def run(command):
@@ -98,7 +113,7 @@ def main():
             forecast = f"real_{name}_{tag}.tile"
             run([glidepath, "tiles", degraded, "--region", region_text, "--spacing", "2000", "--depth", "0,200",
                  "--quiet", "--out", os.path.join(work, forecast)])
-            recorded = RECORDED_D_DAYS.get((name, tag))
+            recorded = RECORDED_D_DAYS.get(name)
             blocks.append(f"\n[[closed_loop]]\nname = \"real {name}: {tag}\"\ntruth = \"{truth}\"\n"
                           f"forecast = \"{forecast}\"\nmission = \"{mission}\"\n" +
                           (f"recorded_d_days = {recorded}\n" if recorded else ""))

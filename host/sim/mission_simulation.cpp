@@ -186,52 +186,66 @@ MissionSimulation simulate_mission(const LoadedTile& forecast, const LoadedTile&
     MissionSimulation sim;
     const auto started = std::chrono::steady_clock::now();
     const MissionField forecast_field(forecast, mission), truth_field(truth, mission);
-    // The two host plans are independent: made side by side.
+    // The two host plans are independent: made side by side. A forecast
+    // that admits no route is not launched: (b) and (c) do not arrive.
     std::future<PlannedMission> truth_planning =
         std::async(std::launch::async, [&] { return plan_mission(truth, truth_field, mission); });
-    PlannedMission forecast_plan = plan_mission(forecast, forecast_field, mission);
+    std::optional<PlannedMission> forecast_plan;
+    std::string forecast_refusal;
+    try {
+        forecast_plan = plan_mission(forecast, forecast_field, mission);
+    } catch (const NoRouteError& error) {
+        forecast_refusal = std::string("not launched: the forecast admits no route (") + error.what() + ")";
+    }
     PlannedMission truth_plan = truth_planning.get();  // moved out of the future: its pointers need relinking
-    relink(forecast_plan);
+    if (forecast_plan) relink(*forecast_plan);
     relink(truth_plan);
     sim.planning_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    sim.depart_utc_s = forecast_plan.request.depart_utc_s;
-    const PlanePoint start = forecast_plan.request.start, goal = forecast_plan.request.goal;
+    // The forecast's plan gives the frame, dives and coastline; without one, the truth's (the same mission's).
+    const PlannedMission& framing = forecast_plan ? *forecast_plan : truth_plan;
+    sim.depart_utc_s = framing.request.depart_utc_s;
+    const PlanePoint start = framing.request.start, goal = framing.request.goal;
     // The truth runs aground on the coastline the plans keep clear of.
-    const CoastlineGroundedField grounded(truth_field.field(), forecast_plan.coastline_view);
-    const CurrentField& ocean = forecast_plan.coastline.used ? static_cast<const CurrentField&>(grounded) : truth_field.field();
+    const CoastlineGroundedField grounded(truth_field.field(), framing.coastline_view);
+    const CurrentField& ocean = framing.coastline.used ? static_cast<const CurrentField&>(grounded) : truth_field.field();
 
     const GliderModel glider = harness_glider(model, mission);
-    const std::vector<GotoPlan> planned = goto_plans(forecast_plan);
+    const std::vector<GotoPlan> planned = goto_plans(framing);
     // The straight line: to each target in turn (a pilot's list), then the goal.
     GotoPlan straight{{}, planned.front().climb_to_m, planned.front().dive_to_m};
     for (const GeoPosition& g : mission.via) straight.waypoints.push_back(tile_frame(fh).forward(GeoPoint{g.lat_deg, g.lon_deg}));
     straight.waypoints.push_back(goal);
-    const double planned_s = forecast_plan.route.back().plan.arrival_utc_s - sim.depart_utc_s;
+    const double planned_s = forecast_plan ? forecast_plan->route.back().plan.arrival_utc_s - sim.depart_utc_s : 0.0;
+    SimulationOutcome not_launched;
+    not_launched.stop_reason = forecast_refusal;
 
     // (c): the onboard replanner, fed what the binary is fed.
-    HarnessReplanner harness(forecast, forecast_plan);
+    std::optional<HarnessReplanner> harness;
+    if (forecast_plan) harness.emplace(forecast, *forecast_plan);
     std::size_t replans_so_far = 0;
     const ReplanCallback replan = [&](const SurfacingReport& report, std::string& note) -> std::optional<GotoPlan> {
         if (progress) progress(report.t_utc_s - sim.depart_utc_s, replans_so_far++);
-        return harness.replan(report, goal, note);
+        return harness->replan(report, goal, note);
     };
     // Each plan is flown with the current correction it says to set; the
     // straight line with correction on, as a pilot would fly it.
     GliderModel straight_glider = glider, forecast_glider = glider, truth_glider = glider;
     straight_glider.current_correction = true;
-    forecast_glider.current_correction = forecast_plan.current_correction;
+    forecast_glider.current_correction = framing.current_correction;
     truth_glider.current_correction = truth_plan.current_correction;
     // (c), the long one, flies on its own thread beside (a), (b) and (d).
     std::future<SimulationOutcome> replanned = std::async(std::launch::async, [&] {
+        if (!forecast_plan) return not_launched;
         return simulate_glider(ocean, forecast_glider, start, sim.depart_utc_s, goal, planned, replan, max_duration_s);
     });
     sim.scenarios.push_back({"(a) straight line, current correction",
                              simulate_glider(ocean, straight_glider, start, sim.depart_utc_s, goal, {straight}, nullptr,
                                              max_duration_s),
-                             plan_or_zero(forecast_plan.straight_line_flown_s)});
+                             forecast_plan ? plan_or_zero(forecast_plan->straight_line_flown_s) : 0.0});
     sim.scenarios.push_back({"(b) host plan, no replanning",
-                             simulate_glider(ocean, forecast_glider, start, sim.depart_utc_s, goal, planned, nullptr,
-                                             max_duration_s),
+                             forecast_plan ? simulate_glider(ocean, forecast_glider, start, sim.depart_utc_s, goal, planned,
+                                                             nullptr, max_duration_s)
+                                           : not_launched,
                              planned_s});
     const SimulationOutcome truth_flown = simulate_glider(ocean, truth_glider, start, sim.depart_utc_s, goal,
                                                           goto_plans(truth_plan), nullptr, max_duration_s);

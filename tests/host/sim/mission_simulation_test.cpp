@@ -13,13 +13,7 @@ using namespace glidepath;
 
 namespace {
 
-LoadedTile jet_tile(const std::string& folder, const std::string& name, double offset_km) {
-    fixtures::FlowParameters p;
-    p.kind = fixtures::FlowKind::jet;
-    p.speed_m_s = 0.25;
-    p.jet_offset_m = offset_km * 1000.0;
-    p.island = false;
-    p.bank = false;
+LoadedTile flow_tile(const std::string& folder, const std::string& name, const fixtures::FlowParameters& p) {
     const fixtures::AnalyticFlow flow(p, fixtures::FixtureBox{});
     fixtures::FixtureGrid grid;
     grid.duration_h = 240;
@@ -32,6 +26,27 @@ LoadedTile jet_tile(const std::string& folder, const std::string& name, double o
     request.spacing_m = 3000;
     TileBuildReport report;
     return load_tile_bytes(encode_tile(build_tile(source, request, report)), name);
+}
+
+LoadedTile jet_tile(const std::string& folder, const std::string& name, double offset_km) {
+    fixtures::FlowParameters p;
+    p.kind = fixtures::FlowKind::jet;
+    p.speed_m_s = 0.25;
+    p.jet_offset_m = offset_km * 1000.0;
+    p.island = false;
+    p.bank = false;
+    return flow_tile(folder, name, p);
+}
+
+// The same current everywhere: speed_m_s toward direction_deg.
+LoadedTile uniform_tile(const std::string& folder, const std::string& name, double speed_m_s, double direction_deg) {
+    fixtures::FlowParameters p;
+    p.kind = fixtures::FlowKind::uniform;
+    p.speed_m_s = speed_m_s;
+    p.direction_deg = direction_deg;
+    p.island = false;
+    p.bank = false;
+    return flow_tile(folder, name, p);
 }
 
 Mission jet_mission(double lat) {
@@ -88,4 +103,26 @@ TEST_CASE("when the forecast misplaces the jet, replanning beats the plan and th
                r.replan_note.rfind("no_target_left", 0) == 0));
     }
     CHECK(log.back().replan_note.find("dives=") != std::string::npos);
+}
+
+TEST_CASE("a forecast that admits no route is not launched: (b) and (c) do not arrive, (a) and (d) fly the truth") {
+    const test::TemporaryFolder folder;
+    // The forecast: 0.8 m/s westward everywhere, against a 0.3 m/s glider
+    // bound east; the truth: calm.
+    const LoadedTile forecast = uniform_tile(folder.path(), "forecast", 0.8, 270.0);
+    const LoadedTile truth = uniform_tile(folder.path(), "truth", 0.0, 0.0);
+    const MissionSimulation sim = simulate_mission(forecast, truth, jet_mission(48.15), GliderModel{}, 20 * 86400.0);
+    REQUIRE(sim.scenarios.size() == 4);
+    for (std::size_t k : {1u, 2u}) {
+        CAPTURE(sim.scenarios[k].name);
+        CHECK_FALSE(sim.scenarios[k].outcome.arrived);
+        CHECK(sim.scenarios[k].outcome.stop_reason.rfind("not launched: the forecast admits no route (no route from", 0) == 0);
+        CHECK(sim.scenarios[k].outcome.track.empty());
+        CHECK(sim.scenarios[k].planned_travel_s == 0.0);
+    }
+    CHECK(sim.scenarios[0].outcome.arrived);
+    CHECK(sim.scenarios[3].outcome.arrived);
+    // 133 km in calm water at 0.3 m/s, surfacings included: about 5.5 days.
+    CHECK(sim.scenarios[3].outcome.arrival_utc_s - sim.depart_utc_s == doctest::Approx(sim.scenarios[3].planned_travel_s).epsilon(0.02));
+    MESSAGE(simulation_table(sim));
 }
