@@ -15,8 +15,11 @@ shift || true
 names=("$@")
 [ ${#names[@]} -gt 0 ] || names=(tile_reader mission_plan surfacing_state mission_file slocum_data_file)
 scripts/setup.sh all
-build=build/fuzz
-CC=clang-14 CXX=clang++-14 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLIDEPATH_FUZZ=ON >/dev/null
+# GLIDEPATH_FUZZ_BUILD: a build folder configured with GLIDEPATH_FUZZ by
+# clang already (scripts/test.sh's sanitize build), else build/fuzz.
+build=${GLIDEPATH_FUZZ_BUILD:-build/fuzz}
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
+  -DGLIDEPATH_FUZZ=ON >/dev/null
 cmake --build "$build" -j "$(nproc)" --target "${names[@]/#/fuzz_}"
 
 run_one() {  # NAME: one bounded libFuzzer run; prints its summary line

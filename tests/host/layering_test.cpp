@@ -189,7 +189,9 @@ TEST_CASE("host files live in a stage folder and include only their stage and ea
     const auto files = read_tree(fs::path(GLIDEPATH_SOURCE_DIR));
     REQUIRE(files.size() > 40);
     std::size_t host_includes_checked = 0;
-    for (const auto& [path, file] : files) {
+    for (const auto& entry : files) {  // (no structured binding: clang cannot capture one in doctest's messages)
+        const std::string& path = entry.first;
+        const auto& file = entry.second;
         if (file.stage == "onboard" || file.stage == "shared") continue;
         INFO(path);
         CHECK_MESSAGE(stage_rank(file.stage) >= 0, "host/" << path << " is not in a stage folder");
@@ -210,7 +212,9 @@ TEST_CASE("host files live in a stage folder and include only their stage and ea
 TEST_CASE("host libraries appear only in their stages, and never on board") {
     const auto files = read_tree(fs::path(GLIDEPATH_SOURCE_DIR));
     std::map<std::string, int> seen;
-    for (const auto& [path, file] : files) {
+    for (const auto& entry : files) {  // (no structured binding: clang cannot capture one in doctest's messages)
+        const std::string& path = entry.first;
+        const auto& file = entry.second;
         for (const std::string& target : file.angled) {
             const auto library = kLibraryStages.find(target);
             if (library == kLibraryStages.end()) continue;
@@ -251,10 +255,14 @@ TEST_CASE("netCDF and PROJ wrappers are not reached through later stages' header
         }
         return reach[key];
     };
-    for (const auto& [path, file] : files) {
+    for (const auto& entry : files) {  // (no structured binding: clang cannot capture one in doctest's messages)
+        const std::string& path = entry.first;
+        const auto& file = entry.second;
         if (stage_rank(file.stage) < 0) continue;
         const std::set<std::string> reached = closure(path);
-        for (const auto& [bounded, stages] : kTransitiveBounds) {
+        for (const auto& bound : kTransitiveBounds) {
+            const auto& bounded = bound.first;
+            const auto& stages = bound.second;
             CHECK_MESSAGE((stages.count(file.stage) == 1 || reached.count(bounded) == 0),
                           "host/" << path << " (" << file.stage << ") reaches " << bounded << " through its includes");
         }

@@ -139,7 +139,9 @@ TEST_CASE("velocity and depth units go through UDUNITS-2: any spelling it knows 
                                                         {"cm.s-1", 0.01}, {"mm s-1", 0.001}, {"km/h", 1.0 / 3.6},
                                                         {"meters per second", 1.0}, {"m s**-1", 1.0}};
     int k = 0;
-    for (const auto& [units, factor] : spellings) {
+    for (const auto& spelling : spellings) {
+        const char* const units = spelling.first;
+        const double factor = spelling.second;
         CAPTURE(units);
         layout.velocity_units = units;
         const std::string path = folder.path("v" + std::to_string(k++) + ".nc");
