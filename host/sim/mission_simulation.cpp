@@ -93,9 +93,15 @@ std::string replan_note(const ReplanResult& r, double t, const MissionPlanFile& 
     note += " expansions=" + std::to_string(r.expansions);
     if (r.work_cut) note += " work_cut=yes";
     if (r.progress.held) note += std::string(" held=") + held_action_name(r.held_action);
-    // No target: the replan's ETA fields mean nothing (as the binary, which
-    // reports only that no reachable target is left).
-    if (r.status == ReplanStatus::no_target_left) note = "no_target_left: no reachable subordinate target left";
+    // No target: the replan's ETA fields mean nothing (the binary reports
+    // only that no reachable target is left); what was searched, and
+    // whether the work bound ended it, does.
+    if (r.status == ReplanStatus::no_target_left) {
+        char searched[96];
+        std::snprintf(searched, sizeof searched, " (amplitude=%.2f expansions=%llu%s)", e.amplitude,
+                      static_cast<unsigned long long>(r.expansions), r.work_cut ? " work_cut=yes" : "");
+        note = std::string("no_target_left: no reachable subordinate target left") + searched;
+    }
     return note;
 }
 
