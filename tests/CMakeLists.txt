@@ -38,8 +38,12 @@ target_compile_options(onboard_tests PRIVATE -Wall -Wextra -Werror)
 target_link_options(onboard_tests PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
 if(CMAKE_CROSSCOMPILING)
   # Under qemu the heavy oracle tests (test suite "heavy") take minutes; they
-  # run in the native and sanitizer builds of the same code.
-  add_test(NAME onboard_tests COMMAND onboard_tests --test-suite-exclude=heavy)
+  # run in the native and sanitizer builds of the same code. The rest runs
+  # as two halves of about equal time (the planner's and the estimate's
+  # tests, and every other file), so that ctest -j2 keeps both cores busy.
+  set(first_half "*/planner_test.cpp,*/forecast_error_estimate_test.cpp")
+  add_test(NAME onboard_tests_planner_estimate COMMAND onboard_tests --test-suite-exclude=heavy --source-file=${first_half})
+  add_test(NAME onboard_tests_others COMMAND onboard_tests --test-suite-exclude=heavy --source-file-exclude=${first_half})
 else()
   add_test(NAME onboard_tests COMMAND onboard_tests)
 endif()
