@@ -440,11 +440,14 @@ void Replanner::keep_current_unless_beaten(const CurrentField& corrected, const 
                 result.status = ReplanStatus::kept;
                 take_flight(kept, target_planned_utc_s, result);
             }
-        } else if (!result.eta_flown) {
+        } else if (!result.eta_flown && !result.progress.held) {
             // Neither the list being flown nor a new route is flown to the
             // target by the vehicle model: a new list would only be a
             // different guess, so the glider keeps its list (and the
-            // Iridium call is saved).
+            // Iridium call is saved). Unless the watch finds it held: the
+            // list being flown has not got it nearer in a day, and the new
+            // route, through the forecast as the dives corrected it, is
+            // the better guess.
             result.status = ReplanStatus::kept;
         }
     }

@@ -674,3 +674,40 @@ TEST_CASE("held for a day short of the last target, a replan set to trust the DA
                                                                   << " h, as usual " << (usual.eta_utc_s - s.time_utc_s) / 3600.0 << " h");
     CHECK(held.eta_utc_s > usual.eta_utc_s + 6 * 3600.0);
 }
+
+TEST_CASE("where nothing is flown to the target but the watch finds the glider held, the new route replaces the list") {
+    // The band of the test above, 16 km wide: nothing the glider's own
+    // steering flies arrives. Seven dives of 5 h in the still water west of
+    // it made 500 m each toward the target: held. The list being flown has
+    // not got the glider nearer in a day, so the new route is the better
+    // guess, and is sent.
+    const SyntheticTile s = southward_band(-0.45, 8000.0);
+    Setup setup(band_plan_text());
+    DacHistory history;
+    constexpr double kDiveS = 5.0 * 3600.0;
+    for (int k = 0; k < 7; ++k) {
+        DiveRecord d;
+        d.start_utc_s = kT0 + k * kDiveS;
+        d.end_utc_s = d.start_utc_s + kDiveS - 900.0;
+        const GeoPoint a = geo(-8500.0 + 500.0 * k, 0.0), b = geo(-8500.0 + 500.0 * (k + 1), 0.0);
+        d.start_lat_deg = a.lat_deg, d.start_lon_deg = a.lon_deg, d.end_lat_deg = b.lat_deg, d.end_lon_deg = b.lon_deg;
+        d.dac_east_m_s = 0.0;
+        d.track_known = true;
+        history.add(d, 24);
+    }
+    const SurfacingState surfacing = parsed(state_text(kT0 + 7 * kDiveS, -5000.0, 0.0));
+    const PlanePoint flying[] = {{20000.0, 0.0}};
+    const CurrentGotoList current{flying, 1, 0.0, 100.0, 0.0};
+    const ReplanResult r = setup.replanner.replan(s.tile, setup.plan, surfacing, history, &current);
+    REQUIRE(r.progress.known);
+    CHECK(r.progress.held);
+    CHECK(r.status == ReplanStatus::planned);
+    CHECK_FALSE(r.eta_flown);
+    CHECK(r.waypoint_count >= 1);
+    CHECK(r.eta_utc_s == r.ideal_eta_utc_s);
+    // The same surfacing with no history, so not known to be held: kept.
+    DacHistory fresh;
+    const ReplanResult unwatched = setup.replanner.replan(s.tile, setup.plan, surfacing, fresh, &current);
+    CHECK_FALSE(unwatched.progress.known);
+    CHECK(unwatched.status == ReplanStatus::kept);
+}
