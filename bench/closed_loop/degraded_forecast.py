@@ -125,9 +125,9 @@ def displaced(values, water, lat, dx_km, dy_km):
 
 
 def cdl_values(a):
-    text = np.where(np.isfinite(a), np.char.mod("%.6g", np.nan_to_num(a)), "_")
-    return ",\n".join(", ".join(row) for row in text.reshape(-1, 12).tolist()) if a.size % 12 == 0 else \
-        ", ".join(text.ravel().tolist())
+    """The values as CDL data, missing as the fill value, 12 to a line."""
+    text = np.where(np.isfinite(a), np.char.mod("%.6g", np.nan_to_num(a)), "_").ravel().tolist()
+    return ",\n".join(", ".join(text[i:i + 12]) for i in range(0, len(text), 12))
 
 
 def main():
