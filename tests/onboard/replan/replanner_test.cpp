@@ -591,11 +591,11 @@ TEST_CASE("where the last target is impassable within the plan's margin, the are
 
 namespace {
 
-// Seven 5-hour dives along y = 0 from x0_m, 500 m each: held a day (the
-// forecast says still water). Their DACs: 0.2 m/s westward, or with
-// `newest_only` 0.05 m/s but the last two 0.25 m/s (a current come lately,
-// which the estimate's bias does not take up whole).
-DacHistory held_dives(double x0_m, bool newest_only = false) {
+// Seven 5-hour dives along y = 0 from x0_m, 500 m each: held a day. Their
+// eastward DACs: older_dac_m_s, the last two newest_dac_m_s (0.05 then
+// 0.25 m/s westward: a current come lately, which the estimate's bias
+// does not take up whole).
+DacHistory held_dives(double x0_m, double older_dac_m_s = -0.2, double newest_dac_m_s = -0.2) {
     DacHistory history;
     constexpr double kDiveS = 5.0 * 3600.0;
     for (int k = 0; k < 7; ++k) {
@@ -604,7 +604,7 @@ DacHistory held_dives(double x0_m, bool newest_only = false) {
         d.end_utc_s = d.start_utc_s + kDiveS - 900.0;
         const GeoPoint a = geo(x0_m + 500.0 * k, 0.0), b = geo(x0_m + 500.0 * (k + 1), 0.0);
         d.start_lat_deg = a.lat_deg, d.start_lon_deg = a.lon_deg, d.end_lat_deg = b.lat_deg, d.end_lon_deg = b.lon_deg;
-        d.dac_east_m_s = !newest_only ? -0.2 : k >= 5 ? -0.25 : -0.05;
+        d.dac_east_m_s = k >= 5 ? newest_dac_m_s : older_dac_m_s;
         d.track_known = true;
         history.add(d, 24);
     }
@@ -656,7 +656,7 @@ TEST_CASE("held for a day short of the last target, a replan set to trust the DA
     // The same hold 60 km on: the last target (x = 30 km) is the one left.
     const SurfacingState s = parsed(state_text(kT0 + 7 * 5.0 * 3600.0, 5500.0, 0.0, -0.25, 0.0));
     Setup trusting(plan_text("held_response 2\n"));
-    DacHistory history = held_dives(2000.0, true);
+    DacHistory history = held_dives(2000.0, -0.05, -0.25);
     const ReplanResult held = trusting.replanner.replan(forecast.tile, trusting.plan, s, history);
     CHECK(held.progress.held);
     REQUIRE(held.held_action == HeldAction::trusted_dacs);
@@ -664,7 +664,7 @@ TEST_CASE("held for a day short of the last target, a replan set to trust the DA
     CHECK(held.eta_flown);
     // Set only to go on to the next target, with none left: the usual replan stands, and says so.
     Setup plain(plan_text("held_response 1\n"));
-    DacHistory plain_history = held_dives(2000.0, true);
+    DacHistory plain_history = held_dives(2000.0, -0.05, -0.25);
     const ReplanResult usual = plain.replanner.replan(forecast.tile, plain.plan, s, plain_history);
     CHECK(usual.progress.held);
     CHECK(usual.held_action == HeldAction::nothing_better);
@@ -683,18 +683,8 @@ TEST_CASE("where nothing is flown to the target but the watch finds the glider h
     // guess, and is sent.
     const SyntheticTile s = southward_band(-0.45, 8000.0);
     Setup setup(band_plan_text());
-    DacHistory history;
+    DacHistory history = held_dives(-8500.0, 0.0, 0.0);
     constexpr double kDiveS = 5.0 * 3600.0;
-    for (int k = 0; k < 7; ++k) {
-        DiveRecord d;
-        d.start_utc_s = kT0 + k * kDiveS;
-        d.end_utc_s = d.start_utc_s + kDiveS - 900.0;
-        const GeoPoint a = geo(-8500.0 + 500.0 * k, 0.0), b = geo(-8500.0 + 500.0 * (k + 1), 0.0);
-        d.start_lat_deg = a.lat_deg, d.start_lon_deg = a.lon_deg, d.end_lat_deg = b.lat_deg, d.end_lon_deg = b.lon_deg;
-        d.dac_east_m_s = 0.0;
-        d.track_known = true;
-        history.add(d, 24);
-    }
     const SurfacingState surfacing = parsed(state_text(kT0 + 7 * kDiveS, -5000.0, 0.0));
     const PlanePoint flying[] = {{20000.0, 0.0}};
     const CurrentGotoList current{flying, 1, 0.0, 100.0, 0.0};
